@@ -1,0 +1,91 @@
+cmake_minimum_required(VERSION 3.16)
+# C is needed: PCL 1.13's VTK targets fail to configure in a CXX-only project.
+project(pcl_frontier VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Never add -march=native or -mavx*: Debian's PCL is built without them, and mixing the two
+# crashes at run time in Eigen's aligned free.
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(PCL_FRONTIER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PCL_FRONTIER_BUILD_EXAMPLES "Build the examples and CLIs" ON)
+option(PCL_FRONTIER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PCL_FRONTIER_USE_OPENMP "Parallelise with OpenMP when it is found" ON)
+
+find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search features filters io segmentation)
+if(PCL_FRONTIER_USE_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# ---------------------------------------------------------------------------------------------
+# Core library: depends on PCL alone.
+add_library(pcl_frontier
+  src/mean_vector_estimation.cpp
+  src/frontier_detection.cpp
+  src/neighbour_count_filter.cpp
+  src/plane_distance_filter.cpp
+  src/plane_projection_filter.cpp
+)
+add_library(pcl_frontier::pcl_frontier ALIAS pcl_frontier)
+target_include_directories(pcl_frontier PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(pcl_frontier SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+target_link_libraries(pcl_frontier PUBLIC ${PCL_LIBRARIES})
+target_compile_definitions(pcl_frontier PUBLIC ${PCL_DEFINITIONS})
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(pcl_frontier PRIVATE OpenMP::OpenMP_CXX)
+endif()
+target_compile_options(pcl_frontier PRIVATE -Wall -Wextra)
+set_target_properties(pcl_frontier PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+
+# ---------------------------------------------------------------------------------------------
+# Simulation and evaluation library: synthetic shapes with ground truth, ROC.
+add_library(pcl_frontier_sim
+  src/shape_generator.cpp
+  src/roc.cpp
+)
+add_library(pcl_frontier::sim ALIAS pcl_frontier_sim)
+set_target_properties(pcl_frontier_sim PROPERTIES EXPORT_NAME sim
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_link_libraries(pcl_frontier_sim PUBLIC pcl_frontier)
+target_compile_options(pcl_frontier_sim PRIVATE -Wall -Wextra)
+
+# ---------------------------------------------------------------------------------------------
+# Install and export, so that find_package(pcl_frontier) works from another project.
+install(TARGETS pcl_frontier pcl_frontier_sim EXPORT pcl_frontierTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/pcl_frontier DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(PCL_FRONTIER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_frontier)
+install(EXPORT pcl_frontierTargets NAMESPACE pcl_frontier:: DESTINATION ${PCL_FRONTIER_CMAKE_DIR})
+configure_package_config_file(cmake/pcl_frontierConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfig.cmake
+  INSTALL_DESTINATION ${PCL_FRONTIER_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfigVersion.cmake
+  DESTINATION ${PCL_FRONTIER_CMAKE_DIR})
+
+if(PCL_FRONTIER_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(PCL_FRONTIER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(PCL_FRONTIER_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,13 @@
+# The command-line tools share option parsing and safe PCD I/O.
+add_library(pcl_frontier_cli STATIC cli_common.cpp)
+target_link_libraries(pcl_frontier_cli PUBLIC pcl_frontier)
+target_include_directories(pcl_frontier_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(pcl_frontier_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(pcl_frontier_detect pcl_frontier_detect.cpp)
+target_link_libraries(pcl_frontier_detect PRIVATE pcl_frontier_cli)
+
+add_executable(pcl_frontier_demo pcl_frontier_demo.cpp)
+target_link_libraries(pcl_frontier_demo PRIVATE pcl_frontier_cli pcl_frontier_sim)
+
+install(TARGETS pcl_frontier_detect RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,160 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file neighbourhood_statistics.h
+ *  \brief The first and second moments of one local neighbourhood, and every quantity of the
+ *  mean-vector method that derives from them: the plain score, the fitted plane, the distance of
+ *  the test point from that plane and the score after projection onto it.
+ *
+ *  The estimator, the detector and the three false-positive filters all read the same
+ *  neighbourhood; computing its moments once lets each of them decide without searching again.
+ */
+#pragma once
+
+#include <pcl/common/centroid.h>
+#include <pcl/common/eigen.h>
+#include <pcl/point_cloud.h>
+#include <pcl/types.h>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace pcl_frontier
+{
+  /** \brief Moments of the points P_i within LNR of a test point P_t, kept relative to P_t so
+    * that maps far from the origin (mine or UTM frames) lose no precision.
+    *
+    * With P_m the mean of the P_i, the method's quantities decompose along the normal n of the
+    * plane fitted to the P_i (through P_m, normal = eigenvector of the smallest eigenvalue of the
+    * covariance):
+    *   P_t - P_m = (P_t - P_m)_tangential + ((P_t - P_m) . n) n
+    * - score():          ||P_t - P_m|| / LNR                       (the method's eq. 2.3)
+    * - projectedScore(): ||(P_t - P_m)_tangential|| / LNR          (mean vector test after
+    *                     projecting the neighbourhood and P_t onto the fitted plane: the mean of
+    *                     the projected points is the projection of P_m)
+    * - planeDistance():  |(P_t - P_m) . n| in metres               (how far P_t leaves the plane)
+    * so that score^2 = projectedScore^2 + (planeDistance / LNR)^2.
+    */
+  struct NeighbourhoodStatistics
+  {
+    /** \brief Number of neighbours N (P_t included when it is part of the search surface). */
+    std::uint32_t neighbours = 0;
+    /** \brief P_m - P_t, in metres. */
+    Eigen::Vector3d mean_offset = Eigen::Vector3d::Zero ();
+    /** \brief Covariance of the neighbours (population, divided by N), in square metres; only
+      * filled when the statistics were computed with covariance. */
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero ();
+    /** \brief Unit normal of the fitted plane; valid after fitPlane(). */
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero ();
+    /** \brief Smallest eigenvalue of the covariance (the variance along the normal), after
+      * fitPlane(). */
+    double normal_variance = 0.0;
+    /** \brief Whether fitPlane() has run. */
+    bool plane_fitted = false;
+
+    /** \brief ||P_t - P_m|| / radius. */
+    inline double
+    score (double radius) const
+    {
+      return (mean_offset.norm () / radius);
+    }
+
+    /** \brief Fit the plane (once): the normal is the eigenvector of the covariance's smallest
+      * eigenvalue (pcl::eigen33). Needs the covariance. */
+    inline void
+    fitPlane ()
+    {
+      if (plane_fitted)
+        return;
+      plane_fitted = true;
+      pcl::eigen33 (covariance, normal_variance, normal);
+      const double length = normal.norm ();
+      if (length > 0.0 && std::isfinite (length))
+        normal /= length;
+      else
+        normal = Eigen::Vector3d::Zero ();
+    }
+
+    /** \brief |(P_t - P_m) . n|, in metres. Needs fitPlane(). */
+    inline double
+    planeDistance () const
+    {
+      return (std::abs (mean_offset.dot (normal)));
+    }
+
+    /** \brief The component of P_m - P_t in the fitted plane. Needs fitPlane(). */
+    inline Eigen::Vector3d
+    tangentialOffset () const
+    {
+      return (mean_offset - mean_offset.dot (normal) * normal);
+    }
+
+    /** \brief ||(P_t - P_m)_tangential|| / radius. Needs fitPlane(). */
+    inline double
+    projectedScore (double radius) const
+    {
+      return (tangentialOffset ().norm () / radius);
+    }
+  };
+
+  /** \brief Fill \a stats from the neighbours \a nn_indices (indices into \a surface) of the test
+    * point \a query.
+    * \param[in] with_covariance also compute the covariance (needed for the plane quantities)
+    * Uses pcl::compute3DCentroid / pcl::computeMeanAndCovarianceMatrix in double precision; PCL
+    * shifts the covariance by the first neighbour, so both stay exact far from the origin.
+    */
+  template <typename PointT> inline void
+  computeNeighbourhoodStatistics (const pcl::PointCloud<PointT>& surface,
+                                  const pcl::Indices& nn_indices,
+                                  const PointT& query,
+                                  bool with_covariance,
+                                  NeighbourhoodStatistics& stats)
+  {
+    stats = NeighbourhoodStatistics ();
+    if (nn_indices.empty ())
+      return;
+    Eigen::Vector4d centroid;
+    unsigned int count = 0;
+    if (with_covariance)
+      count = pcl::computeMeanAndCovarianceMatrix (surface, nn_indices, stats.covariance, centroid);
+    else
+      count = pcl::compute3DCentroid (surface, nn_indices, centroid);
+    stats.neighbours = count;
+    if (count == 0)
+      return;
+    stats.mean_offset = Eigen::Vector3d (centroid[0] - static_cast<double> (query.x),
+                                         centroid[1] - static_cast<double> (query.y),
+                                         centroid[2] - static_cast<double> (query.z));
+  }
+
+  /** \brief Write a score into a FrontierScore-like point: score = ||offset|| / radius,
+    * direction = -offset / ||offset|| (from P_m towards P_t), zero when offset is zero.
+    * \param[in] offset P_m - P_t (or its in-plane part), in metres */
+  template <typename PointOutT> inline void
+  setFrontierScore (PointOutT& out, const Eigen::Vector3d& offset, std::uint32_t neighbours,
+                    double radius)
+  {
+    const double length = offset.norm ();
+    out.score = static_cast<float> (length / radius);
+    out.neighbours = neighbours;
+    const Eigen::Vector3d direction =
+        length > 0.0 ? Eigen::Vector3d (-offset / length) : Eigen::Vector3d::Zero ();
+    out.direction_x = static_cast<float> (direction.x ());
+    out.direction_y = static_cast<float> (direction.y ());
+    out.direction_z = static_cast<float> (direction.z ());
+  }
+
+  /** \brief Mark a FrontierScore-like point as undefined: NaN score, no neighbours, zero
+    * direction. */
+  template <typename PointOutT> inline void
+  setInvalidFrontierScore (PointOutT& out)
+  {
+    out.score = std::numeric_limits<float>::quiet_NaN ();
+    out.neighbours = 0;
+    out.direction_x = out.direction_y = out.direction_z = 0.0f;
+  }
+} // namespace pcl_frontier
