@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs what pcl_frontier needs from Debian 12's archive, skipping what is already there.
+# Idempotent; no prompts. Run as root (or with sudo available).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libpcl-dev libeigen3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  liboctomap-dev
+  gnuplot-nox python3-matplotlib
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+echo "Installing: ${missing[*]}"
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
