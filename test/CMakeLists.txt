@@ -9,3 +9,5 @@ function(pcl_frontier_add_test name)
 endfunction()
 
 # Core classes.
+pcl_frontier_add_test(test_mean_vector_estimation)
+pcl_frontier_add_test(test_frontier_detection)
