@@ -33,6 +33,8 @@ add_library(pcl_frontier
   src/neighbour_count_filter.cpp
   src/plane_distance_filter.cpp
   src/plane_projection_filter.cpp
+  src/cell_table.cpp
+  src/point_cloud_map.cpp
 )
 add_library(pcl_frontier::pcl_frontier ALIAS pcl_frontier)
 target_include_directories(pcl_frontier PUBLIC

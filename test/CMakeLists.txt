@@ -11,3 +11,4 @@ endfunction()
 # Core classes.
 pcl_frontier_add_test(test_mean_vector_estimation)
 pcl_frontier_add_test(test_frontier_detection)
+pcl_frontier_add_test(test_point_cloud_map)

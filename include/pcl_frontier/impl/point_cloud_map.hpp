@@ -1,0 +1,149 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_frontier/point_cloud_map.h>
+
+#include <pcl/common/point_tests.h>
+#include <pcl/common/transforms.h>
+#include <pcl/point_types.h>
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+template <typename PointT>
+pcl_frontier::PointCloudMap<PointT>::PointCloudMap ()
+  : cloud_ (new PointCloud)
+{
+  inverse_cell_size_ = 1.0 / (min_point_distance_ * (1.0 + 1e-6));
+}
+
+template <typename PointT> void
+pcl_frontier::PointCloudMap<PointT>::setMinPointDistance (double mpd)
+{
+  if (!(mpd > 0.0) || !std::isfinite (mpd))
+  {
+    PCL_ERROR ("[pcl_frontier::PointCloudMap::setMinPointDistance] Invalid minimal point distance "
+               "MPD = %g m: it must be positive and finite; keeping %g m.\n", mpd,
+               min_point_distance_);
+    return;
+  }
+  if (mpd == min_point_distance_)
+    return;
+  min_point_distance_ = mpd;
+  inverse_cell_size_ = 1.0 / (min_point_distance_ * (1.0 + 1e-6));
+  rebuildCells ();
+}
+
+template <typename PointT> void
+pcl_frontier::PointCloudMap<PointT>::clear ()
+{
+  cloud_->clear ();
+  cells_.clear ();
+  next_.clear ();
+}
+
+template <typename PointT> std::size_t
+pcl_frontier::PointCloudMap<PointT>::overheadBytes () const
+{
+  return (cells_.memoryBytes () + next_.capacity () * sizeof (std::uint32_t));
+}
+
+template <typename PointT> void
+pcl_frontier::PointCloudMap<PointT>::rebuildCells ()
+{
+  cells_ = CellTable ();
+  next_.assign (cloud_->size (), CellTable::kEmpty);
+  cells_.reserve (cloud_->size ());
+  for (std::size_t i = 0; i < cloud_->size (); ++i)
+  {
+    const PointT& p = (*cloud_)[i];
+    CellCoordinates cell;
+    if (!CellTable::cellOf (p.x, p.y, p.z, inverse_cell_size_, cell))
+      continue;   // cannot happen for points that were inserted with a smaller cell
+    std::uint32_t& head = cells_.insert (cell);
+    next_[i] = head;
+    head = static_cast<std::uint32_t> (i);
+  }
+}
+
+template <typename PointT> bool
+pcl_frontier::PointCloudMap<PointT>::occupied (const CellCoordinates& cell, double x, double y,
+                                               double z) const
+{
+  const double sqr_mpd = min_point_distance_ * min_point_distance_;
+  CellCoordinates c;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz)
+      {
+        // Cells at the int32 limits wrap around: they are then only looked at needlessly.
+        c.x = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.x) + dx);
+        c.y = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.y) + dy);
+        c.z = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.z) + dz);
+        for (std::uint32_t j = cells_.find (c); j != CellTable::kEmpty; j = next_[j])
+        {
+          const PointT& q = (*cloud_)[j];
+          const double ex = static_cast<double> (q.x) - x;
+          const double ey = static_cast<double> (q.y) - y;
+          const double ez = static_cast<double> (q.z) - z;
+          if (ex * ex + ey * ey + ez * ez < sqr_mpd)
+            return (true);
+        }
+      }
+  return (false);
+}
+
+template <typename PointT> pcl::Indices
+pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
+{
+  pcl::Indices added;
+  if (cloud_->size () + world_points.size () >= static_cast<std::size_t> (CellTable::kEmpty) ||
+      cloud_->size () + world_points.size () >
+          static_cast<std::size_t> (std::numeric_limits<pcl::index_t>::max ()))
+  {
+    PCL_ERROR ("[pcl_frontier::PointCloudMap::insert] The map would exceed %zu points; %zu points "
+               "not inserted.\n",
+               static_cast<std::size_t> (std::numeric_limits<pcl::index_t>::max ()),
+               world_points.size ());
+    return (added);
+  }
+  for (const auto& p : world_points)
+  {
+    if (!pcl::isXYZFinite (p))
+      continue;
+    const double x = p.x, y = p.y, z = p.z;
+    CellCoordinates cell;
+    if (!CellTable::cellOf (x, y, z, inverse_cell_size_, cell))
+      continue;
+    if (occupied (cell, x, y, z))
+      continue;
+    const auto index = static_cast<std::uint32_t> (cloud_->size ());
+    cloud_->push_back (p);
+    std::uint32_t& head = cells_.insert (cell);
+    next_.push_back (head);
+    head = index;
+    added.push_back (static_cast<pcl::index_t> (index));
+  }
+  cloud_->width = static_cast<std::uint32_t> (cloud_->size ());
+  cloud_->height = 1;
+  cloud_->is_dense = true;
+  return (added);
+}
+
+template <typename PointT> pcl::Indices
+pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& scan,
+                                             const Eigen::Affine3f& sensor_pose)
+{
+  PointCloud world;
+  if constexpr (pcl::traits::has_field<PointT, pcl::fields::normal_x>::value)
+    pcl::transformPointCloudWithNormals (scan, world, sensor_pose, true);
+  else
+    pcl::transformPointCloud (scan, world, sensor_pose, true);
+  return (insert (world));
+}
+
+#define PCL_INSTANTIATE_PointCloudMap(T) template class PCL_EXPORTS pcl_frontier::PointCloudMap<T>;

@@ -1,0 +1,129 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file point_cloud_map.h
+ *  \brief PointCloudMap: the world-frame point-cloud map of the method (chapter 4.1.1), which
+ *  keeps a minimal point distance MPD between its points.
+ */
+#pragma once
+
+#include <pcl_frontier/cell_table.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/types.h>
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl_frontier
+{
+  /** \brief PointCloudMap accumulates scans into one world-frame cloud in which no two points are
+    * closer than the minimal point distance MPD.
+    *
+    * insert() adds a point only when no map point lies closer than MPD to it (Euclidean distance
+    * in double precision, strictly less than MPD rejects), including the points added earlier from
+    * the same scan, in scan order. The test is exact: the map keeps a hash of MPD-sized cells
+    * (CellTable), so only the 27 cells around a point are looked at, and no kd-tree is rebuilt per
+    * scan. Non-finite points are skipped. Points are only ever appended, so an index into
+    * getCloud() stays valid until clear().
+    *
+    * It works after pcl::VoxelGrid and feeds FrontierDetection and IncrementalFrontiers:
+    * \code
+    * pcl_frontier::PointCloudMap<pcl::PointXYZ> map;
+    * map.setMinPointDistance (0.1);
+    * const pcl::Indices added = map.insert (*scan, sensor_pose);   // scan in the sensor frame
+    * pcl_frontier::FrontierDetection<pcl::PointXYZ> fd;
+    * fd.setInputCloud (map.getCloud ());
+    * \endcode
+    *
+    * Memory: the cell table (16 bytes per slot, at most 3/4 full) and a 4-byte chain link per
+    * point, beyond the points themselves.
+    */
+  template <typename PointT>
+  class PointCloudMap
+  {
+    public:
+      using PointCloud = pcl::PointCloud<PointT>;
+      using PointCloudPtr = typename PointCloud::Ptr;
+      using PointCloudConstPtr = typename PointCloud::ConstPtr;
+
+      /** \brief An empty map with MPD 0.1 m. */
+      PointCloudMap ();
+
+      /** \brief Set the minimal point distance MPD, in metres (default 0.1); it must be positive
+        * and finite (otherwise a PCL_ERROR and the MPD is unchanged). Points already in the map are
+        * kept; the new MPD applies to later inserts. */
+      void
+      setMinPointDistance (double mpd);
+
+      /** \brief Get the minimal point distance MPD, in metres. */
+      inline double
+      getMinPointDistance () const
+      {
+        return (min_point_distance_);
+      }
+
+      /** \brief Transform \a scan (sensor frame) by \a sensor_pose into the world frame (as
+        * pcl::transformPointCloud, with normals rotated for point types that have them) and insert
+        * it.
+        * \return the indices into getCloud() of the points that were added, in scan order */
+      pcl::Indices
+      insert (const PointCloud& scan, const Eigen::Affine3f& sensor_pose);
+
+      /** \brief Insert points that are already in the world frame.
+        * \return the indices into getCloud() of the points that were added, in input order */
+      pcl::Indices
+      insert (const PointCloud& world_points);
+
+      /** \brief The map, in the world frame (the same cloud object for the life of the map; it
+        * grows with every insert). */
+      inline PointCloudConstPtr
+      getCloud () const
+      {
+        return (cloud_);
+      }
+
+      /** \brief Number of map points. */
+      inline std::size_t
+      size () const
+      {
+        return (cloud_->size ());
+      }
+
+      /** \brief Remove every point (the cloud object stays the same). */
+      void
+      clear ();
+
+      /** \brief Bytes held beyond the points themselves (cell table and chain links). */
+      std::size_t
+      overheadBytes () const;
+
+    private:
+      /** \brief Whether a map point lies closer than MPD to (x, y, z), whose cell is \a cell. */
+      bool
+      occupied (const CellCoordinates& cell, double x, double y, double z) const;
+
+      /** \brief Rebuild the cell table for the current MPD. */
+      void
+      rebuildCells ();
+
+      /** \brief MPD, in metres. */
+      double min_point_distance_ = 0.1;
+      /** \brief 1 / cell size; the cell is MPD enlarged by 1e-6 relative, so that points closer than
+        * MPD are always in adjacent cells despite the rounding of the division. */
+      double inverse_cell_size_ = 0.0;
+      /** \brief The map. */
+      PointCloudPtr cloud_;
+      /** \brief Cell -> first point of the cell. */
+      CellTable cells_;
+      /** \brief Point -> next point of the same cell (CellTable::kEmpty ends the chain). */
+      std::vector<std::uint32_t> next_;
+  };
+} // namespace pcl_frontier
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl_frontier/impl/point_cloud_map.hpp>
+#endif
