@@ -55,6 +55,7 @@ set_target_properties(pcl_frontier PROPERTIES
 add_library(pcl_frontier_sim
   src/shape_generator.cpp
   src/roc.cpp
+  src/shape_study.cpp
 )
 add_library(pcl_frontier::sim ALIAS pcl_frontier_sim)
 set_target_properties(pcl_frontier_sim PROPERTIES EXPORT_NAME sim

@@ -10,4 +10,10 @@ target_link_libraries(pcl_frontier_detect PRIVATE pcl_frontier_cli)
 add_executable(pcl_frontier_demo pcl_frontier_demo.cpp)
 target_link_libraries(pcl_frontier_demo PRIVATE pcl_frontier_cli pcl_frontier_sim)
 
+# The chapter 3 study (ROC, AUC, Youden's J on the synthetic shapes); plots via scripts/plot_eval.py.
+add_executable(pcl_frontier_eval pcl_frontier_eval.cpp)
+target_link_libraries(pcl_frontier_eval PRIVATE pcl_frontier_cli pcl_frontier_sim)
+target_compile_definitions(pcl_frontier_eval PRIVATE
+  PCL_FRONTIER_PLOT_EVAL_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_eval.py")
+
 install(TARGETS pcl_frontier_detect RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
