@@ -63,6 +63,9 @@ namespace pcl_frontier
 
       ~FrontierFilter () override = default;
 
+      /** \brief The class's name, as it appears in its error messages. */
+      using pcl::FilterIndices<PointT>::getClassName;
+
       /** \brief Set the minimal point distance MPD of the map, in metres (default 0.1). */
       inline void
       setMinPointDistance (double min_point_distance)
@@ -188,7 +191,6 @@ namespace pcl_frontier
       using pcl::FilterIndices<PointT>::removed_indices_;
       using pcl::FilterIndices<PointT>::extract_removed_indices_;
       using pcl::FilterIndices<PointT>::filter_name_;
-      using pcl::FilterIndices<PointT>::getClassName;
 
       void
       applyFilter (pcl::Indices& indices) override;
