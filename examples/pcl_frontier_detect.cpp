@@ -90,7 +90,7 @@ namespace
 int
 main (int argc, char** argv)
 {
-  if (argc < 3)
+  if (argc < 2)
   {
     print_info ("Find exploration frontiers in a point-cloud map. For more information, use: %s -h\n",
                 argv[0]);

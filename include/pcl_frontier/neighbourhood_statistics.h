@@ -104,8 +104,10 @@ namespace pcl_frontier
   /** \brief Fill \a stats from the neighbours \a nn_indices (indices into \a surface) of the test
     * point \a query.
     * \param[in] with_covariance also compute the covariance (needed for the plane quantities)
-    * Uses pcl::compute3DCentroid / pcl::computeMeanAndCovarianceMatrix in double precision; PCL
-    * shifts the covariance by the first neighbour, so both stay exact far from the origin.
+    * The mean is pcl::compute3DCentroid's double sum whether or not the covariance is wanted (so
+    * the plain score is the same bits in every mode); the covariance is
+    * pcl::computeMeanAndCovarianceMatrix's, in double, which shifts by the first neighbour and so
+    * stays accurate far from the origin.
     */
   template <typename PointT> inline void
   computeNeighbourhoodStatistics (const pcl::PointCloud<PointT>& surface,
@@ -117,12 +119,15 @@ namespace pcl_frontier
     stats = NeighbourhoodStatistics ();
     if (nn_indices.empty ())
       return;
+    // The mean always comes from the same sum, with or without the covariance, so that the
+    // plain score does not depend on which filters run.
     Eigen::Vector4d centroid;
-    unsigned int count = 0;
-    if (with_covariance)
-      count = pcl::computeMeanAndCovarianceMatrix (surface, nn_indices, stats.covariance, centroid);
-    else
-      count = pcl::compute3DCentroid (surface, nn_indices, centroid);
+    const unsigned int count = pcl::compute3DCentroid (surface, nn_indices, centroid);
+    if (with_covariance && count > 0)
+    {
+      Eigen::Vector4d shifted_centroid;
+      pcl::computeMeanAndCovarianceMatrix (surface, nn_indices, stats.covariance, shifted_centroid);
+    }
     stats.neighbours = count;
     if (count == 0)
       return;

@@ -1,0 +1,17 @@
+# Installs the build into a scratch prefix, then configures, builds and runs the consumer
+# project against it. Called by ctest with BUILD_DIR, SOURCE_DIR, WORK_DIR and BUILD_TYPE.
+file(REMOVE_RECURSE ${WORK_DIR})
+set(prefix ${WORK_DIR}/prefix)
+function(run_step)
+  execute_process(COMMAND ${ARGV} RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT result EQUAL 0)
+    message(FATAL_ERROR "Step failed (${result}): ${ARGV}\n${out}\n${err}")
+  endif()
+endfunction()
+run_step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+run_step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
+         -DCMAKE_BUILD_TYPE=${BUILD_TYPE})
+run_step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+set(ENV{LD_LIBRARY_PATH} "${prefix}/lib:${prefix}/lib64:$ENV{LD_LIBRARY_PATH}")
+run_step(${WORK_DIR}/build/consumer)
+message(STATUS "The consumer project built and ran against the installed package.")

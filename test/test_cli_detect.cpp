@@ -1,0 +1,193 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "cli_test_helpers.h"
+
+#include <pcl_frontier/frontier_detection.h>
+#include <pcl_frontier/mean_vector_estimation.h>
+#include <pcl_frontier/plane_projection_filter.h>
+#include <pcl_frontier/shape_generator.h>
+
+#include <pcl/io/pcd_io.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+
+using pcl_frontier_test::run;
+using pcl_frontier_test::ScratchFolder;
+
+namespace
+{
+  const std::string kExe = PCL_FRONTIER_DETECT_EXE;
+
+  pcl_frontier::LabelledCloud
+  box ()
+  {
+    pcl_frontier::ShapeGenerator generator;
+    generator.setSeed (11);
+    return (generator.generate (pcl_frontier::Shape::Cube));
+  }
+
+  /** The frontiers the library finds on \a cloud with the plane-projection filter. */
+  pcl::Indices
+  libraryFrontiers (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, double threshold)
+  {
+    pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
+    detector.setInputCloud (cloud);
+    detector.setThreshold (threshold);
+    detector.addFalsePositiveFilter (
+        pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
+    pcl::Indices indices;
+    detector.filter (indices);
+    return (indices);
+  }
+} // namespace
+
+TEST (CliDetect, RoundTripAgreesWithTheLibrary)
+{
+  ScratchFolder dir;
+  const auto shape = box ();
+  // The map carries an extra field, which the output must keep.
+  pcl::PointCloud<pcl::PointXYZI> map;
+  for (std::size_t i = 0; i < shape.cloud->size (); ++i)
+  {
+    pcl::PointXYZI p;
+    p.getVector3fMap () = (*shape.cloud)[i].getVector3fMap ();
+    p.intensity = static_cast<float> (i);
+    map.push_back (p);
+  }
+  for (const std::string format : {"ascii", "binary", "binary_compressed"})
+  {
+    const std::string in = dir / ("map_" + format + ".pcd");
+    if (format == "ascii")
+      pcl::io::savePCDFileASCII (in, map);
+    else if (format == "binary")
+      pcl::io::savePCDFileBinary (in, map);
+    else
+      pcl::io::savePCDFileBinaryCompressed (in, map);
+    const std::string out = dir / ("frontiers_" + format + ".pcd");
+    const std::string scores = dir / ("scores_" + format + ".pcd");
+    const auto result = run (kExe + " " + in + " " + out + " -filter plane_projection -thresh 0.25 -scores " +
+                             scores + " -threads 2");
+    ASSERT_EQ (result.exit_code, 0) << result.output;
+    EXPECT_NE (result.output.find ("ms"), std::string::npos) << "reports the time taken";
+
+    // The reference is the library on the map as the file holds it (ascii rounds coordinates).
+    pcl::PointCloud<pcl::PointXYZ>::Ptr loaded (new pcl::PointCloud<pcl::PointXYZ>);
+    ASSERT_EQ (pcl::io::loadPCDFile (in, *loaded), 0);
+    pcl::PointCloud<pcl::PointXYZI> frontiers;
+    ASSERT_EQ (pcl::io::loadPCDFile (out, frontiers), 0);
+    const pcl::Indices expected = libraryFrontiers (loaded, 0.25);
+    ASSERT_EQ (frontiers.size (), expected.size ());
+    for (std::size_t k = 0; k < expected.size (); ++k)
+      EXPECT_EQ (frontiers[k].intensity, static_cast<float> (expected[k])) << format;
+
+    // -scores: every input point in input order, with the detector's fields.
+    pcl::PCLPointCloud2 blob;
+    ASSERT_EQ (pcl::io::loadPCDFile (scores, blob), 0);
+    for (const char* field : {"x", "y", "z", "score", "neighbours", "direction_x", "direction_y",
+                              "direction_z", "projected_score", "frontier"})
+      EXPECT_GE (pcl::getFieldIndex (blob, field), 0) << field;
+    pcl::PointCloud<pcl_frontier::FrontierScore> score_cloud;
+    pcl::fromPCLPointCloud2 (blob, score_cloud);
+    ASSERT_EQ (score_cloud.size (), shape.cloud->size ());
+    pcl_frontier::MeanVectorEstimation<pcl::PointXYZ> mve;
+    mve.setInputCloud (loaded);
+    mve.setRadiusSearch (0.35);
+    pcl::PointCloud<pcl_frontier::FrontierScore> reference;
+    mve.compute (reference);
+    std::set<int> frontier_set (expected.begin (), expected.end ());
+    const int frontier_field = pcl::getFieldIndex (blob, "frontier");
+    const int projected_field = pcl::getFieldIndex (blob, "projected_score");
+    mve.setPlaneProjection (true);
+    pcl::PointCloud<pcl_frontier::FrontierScore> projected;
+    mve.compute (projected);
+    for (std::size_t i = 0; i < score_cloud.size (); ++i)
+    {
+      EXPECT_EQ (score_cloud[i].score, reference[i].score);
+      EXPECT_EQ (score_cloud[i].neighbours, reference[i].neighbours);
+      const std::uint8_t flag = blob.data[i * blob.point_step + blob.fields[frontier_field].offset];
+      EXPECT_EQ (flag == 1, frontier_set.count (static_cast<int> (i)) == 1);
+      float p;
+      std::memcpy (&p, &blob.data[i * blob.point_step + blob.fields[projected_field].offset], 4);
+      EXPECT_EQ (p, projected[i].score);
+    }
+  }
+}
+
+TEST (CliDetect, OrganizedInputKeepsItsShapeInTheScores)
+{
+  ScratchFolder dir;
+  const auto shape = box ();
+  pcl::PointCloud<pcl::PointXYZ> organized (*shape.cloud);
+  organized.resize (organized.size () / 8 * 8);
+  organized.width = 8;
+  organized.height = static_cast<std::uint32_t> (organized.size () / 8);
+  const float nan = std::numeric_limits<float>::quiet_NaN ();
+  organized[3] = pcl::PointXYZ (nan, nan, nan);
+  organized.is_dense = false;
+  pcl::io::savePCDFileBinary (dir / "organized.pcd", organized);
+  const auto result = run (kExe + " " + (dir / "organized.pcd") + " " + (dir / "out.pcd") +
+                           " -scores " + (dir / "scores.pcd"));
+  ASSERT_EQ (result.exit_code, 0) << result.output;
+  pcl::PCLPointCloud2 blob;
+  ASSERT_EQ (pcl::io::loadPCDFile (dir / "scores.pcd", blob), 0);
+  EXPECT_EQ (blob.width, 8u);
+  EXPECT_EQ (blob.height, organized.height);
+  pcl::PointCloud<pcl_frontier::FrontierScore> scores;
+  pcl::fromPCLPointCloud2 (blob, scores);
+  EXPECT_TRUE (std::isnan (scores[3].score));
+}
+
+TEST (CliDetect, BadInputExitsNonZeroWithOneLineAndNoFile)
+{
+  ScratchFolder dir;
+  const auto shape = box ();
+  const std::string good = dir / "good.pcd";
+  pcl::io::savePCDFileBinary (good, *shape.cloud);
+  pcl::PointCloud<pcl::Intensity> no_xyz;
+  no_xyz.resize (10);
+  pcl::io::savePCDFileASCII (dir / "no_xyz.pcd", no_xyz);
+  { std::ofstream (dir / "empty.pcd"); }
+  { std::ofstream (dir / "garbage.pcd") << "ply\nformat ascii 1.0\nelement vertex 1\nend_header\n0 0 0\n"; }
+  std::filesystem::create_directory (dir / "folder.pcd");
+
+  const std::string out = dir / "out.pcd";
+  const std::string cases[] = {
+      kExe + " " + (dir / "missing.pcd") + " " + out,
+      kExe + " " + (dir / "empty.pcd") + " " + out,
+      kExe + " " + (dir / "garbage.pcd") + " " + out,
+      kExe + " " + (dir / "no_xyz.pcd") + " " + out,
+      kExe + " " + (dir / "folder.pcd") + " " + out,
+      kExe + " " + good + " " + out + " -thresh 1.5",
+      kExe + " " + good + " " + out + " -thresh abc",
+      kExe + " " + good + " " + out + " -radius 0.05",
+      kExe + " " + good + " " + out + " -mpd -1",
+      kExe + " " + good + " " + out + " -filter magic",
+      kExe + " " + good + " " + out + " -filter count -count_thresh -2",
+      kExe + " " + good + " " + out + " -threads 1.5",
+      kExe + " " + good + " " + (dir / "no/such/folder/out.pcd"),
+      kExe + " " + good,
+  };
+  for (const std::string& command : cases)
+  {
+    const auto result = run (command);
+    EXPECT_NE (result.exit_code, 0) << command;
+    EXPECT_EQ (pcl_frontier_test::lineCount (result.output), 1u) << command << "\n" << result.output;
+    EXPECT_FALSE (std::filesystem::exists (out)) << command;
+  }
+  // Nothing but the inputs is left in the folder: no temporary or partial file.
+  EXPECT_EQ (dir.entries (), 5u);
+}
+
+TEST (CliDetect, HelpWithoutArguments)
+{
+  const auto result = run (kExe);
+  EXPECT_NE (result.exit_code, 0);
+  for (const char* option : {"-radius", "-mpd", "-thresh", "-filter", "-scores", "-threads"})
+    EXPECT_NE (result.output.find (option), std::string::npos) << option;
+  EXPECT_NE (result.output.find ("0.35"), std::string::npos) << "help shows the defaults";
+}
