@@ -9,11 +9,12 @@
  *  form of the method's tables 3.2 and 3.3 beside the published values; the plots when
  *  python3 with matplotlib is there.
  *
- *  Usage: pcl_frontier_eval --out DIR [--seeds N] [--quick] [--mpd MPD] [--threads N]
- *                           [--no-plots] [--plot-script FILE]
+ *  Usage: pcl_frontier_eval --out DIR [--seeds N] [--first-seed S] [--quick] [--mpd MPD]
+ *                           [--darts D] [--threads N] [--no-plots] [--plot-script FILE]
  */
 #include "cli_common.h"
 
+#include <pcl_frontier/organized_report.h>
 #include <pcl_frontier/shape_study.h>
 
 #include <pcl/console/print.h>
@@ -55,9 +56,11 @@ namespace
   struct Options
   {
     std::string out;
-    unsigned int seeds = 10;
+    unsigned int seeds = 20;
+    unsigned int first_seed = 1;
     bool quick = false;
     double mpd = 0.1;
+    double darts = 30.0;
     unsigned int threads = 0;
     bool plots = true;
     std::string plot_script = PCL_FRONTIER_PLOT_EVAL_SCRIPT;
@@ -76,10 +79,13 @@ namespace
         "classified/*.csv and, when python3 with matplotlib is found, PNG plots.\n"
         "Options:\n"
         "  --out DIR           output folder, created when missing (required)\n"
-        "  --seeds N           seeds pooled per cell (default 10)\n"
+        "  --seeds N           seeds pooled per cell (default 20)\n"
+        "  --first-seed S      seeds are S, S + 1, ... (default 1)\n"
         "  --quick             coarse run: one seed\n"
         "  --mpd MPD           minimal point distance of the shapes, metres (default 0.1);\n"
         "                      LNR = r * MPD\n"
+        "  --darts D           darts thrown per MPD^2 of surface (default 30: near\n"
+        "                      saturation, about 0.66 points per MPD^2; fewer: sparser)\n"
         "  --threads N         OpenMP threads, 0 = all cores (default 0)\n"
         "  --no-plots          write the numbers only\n"
         "  --plot-script FILE  the plotting script (default %s)\n"
@@ -128,6 +134,7 @@ namespace
         continue;
       }
       const bool takes_value = arg == "--out" || arg == "--seeds" || arg == "--mpd" ||
+                               arg == "--darts" || arg == "--first-seed" ||
                                arg == "--threads" || arg == "--plot-script";
       if (!takes_value)
       {
@@ -149,20 +156,26 @@ namespace
         if (!parseCount (arg, value, 1, 1000, options.seeds))
           return (1);
       }
+      else if (arg == "--first-seed")
+      {
+        if (!parseCount (arg, value, 0, 1000000000u, options.first_seed))
+          return (1);
+      }
       else if (arg == "--threads")
       {
         if (!parseCount (arg, value, 0, 1024, options.threads))
           return (1);
       }
-      else if (arg == "--mpd")
+      else if (arg == "--mpd" || arg == "--darts")
       {
+        double& target = arg == "--mpd" ? options.mpd : options.darts;
         char* end = nullptr;
         errno = 0;
-        options.mpd = std::strtod (value.c_str (), &end);
-        if (value.empty () || *end != '\0' || errno == ERANGE || !(options.mpd > 0.0) ||
-            !std::isfinite (options.mpd))
+        target = std::strtod (value.c_str (), &end);
+        if (value.empty () || *end != '\0' || errno == ERANGE || !(target > 0.0) ||
+            !std::isfinite (target))
         {
-          fail ("option --mpd: '%s' is not a positive distance in metres.", value.c_str ());
+          fail ("option %s: '%s' is not a positive number.", arg.c_str (), value.c_str ());
           return (1);
         }
       }
@@ -312,6 +325,38 @@ namespace
     return (csv.str ());
   }
 
+  /** Half-width of the J band reported in tables.md. */
+  constexpr double kJTolerance = 0.01;
+
+  /** A row per shape, a column per ratio: the thresholds whose J is within kJTolerance of the
+    * best. */
+  std::string
+  bandTable (const std::vector<ShapeStudyCell>& cells, const pcl_frontier::ShapeStudy& study,
+             ScoreMethod method)
+  {
+    std::ostringstream md;
+    md << "| shape |";
+    for (const double r : study.getRatios ())
+      md << " r = " << ratioTag (r) << " |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < study.getRatios ().size (); ++i)
+      md << "---|";
+    md << '\n';
+    for (const Shape shape : study.getShapes ())
+    {
+      md << "| " << pcl_frontier::shapeName (shape) << " |";
+      for (const double r : study.getRatios ())
+      {
+        double low, high;
+        pcl_frontier::nearOptimalThresholds (
+            pcl_frontier::findStudyCell (cells, shape, r, method)->roc, kJTolerance, low, high);
+        md << ' ' << format ("%.2f", low) << "–" << format ("%.2f", high) << " |";
+      }
+      md << '\n';
+    }
+    return (md.str ());
+  }
+
   /** One markdown table: a row per shape and the mean, a column per ratio, each cell "ours
     * (published)"; \a value picks the quantity. Cells more than kMarkDifference away from the
     * published value are bold. */
@@ -362,7 +407,8 @@ namespace
   {
     std::ostringstream md;
     md << "Study: MPD = " << format ("%g", study.getMinPointDistance ()) << " m, LNR = r * MPD, "
-       << study.getNumberOfSeeds () << " seed(s) from " << study.getFirstSeed ()
+       << study.getNumberOfSeeds () << " seed(s) from " << study.getFirstSeed () << ", "
+       << format ("%g", study.getDartsPerArea ()) << " darts per MPD^2"
        << ", the points of all seeds pooled into one ROC per shape, r and score. "
        << "Each cell: ours (published); bold where they differ by more than "
        << format ("%.2f", kMarkDifference) << ".\n\n";
@@ -380,6 +426,10 @@ namespace
       md << "### AUC, " << (method == ScoreMethod::Plain ? "plain" : "plane-projected")
          << " score\n\n" << markdownTable (cells, study, method, false) << '\n';
     }
+    for (const ScoreMethod method : study.getMethods ())
+      md << "### Thresholds whose Youden's J is within " << format ("%.2f", kJTolerance)
+         << " of the best, " << (method == ScoreMethod::Plain ? "plain" : "plane-projected")
+         << " score\n\n" << bandTable (cells, study, method) << '\n';
     md << "### Points per shape (all seeds)\n\n| shape | points | true frontiers |\n|---|---|---|\n";
     for (const Shape shape : study.getShapes ())
     {
@@ -418,6 +468,7 @@ namespace
     pcl_frontier::ShapeGenerator generator;
     generator.setMinPointDistance (options.mpd);
     generator.setSeed (study.getFirstSeed ());
+    generator.setDartsPerArea (options.darts);
     for (const Shape shape : study.getShapes ())
     {
       const auto sample = generator.generate (shape);
@@ -473,6 +524,10 @@ namespace
 int
 main (int argc, char** argv)
 {
+  // Organized depth scans (doc/real_scans.md): --organized SCAN.pcd|sim:SEED|shapes --out DIR.
+  for (int i = 1; i < argc; ++i)
+    if (std::string (argv[i]) == "--organized")
+      return (pcl_frontier::runOrganizedEvaluation (argc, argv));
   Options options;
   const int parsed = parseOptions (argc, argv, options);
   if (parsed != 0)
@@ -492,6 +547,8 @@ main (int argc, char** argv)
   pcl_frontier::ShapeStudy study;
   study.setMinPointDistance (options.mpd);
   study.setNumberOfSeeds (options.seeds);
+  study.setFirstSeed (options.first_seed);
+  study.setDartsPerArea (options.darts);
   study.setNumberOfThreads (options.threads);
   Progress progress;
   study.setProgressCallback (
@@ -508,7 +565,8 @@ main (int argc, char** argv)
   std::vector<ShapeStudyCell> cells;
   if (!study.compute (cells))
   {
-    fail ("the study failed: MPD %g m is not usable.", options.mpd);
+    fail ("the study failed: MPD %g m with %g darts per MPD^2 is not usable.", options.mpd,
+          options.darts);
     return (1);
   }
   const double study_ms = timer.toc ();
@@ -528,13 +586,13 @@ main (int argc, char** argv)
   if (!writeClassified (options, study, options.out + "/classified"))
     return (1);
 
-  std::printf ("\n%-9s", "best T");
-  for (const double r : study.getRatios ())
-    std::printf ("  r=%-11s", ratioTag (r).c_str ());
-  std::printf ("\n");
   for (const ScoreMethod method : study.getMethods ())
   {
-    std::printf ("%s score, ours (published):\n", pcl_frontier::scoreMethodName (method).c_str ());
+    std::printf ("\nBest threshold of the %s score, ours (published):\n%-9s",
+                 pcl_frontier::scoreMethodName (method).c_str (), "r");
+    for (const double r : study.getRatios ())
+      std::printf ("  %-13s", ratioTag (r).c_str ());
+    std::printf ("\n");
     std::vector<std::vector<Row> > by_ratio;
     for (const double r : study.getRatios ())
       by_ratio.push_back (rowsFor (cells, study.getShapes (), r, method));
@@ -544,8 +602,8 @@ main (int argc, char** argv)
       for (std::size_t ri = 0; ri < by_ratio.size (); ++ri)
       {
         const double published = publishedThreshold (by_ratio[ri][row].name, method, ri);
-        const std::string pub = std::isnan (published) ? "  -  " : format ("%.2f", published);
-        std::printf ("  %.2f (%s)   ", by_ratio[ri][row].threshold, pub.c_str ());
+        const std::string pub = std::isnan (published) ? " -  " : format ("%.2f", published);
+        std::printf ("  %.2f (%s)  ", by_ratio[ri][row].threshold, pub.c_str ());
       }
       std::printf ("\n");
     }

@@ -82,6 +82,21 @@ classifyScores (const std::vector<float>& scores, const std::vector<std::uint8_t
   return (classes);
 }
 
+void
+nearOptimalThresholds (const RocCurve& curve, double tolerance, double& low, double& high)
+{
+  low = high = std::numeric_limits<double>::quiet_NaN ();
+  if (curve.points.empty ())
+    return;
+  const double best = curve.best.tpr - curve.best.fpr;
+  for (const auto& p : curve.points)
+    if (p.tpr - p.fpr >= best - tolerance && std::isfinite (p.threshold))
+    {
+      low = std::isnan (low) ? p.threshold : std::min (low, p.threshold);
+      high = std::isnan (high) ? p.threshold : std::max (high, p.threshold);
+    }
+}
+
 const ShapeStudyCell*
 findStudyCell (const std::vector<ShapeStudyCell>& cells, Shape shape, double ratio,
                ScoreMethod method)
@@ -132,6 +147,12 @@ ShapeStudy::compute (std::vector<ShapeStudyCell>& cells) const
                "it must be positive and finite.\n", mpd);
     return (false);
   }
+  if (!(darts_per_area_ > 0.0) || !std::isfinite (darts_per_area_))
+  {
+    PCL_ERROR ("[pcl_frontier::ShapeStudy::compute] Invalid number of darts per MPD^2 %g: it "
+               "must be positive.\n", darts_per_area_);
+    return (false);
+  }
   if (!(noise_sigma_ >= 0.0) || !std::isfinite (noise_sigma_))
   {
     PCL_ERROR ("[pcl_frontier::ShapeStudy::compute] Invalid noise standard deviation %g m: it "
@@ -156,6 +177,7 @@ ShapeStudy::compute (std::vector<ShapeStudyCell>& cells) const
   ShapeGenerator generator;
   generator.setMinPointDistance (mpd);
   generator.setNoiseStdDev (noise_sigma_);
+  generator.setDartsPerArea (darts_per_area_);
 
   const std::size_t per_shape = ratios_.size () * methods_.size ();
   const std::size_t total = shapes_.size () * seeds_ * per_shape;

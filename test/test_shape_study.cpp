@@ -133,6 +133,45 @@ TEST (ShapeStudy, ProjectionRemovesTheCreasesOfTheCubeAndTunnel)
         << pcl_frontier::shapeName (shape);
 }
 
+TEST (ShapeStudy, NearOptimalBandHoldsTheBestThreshold)
+{
+  for (const auto& cell : smallRun ())
+  {
+    double low, high;
+    pcl_frontier::nearOptimalThresholds (cell.roc, 0.01, low, high);
+    EXPECT_LE (low, cell.roc.best.threshold);
+    EXPECT_GE (high, cell.roc.best.threshold);
+    double low0, high0; // a zero tolerance keeps the points with the best J only
+    pcl_frontier::nearOptimalThresholds (cell.roc, 0.0, low0, high0);
+    EXPECT_GE (low0, low);
+    EXPECT_LE (high0, high);
+    EXPECT_EQ (high0, cell.roc.best.threshold); // the best is the highest threshold on ties
+  }
+  double low, high;
+  pcl_frontier::nearOptimalThresholds (pcl_frontier::RocCurve (), 0.01, low, high);
+  EXPECT_TRUE (std::isnan (low) && std::isnan (high));
+}
+
+TEST (ShapeStudy, FewerDartsGiveSparserShapes)
+{
+  ShapeStudy study;
+  study.setShapes ({Shape::Plane});
+  study.setRatios ({3.0});
+  study.setMethods ({ScoreMethod::Plain});
+  study.setNumberOfSeeds (1);
+  std::vector<ShapeStudyCell> dense, sparse;
+  ASSERT_TRUE (study.compute (dense));
+  study.setDartsPerArea (1.0);
+  ASSERT_TRUE (study.compute (sparse));
+  EXPECT_LT (sparse[0].points, dense[0].points);
+  // Saturated dart throwing on the 3 x 3 m plane: about 0.66 points per MPD^2 (0.55 to 0.75:
+  // random sequential adsorption saturates at 0.547 of the area covered by discs of radius
+  // MPD / 2, i.e. 0.70 points per MPD^2, and 30 darts per MPD^2 come close to it).
+  const double density = dense[0].points / (9.0 / (0.1 * 0.1));
+  EXPECT_GT (density, 0.55);
+  EXPECT_LT (density, 0.75);
+}
+
 TEST (ShapeStudy, PlainAndProjectedAgreeOnThePlane)
 {
   // score^2 = projected^2 + (plane distance / LNR)^2 and a flat plane has no plane distance.
@@ -279,6 +318,10 @@ TEST_F (QuietPcl, InvalidParametersGiveNoCells)
   EXPECT_FALSE (study.compute (cells));
 
   study.setNoiseStdDev (0.0);
+  study.setDartsPerArea (0.0);
+  EXPECT_FALSE (study.compute (cells));
+
+  study.setDartsPerArea (30.0);
   study.setShapes ({});
   EXPECT_FALSE (study.compute (cells));
   EXPECT_TRUE (cells.empty ());

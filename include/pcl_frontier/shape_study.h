@@ -80,6 +80,12 @@ namespace pcl_frontier
   classifyScores (const std::vector<float>& scores, const std::vector<std::uint8_t>& truth,
                   double threshold);
 
+  /** \brief The range [\a low, \a high] of the thresholds on \a curve whose Youden's J lies
+    * within \a tolerance of the best J: how sharply the best threshold is determined. Both are
+    * NaN for an empty curve. */
+  void
+  nearOptimalThresholds (const RocCurve& curve, double tolerance, double& low, double& high);
+
   /** \brief The cell of \a cells for \a shape, \a ratio (to within 1e-9) and \a method;
     * nullptr when there is none. */
   const ShapeStudyCell*
@@ -223,6 +229,22 @@ namespace pcl_frontier
         return (noise_sigma_);
       }
 
+      /** \brief Set the number of darts thrown per MPD^2 of surface (default 30, close to
+        * saturation at about 0.66 points per MPD^2); fewer darts give sparser shapes. See
+        * ShapeGenerator::setDartsPerArea. */
+      inline void
+      setDartsPerArea (double darts)
+      {
+        darts_per_area_ = darts;
+      }
+
+      /** \brief Get the number of darts per MPD^2. */
+      inline double
+      getDartsPerArea () const
+      {
+        return (darts_per_area_);
+      }
+
       /** \brief Set the number of OpenMP threads of the scoring (0, the default: all cores). */
       inline void
       setNumberOfThreads (unsigned int nr_threads)
@@ -258,6 +280,7 @@ namespace pcl_frontier
       unsigned int seeds_ = 10;
       std::uint32_t first_seed_ = 1;
       double noise_sigma_ = 0.0;
+      double darts_per_area_ = 30.0;
       unsigned int threads_ = 0;
       ProgressCallback progress_;
   };
