@@ -7,11 +7,13 @@
 #include <pcl_frontier/neighbour_count_filter.h>
 #include <pcl_frontier/plane_distance_filter.h>
 #include <pcl_frontier/plane_projection_filter.h>
+#include <pcl_frontier/search/cell_hash.h>
 
 #include <pcl/conversions.h>
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
+#include <pcl/search/kdtree.h>
 
 #include <cctype>
 #include <cerrno>
@@ -19,6 +21,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <cmath>
+#include <limits>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
@@ -139,6 +143,12 @@ parseDetectionOptions (int argc, char** argv, DetectionOptions& options)
   }
   options.threads = static_cast<unsigned int> (threads);
   pcl::console::parse_argument (argc, argv, "-filter", options.filter_names);
+  pcl::console::parse_argument (argc, argv, "-search", options.search);
+  if (options.search != "cell_hash" && options.search != "kdtree")
+  {
+    fail ("option -search: '%s' is not a search (cell_hash or kdtree).", options.search.c_str ());
+    return (false);
+  }
   return (true);
 }
 
@@ -151,6 +161,11 @@ configureDetector (const DetectionOptions& options,
   detector.setRadiusSearch (options.parameters.radius);
   detector.setThreshold (options.parameters.threshold);
   detector.setNumberOfThreads (options.threads);
+  if (options.search == "kdtree")
+    detector.setSearchMethod (pcl::make_shared<pcl::search::KdTree<Point> > (false));
+  else
+    detector.setSearchMethod (
+        pcl::make_shared<pcl_frontier::search::CellHash<Point> > (options.parameters.radius));
   detector.setFalsePositiveFilters ({});
   std::stringstream names (options.filter_names);
   std::string name;
@@ -233,24 +248,97 @@ loadCloud (const std::string& file, LoadedCloud& cloud)
           file.c_str (), cloud.blob.data.size (), expected);
     return (false);
   }
-  for (const char* axis : {"x", "y", "z"})
+  int offsets[3];
+  bool is_double = false;
+  for (int axis = 0; axis < 3; ++axis)
   {
-    const int index = pcl::getFieldIndex (cloud.blob, axis);
+    const char* name = axis == 0 ? "x" : (axis == 1 ? "y" : "z");
+    const int index = pcl::getFieldIndex (cloud.blob, name);
     if (index < 0)
     {
-      fail ("'%s' has no %s field: a map needs x y z.", file.c_str (), axis);
+      fail ("'%s' has no %s field: a map needs x y z.", file.c_str (), name);
       return (false);
     }
     const auto& field = cloud.blob.fields[index];
-    if (field.datatype != pcl::PCLPointField::FLOAT32 || field.count != 1)
+    const bool f32 = field.datatype == pcl::PCLPointField::FLOAT32;
+    const bool f64 = field.datatype == pcl::PCLPointField::FLOAT64;
+    if ((!f32 && !f64) || field.count != 1 || (axis > 0 && f64 != is_double))
     {
-      fail ("'%s': field %s must be a single float (SIZE 4 TYPE F).", file.c_str (), axis);
+      fail ("'%s': x y z must all be single floats (SIZE 4 TYPE F) or all doubles (SIZE 8 TYPE F).",
+            file.c_str ());
       return (false);
     }
+    is_double = f64;
+    offsets[axis] = static_cast<int> (field.offset);
   }
   cloud.xyz.reset (new pcl::PointCloud<pcl::PointXYZ>);
-  pcl::fromPCLPointCloud2 (cloud.blob, *cloud.xyz);
+  if (!is_double)
+  {
+    pcl::fromPCLPointCloud2 (cloud.blob, *cloud.xyz);
+    return (true);
+  }
+  // Double coordinates: shift to a local origin before going to float.
+  const std::size_t n = static_cast<std::size_t> (cloud.blob.width) * cloud.blob.height;
+  auto coordinate = [&] (std::size_t i, int axis) {
+    double v;
+    std::memcpy (&v, &cloud.blob.data[i * cloud.blob.point_step + offsets[axis]], sizeof (v));
+    return (v);
+  };
+  bool origin_set = false;
+  cloud.xyz->resize (n);
+  cloud.xyz->width = cloud.blob.width;
+  cloud.xyz->height = cloud.blob.height;
+  cloud.xyz->is_dense = true;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Eigen::Vector3d p (coordinate (i, 0), coordinate (i, 1), coordinate (i, 2));
+    if (!p.allFinite ())
+    {
+      const float nan = std::numeric_limits<float>::quiet_NaN ();
+      (*cloud.xyz)[i] = pcl::PointXYZ (nan, nan, nan);
+      cloud.xyz->is_dense = false;
+      continue;
+    }
+    if (!origin_set)
+    {
+      cloud.local_origin = Eigen::Vector3d (std::round (p.x ()), std::round (p.y ()), std::round (p.z ()));
+      origin_set = true;
+    }
+    const Eigen::Vector3d local = p - cloud.local_origin;
+    (*cloud.xyz)[i] = pcl::PointXYZ (static_cast<float> (local.x ()), static_cast<float> (local.y ()),
+                                     static_cast<float> (local.z ()));
+  }
   return (true);
+}
+
+pcl::PCLPointCloud2
+xyzFields (const LoadedCloud& cloud)
+{
+  pcl::PCLPointCloud2 out;
+  out.header = cloud.blob.header;
+  out.width = cloud.blob.width;
+  out.height = cloud.blob.height;
+  out.is_bigendian = cloud.blob.is_bigendian;
+  out.is_dense = cloud.blob.is_dense;
+  std::vector<const pcl::PCLPointField*> sources;
+  for (const char* name : {"x", "y", "z"})
+  {
+    const auto& field = cloud.blob.fields[pcl::getFieldIndex (cloud.blob, name)];
+    pcl::PCLPointField copy = field;
+    copy.offset = out.point_step;
+    out.point_step += pcl::getFieldSize (field.datatype);
+    out.fields.push_back (copy);
+    sources.push_back (&field);
+  }
+  const std::size_t n = static_cast<std::size_t> (out.width) * out.height;
+  out.row_step = out.point_step * out.width;
+  out.data.resize (n * out.point_step);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t f = 0; f < 3; ++f)
+      std::memcpy (&out.data[i * out.point_step + out.fields[f].offset],
+                   &cloud.blob.data[i * cloud.blob.point_step + sources[f]->offset],
+                   pcl::getFieldSize (sources[f]->datatype));
+  return (out);
 }
 
 bool

@@ -46,9 +46,13 @@ namespace pcl_frontier_cli
     double plane_distance_threshold = 0.05;
     double projected_threshold = 0.20;
     unsigned int threads = 0;
+    /** Neighbour search: cell_hash (default, the fast path) or kdtree (PCL's KdTreeFLANN);
+      * the results are identical. */
+    std::string search = "cell_hash";
   };
 
-  /** Read -radius -mpd -thresh -filter -count_thresh -plane_dist -projected_thresh -threads. */
+  /** Read -radius -mpd -thresh -filter -count_thresh -plane_dist -projected_thresh -threads
+    * -search. */
   bool
   parseDetectionOptions (int argc, char** argv, DetectionOptions& options);
 
@@ -57,17 +61,25 @@ namespace pcl_frontier_cli
   configureDetector (const DetectionOptions& options,
                      pcl_frontier::FrontierDetection<pcl::PointXYZ>& detector);
 
-  /** A map as read from a PCD file: all its fields, and its x y z. */
+  /** A map as read from a PCD file: all its fields, and its x y z as floats relative to a
+    * local origin. */
   struct LoadedCloud
   {
+    /** Every field of the file, untouched (its x y z in the file's frame and type). */
     pcl::PCLPointCloud2 blob;
+    /** x y z - local_origin, as floats: what the library works on. */
     pcl::PointCloud<pcl::PointXYZ>::Ptr xyz;
+    /** Where xyz's origin lies in the file's frame, in metres: zero for float x y z; for double
+      * x y z (SIZE 8, UTM-scale maps) the first finite point rounded to whole metres, so that
+      * float keeps sub-micrometre resolution near the map. */
+    Eigen::Vector3d local_origin = Eigen::Vector3d::Zero ();
+    /** The file's sensor origin and orientation, written back with every output. */
     Eigen::Vector4f origin = Eigen::Vector4f::Zero ();
     Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity ();
   };
 
-  /** Load \a file (ascii, binary or binary_compressed; organized or not) that has float x y z
-    * fields; false after one error line naming the file and what is wrong. */
+  /** Load \a file (ascii, binary or binary_compressed; organized or not) that has x y z fields
+    * of type float or double; false after one error line naming the file and what is wrong. */
   bool
   loadCloud (const std::string& file, LoadedCloud& cloud);
 
@@ -75,6 +87,11 @@ namespace pcl_frontier_cli
     * rename, so that no partial file is ever left; false after one error line. */
   bool
   saveCloud (const std::string& file, const pcl::PCLPointCloud2& blob, const LoadedCloud& frame);
+
+  /** The x y z fields of \a cloud's blob alone, in the file's own type and frame, for outputs
+    * that give every input point. */
+  pcl::PCLPointCloud2
+  xyzFields (const LoadedCloud& cloud);
 
   /** Write \a text to \a file through a temporary file and a rename; false after one error
     * line. */

@@ -11,6 +11,7 @@
 #include <pcl_frontier/mean_vector_estimation.h>
 
 #include <pcl/common/io.h>
+#include <pcl/conversions.h>
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
 #include <pcl/console/time.h>
@@ -23,10 +24,9 @@ using namespace pcl::console;
 
 namespace
 {
-  /** Every input point with what the detector says of it: the -scores file. */
-  struct ScoredPoint
+  /** What the detector says of every input point: the -scores file's fields after x y z. */
+  struct ScoreFields
   {
-    PCL_ADD_POINT4D;
     float score;
     std::uint32_t neighbours;
     float direction_x;
@@ -34,12 +34,10 @@ namespace
     float direction_z;
     float projected_score;
     std::uint8_t frontier;
-    PCL_MAKE_ALIGNED_OPERATOR_NEW
-  } EIGEN_ALIGN16;
+  };
 } // namespace
 
-POINT_CLOUD_REGISTER_POINT_STRUCT (ScoredPoint,
-                                   (float, x, x)(float, y, y)(float, z, z)
+POINT_CLOUD_REGISTER_POINT_STRUCT (ScoreFields,
                                    (float, score, score)
                                    (std::uint32_t, neighbours, neighbours)
                                    (float, direction_x, direction_x)
@@ -83,6 +81,9 @@ namespace
                 "z, score, neighbours, direction_x/y/z, projected_score and frontier (0/1)\n");
     print_info ("     -threads N          = OpenMP threads, 0 = all cores (default: ");
     print_value ("0"); print_info (")\n");
+    print_info ("     -search S           = neighbour search: cell_hash or kdtree (PCL's KdTreeFLANN), "
+                "identical results (default: ");
+    print_value ("cell_hash"); print_info (")\n");
     print_info ("  output.pcd holds the frontier points with all the input's fields (binary PCD).\n");
   }
 } // namespace
@@ -154,15 +155,13 @@ main (int argc, char** argv)
     std::vector<std::uint8_t> is_frontier (input.xyz->size (), 0);
     for (const auto index : frontiers)
       is_frontier[index] = 1;
-    pcl::PointCloud<ScoredPoint> scored;
+    pcl::PointCloud<ScoreFields> scored;
     scored.resize (input.xyz->size ());
     scored.width = input.xyz->width;
     scored.height = input.xyz->height;
-    scored.is_dense = scores.is_dense;
     for (std::size_t i = 0; i < scored.size (); ++i)
     {
-      ScoredPoint& p = scored[i];
-      p.x = (*input.xyz)[i].x; p.y = (*input.xyz)[i].y; p.z = (*input.xyz)[i].z;
+      ScoreFields& p = scored[i];
       p.score = scores[i].score;
       p.neighbours = scores[i].neighbours;
       p.direction_x = scores[i].direction_x;
@@ -171,8 +170,11 @@ main (int argc, char** argv)
       p.projected_score = projected_scores[i].score;
       p.frontier = is_frontier[i];
     }
-    pcl::PCLPointCloud2 blob;
-    pcl::toPCLPointCloud2 (scored, blob);
+    // x y z as the input has them (its frame and type), then the scores.
+    pcl::PCLPointCloud2 score_blob, blob;
+    pcl::toPCLPointCloud2 (scored, score_blob);
+    pcl::concatenateFields (pcl_frontier_cli::xyzFields (input), score_blob, blob);
+    blob.is_dense = scores.is_dense;
     if (!pcl_frontier_cli::saveCloud (scores_file, blob, input))
       return (1);
   }

@@ -13,8 +13,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstring>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 using pcl_frontier_test::run;
 using pcl_frontier_test::ScratchFolder;
@@ -190,4 +193,113 @@ TEST (CliDetect, HelpWithoutArguments)
   for (const char* option : {"-radius", "-mpd", "-thresh", "-filter", "-scores", "-threads"})
     EXPECT_NE (result.output.find (option), std::string::npos) << option;
   EXPECT_NE (result.output.find ("0.35"), std::string::npos) << "help shows the defaults";
+}
+
+TEST (CliDetect, BrokenFilesExitNonZeroWithOneLine)
+{
+  ScratchFolder dir;
+  const auto shape = box ();
+  const std::string good = dir / "good.pcd";
+  pcl::io::savePCDFileBinary (good, *shape.cloud);
+  const auto size = std::filesystem::file_size (good);
+  // A binary PCD cut in the middle of its points.
+  std::filesystem::copy_file (good, dir / "truncated.pcd");
+  std::filesystem::resize_file (dir / "truncated.pcd", size - 1000);
+  // An ascii PCD whose header claims more points than it holds.
+  pcl::PointCloud<pcl::PointXYZ> few;
+  for (int i = 0; i < 5; ++i)
+    few.push_back (pcl::PointXYZ (0.1f * i, 0.0f, 0.0f));
+  pcl::io::savePCDFileASCII (dir / "few.pcd", few);
+  {
+    std::ifstream in (dir / "few.pcd");
+    std::stringstream text;
+    text << in.rdbuf ();
+    std::string header = text.str ();
+    for (const std::string key : {"WIDTH 5", "POINTS 5"})
+      header.replace (header.find (key), key.size (), key.substr (0, key.size () - 1) + "50");
+    std::ofstream (dir / "claims_more.pcd") << header;
+  }
+  const std::string out = dir / "out.pcd";
+  for (const std::string input : {"truncated.pcd", "claims_more.pcd"})
+  {
+    const auto result = run (kExe + " " + (dir / input) + " " + out);
+    EXPECT_NE (result.exit_code, 0) << input;
+    EXPECT_EQ (pcl_frontier_test::lineCount (result.output), 1u) << input << "\n" << result.output;
+    EXPECT_FALSE (std::filesystem::exists (out)) << input;
+  }
+}
+
+TEST (CliDetect, DoubleCoordinatesAtUtmScaleRoundTrip)
+{
+  // The box placed at UTM-like coordinates, stored as doubles (SIZE 8): float32 alone would
+  // resolve only 0.5 m at 5.4e6 m. The CLI works relative to a local origin and writes its
+  // output back in the input's frame and type.
+  ScratchFolder dir;
+  const auto shape = box ();
+  const Eigen::Vector3d offset (456789.0, 5432109.0, 312.0);
+  pcl::PCLPointCloud2 blob;
+  for (const char* name : {"x", "y", "z"})
+  {
+    pcl::PCLPointField field;
+    field.name = name;
+    field.offset = static_cast<std::uint32_t> (blob.fields.size () * 8);
+    field.datatype = pcl::PCLPointField::FLOAT64;
+    field.count = 1;
+    blob.fields.push_back (field);
+  }
+  blob.point_step = 24;
+  blob.width = static_cast<std::uint32_t> (shape.cloud->size ());
+  blob.height = 1;
+  blob.row_step = blob.point_step * blob.width;
+  blob.is_dense = true;
+  blob.data.resize (blob.row_step);
+  for (std::size_t i = 0; i < shape.cloud->size (); ++i)
+    for (int a = 0; a < 3; ++a)
+    {
+      const double v = static_cast<double> ((*shape.cloud)[i].data[a]) + offset[a];
+      std::memcpy (&blob.data[i * 24 + a * 8], &v, 8);
+    }
+  pcl::PCDWriter writer;
+  ASSERT_EQ (writer.writeBinary (dir / "utm.pcd", blob), 0);
+
+  const auto result = run (kExe + " " + (dir / "utm.pcd") + " " + (dir / "out.pcd") + " -scores " +
+                           (dir / "scores.pcd"));
+  ASSERT_EQ (result.exit_code, 0) << result.output;
+  pcl::PCLPointCloud2 out;
+  ASSERT_EQ (pcl::io::loadPCDFile (dir / "out.pcd", out), 0);
+  ASSERT_EQ (out.fields.size (), 3u);
+  EXPECT_EQ (out.fields[0].datatype, pcl::PCLPointField::FLOAT64);
+
+  // The same frontiers as the library finds on the box at the origin, up to points whose score
+  // lies within 1e-4 of T: the local origin differs from the offset by whole metres, which
+  // moves the float coordinates by at most 1 ulp of a few metres (0.5 um).
+  pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
+  detector.setInputCloud (shape.cloud);
+  pcl::Indices expected;
+  detector.filter (expected);
+  std::set<std::array<long, 3> > expected_mm;
+  for (const auto i : expected)
+  {
+    const auto& p = (*shape.cloud)[i];
+    expected_mm.insert ({std::lround (p.x * 1e3), std::lround (p.y * 1e3), std::lround (p.z * 1e3)});
+  }
+  std::size_t matched = 0;
+  for (std::size_t i = 0; i < out.width * out.height; ++i)
+  {
+    double v[3];
+    std::memcpy (v, &out.data[i * out.point_step], 24);
+    matched += expected_mm.count ({std::lround ((v[0] - offset[0]) * 1e3),
+                                   std::lround ((v[1] - offset[1]) * 1e3),
+                                   std::lround ((v[2] - offset[2]) * 1e3)});
+  }
+  std::size_t borderline = 0;
+  for (const auto& s : detector.getScores ())
+    borderline += std::abs (s.score - 0.22) < 1e-4;
+  EXPECT_GE (matched + borderline, expected.size ());
+  EXPECT_LE (out.width * out.height, expected.size () + borderline);
+
+  pcl::PCLPointCloud2 scores;
+  ASSERT_EQ (pcl::io::loadPCDFile (dir / "scores.pcd", scores), 0);
+  EXPECT_EQ (scores.fields[pcl::getFieldIndex (scores, "x")].datatype, pcl::PCLPointField::FLOAT64);
+  EXPECT_EQ (scores.width, blob.width);
 }
