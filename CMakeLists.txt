@@ -35,6 +35,8 @@ add_library(pcl_frontier
   src/plane_projection_filter.cpp
   src/cell_table.cpp
   src/point_cloud_map.cpp
+  src/cell_hash.cpp
+  src/incremental_frontiers.cpp
 )
 add_library(pcl_frontier::pcl_frontier ALIAS pcl_frontier)
 target_include_directories(pcl_frontier PUBLIC

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <pcl_frontier/frontier_filter.h>
+#include <pcl_frontier/neighbour_order.h>
+#include <pcl_frontier/search/cell_hash.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/search/kdtree.h>
@@ -153,23 +155,46 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
   pcl::Indices nn_indices;
   std::vector<float> nn_sqr_distances;
 
-#pragma omp parallel for num_threads(threads_) schedule(dynamic, 256) \
-  firstprivate(nn_indices, nn_sqr_distances)
-  for (std::ptrdiff_t i = 0; i < size; ++i)
+  // The decision for slot i from its neighbourhood's statistics (null: not finite or no
+  // neighbour); called once per slot, from either path below.
+  auto decide = [&] (std::ptrdiff_t i, NeighbourhoodStatistics* stats)
   {
-    const PointT& query = cloud[(*indices_)[i]];
-    if (!pcl::isXYZFinite (query) ||
-        search.radiusSearch (query, params.radius, nn_indices, nn_sqr_distances) <= 0)
+    if (!stats)
     {
       setInvalidFrontierScore (scores_[i]);
-      continue;
+      return;
     }
-    NeighbourhoodStatistics stats;
-    computeNeighbourhoodStatistics (cloud, nn_indices, query, with_covariance, stats);
-    setFrontierScore (scores_[i], stats.mean_offset, stats.neighbours, params.radius);
+    setFrontierScore (scores_[i], stats->mean_offset, stats->neighbours, params.radius);
     const bool frontier = static_cast<double> (scores_[i].score) > params.threshold &&
-                          isFrontier (stats, params);
+                          isFrontier (*stats, params);
     labels[i] = frontier ? kFrontier : kInterior;
+  };
+
+  if (const auto* cell_hash = dynamic_cast<const search::CellHash<PointT>*> (search_.get ()))
+  {
+    // Block-wise path of a CellHash: the same neighbour sets, the same statistics in the same
+    // canonical order (neighbour_order.h), so the same result, without a virtual call per query.
+    cell_hash->forEachNeighbourhood (cloud, *indices_, params.radius, with_covariance, threads_,
+                                     decide);
+  }
+  else
+  {
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 256) \
+  firstprivate(nn_indices, nn_sqr_distances)
+    for (std::ptrdiff_t i = 0; i < size; ++i)
+    {
+      const PointT& query = cloud[(*indices_)[i]];
+      if (!pcl::isXYZFinite (query) ||
+          search.radiusSearch (query, params.radius, nn_indices, nn_sqr_distances) <= 0)
+      {
+        decide (i, nullptr);
+        continue;
+      }
+      orderNeighbours (cloud, nn_indices, with_covariance);
+      NeighbourhoodStatistics stats;
+      computeNeighbourhoodStatistics (cloud, nn_indices, query, with_covariance, stats);
+      decide (i, &stats);
+    }
   }
 
   scores_.width = static_cast<std::uint32_t> (scores_.size ());

@@ -6,6 +6,7 @@
 
 #include <pcl_frontier/mean_vector_estimation.h>
 #include <pcl_frontier/neighbourhood_statistics.h>
+#include <pcl_frontier/neighbour_order.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/search/kdtree.h>
@@ -88,6 +89,8 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::computeFeature (PointCl
       setInvalidFrontierScore (output[i]);
       continue;
     }
+    // Canonical accumulation order, so that every search gives the same bits.
+    orderNeighbours (*surface_, nn_indices, plane_projection_);
     NeighbourhoodStatistics stats;
     computeNeighbourhoodStatistics (*surface_, nn_indices, query, plane_projection_, stats);
     if (plane_projection_)

@@ -1,0 +1,452 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file bench_frontiers.cpp
+ *  \brief Google Benchmark programs: points per second of the mean-vector method with PCL's
+ *  KdTreeFLANN and with search::CellHash, of each false-positive filter, of PCL's
+ *  NormalEstimationOMP + BoundaryEstimation on the same clouds, of PointCloudMap::insert and of
+ *  IncrementalFrontiers; memory per map point; the machine's read bandwidth.
+ *
+ *  The clouds are a tunnel surface (half cylinder of radius 2.5 m over a 5 m floor, along x),
+ *  sampled on a jittered 0.11 m grid: about 0.83 points per MPD^2 at MPD 0.1 m, 32 neighbours
+ *  within LNR 0.35 m, as in the issue. Cloud size n gives a tunnel n / 1062 m long.
+ *
+ *  Environment: PCL_FRONTIER_BENCH_MAX_POINTS (default 2000000) caps the sizes of our classes,
+ *  PCL_FRONTIER_BENCH_MAX_POINTS_SLOW (default 1000000) those of the KdTreeFLANN and PCL runs,
+ *  which are 30 to 100 times slower. Sizes: 10k, 100k, 1M, 2M, 4M.
+ */
+#include <pcl_frontier/frontier_detection.h>
+#include <pcl_frontier/incremental_frontiers.h>
+#include <pcl_frontier/mean_vector_estimation.h>
+#include <pcl_frontier/neighbour_count_filter.h>
+#include <pcl_frontier/plane_distance_filter.h>
+#include <pcl_frontier/plane_projection_filter.h>
+#include <pcl_frontier/point_cloud_map.h>
+#include <pcl_frontier/search/cell_hash.h>
+
+#include <pcl/features/boundary.h>
+#include <pcl/features/normal_3d_omp.h>
+#include <pcl/search/kdtree.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <tuple>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace
+{
+  using Point = pcl::PointXYZ;
+  using Cloud = pcl::PointCloud<Point>;
+
+  constexpr double kMpd = 0.1;
+  constexpr double kLnr = 0.35;
+  constexpr double kSpacing = 0.11;
+  constexpr double kRadius = 2.5;
+  constexpr double kFloor = 5.0;
+
+  /** Points per metre of tunnel. */
+  double
+  pointsPerMetre ()
+  {
+    return (std::floor ((M_PI * kRadius + kFloor) / kSpacing) / kSpacing);
+  }
+
+  /** The tunnel surface between x0 and x1 on a jittered grid (seeded). */
+  Cloud::Ptr
+  tunnel (double x0, double x1, unsigned seed, std::size_t max_points = 0)
+  {
+    std::mt19937 rng (seed);
+    std::uniform_real_distribution<double> jitter (-0.02, 0.02);
+    std::normal_distribution<double> noise (0.0, 0.003);
+    const double perimeter = M_PI * kRadius + kFloor;
+    const int across = static_cast<int> (std::floor (perimeter / kSpacing));
+    Cloud::Ptr cloud (new Cloud);
+    for (long i = 0;; ++i)
+    {
+      const double x_row = x0 + (i + 0.5) * kSpacing;
+      if (x_row >= x1)
+        break;
+      for (int j = 0; j < across; ++j)
+      {
+        if (max_points && cloud->size () >= max_points)
+          return (cloud);
+        const double x = x_row + jitter (rng);
+        const double s = (j + 0.5) * kSpacing + jitter (rng);   // along the perimeter
+        double y, z;
+        if (s < kFloor)
+        {
+          y = s - 0.5 * kFloor;
+          z = noise (rng);
+        }
+        else
+        {
+          const double a = (s - kFloor) / kRadius;   // 0 .. pi over the vault
+          const double r = kRadius + noise (rng);   // the vault meets the floor at y = +-2.5
+          y = r * std::cos (a);
+          z = r * std::sin (a);
+        }
+        cloud->push_back (Point (static_cast<float> (x), static_cast<float> (y), static_cast<float> (z)));
+      }
+    }
+    return (cloud);
+  }
+
+  /** The benchmark cloud of n points (cached). */
+  Cloud::Ptr
+  cloudOfSize (std::size_t n)
+  {
+    static std::map<std::size_t, Cloud::Ptr> cache;
+    auto& cloud = cache[n];
+    if (!cloud)
+      cloud = tunnel (0.0, static_cast<double> (n) / pointsPerMetre () + 1.0, 1, n);
+    return (cloud);
+  }
+
+  std::size_t
+  envSize (const char* name, std::size_t fallback)
+  {
+    const char* value = std::getenv (name);
+    return (value ? static_cast<std::size_t> (std::atof (value)) : fallback);
+  }
+
+  void
+  setRate (benchmark::State& state, std::size_t points)
+  {
+    state.counters["points_per_s"] =
+        benchmark::Counter (static_cast<double> (points), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["points"] = static_cast<double> (points);
+  }
+
+  enum class Filter { None, NeighbourCount, PlaneDistance, PlaneProjection };
+
+  const char*
+  filterName (Filter filter)
+  {
+    switch (filter)
+    {
+      case Filter::None: return ("none");
+      case Filter::NeighbourCount: return ("neighbour_count");
+      case Filter::PlaneDistance: return ("plane_distance");
+      case Filter::PlaneProjection: return ("plane_projection");
+    }
+    return ("");
+  }
+
+  pcl_frontier::FrontierFilter<Point>::Ptr
+  makeFilter (Filter filter)
+  {
+    switch (filter)
+    {
+      case Filter::NeighbourCount: return (pcl::make_shared<pcl_frontier::NeighbourCountFilter<Point> > ());
+      case Filter::PlaneDistance: return (pcl::make_shared<pcl_frontier::PlaneDistanceFilter<Point> > ());
+      case Filter::PlaneProjection: return (pcl::make_shared<pcl_frontier::PlaneProjectionFilter<Point> > ());
+      default: return (pcl_frontier::FrontierFilter<Point>::Ptr ());
+    }
+  }
+
+  pcl::search::Search<Point>::Ptr
+  makeSearch (bool cell_hash, const Cloud::Ptr& cloud)
+  {
+    pcl::search::Search<Point>::Ptr search;
+    if (cell_hash)
+      search.reset (new pcl_frontier::search::CellHash<Point> (kLnr));
+    else
+      search.reset (new pcl::search::KdTree<Point> (false));
+    search->setInputCloud (cloud);
+    return (search);
+  }
+
+  /** Building the search over the map. */
+  void
+  BM_SearchBuild (benchmark::State& state, bool cell_hash)
+  {
+    const auto cloud = cloudOfSize (static_cast<std::size_t> (state.range (0)));
+    for (auto _ : state)
+      benchmark::DoNotOptimize (makeSearch (cell_hash, cloud));
+    setRate (state, cloud->size ());
+  }
+
+  /** MeanVectorEstimation over the whole map with a prebuilt search. */
+  void
+  BM_MeanVector (benchmark::State& state, bool cell_hash)
+  {
+    const auto cloud = cloudOfSize (static_cast<std::size_t> (state.range (0)));
+    const auto search = makeSearch (cell_hash, cloud);
+    pcl_frontier::MeanVectorEstimation<Point> mve (static_cast<unsigned> (state.range (1)));
+    mve.setInputCloud (cloud);
+    mve.setRadiusSearch (kLnr);
+    mve.setSearchMethod (search);
+    pcl::PointCloud<pcl_frontier::FrontierScore> scores;
+    for (auto _ : state)
+      mve.compute (scores);
+    setRate (state, cloud->size ());
+  }
+
+  /** FrontierDetection (filter = None: plain score; otherwise with that one false-positive
+    * filter in the chain) over the whole map with a prebuilt search. */
+  void
+  BM_Detection (benchmark::State& state, bool cell_hash, Filter filter)
+  {
+    const auto cloud = cloudOfSize (static_cast<std::size_t> (state.range (0)));
+    const auto search = makeSearch (cell_hash, cloud);
+    pcl_frontier::FrontierDetection<Point> fd;
+    fd.setInputCloud (cloud);
+    fd.setMinPointDistance (kMpd);
+    fd.setRadiusSearch (kLnr);
+    fd.setNumberOfThreads (static_cast<unsigned> (state.range (1)));
+    fd.setSearchMethod (search);
+    if (filter != Filter::None)
+      fd.addFalsePositiveFilter (makeFilter (filter));
+    pcl::Indices frontiers;
+    for (auto _ : state)
+      fd.filter (frontiers);
+    setRate (state, cloud->size ());
+    state.counters["frontiers"] = static_cast<double> (frontiers.size ());
+  }
+
+  /** PCL's boundary pipeline on the same cloud: NormalEstimationOMP then BoundaryEstimation,
+    * radius LNR, with a prebuilt KdTreeFLANN (BoundaryEstimation has no OpenMP). */
+  void
+  BM_PclBoundary (benchmark::State& state)
+  {
+    const auto cloud = cloudOfSize (static_cast<std::size_t> (state.range (0)));
+    const auto search = makeSearch (false, cloud);
+    pcl::NormalEstimationOMP<Point, pcl::Normal> ne (static_cast<unsigned> (state.range (1)));
+    ne.setInputCloud (cloud);
+    ne.setRadiusSearch (kLnr);
+    ne.setSearchMethod (search);
+    pcl::PointCloud<pcl::Normal>::Ptr normals (new pcl::PointCloud<pcl::Normal>);
+    pcl::BoundaryEstimation<Point, pcl::Normal, pcl::Boundary> be;
+    be.setInputCloud (cloud);
+    be.setRadiusSearch (kLnr);
+    be.setSearchMethod (search);
+    pcl::PointCloud<pcl::Boundary> boundary;
+    for (auto _ : state)
+    {
+      ne.compute (*normals);
+      be.setInputNormals (normals);
+      be.compute (boundary);
+    }
+    setRate (state, cloud->size ());
+  }
+
+  /** PointCloudMap::insert of the map in 30 k point scans (already in the world frame). */
+  void
+  BM_MapInsert (benchmark::State& state)
+  {
+    const auto cloud = cloudOfSize (static_cast<std::size_t> (state.range (0)));
+    std::vector<Cloud> scans;
+    for (std::size_t begin = 0; begin < cloud->size (); begin += 30000)
+    {
+      Cloud scan;
+      for (std::size_t i = begin; i < std::min (cloud->size (), begin + 30000); ++i)
+        scan.push_back ((*cloud)[i]);
+      scans.push_back (scan);
+    }
+    std::size_t added = 0;
+    for (auto _ : state)
+    {
+      pcl_frontier::PointCloudMap<Point> map;
+      map.setMinPointDistance (kMpd);
+      for (const auto& scan : scans)
+        map.insert (scan);
+      added = map.size ();
+    }
+    setRate (state, cloud->size ());
+    state.counters["added"] = static_cast<double> (added);
+  }
+
+  /** A 30 k point scan merged into a map of n points and its frontiers refreshed (map insert +
+    * IncrementalFrontiers::update with the neighbour-count filter). The robot drives on: each
+    * iteration's scan covers 28 m of tunnel, half of it already mapped. */
+  void
+  BM_IncrementalUpdate (benchmark::State& state)
+  {
+    const auto n = static_cast<std::size_t> (state.range (0));
+    const double length = static_cast<double> (n) / pointsPerMetre ();
+    pcl_frontier::PointCloudMap<Point> map;
+    map.setMinPointDistance (kMpd);
+    map.insert (*tunnel (0.0, length, 1));
+    pcl_frontier::IncrementalFrontiers<Point> frontiers;
+    frontiers.getDetector ()->setNumberOfThreads (static_cast<unsigned> (state.range (1)));
+    frontiers.getDetector ()->addFalsePositiveFilter (makeFilter (Filter::NeighbourCount));
+    frontiers.setInputCloud (map.getCloud ());
+    frontiers.update ();
+    const std::size_t map_points = map.size ();
+    std::vector<Cloud::Ptr> scans;
+    for (unsigned k = 0; k < 64; ++k)
+      scans.push_back (tunnel (length - 14.0 + 14.0 * k, length + 14.0 + 14.0 * k, 1000 + k));
+    std::size_t k = 0, rescored = 0, added = 0, scan_points = 0;
+    for (auto _ : state)
+    {
+      const auto& scan = *scans[k++ % scans.size ()];
+      added += map.insert (scan).size ();
+      rescored += frontiers.update ().rescored.size ();
+      scan_points += scan.size ();
+    }
+    const auto iterations = static_cast<double> (state.iterations ());
+    state.counters["map_points"] = static_cast<double> (map_points);
+    state.counters["scan_points"] = static_cast<double> (scan_points) / iterations;
+    state.counters["added_per_scan"] = static_cast<double> (added) / iterations;
+    state.counters["rescored_per_scan"] = static_cast<double> (rescored) / iterations;
+  }
+
+  /** Memory per map point of PointCloudMap + IncrementalFrontiers (with its CellHash), beyond
+    * the points themselves; and the mean number of candidates a CellHash query scans. */
+  void
+  BM_Memory (benchmark::State& state)
+  {
+    const auto n = static_cast<std::size_t> (state.range (0));
+    const auto cloud = cloudOfSize (n);
+    std::size_t map_bytes = 0, incremental_bytes = 0, points = 0;
+    for (auto _ : state)
+    {
+      pcl_frontier::PointCloudMap<Point> map;
+      map.setMinPointDistance (kMpd);
+      map.insert (*cloud);
+      pcl_frontier::IncrementalFrontiers<Point> frontiers;
+      frontiers.setInputCloud (map.getCloud ());
+      frontiers.update ();
+      map_bytes = map.overheadBytes ();
+      incremental_bytes = frontiers.memoryBytes ();
+      points = map.size ();
+      state.counters["cell_hash_bytes_per_point"] =
+          static_cast<double> (frontiers.getSearch ()->memoryBytes ()) / static_cast<double> (points);
+    }
+    state.counters["map_points"] = static_cast<double> (points);
+    state.counters["point_bytes"] = static_cast<double> (sizeof (Point));
+    state.counters["map_bytes_per_point"] = static_cast<double> (map_bytes) / static_cast<double> (points);
+    state.counters["incremental_bytes_per_point"] =
+        static_cast<double> (incremental_bytes) / static_cast<double> (points);
+    state.counters["total_bytes_per_point"] =
+        static_cast<double> (map_bytes + incremental_bytes) / static_cast<double> (points);
+
+    // Candidates per query: the points of the 27 LNR cells around each point's cell.
+    std::vector<std::int64_t> cx (cloud->size ()), cy (cloud->size ()), cz (cloud->size ());
+    std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, std::uint32_t> exact;
+    for (std::size_t i = 0; i < cloud->size (); ++i)
+    {
+      cx[i] = static_cast<std::int64_t> (std::floor ((*cloud)[i].x / kLnr));
+      cy[i] = static_cast<std::int64_t> (std::floor ((*cloud)[i].y / kLnr));
+      cz[i] = static_cast<std::int64_t> (std::floor ((*cloud)[i].z / kLnr));
+      ++exact[{cx[i], cy[i], cz[i]}];
+    }
+    double candidates = 0.0;
+    const std::size_t sample = std::min<std::size_t> (cloud->size (), 20000);
+    for (std::size_t s = 0; s < sample; ++s)
+    {
+      const std::size_t i = s * (cloud->size () / sample);
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz)
+          {
+            const auto it = exact.find ({cx[i] + dx, cy[i] + dy, cz[i] + dz});
+            if (it != exact.end ())
+              candidates += it->second;
+          }
+    }
+    state.counters["candidates_per_query"] = candidates / static_cast<double> (sample);
+  }
+
+  /** Read bandwidth of main memory: a sum over 256 MiB on the given threads. */
+  void
+  BM_ReadBandwidth (benchmark::State& state)
+  {
+    const std::size_t n = std::size_t (64) << 20;
+    std::vector<float> data (n, 1.0f);
+    const int threads = static_cast<int> (state.range (0));
+    for (auto _ : state)
+    {
+      double total = 0.0;
+#pragma omp parallel for num_threads(threads) reduction(+:total) schedule(static)
+      for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t> (n); i += 4)
+        total += static_cast<double> (data[i] + data[i + 1] + data[i + 2] + data[i + 3]);
+      benchmark::DoNotOptimize (total);
+    }
+    state.counters["bytes_per_s"] = benchmark::Counter (
+        static_cast<double> (n * sizeof (float)), benchmark::Counter::kIsIterationInvariantRate);
+  }
+} // namespace
+
+int
+main (int argc, char** argv)
+{
+  const std::size_t max_fast = envSize ("PCL_FRONTIER_BENCH_MAX_POINTS", 2000000);
+  const std::size_t max_slow = envSize ("PCL_FRONTIER_BENCH_MAX_POINTS_SLOW", 1000000);
+  const std::vector<std::int64_t> sizes = {10000, 100000, 1000000, 2000000, 4000000};
+  const std::vector<std::int64_t> threads = {1, 2};
+
+  auto add = [&] (const std::string& name, std::size_t max_points, auto&& function,
+                  bool with_threads)
+  {
+    for (const auto n : sizes)
+    {
+      if (static_cast<std::size_t> (n) > max_points)
+        continue;
+      for (const auto t : threads)
+      {
+        if (!with_threads && t != 1)
+          continue;
+        benchmark::RegisterBenchmark (name.c_str (), function)
+            ->Args ({n, t})
+            ->ArgNames ({"points", "threads"})
+            ->UseRealTime ()
+            ->Unit (benchmark::kMillisecond)
+            ->MinTime (0.3);
+      }
+    }
+  };
+
+  add ("SearchBuild/kdtree", max_slow, [] (benchmark::State& s) { BM_SearchBuild (s, false); }, false);
+  add ("SearchBuild/cell_hash", max_fast, [] (benchmark::State& s) { BM_SearchBuild (s, true); }, false);
+  add ("MeanVectorEstimation/kdtree", max_slow, [] (benchmark::State& s) { BM_MeanVector (s, false); }, true);
+  add ("MeanVectorEstimation/cell_hash", max_fast, [] (benchmark::State& s) { BM_MeanVector (s, true); }, true);
+  for (const auto filter : {Filter::None, Filter::NeighbourCount, Filter::PlaneDistance, Filter::PlaneProjection})
+  {
+    const std::string suffix = filterName (filter);
+    add ("FrontierDetection/kdtree/" + suffix, max_slow,
+         [filter] (benchmark::State& s) { BM_Detection (s, false, filter); }, true);
+    add ("FrontierDetection/cell_hash/" + suffix, max_fast,
+         [filter] (benchmark::State& s) { BM_Detection (s, true, filter); }, true);
+  }
+  add ("PclBoundary/normal_estimation_omp+boundary_estimation", max_slow,
+       [] (benchmark::State& s) { BM_PclBoundary (s); }, true);
+  add ("PointCloudMap/insert", max_fast, [] (benchmark::State& s) { BM_MapInsert (s); }, false);
+
+  for (const auto t : threads)
+    benchmark::RegisterBenchmark ("IncrementalFrontiers/update_30k_scan", BM_IncrementalUpdate)
+        ->Args ({static_cast<std::int64_t> (std::min<std::size_t> (max_fast, 1000000)), t})
+        ->ArgNames ({"map_points", "threads"})
+        ->UseRealTime ()
+        ->Unit (benchmark::kMillisecond)
+        ->Iterations (20);
+  benchmark::RegisterBenchmark ("Memory/map+cell_hash+incremental", BM_Memory)
+      ->Args ({static_cast<std::int64_t> (std::min<std::size_t> (max_fast, 1000000))})
+      ->ArgNames ({"points"})
+      ->UseRealTime ()
+      ->Unit (benchmark::kMillisecond)
+      ->Iterations (1);
+  for (const auto t : threads)
+    benchmark::RegisterBenchmark ("ReadBandwidth/sum_256MiB", BM_ReadBandwidth)
+        ->Args ({t})
+        ->ArgNames ({"threads"})
+        ->UseRealTime ()
+        ->Unit (benchmark::kMillisecond);
+
+  benchmark::Initialize (&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments (argc, argv))
+    return (1);
+  benchmark::RunSpecifiedBenchmarks ();
+  benchmark::Shutdown ();
+  return (0);
+}

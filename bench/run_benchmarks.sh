@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Run the Google Benchmark programs and write doc/performance.md (tables, the machine, a profile).
+#
+# Usage: bench/run_benchmarks.sh [BUILD_DIR]        (default BUILD_DIR: build)
+# Environment:
+#   PCL_FRONTIER_BENCH_MAX_POINTS       largest cloud for our classes (default 2000000; up to 4000000)
+#   PCL_FRONTIER_BENCH_MAX_POINTS_SLOW  largest cloud for the KdTreeFLANN and PCL runs (default 1000000)
+#   PCL_FRONTIER_BENCH_PROFILE=0        skip the callgrind profile (on by default when valgrind exists)
+#   PCL_FRONTIER_BENCH_FILTER           a --benchmark_filter regex (default: everything)
+# The default run takes about 6 to 10 minutes on 2 cores.
+set -euo pipefail
+
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${1:-$root/build}"
+bench="$build/bench/pcl_frontier_bench"
+out_md="$root/doc/performance.md"
+
+if [ ! -x "$bench" ]; then
+  cmake --build "$build" --target pcl_frontier_bench -j2
+fi
+
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+echo "Running $bench (this takes several minutes)..." >&2
+"$bench" --benchmark_out="$work/bench.json" --benchmark_out_format=json \
+  ${PCL_FRONTIER_BENCH_FILTER:+--benchmark_filter="$PCL_FRONTIER_BENCH_FILTER"} >&2
+
+profile_args=()
+if [ "${PCL_FRONTIER_BENCH_PROFILE:-1}" != "0" ] && command -v valgrind > /dev/null; then
+  echo "Profiling with callgrind on a 100 k point cloud..." >&2
+  # Only the detection itself is collected (not the cloud generation or the CellHash build).
+  PCL_FRONTIER_BENCH_MAX_POINTS=100000 PCL_FRONTIER_BENCH_MAX_POINTS_SLOW=100000 \
+    valgrind --tool=callgrind --callgrind-out-file="$work/callgrind.out" \
+      --toggle-collect='*FrontierFilter*applyFilter*' \
+      "$bench" --benchmark_filter='^FrontierDetection/cell_hash/neighbour_count/points:100000/threads:1' \
+      --benchmark_min_time=0.01 > /dev/null 2> "$work/callgrind.log" || true
+  if [ -s "$work/callgrind.out" ]; then
+    callgrind_annotate --inclusive=no "$work/callgrind.out" 2> /dev/null | head -60 > "$work/callgrind.txt" || true
+    callgrind_annotate --inclusive=yes "$work/callgrind.out" 2> /dev/null | head -60 > "$work/callgrind_inclusive.txt" || true
+    profile_args=(--callgrind "$work/callgrind.txt" --callgrind-inclusive "$work/callgrind_inclusive.txt")
+  fi
+fi
+
+lscpu > "$work/lscpu.txt" 2>&1 || echo "lscpu not available" > "$work/lscpu.txt"
+cxx="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt" | head -n 1)"
+flags="$(sed -n 's/^CMAKE_CXX_FLAGS_RELEASE:[A-Z]*=//p' "$build/CMakeCache.txt" | head -n 1)"
+{
+  "${cxx:-c++}" --version | head -n 1
+  echo "CMAKE_CXX_FLAGS_RELEASE: ${flags}"
+} > "$work/compiler.txt" 2>&1
+
+mkdir -p "$root/doc"
+python3 "$root/bench/write_performance_md.py" --json "$work/bench.json" --lscpu "$work/lscpu.txt" \
+  --compiler "$work/compiler.txt" --notes "$root/bench/performance_notes.md" \
+  "${profile_args[@]}" --out "$out_md.tmp"
+mv "$out_md.tmp" "$out_md"
+echo "Wrote $out_md" >&2

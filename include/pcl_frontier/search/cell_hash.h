@@ -1,0 +1,249 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file cell_hash.h
+ *  \brief search::CellHash: a neighbour search for maps with a known spacing (a hash of cube
+ *  cells about one LNR wide), as a pcl::search::Search, plus the block-wise path that
+ *  FrontierDetection uses when it is given one.
+ */
+#pragma once
+
+#include <pcl_frontier/cell_table.h>
+#include <pcl_frontier/neighbourhood_statistics.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/search/search.h>
+#include <pcl/types.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl_frontier
+{
+  namespace search
+  {
+    /** \brief CellHash indexes a cloud in a hash of cube cells of a fixed size (setCellSize; one
+      * LNR is the natural choice) and answers radius and k-nearest queries by scanning the cells
+      * that the query ball touches. It is a pcl::search::Search, so setSearchMethod() of our
+      * classes and of PCL's features (pcl::NormalEstimation, ...) take it.
+      *
+      * radiusSearch() returns exactly the neighbour set of pcl::search::KdTree (KdTreeFLANN): a
+      * point is a neighbour when its squared distance, computed in float as FLANN computes it,
+      * is strictly below (float) radius^2. The order is the cell order unless setSortedResults
+      * (true) asks for ascending distance. nearestKSearch() returns the k nearest, ascending.
+      * Points with a non-finite coordinate are not indexed; a non-finite query finds nothing.
+      * Neither are points more than 2^31 cells from the origin (750000 km at 0.35 m cells).
+      *
+      * Unlike a kd-tree it can grow: addPoints() indexes points appended to the input cloud
+      * (PointCloudMap only appends), in amortised constant time per point.
+      *
+      * Memory: 16 bytes per point (a copy of x, y, z and the index, stored cell by cell), 16 bytes
+      * per cell record and the CellTable (16 bytes per slot, at most 3/4 full); at MPD 0.1 m and a
+      * 0.35 m cell a surface cell holds about 10 points, so about 20 bytes per point in all, plus
+      * the free space left by growth (at most as much as the points use).
+      *
+      * forEachNeighbourhood() is the block-wise path used by FrontierDetection: the queries of
+      * one cell share the gathered candidates of the surrounding cells, and their distances are
+      * computed in one vectorisable loop; the statistics come from the same
+      * computeNeighbourhoodStatistics() as on the virtual path, in the canonical order of
+      * neighbour_order.h, so the results are identical.
+      * \ingroup search
+      */
+    template <typename PointT>
+    class CellHash : public pcl::search::Search<PointT>
+    {
+      public:
+        using Ptr = pcl::shared_ptr<CellHash<PointT> >;
+        using ConstPtr = pcl::shared_ptr<const CellHash<PointT> >;
+        using PointCloud = typename pcl::search::Search<PointT>::PointCloud;
+        using PointCloudConstPtr = typename pcl::search::Search<PointT>::PointCloudConstPtr;
+        using IndicesConstPtr = typename pcl::search::Search<PointT>::IndicesConstPtr;
+        using pcl::search::Search<PointT>::nearestKSearch;
+        using pcl::search::Search<PointT>::radiusSearch;
+
+        /** \brief One indexed point: its coordinates and its index in the input cloud. */
+        struct Entry
+        {
+          float x;
+          float y;
+          float z;
+          std::uint32_t index;
+        };
+
+        /** \brief Constructor.
+          * \param[in] cell_size edge of the cube cells, in metres (default 0.35, the default LNR)
+          * \param[in] sorted_results whether radiusSearch sorts by distance (default false)
+          */
+        explicit CellHash (double cell_size = 0.35, bool sorted_results = false);
+
+        ~CellHash () override = default;
+
+        /** \brief Set the edge of the cube cells, in metres (default 0.35); positive and finite,
+          * otherwise a PCL_ERROR and the size is unchanged. A radius search scans the cells within
+          * the radius, so a cell of about the search radius (the LNR) scans 27 cells. Rebuilds the
+          * index when a cloud is set. */
+        void
+        setCellSize (double cell_size);
+
+        /** \brief Get the edge of the cube cells, in metres. */
+        inline double
+        getCellSize () const
+        {
+          return (cell_size_);
+        }
+
+        /** \brief Index \a cloud (or the points \a indices of it). */
+        void
+        setInputCloud (const PointCloudConstPtr& cloud,
+                       const IndicesConstPtr& indices = IndicesConstPtr ()) override;
+
+        /** \brief Index more points of the input cloud, typically the ones just appended to it
+          * (PointCloudMap::insert returns them). Each point must be indexed at most once. */
+        void
+        addPoints (const pcl::Indices& indices);
+
+        /** \brief Index the points of the input cloud from the first not yet seen to its current
+          * end (the cloud grew by appending, as PointCloudMap's does); returns their indices. */
+        pcl::Indices
+        addAppendedPoints ();
+
+        /** \brief The k nearest neighbours of \a point, by ascending distance. */
+        int
+        nearestKSearch (const PointT& point, int k, pcl::Indices& k_indices,
+                        std::vector<float>& k_sqr_distances) const override;
+
+        /** \brief Every indexed point whose squared float distance to \a point is below
+          * (float) radius^2, as KdTreeFLANN; \a max_nn > 0 keeps the max_nn nearest (sorted). */
+        int
+        radiusSearch (const PointT& point, double radius, pcl::Indices& k_indices,
+                      std::vector<float>& k_sqr_distances, unsigned int max_nn = 0) const override;
+
+        /** \brief Number of indexed points. */
+        inline std::size_t
+        size () const
+        {
+          return (indexed_);
+        }
+
+        /** \brief Number of occupied cells. */
+        inline std::size_t
+        cellCount () const
+        {
+          return (cells_.size ());
+        }
+
+        /** \brief Bytes held by the index (entries, cell records and cell table). */
+        std::size_t
+        memoryBytes () const;
+
+        /** \brief The neighbours of one query in forEachNeighbourList(): neighbour k is
+          * candidate selected[k], at (x, y, z)[selected[k]], with index index[selected[k]] in the
+          * input cloud; the visitor may reorder selected[0, count). */
+        struct NeighbourList
+        {
+          const float* x = nullptr;
+          const float* y = nullptr;
+          const float* z = nullptr;
+          const std::uint32_t* index = nullptr;
+          std::uint32_t* selected = nullptr;
+          std::size_t count = 0;
+          /** \brief The largest span of float exponents, over the three axes, among the
+            * non-zero coordinates of all the candidates the list was selected from (a superset of
+            * the neighbours); 255 when unknown. See ExactSumCheck. */
+          int exponent_span = 255;
+        };
+
+        /** \brief For every query \a queries[i] of \a query_cloud, call
+          * visit (i, list, scratch) with its radiusSearch neighbours (list is null when the query
+          * is not finite). The queries are processed cell by cell on \a threads OpenMP threads,
+          * with one default-constructed \a Scratch per thread passed to the visitor; each i is
+          * visited once. */
+        template <typename Scratch, typename Visitor> void
+        forEachNeighbourList (const PointCloud& query_cloud, const pcl::Indices& queries,
+                              double radius, unsigned int threads, Visitor&& visit) const;
+
+        /** \brief For every query \a queries[i] of \a query_cloud, call visit (i, stats) with the
+          * NeighbourhoodStatistics of its neighbours within \a radius (the neighbours of
+          * radiusSearch, accumulated in the canonical order, with the covariance when
+          * \a with_covariance), or visit (i, nullptr) when the query is not finite or has no
+          * neighbour. The queries are processed cell by cell on \a threads OpenMP threads; each
+          * i is visited once, from one thread.
+          * \param[in] visit callable as visit (std::ptrdiff_t, NeighbourhoodStatistics*); it must
+          * be safe to call concurrently for different i */
+        template <typename Visitor> void
+        forEachNeighbourhood (const PointCloud& query_cloud, const pcl::Indices& queries,
+                              double radius, bool with_covariance, unsigned int threads,
+                              Visitor&& visit) const;
+
+      protected:
+        using pcl::search::Search<PointT>::input_;
+        using pcl::search::Search<PointT>::indices_;
+        using pcl::search::Search<PointT>::sorted_results_;
+
+        /** \brief One occupied cell: where its entries are in entries_. */
+        struct Cell
+        {
+          CellCoordinates coordinates;
+          std::uint32_t begin;
+          std::uint32_t count;
+          std::uint32_t capacity;
+        };
+
+        /** \brief Inclusive range of cell coordinates. */
+        struct CellRange
+        {
+          CellCoordinates lo;
+          CellCoordinates hi;
+        };
+
+        /** \brief The cells that may hold points within \a radius of the box [lo, hi]; false when
+          * the range does not fit into 32-bit cell coordinates. */
+        bool
+        cellRange (const double lo[3], const double hi[3], double radius, CellRange& range) const;
+
+        /** \brief Call f (const Cell&) for every occupied cell of \a range (every cell when the
+          * range is larger than the number of occupied cells). */
+        template <typename F> void
+        forEachCell (const CellRange& range, F&& f) const;
+
+        /** \brief Index one point (no compaction). */
+        void
+        addPoint (std::uint32_t index);
+
+        /** \brief Rewrite entries_ without the free space left by growth. */
+        void
+        compact ();
+
+        /** \brief Drop the index. */
+        void
+        reset ();
+
+        /** \brief Edge of the cells, in metres. */
+        double cell_size_;
+        /** \brief 1 / cell_size_. */
+        double inverse_cell_size_;
+        /** \brief Cell coordinates -> cell number. */
+        CellTable cells_;
+        /** \brief Cell records, by cell number. */
+        std::vector<Cell> cell_records_;
+        /** \brief The indexed points, cell by cell. */
+        std::vector<Entry> entries_;
+        /** \brief Number of indexed points. */
+        std::size_t indexed_ = 0;
+        /** \brief Number of entry slots lost to growth. */
+        std::size_t free_entries_ = 0;
+        /** \brief Input points seen so far (indexed or not finite), for addAppendedPoints. */
+        std::size_t seen_ = 0;
+        /** \brief Finite points not indexed because their cell does not fit into 32-bit cell
+          * coordinates (beyond 2^31 cells from the origin). */
+        std::size_t out_of_grid_ = 0;
+    };
+  } // namespace search
+} // namespace pcl_frontier
+
+#include <pcl_frontier/search/impl/cell_hash_block.hpp>
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl_frontier/search/impl/cell_hash.hpp>
+#endif

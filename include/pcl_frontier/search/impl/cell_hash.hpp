@@ -1,0 +1,363 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_frontier/search/cell_hash.h>
+
+#include <pcl/common/point_tests.h>
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <utility>
+
+template <typename PointT>
+pcl_frontier::search::CellHash<PointT>::CellHash (double cell_size, bool sorted_results)
+  : pcl::search::Search<PointT> ("CellHash", sorted_results)
+  , cell_size_ (0.35)
+  , inverse_cell_size_ (1.0 / 0.35)
+{
+  setCellSize (cell_size);
+}
+
+template <typename PointT> void
+pcl_frontier::search::CellHash<PointT>::setCellSize (double cell_size)
+{
+  if (!(cell_size > 0.0) || !std::isfinite (cell_size))
+  {
+    PCL_ERROR ("[pcl_frontier::search::CellHash::setCellSize] Invalid cell size %g m: it must be "
+               "positive and finite; keeping %g m.\n", cell_size, cell_size_);
+    return;
+  }
+  cell_size_ = cell_size;
+  inverse_cell_size_ = 1.0 / cell_size;
+  if (input_)
+    setInputCloud (input_, indices_);
+}
+
+template <typename PointT> void
+pcl_frontier::search::CellHash<PointT>::reset ()
+{
+  cells_ = CellTable ();
+  cell_records_.clear ();
+  entries_.clear ();
+  indexed_ = 0;
+  free_entries_ = 0;
+  seen_ = 0;
+  out_of_grid_ = 0;
+}
+
+template <typename PointT> std::size_t
+pcl_frontier::search::CellHash<PointT>::memoryBytes () const
+{
+  return (cells_.memoryBytes () + cell_records_.capacity () * sizeof (Cell) +
+          entries_.capacity () * sizeof (Entry));
+}
+
+template <typename PointT> void
+pcl_frontier::search::CellHash<PointT>::setInputCloud (const PointCloudConstPtr& cloud,
+                                                       const IndicesConstPtr& indices)
+{
+  input_ = cloud;
+  indices_ = indices;
+  reset ();
+  if (!cloud)
+    return;
+  const std::size_t n = indices ? indices->size () : cloud->size ();
+  if (cloud->size () >= static_cast<std::size_t> (CellTable::kEmpty))
+  {
+    PCL_ERROR ("[pcl_frontier::search::CellHash::setInputCloud] The cloud has %zu points; at most "
+               "%u can be indexed.\n", cloud->size (), CellTable::kEmpty - 1);
+    return;
+  }
+  // Counting sort by cell: cell number of every point, then the cell sizes, then the entries in
+  // index order within each cell.
+  std::vector<std::uint32_t> cell_of (n, CellTable::kEmpty);
+  cells_.reserve (n / 4 + 16);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const auto index = indices ? (*indices)[k] : static_cast<pcl::index_t> (k);
+    if (index < 0 || static_cast<std::size_t> (index) >= cloud->size ())
+      continue;
+    const PointT& p = (*cloud)[index];
+    CellCoordinates c;
+    if (!pcl::isXYZFinite (p))
+      continue;
+    if (!CellTable::cellOf (p.x, p.y, p.z, inverse_cell_size_, c))
+    {
+      ++out_of_grid_;
+      continue;
+    }
+    std::uint32_t& id = cells_.insert (c);
+    if (id == CellTable::kEmpty)
+    {
+      id = static_cast<std::uint32_t> (cell_records_.size ());
+      cell_records_.push_back (Cell {c, 0, 0, 0});
+    }
+    cell_of[k] = id;
+    ++cell_records_[id].count;
+  }
+  std::uint32_t begin = 0;
+  for (auto& cell : cell_records_)
+  {
+    cell.begin = begin;
+    cell.capacity = cell.count;
+    begin += cell.count;
+    cell.count = 0;
+  }
+  entries_.resize (begin);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (cell_of[k] == CellTable::kEmpty)
+      continue;
+    const auto index = indices ? (*indices)[k] : static_cast<pcl::index_t> (k);
+    const PointT& p = (*cloud)[index];
+    Cell& cell = cell_records_[cell_of[k]];
+    entries_[cell.begin + cell.count++] = Entry {p.x, p.y, p.z, static_cast<std::uint32_t> (index)};
+  }
+  indexed_ = begin;
+  seen_ = indices ? 0 : cloud->size ();
+}
+
+template <typename PointT> void
+pcl_frontier::search::CellHash<PointT>::addPoint (std::uint32_t index)
+{
+  const PointT& p = (*input_)[index];
+  CellCoordinates c;
+  if (!pcl::isXYZFinite (p))
+    return;
+  if (!CellTable::cellOf (p.x, p.y, p.z, inverse_cell_size_, c))
+  {
+    ++out_of_grid_;
+    return;
+  }
+  std::uint32_t& id = cells_.insert (c);
+  if (id == CellTable::kEmpty)
+  {
+    id = static_cast<std::uint32_t> (cell_records_.size ());
+    cell_records_.push_back (Cell {c, static_cast<std::uint32_t> (entries_.size ()), 0, 4});
+    entries_.resize (entries_.size () + 4);
+  }
+  Cell& cell = cell_records_[id];
+  if (cell.count == cell.capacity)
+  {
+    // Move the cell to the end with twice the room; its old place becomes free space.
+    const std::uint32_t capacity = std::max<std::uint32_t> (4, 2 * cell.capacity);
+    const auto begin = static_cast<std::uint32_t> (entries_.size ());
+    entries_.resize (entries_.size () + capacity);
+    std::copy (entries_.begin () + cell.begin, entries_.begin () + cell.begin + cell.count,
+               entries_.begin () + begin);
+    free_entries_ += cell.capacity;
+    cell.begin = begin;
+    cell.capacity = capacity;
+  }
+  entries_[cell.begin + cell.count++] = Entry {p.x, p.y, p.z, index};
+  ++indexed_;
+}
+
+template <typename PointT> void
+pcl_frontier::search::CellHash<PointT>::compact ()
+{
+  std::vector<Entry> entries;
+  entries.reserve (indexed_ + indexed_ / 4);
+  for (auto& cell : cell_records_)
+  {
+    const auto begin = static_cast<std::uint32_t> (entries.size ());
+    entries.insert (entries.end (), entries_.begin () + cell.begin,
+                    entries_.begin () + cell.begin + cell.count);
+    // Keep a quarter of room so that a growing map does not move every cell again at once.
+    const std::uint32_t room = cell.count / 4 + 1;
+    entries.resize (entries.size () + room);
+    cell.begin = begin;
+    cell.capacity = cell.count + room;
+  }
+  entries_.swap (entries);
+  free_entries_ = 0;
+}
+
+template <typename PointT> void
+pcl_frontier::search::CellHash<PointT>::addPoints (const pcl::Indices& indices)
+{
+  if (!input_)
+  {
+    PCL_ERROR ("[pcl_frontier::search::CellHash::addPoints] No input cloud given.\n");
+    return;
+  }
+  for (const auto index : indices)
+  {
+    if (index < 0 || static_cast<std::size_t> (index) >= input_->size () ||
+        static_cast<std::size_t> (index) >= static_cast<std::size_t> (CellTable::kEmpty))
+    {
+      PCL_ERROR ("[pcl_frontier::search::CellHash::addPoints] Index %d is out of range: the input "
+                 "cloud has %zu points.\n", static_cast<int> (index), input_->size ());
+      continue;
+    }
+    addPoint (static_cast<std::uint32_t> (index));
+  }
+  if (free_entries_ > entries_.size () / 2)
+    compact ();
+}
+
+template <typename PointT> pcl::Indices
+pcl_frontier::search::CellHash<PointT>::addAppendedPoints ()
+{
+  pcl::Indices appended;
+  if (!input_)
+    return (appended);
+  for (std::size_t i = seen_; i < input_->size (); ++i)
+    appended.push_back (static_cast<pcl::index_t> (i));
+  seen_ = input_->size ();
+  addPoints (appended);
+  return (appended);
+}
+
+template <typename PointT> bool
+pcl_frontier::search::CellHash<PointT>::cellRange (const double lo[3], const double hi[3],
+                                                   double radius, CellRange& range) const
+{
+  // The margin covers the float rounding of the distances that decide membership (relative
+  // 1e-6 at most), so no cell holding a neighbour is missed.
+  const double margin = radius * (1.0 + 1e-5);
+  return (CellTable::cellIndex (lo[0] - margin, inverse_cell_size_, range.lo.x) &&
+          CellTable::cellIndex (lo[1] - margin, inverse_cell_size_, range.lo.y) &&
+          CellTable::cellIndex (lo[2] - margin, inverse_cell_size_, range.lo.z) &&
+          CellTable::cellIndex (hi[0] + margin, inverse_cell_size_, range.hi.x) &&
+          CellTable::cellIndex (hi[1] + margin, inverse_cell_size_, range.hi.y) &&
+          CellTable::cellIndex (hi[2] + margin, inverse_cell_size_, range.hi.z));
+}
+
+template <typename PointT> int
+pcl_frontier::search::CellHash<PointT>::radiusSearch (const PointT& point, double radius,
+                                                      pcl::Indices& k_indices,
+                                                      std::vector<float>& k_sqr_distances,
+                                                      unsigned int max_nn) const
+{
+  k_indices.clear ();
+  k_sqr_distances.clear ();
+  if (!pcl::isXYZFinite (point) || indexed_ == 0 || !(radius >= 0.0))
+    return (0);
+  const double p[3] = {point.x, point.y, point.z};
+  CellRange range;
+  const float sqr_radius = static_cast<float> (radius * radius);
+  const float qx = point.x, qy = point.y, qz = point.z;
+  auto scan = [&] (const Cell& cell)
+  {
+    for (std::uint32_t k = cell.begin, end = cell.begin + cell.count; k < end; ++k)
+    {
+      const Entry& e = entries_[k];
+      const float dx = qx - e.x, dy = qy - e.y, dz = qz - e.z;
+      const float d = dx * dx + dy * dy + dz * dz;   // FLANN's L2_Simple, term by term
+      if (d < sqr_radius)
+      {
+        k_indices.push_back (static_cast<pcl::index_t> (e.index));
+        k_sqr_distances.push_back (d);
+      }
+    }
+  };
+  if (cellRange (p, p, radius, range))
+    forEachCell (range, scan);
+  else
+    for (const auto& cell : cell_records_)
+      scan (cell);
+
+  const bool truncate = max_nn > 0 && k_indices.size () > max_nn;
+  if (truncate || sorted_results_)
+  {
+    std::vector<std::pair<float, pcl::index_t> > order (k_indices.size ());
+    for (std::size_t k = 0; k < order.size (); ++k)
+      order[k] = {k_sqr_distances[k], k_indices[k]};
+    const std::size_t keep = truncate ? max_nn : order.size ();
+    std::partial_sort (order.begin (), order.begin () + keep, order.end ());
+    order.resize (keep);
+    k_indices.resize (keep);
+    k_sqr_distances.resize (keep);
+    for (std::size_t k = 0; k < keep; ++k)
+    {
+      k_sqr_distances[k] = order[k].first;
+      k_indices[k] = order[k].second;
+    }
+  }
+  return (static_cast<int> (k_indices.size ()));
+}
+
+template <typename PointT> int
+pcl_frontier::search::CellHash<PointT>::nearestKSearch (const PointT& point, int k,
+                                                        pcl::Indices& k_indices,
+                                                        std::vector<float>& k_sqr_distances) const
+{
+  k_indices.clear ();
+  k_sqr_distances.clear ();
+  if (k <= 0 || indexed_ == 0 || !pcl::isXYZFinite (point))
+    return (0);
+  const std::size_t wanted = std::min<std::size_t> (static_cast<std::size_t> (k), indexed_);
+  // Max-heap of the best candidates so far.
+  std::priority_queue<std::pair<float, pcl::index_t> > best;
+  const float qx = point.x, qy = point.y, qz = point.z;
+  auto scan = [&] (const Cell& cell)
+  {
+    for (std::uint32_t j = cell.begin, end = cell.begin + cell.count; j < end; ++j)
+    {
+      const Entry& e = entries_[j];
+      const float dx = qx - e.x, dy = qy - e.y, dz = qz - e.z;
+      const float d = dx * dx + dy * dy + dz * dz;
+      if (best.size () < wanted)
+        best.emplace (d, static_cast<pcl::index_t> (e.index));
+      else if (d < best.top ().first)
+      {
+        best.pop ();
+        best.emplace (d, static_cast<pcl::index_t> (e.index));
+      }
+    }
+  };
+  CellCoordinates centre;
+  bool done = !CellTable::cellOf (point.x, point.y, point.z, inverse_cell_size_, centre);
+  if (done)
+    for (const auto& cell : cell_records_)
+      scan (cell);
+  // Scan shells of cells around the query's cell: after shell R every point closer than
+  // R * cell size has been seen.
+  for (std::int64_t shell = 0; !done; ++shell)
+  {
+    const std::int64_t side = 2 * shell + 1;
+    if (side * side * side > static_cast<std::int64_t> (cell_records_.size ()) ||
+        std::abs (static_cast<std::int64_t> (centre.x)) + shell > 2147483647 ||
+        std::abs (static_cast<std::int64_t> (centre.y)) + shell > 2147483647 ||
+        std::abs (static_cast<std::int64_t> (centre.z)) + shell > 2147483647)
+    {
+      // Cheaper to look at every cell than at the shells.
+      while (!best.empty ())
+        best.pop ();
+      for (const auto& cell : cell_records_)
+        scan (cell);
+      break;
+    }
+    for (std::int64_t dx = -shell; dx <= shell; ++dx)
+      for (std::int64_t dy = -shell; dy <= shell; ++dy)
+        for (std::int64_t dz = -shell; dz <= shell; ++dz)
+        {
+          if (std::max ({std::abs (dx), std::abs (dy), std::abs (dz)}) != shell)
+            continue;
+          const CellCoordinates c {static_cast<std::int32_t> (centre.x + dx),
+                                   static_cast<std::int32_t> (centre.y + dy),
+                                   static_cast<std::int32_t> (centre.z + dz)};
+          const std::uint32_t id = cells_.find (c);
+          if (id != CellTable::kEmpty)
+            scan (cell_records_[id]);
+        }
+    const double covered = static_cast<double> (shell) * cell_size_ * (1.0 - 1e-5);
+    done = best.size () == wanted && static_cast<double> (best.top ().first) <= covered * covered;
+  }
+  k_indices.resize (best.size ());
+  k_sqr_distances.resize (best.size ());
+  for (std::size_t j = best.size (); j-- > 0;)
+  {
+    k_sqr_distances[j] = best.top ().first;
+    k_indices[j] = best.top ().second;
+    best.pop ();
+  }
+  return (static_cast<int> (k_indices.size ()));
+}
+
+#define PCL_INSTANTIATE_CellHash(T) template class PCL_EXPORTS pcl_frontier::search::CellHash<T>;

@@ -1,0 +1,358 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file cell_hash_block.hpp
+ *  \brief The member templates of search::CellHash that take a callable (always compiled in):
+ *  forEachCell and the block-wise forEachNeighbourhood.
+ */
+#pragma once
+
+#include <pcl_frontier/neighbour_order.h>
+#include <pcl_frontier/search/cell_hash.h>
+
+#include <pcl/common/point_tests.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
+#include <numeric>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+template <typename PointT> template <typename F> void
+pcl_frontier::search::CellHash<PointT>::forEachCell (const CellRange& range, F&& f) const
+{
+  const std::int64_t nx = static_cast<std::int64_t> (range.hi.x) - range.lo.x + 1;
+  const std::int64_t ny = static_cast<std::int64_t> (range.hi.y) - range.lo.y + 1;
+  const std::int64_t nz = static_cast<std::int64_t> (range.hi.z) - range.lo.z + 1;
+  if (nx <= 0 || ny <= 0 || nz <= 0)
+    return;
+  if (nx * ny * nz > static_cast<std::int64_t> (cell_records_.size ()))
+  {
+    for (const auto& cell : cell_records_)
+    {
+      const CellCoordinates& c = cell.coordinates;
+      if (c.x >= range.lo.x && c.x <= range.hi.x && c.y >= range.lo.y && c.y <= range.hi.y &&
+          c.z >= range.lo.z && c.z <= range.hi.z)
+        f (cell);
+    }
+    return;
+  }
+  CellCoordinates c;
+  for (c.x = range.lo.x;; ++c.x)
+  {
+    for (c.y = range.lo.y;; ++c.y)
+    {
+      for (c.z = range.lo.z;; ++c.z)
+      {
+        const std::uint32_t id = cells_.find (c);
+        if (id != CellTable::kEmpty)
+          f (cell_records_[id]);
+        if (c.z == range.hi.z)
+          break;
+      }
+      if (c.y == range.hi.y)
+        break;
+    }
+    if (c.x == range.hi.x)
+      break;
+  }
+}
+
+template <typename PointT> template <typename Scratch, typename Visitor> void
+pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& query_cloud,
+                                                              const pcl::Indices& queries,
+                                                              double radius, unsigned int threads,
+                                                              Visitor&& visit) const
+{
+  const std::size_t n = queries.size ();
+  if (n == 0)
+    return;
+  if (indexed_ == 0 || !(radius >= 0.0))
+  {
+    Scratch scratch;
+    for (std::size_t i = 0; i < n; ++i)
+      visit (static_cast<std::ptrdiff_t> (i), static_cast<NeighbourList*> (nullptr), scratch);
+    return;
+  }
+
+  // Blocks of queries that share their candidates: one block per cell of this hash's grid.
+  // When the queries are the whole indexed input in order, the cells themselves are the blocks
+  // (entry.index is the query's slot); otherwise the queries are grouped by cell here.
+  bool identity = input_ && &query_cloud == input_.get () && !indices_ && seen_ == n &&
+                  query_cloud.size () == n && out_of_grid_ == 0;
+  for (std::size_t i = 0; identity && i < n; ++i)
+    identity = queries[i] == static_cast<pcl::index_t> (i);
+
+  std::vector<std::uint32_t> block_begin;   // blocks + 1 offsets into block_slots
+  std::vector<std::uint32_t> block_slots;   // query slots, block by block
+  std::size_t blocks = 0;
+  if (identity)
+  {
+    blocks = cell_records_.size ();
+    Scratch scratch;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!pcl::isXYZFinite (query_cloud[i]))
+        visit (static_cast<std::ptrdiff_t> (i), static_cast<NeighbourList*> (nullptr), scratch);
+  }
+  else
+  {
+    CellTable block_of;
+    block_of.reserve (n / 4 + 16);
+    std::vector<std::uint32_t> block_id (n, CellTable::kEmpty);
+    std::vector<std::uint32_t> counts;
+    Scratch scratch;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const PointT& p = query_cloud[queries[i]];
+      CellCoordinates c;
+      if (!pcl::isXYZFinite (p))
+      {
+        visit (static_cast<std::ptrdiff_t> (i), static_cast<NeighbourList*> (nullptr), scratch);
+        continue;
+      }
+      if (!CellTable::cellOf (p.x, p.y, p.z, inverse_cell_size_, c))
+      {
+        // Out of the 32-bit grid: the virtual path (a scan of every cell) finds the neighbours.
+        pcl::Indices nn;
+        std::vector<float> d;
+        radiusSearch (p, radius, nn, d);
+        std::vector<float> x, y, z;
+        std::vector<std::uint32_t> index, selected;
+        for (const auto j : nn)
+        {
+          x.push_back ((*input_)[j].x);
+          y.push_back ((*input_)[j].y);
+          z.push_back ((*input_)[j].z);
+          index.push_back (static_cast<std::uint32_t> (j));
+          selected.push_back (static_cast<std::uint32_t> (selected.size ()));
+        }
+        NeighbourList list {x.data (), y.data (), z.data (), index.data (), selected.data (),
+                            selected.size ()};
+        visit (static_cast<std::ptrdiff_t> (i), &list, scratch);
+        continue;
+      }
+      std::uint32_t& id = block_of.insert (c);
+      if (id == CellTable::kEmpty)
+      {
+        id = static_cast<std::uint32_t> (counts.size ());
+        counts.push_back (0);
+      }
+      block_id[i] = id;
+      ++counts[id];
+    }
+    blocks = counts.size ();
+    block_begin.assign (blocks + 1, 0);
+    for (std::size_t b = 0; b < blocks; ++b)
+      block_begin[b + 1] = block_begin[b] + counts[b];
+    block_slots.resize (block_begin[blocks]);
+    for (std::size_t b = 0; b < blocks; ++b)
+      counts[b] = block_begin[b];
+    for (std::size_t i = 0; i < n; ++i)
+      if (block_id[i] != CellTable::kEmpty)
+        block_slots[counts[block_id[i]]++] = static_cast<std::uint32_t> (i);
+  }
+
+  const float sqr_radius = static_cast<float> (radius * radius);
+  const auto block_count = static_cast<std::ptrdiff_t> (blocks);
+
+#pragma omp parallel num_threads(threads)
+  {
+    // Per thread: the candidates of a block (structure of arrays, for a vectorised distance
+    // loop), their distances, the selection and the visitor's scratch.
+    std::vector<float> cx, cy, cz, cd;
+    std::vector<std::uint32_t> cidx, selected, slots;
+    Scratch scratch;
+
+#pragma omp for schedule(dynamic, 16)
+    for (std::ptrdiff_t b = 0; b < block_count; ++b)
+    {
+      // The block's query slots and bounding box.
+      slots.clear ();
+      if (identity)
+      {
+        const Cell& cell = cell_records_[b];
+        for (std::uint32_t k = cell.begin; k < cell.begin + cell.count; ++k)
+          slots.push_back (entries_[k].index);
+      }
+      else
+        slots.assign (block_slots.begin () + block_begin[b],
+                      block_slots.begin () + block_begin[b + 1]);
+      if (slots.empty ())
+        continue;
+      double lo[3], hi[3];
+      {
+        const PointT& p = query_cloud[queries[slots[0]]];
+        lo[0] = hi[0] = p.x;
+        lo[1] = hi[1] = p.y;
+        lo[2] = hi[2] = p.z;
+      }
+      for (const auto slot : slots)
+      {
+        const PointT& p = query_cloud[queries[slot]];
+        lo[0] = std::min<double> (lo[0], p.x);
+        hi[0] = std::max<double> (hi[0], p.x);
+        lo[1] = std::min<double> (lo[1], p.y);
+        hi[1] = std::max<double> (hi[1], p.y);
+        lo[2] = std::min<double> (lo[2], p.z);
+        hi[2] = std::max<double> (hi[2], p.z);
+      }
+
+      // Gather the candidates of every cell that the block's query balls touch.
+      cx.clear ();
+      cy.clear ();
+      cz.clear ();
+      cidx.clear ();
+      auto gather = [&] (const Cell& cell)
+      {
+        for (std::uint32_t k = cell.begin, end = cell.begin + cell.count; k < end; ++k)
+        {
+          const Entry& e = entries_[k];
+          cx.push_back (e.x);
+          cy.push_back (e.y);
+          cz.push_back (e.z);
+          cidx.push_back (e.index);
+        }
+      };
+      CellRange range;
+      if (cellRange (lo, hi, radius, range))
+        forEachCell (range, gather);
+      else
+        for (const auto& cell : cell_records_)
+          gather (cell);
+      const std::size_t m = cx.size ();
+      cd.resize (m);
+      selected.resize (m);
+      // The exponent span of the candidates' coordinates: when it is small enough for a
+      // query's neighbour count, that query's coordinate sums are exact (ExactSumCheck).
+      int exponent_span = 0;
+      for (const std::vector<float>* axis : {&cx, &cy, &cz})
+      {
+        std::uint32_t max_bits = 0, min_bits = 0xffffffffu;
+        for (const float v : *axis)
+        {
+          std::uint32_t bits;
+          std::memcpy (&bits, &v, sizeof (bits));
+          bits &= 0x7fffffffu;
+          max_bits = std::max (max_bits, bits);
+          min_bits = std::min (min_bits, bits == 0 ? 0xffffffffu : bits);
+        }
+        if (max_bits != 0)
+          exponent_span = std::max (exponent_span,
+                                    static_cast<int> (std::max (max_bits >> 23, 1u)) -
+                                        static_cast<int> (std::max (min_bits >> 23, 1u)));
+      }
+
+      const float* const px = cx.data ();
+      const float* const py = cy.data ();
+      const float* const pz = cz.data ();
+      float* const pd = cd.data ();
+      std::uint32_t* const ps = selected.data ();
+      for (const auto slot : slots)
+      {
+        const PointT& query = query_cloud[queries[slot]];
+        const float qx = query.x, qy = query.y, qz = query.z;
+        // FLANN's L2_Simple distance, term by term: (dx^2 + dy^2) + dz^2 in float, the same
+        // IEEE operations in the SSE2 lanes as in the scalar tail, so the same bits.
+        std::size_t count = 0;
+        std::size_t j = 0;
+#if defined(__SSE2__)
+        {
+          const __m128 qx4 = _mm_set1_ps (qx), qy4 = _mm_set1_ps (qy), qz4 = _mm_set1_ps (qz);
+          const __m128 r4 = _mm_set1_ps (sqr_radius);
+          for (; j + 4 <= m; j += 4)
+          {
+            const __m128 dx = _mm_sub_ps (qx4, _mm_loadu_ps (px + j));
+            const __m128 dy = _mm_sub_ps (qy4, _mm_loadu_ps (py + j));
+            const __m128 dz = _mm_sub_ps (qz4, _mm_loadu_ps (pz + j));
+            const __m128 d = _mm_add_ps (_mm_add_ps (_mm_mul_ps (dx, dx), _mm_mul_ps (dy, dy)),
+                                         _mm_mul_ps (dz, dz));
+            unsigned mask = static_cast<unsigned> (_mm_movemask_ps (_mm_cmplt_ps (d, r4)));
+            while (mask)
+            {
+              ps[count++] = static_cast<std::uint32_t> (j + static_cast<unsigned> (__builtin_ctz (mask)));
+              mask &= mask - 1;
+            }
+          }
+        }
+#endif
+        for (; j < m; ++j)
+        {
+          const float dx = qx - px[j], dy = qy - py[j], dz = qz - pz[j];
+          pd[j] = dx * dx + dy * dy + dz * dz;
+          ps[count] = static_cast<std::uint32_t> (j);
+          count += pd[j] < sqr_radius ? 1 : 0;
+        }
+        NeighbourList list {px, py, pz, cidx.data (), ps, count, exponent_span};
+        visit (static_cast<std::ptrdiff_t> (slot), &list, scratch);
+      }
+    }
+  }
+}
+
+template <typename PointT> template <typename Visitor> void
+pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& query_cloud,
+                                                              const pcl::Indices& queries,
+                                                              double radius, bool with_covariance,
+                                                              unsigned int threads,
+                                                              Visitor&& visit) const
+{
+  struct Scratch
+  {
+    pcl::PointCloud<PointT> neighbours;
+    pcl::Indices ordinal;
+  };
+  forEachNeighbourList<Scratch> (query_cloud, queries, radius, threads,
+      [&] (std::ptrdiff_t i, NeighbourList* list, Scratch& scratch)
+  {
+    if (!list || list->count == 0)
+    {
+      visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
+      return;
+    }
+    const std::size_t count = list->count;
+    std::uint32_t* const ps = list->selected;
+    // Canonical order (neighbour_order.h): by index unless the order provably does not matter.
+    bool sort = with_covariance;
+    if (!sort && !ExactSumCheck::exactForSpan (list->exponent_span, count))
+    {
+      ExactSumCheck check;
+      for (std::size_t k = 0; k < count; ++k)
+        check.add (list->x[ps[k]], list->y[ps[k]], list->z[ps[k]]);
+      sort = !check.exact (count);
+    }
+    if (sort)
+    {
+      const std::uint32_t* const index = list->index;
+      std::sort (ps, ps + count,
+                 [index] (std::uint32_t a, std::uint32_t b) { return (index[a] < index[b]); });
+    }
+    scratch.neighbours.resize (count);
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      PointT& p = scratch.neighbours[k];
+      p.x = list->x[ps[k]];
+      p.y = list->y[ps[k]];
+      p.z = list->z[ps[k]];
+    }
+    pcl::Indices& ordinal = scratch.ordinal;
+    if (ordinal.size () != count)
+    {
+      const std::size_t old = ordinal.size ();
+      ordinal.resize (count);
+      if (count > old)
+        std::iota (ordinal.begin () + old, ordinal.end (), static_cast<pcl::index_t> (old));
+    }
+    NeighbourhoodStatistics stats;
+    computeNeighbourhoodStatistics (scratch.neighbours, ordinal, query_cloud[queries[i]],
+                                    with_covariance, stats);
+    visit (i, &stats);
+  });
+}
