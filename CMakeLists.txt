@@ -33,6 +33,7 @@ add_library(pcl_frontier
   src/neighbour_count_filter.cpp
   src/plane_distance_filter.cpp
   src/plane_projection_filter.cpp
+  src/frontier_clustering.cpp
   src/cell_table.cpp
   src/point_cloud_map.cpp
   src/cell_hash.cpp

@@ -16,4 +16,12 @@ target_link_libraries(pcl_frontier_eval PRIVATE pcl_frontier_cli pcl_frontier_si
 target_compile_definitions(pcl_frontier_eval PRIVATE
   PCL_FRONTIER_PLOT_EVAL_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_eval.py")
 
+# Exploration goals: detection, filtering, clustering and ranking (doc/goals.md).
+add_executable(pcl_frontier_goals pcl_frontier_goals.cpp)
+target_link_libraries(pcl_frontier_goals PRIVATE pcl_frontier_cli)
+install(TARGETS pcl_frontier_goals RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(planner_loop planner_loop.cpp)
+target_link_libraries(planner_loop PRIVATE pcl_frontier_cli pcl_frontier_sim)
+
 install(TARGETS pcl_frontier_detect RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
