@@ -7,3 +7,9 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_frontier_bench PRIVATE OpenMP::OpenMP_CXX)
 endif()
 target_compile_options(pcl_frontier_bench PRIVATE -Wall -Wextra)
+
+# Peak resident size of a 10 M point map through FrontierDetection (issue 8; doc/reliability.md).
+# A plain program (a high-water mark needs a fresh process per configuration); CI does not run it.
+add_executable(pcl_frontier_bench_memory bench_memory.cpp)
+target_link_libraries(pcl_frontier_bench_memory PRIVATE pcl_frontier)
+target_compile_options(pcl_frontier_bench_memory PRIVATE -Wall -Wextra)

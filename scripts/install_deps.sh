@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   liboctomap-dev
   gnuplot-nox python3-matplotlib
+  # Sanitizer runs (issue 8): clang with LLVM's libomp (TSan-aware, Archer) and libFuzzer.
+  clang libomp-14-dev libclang-rt-14-dev
 )
 
 missing=()

@@ -12,6 +12,7 @@
 #include <pcl/search/kdtree.h>
 
 #include <cmath>
+#include <new>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -54,8 +55,17 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::initCompute ()
   }
   if (!tree_)
     tree_.reset (new pcl::search::KdTree<PointInT> (false));
-  if (!pcl::Feature<PointInT, PointOutT>::initCompute ())
+  try // builds the search tree
+  {
+    if (!pcl::Feature<PointInT, PointOutT>::initCompute ())
+      return (false);
+  }
+  catch (const std::bad_alloc&)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::compute] Out of memory building the neighbour search of "
+               "%zu points.\n", getClassName ().c_str (), input_->size ());
     return (false);
+  }
   for (const auto index : *indices_)
   {
     if (index < 0 || static_cast<std::size_t> (index) >= input_->size ())
@@ -76,30 +86,51 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::computeFeature (PointCl
   const double radius = search_parameter_;
   pcl::Indices nn_indices;
   std::vector<float> nn_sqr_distances;
+  // Out of memory in a neighbour search: recorded here (no exception crosses the OpenMP
+  // region), then a PCL_ERROR and an empty output.
+  bool out_of_memory = false;
 
 #pragma omp parallel for num_threads(threads_) schedule(dynamic, 256) \
   firstprivate(nn_indices, nn_sqr_distances)
   for (std::ptrdiff_t i = 0; i < size; ++i)
   {
-    const auto index = (*indices_)[i];
-    const PointInT& query = (*input_)[index];
-    if (!pcl::isXYZFinite (query) ||
-        this->searchForNeighbors (index, radius, nn_indices, nn_sqr_distances) <= 0)
+    try
     {
-      setInvalidFrontierScore (output[i]);
-      continue;
+      const auto index = (*indices_)[i];
+      const PointInT& query = (*input_)[index];
+      if (!pcl::isXYZFinite (query) ||
+          this->searchForNeighbors (index, radius, nn_indices, nn_sqr_distances) <= 0)
+      {
+        setInvalidFrontierScore (output[i]);
+        continue;
+      }
+      // Canonical accumulation order, so that every search gives the same bits.
+      orderNeighbours (*surface_, nn_indices, plane_projection_);
+      NeighbourhoodStatistics stats;
+      computeNeighbourhoodStatistics (*surface_, nn_indices, query, plane_projection_, stats);
+      if (plane_projection_)
+      {
+        stats.fitPlane ();
+        setFrontierScore (output[i], stats.tangentialOffset (), stats.neighbours, radius);
+      }
+      else
+        setFrontierScore (output[i], stats.mean_offset, stats.neighbours, radius);
     }
-    // Canonical accumulation order, so that every search gives the same bits.
-    orderNeighbours (*surface_, nn_indices, plane_projection_);
-    NeighbourhoodStatistics stats;
-    computeNeighbourhoodStatistics (*surface_, nn_indices, query, plane_projection_, stats);
-    if (plane_projection_)
+    catch (const std::bad_alloc&)
     {
-      stats.fitPlane ();
-      setFrontierScore (output[i], stats.tangentialOffset (), stats.neighbours, radius);
+#pragma omp atomic write
+      out_of_memory = true;
     }
-    else
-      setFrontierScore (output[i], stats.mean_offset, stats.neighbours, radius);
+  }
+
+  if (out_of_memory)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::compute] Out of memory for %zu points (LNR = %g m): the "
+               "output is empty.\n", getClassName ().c_str (), indices_->size (), radius);
+    output.clear ();
+    output.width = output.height = 0;
+    output.is_dense = true;
+    return;
   }
 
   output.is_dense = true;

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Builds the whole project with AddressSanitizer and UndefinedBehaviorSanitizer in build-asan
+# (PCL_FRONTIER_SANITIZE=address,undefined) and runs the whole ctest suite there. Any report
+# (memory error, leak, undefined behaviour) is fatal: the test fails and so does this script.
+# Leak reports that come from PCL's or VTK's own allocations are suppressed, each with its
+# reason, in test/sanitizer_suppressions/lsan.supp.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+bash scripts/install_deps.sh
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DPCL_FRONTIER_SANITIZE=address,undefined -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF
+cmake --build build-asan -j"$(nproc)"
+export ASAN_OPTIONS="halt_on_error=1:print_stacktrace=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$root/test/sanitizer_suppressions/lsan.supp:print_suppressions=0"
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@"
