@@ -33,6 +33,7 @@ namespace
     float direction_y;
     float direction_z;
     float projected_score;
+    float confidence;
     std::uint8_t frontier;
   };
 } // namespace
@@ -44,6 +45,7 @@ POINT_CLOUD_REGISTER_POINT_STRUCT (ScoreFields,
                                    (float, direction_y, direction_y)
                                    (float, direction_z, direction_z)
                                    (float, projected_score, projected_score)
+                                   (float, confidence, confidence)
                                    (std::uint8_t, frontier, frontier))
 
 namespace
@@ -78,7 +80,7 @@ namespace
                 "score (default: ");
     print_value ("0.2"); print_info (")\n");
     print_info ("     -scores FILE        = also write every input point, in input order, with x y "
-                "z, score, neighbours, direction_x/y/z, projected_score and frontier (0/1)\n");
+                "z, score, neighbours, direction_x/y/z, projected_score, confidence (frontier_confidence.h) and frontier (0/1)\n");
     print_info ("     -threads N          = OpenMP threads, 0 = all cores (default: ");
     print_value ("0"); print_info (")\n");
     print_info ("     -search S           = neighbour search: cell_hash or kdtree (PCL's KdTreeFLANN), "
@@ -150,6 +152,9 @@ main (int argc, char** argv)
     projected.setSearchMethod (pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (false));
     pcl::PointCloud<pcl_frontier::FrontierScore> projected_scores;
     projected.compute (projected_scores);
+    std::vector<pcl_frontier::NeighbourhoodScores> confidences;
+    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (input.xyz, options.parameters.radius,
+                                                             options.threads, confidences);
 
     const auto& scores = detector.getScores ();
     std::vector<std::uint8_t> is_frontier (input.xyz->size (), 0);
@@ -168,6 +173,7 @@ main (int argc, char** argv)
       p.direction_y = scores[i].direction_y;
       p.direction_z = scores[i].direction_z;
       p.projected_score = projected_scores[i].score;
+      p.confidence = confidences[i].confidence;
       p.frontier = is_frontier[i];
     }
     // x y z as the input has them (its frame and type), then the scores.

@@ -8,6 +8,7 @@
  */
 #pragma once
 
+#include <pcl_frontier/frontier_confidence.h>
 #include <pcl_frontier/neighbourhood_statistics.h>
 #include <pcl_frontier/point_types.h>
 
@@ -109,6 +110,33 @@ namespace pcl_frontier
         return (params_.threshold);
       }
 
+      /** \brief Set the score that decides whether a point is a frontier candidate:
+        * FrontierDecision::PlainScore (the default) compares ||P_t - P_m|| / LNR with T;
+        * FrontierDecision::Confidence compares frontierConfidence() (which needs the covariance)
+        * with \a confidence_threshold (dimensionless, default kDefaultConfidenceThreshold = 0.5).
+        * isFrontier() of the concrete class decides after it, as for the plain score. */
+      inline void
+      setDecision (FrontierDecision decision,
+                   double confidence_threshold = kDefaultConfidenceThreshold)
+      {
+        decision_ = decision;
+        confidence_threshold_ = confidence_threshold;
+      }
+
+      /** \brief Get the score that decides (default FrontierDecision::PlainScore). */
+      inline FrontierDecision
+      getDecision () const
+      {
+        return (decision_);
+      }
+
+      /** \brief Get the confidence threshold (used with FrontierDecision::Confidence). */
+      inline double
+      getConfidenceThreshold () const
+      {
+        return (confidence_threshold_);
+      }
+
       /** \brief Get MPD, LNR and T together. */
       inline const FrontierParameters&
       getParameters () const
@@ -195,12 +223,6 @@ namespace pcl_frontier
       void
       applyFilter (pcl::Indices& indices) override;
 
-      /** \brief The body of applyFilter (indices) once the parameters are valid; may throw
-        * std::bad_alloc (only outside its OpenMP region), which applyFilter turns into a
-        * PCL_ERROR and an empty result. */
-      void
-      applyFilterIndices (pcl::Indices& indices);
-
       void
       applyFilter (PointCloud& output) override;
 
@@ -212,6 +234,10 @@ namespace pcl_frontier
       SearchPtr search_;
       /** \brief Plain scores of the last call, one per index. */
       ScoreCloud scores_;
+      /** \brief The deciding score (default PlainScore). */
+      FrontierDecision decision_ = FrontierDecision::PlainScore;
+      /** \brief Threshold of the confidence decision (default 0.5). */
+      double confidence_threshold_ = kDefaultConfidenceThreshold;
   };
 } // namespace pcl_frontier
 

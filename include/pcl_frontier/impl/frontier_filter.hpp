@@ -13,7 +13,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <new>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -84,6 +83,12 @@ pcl_frontier::FrontierFilter<PointT>::checkParameters () const
                    "points.\n", name, static_cast<int> (index), input_->size ());
         return (false);
       }
+  if (decision_ == FrontierDecision::Confidence && !std::isfinite (confidence_threshold_))
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Invalid confidence threshold %g: it must be finite.\n",
+               name, confidence_threshold_);
+    return (false);
+  }
   return (checkOwnParameters (params_));
 }
 
@@ -97,17 +102,7 @@ pcl_frontier::FrontierFilter<PointT>::filter (PointCloud& output)
     scores_.clear ();
     return;
   }
-  try // PCL's initCompute allocates the indices of the whole cloud
-  {
-    pcl::FilterIndices<PointT>::filter (output);
-  }
-  catch (const std::bad_alloc&)
-  {
-    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points: the result is "
-               "empty.\n", getClassName ().c_str (), input_->size ());
-    output.clear ();
-    ScoreCloud ().swap (scores_);
-  }
+  pcl::FilterIndices<PointT>::filter (output);
 }
 
 template <typename PointT> void
@@ -120,17 +115,7 @@ pcl_frontier::FrontierFilter<PointT>::filter (pcl::Indices& indices)
     scores_.clear ();
     return;
   }
-  try // PCL's initCompute allocates the indices of the whole cloud
-  {
-    pcl::FilterIndices<PointT>::filter (indices);
-  }
-  catch (const std::bad_alloc&)
-  {
-    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points: the result is "
-               "empty.\n", getClassName ().c_str (), input_->size ());
-    pcl::Indices ().swap (indices);
-    ScoreCloud ().swap (scores_);
-  }
+  pcl::FilterIndices<PointT>::filter (indices);
 }
 
 template <typename PointT> void
@@ -143,18 +128,7 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (PointCloud& output)
     scores_.clear ();
     return;
   }
-  try
-  {
-    pcl::FilterIndices<PointT>::applyFilter (output);
-  }
-  catch (const std::bad_alloc&) // copying the kept points; applyFilter (indices) catches its own
-  {
-    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory copying the result: it is empty.\n",
-               getClassName ().c_str ());
-    output.clear ();
-    pcl::Indices ().swap (*removed_indices_);
-    ScoreCloud ().swap (scores_);
-  }
+  pcl::FilterIndices<PointT>::applyFilter (output);
 }
 
 template <typename PointT> void
@@ -165,25 +139,7 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
   scores_.clear ();
   if (!checkParameters ())
     return;
-  // Out of memory (a map larger than the machine): a PCL_ERROR and an empty result, never an
-  // abort. No exception crosses the OpenMP region: its body records the failure in a flag.
-  try
-  {
-    applyFilterIndices (indices);
-  }
-  catch (const std::bad_alloc&)
-  {
-    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points (LNR = %g m): the "
-               "result is empty.\n", getClassName ().c_str (), indices_->size (), params_.radius);
-    pcl::Indices ().swap (indices);
-    pcl::Indices ().swap (*removed_indices_);
-    ScoreCloud ().swap (scores_);
-  }
-}
 
-template <typename PointT> void
-pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
-{
   const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
   scores_.resize (indices_->size ());
   scores_.header = input_->header;
@@ -199,12 +155,13 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
   enum Label : std::uint8_t { kInterior = 0, kFrontier = 1, kInvalid = 2 };
   std::vector<std::uint8_t> labels (indices_->size (), kInvalid);
   const FrontierParameters params = params_;
-  const bool with_covariance = needsCovariance ();
+  const FrontierDecision decision = decision_;
+  const double confidence_threshold = confidence_threshold_;
+  const bool with_covariance = needsCovariance () || decision == FrontierDecision::Confidence;
   const Search& search = *search_;
   const PointCloud& cloud = *input_;
   pcl::Indices nn_indices;
   std::vector<float> nn_sqr_distances;
-  bool out_of_memory = false;
 
   // The decision for slot i from its neighbourhood's statistics (null: not finite or no
   // neighbour); called once per slot, from either path below.
@@ -216,7 +173,10 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
       return;
     }
     setFrontierScore (scores_[i], stats->mean_offset, stats->neighbours, params.radius);
-    const bool frontier = static_cast<double> (scores_[i].score) > params.threshold &&
+    const bool candidate = decision == FrontierDecision::Confidence
+                               ? frontierConfidence (*stats, params.radius) > confidence_threshold
+                               : static_cast<double> (scores_[i].score) > params.threshold;
+    const bool frontier = candidate &&
                           isFrontier (*stats, params);
     labels[i] = frontier ? kFrontier : kInterior;
   };
@@ -234,29 +194,19 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
   firstprivate(nn_indices, nn_sqr_distances)
     for (std::ptrdiff_t i = 0; i < size; ++i)
     {
-      try
+      const PointT& query = cloud[(*indices_)[i]];
+      if (!pcl::isXYZFinite (query) ||
+          search.radiusSearch (query, params.radius, nn_indices, nn_sqr_distances) <= 0)
       {
-        const PointT& query = cloud[(*indices_)[i]];
-        if (!pcl::isXYZFinite (query) ||
-            search.radiusSearch (query, params.radius, nn_indices, nn_sqr_distances) <= 0)
-        {
-          decide (i, nullptr);
-          continue;
-        }
-        orderNeighbours (cloud, nn_indices, with_covariance);
-        NeighbourhoodStatistics stats;
-        computeNeighbourhoodStatistics (cloud, nn_indices, query, with_covariance, stats);
-        decide (i, &stats);
+        decide (i, nullptr);
+        continue;
       }
-      catch (const std::bad_alloc&)
-      {
-#pragma omp atomic write
-        out_of_memory = true;
-      }
+      orderNeighbours (cloud, nn_indices, with_covariance);
+      NeighbourhoodStatistics stats;
+      computeNeighbourhoodStatistics (cloud, nn_indices, query, with_covariance, stats);
+      decide (i, &stats);
     }
   }
-  if (out_of_memory)
-    throw std::bad_alloc ();
 
   scores_.width = static_cast<std::uint32_t> (scores_.size ());
   scores_.height = 1;
