@@ -16,6 +16,16 @@ option(PCL_FRONTIER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCL_FRONTIER_BUILD_EXAMPLES "Build the examples and CLIs" ON)
 option(PCL_FRONTIER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PCL_FRONTIER_USE_OPENMP "Parallelise with OpenMP when it is found" ON)
+# Sanitizers (scripts/test_sanitizers.sh, scripts/test_tsan.sh): a comma-separated list for
+# -fsanitize=, e.g. "address,undefined" or "thread"; empty (default) builds without them. Every
+# report is fatal (-fno-sanitize-recover=all). Applies to every target of this project.
+set(PCL_FRONTIER_SANITIZE "" CACHE STRING "Sanitizers for -fsanitize= (e.g. address,undefined)")
+if(PCL_FRONTIER_SANITIZE)
+  set(PCL_FRONTIER_SANITIZE_FLAGS
+    -fsanitize=${PCL_FRONTIER_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${PCL_FRONTIER_SANITIZE_FLAGS})
+  add_link_options(${PCL_FRONTIER_SANITIZE_FLAGS})
+endif()
 
 find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search features filters io segmentation)
 if(PCL_FRONTIER_USE_OPENMP)

@@ -19,5 +19,21 @@ pcl_frontier_add_test(test_frontier_clustering)
 pcl_frontier_add_test(test_cli_goals)
 target_compile_definitions(test_cli_goals PRIVATE PCL_FRONTIER_GOALS_EXE="$<TARGET_FILE:pcl_frontier_goals>")
 add_dependencies(test_cli_goals pcl_frontier_goals)
+# Out of memory: a PCL_ERROR and an empty result, never an abort (issue 8).
+pcl_frontier_add_test(test_out_of_memory)
+# The fuzzer's seed corpus and findings, replayed in every build (issue 8).
+pcl_frontier_add_test(test_fuzz_regressions pcl_frontier_cli)
+target_include_directories(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_fuzz_regressions PRIVATE
+  PCL_FRONTIER_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus"
+  PCL_FRONTIER_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions")
+# libFuzzer target (clang only; scripts/run_fuzz.sh builds it in build-fuzz).
+option(PCL_FRONTIER_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+if(PCL_FRONTIER_BUILD_FUZZERS)
+  add_executable(fuzz_load_detect fuzz/fuzz_load_detect.cpp)
+  target_link_libraries(fuzz_load_detect PRIVATE pcl_frontier_cli)
+  target_compile_options(fuzz_load_detect PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_load_detect PRIVATE -fsanitize=fuzzer)
+endif()
 pcl_frontier_add_test(test_organized_ground_truth)
 pcl_frontier_add_test(test_frontier_confidence)

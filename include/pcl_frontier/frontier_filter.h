@@ -223,6 +223,12 @@ namespace pcl_frontier
       void
       applyFilter (pcl::Indices& indices) override;
 
+      /** \brief The body of applyFilter (indices) once the parameters are valid; may throw
+        * std::bad_alloc (only outside its OpenMP region), which applyFilter turns into a
+        * PCL_ERROR and an empty result. */
+      void
+      applyFilterIndices (pcl::Indices& indices);
+
       void
       applyFilter (PointCloud& output) override;
 

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <new>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -102,7 +103,17 @@ pcl_frontier::FrontierFilter<PointT>::filter (PointCloud& output)
     scores_.clear ();
     return;
   }
-  pcl::FilterIndices<PointT>::filter (output);
+  try // PCL's initCompute allocates the indices of the whole cloud
+  {
+    pcl::FilterIndices<PointT>::filter (output);
+  }
+  catch (const std::bad_alloc&)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points: the result is "
+               "empty.\n", getClassName ().c_str (), input_->size ());
+    output.clear ();
+    ScoreCloud ().swap (scores_);
+  }
 }
 
 template <typename PointT> void
@@ -115,7 +126,17 @@ pcl_frontier::FrontierFilter<PointT>::filter (pcl::Indices& indices)
     scores_.clear ();
     return;
   }
-  pcl::FilterIndices<PointT>::filter (indices);
+  try // PCL's initCompute allocates the indices of the whole cloud
+  {
+    pcl::FilterIndices<PointT>::filter (indices);
+  }
+  catch (const std::bad_alloc&)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points: the result is "
+               "empty.\n", getClassName ().c_str (), input_->size ());
+    pcl::Indices ().swap (indices);
+    ScoreCloud ().swap (scores_);
+  }
 }
 
 template <typename PointT> void
@@ -128,7 +149,18 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (PointCloud& output)
     scores_.clear ();
     return;
   }
-  pcl::FilterIndices<PointT>::applyFilter (output);
+  try
+  {
+    pcl::FilterIndices<PointT>::applyFilter (output);
+  }
+  catch (const std::bad_alloc&) // copying the kept points; applyFilter (indices) catches its own
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory copying the result: it is empty.\n",
+               getClassName ().c_str ());
+    output.clear ();
+    pcl::Indices ().swap (*removed_indices_);
+    ScoreCloud ().swap (scores_);
+  }
 }
 
 template <typename PointT> void
@@ -139,7 +171,25 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
   scores_.clear ();
   if (!checkParameters ())
     return;
+  // Out of memory (a map larger than the machine): a PCL_ERROR and an empty result, never an
+  // abort. No exception crosses the OpenMP region: its body records the failure in a flag.
+  try
+  {
+    applyFilterIndices (indices);
+  }
+  catch (const std::bad_alloc&)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points (LNR = %g m): the "
+               "result is empty.\n", getClassName ().c_str (), indices_->size (), params_.radius);
+    pcl::Indices ().swap (indices);
+    pcl::Indices ().swap (*removed_indices_);
+    ScoreCloud ().swap (scores_);
+  }
+}
 
+template <typename PointT> void
+pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
+{
   const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
   scores_.resize (indices_->size ());
   scores_.header = input_->header;
@@ -162,6 +212,7 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
   const PointCloud& cloud = *input_;
   pcl::Indices nn_indices;
   std::vector<float> nn_sqr_distances;
+  bool out_of_memory = false;
 
   // The decision for slot i from its neighbourhood's statistics (null: not finite or no
   // neighbour); called once per slot, from either path below.
@@ -194,19 +245,29 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
   firstprivate(nn_indices, nn_sqr_distances)
     for (std::ptrdiff_t i = 0; i < size; ++i)
     {
-      const PointT& query = cloud[(*indices_)[i]];
-      if (!pcl::isXYZFinite (query) ||
-          search.radiusSearch (query, params.radius, nn_indices, nn_sqr_distances) <= 0)
+      try
       {
-        decide (i, nullptr);
-        continue;
+        const PointT& query = cloud[(*indices_)[i]];
+        if (!pcl::isXYZFinite (query) ||
+            search.radiusSearch (query, params.radius, nn_indices, nn_sqr_distances) <= 0)
+        {
+          decide (i, nullptr);
+          continue;
+        }
+        orderNeighbours (cloud, nn_indices, with_covariance);
+        NeighbourhoodStatistics stats;
+        computeNeighbourhoodStatistics (cloud, nn_indices, query, with_covariance, stats);
+        decide (i, &stats);
       }
-      orderNeighbours (cloud, nn_indices, with_covariance);
-      NeighbourhoodStatistics stats;
-      computeNeighbourhoodStatistics (cloud, nn_indices, query, with_covariance, stats);
-      decide (i, &stats);
+      catch (const std::bad_alloc&)
+      {
+#pragma omp atomic write
+        out_of_memory = true;
+      }
     }
   }
+  if (out_of_memory)
+    throw std::bad_alloc ();
 
   scores_.width = static_cast<std::uint32_t> (scores_.size ());
   scores_.height = 1;
