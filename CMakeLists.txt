@@ -75,11 +75,27 @@ add_library(pcl_frontier_sim
   src/organized_scan_simulator.cpp
   src/organized_study.cpp
   src/organized_report.cpp
+  # Underground simulation (issue 5): worlds, BVH lidar, OctoMap baseline, ground truth.
+  src/world.cpp
+  src/world_generator.cpp
+  src/triangle_bvh.cpp
+  src/lidar_simulator.cpp
+  src/trajectory.cpp
+  src/voxel_frontier_detector.cpp
+  src/surface_ground_truth.cpp
+  src/exploration_simulation.cpp
 )
 add_library(pcl_frontier::sim ALIAS pcl_frontier_sim)
 set_target_properties(pcl_frontier_sim PROPERTIES EXPORT_NAME sim
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(pcl_frontier_sim PUBLIC pcl_frontier)
+# OctoMap (Debian's liboctomap-dev) for the voxel-frontier baseline: the sim library only.
+find_package(octomap REQUIRED)
+target_include_directories(pcl_frontier_sim SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(pcl_frontier_sim PUBLIC ${OCTOMAP_LIBRARIES})
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(pcl_frontier_sim PRIVATE OpenMP::OpenMP_CXX)
+endif()
 target_compile_options(pcl_frontier_sim PRIVATE -Wall -Wextra)
 
 # ---------------------------------------------------------------------------------------------

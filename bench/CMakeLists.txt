@@ -13,3 +13,9 @@ target_compile_options(pcl_frontier_bench PRIVATE -Wall -Wextra)
 add_executable(pcl_frontier_bench_memory bench_memory.cpp)
 target_link_libraries(pcl_frontier_bench_memory PRIVATE pcl_frontier)
 target_compile_options(pcl_frontier_bench_memory PRIVATE -Wall -Wextra)
+
+# Cost per lidar scan of the point-cloud chain and of the OctoMap baseline (issue 5;
+# doc/underground.md). Minutes of run time: not part of run_benchmarks.sh.
+add_executable(pcl_frontier_bench_explore_sim bench_explore_sim.cpp)
+target_link_libraries(pcl_frontier_bench_explore_sim PRIVATE pcl_frontier_sim benchmark::benchmark)
+target_compile_options(pcl_frontier_bench_explore_sim PRIVATE -Wall -Wextra)

@@ -24,4 +24,9 @@ install(TARGETS pcl_frontier_goals RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(planner_loop planner_loop.cpp)
 target_link_libraries(planner_loop PRIVATE pcl_frontier_cli pcl_frontier_sim)
 
+# The chapter 4 chain in a simulated underground, beside OctoMap (doc/underground.md).
+add_executable(pcl_frontier_explore_sim pcl_frontier_explore_sim.cpp)
+target_link_libraries(pcl_frontier_explore_sim PRIVATE pcl_frontier_cli pcl_frontier_sim)
+install(TARGETS pcl_frontier_explore_sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
 install(TARGETS pcl_frontier_detect RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -37,3 +37,12 @@ if(PCL_FRONTIER_BUILD_FUZZERS)
 endif()
 pcl_frontier_add_test(test_organized_ground_truth)
 pcl_frontier_add_test(test_frontier_confidence)
+# Underground simulation (issue 5): lidar and worlds, OctoMap baseline, the exploration chain and its CLI.
+pcl_frontier_add_test(test_lidar_simulator)
+pcl_frontier_add_test(test_voxel_frontier_detector)
+pcl_frontier_add_test(test_explore_sim)
+if(TARGET pcl_frontier_explore_sim)
+  add_dependencies(test_explore_sim pcl_frontier_explore_sim)
+  target_compile_definitions(test_explore_sim PRIVATE
+    PCL_FRONTIER_EXPLORE_SIM_EXE="$<TARGET_FILE:pcl_frontier_explore_sim>")
+endif()

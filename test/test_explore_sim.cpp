@@ -1,0 +1,247 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** Tests of the exploration chain on a small tunnel with one branch: the mapper keeps the
+ *  minimal point distance, the local frontier update equals detection on the whole map, both
+ *  methods find the branch opening, and the precision is measured and reported (not assumed).
+ *  Then the CLI, run as a user runs it. */
+#include "cli_test_helpers.h"
+
+#include <pcl_frontier/exploration_simulation.h>
+#include <pcl_frontier/trajectory.h>
+#include <pcl_frontier/world_generator.h>
+
+#include <pcl/io/vtk_lib_io.h>
+#include <pcl/kdtree/kdtree_flann.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace
+{
+  /** A 3 m tunnel along x to 18 m with a 3 m branch from x = 10 towards +y, 9 m long. */
+  pcl_frontier::World
+  branchWorld ()
+  {
+    pcl_frontier::CentreLine line;
+    line.nodes = {Eigen::Vector3f (0, 0, 1), Eigen::Vector3f (10, 0, 1), Eigen::Vector3f (18, 0, 1),
+                  Eigen::Vector3f (10, 9, 1)};
+    line.edges = {{0, 1, {line.nodes[0], line.nodes[1]}}, {1, 2, {line.nodes[1], line.nodes[2]}},
+                  {1, 3, {line.nodes[1], line.nodes[3]}}};
+    line.main_route = {0, 1, 2};
+    pcl_frontier::WorldGenerator generator;
+    generator.setSeed (2);
+    return (generator.generateTunnels (line, {3.0f, 3.0f, 3.0f}));
+  }
+
+  /** The sensor drives the trunk from x = 0 to x = 7 and never reaches the junction. */
+  pcl_frontier::PoseVector
+  trunkPoses ()
+  {
+    pcl_frontier::PoseVector poses;
+    for (int i = 0; i <= 7; ++i)
+    {
+      Eigen::Affine3f pose = Eigen::Affine3f::Identity ();
+      pose.translation () = Eigen::Vector3f (static_cast<float> (i), 0.0f, 1.0f);
+      poses.push_back (pose);
+    }
+    return (poses);
+  }
+
+  pcl_frontier::BeamPattern
+  sparsePattern ()
+  {
+    pcl_frontier::BeamPattern pattern; // OS1 field of view, a quarter of the beams
+    pattern.rings = 32;
+    pattern.columns = 512;
+    return (pattern);
+  }
+
+  /** One run of the chain, shared by the tests below (it is the expensive part). */
+  struct ChainRun
+  {
+    pcl_frontier::World world;
+    pcl_frontier::ExplorationSimulation simulation;
+    std::vector<pcl_frontier::FrontierEvaluation> scores;
+    std::vector<pcl_frontier::Opening> openings;
+    pcl::PointCloud<pcl::PointXYZ>::Ptr point_cloud{new pcl::PointCloud<pcl::PointXYZ>};
+    pcl::PointCloud<pcl::PointXYZ>::Ptr voxel{new pcl::PointCloud<pcl::PointXYZ>};
+
+    ChainRun ()
+    {
+      world = branchWorld ();
+      simulation.getLidar ().setBeamPattern (sparsePattern ());
+      if (!simulation.setWorld (world))
+        return;
+      for (const auto& pose : trunkPoses ())
+      {
+        pcl_frontier::ScanRecord record;
+        simulation.step (pose, record);
+      }
+      simulation.getMapPoints (simulation.getFrontierIndices (), *point_cloud);
+      simulation.getVoxelDetector ().getFrontierCloud (*voxel);
+      scores = simulation.getGroundTruth ().evaluate ({point_cloud, voxel}, &openings);
+    }
+  };
+
+  const ChainRun&
+  run ()
+  {
+    static const ChainRun r;
+    return (r);
+  }
+
+  /** The opening that holds the surface sample nearest to the branch's dead end. */
+  int
+  branchOpening (const ChainRun& r)
+  {
+    const auto& samples = r.simulation.getGroundTruth ().getSamples ();
+    const Eigen::Vector3f dead_end (10.0f, 10.5f, 1.0f);
+    int best = -1;
+    float best_distance = 1e9f;
+    for (std::size_t k = 0; k < r.openings.size (); ++k)
+      for (const int i : r.openings[k].samples)
+      {
+        const float d = (samples[i].getVector3fMap () - dead_end).norm ();
+        if (d < best_distance)
+        {
+          best_distance = d;
+          best = static_cast<int> (k);
+        }
+      }
+    return (best_distance < 1.0f ? best : -1);
+  }
+} // namespace
+
+TEST (ExplorationSimulation, MapperKeepsTheMinimalPointDistance)
+{
+  const ChainRun& r = run ();
+  const auto map = r.simulation.getMap ().getCloud ();
+  ASSERT_GT (map->size (), 1000u);
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud (map);
+  pcl::Indices nn (2);
+  std::vector<float> d2 (2);
+  const double mpd = r.simulation.getParameters ().min_point_distance;
+  double closest = 1e9;
+  for (const auto& p : *map)
+  {
+    ASSERT_EQ (tree.nearestKSearch (p, 2, nn, d2), 2);
+    closest = std::min (closest, std::sqrt (static_cast<double> (d2[1])));
+  }
+  EXPECT_GE (closest, mpd * (1.0 - 1e-6));
+}
+
+TEST (ExplorationSimulation, LocalUpdateEqualsDetectionOnTheWholeMap)
+{
+  const ChainRun& r = run ();
+  const pcl::Indices local = r.simulation.getFrontierIndices ();
+  ASSERT_GT (local.size (), 0u);
+  EXPECT_EQ (local, r.simulation.detectOnWholeMap ());
+}
+
+TEST (ExplorationSimulation, BothMethodsFindTheBranchOpening)
+{
+  const ChainRun& r = run ();
+  ASSERT_EQ (r.scores.size (), 2u);
+  const int branch = branchOpening (r);
+  ASSERT_GE (branch, 0) << "the branch beyond its mouth must be unobserved from the trunk";
+  // The opening borders the observed surface near the branch mouth (x 8.5..11.5, y = 1.5).
+  const Eigen::Vector3f mouth (10.0f, 1.5f, 1.0f);
+  EXPECT_LT ((r.openings[branch].border_centroid - mouth).head<2> ().norm (), 4.0f);
+  EXPECT_EQ (r.scores[0].opening_found[branch], 1) << "point-cloud chain";
+  EXPECT_EQ (r.scores[1].opening_found[branch], 1) << "voxel baseline";
+}
+
+TEST (ExplorationSimulation, PrecisionAndRecallAreMeasured)
+{
+  const ChainRun& r = run ();
+  for (std::size_t m = 0; m < r.scores.size (); ++m)
+  {
+    const auto& s = r.scores[m];
+    const char* name = m == 0 ? "point_cloud" : "voxel";
+    ASSERT_GT (s.frontier_points, 0u) << name;
+    ASSERT_GT (s.true_frontier_samples, 0u) << name;
+    EXPECT_TRUE (s.precision >= 0.0 && s.precision <= 1.0) << name;
+    EXPECT_TRUE (s.recall >= 0.0 && s.recall <= 1.0) << name;
+    ::testing::Test::RecordProperty (std::string (name) + "_precision", std::to_string (s.precision));
+    ::testing::Test::RecordProperty (std::string (name) + "_recall", std::to_string (s.recall));
+    std::printf ("%s: %zu frontier points, precision %.3f, recall %.3f, openings %zu of %zu\n", name,
+                 s.frontier_points, s.precision, s.recall, s.openings_found, s.openings_total);
+  }
+  // Precision by its definition: recount the reported points near a true frontier sample.
+  std::vector<pcl_frontier::Opening> openings;
+  std::vector<std::uint8_t> truth;
+  r.simulation.getGroundTruth ().computeOpenings (openings, truth);
+  const auto& samples = r.simulation.getGroundTruth ().getSamples ();
+  std::size_t correct = 0;
+  for (const auto& p : *r.point_cloud)
+  {
+    bool near = false;
+    for (std::size_t i = 0; i < samples.size () && !near; ++i)
+      near = truth[i] && (samples[i].getVector3fMap () - p.getVector3fMap ()).norm () <= 0.35f;
+    correct += near ? 1 : 0;
+  }
+  EXPECT_NEAR (r.scores[0].precision,
+               static_cast<double> (correct) / static_cast<double> (r.point_cloud->size ()), 1e-9);
+}
+
+#ifdef PCL_FRONTIER_EXPLORE_SIM_EXE
+TEST (ExploreSimCli, WritesTheResultsForAMeshWorldAndATrajectory)
+{
+  pcl_frontier_test::ScratchFolder folder;
+  pcl::PolygonMesh mesh;
+  branchWorld ().toPolygonMesh (mesh);
+  ASSERT_TRUE (pcl::io::savePolygonFile (folder / "world.ply", mesh, true));
+  pcl_frontier::PoseVector poses = trunkPoses ();
+  poses.resize (3);
+  ASSERT_TRUE (pcl_frontier::saveTrajectory (folder / "poses.csv", poses));
+  const std::string out = folder / "out";
+  const auto result = pcl_frontier_test::run (
+    std::string (PCL_FRONTIER_EXPLORE_SIM_EXE) + " --world " + (folder / "world.ply") +
+    " --trajectory " + (folder / "poses.csv") + " --rings 16 --columns 256 --out " + out);
+  ASSERT_EQ (result.exit_code, 0) << result.output;
+  std::ifstream summary (out + "/summary.csv");
+  std::string header, point_cloud, voxel, extra;
+  std::getline (summary, header);
+  std::getline (summary, point_cloud);
+  std::getline (summary, voxel);
+  EXPECT_FALSE (std::getline (summary, extra));
+  EXPECT_EQ (header, "method,scans,map_points,frontier_points,precision,recall,openings_total,"
+                     "openings_found,ms_per_scan");
+  EXPECT_EQ (point_cloud.rfind ("point_cloud,3,", 0), 0u) << point_cloud;
+  EXPECT_EQ (voxel.rfind ("voxel,3,", 0), 0u) << voxel;
+  std::ifstream timings (out + "/timings.csv");
+  std::string line;
+  std::size_t lines = 0;
+  while (std::getline (timings, line))
+    ++lines;
+  EXPECT_EQ (lines, 4u); // header and one line per scan
+  for (const char* file : {"map.pcd", "frontiers_point_cloud.pcd", "frontiers_voxel.pcd", "openings.csv"})
+    EXPECT_TRUE (std::filesystem::exists (out + "/" + file)) << file;
+  // The progress shows every scan.
+  EXPECT_NE (result.output.find ("scan 3/3"), std::string::npos);
+}
+
+TEST (ExploreSimCli, BadInputGivesOneLineAndNoFiles)
+{
+  pcl_frontier_test::ScratchFolder folder;
+  const std::string exe = PCL_FRONTIER_EXPLORE_SIM_EXE;
+  const std::string out = folder / "out";
+  for (const std::string& arguments :
+       {std::string ("--scenario tunnel"), "--scenario mine --out " + out,
+        "--world " + (folder / "missing.ply") + " --trajectory x.csv --out " + out,
+        "--scenario tunnel --world a.ply --out " + out, "--scenario cave --mpd 0.5 --out " + out,
+        "--scenario cave --seed -1 --out " + out, "--scenario urban --frobnicate 1 --out " + out})
+  {
+    const auto result = pcl_frontier_test::run (exe + " " + arguments);
+    EXPECT_NE (result.exit_code, 0) << arguments;
+    EXPECT_EQ (pcl_frontier_test::lineCount (result.output), 1u) << arguments << "\n" << result.output;
+    EXPECT_FALSE (std::filesystem::exists (out)) << arguments;
+  }
+}
+#endif
