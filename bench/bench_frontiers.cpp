@@ -273,10 +273,16 @@ namespace
   BM_IncrementalUpdate (benchmark::State& state)
   {
     const auto n = static_cast<std::size_t> (state.range (0));
-    const double length = static_cast<double> (n) / pointsPerMetre ();
+    // The map: the tunnel through PointCloudMap (which drops the grid points closer than MPD),
+    // metre by metre until it holds n points.
     pcl_frontier::PointCloudMap<Point> map;
     map.setMinPointDistance (kMpd);
-    map.insert (*tunnel (0.0, length, 1));
+    double length = 0.0;
+    while (map.size () < n)
+    {
+      map.insert (*tunnel (length, length + 10.0, 1 + static_cast<unsigned> (length)));
+      length += 10.0;
+    }
     pcl_frontier::IncrementalFrontiers<Point> frontiers;
     frontiers.getDetector ()->setNumberOfThreads (static_cast<unsigned> (state.range (1)));
     frontiers.getDetector ()->addFalsePositiveFilter (makeFilter (Filter::NeighbourCount));
@@ -401,6 +407,7 @@ main (int argc, char** argv)
             ->Args ({n, t})
             ->ArgNames ({"points", "threads"})
             ->UseRealTime ()
+            ->MeasureProcessCPUTime ()
             ->Unit (benchmark::kMillisecond)
             ->MinTime (0.3);
       }
@@ -428,6 +435,7 @@ main (int argc, char** argv)
         ->Args ({static_cast<std::int64_t> (std::min<std::size_t> (max_fast, 1000000)), t})
         ->ArgNames ({"map_points", "threads"})
         ->UseRealTime ()
+        ->MeasureProcessCPUTime ()
         ->Unit (benchmark::kMillisecond)
         ->Iterations (20);
   benchmark::RegisterBenchmark ("Memory/map+cell_hash+incremental", BM_Memory)

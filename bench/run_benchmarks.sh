@@ -22,9 +22,12 @@ fi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
+echo "before: $(uptime)" > "$work/load.txt"
 echo "Running $bench (this takes several minutes)..." >&2
 "$bench" --benchmark_out="$work/bench.json" --benchmark_out_format=json \
   ${PCL_FRONTIER_BENCH_FILTER:+--benchmark_filter="$PCL_FRONTIER_BENCH_FILTER"} >&2
+
+echo "after:  $(uptime)" >> "$work/load.txt"
 
 profile_args=()
 if [ "${PCL_FRONTIER_BENCH_PROFILE:-1}" != "0" ] && command -v valgrind > /dev/null; then
@@ -35,10 +38,17 @@ if [ "${PCL_FRONTIER_BENCH_PROFILE:-1}" != "0" ] && command -v valgrind > /dev/n
       --toggle-collect='*FrontierFilter*applyFilter*' \
       "$bench" --benchmark_filter='^FrontierDetection/cell_hash/neighbour_count/points:100000/threads:1' \
       --benchmark_min_time=0.01 > /dev/null 2> "$work/callgrind.log" || true
+  # The same for the KdTreeFLANN path, for the instructions per point of both.
+  PCL_FRONTIER_BENCH_MAX_POINTS=100000 PCL_FRONTIER_BENCH_MAX_POINTS_SLOW=100000 \
+    valgrind --tool=callgrind --callgrind-out-file="$work/callgrind_kdtree.out" \
+      --toggle-collect='*FrontierFilter*applyFilter*' \
+      "$bench" --benchmark_filter='^FrontierDetection/kdtree/neighbour_count/points:100000/threads:1' \
+      --benchmark_min_time=0.01 > /dev/null 2> "$work/callgrind_kdtree.log" || true
   if [ -s "$work/callgrind.out" ]; then
     callgrind_annotate --inclusive=no "$work/callgrind.out" 2> /dev/null | head -60 > "$work/callgrind.txt" || true
     callgrind_annotate --inclusive=yes "$work/callgrind.out" 2> /dev/null | head -60 > "$work/callgrind_inclusive.txt" || true
-    profile_args=(--callgrind "$work/callgrind.txt" --callgrind-inclusive "$work/callgrind_inclusive.txt")
+    profile_args=(--callgrind "$work/callgrind.txt" --callgrind-inclusive "$work/callgrind_inclusive.txt"
+                  --callgrind-log "$work/callgrind.log" --callgrind-kdtree-log "$work/callgrind_kdtree.log")
   fi
 fi
 
@@ -52,7 +62,11 @@ flags="$(sed -n 's/^CMAKE_CXX_FLAGS_RELEASE:[A-Z]*=//p' "$build/CMakeCache.txt" 
 
 mkdir -p "$root/doc"
 python3 "$root/bench/write_performance_md.py" --json "$work/bench.json" --lscpu "$work/lscpu.txt" \
-  --compiler "$work/compiler.txt" --notes "$root/bench/performance_notes.md" \
+  --compiler "$work/compiler.txt" --notes "$root/bench/performance_notes.md" --load "$work/load.txt" \
   "${profile_args[@]}" --out "$out_md.tmp"
 mv "$out_md.tmp" "$out_md"
+# The raw results behind the tables, to regenerate the page: write_performance_md.py --help.
+mkdir -p "$root/doc/performance"
+cp "$work"/bench.json "$work"/lscpu.txt "$work"/compiler.txt "$work"/load.txt "$root/doc/performance/"
+cp "$work"/callgrind*.txt "$work"/callgrind*.log "$root/doc/performance/" 2> /dev/null || true
 echo "Wrote $out_md" >&2

@@ -18,7 +18,7 @@ def parse(path):
         if b.get("run_type", "iteration") != "iteration":
             continue
         parts = b["run_name"].split("/")
-        family = "/".join(p for p in parts if ":" not in p)
+        family = "/".join(p for p in parts if ":" not in p and p not in ("process_time", "real_time"))
         args = {}
         for p in parts:
             m = re.match(r"^([a-z_]+):(\d+(?:\.\d+)?)$", p)
@@ -26,6 +26,7 @@ def parse(path):
                 args[m.group(1)] = int(float(m.group(2)))
         unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b.get("time_unit", "ns")]
         b["seconds"] = b["real_time"] * unit
+        b["cpu_seconds"] = b["cpu_time"] * unit
         runs[(family, args.get("points", args.get("map_points")), args.get("threads", 1))] = b
     return data.get("context", {}), runs
 
@@ -46,7 +47,11 @@ def main():
     ap.add_argument("--notes")
     ap.add_argument("--callgrind")
     ap.add_argument("--callgrind-inclusive")
+    ap.add_argument("--callgrind-log")
+    ap.add_argument("--callgrind-kdtree-log")
     ap.add_argument("--out", required=True)
+    ap.add_argument("--load", help="file with the load average before and after the run")
+    ap.add_argument("--rates", choices=["cpu", "wall"], default="cpu")
     a = ap.parse_args()
     context, runs = parse(a.json)
 
@@ -57,9 +62,19 @@ def main():
         if k[0] not in families and "points_per_s" in runs[k]:
             families.append(k[0])
 
-    def rate(family, n, t):
+    def wall_rate(family, n, t):
         b = runs.get((family, n, t))
         return b["points_per_s"] if b and "points_per_s" in b else None
+
+    def cpu_rate(family, n, t):
+        """Points per second of process CPU time, times the thread count: what the run would
+        reach with its threads' cores to itself (the machine may be shared)."""
+        b = runs.get((family, n, t))
+        if not b or "points" not in b or b["cpu_seconds"] <= 0:
+            return None
+        return b["points"] / b["cpu_seconds"] * t
+
+    rate = cpu_rate if a.rates == "cpu" else wall_rate
 
     out = []
     w = out.append
@@ -67,13 +82,29 @@ def main():
     w("")
     w("Written by `bench/run_benchmarks.sh` (Google Benchmark program `bench/bench_frontiers.cpp`) on %s."
       % datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"))
-    w("Do not edit by hand: run the script again. Times are wall-clock (`UseRealTime`); tests never")
-    w("assert times.")
+    w("Do not edit by hand: run the script again (the raw results are in doc/performance/). Tests")
+    w("never assert times. Google Benchmark warns that Debian builds its own library as DEBUG; that")
+    w("concerns the harness only, our code is built Release (-O3, no -march flags).")
     w("")
     w("Clouds: a tunnel surface (half cylinder of radius 2.5 m over a 5 m floor) on a jittered 0.11 m")
     w("grid, about 1062 points per metre of tunnel and 32 neighbours per point within LNR 0.35 m;")
     w("MPD 0.1 m, T 0.22. The searches are built once per benchmark (their build is its own row);")
     w("the detector then reuses them, as a map that is kept indexed does.")
+    w("")
+    if a.load:
+        with open(a.load) as f:
+            w("Load of the machine (`uptime`) before and after the run:")
+            w("")
+            w("```")
+            w(f.read().rstrip())
+            w("```")
+            w("")
+    if a.rates == "cpu":
+        w("The machine was shared with other work during the run, so the rates below are points per")
+        w("second of the process's own CPU time, times the thread count (`MeasureProcessCPUTime`):")
+        w("what the run reaches with its cores to itself. The wall-clock rates are in the last table.")
+    else:
+        w("Rates are points per wall-clock second.")
     w("")
     w("## Throughput, million points per second")
     w("")
@@ -94,6 +125,16 @@ def main():
     w("`-`: not run (sizes above PCL_FRONTIER_BENCH_MAX_POINTS_SLOW for the KdTreeFLANN and PCL rows,")
     w("above PCL_FRONTIER_BENCH_MAX_POINTS for ours).")
     w("")
+    if a.rates == "cpu":
+        w("Wall-clock rates of the same runs (million points per second):")
+        w("")
+        w(header)
+        w("|" + "---|" * (1 + len(sizes) * len(threads)))
+        for fam in families:
+            cells = [mps(wall_rate(fam, n, t)) if wall_rate(fam, n, t) is not None else "-"
+                     for n in sizes for t in threads]
+            w("| %s | %s |" % (fam, " | ".join(cells)))
+        w("")
 
     # Ratios.
     ours = "FrontierDetection/cell_hash/neighbour_count"
@@ -113,12 +154,12 @@ def main():
                 continue
             def ratio(x, y):
                 return "%.1f" % (x / y) if x and y else "-"
-            bh = runs.get(("SearchBuild/cell_hash", n, 1))
-            bk = runs.get(("SearchBuild/kdtree", n, 1))
+            bh = rate("SearchBuild/cell_hash", n, 1)
+            bk = rate("SearchBuild/kdtree", n, 1)
             e2e = "-"
             if bh and bk and k:
-                eo = n / (bh["seconds"] + n / o)
-                ek = n / (bk["seconds"] + n / k)
+                eo = n / (n / bh + n / o)
+                ek = n / (n / bk + n / k)
                 e2e = "%.1f" % (eo / ek)
             w("| %s | %d | %s | %s | %s | %s | %s | %s | %s |" % (
                 size_label(n), t, mps(o), mps(k) if k else "-", mps(p) if p else "-",
@@ -132,19 +173,24 @@ def main():
     w("and IncrementalFrontiers::update (neighbour-count filter). The full recompute column is the")
     w("KdTreeFLANN build plus FrontierDetection over a map of the same size, from the tables above.")
     w("")
-    w("| map points | threads | ms per scan | scan points | added per scan | rescored per scan | full recompute with KdTreeFLANN, ms |")
+    w("| map points | threads | ms per scan (process CPU / threads; wall) | scan points | added per scan | rescored per scan | full recompute with KdTreeFLANN, ms |")
     w("|---|---|---|---|---|---|---|")
     for key, b in sorted(runs.items(), key=lambda kv: (kv[0][0], kv[0][1] or 0, kv[0][2])):
         if key[0] != "IncrementalFrontiers/update_30k_scan":
             continue
         n, t = key[1], key[2]
         full = "-"
-        bk = runs.get(("SearchBuild/kdtree", n, 1))
-        k = rate(kd, n, t)
-        if bk and k:
-            full = "%.0f" % (1e3 * (bk["seconds"] + n / k))
-        w("| %d | %d | %.1f | %.0f | %.0f | %.0f | %s |" % (
-            b.get("map_points", n), t, b["seconds"] * 1e3, b.get("scan_points", 0),
+        for m in sorted(sizes, reverse=True):
+            bk = rate("SearchBuild/kdtree", m, 1)
+            k = rate(kd, m, t)
+            if bk and k:
+                full = "%.0f" % (1e3 * (n / bk + n / k))
+                if m != n:
+                    full += " (at the %s rates)" % size_label(m)
+                break
+        seconds = b["cpu_seconds"] / t if a.rates == "cpu" else b["seconds"]
+        w("| %d | %d | %.1f (wall %.1f) | %.0f | %.0f | %.0f | %s |" % (
+            b.get("map_points", n), t, seconds * 1e3, b["seconds"] * 1e3, b.get("scan_points", 0),
             b.get("added_per_scan", 0), b.get("rescored_per_scan", 0), full))
     w("")
 
@@ -180,6 +226,28 @@ def main():
         for t, b in sorted(bw.items()):
             w("| %d | %.1f |" % (t, b["bytes_per_s"] / 1e9))
         w("")
+        # The traffic the detection cannot avoid, per map point (PointXYZ map):
+        # the query point read (16 B), its CellHash entry read once (16 B; the 27-cell
+        # neighbourhood of a block stays in cache while neighbouring blocks run), the FrontierScore
+        # written (20 B, plus 20 B read for ownership), the label written and read back (2 B).
+        traffic = 16 + 16 + 40 + 2
+        t_max = max(bw)
+        bound = bw[t_max]["bytes_per_s"] / traffic
+        best = None
+        for n in sorted(sizes, reverse=True):
+            r = rate(ours, n, t_max)
+            if r:
+                best = (n, r)
+                break
+        w("Bandwidth bound of FrontierDetection: about %d bytes of unavoidable memory traffic per point"
+          % traffic)
+        w("(query point 16, CellHash entry 16, FrontierScore written 20 + 20 read for ownership, label 2),")
+        w("so %d threads could stream at most %.0f M points/s." % (t_max, bound / 1e6))
+        if best:
+            w("The CellHash detection with the neighbour-count filter runs at %.1f M points/s on %s points,"
+              % (best[1] / 1e6, size_label(best[0])))
+            w("%.0f %% of that bound: it is bound by computation, not by memory bandwidth." % (100.0 * best[1] / bound))
+        w("")
 
     if a.notes:
         with open(a.notes) as f:
@@ -192,19 +260,41 @@ def main():
         w("`valgrind --tool=callgrind --toggle-collect='*FrontierFilter*applyFilter*'` on")
         w("`FrontierDetection/cell_hash/neighbour_count`; instruction counts (Ir), self cost first:")
         w("")
+        def collected(path):
+            if not path:
+                return None
+            try:
+                with open(path) as f:
+                    for line in f:
+                        m = re.search(r"Collected : (\d+)", line)
+                        if m:
+                            return int(m.group(1))
+            except OSError:
+                return None
+            return None
+        ih, ik = collected(a.callgrind_log), collected(a.callgrind_kdtree_log)
+        if ih:
+            w("Instructions per point of the whole detection (filter() call), independent of the load")
+            w("of the machine: CellHash %.0f%s." % (ih / 1e5, (", KdTreeFLANN %.0f (%.1f times as many)"
+                                                              % (ik / 1e5, ik / ih)) if ik else ""))
+            w("")
         w("```")
-        with open(a.callgrind) as f:
-            lines = [l.rstrip() for l in f if l.strip()]
-        w("\n".join(lines[:45]))
+        def functions(path, count):
+            with open(path) as f:
+                lines = [l.rstrip() for l in f if l.strip()]
+            for k, l in enumerate(lines):
+                if "PROGRAM TOTALS" in l:
+                    lines = lines[k:]
+                    break
+            return "\n".join(l[:150] for l in lines if not l.startswith("---") and "file:function" not in l and l.strip() != "Ir")[:6000].split("\n")[:count]
+        w("\n".join(functions(a.callgrind, 14)))
         w("```")
         w("")
         if a.callgrind_inclusive:
             w("Inclusive cost:")
             w("")
             w("```")
-            with open(a.callgrind_inclusive) as f:
-                lines = [l.rstrip() for l in f if l.strip()]
-            w("\n".join(lines[:40]))
+            w("\n".join(functions(a.callgrind_inclusive, 14)))
             w("```")
             w("")
 

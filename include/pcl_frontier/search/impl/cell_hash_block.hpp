@@ -169,6 +169,7 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
     // loop), their distances, the selection and the visitor's scratch.
     std::vector<float> cx, cy, cz, cd;
     std::vector<std::uint32_t> cidx, selected, slots;
+    std::vector<const Cell*> cells;
     Scratch scratch;
 
 #pragma omp for schedule(dynamic, 16)
@@ -205,41 +206,59 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
         hi[2] = std::max<double> (hi[2], p.z);
       }
 
-      // Gather the candidates of every cell that the block's query balls touch.
-      cx.clear ();
-      cy.clear ();
-      cz.clear ();
-      cidx.clear ();
-      auto gather = [&] (const Cell& cell)
-      {
-        for (std::uint32_t k = cell.begin, end = cell.begin + cell.count; k < end; ++k)
-        {
-          const Entry& e = entries_[k];
-          cx.push_back (e.x);
-          cy.push_back (e.y);
-          cz.push_back (e.z);
-          cidx.push_back (e.index);
-        }
-      };
+      // Gather the candidates of every cell that the block's query balls touch: first the
+      // cells, then one pass that copies their entries into the arrays.
+      cells.clear ();
       CellRange range;
       if (cellRange (lo, hi, radius, range))
-        forEachCell (range, gather);
+        forEachCell (range, [&cells] (const Cell& cell) { cells.push_back (&cell); });
       else
         for (const auto& cell : cell_records_)
-          gather (cell);
-      const std::size_t m = cx.size ();
-      cd.resize (m);
-      selected.resize (m);
+          cells.push_back (&cell);
+      std::size_t total = 0;
+      for (const Cell* cell : cells)
+        total += cell->count;
+      if (cx.size () < total)
+      {
+        cx.resize (total);
+        cy.resize (total);
+        cz.resize (total);
+        cidx.resize (total);
+      }
+      {
+        float* wx = cx.data ();
+        float* wy = cy.data ();
+        float* wz = cz.data ();
+        std::uint32_t* wi = cidx.data ();
+        for (const Cell* cell : cells)
+        {
+          const Entry* e = entries_.data () + cell->begin;
+          for (std::uint32_t k = 0; k < cell->count; ++k)
+          {
+            *wx++ = e[k].x;
+            *wy++ = e[k].y;
+            *wz++ = e[k].z;
+            *wi++ = e[k].index;
+          }
+        }
+      }
+      const std::size_t m = total;
+      if (cd.size () < m)
+      {
+        cd.resize (m);
+        selected.resize (m);
+      }
       // The exponent span of the candidates' coordinates: when it is small enough for a
       // query's neighbour count, that query's coordinate sums are exact (ExactSumCheck).
       int exponent_span = 0;
       for (const std::vector<float>* axis : {&cx, &cy, &cz})
       {
         std::uint32_t max_bits = 0, min_bits = 0xffffffffu;
-        for (const float v : *axis)
+        const float* const values = axis->data ();
+        for (std::size_t j = 0; j < m; ++j)
         {
           std::uint32_t bits;
-          std::memcpy (&bits, &v, sizeof (bits));
+          std::memcpy (&bits, values + j, sizeof (bits));
           bits &= 0x7fffffffu;
           max_bits = std::max (max_bits, bits);
           min_bits = std::min (min_bits, bits == 0 ? 0xffffffffu : bits);
