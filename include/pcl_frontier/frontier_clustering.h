@@ -31,7 +31,9 @@ namespace pcl_frontier
     *
     * Inputs, straight from FrontierDetection:
     * - the map: setInputCloud;
-    * - the frontier indices: setIndices (the indices that FrontierDetection::filter gave);
+    * - the frontier indices: setIndices (the indices that FrontierDetection::filter gave;
+    *   without setIndices every map point is taken as a frontier point, e.g. for a cloud that
+    *   holds the frontier points alone);
     * - the frontier scores: setScores (detector), which takes the detector's getScores() (one
     *   FrontierScore per index of the detector's indices, in index order) together with those
     *   indices; or setScores (scores, scored_indices) for scores from elsewhere
