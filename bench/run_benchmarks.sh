@@ -46,8 +46,7 @@ if [ "${PCL_FRONTIER_BENCH_PROFILE:-1}" != "0" ] && command -v valgrind > /dev/n
       --benchmark_min_time=0.01 > /dev/null 2> "$work/callgrind_kdtree.log" || true
   if [ -s "$work/callgrind.out" ]; then
     callgrind_annotate --inclusive=no "$work/callgrind.out" 2> /dev/null | head -60 > "$work/callgrind.txt" || true
-    callgrind_annotate --inclusive=yes "$work/callgrind.out" 2> /dev/null | head -60 > "$work/callgrind_inclusive.txt" || true
-    profile_args=(--callgrind "$work/callgrind.txt" --callgrind-inclusive "$work/callgrind_inclusive.txt"
+    profile_args=(--callgrind "$work/callgrind.txt"
                   --callgrind-log "$work/callgrind.log" --callgrind-kdtree-log "$work/callgrind_kdtree.log")
   fi
 fi
