@@ -20,13 +20,14 @@ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DPCL_FRONTIER_SANITIZE=thread -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF
-cmake --build build-tsan -j"$(nproc)" --target "${tests[@]}"
+# Before the build: gtest_discover_tests runs each test program once at build time.
 archer=$(clang++ -print-file-name=libarcher.so)
 if [[ ! -f $archer ]]; then archer=/usr/lib/llvm-14/lib/libarcher.so; fi
 export OMP_TOOL_LIBRARIES=$archer
 export ARCHER_OPTIONS="verbose=1"
 # ignore_noninstrumented_modules: libomp itself is not instrumented (Archer asks for it).
-export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4:ignore_noninstrumented_modules=1"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:history_size=4:ignore_noninstrumented_modules=1:suppressions=$PWD/test/sanitizer_suppressions/tsan.supp"
+cmake --build build-tsan -j"$(nproc)" --target "${tests[@]}"
 status=0
 for t in "${tests[@]}"; do
   echo "== $t (ThreadSanitizer)"
