@@ -94,13 +94,40 @@ namespace
         continue;
       std::size_t count = 0;
       std::vector<double> values;
+      std::vector<std::string> tokens;
       std::string first;
       for (std::string word; words >> word;)
       {
         if (count++ == 0)
           first = word;
         values.push_back (std::strtod (word.c_str (), nullptr));
+        tokens.push_back (word);
       }
+      // Every number of the header is a whole number in range (PCL 1.13 reads past its buffers
+      // on a negative COUNT: test/fuzz_regressions/negative_count.pcd).
+      auto whole = [&] (double low, double high) {
+        for (std::size_t i = 0; i < tokens.size (); ++i)
+        {
+          char* end = nullptr;
+          const double v = std::strtod (tokens[i].c_str (), &end);
+          if (end == tokens[i].c_str () || *end != '\0' || v != std::floor (v) || v < low || v > high)
+            return (false);
+        }
+        return (true);
+      };
+      if ((key == "SIZE" && !whole (1, 8)) || (key == "COUNT" && !whole (1, 1 << 20)) ||
+          ((key == "WIDTH" || key == "HEIGHT" || key == "POINTS") && (count != 1 || !whole (0, 4e9))))
+        return ("its " + key + " line has an invalid value");
+      if (key == "SIZE")
+        for (const double v : values)
+          if (v != 1 && v != 2 && v != 4 && v != 8)
+            return ("its SIZE line has an invalid value");
+      if (key == "TYPE")
+        for (const std::string& t : tokens)
+          if (t != "I" && t != "U" && t != "F")
+            return ("its TYPE line has an invalid value");
+      if (key == "DATA" && first != "ascii" && first != "binary" && first != "binary_compressed")
+        return ("its DATA line names no known format");
       if (key == "SIZE")
         sizes = values;
       else if (key == "COUNT")

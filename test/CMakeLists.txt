@@ -11,14 +11,49 @@ endfunction()
 # Core classes.
 pcl_frontier_add_test(test_mean_vector_estimation)
 pcl_frontier_add_test(test_frontier_detection)
+pcl_frontier_add_test(test_false_positive_filters)
 pcl_frontier_add_test(test_point_cloud_map)
+pcl_frontier_add_test(test_shape_generator)
+pcl_frontier_add_test(test_roc)
 pcl_frontier_add_test(test_shape_study)
-pcl_frontier_add_test(test_cell_hash)
-pcl_frontier_add_test(test_incremental_frontiers)
 pcl_frontier_add_test(test_frontier_clustering)
+
+# The CLI, run as a user runs it.
+pcl_frontier_add_test(test_cli_detect)
+add_dependencies(test_cli_detect pcl_frontier_detect)
+target_compile_definitions(test_cli_detect PRIVATE
+  PCL_FRONTIER_DETECT_EXE="$<TARGET_FILE:pcl_frontier_detect>")
+
+# An outside project configured and built against the installed package.
+add_test(NAME installed_package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    # The same compilers and sanitizers, so that a sanitized package links (issue 8).
+    -DC_COMPILER=${CMAKE_C_COMPILER} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DSANITIZE=${PCL_FRONTIER_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_consumer.cmake)
+set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 900)
+pcl_frontier_add_test(test_cell_hash)
 pcl_frontier_add_test(test_cli_goals)
 target_compile_definitions(test_cli_goals PRIVATE PCL_FRONTIER_GOALS_EXE="$<TARGET_FILE:pcl_frontier_goals>")
 add_dependencies(test_cli_goals pcl_frontier_goals)
+pcl_frontier_add_test(test_incremental_frontiers)
+
+# Reliability.
+pcl_frontier_add_test(test_bad_input)
+pcl_frontier_add_test(test_large_coordinates)
+# Underground simulation (issue 5): lidar and worlds, OctoMap baseline, the exploration chain and its CLI.
+pcl_frontier_add_test(test_lidar_simulator)
+pcl_frontier_add_test(test_voxel_frontier_detector)
+pcl_frontier_add_test(test_explore_sim)
+if(TARGET pcl_frontier_explore_sim)
+  add_dependencies(test_explore_sim pcl_frontier_explore_sim)
+  target_compile_definitions(test_explore_sim PRIVATE
+    PCL_FRONTIER_EXPLORE_SIM_EXE="$<TARGET_FILE:pcl_frontier_explore_sim>")
+endif()
 # Out of memory: a PCL_ERROR and an empty result, never an abort (issue 8).
 pcl_frontier_add_test(test_out_of_memory)
 # The fuzzer's seed corpus and findings, replayed in every build (issue 8).
@@ -37,12 +72,3 @@ if(PCL_FRONTIER_BUILD_FUZZERS)
 endif()
 pcl_frontier_add_test(test_organized_ground_truth)
 pcl_frontier_add_test(test_frontier_confidence)
-# Underground simulation (issue 5): lidar and worlds, OctoMap baseline, the exploration chain and its CLI.
-pcl_frontier_add_test(test_lidar_simulator)
-pcl_frontier_add_test(test_voxel_frontier_detector)
-pcl_frontier_add_test(test_explore_sim)
-if(TARGET pcl_frontier_explore_sim)
-  add_dependencies(test_explore_sim pcl_frontier_explore_sim)
-  target_compile_definitions(test_explore_sim PRIVATE
-    PCL_FRONTIER_EXPLORE_SIM_EXE="$<TARGET_FILE:pcl_frontier_explore_sim>")
-endif()
