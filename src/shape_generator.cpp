@@ -4,6 +4,8 @@
  */
 #include <pcl_frontier/shape_generator.h>
 
+#include "sim_random.h"
+
 #include <pcl/console/print.h>
 
 #include <Eigen/Core>
@@ -22,35 +24,7 @@ namespace
 {
   constexpr double kInf = std::numeric_limits<double>::infinity ();
 
-  /** Portable uniform and normal variates from mt19937 (whose output the standard fixes), so
-    * that a seed gives the same shape with every standard library. */
-  class Random
-  {
-    public:
-      explicit Random (std::uint32_t seed) : engine_ (seed) {}
-
-      double
-      uniform ()
-      {
-        return ((static_cast<double> (engine_ ()) + 0.5) / 4294967296.0);
-      }
-
-      double
-      uniform (double low, double high)
-      {
-        return (low + (high - low) * uniform ());
-      }
-
-      double
-      normal ()
-      {
-        const double u1 = uniform (), u2 = uniform ();
-        return (std::sqrt (-2.0 * std::log (u1)) * std::cos (2.0 * M_PI * u2));
-      }
-
-    private:
-      std::mt19937 engine_;
-  };
+  using sim_detail::Random;
 
   struct Sample
   {
