@@ -8,7 +8,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# Never add -march=native or -mavx*: Debian's PCL is built without them, and mixing the two
+# Never add native-architecture or AVX code-generation flags: Debian's PCL is built without them, and mixing the two
 # crashes at run time in Eigen's aligned free.
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
