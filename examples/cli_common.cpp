@@ -272,6 +272,38 @@ parseDetectionOptions (int argc, char** argv, DetectionOptions& options)
   return (true);
 }
 
+void
+printDetectionOptionsHelp (const char* default_filter)
+{
+  using namespace pcl::console;
+  const pcl_frontier::FrontierParameters defaults;
+    print_info ("     -radius X           = local neighbourhood radius LNR in metres (default: ");
+    print_value ("%g", defaults.radius); print_info (")\n");
+    print_info ("     -mpd X              = minimal point distance MPD of the map in metres (default: ");
+    print_value ("%g", defaults.min_point_distance); print_info (")\n");
+    print_info ("     -thresh X           = score threshold T in (0, 1) (default: ");
+    print_value ("%g", defaults.threshold); print_info (")\n");
+    print_info ("     -filter NAME        = false-positive filter: none, count, plane_distance or "
+                "plane_projection; a comma-separated list chains them (default: ");
+    print_value ("%s", default_filter); print_info (")\n");
+    print_info ("     -count_thresh N     = count filter: largest neighbour count of a frontier "
+                "(default: pi LNR^2 / (2 MPD^2) = ");
+    print_value ("%.2f", M_PI * defaults.radius * defaults.radius /
+                             (2 * defaults.min_point_distance * defaults.min_point_distance));
+    print_info (" at the defaults)\n");
+    print_info ("     -plane_dist X       = plane_distance filter: largest distance of P_t from "
+                "its fitted plane in metres (default: ");
+    print_value ("0.05"); print_info (")\n");
+    print_info ("     -projected_thresh X = plane_projection filter: threshold on the projected "
+                "score (default: ");
+    print_value ("0.2"); print_info (")\n");
+    print_info ("     -threads N          = OpenMP threads, 0 = all cores (default: ");
+    print_value ("0"); print_info (")\n");
+    print_info ("     -search S           = neighbour search: cell_hash or kdtree (PCL's KdTreeFLANN), "
+                "identical results (default: ");
+    print_value ("cell_hash"); print_info (")\n");
+}
+
 bool
 configureDetector (const DetectionOptions& options,
                    pcl_frontier::FrontierDetection<pcl::PointXYZ>& detector)

@@ -56,6 +56,11 @@ namespace pcl_frontier_cli
   bool
   parseDetectionOptions (int argc, char** argv, DetectionOptions& options);
 
+  /** Print the help lines of the options parseDetectionOptions reads, with their defaults;
+    * \a default_filter is the tool's default for -filter. */
+  void
+  printDetectionOptionsHelp (const char* default_filter);
+
   /** Set the parameters and the filter chain of \a detector; false on an unknown filter name. */
   bool
   configureDetector (const DetectionOptions& options,

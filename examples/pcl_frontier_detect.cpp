@@ -53,39 +53,14 @@ namespace
   void
   printHelp (const char* program)
   {
-    const pcl_frontier::FrontierParameters defaults;
     print_error ("Syntax is: %s input.pcd output.pcd <options>\n", program);
     print_info ("  Finds the exploration frontiers of a point-cloud map with the mean-vector "
                 "method: a point P_t is a frontier when ||P_t - P_m|| / LNR > T, P_m the mean "
                 "of the map points within LNR.\n");
     print_info ("  where options are:\n");
-    print_info ("     -radius X           = local neighbourhood radius LNR in metres (default: ");
-    print_value ("%g", defaults.radius); print_info (")\n");
-    print_info ("     -mpd X              = minimal point distance MPD of the map in metres (default: ");
-    print_value ("%g", defaults.min_point_distance); print_info (")\n");
-    print_info ("     -thresh X           = score threshold T in (0, 1) (default: ");
-    print_value ("%g", defaults.threshold); print_info (")\n");
-    print_info ("     -filter NAME        = false-positive filter: none, count, plane_distance or "
-                "plane_projection; a comma-separated list chains them (default: ");
-    print_value ("none"); print_info (")\n");
-    print_info ("     -count_thresh N     = count filter: largest neighbour count of a frontier "
-                "(default: pi LNR^2 / (2 MPD^2) = ");
-    print_value ("%.2f", M_PI * defaults.radius * defaults.radius /
-                             (2 * defaults.min_point_distance * defaults.min_point_distance));
-    print_info (" at the defaults)\n");
-    print_info ("     -plane_dist X       = plane_distance filter: largest distance of P_t from "
-                "its fitted plane in metres (default: ");
-    print_value ("0.05"); print_info (")\n");
-    print_info ("     -projected_thresh X = plane_projection filter: threshold on the projected "
-                "score (default: ");
-    print_value ("0.2"); print_info (")\n");
+    pcl_frontier_cli::printDetectionOptionsHelp ("none");
     print_info ("     -scores FILE        = also write every input point, in input order, with x y "
                 "z, score, neighbours, direction_x/y/z, projected_score, confidence (frontier_confidence.h) and frontier (0/1)\n");
-    print_info ("     -threads N          = OpenMP threads, 0 = all cores (default: ");
-    print_value ("0"); print_info (")\n");
-    print_info ("     -search S           = neighbour search: cell_hash or kdtree (PCL's KdTreeFLANN), "
-                "identical results (default: ");
-    print_value ("cell_hash"); print_info (")\n");
     print_info ("  output.pcd holds the frontier points with all the input's fields (binary PCD).\n");
   }
 } // namespace

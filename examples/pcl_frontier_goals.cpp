@@ -35,7 +35,6 @@ namespace
   void
   printHelp (const char* program)
   {
-    const pcl_frontier::FrontierParameters defaults;
     const pcl_frontier::FrontierClustering<pcl::PointXYZ> clustering;
     print_error ("Syntax is: %s input.pcd goals.csv <options>\n", program);
     print_info ("  Finds the exploration goals of a point-cloud map: frontier points (mean-vector "
@@ -43,17 +42,7 @@ namespace
                 "(tolerance LNR + MPD / 2), each with a goal beyond it, ranked by the utility "
                 "size - distance from the robot to the goal (in points and metres).\n");
     print_info ("  where options are:\n");
-    print_info ("     -radius X           = local neighbourhood radius LNR in metres (default: ");
-    print_value ("%g", defaults.radius); print_info (")\n");
-    print_info ("     -mpd X              = minimal point distance MPD of the map in metres (default: ");
-    print_value ("%g", defaults.min_point_distance); print_info (")\n");
-    print_info ("     -thresh X           = score threshold T in (0, 1) (default: ");
-    print_value ("%g", defaults.threshold); print_info (")\n");
-    print_info ("     -filter NAME        = false-positive filter: none, count, plane_distance or "
-                "plane_projection; a comma-separated list chains them (default: ");
-    print_value ("plane_projection"); print_info (")\n");
-    print_info ("     -count_thresh N, -plane_dist X, -projected_thresh X, -threads N = as in "
-                "pcl_frontier_detect\n");
+    pcl_frontier_cli::printDetectionOptionsHelp ("plane_projection");
     print_info ("     -robot x,y,z        = robot position in metres, for the ranking (default: ");
     print_value ("0,0,0"); print_info (")\n");
     print_info ("     -min_size N         = smallest cluster, in frontier points (default: ");
