@@ -21,6 +21,7 @@ computeRoc (const std::vector<float>& scores, const std::vector<std::uint8_t>& l
   if (curve.positives == 0 || curve.negatives == 0 || scores.size () != labels.size ())
   {
     curve.auc = std::numeric_limits<double>::quiet_NaN ();
+    curve.average_precision = std::numeric_limits<double>::quiet_NaN ();
     return (curve);
   }
 
@@ -39,19 +40,30 @@ computeRoc (const std::vector<float>& scores, const std::vector<std::uint8_t>& l
   const double top = value (order.front ());
   curve.points.push_back (RocPoint{std::isfinite (top) ? top : 0.0, 0.0, 0.0});
   std::size_t tp = 0, fp = 0;
+  // Average precision: one step per distinct score (a tie group is one threshold), the
+  // precision of the whole group times the recall it adds.
+  curve.average_precision = 0.0;
   for (std::size_t k = 0; k < n;)
   {
     const double s = value (order[k]);
     if (!std::isfinite (s))
       break; // the NaN tail is never classified positive
+    const std::size_t tp_before = tp;
     while (k < n && value (order[k]) == s)
       (labels[order[k++]] ? tp : fp)++;
+    curve.average_precision += static_cast<double> (tp - tp_before) / P *
+                               (static_cast<double> (tp) / static_cast<double> (tp + fp));
     const double next = k < n ? value (order[k]) : lowest;
     const double threshold = std::isfinite (next) ? 0.5 * (s + next) : s - 1e-6;
     curve.points.push_back (RocPoint{threshold, tp / P, fp / N});
   }
   if (curve.points.back ().tpr < 1.0 || curve.points.back ().fpr < 1.0)
+  {
+    // The closing point labels everything positive (the NaN tail included).
+    curve.average_precision +=
+        static_cast<double> (curve.positives - tp) / P * (P / (P + N));
     curve.points.push_back (RocPoint{lowest, 1.0, 1.0});
+  }
 
   curve.auc = 0.0;
   curve.best = curve.points.front ();
@@ -64,6 +76,38 @@ computeRoc (const std::vector<float>& scores, const std::vector<std::uint8_t>& l
       curve.best = b;
   }
   return (curve);
+}
+
+std::vector<PrPoint>
+precisionRecall (const std::vector<RocPoint>& points, std::size_t positives,
+                 std::size_t negatives)
+{
+  std::vector<PrPoint> out;
+  const double P = static_cast<double> (positives);
+  const double N = static_cast<double> (negatives);
+  for (const RocPoint& point : points)
+  {
+    const double tp = point.tpr * P, fp = point.fpr * N;
+    if (!(tp + fp > 0.0))
+      continue; // nothing labelled positive: precision undefined, recall 0
+    out.push_back (PrPoint{point.threshold, point.tpr, tp / (tp + fp)});
+  }
+  return (out);
+}
+
+double
+averagePrecision (const std::vector<RocPoint>& points, std::size_t positives,
+                  std::size_t negatives)
+{
+  if (positives == 0 || negatives == 0)
+    return (std::numeric_limits<double>::quiet_NaN ());
+  double ap = 0.0, recall = 0.0;
+  for (const PrPoint& point : precisionRecall (points, positives, negatives))
+  {
+    ap += (point.recall - recall) * point.precision;
+    recall = point.recall;
+  }
+  return (ap);
 }
 
 std::vector<RocPoint>
