@@ -123,18 +123,24 @@ namespace pcl_frontier
        << "Median pixel spacing " << format ("%.4f", result.pixel_spacing) << " m, MPD "
        << format ("%.4f", result.min_point_distance) << " m, LNR "
        << format ("%.4f", result.radius) << " m; " << result.voxels->size () << " voxels, "
-       << positives << " true frontiers.\n\n"
-       << "| score | AUC | Youden threshold | TPR | FPR | J |\n|---|---|---|---|---|---|\n";
-    csv << "score,auc,threshold,tpr,fpr\n";
+       << positives << " true frontiers (positive fraction "
+       << format ("%.4f", static_cast<double> (positives) /
+                              static_cast<double> (result.truth.size ()))
+       << ": the AP of a random ranking).\n\n"
+       << "| score | AUC | AP | Youden threshold | TPR | FPR | J |\n"
+          "|---|---|---|---|---|---|---|\n";
+    csv << "score,auc,threshold,tpr,fpr,ap,precision\n";
     for (const auto& score : result.rocs)
     {
       const RocPoint& best = score.roc.best;
       md << "| " << score.name << " | " << format ("%.3f", score.roc.auc) << " | "
+         << format ("%.3f", score.roc.average_precision) << " | "
          << format ("%.3f", best.threshold) << " | " << format ("%.3f", best.tpr) << " | "
          << format ("%.3f", best.fpr) << " | " << format ("%.3f", best.tpr - best.fpr) << " |\n";
       csv << score.name << "," << format ("%.5f", score.roc.auc) << ","
           << format ("%.5f", best.threshold) << "," << format ("%.5f", best.tpr) << ","
-          << format ("%.5f", best.fpr) << "\n";
+          << format ("%.5f", best.fpr) << "," << format ("%.5f", score.roc.average_precision)
+          << ",\n";
       std::ostringstream roc;
       roc << "threshold,fpr,tpr\n";
       for (const auto& p : score.name == "pcl_boundary" ? score.roc.points
@@ -143,17 +149,41 @@ namespace pcl_frontier
             << format ("%.6f", p.tpr) << "\n";
       if (!writeAtomically (dir + "/roc_" + score.name + ".csv", roc.str ()))
         return (false);
+      // Precision-recall for plotting: the sweep's points as they are; a score's points
+      // thinned to those where recall or precision moved by 0.0025 since the last written one
+      // (and the last), since most of its thresholds lie in the flat low-precision tail.
+      std::ostringstream pr;
+      pr << "threshold,recall,precision\n";
+      const auto pr_points =
+          precisionRecall (score.roc.points, score.roc.positives, score.roc.negatives);
+      for (std::size_t k = 0, last = 0; k < pr_points.size (); ++k)
+      {
+        const PrPoint& p = pr_points[k];
+        if (score.name != "pcl_boundary" && k > 0 && k + 1 < pr_points.size () &&
+            std::abs (p.recall - pr_points[last].recall) < 0.0025 &&
+            std::abs (p.precision - pr_points[last].precision) < 0.0025)
+          continue;
+        last = k;
+        pr << format ("%.6g", p.threshold) << "," << format ("%.6f", p.recall) << ","
+           << format ("%.6f", p.precision) << "\n";
+      }
+      if (!writeAtomically (dir + "/pr_" + score.name + ".csv", pr.str ()))
+        return (false);
     }
     md << "\n(pcl_boundary: NormalEstimationOMP + BoundaryEstimation at radius LNR, its threshold "
-          "the angle in radians.)\n\n| final labels | TPR | FPR | J | single-point AUC |\n"
-          "|---|---|---|---|---|\n";
+          "the angle in radians; its AP is the step sum over the sweep's points, ordered by rising "
+          "recall, closed by labelling everything positive.)\n\n"
+          "| final labels | TPR | FPR | J | single-point AUC | precision |\n"
+          "|---|---|---|---|---|---|\n";
     for (const auto& labels : result.labels)
     {
       md << "| " << labels.name << " | " << format ("%.3f", labels.tpr) << " | "
          << format ("%.3f", labels.fpr) << " | " << format ("%.3f", labels.tpr - labels.fpr)
-         << " | " << format ("%.3f", labels.auc) << " |\n";
+         << " | " << format ("%.3f", labels.auc) << " | " << format ("%.3f", labels.precision)
+         << " |\n";
       csv << labels.name << "," << format ("%.5f", labels.auc) << ",," << format ("%.5f", labels.tpr)
-          << "," << format ("%.5f", labels.fpr) << "\n";
+          << "," << format ("%.5f", labels.fpr) << ",," << format ("%.5f", labels.precision)
+          << "\n";
     }
     md << "\nTimes: project scores " << format ("%.0f", result.project_ms)
        << " ms, PCL normals + boundary sweep " << format ("%.0f", result.pcl_ms) << " ms.\n";
@@ -219,6 +249,33 @@ namespace pcl_frontier
       }
       else
         std::filesystem::remove (dir + "/roc.png.tmp", error);
+
+      // Precision-recall plot: steps at the precision of each threshold, as the AP sums them.
+      std::ostringstream pr;
+      pr << "set terminal pngcairo size 760,640 noenhanced\nset output '" << dir << "/pr.png.tmp'\n"
+         << "set title '" << scan_name << ": precision-recall'\nset xlabel 'recall'\n"
+         << "set ylabel 'precision'\nset key bottom left\nset datafile separator ','\n"
+         << "set xrange [0:1]\nset yrange [0:1]\nset grid\nplot ";
+      first = true;
+      for (const auto& score : result.rocs)
+      {
+        if (score.name == "missing_area" || score.name == "anisotropy")
+          continue;
+        pr << (first ? "" : ", ") << "'" << dir << "/pr_" << score.name
+           << ".csv' skip 1 using 2:3 with fsteps lw 2 title '" << score.name << " (AP "
+           << format ("%.3f", score.roc.average_precision) << ")'";
+        first = false;
+      }
+      pr << ", " << format ("%.6f", static_cast<double> (positives) /
+                                        static_cast<double> (result.truth.size ()))
+         << " with lines dt 2 lc 'grey' title 'random'\n";
+      const std::string pr_script = dir + "/pr.gp";
+      if (!writeAtomically (pr_script, pr.str ()))
+        return (false);
+      if (std::system (("gnuplot '" + pr_script + "' > /dev/null 2>&1").c_str ()) == 0)
+        std::filesystem::rename (dir + "/pr.png.tmp", dir + "/pr.png", error);
+      else
+        std::filesystem::remove (dir + "/pr.png.tmp", error);
     }
     return (true);
   }

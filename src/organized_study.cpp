@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -57,11 +58,15 @@ namespace pcl_frontier
       out.tpr = static_cast<double> (tp) / static_cast<double> (p);
       out.fpr = static_cast<double> (fp) / static_cast<double> (n);
       out.auc = 0.5 * (1.0 + out.tpr - out.fpr);
+      out.precision = tp + fp > 0 ? static_cast<double> (tp) / static_cast<double> (tp + fp)
+                                  : std::numeric_limits<double>::quiet_NaN ();
       return (out);
     }
 
     /** The ROC of a sweep of binary operating points (threshold, tpr, fpr), closed by (0, 0)
-      * and (1, 1), trapezoidal area, best by Youden's J. */
+      * and (1, 1), trapezoidal area, best by Youden's J; the average precision is the step sum
+      * over the same points in order of rising recall, each one threshold (averagePrecision),
+      * the closing point (everything positive) at the precision P / (P + N). */
     RocCurve
     sweepRoc (std::vector<RocPoint> points, std::size_t positives, std::size_t negatives)
     {
@@ -91,6 +96,7 @@ namespace pcl_frontier
           curve.best = points[i];
         }
       }
+      curve.average_precision = averagePrecision (curve.points, positives, negatives);
       return (curve);
     }
   } // namespace

@@ -15,9 +15,10 @@
 
 namespace pcl_frontier
 {
-  /** \brief Write the report of \a result into \a dir (created when missing): summary.md (the AUC
-    * and Youden table of every score and of the peer, the labels of every filter), auc.csv,
-    * roc_<score>.csv, roc.png (when gnuplot is found), truth.png and
+  /** \brief Write the report of \a result into \a dir (created when missing): summary.md (the AUC,
+    * average precision and Youden table of every score and of the peer, the labels of every
+    * filter with their precision), auc.csv, roc_<score>.csv, pr_<score>.csv (recall,
+    * precision), roc.png and pr.png (when gnuplot is found), truth.png and
     * classified_<score>.png (pixels coloured TP green, FP red, FN blue, TN grey, no return black,
     * at the score's Youden threshold; for the confidence also at its default 0.5). Every file is
     * written to a temporary name and renamed, so no partial file is left. False and a PCL_ERROR

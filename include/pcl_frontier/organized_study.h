@@ -26,7 +26,8 @@ namespace pcl_frontier
   {
     /** \brief Name: plain, projected, confidence, confidence parts, pcl_boundary. */
     std::string name;
-    /** \brief Its ROC against the voxels' ground truth. */
+    /** \brief Its ROC against the voxels' ground truth, with the average precision
+      * (RocCurve::average_precision) beside the AUC. */
     RocCurve roc;
   };
 
@@ -39,6 +40,8 @@ namespace pcl_frontier
     double tpr = 0.0, fpr = 0.0;
     /** \brief The AUC of a single operating point, (1 + tpr - fpr) / 2. */
     double auc = 0.0;
+    /** \brief Precision TP / (TP + FP) of its labels (NaN when it labels nothing). */
+    double precision = 0.0;
     /** \brief 1 where it says frontier, per voxel. */
     std::vector<std::uint8_t> labels;
   };
@@ -59,7 +62,8 @@ namespace pcl_frontier
     /** \brief The project's scores, per voxel. */
     std::vector<NeighbourhoodScores> scores;
     /** \brief ROC of every continuous score; the last is PCL's BoundaryEstimation, whose curve
-      * has one point per angle threshold of the sweep (the threshold in radians). */
+      * has one point per angle threshold of the sweep (the threshold in radians) and whose
+      * average precision is the step sum over those points (averagePrecision). */
     std::vector<OrganizedStudyScore> rocs;
     /** \brief The final labels of the detector with each false-positive filter. */
     std::vector<OrganizedStudyLabels> labels;
@@ -78,6 +82,8 @@ namespace pcl_frontier
     *   confidence decision (threshold 0.5) alone and with NeighbourCountFilter;
     * - PCL's peer: pcl::NormalEstimationOMP (radius LNR) and pcl::BoundaryEstimation (radius
     *   LNR) swept over its angle threshold, one ROC point per threshold.
+    * Every score and the sweep get the ROC AUC and the average precision (area under the
+    * precision-recall curve, one step per threshold).
     */
   class OrganizedStudy
   {
