@@ -284,7 +284,8 @@ namespace pcl_frontier
   shapeConfidenceTable (double ratio, unsigned int seeds, double noise, unsigned int threads)
   {
     std::ostringstream md;
-    md << "| shape | plain AUC | projected AUC | confidence AUC |\n|---|---|---|---|\n";
+    md << "| shape | plain AUC | plain AP | projected AUC | projected AP | confidence AUC | "
+          "confidence AP |\n|---|---|---|---|---|---|---|\n";
     const double mpd = 0.1;
     for (const Shape shape : allShapes ())
     {
@@ -307,9 +308,13 @@ namespace pcl_frontier
           truth.push_back (labelled.frontier[i]);
         }
       }
-      md << "| " << shapeName (shape) << " | " << format ("%.3f", computeRoc (plain, truth).auc)
-         << " | " << format ("%.3f", computeRoc (projected, truth).auc) << " | "
-         << format ("%.3f", computeRoc (confidence, truth).auc) << " |\n";
+      md << "| " << shapeName (shape);
+      for (const auto* score : {&plain, &projected, &confidence})
+      {
+        const RocCurve roc = computeRoc (*score, truth);
+        md << " | " << format ("%.3f", roc.auc) << " | " << format ("%.3f", roc.average_precision);
+      }
+      md << " |\n";
     }
     return (md.str ());
   }
