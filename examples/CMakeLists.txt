@@ -1,5 +1,5 @@
 # The command-line tools share option parsing and safe PCD I/O.
-add_library(pcl_frontier_cli STATIC cli_common.cpp)
+add_library(pcl_frontier_cli STATIC cli_common.cpp pcd_reader.cpp)
 target_link_libraries(pcl_frontier_cli PUBLIC pcl_frontier)
 target_include_directories(pcl_frontier_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(pcl_frontier_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)

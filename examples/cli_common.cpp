@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include "cli_common.h"
+#include "pcd_reader.h"
 
 #include <pcl_frontier/neighbour_count_filter.h>
 #include <pcl_frontier/plane_distance_filter.h>
@@ -67,125 +68,6 @@ namespace
       return (false);
     }
     return (true);
-  }
-
-  /** Checks a PCD header before PCL reads it, since PCL 1.13's PCDReader::read dereferences a
-    * null pointer (SEGV) on a header line with an unknown keyword and on a header without a
-    * DATA line (found by test/fuzz/fuzz_load_detect.cpp; the inputs are in
-    * test/fuzz_regressions/). Also rejects SIZE, TYPE or COUNT before FIELDS, or with another
-    * number of entries, and a header that announces more points than the file can hold, for
-    * which PCL would allocate the announced size first (a 1 GB allocation from a 1 kB file,
-    * test/fuzz_regressions/points_beyond_file.pcd). Empty when the header is fine, else what
-    * is wrong. */
-  std::string
-  headerProblem (const std::string& file)
-  {
-    std::ifstream in (file, std::ios::binary);
-    std::string line;
-    std::size_t fields = 0;
-    bool have_fields = false;
-    std::vector<double> sizes, counts;
-    double width = 0.0, height = 1.0, points = -1.0;
-    for (int n = 0; n < 256 && std::getline (in, line); ++n)
-    {
-      std::istringstream words (line);
-      std::string key;
-      if (!(words >> key) || key[0] == '#')
-        continue;
-      std::size_t count = 0;
-      std::vector<double> values;
-      std::vector<std::string> tokens;
-      std::string first;
-      for (std::string word; words >> word;)
-      {
-        if (count++ == 0)
-          first = word;
-        values.push_back (std::strtod (word.c_str (), nullptr));
-        tokens.push_back (word);
-      }
-      // Every number of the header is a whole number in range (PCL 1.13 reads past its buffers
-      // on a negative COUNT: test/fuzz_regressions/negative_count.pcd).
-      auto whole = [&] (double low, double high) {
-        for (std::size_t i = 0; i < tokens.size (); ++i)
-        {
-          char* end = nullptr;
-          const double v = std::strtod (tokens[i].c_str (), &end);
-          if (end == tokens[i].c_str () || *end != '\0' || v != std::floor (v) || v < low || v > high)
-            return (false);
-        }
-        return (true);
-      };
-      if ((key == "SIZE" && !whole (1, 8)) || (key == "COUNT" && !whole (1, 1 << 20)) ||
-          ((key == "WIDTH" || key == "HEIGHT" || key == "POINTS") && (count != 1 || !whole (0, 4e9))))
-        return ("its " + key + " line has an invalid value");
-      if (key == "SIZE")
-        for (const double v : values)
-          if (v != 1 && v != 2 && v != 4 && v != 8)
-            return ("its SIZE line has an invalid value");
-      if (key == "TYPE")
-        for (const std::string& t : tokens)
-          if (t != "I" && t != "U" && t != "F")
-            return ("its TYPE line has an invalid value");
-      if (key == "DATA" && first != "ascii" && first != "binary" && first != "binary_compressed")
-        return ("its DATA line names no known format");
-      if (key == "SIZE")
-        sizes = values;
-      else if (key == "COUNT")
-        counts = values;
-      else if (key == "WIDTH" && !values.empty ())
-        width = values[0];
-      else if (key == "HEIGHT" && !values.empty ())
-        height = values[0];
-      else if (key == "POINTS" && !values.empty ())
-        points = values[0];
-      if (key == "FIELDS")
-      {
-        have_fields = true;
-        fields = count;
-        if (count == 0)
-          return ("its FIELDS line names no field");
-      }
-      else if (key == "SIZE" || key == "TYPE" || key == "COUNT")
-      {
-        if (!have_fields)
-          return ("its " + key + " line comes before FIELDS");
-        if (count != fields)
-          return ("its " + key + " line has " + std::to_string (count) + " entries for " +
-                  std::to_string (fields) + " fields");
-      }
-      else if (key == "DATA")
-      {
-        if (!have_fields)
-          return ("it has no FIELDS line");
-        // What the announced points need at least, against what the file holds after the header.
-        const double n = points >= 0.0 ? points : width * height;
-        double point_bytes = 0.0, values_per_point = 0.0;
-        for (std::size_t i = 0; i < sizes.size (); ++i)
-        {
-          const double c = i < counts.size () ? counts[i] : 1.0;
-          point_bytes += sizes[i] * c;
-          values_per_point += c;
-        }
-        const std::streamoff header_end = in.tellg ();
-        in.seekg (0, std::ios::end);
-        const double body = header_end < 0 ? 0.0 : static_cast<double> (in.tellg () - header_end);
-        const std::string& format = first;
-        // ascii: a value takes at least one character and a separator; binary_compressed: LZF
-        // expands at most 88-fold (a 3-byte back reference gives 264 bytes).
-        const double most = format == "binary" ? body / std::max (point_bytes, 1.0)
-                            : format == "binary_compressed" ? 88.0 * body / std::max (point_bytes, 1.0)
-                            : body / std::max (values_per_point, 1.0);
-        if (!(n <= most + 0.5))
-          return ("its header announces " + std::to_string (static_cast<long long> (std::min (n, 9e18))) +
-                  " points, more than the " + std::to_string (static_cast<long long> (body)) +
-                  " bytes after it can hold");
-        return ("");
-      }
-      else if (key != "VERSION" && key != "WIDTH" && key != "HEIGHT" && key != "VIEWPOINT" &&
-               key != "POINTS")
-        return ("its header has an unknown line '" + key.substr (0, 32) + "'");
-    }
-    return ("its header has no DATA line");
   }
 } // namespace
 
@@ -372,95 +254,10 @@ loadCloud (const std::string& file, LoadedCloud& cloud)
     fail ("cannot read '%s': the file is empty.", file.c_str ());
     return (false);
   }
-  const std::string problem = headerProblem (file);
+  const std::string problem = readPcdFile (file, cloud.blob, cloud.origin, cloud.orientation);
   if (!problem.empty ())
   {
     fail ("cannot read '%s': not a valid PCD file: %s.", file.c_str (), problem.c_str ());
-    return (false);
-  }
-  {
-    // The announced points against the file's size, as PCL itself reads the header: PCL
-    // allocates the announced size before it reads the body (1 GB from a 1 kB file,
-    // test/fuzz_regressions/points_beyond_file.pcd).
-    QuietPcl quiet;
-    pcl::PCDReader reader;
-    pcl::PCLPointCloud2 header;
-    Eigen::Vector4f origin;
-    Eigen::Quaternionf orientation;
-    int version = 0, data_type = 0;
-    unsigned int data_idx = 0;
-    try
-    {
-      if (reader.readHeader (file, header, origin, orientation, version, data_type, data_idx) < 0)
-      {
-        fail ("cannot read '%s': not a valid PCD file.", file.c_str ());
-        return (false);
-      }
-    }
-    catch (const std::exception& e)
-    {
-      fail ("cannot read '%s': %s", file.c_str (), e.what ());
-      return (false);
-    }
-    const double n = static_cast<double> (header.width) * header.height;
-    const double body = static_cast<double> (info.st_size) - data_idx;
-    double values = 0.0;
-    for (const auto& field : header.fields)
-      values += field.count;
-    // ascii: a value takes at least one character and a separator; binary_compressed: LZF
-    // expands at most 88-fold (a 3-byte back reference gives 264 bytes).
-    const double step = std::max (static_cast<double> (header.point_step), 1.0);
-    const double most = data_type == 1 ? body / step
-                        : data_type == 2 ? 88.0 * body / step
-                                         : body / std::max (values, 1.0);
-    if (!(n <= most + 0.5))
-    {
-      fail ("cannot read '%s': its header announces %.0f points, more than the %.0f bytes after "
-            "it can hold.", file.c_str (), n, std::max (body, 0.0));
-      return (false);
-    }    if (data_type == 2)
-    {
-      // binary_compressed: PCL allocates the uncompressed size that the body's first words
-      // give, so they must agree with the header and with the compressed size.
-      std::uint32_t sizes[2] = {0, 0};
-      std::ifstream in (file, std::ios::binary);
-      in.seekg (data_idx);
-      if (!in.read (reinterpret_cast<char*> (sizes), sizeof (sizes)) ||
-          static_cast<double> (sizes[0]) + 8.0 > body ||
-          static_cast<double> (sizes[1]) != n * header.point_step ||
-          static_cast<double> (sizes[1]) > 88.0 * sizes[0] + 8.0)
-      {
-        fail ("cannot read '%s': its compressed body does not match its header.", file.c_str ());
-        return (false);
-      }
-    }
-  }
-  {
-    QuietPcl quiet;
-    pcl::PCDReader reader;
-    int version = 0;
-    int result = -1;
-    try
-    {
-      result = reader.read (file, cloud.blob, cloud.origin, cloud.orientation, version);
-    }
-    catch (const std::exception& e)
-    {
-      fail ("cannot read '%s': %s", file.c_str (), e.what ());
-      return (false);
-    }
-    if (result < 0)
-    {
-      fail ("cannot read '%s': not a valid PCD file, or truncated.", file.c_str ());
-      return (false);
-    }
-  }
-  const std::size_t expected =
-      static_cast<std::size_t> (cloud.blob.width) * cloud.blob.height * cloud.blob.point_step;
-  if (cloud.blob.data.size () != expected)
-  {
-    fail ("cannot read '%s': it holds %zu bytes of points where its header announces %zu.",
-          file.c_str (), cloud.blob.data.size (), expected);
     return (false);
   }
   int offsets[3];
@@ -481,14 +278,6 @@ loadCloud (const std::string& file, LoadedCloud& cloud)
     {
       fail ("'%s': x y z must all be single floats (SIZE 4 TYPE F) or all doubles (SIZE 8 TYPE F).",
             file.c_str ());
-      return (false);
-    }
-    if (static_cast<std::size_t> (field.offset) + (f64 ? 8u : 4u) > cloud.blob.point_step)
-    {
-      // A broken SIZE line: PCL would read past each point (found by the fuzzer,
-      // test/fuzz_regressions/field_beyond_point.pcd).
-      fail ("'%s': its %s field lies beyond the %u bytes of a point.", file.c_str (), name,
-            cloud.blob.point_step);
       return (false);
     }
     is_double = f64;

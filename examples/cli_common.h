@@ -84,7 +84,9 @@ namespace pcl_frontier_cli
   };
 
   /** Load \a file (ascii, binary or binary_compressed; organized or not) that has x y z fields
-    * of type float or double; false after one error line naming the file and what is wrong. */
+    * of type float or double; false after one error line naming the file and what is wrong.
+    * The file is read by readPcdFile (pcd_reader.h), never by pcl::PCDReader, which trusts
+    * the header. */
   bool
   loadCloud (const std::string& file, LoadedCloud& cloud);
 

@@ -62,6 +62,8 @@ target_include_directories(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_SOURCE_
 target_compile_definitions(test_fuzz_regressions PRIVATE
   PCL_FRONTIER_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus"
   PCL_FRONTIER_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions")
+# The CLIs' own PCD reader against pcl::PCDReader (issue 8).
+pcl_frontier_add_test(test_pcd_reader pcl_frontier_cli)
 # libFuzzer target (clang only; scripts/run_fuzz.sh builds it in build-fuzz).
 option(PCL_FRONTIER_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 if(PCL_FRONTIER_BUILD_FUZZERS)
