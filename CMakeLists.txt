@@ -25,6 +25,12 @@ if(PCL_FRONTIER_SANITIZE)
     -fsanitize=${PCL_FRONTIER_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_compile_options(${PCL_FRONTIER_SANITIZE_FLAGS})
   add_link_options(${PCL_FRONTIER_SANITIZE_FLAGS})
+  # Under AddressSanitizer Eigen stops trusting malloc's 16-byte alignment and switches to its
+  # own aligned allocation (an offset stored before each block), while Debian's PCL, built
+  # without sanitizers, keeps plain malloc: a cloud resized inside libpcl and freed in our code
+  # then reads before its block (ASan: heap-buffer-overflow in handmade_aligned_free). glibc's
+  # and ASan's malloc both align to 16 bytes on x86-64, so tell Eigen so, as PCL was built.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search features filters io segmentation)

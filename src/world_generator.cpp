@@ -185,7 +185,9 @@ namespace
       static std::int64_t
       key (int bx, int by)
       {
-        return ((static_cast<std::int64_t> (bx) << 32) ^ static_cast<std::uint32_t> (by));
+        // Shifted as unsigned: a left shift of a negative value is undefined (UBSan).
+        return (static_cast<std::int64_t> ((static_cast<std::uint64_t> (static_cast<std::uint32_t> (bx)) << 32) |
+                                           static_cast<std::uint32_t> (by)));
       }
 
       float

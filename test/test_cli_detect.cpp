@@ -121,6 +121,39 @@ TEST (CliDetect, RoundTripAgreesWithTheLibrary)
   }
 }
 
+TEST (CliDetect, KdTreeAndCellHashSearchesWriteTheSameFiles)
+{
+  // -search kdtree (PCL's KdTreeFLANN, what PCL users pass) and the default cell_hash give the
+  // same frontiers and the same scores, to the byte, with every filter chain.
+  ScratchFolder dir;
+  const auto shape = box ();
+  pcl::io::savePCDFileBinary (dir / "map.pcd", *shape.cloud);
+  auto slurp = [] (const std::string& file) {
+    std::ifstream in (file, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf ();
+    return (bytes.str ());
+  };
+  for (const std::string filter : {"none", "count", "plane_distance", "plane_projection", "count,plane_projection"})
+  {
+    std::array<std::string, 2> frontiers, scores;
+    const std::array<std::string, 2> searches = {"kdtree", "cell_hash"};
+    for (std::size_t s = 0; s < 2; ++s)
+    {
+      const std::string out = dir / (searches[s] + "_out.pcd");
+      const std::string score_file = dir / (searches[s] + "_scores.pcd");
+      const auto result = run (kExe + " " + (dir / "map.pcd") + " " + out + " -filter " + filter +
+                               " -search " + searches[s] + " -threads 2 -scores " + score_file);
+      ASSERT_EQ (result.exit_code, 0) << result.output;
+      frontiers[s] = slurp (out);
+      scores[s] = slurp (score_file);
+    }
+    EXPECT_GT (frontiers[0].size (), 300u) << filter << ": the output holds frontier points";
+    EXPECT_EQ (frontiers[0], frontiers[1]) << filter;
+    EXPECT_EQ (scores[0], scores[1]) << filter;
+  }
+}
+
 TEST (CliDetect, OrganizedInputKeepsItsShapeInTheScores)
 {
   ScratchFolder dir;
