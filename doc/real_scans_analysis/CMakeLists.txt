@@ -3,6 +3,7 @@
 #   cmake -S doc/real_scans_analysis -B /tmp/breakdown -DPCL_FRONTIER_BUILD=$PWD/build-real
 #   cmake --build /tmp/breakdown
 #   LD_LIBRARY_PATH=build-real /tmp/breakdown/organized_breakdown SCAN   (a PCD file or sim:SEED)
+#   LD_LIBRARY_PATH=build-real /tmp/breakdown/cap_variants 4 5 6 7 8     (shapes, then sim:SEEDs)
 cmake_minimum_required(VERSION 3.16)
 # C is needed: PCL 1.13's VTK targets fail to configure in a CXX-only project.
 project(organized_breakdown C CXX)
@@ -19,4 +20,9 @@ add_executable(organized_breakdown organized_breakdown.cpp)
 target_include_directories(organized_breakdown PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../include
                            ${PCL_INCLUDE_DIRS})
 target_link_libraries(organized_breakdown PRIVATE ${PCL_FRONTIER_BUILD}/libpcl_frontier_sim.so
+                      ${PCL_FRONTIER_BUILD}/libpcl_frontier.so ${PCL_LIBRARIES})
+add_executable(cap_variants cap_variants.cpp)
+target_include_directories(cap_variants PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../include
+                           ${PCL_INCLUDE_DIRS})
+target_link_libraries(cap_variants PRIVATE ${PCL_FRONTIER_BUILD}/libpcl_frontier_sim.so
                       ${PCL_FRONTIER_BUILD}/libpcl_frontier.so ${PCL_LIBRARIES})
