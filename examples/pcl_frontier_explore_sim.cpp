@@ -60,6 +60,9 @@ namespace
       "  --plane-projection B  1: also run the chain with the plane-projection filter "
       "(default 0)\n"
       "  --threads N         OpenMP threads (default 0: all cores)\n"
+      "  --search NAME       neighbour search of the frontier update: cell_hash (IncrementalFrontiers\n"
+      "                      over a CellHash of the map; default) or kdtree (a KdTreeFLANN built each\n"
+      "                      scan over the map near the added points); the same frontiers\n"
       "  --save-world FILE   also write the world mesh (PLY, OBJ or STL by extension)\n"
       "  --out DIR           output folder: summary.csv, timings.csv, openings.csv, map.pcd,\n"
       "                      frontiers_point_cloud.pcd, frontiers_voxel.pcd, top_view.png\n",
@@ -73,7 +76,7 @@ namespace
     static const std::set<std::string> known{
       "--world", "--scenario", "--trajectory", "--seed", "--mpd", "--radius", "--threshold",
       "--voxel", "--lidar", "--rings", "--columns", "--range", "--noise", "--step", "--route",
-      "--max-scans", "--plane-projection", "--threads", "--save-world", "--out"};
+      "--max-scans", "--plane-projection", "--threads", "--search", "--save-world", "--out"};
     for (int i = 1; i < argc; ++i)
     {
       const std::string name = argv[i];
@@ -261,6 +264,16 @@ main (int argc, char** argv)
   parameters.octomap_resolution = voxel;
   parameters.plane_projection = plane_projection > 0.0;
   parameters.threads = static_cast<unsigned int> (threads);
+  if (has ("--search"))
+  {
+    if (options["--search"] == "kdtree")
+      parameters.search = pcl_frontier::ExplorationSearch::KdTree;
+    else if (options["--search"] != "cell_hash")
+    {
+      fail ("unknown --search '%s': use cell_hash or kdtree.", options["--search"].c_str ());
+      return (1);
+    }
+  }
 
   pcl_frontier::BeamPattern pattern;
   if (has ("--lidar") && !pcl_frontier::BeamPattern::fromName (options["--lidar"], pattern))
@@ -384,7 +397,7 @@ main (int argc, char** argv)
   timings << "scan,beams,scan_points,filtered_points,added_points,rescored_points,map_points,"
              "raycast_ms,ground_truth_ms,voxel_filter_ms,mapper_ms,frontier_ms,"
              "plane_projection_ms,octomap_insert_ms,voxel_frontier_ms,point_cloud_frontiers,"
-             "plane_projection_frontiers,voxel_frontiers\n";
+             "plane_projection_frontiers,voxel_frontiers,frontier_cpu_ms,plane_projection_cpu_ms\n";
   double point_cloud_ms = 0.0, projection_ms = 0.0, voxel_ms = 0.0;
   for (std::size_t i = 0; i < poses.size (); ++i)
   {
@@ -404,7 +417,8 @@ main (int argc, char** argv)
             << formatNumber (r.frontier_ms) << "," << formatNumber (r.plane_projection_ms) << ","
             << formatNumber (r.octomap_insert_ms) << "," << formatNumber (r.voxel_frontier_ms)
             << "," << r.point_cloud_frontiers << "," << r.plane_projection_frontiers << ","
-            << r.voxel_frontiers << "\n";
+            << r.voxel_frontiers << "," << formatNumber (r.frontier_cpu_ms) << ","
+            << formatNumber (r.plane_projection_cpu_ms) << "\n";
     std::printf ("scan %zu/%zu: %zu returns, %zu after the voxel filter, map %zu points; frontiers "
                  "%zu (point cloud) %zu (voxel); ms: mapper %.1f + frontiers %.1f | OctoMap %.1f + "
                  "voxel frontiers %.1f\n",

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <unordered_set>
 
 #ifdef _OPENMP
@@ -31,6 +32,17 @@ namespace
   {
     const Clock::time_point now = Clock::now ();
     const double ms = std::chrono::duration<double, std::milli> (now - start).count ();
+    start = now;
+    return (ms);
+  }
+
+  /** Process CPU time (all threads) since \a start, in ms; resets \a start. On a shared
+    * machine it follows the work, where the wall time follows the load. */
+  double
+  cpuMillisecondsSince (std::clock_t& start)
+  {
+    const std::clock_t now = std::clock ();
+    const double ms = 1000.0 * static_cast<double> (now - start) / CLOCKS_PER_SEC;
     start = now;
     return (ms);
   }
@@ -134,6 +146,23 @@ ExplorationSimulation::setWorld (const World& world)
   map_.setMinPointDistance (p.min_point_distance);
   voxels_.setResolution (p.octomap_resolution);
   cells_.clear ();
+  if (p.search == ExplorationSearch::CellHash)
+  {
+    auto count = pcl::make_shared<FrontierDetection<pcl::PointXYZ> > ();
+    configure<NeighbourCountFilter<pcl::PointXYZ> > (
+      *count, p, pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ> > ());
+    count_frontiers_.setDetector (count);
+    count_frontiers_.setInputCloud (map_.getCloud ());
+    if (p.plane_projection)
+    {
+      auto filter = pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ> > ();
+      filter->setProjectedThreshold (p.projected_threshold);
+      auto projected = pcl::make_shared<FrontierDetection<pcl::PointXYZ> > ();
+      configure<PlaneProjectionFilter<pcl::PointXYZ> > (*projected, p, filter);
+      plane_projection_frontiers_.setDetector (projected);
+      plane_projection_frontiers_.setInputCloud (map_.getCloud ());
+    }
+  }
   frontier_.clear ();
   plane_projection_frontier_.clear ();
   scans_ = 0;
@@ -179,96 +208,31 @@ ExplorationSimulation::step (const Eigen::Affine3f& sensor_pose, ScanRecord& rec
   const pcl::Indices added = map_.insert (*filtered, sensor_pose);
   const Cloud& map = *map_.getCloud ();
   std::vector<CellKey> touched;
-  touched.reserve (added.size ());
-  for (const auto index : added)
+  if (p.search == ExplorationSearch::KdTree)
   {
-    const CellKey key = cellKey (map[index]);
-    cells_[key].push_back (static_cast<int> (index));
-    touched.push_back (key);
+    touched.reserve (added.size ());
+    for (const auto index : added)
+    {
+      const CellKey key = cellKey (map[index]);
+      cells_[key].push_back (static_cast<int> (index));
+      touched.push_back (key);
+    }
+    std::sort (touched.begin (), touched.end ());
+    touched.erase (std::unique (touched.begin (), touched.end ()), touched.end ());
   }
-  std::sort (touched.begin (), touched.end ());
-  touched.erase (std::unique (touched.begin (), touched.end ()), touched.end ());
   frontier_.resize (map.size (), 0);
+  if (p.plane_projection)
+    plane_projection_frontier_.resize (map.size (), 0);
   record.added_points = added.size ();
   record.map_points = map.size ();
   record.mapper_ms = millisecondsSince (clock);
 
-  if (!touched.empty ())
+  if (!added.empty ())
   {
-    // The search surface: the map points within 2 LNR cells of an added point (every neighbour
-    // of a point within LNR of an added point is among them).
-    const std::unordered_set<CellKey> surface = dilate (touched, 2);
-    std::vector<CellKey> surface_sorted (surface.begin (), surface.end ());
-    std::sort (surface_sorted.begin (), surface_sorted.end ());
-    Cloud::Ptr local (new Cloud);
-    std::vector<int> origin;
-    for (const auto key : surface_sorted)
-    {
-      const auto it = cells_.find (key);
-      if (it == cells_.end ())
-        continue;
-      for (const int index : it->second)
-      {
-        local->push_back (map[index]);
-        origin.push_back (index);
-      }
-    }
-    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree (new pcl::search::KdTree<pcl::PointXYZ> (false));
-    tree->setInputCloud (local);
-    // The points to test again: exactly those within LNR of an added point.
-    std::vector<pcl::Indices> near (added.size ());
-    const auto n_added = static_cast<std::ptrdiff_t> (added.size ());
-#ifdef _OPENMP
-    const int threads = p.threads == 0 ? omp_get_num_procs () : static_cast<int> (p.threads);
-#endif
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
-    for (std::ptrdiff_t i = 0; i < n_added; ++i)
-    {
-      std::vector<float> distances;
-      tree->radiusSearch (map[added[i]], p.radius, near[i], distances);
-    }
-    std::vector<std::uint8_t> mark (local->size (), 0);
-    for (const auto& list : near)
-      for (const auto j : list)
-        mark[j] = 1;
-    pcl::IndicesPtr rescored (new pcl::Indices);
-    for (std::size_t j = 0; j < mark.size (); ++j)
-      if (mark[j])
-        rescored->push_back (static_cast<int> (j));
-    const double search_ms = millisecondsSince (clock);
-
-    FrontierDetection<pcl::PointXYZ> detector;
-    configure<NeighbourCountFilter<pcl::PointXYZ> > (
-      detector, p, pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ> > ());
-    detector.setInputCloud (local);
-    detector.setIndices (rescored);
-    detector.setSearchMethod (tree);
-    pcl::Indices found;
-    detector.filter (found);
-    for (const auto i : *rescored)
-      frontier_[origin[i]] = 0;
-    for (const auto i : found)
-      frontier_[origin[i]] = 1;
-    record.rescored_points = rescored->size ();
-    record.frontier_ms = search_ms + millisecondsSince (clock);
-
-    if (p.plane_projection)
-    {
-      plane_projection_frontier_.resize (map.size (), 0);
-      auto filter = pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ> > ();
-      filter->setProjectedThreshold (p.projected_threshold);
-      FrontierDetection<pcl::PointXYZ> projected;
-      configure<PlaneProjectionFilter<pcl::PointXYZ> > (projected, p, filter);
-      projected.setInputCloud (local);
-      projected.setIndices (rescored);
-      projected.setSearchMethod (tree);
-      projected.filter (found);
-      for (const auto i : *rescored)
-        plane_projection_frontier_[origin[i]] = 0;
-      for (const auto i : found)
-        plane_projection_frontier_[origin[i]] = 1;
-      record.plane_projection_ms = search_ms + millisecondsSince (clock);
-    }
+    if (p.search == ExplorationSearch::KdTree)
+      updateWithKdTree (added, touched, record);
+    else
+      updateIncremental (record);
   }
   plane_projection_frontier_.resize (p.plane_projection ? map.size () : 0, 0);
   record.point_cloud_frontiers = static_cast<std::size_t> (std::count (frontier_.begin (), frontier_.end (), 1));
@@ -285,6 +249,117 @@ ExplorationSimulation::step (const Eigen::Affine3f& sensor_pose, ScanRecord& rec
   record.voxel_frontier_ms = millisecondsSince (clock);
   record.voxel_frontiers = voxels_.size ();
   return (true);
+}
+
+void
+ExplorationSimulation::updateIncremental (ScanRecord& record)
+{
+  const ExplorationParameters& p = parameters_;
+  Clock::time_point clock = Clock::now ();
+  std::clock_t cpu = std::clock ();
+  const auto changes = count_frontiers_.update ();
+  const std::vector<std::uint8_t>& labels = count_frontiers_.getLabels ();
+  for (const auto i : changes.rescored)
+    frontier_[i] = labels[i];
+  record.rescored_points = changes.rescored.size ();
+  record.frontier_ms = millisecondsSince (clock);
+  record.frontier_cpu_ms = cpuMillisecondsSince (cpu);
+  if (p.plane_projection)
+  {
+    const auto projected = plane_projection_frontiers_.update ();
+    const std::vector<std::uint8_t>& projected_labels = plane_projection_frontiers_.getLabels ();
+    for (const auto i : projected.rescored)
+      plane_projection_frontier_[i] = projected_labels[i];
+    record.plane_projection_ms = millisecondsSince (clock);
+    record.plane_projection_cpu_ms = cpuMillisecondsSince (cpu);
+  }
+}
+
+void
+ExplorationSimulation::updateWithKdTree (const pcl::Indices& added,
+                                         const std::vector<CellKey>& touched, ScanRecord& record)
+{
+  const ExplorationParameters& p = parameters_;
+  const Cloud& map = *map_.getCloud ();
+  Clock::time_point clock = Clock::now ();
+  std::clock_t cpu = std::clock ();
+  // The search surface: the map points within 2 LNR cells of an added point (every neighbour
+  // of a point within LNR of an added point is among them).
+  const std::unordered_set<CellKey> surface = dilate (touched, 2);
+  std::vector<CellKey> surface_sorted (surface.begin (), surface.end ());
+  std::sort (surface_sorted.begin (), surface_sorted.end ());
+  Cloud::Ptr local (new Cloud);
+  std::vector<int> origin;
+  for (const auto key : surface_sorted)
+  {
+    const auto it = cells_.find (key);
+    if (it == cells_.end ())
+      continue;
+    for (const int index : it->second)
+    {
+      local->push_back (map[index]);
+      origin.push_back (index);
+    }
+  }
+  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree (new pcl::search::KdTree<pcl::PointXYZ> (false));
+  tree->setInputCloud (local);
+  // The points to test again: exactly those within LNR of an added point.
+  std::vector<pcl::Indices> near (added.size ());
+  const auto n_added = static_cast<std::ptrdiff_t> (added.size ());
+#ifdef _OPENMP
+  const int threads = p.threads == 0 ? omp_get_num_procs () : static_cast<int> (p.threads);
+#endif
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
+  for (std::ptrdiff_t i = 0; i < n_added; ++i)
+  {
+    std::vector<float> distances;
+    tree->radiusSearch (map[added[i]], p.radius, near[i], distances);
+  }
+  std::vector<std::uint8_t> mark (local->size (), 0);
+  for (const auto& list : near)
+    for (const auto j : list)
+      mark[j] = 1;
+  pcl::IndicesPtr rescored (new pcl::Indices);
+  for (std::size_t j = 0; j < mark.size (); ++j)
+    if (mark[j])
+      rescored->push_back (static_cast<int> (j));
+  const double search_ms = millisecondsSince (clock);
+  const double search_cpu_ms = cpuMillisecondsSince (cpu);
+
+  FrontierDetection<pcl::PointXYZ> detector;
+  configure<NeighbourCountFilter<pcl::PointXYZ> > (
+    detector, p, pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ> > ());
+  detector.setInputCloud (local);
+  detector.setIndices (rescored);
+  detector.setSearchMethod (tree);
+  pcl::Indices found;
+  detector.filter (found);
+  for (const auto i : *rescored)
+    frontier_[origin[i]] = 0;
+  for (const auto i : found)
+    frontier_[origin[i]] = 1;
+  record.rescored_points = rescored->size ();
+  record.frontier_ms = search_ms + millisecondsSince (clock);
+  record.frontier_cpu_ms = search_cpu_ms + cpuMillisecondsSince (cpu);
+
+  if (p.plane_projection)
+  {
+    plane_projection_frontier_.resize (map.size (), 0);
+    auto filter = pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ> > ();
+    filter->setProjectedThreshold (p.projected_threshold);
+    FrontierDetection<pcl::PointXYZ> projected;
+    configure<PlaneProjectionFilter<pcl::PointXYZ> > (projected, p, filter);
+    projected.setInputCloud (local);
+    projected.setIndices (rescored);
+    projected.setSearchMethod (tree);
+    projected.filter (found);
+    for (const auto i : *rescored)
+      plane_projection_frontier_[origin[i]] = 0;
+    for (const auto i : found)
+      plane_projection_frontier_[origin[i]] = 1;
+    record.plane_projection_ms = search_ms + millisecondsSince (clock);
+    record.plane_projection_cpu_ms = search_cpu_ms + cpuMillisecondsSince (cpu);
+  }
 }
 
 pcl::Indices
@@ -329,6 +404,21 @@ ExplorationSimulation::detectOnWholeMap () const
   FrontierDetection<pcl::PointXYZ> detector;
   configure<NeighbourCountFilter<pcl::PointXYZ> > (
     detector, parameters_, pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ> > ());
+  detector.setInputCloud (map_.getCloud ());
+  detector.filter (found);
+  return (found);
+}
+
+pcl::Indices
+ExplorationSimulation::detectOnWholeMapWithPlaneProjection () const
+{
+  pcl::Indices found;
+  if (map_.size () == 0)
+    return (found);
+  auto filter = pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ> > ();
+  filter->setProjectedThreshold (parameters_.projected_threshold);
+  FrontierDetection<pcl::PointXYZ> detector;
+  configure<PlaneProjectionFilter<pcl::PointXYZ> > (detector, parameters_, filter);
   detector.setInputCloud (map_.getCloud ());
   detector.filter (found);
   return (found);

@@ -71,9 +71,10 @@ namespace
     pcl::PointCloud<pcl::PointXYZ>::Ptr point_cloud{new pcl::PointCloud<pcl::PointXYZ>};
     pcl::PointCloud<pcl::PointXYZ>::Ptr voxel{new pcl::PointCloud<pcl::PointXYZ>};
 
-    ChainRun ()
+    explicit ChainRun (const pcl_frontier::ExplorationParameters& parameters = {})
     {
       world = branchWorld ();
+      simulation.setParameters (parameters);
       simulation.getLidar ().setBeamPattern (sparsePattern ());
       if (!simulation.setWorld (world))
         return;
@@ -93,6 +94,22 @@ namespace
   {
     static const ChainRun r;
     return (r);
+  }
+
+  /** Both chains (neighbour count and plane projection), with the given neighbour search. */
+  const ChainRun&
+  runBothChains (pcl_frontier::ExplorationSearch search)
+  {
+    auto make = [] (pcl_frontier::ExplorationSearch s)
+    {
+      pcl_frontier::ExplorationParameters parameters;
+      parameters.plane_projection = true;
+      parameters.search = s;
+      return (parameters);
+    };
+    static const ChainRun cell_hash (make (pcl_frontier::ExplorationSearch::CellHash));
+    static const ChainRun kd_tree (make (pcl_frontier::ExplorationSearch::KdTree));
+    return (search == pcl_frontier::ExplorationSearch::KdTree ? kd_tree : cell_hash);
   }
 
   /** The opening that holds the surface sample nearest to the branch's dead end. */
@@ -142,6 +159,40 @@ TEST (ExplorationSimulation, LocalUpdateEqualsDetectionOnTheWholeMap)
   const pcl::Indices local = r.simulation.getFrontierIndices ();
   ASSERT_GT (local.size (), 0u);
   EXPECT_EQ (local, r.simulation.detectOnWholeMap ());
+}
+
+TEST (ExplorationSimulation, DefaultSearchIsTheIncrementalCellHash)
+{
+  EXPECT_EQ (pcl_frontier::ExplorationParameters ().search, pcl_frontier::ExplorationSearch::CellHash);
+}
+
+TEST (ExplorationSimulation, PlaneProjectionChainEqualsDetectionOnTheWholeMap)
+{
+  for (const auto search : {pcl_frontier::ExplorationSearch::CellHash, pcl_frontier::ExplorationSearch::KdTree})
+  {
+    const ChainRun& r = runBothChains (search);
+    const char* name = search == pcl_frontier::ExplorationSearch::KdTree ? "kdtree" : "cellhash";
+    const pcl::Indices count = r.simulation.getFrontierIndices ();
+    const pcl::Indices projected = r.simulation.getPlaneProjectionFrontierIndices ();
+    ASSERT_GT (count.size (), 0u) << name;
+    ASSERT_GT (projected.size (), 0u) << name;
+    EXPECT_EQ (count, r.simulation.detectOnWholeMap ()) << name;
+    EXPECT_EQ (projected, r.simulation.detectOnWholeMapWithPlaneProjection ()) << name;
+  }
+}
+
+TEST (ExplorationSimulation, KdTreeAndCellHashSearchesGiveTheSameFrontiers)
+{
+  const ChainRun& cell_hash = runBothChains (pcl_frontier::ExplorationSearch::CellHash);
+  const ChainRun& kd_tree = runBothChains (pcl_frontier::ExplorationSearch::KdTree);
+  const auto& a = *cell_hash.simulation.getMap ().getCloud ();
+  const auto& b = *kd_tree.simulation.getMap ().getCloud ();
+  ASSERT_EQ (a.size (), b.size ());
+  for (std::size_t i = 0; i < a.size (); ++i)
+    ASSERT_TRUE (a[i].x == b[i].x && a[i].y == b[i].y && a[i].z == b[i].z) << i;
+  EXPECT_EQ (cell_hash.simulation.getFrontierIndices (), kd_tree.simulation.getFrontierIndices ());
+  EXPECT_EQ (cell_hash.simulation.getPlaneProjectionFrontierIndices (),
+             kd_tree.simulation.getPlaneProjectionFrontierIndices ());
 }
 
 TEST (ExplorationSimulation, BothMethodsFindTheBranchOpening)
@@ -236,7 +287,8 @@ TEST (ExploreSimCli, BadInputGivesOneLineAndNoFiles)
        {std::string ("--scenario tunnel"), "--scenario mine --out " + out,
         "--world " + (folder / "missing.ply") + " --trajectory x.csv --out " + out,
         "--scenario tunnel --world a.ply --out " + out, "--scenario cave --mpd 0.5 --out " + out,
-        "--scenario cave --seed -1 --out " + out, "--scenario urban --frobnicate 1 --out " + out})
+        "--scenario cave --seed -1 --out " + out, "--scenario urban --frobnicate 1 --out " + out,
+        "--scenario tunnel --search octree --out " + out})
   {
     const auto result = pcl_frontier_test::run (exe + " " + arguments);
     EXPECT_NE (result.exit_code, 0) << arguments;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <pcl_frontier/frontier_detection.h>
+#include <pcl_frontier/incremental_frontiers.h>
 #include <pcl_frontier/lidar_simulator.h>
 #include <pcl_frontier/point_cloud_map.h>
 #include <pcl_frontier/surface_ground_truth.h>
@@ -27,6 +28,18 @@
 
 namespace pcl_frontier
 {
+  /** \brief The neighbour search of ExplorationSimulation's local frontier update. Both give
+    * the same frontier labels (a test checks it). */
+  enum class ExplorationSearch
+  {
+    /** \brief IncrementalFrontiers over a search::CellHash of the whole map, kept across scans
+      * (the block-wise fast path; the default). */
+    CellHash,
+    /** \brief A pcl::search::KdTree (KdTreeFLANN) built each scan over the map points within
+      * 2 LNR of the added points, radius searches through the virtual Search interface. */
+    KdTree
+  };
+
   /** \brief The parameters of both methods in an ExplorationSimulation. */
   struct ExplorationParameters
   {
@@ -47,6 +60,8 @@ namespace pcl_frontier
     double projected_threshold = 0.20;
     /** \brief OpenMP threads for ray casting and frontier detection; 0 (default) all cores. */
     unsigned int threads = 0;
+    /** \brief The neighbour search of the frontier update (default ExplorationSearch::CellHash). */
+    ExplorationSearch search = ExplorationSearch::CellHash;
   };
 
   /** \brief What one scan did and cost; times in milliseconds. */
@@ -65,9 +80,11 @@ namespace pcl_frontier
     double raycast_ms = 0.0;          ///< lidar simulation (not part of either method)
     double ground_truth_ms = 0.0;     ///< marking observed surface (not part of either method)
     double voxel_filter_ms = 0.0;     ///< pcl::VoxelGrid, shared by both methods
-    double mapper_ms = 0.0;           ///< PointCloudMap::insert and the LNR cell index
-    double frontier_ms = 0.0;         ///< frontier update with the neighbour-count filter
+    double mapper_ms = 0.0;           ///< PointCloudMap::insert (and the kd-tree path's LNR cell index)
+    double frontier_ms = 0.0;         ///< frontier update with the neighbour-count filter (search included)
     double plane_projection_ms = 0.0; ///< the same with the plane-projection filter
+    double frontier_cpu_ms = 0.0;     ///< CPU time of frontier_ms, all threads (std::clock)
+    double plane_projection_cpu_ms = 0.0; ///< CPU time of plane_projection_ms, all threads
     double octomap_insert_ms = 0.0;   ///< OctoMap ray casting
     double voxel_frontier_ms = 0.0;   ///< voxel frontier update
   };
@@ -80,10 +97,13 @@ namespace pcl_frontier
     *   scan, while SurfaceGroundTruth records what the raw scan observed.
     *
     * The frontier update is local and exact: after each insert only the map points within LNR of
-    * an added point can change their score, so only they are tested again (the map points in the
-    * LNR-sized cells around the added points), searching a kd-tree over the map points within
-    * 2 LNR of them. The result equals FrontierDetection on the whole map
-    * (detectOnWholeMap()), at a cost that follows the scan, not the map.
+    * an added point can change their score, so only they are tested again. By default
+    * (ExplorationSearch::CellHash) one IncrementalFrontiers per chain (neighbour count, and plane
+    * projection when enabled) keeps a search::CellHash of the whole map and rescores those points
+    * through its block-wise path; with ExplorationSearch::KdTree a kd-tree is built each scan over
+    * the map points within 2 LNR of the added points instead. Either way the result equals
+    * FrontierDetection on the whole map (detectOnWholeMap(), detectOnWholeMapWithPlaneProjection()),
+    * at a cost that follows the scan, not the map.
     */
   class ExplorationSimulation
   {
@@ -171,11 +191,27 @@ namespace pcl_frontier
       pcl::Indices
       detectOnWholeMap () const;
 
+      /** \brief FrontierDetection with the plane-projection filter on the whole map, from
+        * scratch (what the plane-projection chain's local update must agree with). */
+      pcl::Indices
+      detectOnWholeMapWithPlaneProjection () const;
+
     private:
       using CellKey = std::int64_t;
 
       CellKey
       cellKey (const pcl::PointXYZ& p) const;
+
+      /** \brief ExplorationSearch::CellHash: both chains' IncrementalFrontiers::update(). */
+      void
+      updateIncremental (ScanRecord& record);
+
+      /** \brief ExplorationSearch::KdTree: build the kd-tree over the map points of cells_
+        * within 2 cells of \a touched (the sorted cells of \a added) and rescore the points
+        * within LNR of \a added. */
+      void
+      updateWithKdTree (const pcl::Indices& added, const std::vector<std::int64_t>& touched,
+                        ScanRecord& record);
 
       ExplorationParameters parameters_;
       LidarSimulator lidar_;
@@ -184,7 +220,11 @@ namespace pcl_frontier
       VoxelFrontierDetector<pcl::PointXYZ> voxels_;
       bool has_world_ = false;
       std::size_t scans_ = 0;
-      /** LNR-sized cell -> map indices in it. */
+      /** IncrementalFrontiers of the neighbour-count chain and of the plane-projection chain
+        * (ExplorationSearch::CellHash). */
+      IncrementalFrontiers<pcl::PointXYZ> count_frontiers_;
+      IncrementalFrontiers<pcl::PointXYZ> plane_projection_frontiers_;
+      /** LNR-sized cell -> map indices in it (ExplorationSearch::KdTree). */
       std::unordered_map<CellKey, std::vector<int> > cells_;
       std::vector<std::uint8_t> frontier_;
       std::vector<std::uint8_t> plane_projection_frontier_;
