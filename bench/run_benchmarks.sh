@@ -33,15 +33,18 @@ profile_args=()
 if [ "${PCL_FRONTIER_BENCH_PROFILE:-1}" != "0" ] && command -v valgrind > /dev/null; then
   echo "Profiling with callgrind on a 100 k point cloud..." >&2
   # Only the detection itself is collected (not the cloud generation or the CellHash build).
+  # The pattern names FrontierFilter::applyFilter itself, with no leading wildcard: callgrind
+  # toggles collection on entering every matching function, and the OpenMP body of the block
+  # path (whose template arguments name applyFilterIndices) would otherwise toggle it off again.
   PCL_FRONTIER_BENCH_MAX_POINTS=100000 PCL_FRONTIER_BENCH_MAX_POINTS_SLOW=100000 \
     valgrind --tool=callgrind --callgrind-out-file="$work/callgrind.out" \
-      --toggle-collect='*FrontierFilter*applyFilter*' \
+      --toggle-collect='pcl_frontier::FrontierFilter<pcl::PointXYZ>::applyFilter(*' \
       "$bench" --benchmark_filter='^FrontierDetection/cell_hash/neighbour_count/points:100000/threads:1' \
       --benchmark_min_time=0.01 > /dev/null 2> "$work/callgrind.log" || true
   # The same for the KdTreeFLANN path, for the instructions per point of both.
   PCL_FRONTIER_BENCH_MAX_POINTS=100000 PCL_FRONTIER_BENCH_MAX_POINTS_SLOW=100000 \
     valgrind --tool=callgrind --callgrind-out-file="$work/callgrind_kdtree.out" \
-      --toggle-collect='*FrontierFilter*applyFilter*' \
+      --toggle-collect='pcl_frontier::FrontierFilter<pcl::PointXYZ>::applyFilter(*' \
       "$bench" --benchmark_filter='^FrontierDetection/kdtree/neighbour_count/points:100000/threads:1' \
       --benchmark_min_time=0.01 > /dev/null 2> "$work/callgrind_kdtree.log" || true
   if [ -s "$work/callgrind.out" ]; then

@@ -257,7 +257,7 @@ def main():
     if a.callgrind:
         w("## Profile (callgrind, 100 k points, 1 thread, detection only)")
         w("")
-        w("`valgrind --tool=callgrind --toggle-collect='*FrontierFilter*applyFilter*'` on")
+        w("`valgrind --tool=callgrind --toggle-collect='pcl_frontier::FrontierFilter<pcl::PointXYZ>::applyFilter(*'` on")
         w("`FrontierDetection/cell_hash/neighbour_count`; instruction counts (Ir), self cost first:")
         w("")
         def collected(path):

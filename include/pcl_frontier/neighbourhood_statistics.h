@@ -14,6 +14,7 @@
 
 #include <pcl/common/centroid.h>
 #include <pcl/common/eigen.h>
+#include <pcl/common/point_tests.h>
 #include <pcl/point_cloud.h>
 #include <pcl/types.h>
 
@@ -101,13 +102,32 @@ namespace pcl_frontier
     }
   };
 
+  /** \brief Set \a stats.neighbours and \a stats.mean_offset from the double sums of the
+    * neighbours' coordinates: P_m = sum / N (a division per axis, as pcl::compute3DCentroid's
+    * centroid /= N), then P_m - P_t. */
+  template <typename PointT> inline void
+  setNeighbourhoodMean (double sum_x, double sum_y, double sum_z, std::uint32_t count,
+                        const PointT& query, NeighbourhoodStatistics& stats)
+  {
+    stats.neighbours = count;
+    if (count == 0)
+      return;
+    const auto n = static_cast<double> (count);
+    stats.mean_offset = Eigen::Vector3d (sum_x / n - static_cast<double> (query.x),
+                                         sum_y / n - static_cast<double> (query.y),
+                                         sum_z / n - static_cast<double> (query.z));
+  }
+
   /** \brief Fill \a stats from the neighbours \a nn_indices (indices into \a surface) of the test
     * point \a query.
     * \param[in] with_covariance also compute the covariance (needed for the plane quantities)
-    * The mean is pcl::compute3DCentroid's double sum whether or not the covariance is wanted (so
-    * the plain score is the same bits in every mode); the covariance is
-    * pcl::computeMeanAndCovarianceMatrix's, in double, which shifts by the first neighbour and so
-    * stays accurate far from the origin.
+    * The mean is the double sum of the float coordinates in the order of \a nn_indices, divided
+    * by N (non-finite points skipped when the surface is not dense): the operations of
+    * pcl::compute3DCentroid, written out so that the block path of search::CellHash can do the
+    * same on its arrays (computeNeighbourhoodMean()) and give the same bits. It is the same
+    * whether or not the covariance is wanted (so the plain score is the same bits in every mode);
+    * the covariance is pcl::computeMeanAndCovarianceMatrix's, in double, which shifts by the
+    * first neighbour and so stays accurate far from the origin.
     */
   template <typename PointT> inline void
   computeNeighbourhoodStatistics (const pcl::PointCloud<PointT>& surface,
@@ -121,19 +141,59 @@ namespace pcl_frontier
       return;
     // The mean always comes from the same sum, with or without the covariance, so that the
     // plain score does not depend on which filters run.
-    Eigen::Vector4d centroid;
-    const unsigned int count = pcl::compute3DCentroid (surface, nn_indices, centroid);
+    double sum_x = 0.0, sum_y = 0.0, sum_z = 0.0;
+    std::uint32_t count = 0;
+    if (surface.is_dense)
+    {
+      for (const auto index : nn_indices)
+      {
+        const PointT& p = surface[index];
+        sum_x += p.x;
+        sum_y += p.y;
+        sum_z += p.z;
+      }
+      count = static_cast<std::uint32_t> (nn_indices.size ());
+    }
+    else
+      for (const auto index : nn_indices)
+      {
+        const PointT& p = surface[index];
+        if (!pcl::isFinite (p))
+          continue;
+        sum_x += p.x;
+        sum_y += p.y;
+        sum_z += p.z;
+        ++count;
+      }
     if (with_covariance && count > 0)
     {
       Eigen::Vector4d shifted_centroid;
       pcl::computeMeanAndCovarianceMatrix (surface, nn_indices, stats.covariance, shifted_centroid);
     }
-    stats.neighbours = count;
-    if (count == 0)
-      return;
-    stats.mean_offset = Eigen::Vector3d (centroid[0] - static_cast<double> (query.x),
-                                         centroid[1] - static_cast<double> (query.y),
-                                         centroid[2] - static_cast<double> (query.z));
+    setNeighbourhoodMean (sum_x, sum_y, sum_z, count, query, stats);
+  }
+
+  /** \brief Fill \a stats, without the covariance, from \a count neighbours given as arrays:
+    * neighbour k is at (x, y, z)[order[k]]. The coordinates are summed in double in the order
+    * k = 0, 1, ... and divided by N, the operations of computeNeighbourhoodStatistics(), so the
+    * result is the same bits as computeNeighbourhoodStatistics() on the same neighbours in the
+    * same order (the block path of search::CellHash calls this without copying the neighbours
+    * into a cloud). The coordinates must be finite. */
+  template <typename PointT> inline void
+  computeNeighbourhoodMean (const float* x, const float* y, const float* z,
+                            const std::uint32_t* order, std::size_t count, const PointT& query,
+                            NeighbourhoodStatistics& stats)
+  {
+    stats = NeighbourhoodStatistics ();
+    double sum_x = 0.0, sum_y = 0.0, sum_z = 0.0;
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      const std::uint32_t j = order[k];
+      sum_x += x[j];
+      sum_y += y[j];
+      sum_z += z[j];
+    }
+    setNeighbourhoodMean (sum_x, sum_y, sum_z, static_cast<std::uint32_t> (count), query, stats);
   }
 
   /** \brief Write a score into a FrontierScore-like point: score = ||offset|| / radius,

@@ -45,8 +45,9 @@ namespace pcl_frontier
       *
       * forEachNeighbourhood() is the block-wise path used by FrontierDetection: the queries of
       * one cell share the gathered candidates of the surrounding cells, and their distances are
-      * computed in one vectorisable loop; the statistics come from the same
-      * computeNeighbourhoodStatistics() as on the virtual path, in the canonical order of
+      * computed in one vectorisable loop; the statistics are those of
+      * computeNeighbourhoodStatistics() on the virtual path (computeNeighbourhoodMean() on the
+      * candidate arrays when no covariance is needed), in the canonical order of
       * neighbour_order.h, so the results are identical.
       * \ingroup search
       */
@@ -201,6 +202,12 @@ namespace pcl_frontier
           * the range does not fit into 32-bit cell coordinates. */
         bool
         cellRange (const double lo[3], const double hi[3], double radius, CellRange& range) const;
+
+        /** \brief An upper bound on E_max - E_min (ExactSumCheck) of the float coordinates, along
+          * one axis, of the points in the cells lo .. hi of that axis; -1 when the cells reach 0
+          * (no bound: a coordinate may be arbitrarily close to 0). */
+        int
+        exponentSpanBound (std::int32_t lo, std::int32_t hi) const;
 
         /** \brief Call f (const Cell&) for every occupied cell of \a range (every cell when the
           * range is larger than the number of occupied cells). */

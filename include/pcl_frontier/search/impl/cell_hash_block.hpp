@@ -14,6 +14,7 @@
 #include <pcl/common/point_tests.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <numeric>
@@ -64,6 +65,37 @@ pcl_frontier::search::CellHash<PointT>::forEachCell (const CellRange& range, F&&
     if (c.x == range.hi.x)
       break;
   }
+}
+
+template <typename PointT> int
+pcl_frontier::search::CellHash<PointT>::exponentSpanBound (std::int32_t lo, std::int32_t hi) const
+{
+  // A point of cell c has c <= fl (fl (v * fl (1 / size))) < c + 1, so v lies within
+  // [c, c + 1] * size up to a relative 1e-15; the margin of 1e-9 covers it.
+  double a = static_cast<double> (lo) * cell_size_;
+  double b = (static_cast<double> (hi) + 1.0) * cell_size_;
+  a -= std::abs (a) * 1e-9;
+  b += std::abs (b) * 1e-9;
+  double smallest, largest;
+  if (a > 0.0)
+  {
+    smallest = a;
+    largest = b;
+  }
+  else if (b < 0.0)
+  {
+    smallest = -b;
+    largest = -a;
+  }
+  else
+    return (-1);   // the cells reach 0: coordinates may be arbitrarily small
+  if (!std::isfinite (largest))
+    return (-1);
+  // Biased float exponent of a value v > 0: floor (log2 v) + 127, at least 1 (subnormals).
+  int e_small = 0, e_large = 0;
+  std::frexp (smallest, &e_small);
+  std::frexp (largest, &e_large);
+  return (std::max (e_large + 126, 1) - std::max (e_small + 126, 1));
 }
 
 template <typename PointT> template <typename Scratch, typename Visitor> void
@@ -210,7 +242,8 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
       // cells, then one pass that copies their entries into the arrays.
       cells.clear ();
       CellRange range;
-      if (cellRange (lo, hi, radius, range))
+      const bool ranged = cellRange (lo, hi, radius, range);
+      if (ranged)
         forEachCell (range, [&cells] (const Cell& cell) { cells.push_back (&cell); });
       else
         for (const auto& cell : cell_records_)
@@ -249,12 +282,23 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
         selected.resize (m);
       }
       // The exponent span of the candidates' coordinates: when it is small enough for a
-      // query's neighbour count, that query's coordinate sums are exact (ExactSumCheck).
+      // query's neighbour count, that query's coordinate sums are exact (ExactSumCheck). An
+      // axis on which the candidate cells keep away from 0 gets a bound from the cells' extent
+      // (no pass over the candidates); otherwise the candidates' exponents are scanned.
       int exponent_span = 0;
-      for (const std::vector<float>* axis : {&cx, &cy, &cz})
+      const std::int32_t range_lo[3] = {range.lo.x, range.lo.y, range.lo.z};
+      const std::int32_t range_hi[3] = {range.hi.x, range.hi.y, range.hi.z};
+      const float* const axes[3] = {cx.data (), cy.data (), cz.data ()};
+      for (int axis = 0; axis < 3; ++axis)
       {
+        const int bound = ranged ? exponentSpanBound (range_lo[axis], range_hi[axis]) : -1;
+        if (bound >= 0)
+        {
+          exponent_span = std::max (exponent_span, bound);
+          continue;
+        }
         std::uint32_t max_bits = 0, min_bits = 0xffffffffu;
-        const float* const values = axis->data ();
+        const float* const values = axes[axis];
         for (std::size_t j = 0; j < m; ++j)
         {
           std::uint32_t bits;
@@ -353,6 +397,14 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
       std::sort (ps, ps + count,
                  [index] (std::uint32_t a, std::uint32_t b) { return (index[a] < index[b]); });
     }
+    NeighbourhoodStatistics stats;
+    if (!with_covariance)
+    {
+      // The mean alone: summed straight from the candidate arrays, no copy.
+      computeNeighbourhoodMean (list->x, list->y, list->z, ps, count, query_cloud[queries[i]], stats);
+      visit (i, &stats);
+      return;
+    }
     scratch.neighbours.resize (count);
     for (std::size_t k = 0; k < count; ++k)
     {
@@ -369,7 +421,6 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
       if (count > old)
         std::iota (ordinal.begin () + old, ordinal.end (), static_cast<pcl::index_t> (old));
     }
-    NeighbourhoodStatistics stats;
     computeNeighbourhoodStatistics (scratch.neighbours, ordinal, query_cloud[queries[i]],
                                     with_covariance, stats);
     visit (i, &stats);
