@@ -23,7 +23,9 @@ cmake --build build-fuzz -j"$(nproc)" --target fuzz_load_detect
 rm -rf build-fuzz/corpus build-fuzz/artifacts
 mkdir -p build-fuzz/corpus build-fuzz/artifacts
 cp test/fuzz_corpus/*.pcd build-fuzz/corpus/
-export ASAN_OPTIONS="halt_on_error=1:print_stacktrace=1:detect_leaks=1"
+# alloc_dealloc_mismatch=0: PCL (C++14) and our C++17 code allocate PointCloud differently;
+# scripts/test_sanitizers.sh says why this is harmless.
+export ASAN_OPTIONS="halt_on_error=1:print_stacktrace=1:detect_leaks=1:alloc_dealloc_mismatch=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$PWD/test/sanitizer_suppressions/lsan.supp:print_suppressions=0"
 export OMP_NUM_THREADS=2

@@ -12,7 +12,12 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DPCL_FRONTIER_SANITIZE=address,undefined -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF
 # Before the build: gtest_discover_tests runs each test program once at build time.
-export ASAN_OPTIONS="halt_on_error=1:print_stacktrace=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1"
+# alloc_dealloc_mismatch=0: Debian's PCL is built as C++14, where PointCloud has Eigen's class
+# operator new (malloc); in our C++17 code Eigen 3.4 leaves it to the global, over-aligned
+# operator new/delete, so a cloud that PCL allocates and a shared_ptr instantiated on our side
+# deletes is malloc vs operator delete. glibc's free and delete are the same there; ASan calls
+# it a mismatch (seen in pcl::io::loadPolygonFile's vtk2mesh). Every other check stays on.
+export ASAN_OPTIONS="halt_on_error=1:print_stacktrace=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1:alloc_dealloc_mismatch=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$root/test/sanitizer_suppressions/lsan.supp:print_suppressions=0"
 cmake --build build-asan -j"$(nproc)"

@@ -11,6 +11,7 @@
 
 #include <pcl_frontier/frontier_detection.h>
 #include <pcl_frontier/mean_vector_estimation.h>
+#include <pcl_frontier/search/cell_hash.h>
 
 #include <pcl/search/kdtree.h>
 
@@ -64,6 +65,27 @@ namespace
       float fail_above_x_;
   };
 
+  /** A false-positive filter that runs out of memory (throws std::bad_alloc) whenever it is
+    * asked about a candidate: inside the detector's OpenMP region, on whichever search path. */
+  class ExhaustedFilter : public pcl_frontier::FrontierFilter<pcl::PointXYZ>
+  {
+    public:
+      ExhaustedFilter () { filter_name_ = "ExhaustedFilter"; }
+
+    protected:
+      bool
+      needsCovariance () const override
+      {
+        return (false);
+      }
+
+      bool
+      isFrontier (pcl_frontier::NeighbourhoodStatistics&, const pcl_frontier::FrontierParameters&) const override
+      {
+        throw std::bad_alloc ();
+      }
+  };
+
   /** The grid of the detection tests: 4 m x 4 m at 0.1 m. */
   Cloud::Ptr
   grid ()
@@ -110,6 +132,35 @@ TEST (OutOfMemory, FrontierDetectionInsideTheParallelRegion)
     detector.setSearchMethod (pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>> (false));
     detector.filter (frontiers);
     EXPECT_EQ (frontiers, expected);
+    EXPECT_EQ (detector.getScores ().size (), cloud->size ());
+  }
+}
+
+TEST (OutOfMemory, CellHashBlockPathInsideTheParallelRegion)
+{
+  // FrontierDetection over a CellHash takes the block path (CellHash::forEachNeighbourhood),
+  // whose OpenMP region must not let the filter's bad_alloc escape (that would abort).
+  const Cloud::Ptr cloud = grid ();
+  for (const unsigned int threads : {1u, 2u, 8u})
+  {
+    pcl_frontier::FrontierDetection<pcl::PointXYZ> detector (true);
+    detector.setInputCloud (cloud);
+    detector.setNumberOfThreads (threads);
+    detector.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35));
+    detector.addFalsePositiveFilter (pcl::make_shared<ExhaustedFilter> ());
+    pcl::Indices frontiers {1, 2, 3};
+    testing::internal::CaptureStderr ();
+    detector.filter (frontiers);
+    const std::string err = testing::internal::GetCapturedStderr ();
+    EXPECT_TRUE (frontiers.empty ()) << threads << " threads";
+    EXPECT_TRUE (detector.getScores ().empty ());
+    EXPECT_NE (err.find ("FrontierDetection"), std::string::npos) << err;
+    EXPECT_NE (err.find ("Out of memory"), std::string::npos) << err;
+
+    // Usable again once memory is there: without the filter it finds the grid's border.
+    detector.setFalsePositiveFilters ({});
+    detector.filter (frontiers);
+    EXPECT_FALSE (frontiers.empty ());
     EXPECT_EQ (detector.getScores ().size (), cloud->size ());
   }
 }

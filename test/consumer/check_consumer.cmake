@@ -15,7 +15,10 @@ if(C_COMPILER AND CXX_COMPILER)
 endif()
 if(SANITIZE) # a sanitized package (PCL_FRONTIER_SANITIZE) links only into a sanitized program
   set(flags "-fsanitize=${SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer")
-  list(APPEND extra "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${flags}")
+  # As in the project's own sanitized build (CMakeLists.txt says why): Eigen keeps malloc's
+  # alignment, as Debian's PCL does, instead of its own aligned blocks under ASan.
+  list(APPEND extra "-DCMAKE_CXX_FLAGS=${flags} -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
+       "-DCMAKE_EXE_LINKER_FLAGS=${flags}")
 endif()
 run_step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
          -DCMAKE_BUILD_TYPE=${BUILD_TYPE} ${extra})

@@ -159,7 +159,9 @@ namespace pcl_frontier
           * visit (i, list, scratch) with its radiusSearch neighbours (list is null when the query
           * is not finite). The queries are processed cell by cell on \a threads OpenMP threads,
           * with one default-constructed \a Scratch per thread passed to the visitor; each i is
-          * visited once. */
+          * visited once. Out of memory inside the parallel region (the visitor's or the block's
+          * std::bad_alloc) ends the work and is thrown as std::bad_alloc after the region, where
+          * FrontierFilter turns it into a PCL_ERROR and an empty result. */
         template <typename Scratch, typename Visitor> void
         forEachNeighbourList (const PointCloud& query_cloud, const pcl::Indices& queries,
                               double radius, unsigned int threads, Visitor&& visit) const;

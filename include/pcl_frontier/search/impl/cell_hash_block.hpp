@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <new>
 #include <numeric>
 
 #ifdef _OPENMP
@@ -195,6 +196,7 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
   const float sqr_radius = static_cast<float> (radius * radius);
   const auto block_count = static_cast<std::ptrdiff_t> (blocks);
 
+  bool out_of_memory = false;
 #pragma omp parallel num_threads(threads)
   {
     // Per thread: the candidates of a block (structure of arrays, for a vectorised distance
@@ -207,157 +209,168 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
 #pragma omp for schedule(dynamic, 16)
     for (std::ptrdiff_t b = 0; b < block_count; ++b)
     {
-      // The block's query slots and bounding box.
-      slots.clear ();
-      if (identity)
+      try
       {
-        const Cell& cell = cell_records_[b];
-        for (std::uint32_t k = cell.begin; k < cell.begin + cell.count; ++k)
-          slots.push_back (entries_[k].index);
-      }
-      else
-        slots.assign (block_slots.begin () + block_begin[b],
-                      block_slots.begin () + block_begin[b + 1]);
-      if (slots.empty ())
-        continue;
-      double lo[3], hi[3];
-      {
-        const PointT& p = query_cloud[queries[slots[0]]];
-        lo[0] = hi[0] = p.x;
-        lo[1] = hi[1] = p.y;
-        lo[2] = hi[2] = p.z;
-      }
-      for (const auto slot : slots)
-      {
-        const PointT& p = query_cloud[queries[slot]];
-        lo[0] = std::min<double> (lo[0], p.x);
-        hi[0] = std::max<double> (hi[0], p.x);
-        lo[1] = std::min<double> (lo[1], p.y);
-        hi[1] = std::max<double> (hi[1], p.y);
-        lo[2] = std::min<double> (lo[2], p.z);
-        hi[2] = std::max<double> (hi[2], p.z);
-      }
-
-      // Gather the candidates of every cell that the block's query balls touch: first the
-      // cells, then one pass that copies their entries into the arrays.
-      cells.clear ();
-      CellRange range;
-      const bool ranged = cellRange (lo, hi, radius, range);
-      if (ranged)
-        forEachCell (range, [&cells] (const Cell& cell) { cells.push_back (&cell); });
-      else
-        for (const auto& cell : cell_records_)
-          cells.push_back (&cell);
-      std::size_t total = 0;
-      for (const Cell* cell : cells)
-        total += cell->count;
-      if (cx.size () < total)
-      {
-        cx.resize (total);
-        cy.resize (total);
-        cz.resize (total);
-        cidx.resize (total);
-      }
-      {
-        float* wx = cx.data ();
-        float* wy = cy.data ();
-        float* wz = cz.data ();
-        std::uint32_t* wi = cidx.data ();
-        for (const Cell* cell : cells)
+        // The block's query slots and bounding box.
+        slots.clear ();
+        if (identity)
         {
-          const Entry* e = entries_.data () + cell->begin;
-          for (std::uint32_t k = 0; k < cell->count; ++k)
-          {
-            *wx++ = e[k].x;
-            *wy++ = e[k].y;
-            *wz++ = e[k].z;
-            *wi++ = e[k].index;
-          }
+          const Cell& cell = cell_records_[b];
+          for (std::uint32_t k = cell.begin; k < cell.begin + cell.count; ++k)
+            slots.push_back (entries_[k].index);
         }
-      }
-      const std::size_t m = total;
-      if (cd.size () < m)
-      {
-        cd.resize (m);
-        selected.resize (m);
-      }
-      // The exponent span of the candidates' coordinates: when it is small enough for a
-      // query's neighbour count, that query's coordinate sums are exact (ExactSumCheck). An
-      // axis on which the candidate cells keep away from 0 gets a bound from the cells' extent
-      // (no pass over the candidates); otherwise the candidates' exponents are scanned.
-      int exponent_span = 0;
-      const std::int32_t range_lo[3] = {range.lo.x, range.lo.y, range.lo.z};
-      const std::int32_t range_hi[3] = {range.hi.x, range.hi.y, range.hi.z};
-      const float* const axes[3] = {cx.data (), cy.data (), cz.data ()};
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        const int bound = ranged ? exponentSpanBound (range_lo[axis], range_hi[axis]) : -1;
-        if (bound >= 0)
-        {
-          exponent_span = std::max (exponent_span, bound);
+        else
+          slots.assign (block_slots.begin () + block_begin[b],
+                        block_slots.begin () + block_begin[b + 1]);
+        if (slots.empty ())
           continue;
-        }
-        std::uint32_t max_bits = 0, min_bits = 0xffffffffu;
-        const float* const values = axes[axis];
-        for (std::size_t j = 0; j < m; ++j)
+        double lo[3], hi[3];
         {
-          std::uint32_t bits;
-          std::memcpy (&bits, values + j, sizeof (bits));
-          bits &= 0x7fffffffu;
-          max_bits = std::max (max_bits, bits);
-          min_bits = std::min (min_bits, bits == 0 ? 0xffffffffu : bits);
+          const PointT& p = query_cloud[queries[slots[0]]];
+          lo[0] = hi[0] = p.x;
+          lo[1] = hi[1] = p.y;
+          lo[2] = hi[2] = p.z;
         }
-        if (max_bits != 0)
-          exponent_span = std::max (exponent_span,
-                                    static_cast<int> (std::max (max_bits >> 23, 1u)) -
-                                        static_cast<int> (std::max (min_bits >> 23, 1u)));
-      }
+        for (const auto slot : slots)
+        {
+          const PointT& p = query_cloud[queries[slot]];
+          lo[0] = std::min<double> (lo[0], p.x);
+          hi[0] = std::max<double> (hi[0], p.x);
+          lo[1] = std::min<double> (lo[1], p.y);
+          hi[1] = std::max<double> (hi[1], p.y);
+          lo[2] = std::min<double> (lo[2], p.z);
+          hi[2] = std::max<double> (hi[2], p.z);
+        }
 
-      const float* const px = cx.data ();
-      const float* const py = cy.data ();
-      const float* const pz = cz.data ();
-      float* const pd = cd.data ();
-      std::uint32_t* const ps = selected.data ();
-      for (const auto slot : slots)
-      {
-        const PointT& query = query_cloud[queries[slot]];
-        const float qx = query.x, qy = query.y, qz = query.z;
-        // FLANN's L2_Simple distance, term by term: (dx^2 + dy^2) + dz^2 in float, the same
-        // IEEE operations in the SSE2 lanes as in the scalar tail, so the same bits.
-        std::size_t count = 0;
-        std::size_t j = 0;
-#if defined(__SSE2__)
+        // Gather the candidates of every cell that the block's query balls touch: first the
+        // cells, then one pass that copies their entries into the arrays.
+        cells.clear ();
+        CellRange range;
+        const bool ranged = cellRange (lo, hi, radius, range);
+        if (ranged)
+          forEachCell (range, [&cells] (const Cell& cell) { cells.push_back (&cell); });
+        else
+          for (const auto& cell : cell_records_)
+            cells.push_back (&cell);
+        std::size_t total = 0;
+        for (const Cell* cell : cells)
+          total += cell->count;
+        if (cx.size () < total)
         {
-          const __m128 qx4 = _mm_set1_ps (qx), qy4 = _mm_set1_ps (qy), qz4 = _mm_set1_ps (qz);
-          const __m128 r4 = _mm_set1_ps (sqr_radius);
-          for (; j + 4 <= m; j += 4)
+          cx.resize (total);
+          cy.resize (total);
+          cz.resize (total);
+          cidx.resize (total);
+        }
+        {
+          float* wx = cx.data ();
+          float* wy = cy.data ();
+          float* wz = cz.data ();
+          std::uint32_t* wi = cidx.data ();
+          for (const Cell* cell : cells)
           {
-            const __m128 dx = _mm_sub_ps (qx4, _mm_loadu_ps (px + j));
-            const __m128 dy = _mm_sub_ps (qy4, _mm_loadu_ps (py + j));
-            const __m128 dz = _mm_sub_ps (qz4, _mm_loadu_ps (pz + j));
-            const __m128 d = _mm_add_ps (_mm_add_ps (_mm_mul_ps (dx, dx), _mm_mul_ps (dy, dy)),
-                                         _mm_mul_ps (dz, dz));
-            unsigned mask = static_cast<unsigned> (_mm_movemask_ps (_mm_cmplt_ps (d, r4)));
-            while (mask)
+            const Entry* e = entries_.data () + cell->begin;
+            for (std::uint32_t k = 0; k < cell->count; ++k)
             {
-              ps[count++] = static_cast<std::uint32_t> (j + static_cast<unsigned> (__builtin_ctz (mask)));
-              mask &= mask - 1;
+              *wx++ = e[k].x;
+              *wy++ = e[k].y;
+              *wz++ = e[k].z;
+              *wi++ = e[k].index;
             }
           }
         }
-#endif
-        for (; j < m; ++j)
+        const std::size_t m = total;
+        if (cd.size () < m)
         {
-          const float dx = qx - px[j], dy = qy - py[j], dz = qz - pz[j];
-          pd[j] = dx * dx + dy * dy + dz * dz;
-          ps[count] = static_cast<std::uint32_t> (j);
-          count += pd[j] < sqr_radius ? 1 : 0;
+          cd.resize (m);
+          selected.resize (m);
         }
-        NeighbourList list {px, py, pz, cidx.data (), ps, count, exponent_span};
-        visit (static_cast<std::ptrdiff_t> (slot), &list, scratch);
+        // The exponent span of the candidates' coordinates: when it is small enough for a
+        // query's neighbour count, that query's coordinate sums are exact (ExactSumCheck). An
+        // axis on which the candidate cells keep away from 0 gets a bound from the cells' extent
+        // (no pass over the candidates); otherwise the candidates' exponents are scanned.
+        int exponent_span = 0;
+        const std::int32_t range_lo[3] = {range.lo.x, range.lo.y, range.lo.z};
+        const std::int32_t range_hi[3] = {range.hi.x, range.hi.y, range.hi.z};
+        const float* const axes[3] = {cx.data (), cy.data (), cz.data ()};
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          const int bound = ranged ? exponentSpanBound (range_lo[axis], range_hi[axis]) : -1;
+          if (bound >= 0)
+          {
+            exponent_span = std::max (exponent_span, bound);
+            continue;
+          }
+          std::uint32_t max_bits = 0, min_bits = 0xffffffffu;
+          const float* const values = axes[axis];
+          for (std::size_t j = 0; j < m; ++j)
+          {
+            std::uint32_t bits;
+            std::memcpy (&bits, values + j, sizeof (bits));
+            bits &= 0x7fffffffu;
+            max_bits = std::max (max_bits, bits);
+            min_bits = std::min (min_bits, bits == 0 ? 0xffffffffu : bits);
+          }
+          if (max_bits != 0)
+            exponent_span = std::max (exponent_span,
+                                      static_cast<int> (std::max (max_bits >> 23, 1u)) -
+                                          static_cast<int> (std::max (min_bits >> 23, 1u)));
+        }
+
+        const float* const px = cx.data ();
+        const float* const py = cy.data ();
+        const float* const pz = cz.data ();
+        float* const pd = cd.data ();
+        std::uint32_t* const ps = selected.data ();
+        for (const auto slot : slots)
+        {
+          const PointT& query = query_cloud[queries[slot]];
+          const float qx = query.x, qy = query.y, qz = query.z;
+          // FLANN's L2_Simple distance, term by term: (dx^2 + dy^2) + dz^2 in float, the same
+          // IEEE operations in the SSE2 lanes as in the scalar tail, so the same bits.
+          std::size_t count = 0;
+          std::size_t j = 0;
+  #if defined(__SSE2__)
+          {
+            const __m128 qx4 = _mm_set1_ps (qx), qy4 = _mm_set1_ps (qy), qz4 = _mm_set1_ps (qz);
+            const __m128 r4 = _mm_set1_ps (sqr_radius);
+            for (; j + 4 <= m; j += 4)
+            {
+              const __m128 dx = _mm_sub_ps (qx4, _mm_loadu_ps (px + j));
+              const __m128 dy = _mm_sub_ps (qy4, _mm_loadu_ps (py + j));
+              const __m128 dz = _mm_sub_ps (qz4, _mm_loadu_ps (pz + j));
+              const __m128 d = _mm_add_ps (_mm_add_ps (_mm_mul_ps (dx, dx), _mm_mul_ps (dy, dy)),
+                                           _mm_mul_ps (dz, dz));
+              unsigned mask = static_cast<unsigned> (_mm_movemask_ps (_mm_cmplt_ps (d, r4)));
+              while (mask)
+              {
+                ps[count++] = static_cast<std::uint32_t> (j + static_cast<unsigned> (__builtin_ctz (mask)));
+                mask &= mask - 1;
+              }
+            }
+          }
+  #endif
+          for (; j < m; ++j)
+          {
+            const float dx = qx - px[j], dy = qy - py[j], dz = qz - pz[j];
+            pd[j] = dx * dx + dy * dy + dz * dz;
+            ps[count] = static_cast<std::uint32_t> (j);
+            count += pd[j] < sqr_radius ? 1 : 0;
+          }
+          NeighbourList list {px, py, pz, cidx.data (), ps, count, exponent_span};
+          visit (static_cast<std::ptrdiff_t> (slot), &list, scratch);
+        }
+      }
+      catch (const std::bad_alloc&)
+      {
+        // An exception must not leave the OpenMP region: mark it, rethrow after the region.
+#pragma omp atomic write
+        out_of_memory = true;
       }
     }
   }
+  if (out_of_memory)
+    throw std::bad_alloc ();
 }
 
 template <typename PointT> template <typename Visitor> void
