@@ -180,6 +180,54 @@ namespace pcl_frontier
                               Visitor&& visit) const;
 
       protected:
+        /** \brief The candidates of one block of queries (the entries of the cells that the
+          * block's query balls touch), as structure-of-arrays for the vectorised distance loops.
+          * The arrays hold \a padded >= \a count entries, a multiple of 4: the ones past \a count
+          * are at +infinity (no finite query reaches them) with x/y/z_double 0. */
+        struct CandidateBlock
+        {
+          const float* x = nullptr;
+          const float* y = nullptr;
+          const float* z = nullptr;
+          const std::uint32_t* index = nullptr;
+          /** \brief The coordinates as doubles, or null when the block was not asked for them. */
+          const double* x_double = nullptr;
+          const double* y_double = nullptr;
+          const double* z_double = nullptr;
+          /** \brief Room for \a padded candidate numbers, for selectNeighbours(). */
+          std::uint32_t* selected = nullptr;
+          std::size_t count = 0;
+          std::size_t padded = 0;
+          /** \brief As NeighbourList::exponent_span, over all the candidates. */
+          int exponent_span = 255;
+        };
+
+        /** \brief The block-wise traversal behind forEachNeighbourList() and
+          * forEachNeighbourhood(): visit (i, block, scratch) for every query i, with the
+          * candidates of its block (null when the query is not finite); with \a with_doubles the
+          * block carries its coordinates as doubles too. Same threading and out-of-memory
+          * contract as forEachNeighbourList(). */
+        template <typename Scratch, typename Visitor> void
+        forEachQueryInBlocks (const PointCloud& query_cloud, const pcl::Indices& queries,
+                              double radius, unsigned int threads, bool with_doubles,
+                              Visitor&& visit) const;
+
+        /** \brief Write into block.selected the candidates whose squared float distance to
+          * (qx, qy, qz) is below \a sqr_radius (FLANN's L2_Simple test), in candidate order;
+          * returns how many. */
+        static std::size_t
+        selectNeighbours (const CandidateBlock& block, float qx, float qy, float qz,
+                          float sqr_radius);
+
+        /** \brief The double sums of the coordinates of the same candidates as
+          * selectNeighbours(), without selecting them (needs the block's doubles); returns how
+          * many there are. The sums are exact, hence the bits of every order, when
+          * ExactSumCheck::exactForSpan (block.exponent_span, count) holds; otherwise they are to
+          * be discarded. */
+        static std::size_t
+        sumNeighbours (const CandidateBlock& block, float qx, float qy, float qz,
+                       float sqr_radius, double sums[3]);
+
         using pcl::search::Search<PointT>::input_;
         using pcl::search::Search<PointT>::indices_;
         using pcl::search::Search<PointT>::sorted_results_;

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <limits>
 #include <new>
 #include <numeric>
 
@@ -27,6 +28,19 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+
+namespace pcl_frontier
+{
+  namespace search
+  {
+    namespace detail
+    {
+      /** \brief Where the padding candidates of a block lie: no finite query is within any radius
+        * of it (q - inf = -inf, squared +inf, never below r^2). */
+      constexpr float kFarAway = std::numeric_limits<float>::infinity ();
+    } // namespace detail
+  } // namespace search
+} // namespace pcl_frontier
 
 template <typename PointT> template <typename F> void
 pcl_frontier::search::CellHash<PointT>::forEachCell (const CellRange& range, F&& f) const
@@ -100,9 +114,10 @@ pcl_frontier::search::CellHash<PointT>::exponentSpanBound (std::int32_t lo, std:
 }
 
 template <typename PointT> template <typename Scratch, typename Visitor> void
-pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& query_cloud,
+pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& query_cloud,
                                                               const pcl::Indices& queries,
                                                               double radius, unsigned int threads,
+                                                              bool with_doubles,
                                                               Visitor&& visit) const
 {
   const std::size_t n = queries.size ();
@@ -112,7 +127,8 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
   {
     Scratch scratch;
     for (std::size_t i = 0; i < n; ++i)
-      visit (static_cast<std::ptrdiff_t> (i), static_cast<NeighbourList*> (nullptr), scratch);
+      visit (static_cast<std::ptrdiff_t> (i), static_cast<const CandidateBlock*> (nullptr),
+             scratch);
     return;
   }
 
@@ -133,7 +149,8 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
     Scratch scratch;
     for (std::size_t i = 0; i < n; ++i)
       if (!pcl::isXYZFinite (query_cloud[i]))
-        visit (static_cast<std::ptrdiff_t> (i), static_cast<NeighbourList*> (nullptr), scratch);
+        visit (static_cast<std::ptrdiff_t> (i), static_cast<const CandidateBlock*> (nullptr),
+               scratch);
   }
   else
   {
@@ -148,28 +165,50 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
       CellCoordinates c;
       if (!pcl::isXYZFinite (p))
       {
-        visit (static_cast<std::ptrdiff_t> (i), static_cast<NeighbourList*> (nullptr), scratch);
+        visit (static_cast<std::ptrdiff_t> (i), static_cast<const CandidateBlock*> (nullptr),
+               scratch);
         continue;
       }
       if (!CellTable::cellOf (p.x, p.y, p.z, inverse_cell_size_, c))
       {
         // Out of the 32-bit grid: the virtual path (a scan of every cell) finds the neighbours.
+        // They are the block of this query alone (the distance test, repeated on them, keeps
+        // them all: it is the same float test).
         pcl::Indices nn;
         std::vector<float> d;
         radiusSearch (p, radius, nn, d);
-        std::vector<float> x, y, z;
-        std::vector<std::uint32_t> index, selected;
-        for (const auto j : nn)
+        const std::size_t padded = (nn.size () + 3) / 4 * 4;
+        std::vector<float> x (padded, detail::kFarAway), y (padded, detail::kFarAway),
+            z (padded, detail::kFarAway);
+        std::vector<double> xd (padded, 0.0), yd (padded, 0.0), zd (padded, 0.0);
+        std::vector<std::uint32_t> index (padded, 0), selected (padded, 0);
+        for (std::size_t k = 0; k < nn.size (); ++k)
         {
-          x.push_back ((*input_)[j].x);
-          y.push_back ((*input_)[j].y);
-          z.push_back ((*input_)[j].z);
-          index.push_back (static_cast<std::uint32_t> (j));
-          selected.push_back (static_cast<std::uint32_t> (selected.size ()));
+          const PointT& q = (*input_)[nn[k]];
+          x[k] = q.x;
+          y[k] = q.y;
+          z[k] = q.z;
+          xd[k] = q.x;
+          yd[k] = q.y;
+          zd[k] = q.z;
+          index[k] = static_cast<std::uint32_t> (nn[k]);
         }
-        NeighbourList list {x.data (), y.data (), z.data (), index.data (), selected.data (),
-                            selected.size ()};
-        visit (static_cast<std::ptrdiff_t> (i), &list, scratch);
+        CandidateBlock block;
+        block.x = x.data ();
+        block.y = y.data ();
+        block.z = z.data ();
+        block.index = index.data ();
+        if (with_doubles)
+        {
+          block.x_double = xd.data ();
+          block.y_double = yd.data ();
+          block.z_double = zd.data ();
+        }
+        block.selected = selected.data ();
+        block.count = nn.size ();
+        block.padded = padded;
+        visit (static_cast<std::ptrdiff_t> (i), static_cast<const CandidateBlock*> (&block),
+               scratch);
         continue;
       }
       std::uint32_t& id = block_of.insert (c);
@@ -193,7 +232,6 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
         block_slots[counts[block_id[i]]++] = static_cast<std::uint32_t> (i);
   }
 
-  const float sqr_radius = static_cast<float> (radius * radius);
   const auto block_count = static_cast<std::ptrdiff_t> (blocks);
 
   bool out_of_memory = false;
@@ -201,7 +239,8 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
   {
     // Per thread: the candidates of a block (structure of arrays, for a vectorised distance
     // loop), their distances, the selection and the visitor's scratch.
-    std::vector<float> cx, cy, cz, cd;
+    std::vector<float> cx, cy, cz;
+    std::vector<double> cxd, cyd, czd;
     std::vector<std::uint32_t> cidx, selected, slots;
     std::vector<const Cell*> cells;
     Scratch scratch;
@@ -255,12 +294,14 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
         std::size_t total = 0;
         for (const Cell* cell : cells)
           total += cell->count;
-        if (cx.size () < total)
+        const std::size_t padded = (total + 3) / 4 * 4;
+        if (cx.size () < padded)
         {
-          cx.resize (total);
-          cy.resize (total);
-          cz.resize (total);
-          cidx.resize (total);
+          cx.resize (padded);
+          cy.resize (padded);
+          cz.resize (padded);
+          cidx.resize (padded);
+          selected.resize (padded);
         }
         {
           float* wx = cx.data ();
@@ -278,13 +319,32 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
               *wi++ = e[k].index;
             }
           }
+          for (std::size_t k = total; k < padded; ++k)
+          {
+            *wx++ = detail::kFarAway;
+            *wy++ = detail::kFarAway;
+            *wz++ = detail::kFarAway;
+            *wi++ = 0;
+          }
+        }
+        if (with_doubles)
+        {
+          if (cxd.size () < padded)
+          {
+            cxd.resize (padded);
+            cyd.resize (padded);
+            czd.resize (padded);
+          }
+          // The sentinels' doubles are 0, so that a masked sum may add them.
+          for (std::size_t k = 0; k < padded; ++k)
+          {
+            const bool real = k < total;
+            cxd[k] = real ? static_cast<double> (cx[k]) : 0.0;
+            cyd[k] = real ? static_cast<double> (cy[k]) : 0.0;
+            czd[k] = real ? static_cast<double> (cz[k]) : 0.0;
+          }
         }
         const std::size_t m = total;
-        if (cd.size () < m)
-        {
-          cd.resize (m);
-          selected.resize (m);
-        }
         // The exponent span of the candidates' coordinates: when it is small enough for a
         // query's neighbour count, that query's coordinate sums are exact (ExactSumCheck). An
         // axis on which the candidate cells keep away from 0 gets a bound from the cells' extent
@@ -317,49 +377,24 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
                                           static_cast<int> (std::max (min_bits >> 23, 1u)));
         }
 
-        const float* const px = cx.data ();
-        const float* const py = cy.data ();
-        const float* const pz = cz.data ();
-        float* const pd = cd.data ();
-        std::uint32_t* const ps = selected.data ();
-        for (const auto slot : slots)
+        CandidateBlock block;
+        block.x = cx.data ();
+        block.y = cy.data ();
+        block.z = cz.data ();
+        block.index = cidx.data ();
+        if (with_doubles)
         {
-          const PointT& query = query_cloud[queries[slot]];
-          const float qx = query.x, qy = query.y, qz = query.z;
-          // FLANN's L2_Simple distance, term by term: (dx^2 + dy^2) + dz^2 in float, the same
-          // IEEE operations in the SSE2 lanes as in the scalar tail, so the same bits.
-          std::size_t count = 0;
-          std::size_t j = 0;
-  #if defined(__SSE2__)
-          {
-            const __m128 qx4 = _mm_set1_ps (qx), qy4 = _mm_set1_ps (qy), qz4 = _mm_set1_ps (qz);
-            const __m128 r4 = _mm_set1_ps (sqr_radius);
-            for (; j + 4 <= m; j += 4)
-            {
-              const __m128 dx = _mm_sub_ps (qx4, _mm_loadu_ps (px + j));
-              const __m128 dy = _mm_sub_ps (qy4, _mm_loadu_ps (py + j));
-              const __m128 dz = _mm_sub_ps (qz4, _mm_loadu_ps (pz + j));
-              const __m128 d = _mm_add_ps (_mm_add_ps (_mm_mul_ps (dx, dx), _mm_mul_ps (dy, dy)),
-                                           _mm_mul_ps (dz, dz));
-              unsigned mask = static_cast<unsigned> (_mm_movemask_ps (_mm_cmplt_ps (d, r4)));
-              while (mask)
-              {
-                ps[count++] = static_cast<std::uint32_t> (j + static_cast<unsigned> (__builtin_ctz (mask)));
-                mask &= mask - 1;
-              }
-            }
-          }
-  #endif
-          for (; j < m; ++j)
-          {
-            const float dx = qx - px[j], dy = qy - py[j], dz = qz - pz[j];
-            pd[j] = dx * dx + dy * dy + dz * dz;
-            ps[count] = static_cast<std::uint32_t> (j);
-            count += pd[j] < sqr_radius ? 1 : 0;
-          }
-          NeighbourList list {px, py, pz, cidx.data (), ps, count, exponent_span};
-          visit (static_cast<std::ptrdiff_t> (slot), &list, scratch);
+          block.x_double = cxd.data ();
+          block.y_double = cyd.data ();
+          block.z_double = czd.data ();
         }
+        block.selected = selected.data ();
+        block.count = m;
+        block.padded = padded;
+        block.exponent_span = exponent_span;
+        for (const auto slot : slots)
+          visit (static_cast<std::ptrdiff_t> (slot), static_cast<const CandidateBlock*> (&block),
+                 scratch);
       }
       catch (const std::bad_alloc&)
       {
@@ -371,6 +406,150 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& 
   }
   if (out_of_memory)
     throw std::bad_alloc ();
+}
+
+
+template <typename PointT> std::size_t
+pcl_frontier::search::CellHash<PointT>::selectNeighbours (const CandidateBlock& block, float qx,
+                                                          float qy, float qz, float sqr_radius)
+{
+  // FLANN's L2_Simple distance, term by term: (dx^2 + dy^2) + dz^2 in float, the same IEEE
+  // operations in the SSE2 lanes as in the scalar loop, so the same bits. Every candidate number
+  // is written and the count advanced by the test's outcome: no branch on the data.
+  const float* const px = block.x;
+  const float* const py = block.y;
+  const float* const pz = block.z;
+  std::uint32_t* const ps = block.selected;
+  std::size_t count = 0;
+#if defined(__SSE2__)
+  const __m128 qx4 = _mm_set1_ps (qx), qy4 = _mm_set1_ps (qy), qz4 = _mm_set1_ps (qz);
+  const __m128 r4 = _mm_set1_ps (sqr_radius);
+  for (std::size_t j = 0; j < block.padded; j += 4)
+  {
+    const __m128 dx = _mm_sub_ps (qx4, _mm_loadu_ps (px + j));
+    const __m128 dy = _mm_sub_ps (qy4, _mm_loadu_ps (py + j));
+    const __m128 dz = _mm_sub_ps (qz4, _mm_loadu_ps (pz + j));
+    const __m128 d = _mm_add_ps (_mm_add_ps (_mm_mul_ps (dx, dx), _mm_mul_ps (dy, dy)),
+                                 _mm_mul_ps (dz, dz));
+    const unsigned mask = static_cast<unsigned> (_mm_movemask_ps (_mm_cmplt_ps (d, r4)));
+    const auto base = static_cast<std::uint32_t> (j);
+    ps[count] = base;
+    count += mask & 1u;
+    ps[count] = base + 1;
+    count += (mask >> 1) & 1u;
+    ps[count] = base + 2;
+    count += (mask >> 2) & 1u;
+    ps[count] = base + 3;
+    count += (mask >> 3) & 1u;
+  }
+#else
+  for (std::size_t j = 0; j < block.padded; ++j)
+  {
+    const float dx = qx - px[j], dy = qy - py[j], dz = qz - pz[j];
+    const float d = dx * dx + dy * dy + dz * dz;
+    ps[count] = static_cast<std::uint32_t> (j);
+    count += d < sqr_radius ? 1 : 0;
+  }
+#endif
+  return (count);
+}
+
+template <typename PointT> std::size_t
+pcl_frontier::search::CellHash<PointT>::sumNeighbours (const CandidateBlock& block, float qx,
+                                                       float qy, float qz, float sqr_radius,
+                                                       double sums[3])
+{
+  // The same distance test as selectNeighbours(); each candidate's double coordinates are
+  // added under the test's mask (a rejected one adds +0). The partial sums of the lanes are
+  // exact whenever the whole sum is (ExactSumCheck bounds every partial sum of a subset too), and
+  // adding +0 to an exact sum changes no bit (a sum that starts at +0 never becomes -0).
+  const float* const px = block.x;
+  const float* const py = block.y;
+  const float* const pz = block.z;
+  const double* const xd = block.x_double;
+  const double* const yd = block.y_double;
+  const double* const zd = block.z_double;
+#if defined(__SSE2__)
+  const __m128 qx4 = _mm_set1_ps (qx), qy4 = _mm_set1_ps (qy), qz4 = _mm_set1_ps (qz);
+  const __m128 r4 = _mm_set1_ps (sqr_radius);
+  __m128d sx01 = _mm_setzero_pd (), sx23 = _mm_setzero_pd ();
+  __m128d sy01 = _mm_setzero_pd (), sy23 = _mm_setzero_pd ();
+  __m128d sz01 = _mm_setzero_pd (), sz23 = _mm_setzero_pd ();
+  __m128i counts = _mm_setzero_si128 ();
+  for (std::size_t j = 0; j < block.padded; j += 4)
+  {
+    const __m128 dx = _mm_sub_ps (qx4, _mm_loadu_ps (px + j));
+    const __m128 dy = _mm_sub_ps (qy4, _mm_loadu_ps (py + j));
+    const __m128 dz = _mm_sub_ps (qz4, _mm_loadu_ps (pz + j));
+    const __m128 d = _mm_add_ps (_mm_add_ps (_mm_mul_ps (dx, dx), _mm_mul_ps (dy, dy)),
+                                 _mm_mul_ps (dz, dz));
+    const __m128 in = _mm_cmplt_ps (d, r4);
+    counts = _mm_sub_epi32 (counts, _mm_castps_si128 (in));   // -(-1) per lane inside
+    const __m128d in01 = _mm_castps_pd (_mm_unpacklo_ps (in, in));
+    const __m128d in23 = _mm_castps_pd (_mm_unpackhi_ps (in, in));
+    sx01 = _mm_add_pd (sx01, _mm_and_pd (in01, _mm_loadu_pd (xd + j)));
+    sx23 = _mm_add_pd (sx23, _mm_and_pd (in23, _mm_loadu_pd (xd + j + 2)));
+    sy01 = _mm_add_pd (sy01, _mm_and_pd (in01, _mm_loadu_pd (yd + j)));
+    sy23 = _mm_add_pd (sy23, _mm_and_pd (in23, _mm_loadu_pd (yd + j + 2)));
+    sz01 = _mm_add_pd (sz01, _mm_and_pd (in01, _mm_loadu_pd (zd + j)));
+    sz23 = _mm_add_pd (sz23, _mm_and_pd (in23, _mm_loadu_pd (zd + j + 2)));
+  }
+  double lanes[2];
+  const auto horizontal = [&lanes] (__m128d a, __m128d b)
+  {
+    _mm_storeu_pd (lanes, _mm_add_pd (a, b));
+    return (lanes[0] + lanes[1]);
+  };
+  sums[0] = horizontal (sx01, sx23);
+  sums[1] = horizontal (sy01, sy23);
+  sums[2] = horizontal (sz01, sz23);
+  std::uint32_t lane_counts[4];
+  _mm_storeu_si128 (reinterpret_cast<__m128i*> (lane_counts), counts);
+  return (static_cast<std::size_t> (lane_counts[0]) + lane_counts[1] + lane_counts[2] +
+          lane_counts[3]);
+#else
+  double sx = 0.0, sy = 0.0, sz = 0.0;
+  std::size_t count = 0;
+  for (std::size_t j = 0; j < block.padded; ++j)
+  {
+    const float dx = qx - px[j], dy = qy - py[j], dz = qz - pz[j];
+    const float d = dx * dx + dy * dy + dz * dz;
+    if (d < sqr_radius)
+    {
+      sx += xd[j];
+      sy += yd[j];
+      sz += zd[j];
+      ++count;
+    }
+  }
+  sums[0] = sx;
+  sums[1] = sy;
+  sums[2] = sz;
+  return (count);
+#endif
+}
+
+template <typename PointT> template <typename Scratch, typename Visitor> void
+pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& query_cloud,
+                                                              const pcl::Indices& queries,
+                                                              double radius, unsigned int threads,
+                                                              Visitor&& visit) const
+{
+  const float sqr_radius = static_cast<float> (radius * radius);
+  forEachQueryInBlocks<Scratch> (query_cloud, queries, radius, threads, false,
+      [&] (std::ptrdiff_t i, const CandidateBlock* block, Scratch& scratch)
+  {
+    if (!block)
+    {
+      visit (i, static_cast<NeighbourList*> (nullptr), scratch);
+      return;
+    }
+    const PointT& query = query_cloud[queries[i]];
+    const std::size_t count = selectNeighbours (*block, query.x, query.y, query.z, sqr_radius);
+    NeighbourList list {block->x, block->y, block->z, block->index, block->selected, count,
+                        block->exponent_span};
+    visit (i, &list, scratch);
+  });
 }
 
 template <typename PointT> template <typename Visitor> void
@@ -385,28 +564,24 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
     pcl::PointCloud<PointT> neighbours;
     pcl::Indices ordinal;
   };
-  forEachNeighbourList<Scratch> (query_cloud, queries, radius, threads,
-      [&] (std::ptrdiff_t i, NeighbourList* list, Scratch& scratch)
+  const float sqr_radius = static_cast<float> (radius * radius);
+  // The statistics of one query's neighbours block->selected[0, count), in the canonical order
+  // (neighbour_order.h): by index unless the order provably does not matter.
+  const auto statistics = [&] (std::ptrdiff_t i, const CandidateBlock& block, std::size_t count,
+                               Scratch& scratch)
   {
-    if (!list || list->count == 0)
-    {
-      visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
-      return;
-    }
-    const std::size_t count = list->count;
-    std::uint32_t* const ps = list->selected;
-    // Canonical order (neighbour_order.h): by index unless the order provably does not matter.
+    std::uint32_t* const ps = block.selected;
     bool sort = with_covariance;
-    if (!sort && !ExactSumCheck::exactForSpan (list->exponent_span, count))
+    if (!sort && !ExactSumCheck::exactForSpan (block.exponent_span, count))
     {
       ExactSumCheck check;
       for (std::size_t k = 0; k < count; ++k)
-        check.add (list->x[ps[k]], list->y[ps[k]], list->z[ps[k]]);
+        check.add (block.x[ps[k]], block.y[ps[k]], block.z[ps[k]]);
       sort = !check.exact (count);
     }
     if (sort)
     {
-      const std::uint32_t* const index = list->index;
+      const std::uint32_t* const index = block.index;
       std::sort (ps, ps + count,
                  [index] (std::uint32_t a, std::uint32_t b) { return (index[a] < index[b]); });
     }
@@ -414,7 +589,8 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
     if (!with_covariance)
     {
       // The mean alone: summed straight from the candidate arrays, no copy.
-      computeNeighbourhoodMean (list->x, list->y, list->z, ps, count, query_cloud[queries[i]], stats);
+      computeNeighbourhoodMean (block.x, block.y, block.z, ps, count, query_cloud[queries[i]],
+                                stats);
       visit (i, &stats);
       return;
     }
@@ -422,9 +598,9 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
     for (std::size_t k = 0; k < count; ++k)
     {
       PointT& p = scratch.neighbours[k];
-      p.x = list->x[ps[k]];
-      p.y = list->y[ps[k]];
-      p.z = list->z[ps[k]];
+      p.x = block.x[ps[k]];
+      p.y = block.y[ps[k]];
+      p.z = block.z[ps[k]];
     }
     pcl::Indices& ordinal = scratch.ordinal;
     if (ordinal.size () != count)
@@ -437,5 +613,45 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
     computeNeighbourhoodStatistics (scratch.neighbours, ordinal, query_cloud[queries[i]],
                                     with_covariance, stats);
     visit (i, &stats);
+  };
+
+  forEachQueryInBlocks<Scratch> (query_cloud, queries, radius, threads, !with_covariance,
+      [&] (std::ptrdiff_t i, const CandidateBlock* block, Scratch& scratch)
+  {
+    if (!block)
+    {
+      visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
+      return;
+    }
+    const PointT& query = query_cloud[queries[i]];
+    if (!with_covariance)
+    {
+      // The mean alone, fused into the distance loop: when the block's exponent span proves the
+      // sums exact for this count, they are the bits of the canonical order without selecting
+      // (or ordering) a single neighbour.
+      double sums[3];
+      const std::size_t count =
+          sumNeighbours (*block, query.x, query.y, query.z, sqr_radius, sums);
+      if (count == 0)
+      {
+        visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
+        return;
+      }
+      if (ExactSumCheck::exactForSpan (block->exponent_span, count))
+      {
+        NeighbourhoodStatistics stats;
+        setNeighbourhoodMean (sums[0], sums[1], sums[2], static_cast<std::uint32_t> (count),
+                              query, stats);
+        visit (i, &stats);
+        return;
+      }
+    }
+    const std::size_t count = selectNeighbours (*block, query.x, query.y, query.z, sqr_radius);
+    if (count == 0)
+    {
+      visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
+      return;
+    }
+    statistics (i, *block, count, scratch);
   });
 }
