@@ -34,6 +34,7 @@ namespace
     float direction_z;
     float projected_score;
     float confidence;
+    float confidence_rim;
     std::uint8_t frontier;
   };
 } // namespace
@@ -46,6 +47,7 @@ POINT_CLOUD_REGISTER_POINT_STRUCT (ScoreFields,
                                    (float, direction_z, direction_z)
                                    (float, projected_score, projected_score)
                                    (float, confidence, confidence)
+                                   (float, confidence_rim, confidence_rim)
                                    (std::uint8_t, frontier, frontier))
 
 namespace
@@ -60,7 +62,7 @@ namespace
     print_info ("  where options are:\n");
     pcl_frontier_cli::printDetectionOptionsHelp ("none");
     print_info ("     -scores FILE        = also write every input point, in input order, with x y "
-                "z, score, neighbours, direction_x/y/z, projected_score, confidence (frontier_confidence.h) and frontier (0/1)\n");
+                "z, score, neighbours, direction_x/y/z, projected_score, confidence, confidence_rim (frontier_confidence.h) and frontier (0/1)\n");
     print_info ("  output.pcd holds the frontier points with all the input's fields (binary PCD).\n");
   }
 } // namespace
@@ -128,8 +130,9 @@ main (int argc, char** argv)
     pcl::PointCloud<pcl_frontier::FrontierScore> projected_scores;
     projected.compute (projected_scores);
     std::vector<pcl_frontier::NeighbourhoodScores> confidences;
-    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (input.xyz, options.parameters.radius,
-                                                             options.threads, confidences);
+    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (
+        input.xyz, options.parameters.radius, options.parameters.min_point_distance,
+        options.threads, confidences);
 
     const auto& scores = detector.getScores ();
     std::vector<std::uint8_t> is_frontier (input.xyz->size (), 0);
@@ -149,6 +152,7 @@ main (int argc, char** argv)
       p.direction_z = scores[i].direction_z;
       p.projected_score = projected_scores[i].score;
       p.confidence = confidences[i].confidence;
+      p.confidence_rim = confidences[i].confidence_rim;
       p.frontier = is_frontier[i];
     }
     // x y z as the input has them (its frame and type), then the scores.

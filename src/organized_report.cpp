@@ -86,9 +86,10 @@ namespace pcl_frontier
       std::vector<std::uint8_t> out (scores.size (), 0);
       for (std::size_t i = 0; i < scores.size (); ++i)
       {
-        const float s = name == "plain" ? scores[i].score
-                        : name == "projected" ? scores[i].projected_score
-                                              : scores[i].confidence;
+        const float s = name == "plain"            ? scores[i].score
+                        : name == "projected"      ? scores[i].projected_score
+                        : name == "confidence_rim" ? scores[i].confidence_rim
+                                                   : scores[i].confidence;
         out[i] = static_cast<double> (s) > value;
       }
       return (out);
@@ -208,7 +209,8 @@ namespace pcl_frontier
         return (false);
       for (const auto& score : result.rocs)
       {
-        if (score.name != "plain" && score.name != "projected" && score.name != "confidence")
+        if (score.name != "plain" && score.name != "projected" && score.name != "confidence" &&
+            score.name != "confidence_rim")
           continue;
         const auto predicted = threshold (result.scores, score.name, score.roc.best.threshold);
         if (!writePicture (dir + "/classified_" + score.name + ".png", result,
@@ -285,11 +287,12 @@ namespace pcl_frontier
   {
     std::ostringstream md;
     md << "| shape | plain AUC | plain AP | projected AUC | projected AP | confidence AUC | "
-          "confidence AP |\n|---|---|---|---|---|---|---|\n";
+          "confidence AP | confidence_rim AUC | confidence_rim AP |\n"
+          "|---|---|---|---|---|---|---|---|---|\n";
     const double mpd = 0.1;
     for (const Shape shape : allShapes ())
     {
-      std::vector<float> plain, projected, confidence;
+      std::vector<float> plain, projected, confidence, confidence_rim;
       std::vector<std::uint8_t> truth;
       for (unsigned int seed = 1; seed <= seeds; ++seed)
       {
@@ -299,17 +302,19 @@ namespace pcl_frontier
         generator.setSeed (seed);
         const LabelledCloud labelled = generator.generate (shape);
         std::vector<NeighbourhoodScores> scores;
-        computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, ratio * mpd, threads, scores);
+        computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, ratio * mpd, mpd, threads,
+                                                   scores);
         for (std::size_t i = 0; i < scores.size (); ++i)
         {
           plain.push_back (scores[i].score);
           projected.push_back (scores[i].projected_score);
           confidence.push_back (scores[i].confidence);
+          confidence_rim.push_back (scores[i].confidence_rim);
           truth.push_back (labelled.frontier[i]);
         }
       }
       md << "| " << shapeName (shape);
-      for (const auto* score : {&plain, &projected, &confidence})
+      for (const auto* score : {&plain, &projected, &confidence, &confidence_rim})
       {
         const RocCurve roc = computeRoc (*score, truth);
         md << " | " << format ("%.3f", roc.auc) << " | " << format ("%.3f", roc.average_precision);

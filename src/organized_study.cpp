@@ -138,16 +138,17 @@ namespace pcl_frontier
 
     // The project's scores.
     pcl::StopWatch watch;
-    computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, threads_, result.scores);
+    computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, mpd, threads_, result.scores);
     const std::size_t size = voxels->size ();
-    std::vector<float> plain (size), projected (size), confidence (size), missing (size),
-        anisotropy (size);
+    std::vector<float> plain (size), projected (size), confidence (size), confidence_rim (size),
+        missing (size), anisotropy (size);
     for (std::size_t i = 0; i < size; ++i)
     {
       const NeighbourhoodScores& s = result.scores[i];
       plain[i] = s.score;
       projected[i] = s.projected_score;
       confidence[i] = s.confidence;
+      confidence_rim[i] = s.confidence_rim;
       missing[i] = static_cast<float> (s.parts.missing_area);
       anisotropy[i] = static_cast<float> (s.parts.anisotropy);
     }
@@ -155,6 +156,7 @@ namespace pcl_frontier
     result.rocs.push_back ({"plain", computeRoc (plain, result.truth)});
     result.rocs.push_back ({"projected", computeRoc (projected, result.truth)});
     result.rocs.push_back ({"confidence", computeRoc (confidence, result.truth)});
+    result.rocs.push_back ({"confidence_rim", computeRoc (confidence_rim, result.truth)});
     result.rocs.push_back ({"missing_area", computeRoc (missing, result.truth)});
     result.rocs.push_back ({"anisotropy", computeRoc (anisotropy, result.truth)});
 

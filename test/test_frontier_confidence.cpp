@@ -14,6 +14,7 @@
 #include <pcl_frontier/organized_ground_truth.h>
 #include <pcl_frontier/organized_scan_simulator.h>
 #include <pcl_frontier/roc.h>
+#include <pcl_frontier/shape_generator.h>
 
 #include <pcl/search/kdtree.h>
 
@@ -22,6 +23,8 @@
 #include "test_helpers.h"
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace
 {
@@ -196,4 +199,166 @@ TEST (DensityRelativeCountFilter, IndependentOfDensity)
   pcl_frontier::DensityRelativeCountFilter<pcl::PointXYZ> bad;
   bad.setCountFraction (1.5);
   EXPECT_FALSE (bad.checkOwnParameters (params));
+}
+
+// The rim-localised confidence on an ideal half plane sampled at MPD (a square grid, the open
+// edge half a cell beyond the last row): the outermost row faces unobserved space and no other
+// row does (row k > 0 has row k - 1 one step ahead), so the score peaks at the outermost row of
+// every column, which the confidence alone ranks less than 1 above the row inside it.
+TEST (RimConfidence, PeaksAtTheOutermostRowOfAHalfPlane)
+{
+  const double mpd = 0.1, lnr = 3.5 * mpd;
+  const Cloud::Ptr grid = pcl_frontier_test::cellCentredGrid (-2.0, 2.0, -2.0, 0.0, mpd);
+  std::vector<pcl_frontier::NeighbourhoodScores> scores;
+  pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (grid, lnr, mpd, 1, scores);
+  ASSERT_EQ (scores.size (), grid->size ());
+  std::size_t columns = 0;
+  for (double x = -1.45; x < 1.5; x += mpd)
+  {
+    // Rows from the edge inwards, farther than LNR from the other borders.
+    std::vector<std::size_t> column;
+    for (double y = -0.05; y > -1.6; y -= mpd)
+      column.push_back (nearest (*grid, x, y));
+    const auto& rim = scores[column[0]];
+    EXPECT_TRUE (rim.open_ahead) << "x " << x;
+    EXPECT_FLOAT_EQ (rim.confidence_rim,
+                     static_cast<float> (rim.confidence + pcl_frontier::kRimBonus));
+    EXPECT_LT (scores[column[1]].confidence, rim.confidence + 1.0f);
+    for (std::size_t k = 1; k < column.size (); ++k)
+    {
+      const auto& inside = scores[column[k]];
+      EXPECT_FALSE (inside.open_ahead) << "x " << x << ", row " << k;
+      EXPECT_EQ (inside.confidence_rim, inside.confidence) << "x " << x << ", row " << k;
+      EXPECT_LT (inside.confidence_rim, rim.confidence_rim) << "x " << x << ", row " << k;
+    }
+    ++columns;
+  }
+  EXPECT_EQ (columns, 30u);
+}
+
+// A crease (where two faces of the open box and of the tunnel meet) is not an open rim: the
+// plane fitted there is tilted between the two faces, and the sector ahead, measured in that
+// plane, still holds the neighbours on the faces. (Measured in 3D instead, the sector misses
+// them at 97 of the 941 crease points of these clouds: doc/real_scans.md.)
+TEST (RimConfidence, CreaseIsNotOpen)
+{
+  const double mpd = 0.1, lnr = 3.5 * mpd;
+  std::size_t creases = 0, rims = 0, open_rims = 0;
+  for (const pcl_frontier::Shape shape : {pcl_frontier::Shape::Cube, pcl_frontier::Shape::Tunnel})
+    for (unsigned int seed = 1; seed <= 5; ++seed)
+    {
+      pcl_frontier::ShapeGenerator generator;
+      generator.setMinPointDistance (mpd);
+      generator.setSeed (seed);
+      const pcl_frontier::LabelledCloud labelled = generator.generate (shape);
+      std::vector<pcl_frontier::NeighbourhoodScores> scores;
+      pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, lnr, mpd, 1,
+                                                               scores);
+      ASSERT_EQ (scores.size (), labelled.cloud->size ());
+      for (std::size_t i = 0; i < scores.size (); ++i)
+        if (labelled.frontier[i])
+        {
+          ++rims;
+          open_rims += scores[i].open_ahead;
+        }
+        else if (labelled.geometric_edge[i])
+        {
+          ++creases;
+          EXPECT_FALSE (scores[i].open_ahead) << pcl_frontier::shapeName (shape) << " seed "
+                                              << seed << " point " << i;
+        }
+    }
+  EXPECT_GT (creases, 500u);
+  // Most of the true frontiers (within MPD of an open edge) face unobserved space.
+  EXPECT_GT (open_rims, rims * 8 / 10);
+}
+
+// The same bits for every thread count; the overload without MPD gives the same confidence and
+// leaves the rim fields unset; confidence_rim is the confidence plus kRimBonus exactly where the
+// point faces unobserved space; MPD outside (0, LNR) gives an empty result.
+TEST (RimConfidence, SameForEveryThreadCountAndBadInput)
+{
+  pcl_frontier::OrganizedScanSimulator simulator;
+  simulator.setImageSize (160, 120);
+  simulator.setFocalLength (131.25);
+  simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (4));
+  Cloud::Ptr scan (new Cloud);
+  simulator.scan (*scan);
+  pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
+  truth.setInputCloud (scan);
+  const double mpd = 2.0 * truth.medianPixelSpacing ();
+  Cloud::Ptr voxels (new Cloud);
+  std::vector<std::uint8_t> labels;
+  pcl::Indices voxel_of_pixel;
+  ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
+  const double lnr = 3.5 * mpd;
+  std::vector<pcl_frontier::NeighbourhoodScores> without, one;
+  pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, 1, without);
+  pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, mpd, 1, one);
+  ASSERT_EQ (one.size (), voxels->size ());
+  std::size_t open = 0;
+  for (std::size_t i = 0; i < one.size (); ++i)
+  {
+    EXPECT_EQ (without[i].confidence, one[i].confidence);
+    EXPECT_FALSE (without[i].open_ahead);
+    EXPECT_TRUE (std::isnan (without[i].confidence_rim));
+    EXPECT_EQ (one[i].confidence_rim,
+               static_cast<float> (pcl_frontier::rimConfidence (
+                   static_cast<double> (one[i].confidence), one[i].open_ahead)));
+    open += one[i].open_ahead;
+  }
+  EXPECT_GT (open, 0u);
+  EXPECT_LT (open, one.size () / 2);
+  for (const unsigned int threads : {2u, 8u})
+  {
+    std::vector<pcl_frontier::NeighbourhoodScores> many;
+    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, mpd, threads, many);
+    ASSERT_EQ (many.size (), one.size ());
+    for (std::size_t i = 0; i < one.size (); ++i)
+    {
+      EXPECT_EQ (many[i].open_ahead, one[i].open_ahead) << "threads " << threads;
+      EXPECT_EQ (std::memcmp (&many[i].confidence_rim, &one[i].confidence_rim, sizeof (float)), 0)
+          << "threads " << threads;
+    }
+  }
+  for (const double bad : {0.0, -mpd, lnr, 2.0 * lnr, std::numeric_limits<double>::quiet_NaN ()})
+  {
+    std::vector<pcl_frontier::NeighbourhoodScores> none (3);
+    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, bad, 1, none);
+    EXPECT_TRUE (none.empty ()) << "MPD " << bad;
+  }
+}
+
+// On simulated organized scans with known truth, the rim-localised confidence ranks the
+// frontiers at least as well as the confidence, in AUC and in average precision.
+TEST (RimConfidence, AtLeastTheConfidenceOnSimulatedOrganizedScans)
+{
+  for (const std::uint32_t seed : {1u, 2u})
+  {
+    pcl_frontier::OrganizedScanSimulator simulator;
+    simulator.setImageSize (320, 240);
+    simulator.setSeed (seed);
+    simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
+    Cloud::Ptr scan (new Cloud);
+    simulator.scan (*scan);
+    pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
+    truth.setInputCloud (scan);
+    const double mpd = 2.0 * truth.medianPixelSpacing ();
+    Cloud::Ptr voxels (new Cloud);
+    std::vector<std::uint8_t> labels;
+    pcl::Indices voxel_of_pixel;
+    ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
+    std::vector<pcl_frontier::NeighbourhoodScores> scores;
+    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, 3.5 * mpd, mpd, 0, scores);
+    std::vector<float> confidence, rim;
+    for (const auto& s : scores)
+    {
+      confidence.push_back (s.confidence);
+      rim.push_back (s.confidence_rim);
+    }
+    const pcl_frontier::RocCurve base = pcl_frontier::computeRoc (confidence, labels);
+    const pcl_frontier::RocCurve localised = pcl_frontier::computeRoc (rim, labels);
+    EXPECT_GE (localised.auc, base.auc) << "seed " << seed;
+    EXPECT_GE (localised.average_precision, base.average_precision) << "seed " << seed;
+  }
 }

@@ -85,10 +85,11 @@ TEST_F (OrganizedStudyTest, AveragePrecisionOfEveryScoreIsComputeRocsOnTheStudys
     scores["plain"].push_back (s.score);
     scores["projected"].push_back (s.projected_score);
     scores["confidence"].push_back (s.confidence);
+    scores["confidence_rim"].push_back (s.confidence_rim);
     scores["missing_area"].push_back (static_cast<float> (s.parts.missing_area));
     scores["anisotropy"].push_back (static_cast<float> (s.parts.anisotropy));
   }
-  ASSERT_EQ (result_.rocs.size (), 6u);
+  ASSERT_EQ (result_.rocs.size (), 7u);
   for (const auto& score : result_.rocs)
   {
     const double ap = score.roc.average_precision;

@@ -5,15 +5,18 @@
 /** \file frontier_confidence.h
  *  \brief The frontier confidence: one continuous score per point that combines what one LNR
  *  neighbourhood tells about an open edge (the projected mean vector, the area the neighbours
- *  cover against the disc their own density predicts, the anisotropy of their spread), and the
- *  decision scores a FrontierFilter can use.
+ *  cover against the disc their own density predicts, the anisotropy of their spread), its
+ *  rim-localised form (openAhead(), rimConfidence()), and the decision scores a FrontierFilter
+ *  can use.
  */
 #pragma once
 
 #include <pcl_frontier/neighbourhood_statistics.h>
 
 #include <pcl/common/eigen.h>
+#include <pcl/common/point_tests.h>
 #include <pcl/point_cloud.h>
+#include <pcl/types.h>
 
 #include <Eigen/Core>
 
@@ -110,6 +113,69 @@ namespace pcl_frontier
     return ((parts.projected + parts.missing_area + parts.anisotropy) / 3.0);
   }
 
+  /** \brief What the rim-localised confidence adds to the confidence of a point that faces
+    * unobserved space (openAhead()): 1, the confidence of an ideal straight open edge, so that
+    * such a point ranks as if one more straight edge's evidence spoke for it. */
+  constexpr double kRimBonus = 1.0;
+
+  /** \brief Whether the point \a query faces unobserved space: no neighbour lies ahead of it
+    * along its in-plane outward direction d (the unit vector of P_m -> P_t projected into the
+    * fitted plane, -tangentialOffset() normalised).
+    *
+    * A neighbour P_j, offset o = P_j - P_t, o_t its part in the fitted plane, lies ahead when
+    * a = o . d > MPD / 2 and a >= |o_t| cos 45 deg: at least half a sampling step ahead (so
+    * that neighbours along the rim, a about 0, never count) and within the sector of +-45 deg
+    * around d measured in the plane (half the angle between two of the 8 grid directions, as
+    * Canny's non-maximum suppression looks along the gradient; measured in the plane so that at
+    * a crease, where the fitted plane is tilted between the two faces, the neighbours on the
+    * faces still count). Inside a surface sampled at MPD some neighbour always lies there; on
+    * the outermost row of an open edge none does; one row inside it, the outermost row does.
+    * The constants are the sampling's (MPD, 1/2, 45 deg), none was fitted; the variants tried
+    * and measured are in doc/real_scans.md ("Rim localisation").
+    * \param[in] surface the cloud the neighbours index
+    * \param[in] nn_indices the LNR neighbours of \a query (non-finite ones are skipped)
+    * \param[in] query the test point P_t
+    * \param[in] stats its NeighbourhoodStatistics, with the plane fitted (fitPlane())
+    * \param[in] min_point_distance MPD, in metres
+    * \return false when d is undefined (P_m - P_t has no in-plane part) or the plane is not
+    * fitted */
+  template <typename PointT> inline bool
+  openAhead (const pcl::PointCloud<PointT>& surface, const pcl::Indices& nn_indices,
+             const PointT& query, const NeighbourhoodStatistics& stats, double min_point_distance)
+  {
+    if (!stats.plane_fitted)
+      return (false);
+    const Eigen::Vector3d tangential = stats.tangentialOffset ();
+    const double length = tangential.norm ();
+    if (!(length > 0.0) || !std::isfinite (length))
+      return (false);
+    const Eigen::Vector3d d = -tangential / length;
+    const Eigen::Vector3d& n = stats.normal;
+    const double half_step = 0.5 * min_point_distance, cos45 = std::sqrt (0.5);
+    const Eigen::Vector3d origin (query.x, query.y, query.z);
+    for (const auto index : nn_indices)
+    {
+      const PointT& p = surface[index];
+      if (!pcl::isXYZFinite (p))
+        continue;
+      const Eigen::Vector3d o = Eigen::Vector3d (p.x, p.y, p.z) - origin;
+      const double along = o.dot (d);
+      if (along > half_step && along >= cos45 * (o - o.dot (n) * n).norm ())
+        return (false);
+    }
+    return (true);
+  }
+
+  /** \brief The rim-localised confidence: \a confidence + kRimBonus when the point faces
+    * unobserved space (openAhead()), \a confidence otherwise. It ranks the outermost row of a
+    * rim above the row one step inside it, which the confidence alone scores about as high
+    * (doc/real_scans.md, "Why BoundaryEstimation leads"). */
+  inline double
+  rimConfidence (double confidence, bool open_ahead)
+  {
+    return (open_ahead ? confidence + kRimBonus : confidence);
+  }
+
   /** \brief Every score of one point that its LNR neighbourhood gives (NaN scores and zero
     * neighbours for a non-finite point). */
   struct NeighbourhoodScores
@@ -124,6 +190,11 @@ namespace pcl_frontier
     FrontierConfidenceParts parts;
     /** \brief Neighbour count N (the point included). */
     std::uint32_t neighbours = 0;
+    /** \brief openAhead(): no neighbour ahead along the in-plane outward direction (false when
+      * MPD was not given to computeNeighbourhoodScores). */
+    bool open_ahead = false;
+    /** \brief rimConfidence() (NaN when MPD was not given to computeNeighbourhoodScores). */
+    float confidence_rim = std::numeric_limits<float>::quiet_NaN ();
   };
 
   /** \brief The NeighbourhoodScores of every point of \a cloud within LNR \a radius (one
@@ -134,6 +205,15 @@ namespace pcl_frontier
   template <typename PointT> void
   computeNeighbourhoodScores (const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
                               double radius, unsigned int threads,
+                              std::vector<NeighbourhoodScores>& scores);
+
+  /** \brief As computeNeighbourhoodScores() above, and also NeighbourhoodScores::open_ahead and
+    * NeighbourhoodScores::confidence_rim, from the same neighbourhoods (no second search).
+    * Empty and a PCL_ERROR when the radius is not positive or MPD is not in (0, LNR).
+    * \param[in] min_point_distance MPD, in metres */
+  template <typename PointT> void
+  computeNeighbourhoodScores (const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
+                              double radius, double min_point_distance, unsigned int threads,
                               std::vector<NeighbourhoodScores>& scores);
 } // namespace pcl_frontier
 
