@@ -115,6 +115,64 @@ TEST (PointCloudMap, KeepsMinimalPointDistanceAndMatchesGreedyReference)
   EXPECT_TRUE (cloud.is_dense);
 }
 
+TEST (PointCloudMap, PairsJustInsideAndOutsideMpdAcrossCellBoundaries)
+{
+  // The map looks at 2 x 2 x 2 cells of 2 MPD, chosen by the half of its cell a point lies in.
+  // Pairs whose first point lies just beside a cell face or a cell's mid-plane, on each axis and
+  // on both sides, and whose second point is 0.999 MPD (rejected) or 1.001 MPD (kept) away in a
+  // random direction, far from every other pair; also 1 km from the origin, where float spacing
+  // is 6e-5 m (the margins below are 10 times that).
+  const double mpd = 0.1;
+  const double cell = 2.0 * mpd * (1.0 + 1e-5);
+  std::mt19937 rng (5);
+  std::uniform_real_distribution<double> unit (-1.0, 1.0);
+  for (const double origin : {0.0, 1000.0})
+  {
+    pcl_frontier::PointCloudMap<pcl::PointXYZ> map;
+    map.setMinPointDistance (mpd);
+    Cloud firsts, seconds;
+    std::vector<bool> close;
+    int pair = 0;
+    for (int axis = 0; axis < 3; ++axis)
+      for (const double fraction : {0.0, 0.5})
+        for (const double side : {-1.0, 1.0})
+          for (const double factor : {0.999, 1.001})
+            for (int repeat = 0; repeat < 20; ++repeat, ++pair)
+            {
+              // Pair number -> its own region, 2 m apart, on a cell boundary of the map's grid.
+              double p[3] = {origin + std::floor (2.0 * pair / cell) * cell, 0.0, 0.0};
+              p[1] = std::floor (unit (rng) * 5.0) * cell + 0.3 * cell * (unit (rng) + 1.0);
+              p[2] = std::floor (unit (rng) * 5.0) * cell + 0.3 * cell * (unit (rng) + 1.0);
+              p[axis] = std::floor (p[axis] / cell) * cell + fraction * cell + side * 1e-4;
+              double v[3] = {unit (rng), unit (rng), unit (rng)};
+              const double norm = std::sqrt (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+              const pcl::PointXYZ a (static_cast<float> (p[0]), static_cast<float> (p[1]),
+                                     static_cast<float> (p[2]));
+              pcl::PointXYZ b (static_cast<float> (a.x + factor * mpd * v[0] / norm),
+                               static_cast<float> (a.y + factor * mpd * v[1] / norm),
+                               static_cast<float> (a.z + factor * mpd * v[2] / norm));
+              firsts.push_back (a);
+              seconds.push_back (b);
+              close.push_back (sqrDistance (a, b) < mpd * mpd);
+              ASSERT_NEAR (std::sqrt (sqrDistance (a, b)), factor * mpd, 6e-4);
+            }
+    ASSERT_EQ (map.insert (firsts).size (), firsts.size ());
+    const pcl::Indices added = map.insert (seconds);
+    std::size_t expected = 0;
+    for (std::size_t k = 0; k < close.size (); ++k)
+      expected += close[k] ? 0 : 1;
+    EXPECT_EQ (added.size (), expected) << "origin " << origin;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < seconds.size (); ++i)
+      if (!close[i])
+      {
+        ASSERT_LT (k, added.size ());
+        EXPECT_EQ ((*map.getCloud ())[added[k]].x, seconds[i].x);
+        ++k;
+      }
+  }
+}
+
 TEST (PointCloudMap, ExactlyMinPointDistanceApartIsKept)
 {
   // 0.125 is exact in binary, so the distances below are exact too.

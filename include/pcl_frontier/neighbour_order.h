@@ -63,9 +63,9 @@ namespace pcl_frontier
       static inline bool
       exactForSpan (int span, std::size_t n)
       {
-        int log2n = 0;
-        while ((std::size_t (1) << log2n) < n)
-          ++log2n;
+        // ceil (log2 n): the bits above the highest set bit of n - 1 (0 for n <= 1).
+        const int log2n =
+            n <= 1 ? 0 : 64 - __builtin_clzll (static_cast<unsigned long long> (n - 1));
         return (span + 24 + log2n <= 53);
       }
 

@@ -18,7 +18,7 @@ template <typename PointT>
 pcl_frontier::PointCloudMap<PointT>::PointCloudMap ()
   : cloud_ (new PointCloud)
 {
-  inverse_cell_size_ = 1.0 / (min_point_distance_ * (1.0 + 1e-6));
+  inverse_cell_size_ = 1.0 / (2.0 * min_point_distance_ * (1.0 + 1e-5));
 }
 
 template <typename PointT> void
@@ -34,7 +34,7 @@ pcl_frontier::PointCloudMap<PointT>::setMinPointDistance (double mpd)
   if (mpd == min_point_distance_)
     return;
   min_point_distance_ = mpd;
-  inverse_cell_size_ = 1.0 / (min_point_distance_ * (1.0 + 1e-6));
+  inverse_cell_size_ = 1.0 / (2.0 * min_point_distance_ * (1.0 + 1e-5));
   rebuildCells ();
 }
 
@@ -75,10 +75,18 @@ pcl_frontier::PointCloudMap<PointT>::occupied (const CellCoordinates& cell, doub
                                                double z) const
 {
   const double sqr_mpd = min_point_distance_ * min_point_distance_;
+  // Along each axis the MPD ball (half a cell) reaches the cell below when the point lies in the
+  // lower half of its cell, the cell above otherwise, never both. (x * inverse_cell_size_ is the
+  // product CellTable::cellOf floors, so the half is that of the point's own cell.)
+  const auto first = [this] (double v, std::int32_t c)
+  {
+    return (v * inverse_cell_size_ - static_cast<double> (c) < 0.5 ? -1 : 0);
+  };
+  const int fx = first (x, cell.x), fy = first (y, cell.y), fz = first (z, cell.z);
   CellCoordinates c;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz)
+  for (int dx = fx; dx <= fx + 1; ++dx)
+    for (int dy = fy; dy <= fy + 1; ++dy)
+      for (int dz = fz; dz <= fz + 1; ++dz)
       {
         // Cells at the int32 limits wrap around: they are then only looked at needlessly.
         c.x = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.x) + dx);

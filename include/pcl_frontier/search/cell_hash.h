@@ -183,7 +183,7 @@ namespace pcl_frontier
         /** \brief The candidates of one block of queries (the entries of the cells that the
           * block's query balls touch), as structure-of-arrays for the vectorised distance loops.
           * The arrays hold \a padded >= \a count entries, a multiple of 4: the ones past \a count
-          * are at +infinity (no finite query reaches them) with x/y/z_double 0. */
+          * are at +infinity (no finite query reaches them, and their doubles are never added). */
         struct CandidateBlock
         {
           const float* x = nullptr;
@@ -211,6 +211,13 @@ namespace pcl_frontier
         forEachQueryInBlocks (const PointCloud& query_cloud, const pcl::Indices& queries,
                               double radius, unsigned int threads, bool with_doubles,
                               Visitor&& visit) const;
+
+        /** \brief Compact the \a count records \a entries[0, count) in place to those that may
+          * lie within \a radius of a point of the box [lo, hi] (with a margin that never drops
+          * one), in their order; returns how many remain. */
+        static std::size_t
+        keepReachable (const double lo[3], const double hi[3], double radius, Entry* entries,
+                       std::size_t count);
 
         /** \brief Write into block.selected the candidates whose squared float distance to
           * (qx, qy, qz) is below \a sqr_radius (FLANN's L2_Simple test), in candidate order;

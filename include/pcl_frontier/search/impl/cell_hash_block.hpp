@@ -241,6 +241,7 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
     // loop), their distances, the selection and the visitor's scratch.
     std::vector<float> cx, cy, cz;
     std::vector<double> cxd, cyd, czd;
+    std::vector<Entry> gathered;
     std::vector<std::uint32_t> cidx, selected, slots;
     std::vector<const Cell*> cells;
     Scratch scratch;
@@ -291,41 +292,66 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
         else
           for (const auto& cell : cell_records_)
             cells.push_back (&cell);
-        std::size_t total = 0;
+        std::size_t in_cells = 0;
         for (const Cell* cell : cells)
-          total += cell->count;
-        const std::size_t padded = (total + 3) / 4 * 4;
-        if (cx.size () < padded)
+          in_cells += cell->count;
+        const std::size_t capacity = (in_cells + 3) / 4 * 4;
+        if (cx.size () < capacity)
         {
-          cx.resize (padded);
-          cy.resize (padded);
-          cz.resize (padded);
-          cidx.resize (padded);
-          selected.resize (padded);
+          cx.resize (capacity);
+          cy.resize (capacity);
+          cz.resize (capacity);
+          cidx.resize (capacity);
+          selected.resize (capacity);
         }
+        std::size_t total = 0;
         {
-          float* wx = cx.data ();
-          float* wy = cy.data ();
-          float* wz = cz.data ();
-          std::uint32_t* wi = cidx.data ();
+          float* const wx = cx.data ();
+          float* const wy = cy.data ();
+          float* const wz = cz.data ();
+          std::uint32_t* const wi = cidx.data ();
+          // The cells' entries, one cell after the other; those the block's queries can reach;
+          // then turned from (x, y, z, index) records into the four arrays, four at a time.
+          if (gathered.size () < capacity)
+            gathered.resize (capacity);
           for (const Cell* cell : cells)
           {
-            const Entry* e = entries_.data () + cell->begin;
-            for (std::uint32_t k = 0; k < cell->count; ++k)
-            {
-              *wx++ = e[k].x;
-              *wy++ = e[k].y;
-              *wz++ = e[k].z;
-              *wi++ = e[k].index;
-            }
+            std::memcpy (gathered.data () + total, entries_.data () + cell->begin,
+                         cell->count * sizeof (Entry));
+            total += cell->count;
           }
-          for (std::size_t k = total; k < padded; ++k)
+          total = keepReachable (lo, hi, radius, gathered.data (), total);
+          std::size_t k = 0;
+  #if defined(__SSE2__)
+          static_assert (sizeof (Entry) == 4 * sizeof (float), "Entry is four 32-bit words");
+          for (; k + 4 <= total; k += 4)
           {
-            *wx++ = detail::kFarAway;
-            *wy++ = detail::kFarAway;
-            *wz++ = detail::kFarAway;
-            *wi++ = 0;
+            const float* const record = reinterpret_cast<const float*> (gathered.data () + k);
+            __m128 r0 = _mm_loadu_ps (record), r1 = _mm_loadu_ps (record + 4);
+            __m128 r2 = _mm_loadu_ps (record + 8), r3 = _mm_loadu_ps (record + 12);
+            _MM_TRANSPOSE4_PS (r0, r1, r2, r3);
+            _mm_storeu_ps (wx + k, r0);
+            _mm_storeu_ps (wy + k, r1);
+            _mm_storeu_ps (wz + k, r2);
+            _mm_storeu_si128 (reinterpret_cast<__m128i*> (wi + k), _mm_castps_si128 (r3));
           }
+  #endif
+          for (; k < total; ++k)
+          {
+            const Entry& e = gathered[k];
+            wx[k] = e.x;
+            wy[k] = e.y;
+            wz[k] = e.z;
+            wi[k] = e.index;
+          }
+        }
+        const std::size_t padded = (total + 3) / 4 * 4;
+        for (std::size_t k = total; k < padded; ++k)
+        {
+          cx[k] = detail::kFarAway;
+          cy[k] = detail::kFarAway;
+          cz[k] = detail::kFarAway;
+          cidx[k] = 0;
         }
         if (with_doubles)
         {
@@ -335,13 +361,26 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
             cyd.resize (padded);
             czd.resize (padded);
           }
-          // The sentinels' doubles are 0, so that a masked sum may add them.
-          for (std::size_t k = 0; k < padded; ++k)
+          // The sentinels convert to +inf, which sumNeighbours' mask (zero for them) clears.
+          std::size_t k = 0;
+  #if defined(__SSE2__)
+          const auto widen = [] (const float* two)
           {
-            const bool real = k < total;
-            cxd[k] = real ? static_cast<double> (cx[k]) : 0.0;
-            cyd[k] = real ? static_cast<double> (cy[k]) : 0.0;
-            czd[k] = real ? static_cast<double> (cz[k]) : 0.0;
+            return (_mm_cvtps_pd (_mm_castsi128_ps (
+                _mm_loadl_epi64 (reinterpret_cast<const __m128i*> (two)))));
+          };
+          for (; k < padded; k += 2)
+          {
+            _mm_storeu_pd (cxd.data () + k, widen (cx.data () + k));
+            _mm_storeu_pd (cyd.data () + k, widen (cy.data () + k));
+            _mm_storeu_pd (czd.data () + k, widen (cz.data () + k));
+          }
+  #endif
+          for (; k < padded; ++k)
+          {
+            cxd[k] = static_cast<double> (cx[k]);
+            cyd[k] = static_cast<double> (cy[k]);
+            czd[k] = static_cast<double> (cz[k]);
           }
         }
         const std::size_t m = total;
@@ -363,7 +402,36 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
           }
           std::uint32_t max_bits = 0, min_bits = 0xffffffffu;
           const float* const values = axes[axis];
-          for (std::size_t j = 0; j < m; ++j)
+          std::size_t j = 0;
+  #if defined(__SSE2__)
+          {
+            // |v| as floats orders as its bits; zeros take part in the minimum as +inf.
+            const __m128 magnitude = _mm_castsi128_ps (_mm_set1_epi32 (0x7fffffff));
+            const __m128 infinity = _mm_set1_ps (detail::kFarAway);
+            __m128 largest = _mm_setzero_ps (), smallest = infinity;
+            for (; j + 4 <= m; j += 4)
+            {
+              const __m128 v = _mm_and_ps (_mm_loadu_ps (values + j), magnitude);
+              const __m128 zero = _mm_cmpeq_ps (v, _mm_setzero_ps ());
+              largest = _mm_max_ps (largest, v);
+              smallest = _mm_min_ps (smallest, _mm_or_ps (_mm_andnot_ps (zero, v),
+                                                          _mm_and_ps (zero, infinity)));
+            }
+            float lanes_max[4], lanes_min[4];
+            _mm_storeu_ps (lanes_max, largest);
+            _mm_storeu_ps (lanes_min, smallest);
+            for (int lane = 0; lane < 4; ++lane)
+            {
+              std::uint32_t hi_bits, lo_bits;
+              std::memcpy (&hi_bits, lanes_max + lane, sizeof (hi_bits));
+              std::memcpy (&lo_bits, lanes_min + lane, sizeof (lo_bits));
+              max_bits = std::max (max_bits, hi_bits);
+              // +inf (0x7f800000) stands for "no non-zero value" in this lane.
+              min_bits = std::min (min_bits, lo_bits == 0x7f800000u ? 0xffffffffu : lo_bits);
+            }
+          }
+  #endif
+          for (; j < m; ++j)
           {
             std::uint32_t bits;
             std::memcpy (&bits, values + j, sizeof (bits));
@@ -654,4 +722,61 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
     }
     statistics (i, *block, count, scratch);
   });
+}
+
+template <typename PointT> std::size_t
+pcl_frontier::search::CellHash<PointT>::keepReachable (const double lo[3], const double hi[3],
+                                                       double radius, Entry* entries,
+                                                       std::size_t count)
+{
+  // The squared distance from a candidate to the box, in float: each term is rounded at most
+  // three times (a few 1e-7 relative, or towards 0 on underflow), as is the query distance test;
+  // a relative margin of 1e-5 on the radius therefore keeps every candidate that any query in
+  // the box can select. The box is that of float query coordinates, so its float bounds are exact.
+  const float reach = static_cast<float> (radius * (1.0 + 1e-5));
+  const float reach_sqr = reach * reach;
+  const float box[6] = {static_cast<float> (lo[0]), static_cast<float> (lo[1]),
+                        static_cast<float> (lo[2]), static_cast<float> (hi[0]),
+                        static_cast<float> (hi[1]), static_cast<float> (hi[2])};
+  // In place: every record is read before anything is written at or after its position.
+  std::size_t kept = 0;
+  std::size_t j = 0;
+#if defined(__SSE2__)
+  const __m128 lx = _mm_set1_ps (box[0]), ly = _mm_set1_ps (box[1]), lz = _mm_set1_ps (box[2]);
+  const __m128 hx = _mm_set1_ps (box[3]), hy = _mm_set1_ps (box[4]), hz = _mm_set1_ps (box[5]);
+  const __m128 zero = _mm_setzero_ps (), r4 = _mm_set1_ps (reach_sqr);
+  for (; j + 4 <= count; j += 4)
+  {
+    float* const record = reinterpret_cast<float*> (entries + j);
+    const __m128 e0 = _mm_loadu_ps (record), e1 = _mm_loadu_ps (record + 4);
+    const __m128 e2 = _mm_loadu_ps (record + 8), e3 = _mm_loadu_ps (record + 12);
+    __m128 px = e0, py = e1, pz = e2, pi = e3;
+    _MM_TRANSPOSE4_PS (px, py, pz, pi);
+    const __m128 gx = _mm_max_ps (_mm_max_ps (_mm_sub_ps (lx, px), _mm_sub_ps (px, hx)), zero);
+    const __m128 gy = _mm_max_ps (_mm_max_ps (_mm_sub_ps (ly, py), _mm_sub_ps (py, hy)), zero);
+    const __m128 gz = _mm_max_ps (_mm_max_ps (_mm_sub_ps (lz, pz), _mm_sub_ps (pz, hz)), zero);
+    const __m128 d = _mm_add_ps (_mm_add_ps (_mm_mul_ps (gx, gx), _mm_mul_ps (gy, gy)),
+                                 _mm_mul_ps (gz, gz));
+    const unsigned mask = static_cast<unsigned> (_mm_movemask_ps (_mm_cmple_ps (d, r4)));
+    float* const out = reinterpret_cast<float*> (entries);
+    _mm_storeu_ps (out + 4 * kept, e0);
+    kept += mask & 1u;
+    _mm_storeu_ps (out + 4 * kept, e1);
+    kept += (mask >> 1) & 1u;
+    _mm_storeu_ps (out + 4 * kept, e2);
+    kept += (mask >> 2) & 1u;
+    _mm_storeu_ps (out + 4 * kept, e3);
+    kept += (mask >> 3) & 1u;
+  }
+#endif
+  for (; j < count; ++j)
+  {
+    const Entry e = entries[j];
+    const float gx = std::max (std::max (box[0] - e.x, e.x - box[3]), 0.0f);
+    const float gy = std::max (std::max (box[1] - e.y, e.y - box[4]), 0.0f);
+    const float gz = std::max (std::max (box[2] - e.z, e.z - box[5]), 0.0f);
+    entries[kept] = e;
+    kept += gx * gx + gy * gy + gz * gz <= reach_sqr ? 1 : 0;
+  }
+  return (kept);
 }
