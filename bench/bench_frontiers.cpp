@@ -305,6 +305,13 @@ namespace
     state.counters["scan_points"] = static_cast<double> (scan_points) / iterations;
     state.counters["added_per_scan"] = static_cast<double> (added) / iterations;
     state.counters["rescored_per_scan"] = static_cast<double> (rescored) / iterations;
+    // Memory after the map has grown scan by scan (the growth path of the CellHash).
+    const auto size = static_cast<double> (map.size ());
+    state.counters["bytes_per_point"] =
+        static_cast<double> (map.overheadBytes () + frontiers.memoryBytes ()) / size;
+    state.counters["map_bytes_per_point"] = static_cast<double> (map.overheadBytes ()) / size;
+    state.counters["cell_hash_bytes_per_point"] =
+        static_cast<double> (frontiers.getSearch ()->memoryBytes ()) / size;
   }
 
   /** Memory per map point of PointCloudMap + IncrementalFrontiers (with its CellHash), beyond

@@ -117,9 +117,10 @@ TEST (PointCloudMap, KeepsMinimalPointDistanceAndMatchesGreedyReference)
 
 TEST (PointCloudMap, PairsJustInsideAndOutsideMpdAcrossCellBoundaries)
 {
-  // The map looks at 2 x 2 x 2 cells of 2 MPD, chosen by the half of its cell a point lies in.
-  // Pairs whose first point lies just beside a cell face or a cell's mid-plane, on each axis and
-  // on both sides, and whose second point is 0.999 MPD (rejected) or 1.001 MPD (kept) away in a
+  // The map looks at 2 x 2 x 2 cells of 4 MPD, chosen by the half of its cell a point lies in.
+  // Pairs whose first point lies just beside a plane of the grid of 2 MPD (1 + 1e-5) or of its
+  // mid-planes (so beside every face and mid-plane of the map's cells, and of cells of 2 MPD
+  // too), on each axis and on both sides, and whose second point is 0.999 MPD (rejected) or 1.001 MPD (kept) away in a
   // random direction, far from every other pair; also 1 km from the origin, where float spacing
   // is 6e-5 m (the margins below are 10 times that).
   const double mpd = 0.1;

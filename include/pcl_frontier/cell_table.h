@@ -105,6 +105,15 @@ namespace pcl_frontier
         }
       }
 
+      /** \brief Call f (cell, value) for every entry, in slot order. */
+      template <typename F> void
+      forEach (F&& f) const
+      {
+        for (const Slot& s : slots_)
+          if (s.value != kEmpty)
+            f (s.cell, s.value);
+      }
+
       /** \brief The value slot of \a cell, created with the value kEmpty when the cell has no entry
         * yet; the caller then stores a value other than kEmpty into it. The reference is valid until
         * the next insert(). */

@@ -178,6 +178,14 @@ namespace pcl_frontier
         return (scores_);
       }
 
+      /** \brief Free the scores of the last filter() call (getScores() is empty afterwards):
+        * for a caller that has copied them and keeps the filter, as IncrementalFrontiers does. */
+      inline void
+      releaseScores ()
+      {
+        scores_ = ScoreCloud ();
+      }
+
       /** \brief Whether isFrontier() reads the covariance (and so the neighbourhood statistics
         * must be computed with it). */
       virtual bool

@@ -26,7 +26,7 @@ namespace pcl_frontier
     * insert() adds a point only when no map point lies closer than MPD to it (Euclidean distance
     * in double precision, strictly less than MPD rejects), including the points added earlier from
     * the same scan, in scan order. The test is exact: the map keeps a hash of cube cells of
-    * 2 MPD (CellTable), so that the MPD ball of a point reaches at most two cells along each axis
+    * 4 MPD (CellTable), so that the MPD ball of a point reaches at most two cells along each axis
     * (the point's own and the one on the side of the half it lies in): 8 cells are looked at,
     * and no kd-tree is rebuilt per scan. Non-finite points are skipped. Points are only ever appended, so an index into
     * getCloud() stays valid until clear().
@@ -40,9 +40,9 @@ namespace pcl_frontier
     * fd.setInputCloud (map.getCloud ());
     * \endcode
     *
-    * Memory: the cell table (16 bytes per slot, at most 3/4 full; a 2 MPD cell of a surface holds
-    * about 4 points) and a 4-byte chain link per point, beyond the points themselves: about 10
-    * bytes per point on a surface.
+    * Memory: the cell table (16 bytes per slot, 3/8 to 3/4 full; a 4 MPD cell of a surface
+    * holds about 10 map points) and a 4-byte chain link per point, beyond the points themselves:
+    * about 6 to 10 bytes per point on a surface.
     */
   template <typename PointT>
   class PointCloudMap
@@ -114,10 +114,10 @@ namespace pcl_frontier
 
       /** \brief MPD, in metres. */
       double min_point_distance_ = 0.1;
-      /** \brief 1 / cell size; the cell is 2 MPD enlarged by 1e-5 relative, so that a point closer
-        * than MPD to a point in the lower (upper) half of a cell along an axis is always in that
-        * cell or the one below (above), despite the rounding of the products (at most an ulp of
-        * 2^31 cells, 5e-7 cells, against the margin of 5e-6 cells). */
+      /** \brief 1 / cell size; the cell is 4 MPD (enlarged by 1e-5 relative), so the MPD ball is
+        * a quarter cell: a point closer than MPD to a point in the lower (upper) half of a cell
+        * along an axis lies in that cell or the one below (above), with a quarter cell to spare,
+        * far beyond the rounding of the products (an ulp of 2^31 cells is 5e-7 cells). */
       double inverse_cell_size_ = 0.0;
       /** \brief The map. */
       PointCloudPtr cloud_;

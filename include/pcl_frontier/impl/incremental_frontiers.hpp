@@ -51,8 +51,9 @@ pcl_frontier::IncrementalFrontiers<PointT>::getFrontiers () const
 template <typename PointT> std::size_t
 pcl_frontier::IncrementalFrontiers<PointT>::memoryBytes () const
 {
-  return ((search_ ? search_->memoryBytes () : 0) + scores_.size () * sizeof (FrontierScore) +
-          labels_.capacity () + marks_capacity_);
+  return ((search_ ? search_->memoryBytes () : 0) +
+          scores_.points.capacity () * sizeof (FrontierScore) + labels_.capacity () +
+          marks_capacity_);
 }
 
 template <typename PointT> typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
@@ -83,6 +84,9 @@ pcl_frontier::IncrementalFrontiers<PointT>::rescore (const pcl::IndicesPtr& indi
       (label ? changes.became_frontier : changes.stopped_frontier).push_back (index);
     labels_[index] = label;
   }
+  // The detector's copy of the scores is no longer needed (after recompute() it holds one per
+  // map point).
+  detector_->releaseScores ();
   changes.rescored = *indices;
   return (changes);
 }
@@ -139,7 +143,7 @@ pcl_frontier::IncrementalFrontiers<PointT>::update ()
   const pcl::Indices appended = search_->addAppendedPoints ();
   if (marks_capacity_ < n)
   {
-    marks_capacity_ = std::max (n, 2 * marks_capacity_);
+    marks_capacity_ = std::max (n, marks_capacity_ + marks_capacity_ / 4);
     marks_.reset (new std::atomic<std::uint8_t>[marks_capacity_] ());
   }
 
@@ -167,6 +171,11 @@ pcl_frontier::IncrementalFrontiers<PointT>::update ()
       affected->push_back (static_cast<pcl::index_t> (i));
       marks[i].store (0, std::memory_order_relaxed);
     }
+  // Room grows by a quarter at a time (not the vectors' doubling), as the CellHash's entries.
+  if (n > scores_.points.capacity ())
+    scores_.points.reserve (std::max (n, scores_.points.capacity () + scores_.points.capacity () / 4));
+  if (n > labels_.capacity ())
+    labels_.reserve (std::max (n, labels_.capacity () + labels_.capacity () / 4));
   scores_.resize (n);
   labels_.resize (n, 0);
   return (rescore (affected));

@@ -18,7 +18,7 @@ template <typename PointT>
 pcl_frontier::PointCloudMap<PointT>::PointCloudMap ()
   : cloud_ (new PointCloud)
 {
-  inverse_cell_size_ = 1.0 / (2.0 * min_point_distance_ * (1.0 + 1e-5));
+  inverse_cell_size_ = 1.0 / (4.0 * min_point_distance_ * (1.0 + 1e-5));
 }
 
 template <typename PointT> void
@@ -34,7 +34,7 @@ pcl_frontier::PointCloudMap<PointT>::setMinPointDistance (double mpd)
   if (mpd == min_point_distance_)
     return;
   min_point_distance_ = mpd;
-  inverse_cell_size_ = 1.0 / (2.0 * min_point_distance_ * (1.0 + 1e-5));
+  inverse_cell_size_ = 1.0 / (4.0 * min_point_distance_ * (1.0 + 1e-5));
   rebuildCells ();
 }
 

@@ -38,10 +38,12 @@ namespace pcl_frontier
       * Unlike a kd-tree it can grow: addPoints() indexes points appended to the input cloud
       * (PointCloudMap only appends), in amortised constant time per point.
       *
-      * Memory: 16 bytes per point (a copy of x, y, z and the index, stored cell by cell), 16 bytes
-      * per cell record and the CellTable (16 bytes per slot, at most 3/4 full); at MPD 0.1 m and a
-      * 0.35 m cell a surface cell holds about 10 points, so about 20 bytes per point in all, plus
-      * the free space left by growth (at most as much as the points use).
+      * Memory: 16 bytes per point (a copy of x, y, z and the index, stored cell by cell), 12 bytes
+      * per cell record and the CellTable (16 bytes per slot, 3/8 to 3/4 full); at MPD 0.1 m and a
+      * 0.35 m cell a cell of a curved surface holds about 5 points, so about 24 bytes per point
+      * after setInputCloud(). Growth by addPoints() leaves room in the cells it moves (half their
+      * size) and compacts the entries when the free space passes a quarter of them (leaving an
+      * eighth of room per cell).
       *
       * forEachNeighbourhood() is the block-wise path used by FrontierDetection: the queries of
       * one cell share the gathered candidates of the surrounding cells, and their distances are
@@ -239,10 +241,10 @@ namespace pcl_frontier
         using pcl::search::Search<PointT>::indices_;
         using pcl::search::Search<PointT>::sorted_results_;
 
-        /** \brief One occupied cell: where its entries are in entries_. */
+        /** \brief One occupied cell: where its entries are in entries_ (its coordinates are
+          * in cells_, which maps them to the record's number). */
         struct Cell
         {
-          CellCoordinates coordinates;
           std::uint32_t begin;
           std::uint32_t count;
           std::uint32_t capacity;
@@ -274,6 +276,10 @@ namespace pcl_frontier
         /** \brief Index one point (no compaction). */
         void
         addPoint (std::uint32_t index);
+
+        /** \brief Append \a extra entry slots, the capacity growing by a quarter at a time. */
+        void
+        growEntries (std::size_t extra);
 
         /** \brief Rewrite entries_ without the free space left by growth. */
         void

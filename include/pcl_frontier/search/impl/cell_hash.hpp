@@ -94,7 +94,7 @@ pcl_frontier::search::CellHash<PointT>::setInputCloud (const PointCloudConstPtr&
     if (id == CellTable::kEmpty)
     {
       id = static_cast<std::uint32_t> (cell_records_.size ());
-      cell_records_.push_back (Cell {c, 0, 0, 0});
+      cell_records_.push_back (Cell {0, 0, 0});
     }
     cell_of[k] = id;
     ++cell_records_[id].count;
@@ -117,6 +117,7 @@ pcl_frontier::search::CellHash<PointT>::setInputCloud (const PointCloudConstPtr&
     Cell& cell = cell_records_[cell_of[k]];
     entries_[cell.begin + cell.count++] = Entry {p.x, p.y, p.z, static_cast<std::uint32_t> (index)};
   }
+  cell_records_.shrink_to_fit ();
   indexed_ = begin;
   seen_ = indices ? 0 : cloud->size ();
 }
@@ -137,16 +138,16 @@ pcl_frontier::search::CellHash<PointT>::addPoint (std::uint32_t index)
   if (id == CellTable::kEmpty)
   {
     id = static_cast<std::uint32_t> (cell_records_.size ());
-    cell_records_.push_back (Cell {c, static_cast<std::uint32_t> (entries_.size ()), 0, 4});
-    entries_.resize (entries_.size () + 4);
+    cell_records_.push_back (Cell {static_cast<std::uint32_t> (entries_.size ()), 0, 4});
+    growEntries (4);
   }
   Cell& cell = cell_records_[id];
   if (cell.count == cell.capacity)
   {
-    // Move the cell to the end with twice the room; its old place becomes free space.
-    const std::uint32_t capacity = std::max<std::uint32_t> (4, 2 * cell.capacity);
+    // Move the cell to the end with half as much room again; its old place becomes free space.
+    const std::uint32_t capacity = std::max<std::uint32_t> (4, cell.capacity + cell.capacity / 2);
     const auto begin = static_cast<std::uint32_t> (entries_.size ());
-    entries_.resize (entries_.size () + capacity);
+    growEntries (capacity);
     std::copy (entries_.begin () + cell.begin, entries_.begin () + cell.begin + cell.count,
                entries_.begin () + begin);
     free_entries_ += cell.capacity;
@@ -158,17 +159,28 @@ pcl_frontier::search::CellHash<PointT>::addPoint (std::uint32_t index)
 }
 
 template <typename PointT> void
+pcl_frontier::search::CellHash<PointT>::growEntries (std::size_t extra)
+{
+  // Capacity grows by a quarter, not the vector's doubling: the entries are most of the
+  // index's memory, and a copy of them costs less than the room doubling would keep.
+  const std::size_t needed = entries_.size () + extra;
+  if (needed > entries_.capacity ())
+    entries_.reserve (std::max (needed, entries_.capacity () + entries_.capacity () / 4));
+  entries_.resize (needed);
+}
+
+template <typename PointT> void
 pcl_frontier::search::CellHash<PointT>::compact ()
 {
   std::vector<Entry> entries;
-  entries.reserve (indexed_ + indexed_ / 4);
+  entries.reserve (indexed_ + indexed_ / 8 + cell_records_.size ());
   for (auto& cell : cell_records_)
   {
     const auto begin = static_cast<std::uint32_t> (entries.size ());
     entries.insert (entries.end (), entries_.begin () + cell.begin,
                     entries_.begin () + cell.begin + cell.count);
-    // Keep a quarter of room so that a growing map does not move every cell again at once.
-    const std::uint32_t room = cell.count / 4 + 1;
+    // Keep an eighth of room so that a growing map does not move every cell again at once.
+    const std::uint32_t room = cell.count / 8 + 1;
     entries.resize (entries.size () + room);
     cell.begin = begin;
     cell.capacity = cell.count + room;
@@ -196,7 +208,7 @@ pcl_frontier::search::CellHash<PointT>::addPoints (const pcl::Indices& indices)
     }
     addPoint (static_cast<std::uint32_t> (index));
   }
-  if (free_entries_ > entries_.size () / 2)
+  if (free_entries_ > entries_.size () / 4)
     compact ();
 }
 

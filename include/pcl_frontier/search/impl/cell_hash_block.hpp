@@ -52,13 +52,12 @@ pcl_frontier::search::CellHash<PointT>::forEachCell (const CellRange& range, F&&
     return;
   if (nx * ny * nz > static_cast<std::int64_t> (cell_records_.size ()))
   {
-    for (const auto& cell : cell_records_)
+    cells_.forEach ([&] (const CellCoordinates& c, std::uint32_t id)
     {
-      const CellCoordinates& c = cell.coordinates;
       if (c.x >= range.lo.x && c.x <= range.hi.x && c.y >= range.lo.y && c.y <= range.hi.y &&
           c.z >= range.lo.z && c.z <= range.hi.z)
-        f (cell);
-    }
+        f (cell_records_[id]);
+    });
     return;
   }
   CellCoordinates c;
