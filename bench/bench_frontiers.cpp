@@ -344,30 +344,63 @@ namespace
     state.counters["total_bytes_per_point"] =
         static_cast<double> (map_bytes + incremental_bytes) / static_cast<double> (points);
 
-    // Candidates per query: the points of the 27 LNR cells around each point's cell.
-    std::vector<std::int64_t> cx (cloud->size ()), cy (cloud->size ()), cz (cloud->size ());
-    std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, std::uint32_t> exact;
-    for (std::size_t i = 0; i < cloud->size (); ++i)
+    // Candidates per query: the points of the 27 LNR cells around each point's cell; those of
+    // them within LNR of the bounding box of the query's cell's points (what the block path of
+    // CellHash keeps); and the neighbours themselves.
+    using Key = std::tuple<std::int64_t, std::int64_t, std::int64_t>;
+    std::map<Key, std::vector<std::size_t> > members;
+    const auto key_of = [&cloud] (std::size_t i)
     {
-      cx[i] = static_cast<std::int64_t> (std::floor ((*cloud)[i].x / kLnr));
-      cy[i] = static_cast<std::int64_t> (std::floor ((*cloud)[i].y / kLnr));
-      cz[i] = static_cast<std::int64_t> (std::floor ((*cloud)[i].z / kLnr));
-      ++exact[{cx[i], cy[i], cz[i]}];
-    }
-    double candidates = 0.0;
+      const Point& p = (*cloud)[i];
+      return (Key {static_cast<std::int64_t> (std::floor (p.x / kLnr)),
+                   static_cast<std::int64_t> (std::floor (p.y / kLnr)),
+                   static_cast<std::int64_t> (std::floor (p.z / kLnr))});
+    };
+    for (std::size_t i = 0; i < cloud->size (); ++i)
+      members[key_of (i)].push_back (i);
+    double candidates = 0.0, reachable = 0.0, neighbours = 0.0;
     const std::size_t sample = std::min<std::size_t> (cloud->size (), 20000);
     for (std::size_t s = 0; s < sample; ++s)
     {
       const std::size_t i = s * (cloud->size () / sample);
+      const Key k = key_of (i);
+      double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+      for (const auto j : members[k])
+      {
+        const double v[3] = {(*cloud)[j].x, (*cloud)[j].y, (*cloud)[j].z};
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::min (lo[a], v[a]);
+          hi[a] = std::max (hi[a], v[a]);
+        }
+      }
       for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dz = -1; dz <= 1; ++dz)
           {
-            const auto it = exact.find ({cx[i] + dx, cy[i] + dy, cz[i] + dz});
-            if (it != exact.end ())
-              candidates += it->second;
+            const auto it = members.find (
+                {std::get<0> (k) + dx, std::get<1> (k) + dy, std::get<2> (k) + dz});
+            if (it == members.end ())
+              continue;
+            candidates += static_cast<double> (it->second.size ());
+            for (const auto j : it->second)
+            {
+              const double v[3] = {(*cloud)[j].x, (*cloud)[j].y, (*cloud)[j].z};
+              const double q[3] = {(*cloud)[i].x, (*cloud)[i].y, (*cloud)[i].z};
+              double box = 0.0, query = 0.0;
+              for (int a = 0; a < 3; ++a)
+              {
+                const double g = std::max ({lo[a] - v[a], v[a] - hi[a], 0.0});
+                box += g * g;
+                query += (v[a] - q[a]) * (v[a] - q[a]);
+              }
+              reachable += box <= kLnr * kLnr ? 1.0 : 0.0;
+              neighbours += query < kLnr * kLnr ? 1.0 : 0.0;
+            }
           }
     }
+    state.counters["reachable_per_query"] = reachable / static_cast<double> (sample);
+    state.counters["neighbours_per_query"] = neighbours / static_cast<double> (sample);
     state.counters["candidates_per_query"] = candidates / static_cast<double> (sample);
   }
 

@@ -206,14 +206,36 @@ def main():
         w("")
         w("| part | bytes per point |")
         w("|---|---|")
-        w("| PointCloudMap (MPD cell table + chain link) | %.1f |" % b["map_bytes_per_point"])
-        w("| CellHash (LNR cells, inside IncrementalFrontiers) | %.1f |" % b["cell_hash_bytes_per_point"])
-        w("| IncrementalFrontiers (CellHash + scores + labels + marks) | %.1f |" % b["incremental_bytes_per_point"])
-        w("| **total beyond the points** | **%.1f** |" % b["total_bytes_per_point"])
+        grown = None
+        for k2, b2 in runs.items():
+            if k2[0] == "IncrementalFrontiers/update_30k_scan" and "bytes_per_point" in b2:
+                grown = b2
+        if grown:
+            w("The first column: the map inserted at once and indexed by IncrementalFrontiers' first")
+            w("update (the CellHash is then built exactly). The second: the %d point map of the" % grown.get("map_points", 0))
+            w("incremental benchmark above, after its %d scans merged one by one (the CellHash grown in" % grown.get("iterations", 0))
+            w("place). The cell tables are power-of-two sized, so these figures move by up to a factor 2")
+            w("with the number of cells.")
         w("")
-        w("A CellHash query scans on average %.0f candidates (the points of the 27 LNR cells around"
-          % b["candidates_per_query"])
-        w("its cell) to find about 32 neighbours.")
+        w("| part | bytes per point, built at once | after growth by scans |")
+        w("|---|---|---|")
+        g = (lambda f: "%.1f" % grown[f]) if grown else (lambda f: "-")
+        w("| PointCloudMap (4 MPD cell table + chain link) | %.1f | %s |" % (b["map_bytes_per_point"], g("map_bytes_per_point")))
+        w("| CellHash (LNR cells, inside IncrementalFrontiers) | %.1f | %s |" % (b["cell_hash_bytes_per_point"], g("cell_hash_bytes_per_point")))
+        inc = "%.1f" % (grown["bytes_per_point"] - grown["map_bytes_per_point"]) if grown else "-"
+        w("| IncrementalFrontiers (CellHash + scores + labels + marks) | %.1f | %s |" % (b["incremental_bytes_per_point"], inc))
+        w("| **total beyond the points** | **%.1f** | **%s** |" % (b["total_bytes_per_point"], g("bytes_per_point")))
+        w("")
+        if "reachable_per_query" in b:
+            w("The 27 LNR cells around a query's cell hold on average %.0f points; the block path keeps"
+              % b["candidates_per_query"])
+            w("the %.0f of them within LNR of the bounding box of the block's queries, and a query has"
+              % b["reachable_per_query"])
+            w("%.1f neighbours (sampled over 20000 queries of this map)." % b["neighbours_per_query"])
+        else:
+            w("A CellHash query scans on average %.0f candidates (the points of the 27 LNR cells around"
+              % b["candidates_per_query"])
+            w("its cell) to find about 32 neighbours.")
         w("")
 
     # Bandwidth.
