@@ -100,9 +100,9 @@ def main():
             w("```")
             w("")
     if a.rates == "cpu":
-        w("The machine was shared with other work during the run, so the rates below are points per")
-        w("second of the process's own CPU time, times the thread count (`MeasureProcessCPUTime`):")
-        w("what the run reaches with its cores to itself. The wall-clock rates are in the last table.")
+        w("The rates below are points per second of the process's own CPU time, times the thread")
+        w("count (`MeasureProcessCPUTime`): what the run reaches with its cores to itself, whatever")
+        w("else the machine ran (the load above). The wall-clock rates are in the last table.")
     else:
         w("Rates are points per wall-clock second.")
     w("")
@@ -204,8 +204,6 @@ def main():
           % (b.get("map_points", 0), b.get("point_bytes", 16)))
         w("own byte counts (capacity of their arrays):")
         w("")
-        w("| part | bytes per point |")
-        w("|---|---|")
         grown = None
         for k2, b2 in runs.items():
             if k2[0] == "IncrementalFrontiers/update_30k_scan" and "bytes_per_point" in b2:
