@@ -15,6 +15,10 @@ add_executable(pcl_frontier_eval pcl_frontier_eval.cpp)
 target_link_libraries(pcl_frontier_eval PRIVATE pcl_frontier_cli pcl_frontier_sim)
 target_compile_definitions(pcl_frontier_eval PRIVATE
   PCL_FRONTIER_PLOT_EVAL_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_eval.py")
+# Installed, it finds the script in share/pcl_frontier beside its bin folder.
+install(TARGETS pcl_frontier_eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_eval.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
 
 # Exploration goals: detection, filtering, clustering and ranking (doc/goals.md).
 add_executable(pcl_frontier_goals pcl_frontier_goals.cpp)

@@ -40,6 +40,24 @@
 
 namespace
 {
+  /** The plotting script: share/pcl_frontier/plot_eval.py beside the installed program (its
+    * folder's parent, as `cmake --install` lays them out), else the source tree's, whose path
+    * the build compiled in. */
+  std::string
+  defaultPlotScript ()
+  {
+    std::error_code error;
+    const std::filesystem::path program = std::filesystem::read_symlink ("/proc/self/exe", error);
+    if (!error)
+    {
+      const std::filesystem::path installed =
+          program.parent_path ().parent_path () / "share" / "pcl_frontier" / "plot_eval.py";
+      if (std::filesystem::is_regular_file (installed, error))
+        return (installed.string ());
+    }
+    return (PCL_FRONTIER_PLOT_EVAL_SCRIPT);
+  }
+
   using pcl_frontier::ScoreMethod;
   using pcl_frontier::Shape;
   using pcl_frontier::ShapeStudyCell;
@@ -63,7 +81,7 @@ namespace
     double darts = 30.0;
     unsigned int threads = 0;
     bool plots = true;
-    std::string plot_script = PCL_FRONTIER_PLOT_EVAL_SCRIPT;
+    std::string plot_script = defaultPlotScript ();
   };
 
   void
@@ -90,7 +108,7 @@ namespace
         "  --no-plots          write the numbers only\n"
         "  --plot-script FILE  the plotting script (default %s)\n"
         "  -h, --help          this text\n",
-        program, PCL_FRONTIER_PLOT_EVAL_SCRIPT);
+        program, defaultPlotScript ().c_str ());
   }
 
   bool

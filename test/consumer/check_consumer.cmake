@@ -25,4 +25,17 @@ run_step(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_P
 run_step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 set(ENV{LD_LIBRARY_PATH} "${prefix}/lib:${prefix}/lib64:$ENV{LD_LIBRARY_PATH}")
 run_step(${WORK_DIR}/build/consumer)
+# The installed pcl_frontier_eval finds its installed plotting script, not the source tree's.
+if(EXISTS ${prefix}/bin/pcl_frontier_eval)
+  execute_process(COMMAND ${prefix}/bin/pcl_frontier_eval --help RESULT_VARIABLE result
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  file(REAL_PATH ${prefix}/share/pcl_frontier/plot_eval.py script)
+  string(FIND "${out}" "${script}" position)
+  if(NOT result EQUAL 0 OR position LESS 0)
+    message(FATAL_ERROR "The installed pcl_frontier_eval does not name the installed plotting "
+                        "script (${result}):\n${out}\n${err}")
+  endif()
+else()
+  message(FATAL_ERROR "cmake --install did not install bin/pcl_frontier_eval")
+endif()
 message(STATUS "The consumer project built and ran against the installed package.")
