@@ -46,11 +46,13 @@ namespace pcl_frontier
       * eighth of room per cell).
       *
       * forEachNeighbourhood() is the block-wise path used by FrontierDetection: the queries of
-      * one cell share the gathered candidates of the surrounding cells, and their distances are
-      * computed in one vectorisable loop; the statistics are those of
-      * computeNeighbourhoodStatistics() on the virtual path (computeNeighbourhoodMean() on the
-      * candidate arrays when no covariance is needed), in the canonical order of
-      * neighbour_order.h, so the results are identical.
+      * one cell share the candidates of the surrounding cells that lie within reach of the
+      * block, and their distances are computed four at a time (SSE2); the statistics are those
+      * of computeNeighbourhoodStatistics() on the virtual path, in the canonical order of
+      * neighbour_order.h, so the results are identical. Without the covariance the mean's sums
+      * are added under the distance test's mask in the same loop whenever ExactSumCheck proves
+      * them exact (no neighbour is selected), else computeNeighbourhoodMean() sums the selected
+      * neighbours.
       * \ingroup search
       */
     template <typename PointT>

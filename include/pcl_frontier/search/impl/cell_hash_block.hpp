@@ -236,8 +236,9 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
   bool out_of_memory = false;
 #pragma omp parallel num_threads(threads)
   {
-    // Per thread: the candidates of a block (structure of arrays, for a vectorised distance
-    // loop), their distances, the selection and the visitor's scratch.
+    // Per thread: the candidates of a block (structure of arrays, for the vectorised distance
+    // loops, and as doubles for the masked sums), the gathered records, the selection and the
+    // visitor's scratch.
     std::vector<float> cx, cy, cz;
     std::vector<double> cxd, cyd, czd;
     std::vector<Entry> gathered;
