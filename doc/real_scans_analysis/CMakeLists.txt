@@ -5,6 +5,7 @@
 #   LD_LIBRARY_PATH=build-real /tmp/breakdown/organized_breakdown SCAN   (a PCD file or sim:SEED)
 #   LD_LIBRARY_PATH=build-real /tmp/breakdown/cap_variants 4 5 6 7 8     (shapes, then sim:SEEDs)
 #   LD_LIBRARY_PATH=build-real /tmp/breakdown/rim_suppression SCAN ...   (shapes, then each scan)
+#   LD_LIBRARY_PATH=build-real /tmp/breakdown/angular_gap DEV_SCAN ... --held-out SCAN ...
 cmake_minimum_required(VERSION 3.16)
 # C is needed: PCL 1.13's VTK targets fail to configure in a CXX-only project.
 project(organized_breakdown C CXX)
@@ -31,4 +32,9 @@ add_executable(rim_suppression rim_suppression.cpp)
 target_include_directories(rim_suppression PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../include
                            ${PCL_INCLUDE_DIRS})
 target_link_libraries(rim_suppression PRIVATE ${PCL_FRONTIER_BUILD}/libpcl_frontier_sim.so
+                      ${PCL_FRONTIER_BUILD}/libpcl_frontier.so ${PCL_LIBRARIES})
+add_executable(angular_gap angular_gap.cpp)
+target_include_directories(angular_gap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../include
+                           ${PCL_INCLUDE_DIRS})
+target_link_libraries(angular_gap PRIVATE ${PCL_FRONTIER_BUILD}/libpcl_frontier_sim.so
                       ${PCL_FRONTIER_BUILD}/libpcl_frontier.so ${PCL_LIBRARIES})
