@@ -35,6 +35,7 @@ namespace
     float projected_score;
     float confidence;
     float confidence_rim;
+    float confidence_gap;
     std::uint8_t frontier;
   };
 } // namespace
@@ -48,6 +49,7 @@ POINT_CLOUD_REGISTER_POINT_STRUCT (ScoreFields,
                                    (float, projected_score, projected_score)
                                    (float, confidence, confidence)
                                    (float, confidence_rim, confidence_rim)
+                                   (float, confidence_gap, confidence_gap)
                                    (std::uint8_t, frontier, frontier))
 
 namespace
@@ -62,7 +64,7 @@ namespace
     print_info ("  where options are:\n");
     pcl_frontier_cli::printDetectionOptionsHelp ("none");
     print_info ("     -scores FILE        = also write every input point, in input order, with x y "
-                "z, score, neighbours, direction_x/y/z, projected_score, confidence, confidence_rim (frontier_confidence.h) and frontier (0/1)\n");
+                "z, score, neighbours, direction_x/y/z, projected_score, confidence, confidence_rim, confidence_gap (frontier_confidence.h) and frontier (0/1)\n");
     print_info ("  output.pcd holds the frontier points with all the input's fields (binary PCD).\n");
   }
 } // namespace
@@ -153,6 +155,7 @@ main (int argc, char** argv)
       p.projected_score = projected_scores[i].score;
       p.confidence = confidences[i].confidence;
       p.confidence_rim = confidences[i].confidence_rim;
+      p.confidence_gap = confidences[i].confidence_gap;
       p.frontier = is_frontier[i];
     }
     // x y z as the input has them (its frame and type), then the scores.

@@ -89,6 +89,7 @@ namespace pcl_frontier
         const float s = name == "plain"            ? scores[i].score
                         : name == "projected"      ? scores[i].projected_score
                         : name == "confidence_rim" ? scores[i].confidence_rim
+                        : name == "confidence_gap" ? scores[i].confidence_gap
                                                    : scores[i].confidence;
         out[i] = static_cast<double> (s) > value;
       }
@@ -210,7 +211,7 @@ namespace pcl_frontier
       for (const auto& score : result.rocs)
       {
         if (score.name != "plain" && score.name != "projected" && score.name != "confidence" &&
-            score.name != "confidence_rim")
+            score.name != "confidence_rim" && score.name != "confidence_gap")
           continue;
         const auto predicted = threshold (result.scores, score.name, score.roc.best.threshold);
         if (!writePicture (dir + "/classified_" + score.name + ".png", result,
@@ -234,7 +235,8 @@ namespace pcl_frontier
       bool first = true;
       for (const auto& score : result.rocs)
       {
-        if (score.name == "missing_area" || score.name == "anisotropy")
+        if (score.name == "missing_area" || score.name == "anisotropy" ||
+            score.name == "angular_gap")
           continue;
         gp << (first ? "" : ", ") << "'" << dir << "/roc_" << score.name
            << ".csv' skip 1 using 2:3 with lines lw 2 title '" << score.name << " ("
@@ -261,7 +263,8 @@ namespace pcl_frontier
       first = true;
       for (const auto& score : result.rocs)
       {
-        if (score.name == "missing_area" || score.name == "anisotropy")
+        if (score.name == "missing_area" || score.name == "anisotropy" ||
+            score.name == "angular_gap")
           continue;
         pr << (first ? "" : ", ") << "'" << dir << "/pr_" << score.name
            << ".csv' skip 1 using 2:3 with fsteps lw 2 title '" << score.name << " (AP "
@@ -287,12 +290,13 @@ namespace pcl_frontier
   {
     std::ostringstream md;
     md << "| shape | plain AUC | plain AP | projected AUC | projected AP | confidence AUC | "
-          "confidence AP | confidence_rim AUC | confidence_rim AP |\n"
-          "|---|---|---|---|---|---|---|---|---|\n";
+          "confidence AP | confidence_rim AUC | confidence_rim AP | confidence_gap AUC | "
+          "confidence_gap AP |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n";
     const double mpd = 0.1;
     for (const Shape shape : allShapes ())
     {
-      std::vector<float> plain, projected, confidence, confidence_rim;
+      std::vector<float> plain, projected, confidence, confidence_rim, confidence_gap;
       std::vector<std::uint8_t> truth;
       for (unsigned int seed = 1; seed <= seeds; ++seed)
       {
@@ -310,11 +314,13 @@ namespace pcl_frontier
           projected.push_back (scores[i].projected_score);
           confidence.push_back (scores[i].confidence);
           confidence_rim.push_back (scores[i].confidence_rim);
+          confidence_gap.push_back (scores[i].confidence_gap);
           truth.push_back (labelled.frontier[i]);
         }
       }
       md << "| " << shapeName (shape);
-      for (const auto* score : {&plain, &projected, &confidence, &confidence_rim})
+      for (const auto* score :
+           {&plain, &projected, &confidence, &confidence_rim, &confidence_gap})
       {
         const RocCurve roc = computeRoc (*score, truth);
         md << " | " << format ("%.3f", roc.auc) << " | " << format ("%.3f", roc.average_precision);

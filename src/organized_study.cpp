@@ -141,7 +141,7 @@ namespace pcl_frontier
     computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, mpd, threads_, result.scores);
     const std::size_t size = voxels->size ();
     std::vector<float> plain (size), projected (size), confidence (size), confidence_rim (size),
-        missing (size), anisotropy (size);
+        confidence_gap (size), missing (size), anisotropy (size), angular_gap (size);
     for (std::size_t i = 0; i < size; ++i)
     {
       const NeighbourhoodScores& s = result.scores[i];
@@ -149,6 +149,8 @@ namespace pcl_frontier
       projected[i] = s.projected_score;
       confidence[i] = s.confidence;
       confidence_rim[i] = s.confidence_rim;
+      confidence_gap[i] = s.confidence_gap;
+      angular_gap[i] = static_cast<float> (s.angular_gap);
       missing[i] = static_cast<float> (s.parts.missing_area);
       anisotropy[i] = static_cast<float> (s.parts.anisotropy);
     }
@@ -157,8 +159,10 @@ namespace pcl_frontier
     result.rocs.push_back ({"projected", computeRoc (projected, result.truth)});
     result.rocs.push_back ({"confidence", computeRoc (confidence, result.truth)});
     result.rocs.push_back ({"confidence_rim", computeRoc (confidence_rim, result.truth)});
+    result.rocs.push_back ({"confidence_gap", computeRoc (confidence_gap, result.truth)});
     result.rocs.push_back ({"missing_area", computeRoc (missing, result.truth)});
     result.rocs.push_back ({"anisotropy", computeRoc (anisotropy, result.truth)});
+    result.rocs.push_back ({"angular_gap", computeRoc (angular_gap, result.truth)});
 
     // The detector's final labels with each false-positive filter.
     using Detection = FrontierDetection<pcl::PointXYZ>;

@@ -93,7 +93,7 @@ TEST (CliDetect, RoundTripAgreesWithTheLibrary)
     ASSERT_EQ (pcl::io::loadPCDFile (scores, blob), 0);
     for (const char* field : {"x", "y", "z", "score", "neighbours", "direction_x", "direction_y",
                               "direction_z", "projected_score", "confidence", "confidence_rim",
-                              "frontier"})
+                              "confidence_gap", "frontier"})
       EXPECT_GE (pcl::getFieldIndex (blob, field), 0) << field;
     pcl::PointCloud<pcl_frontier::FrontierScore> score_cloud;
     pcl::fromPCLPointCloud2 (blob, score_cloud);

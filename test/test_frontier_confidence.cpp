@@ -5,7 +5,8 @@
 /** \file test_frontier_confidence.cpp
  *  \brief The frontier confidence: its analytic values on a plane and a straight edge, its AUC
  *  against the plain score's on simulated organized scans with known truth, its use as
- *  FrontierDetection's decision, and the density-relative count test.
+ *  FrontierDetection's decision, the density-relative count test, the rim-localised
+ *  confidence, and the angular gap and the gap confidence.
  */
 #include <pcl_frontier/density_relative_count_filter.h>
 #include <pcl_frontier/frontier_confidence.h>
@@ -22,9 +23,11 @@
 
 #include "test_helpers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <random>
 
 namespace
 {
@@ -360,5 +363,191 @@ TEST (RimConfidence, AtLeastTheConfidenceOnSimulatedOrganizedScans)
     const pcl_frontier::RocCurve localised = pcl_frontier::computeRoc (rim, labels);
     EXPECT_GE (localised.auc, base.auc) << "seed " << seed;
     EXPECT_GE (localised.average_precision, base.average_precision) << "seed " << seed;
+  }
+}
+
+namespace
+{
+  /** The angular gap of the point of \a cloud at the origin (which must hold one), from its LNR
+    * neighbourhood as computeNeighbourhoodScores forms it (statistics with the covariance,
+    * plane fitted). */
+  double
+  gapAtOrigin (const Cloud::Ptr& cloud, double lnr)
+  {
+    pcl::search::KdTree<pcl::PointXYZ> tree (false);
+    tree.setInputCloud (cloud);
+    const pcl::PointXYZ origin (0.0f, 0.0f, 0.0f);
+    pcl::Indices nn;
+    std::vector<float> sqr;
+    tree.radiusSearch (origin, lnr, nn, sqr);
+    pcl_frontier::NeighbourhoodStatistics stats;
+    pcl_frontier::computeNeighbourhoodStatistics (*cloud, nn, origin, true, stats);
+    stats.fitPlane ();
+    return (pcl_frontier::angularGap (*cloud, nn, origin, stats));
+  }
+
+  /** A square grid of spacing \a mpd, rows k = k0..k1 at y = k mpd, columns -6..6, each point
+    * but the origin moved by up to \a jitter in x and y (uniform), y clipped to at most 0 where
+    * \a half_plane (so every point lies in the half plane y <= 0). */
+  Cloud::Ptr
+  jitteredGrid (double mpd, double jitter, int k0, int k1, bool half_plane)
+  {
+    std::mt19937 random (7);
+    std::uniform_real_distribution<double> shift (-jitter, jitter);
+    Cloud::Ptr cloud (new Cloud);
+    for (int k = k0; k <= k1; ++k)
+      for (int i = -6; i <= 6; ++i)
+      {
+        double x = i * mpd, y = k * mpd;
+        if (i != 0 || k != 0)
+        {
+          x += shift (random);
+          y += shift (random);
+        }
+        if (half_plane)
+          y = std::min (y, 0.0);
+        cloud->push_back (pcl::PointXYZ (static_cast<float> (x), static_cast<float> (y), 0.0f));
+      }
+    return (cloud);
+  }
+} // namespace
+
+// The angular gap on a half disc and inside a plane sampled at MPD, with the bounds the
+// sampling gives. Grid of spacing MPD, every point but the test point moved by up to j = MPD / 4
+// in x and y, LNR = 3.5 MPD.
+// Half disc (the test point on the edge y = 0, every point at y <= 0): the half y > 0 is empty,
+// so the gap is at least pi; the next points along the edge on either side (columns +-1 of the
+// edge row) lie within angle atan (j / (MPD - j)) below the edge line, so the gap is at most
+// pi + 2 atan (j / (MPD - j)), i.e. in units of pi in [1, 1 + 2 atan (1/3) / pi] = [1, 1.205].
+// Interior: the 8 nearest grid neighbours lie 45 deg apart; a shift of up to j sqrt 2 turns the
+// direction of one at distance D by at most asin (j sqrt 2 / D), so no gap between consecutive
+// directions exceeds pi / 4 + asin (sqrt 2 / 4) + asin (1 / 4) = 1.400 rad, below pi / 2.
+TEST (AngularGap, HalfDiscAndInteriorSampledAtMpd)
+{
+  const double mpd = 0.1, lnr = 3.5 * mpd, j = 0.25 * mpd;
+  const double half_disc = gapAtOrigin (jitteredGrid (mpd, j, -6, 0, true), lnr);
+  EXPECT_GE (half_disc, 1.0 - 1e-9);
+  EXPECT_LE (half_disc, 1.0 + 2.0 * std::atan (j / (mpd - j)) / M_PI);
+  const double interior = gapAtOrigin (jitteredGrid (mpd, j, -6, 6, false), lnr);
+  const double bound = M_PI / 4.0 + std::asin (j * std::sqrt (2.0) / mpd) + std::asin (j / mpd);
+  EXPECT_LT (bound, M_PI / 2.0);
+  EXPECT_GT (interior, 0.0);
+  EXPECT_LE (interior * M_PI, bound);
+}
+
+// The analytic values on exact samplings: a straight edge of a grid 1 (pi), a 90 deg corner 1.5,
+// the end of a line of samples 2, a point alone kAngularGapNoDirections = 2, and so is a point
+// with a second one at the same place (no direction) or an exactly straight line through it (no
+// plane: the covariance has two zero eigenvalues). A line through the point whose samples lie
+// e = MPD / 1000 off it, alternately on either side, has a plane; every direction is within
+// atan (e / MPD) of the line's, so the gap is within 2 atan (1 / 1000) / pi of 1.
+TEST (AngularGap, AnalyticValues)
+{
+  const double mpd = 0.1, lnr = 3.5 * mpd;
+  auto grid = [&] (int x0, int x1, int y0, int y1) {
+    Cloud::Ptr cloud (new Cloud);
+    for (int i = x0; i <= x1; ++i)
+      for (int k = y0; k <= y1; ++k)
+        cloud->push_back (pcl::PointXYZ (static_cast<float> (i * mpd),
+                                         static_cast<float> (k * mpd), 0.0f));
+    return (cloud);
+  };
+  EXPECT_NEAR (gapAtOrigin (grid (-6, 6, -6, 0), lnr), 1.0, 1e-9);
+  EXPECT_NEAR (gapAtOrigin (grid (0, 6, -6, 0), lnr), 1.5, 1e-9);
+  EXPECT_NEAR (gapAtOrigin (grid (0, 6, 0, 0), lnr), 2.0, 1e-9);
+  const Cloud::Ptr line = grid (-6, 6, 0, 0);
+  EXPECT_EQ (gapAtOrigin (line, lnr), pcl_frontier::kAngularGapNoDirections);
+  for (std::size_t k = 0; k < line->size (); ++k)
+    if ((*line)[k].x != 0.0f)
+      (*line)[k].y = static_cast<float> ((k % 2 == 0 ? 1e-3 : -1e-3) * mpd);
+  EXPECT_NEAR (gapAtOrigin (line, lnr), 1.0, 2.0 * std::atan (1e-3) / M_PI);
+  const Cloud::Ptr alone = grid (0, 0, 0, 0);
+  EXPECT_EQ (gapAtOrigin (alone, lnr), pcl_frontier::kAngularGapNoDirections);
+  alone->push_back (pcl::PointXYZ (0.0f, 0.0f, 0.0f));
+  EXPECT_EQ (gapAtOrigin (alone, lnr), pcl_frontier::kAngularGapNoDirections);
+}
+
+// The same bits for every thread count; the overload without MPD leaves the gap fields unset;
+// confidence_gap is gapConfidence() of the stored parts, angular gap and open_ahead.
+TEST (GapConfidence, SameForEveryThreadCount)
+{
+  pcl_frontier::OrganizedScanSimulator simulator;
+  simulator.setImageSize (160, 120);
+  simulator.setFocalLength (131.25);
+  simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (4));
+  Cloud::Ptr scan (new Cloud);
+  simulator.scan (*scan);
+  pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
+  truth.setInputCloud (scan);
+  const double mpd = 2.0 * truth.medianPixelSpacing ();
+  Cloud::Ptr voxels (new Cloud);
+  std::vector<std::uint8_t> labels;
+  pcl::Indices voxel_of_pixel;
+  ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
+  const double lnr = 3.5 * mpd;
+  std::vector<pcl_frontier::NeighbourhoodScores> without, one;
+  pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, 1, without);
+  pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, mpd, 1, one);
+  ASSERT_EQ (one.size (), voxels->size ());
+  std::size_t edges = 0;
+  for (std::size_t i = 0; i < one.size (); ++i)
+  {
+    EXPECT_TRUE (std::isnan (without[i].angular_gap));
+    EXPECT_TRUE (std::isnan (without[i].confidence_gap));
+    ASSERT_GE (one[i].angular_gap, 0.0);
+    ASSERT_LE (one[i].angular_gap, 2.0);
+    EXPECT_EQ (one[i].confidence_gap,
+               static_cast<float> (pcl_frontier::gapConfidence (
+                   one[i].parts, one[i].angular_gap, one[i].open_ahead)));
+    edges += one[i].angular_gap >= 1.0;
+  }
+  EXPECT_GT (edges, 0u);
+  EXPECT_LT (edges, one.size () / 2);
+  for (const unsigned int threads : {2u, 8u})
+  {
+    std::vector<pcl_frontier::NeighbourhoodScores> many;
+    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, mpd, threads, many);
+    ASSERT_EQ (many.size (), one.size ());
+    for (std::size_t i = 0; i < one.size (); ++i)
+    {
+      EXPECT_EQ (std::memcmp (&many[i].angular_gap, &one[i].angular_gap, sizeof (double)), 0)
+          << "threads " << threads;
+      EXPECT_EQ (std::memcmp (&many[i].confidence_gap, &one[i].confidence_gap, sizeof (float)),
+                 0) << "threads " << threads;
+    }
+  }
+}
+
+// On simulated organized scans with known truth, the gap confidence ranks the frontiers at
+// least as well as the rim-localised confidence, in AUC and in average precision.
+TEST (GapConfidence, AtLeastTheRimConfidenceOnSimulatedOrganizedScans)
+{
+  for (const std::uint32_t seed : {1u, 2u})
+  {
+    pcl_frontier::OrganizedScanSimulator simulator;
+    simulator.setImageSize (320, 240);
+    simulator.setSeed (seed);
+    simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
+    Cloud::Ptr scan (new Cloud);
+    simulator.scan (*scan);
+    pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
+    truth.setInputCloud (scan);
+    const double mpd = 2.0 * truth.medianPixelSpacing ();
+    Cloud::Ptr voxels (new Cloud);
+    std::vector<std::uint8_t> labels;
+    pcl::Indices voxel_of_pixel;
+    ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
+    std::vector<pcl_frontier::NeighbourhoodScores> scores;
+    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, 3.5 * mpd, mpd, 0, scores);
+    std::vector<float> rim, gap;
+    for (const auto& s : scores)
+    {
+      rim.push_back (s.confidence_rim);
+      gap.push_back (s.confidence_gap);
+    }
+    const pcl_frontier::RocCurve base = pcl_frontier::computeRoc (rim, labels);
+    const pcl_frontier::RocCurve with_gap = pcl_frontier::computeRoc (gap, labels);
+    EXPECT_GE (with_gap.auc, base.auc) << "seed " << seed;
+    EXPECT_GE (with_gap.average_precision, base.average_precision) << "seed " << seed;
   }
 }

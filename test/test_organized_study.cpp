@@ -86,10 +86,12 @@ TEST_F (OrganizedStudyTest, AveragePrecisionOfEveryScoreIsComputeRocsOnTheStudys
     scores["projected"].push_back (s.projected_score);
     scores["confidence"].push_back (s.confidence);
     scores["confidence_rim"].push_back (s.confidence_rim);
+    scores["confidence_gap"].push_back (s.confidence_gap);
+    scores["angular_gap"].push_back (static_cast<float> (s.angular_gap));
     scores["missing_area"].push_back (static_cast<float> (s.parts.missing_area));
     scores["anisotropy"].push_back (static_cast<float> (s.parts.anisotropy));
   }
-  ASSERT_EQ (result_.rocs.size (), 7u);
+  ASSERT_EQ (result_.rocs.size (), 9u);
   for (const auto& score : result_.rocs)
   {
     const double ap = score.roc.average_precision;

@@ -126,6 +126,10 @@ namespace
   {
     std::vector<float> confidence, rim, variant[kVariants], gap;
     std::vector<std::uint8_t> truth;
+    /** Points where the library's NeighbourhoodScores::confidence_gap (added after the run, as
+      * the adopted variant (a)) differs from (a) computed here; and those where its
+      * angular_gap differs from angularGap() here. */
+    std::size_t library_differs = 0, library_gap_differs = 0;
 
     void
     append (const std::vector<pcl_frontier::NeighbourhoodScores>& s,
@@ -145,6 +149,9 @@ namespace
           variant[k].push_back (static_cast<float> (
               finite ? pcl_frontier::rimConfidence (values[k], s[i].open_ahead) : nan));
         gap.push_back (static_cast<float> (finite ? g[i] : nan));
+        const float a = variant[0].back (), library = s[i].confidence_gap;
+        library_differs += !(a == library || (std::isnan (a) && std::isnan (library)));
+        library_gap_differs += finite && !(s[i].angular_gap == g[i]);
         truth.push_back (labels[i]);
       }
     }
@@ -156,7 +163,7 @@ namespace
     bool shape = false, held_out = false;
     pcl_frontier::RocCurve confidence, rim, variant[kVariants], gap;
     std::string peer = "-";
-    std::size_t points = 0, positives = 0;
+    std::size_t points = 0, positives = 0, library_differs = 0, library_gap_differs = 0;
   };
 
   Result
@@ -170,6 +177,8 @@ namespace
     r.peer = peer;
     r.points = s.truth.size ();
     r.positives = static_cast<std::size_t> (std::count (s.truth.begin (), s.truth.end (), 1));
+    r.library_differs = s.library_differs;
+    r.library_gap_differs = s.library_gap_differs;
     r.confidence = pcl_frontier::computeRoc (s.confidence, s.truth);
     r.rim = pcl_frontier::computeRoc (s.rim, s.truth);
     for (int k = 0; k < kVariants; ++k)
@@ -317,5 +326,15 @@ main (int argc, char** argv)
   table (results, false, adopted);
   std::printf ("\n## AUC / AP on the held-out scans\n\n");
   table (results, true, adopted);
+  std::size_t points = 0, differs = 0, gap_differs = 0;
+  for (const Result& r : results)
+  {
+    points += r.points;
+    differs += r.library_differs;
+    gap_differs += r.library_gap_differs;
+  }
+  std::printf ("\nThe library's computeNeighbourhoodScores (added after the run): "
+               "confidence_gap differs from (a) here on %zu and angular_gap from g here on %zu "
+               "of the %zu points above.\n", differs, gap_differs, points);
   return (0);
 }

@@ -6,8 +6,8 @@
  *  \brief The frontier confidence: one continuous score per point that combines what one LNR
  *  neighbourhood tells about an open edge (the projected mean vector, the area the neighbours
  *  cover against the disc their own density predicts, the anisotropy of their spread), its
- *  rim-localised form (openAhead(), rimConfidence()), and the decision scores a FrontierFilter
- *  can use.
+ *  rim-localised form (openAhead(), rimConfidence()), its form with the neighbours' angular gap
+ *  (angularGap(), gapConfidence()), and the decision scores a FrontierFilter can use.
  */
 #pragma once
 
@@ -176,6 +176,88 @@ namespace pcl_frontier
     return (open_ahead ? confidence + kRimBonus : confidence);
   }
 
+  /** \brief The angular gap of a point that has fewer than 2 neighbours with a direction in the
+    * fitted plane: 2, the full circle in units of pi (nothing is seen around it). */
+  constexpr double kAngularGapNoDirections = 2.0;
+
+  /** \brief The largest angle between consecutive directions of the neighbours around the point
+    * \a query, in units of pi (so in [0, 2]): the offsets o = P_j - P_t are projected into the
+    * fitted plane (NeighbourhoodStatistics::normal), their directions sorted by atan2, and the
+    * largest difference of consecutive ones, the wrap-around included, is divided by pi.
+    *
+    * It is PCL's BoundaryEstimation test (the largest gap) as a continuous part, on the
+    * project's fitted plane instead of a separate normal estimation. It depends on the
+    * neighbours' directions only, not on their distances, so it does not change where the
+    * sampling is stretched (surfaces seen obliquely) or line-shaped. An ideal straight open edge
+    * (a half disc of neighbours) gives 1, a 90 deg corner 1.5, a line of samples through the
+    * point 1 (an exactly straight one has no fitted plane: kAngularGapNoDirections), its end 2,
+    * an interior of N evenly spread neighbours 2 / N. Neighbours whose projected offset
+    * is at most 1e-6 of the longest projected offset of the neighbourhood (the point itself,
+    * duplicates, a neighbour straight along the normal) have no direction and are skipped;
+    * non-finite neighbours too. No parameter (doc/real_scans.md, "Angular gap").
+    * \param[in] surface the cloud the neighbours index
+    * \param[in] nn_indices the LNR neighbours of \a query
+    * \param[in] query the test point P_t
+    * \param[in] stats its NeighbourhoodStatistics, with the plane fitted (fitPlane())
+    * \return kAngularGapNoDirections when fewer than 2 neighbours have a direction, or when the
+    * plane is not fitted or its normal is undefined */
+  template <typename PointT> inline double
+  angularGap (const pcl::PointCloud<PointT>& surface, const pcl::Indices& nn_indices,
+              const PointT& query, const NeighbourhoodStatistics& stats)
+  {
+    const Eigen::Vector3d& n = stats.normal;
+    if (!stats.plane_fitted || !(n.squaredNorm () > 0.0))
+      return (kAngularGapNoDirections);
+    const Eigen::Vector3d u = n.unitOrthogonal (), v = n.cross (u);
+    const Eigen::Vector3d origin (query.x, query.y, query.z);
+    std::vector<double> angles, lengths;
+    angles.reserve (nn_indices.size ());
+    lengths.reserve (nn_indices.size ());
+    double longest = 0.0;
+    for (const auto index : nn_indices)
+    {
+      const PointT& p = surface[index];
+      if (!pcl::isXYZFinite (p))
+        continue;
+      const Eigen::Vector3d o = Eigen::Vector3d (p.x, p.y, p.z) - origin;
+      const double x = o.dot (u), y = o.dot (v);
+      const double length = std::hypot (x, y);
+      longest = std::max (longest, length);
+      angles.push_back (std::atan2 (y, x));
+      lengths.push_back (length);
+    }
+    std::size_t usable = 0;
+    for (std::size_t k = 0; k < angles.size (); ++k)
+      if (lengths[k] > 1e-6 * longest)
+        angles[usable++] = angles[k];
+    angles.resize (usable);
+    if (usable < 2)
+      return (kAngularGapNoDirections);
+    std::sort (angles.begin (), angles.end ());
+    double largest = 2.0 * M_PI - (angles.back () - angles.front ());
+    for (std::size_t k = 1; k < usable; ++k)
+      largest = std::max (largest, angles[k] - angles[k - 1]);
+    return (largest / M_PI);
+  }
+
+  /** \brief The gap confidence: the mean of the confidence's three parts and angularGap(), plus
+    * kRimBonus when the point faces unobserved space (openAhead()), as rimConfidence() adds it.
+    * Like the confidence it is 0 inside a uniformly sampled plane and 1 on a straight open edge
+    * (before the bonus). The fourth part weighs the neighbours' directions beside their moments,
+    * where the moments misjudge stretched or line-shaped neighbourhoods of a depth scan. Chosen
+    * by a rule fixed before the run, among four combinations, on development data; tested on
+    * six held-out simulated scans (doc/real_scans.md, "Angular gap").
+    * \param[in] parts the confidence's parts (frontierConfidenceParts())
+    * \param[in] angular_gap angularGap(), in units of pi
+    * \param[in] open_ahead openAhead() */
+  inline double
+  gapConfidence (const FrontierConfidenceParts& parts, double angular_gap, bool open_ahead)
+  {
+    return (rimConfidence (
+        (parts.projected + parts.missing_area + parts.anisotropy + angular_gap) / 4.0,
+        open_ahead));
+  }
+
   /** \brief Every score of one point that its LNR neighbourhood gives (NaN scores and zero
     * neighbours for a non-finite point). */
   struct NeighbourhoodScores
@@ -195,6 +277,12 @@ namespace pcl_frontier
     bool open_ahead = false;
     /** \brief rimConfidence() (NaN when MPD was not given to computeNeighbourhoodScores). */
     float confidence_rim = std::numeric_limits<float>::quiet_NaN ();
+    /** \brief angularGap(), in units of pi (NaN when MPD was not given to
+      * computeNeighbourhoodScores). */
+    double angular_gap = std::numeric_limits<double>::quiet_NaN ();
+    /** \brief gapConfidence() of #parts, #angular_gap and #open_ahead (NaN when MPD was not
+      * given to computeNeighbourhoodScores). */
+    float confidence_gap = std::numeric_limits<float>::quiet_NaN ();
   };
 
   /** \brief The NeighbourhoodScores of every point of \a cloud within LNR \a radius (one
@@ -207,8 +295,9 @@ namespace pcl_frontier
                               double radius, unsigned int threads,
                               std::vector<NeighbourhoodScores>& scores);
 
-  /** \brief As computeNeighbourhoodScores() above, and also NeighbourhoodScores::open_ahead and
-    * NeighbourhoodScores::confidence_rim, from the same neighbourhoods (no second search).
+  /** \brief As computeNeighbourhoodScores() above, and also NeighbourhoodScores::open_ahead,
+    * NeighbourhoodScores::confidence_rim, NeighbourhoodScores::angular_gap and
+    * NeighbourhoodScores::confidence_gap, from the same neighbourhoods (no second search).
     * Empty and a PCL_ERROR when the radius is not positive or MPD is not in (0, LNR).
     * \param[in] min_point_distance MPD, in metres */
   template <typename PointT> void

@@ -27,10 +27,10 @@ namespace pcl_frontier
   writeOrganizedReport (const OrganizedStudyResult& result, const std::string& scan_name,
                         const std::string& dir);
 
-  /** \brief The plain, projected, confidence and confidence_rim AUC and average precision on
-    * ShapeGenerator's four shapes at MPD 0.1 m, LNR = \a ratio MPD (\a ratio above 1),
-    * \a seeds seeds pooled, as a markdown table (the check that the confidence loses nothing on
-    * the synthetic shapes). */
+  /** \brief The plain, projected, confidence, confidence_rim and confidence_gap AUC and average
+    * precision on ShapeGenerator's four shapes at MPD 0.1 m, LNR = \a ratio MPD (\a ratio above
+    * 1), \a seeds seeds pooled, as a markdown table (the check that the confidence loses
+    * nothing on the synthetic shapes). */
   std::string
   shapeConfidenceTable (double ratio, unsigned int seeds, double noise, unsigned int threads);
 

@@ -24,8 +24,8 @@ namespace pcl_frontier
   /** \brief The ROC of one continuous score of the study. */
   struct OrganizedStudyScore
   {
-    /** \brief Name: plain, projected, confidence, confidence_rim, confidence parts,
-      * pcl_boundary. */
+    /** \brief Name: plain, projected, confidence, confidence_rim, confidence_gap, the parts
+      * (missing_area, anisotropy, angular_gap), pcl_boundary. */
     std::string name;
     /** \brief Its ROC against the voxels' ground truth, with the average precision
       * (RocCurve::average_precision) beside the AUC. */
@@ -77,7 +77,8 @@ namespace pcl_frontier
     * pcl::VoxelGrid at MPD (default: twice the median pixel spacing), LNR = r MPD (default
     * r = 3.5), then on the same voxels:
     * - the ROC of the plain score, the projected score, the frontier confidence, its
-    *   rim-localised form (rimConfidence()) and each of its parts;
+    *   rim-localised form (rimConfidence()), its form with the angular gap (gapConfidence())
+    *   and the parts missing_area, anisotropy and angular_gap;
     * - the final labels of FrontierDetection (T = 0.22) with no filter, NeighbourCountFilter,
     *   DensityRelativeCountFilter, PlaneDistanceFilter, PlaneProjectionFilter, and of the
     *   confidence decision (threshold 0.5) alone and with NeighbourCountFilter;

@@ -19,7 +19,8 @@ namespace pcl_frontier
 {
   namespace detail
   {
-    /** The body of both computeNeighbourhoodScores(): the rim fields only when \a with_rim. */
+    /** The body of both computeNeighbourhoodScores(): the rim and gap fields only when
+      * \a with_rim. */
     template <typename PointT> void
     neighbourhoodScores (const typename pcl::PointCloud<PointT>::ConstPtr& cloud, double radius,
                          double min_point_distance, bool with_rim, unsigned int threads,
@@ -61,6 +62,9 @@ namespace pcl_frontier
           // From the stored float, so that confidence_rim is reproducible from the fields.
           out.confidence_rim = static_cast<float> (
               rimConfidence (static_cast<double> (out.confidence), out.open_ahead));
+          out.angular_gap = angularGap (*cloud, nn_indices, query, stats);
+          out.confidence_gap =
+              static_cast<float> (gapConfidence (out.parts, out.angular_gap, out.open_ahead));
         }
       }
     }
