@@ -31,6 +31,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -38,6 +40,8 @@
 #include <random>
 #include <string>
 #include <tuple>
+
+#include <sys/resource.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -258,12 +262,47 @@ namespace
     {
       pcl_frontier::PointCloudMap<Point> map;
       map.setMinPointDistance (kMpd);
+      map.setNumberOfThreads (static_cast<unsigned> (state.range (1)));
       for (const auto& scan : scans)
         map.insert (scan);
       added = map.size ();
     }
     setRate (state, cloud->size ());
     state.counters["added"] = static_cast<double> (added);
+  }
+
+  /** Minor page faults of the process so far (the first writes to pages of fresh memory). */
+  long
+  minorPageFaults ()
+  {
+    rusage usage {};
+    getrusage (RUSAGE_SELF, &usage);
+    return (usage.ru_minflt);
+  }
+
+  /** What a first write to a page of fresh memory costs: 64 MiB allocated, one byte written per
+    * 4 KiB page, the time per page. (A std::vector that grows copies itself into such memory.) */
+  void
+  BM_FirstTouch (benchmark::State& state)
+  {
+    const std::size_t bytes = std::size_t (64) << 20, page = 4096;
+    for (auto _ : state)
+    {
+      state.PauseTiming ();
+      std::unique_ptr<char[]> memory (new char[bytes]);
+      state.ResumeTiming ();
+      for (std::size_t i = 0; i < bytes; i += page)
+        memory[i] = 1;
+      benchmark::DoNotOptimize (memory.get ());
+      benchmark::ClobberMemory ();
+      state.PauseTiming ();
+      memory.reset ();
+      state.ResumeTiming ();
+    }
+    // Millions of pages per iteration as a rate, inverted: microseconds per page.
+    state.counters["us_per_page"] = benchmark::Counter (
+        static_cast<double> (bytes / page) / 1e6,
+        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   }
 
   /** A 30 k point scan merged into a map of n points and its frontiers refreshed (map insert +
@@ -277,6 +316,7 @@ namespace
     // metre by metre until it holds n points.
     pcl_frontier::PointCloudMap<Point> map;
     map.setMinPointDistance (kMpd);
+    map.setNumberOfThreads (static_cast<unsigned> (state.range (1)));
     double length = 0.0;
     while (map.size () < n)
     {
@@ -293,14 +333,24 @@ namespace
     for (unsigned k = 0; k < 64; ++k)
       scans.push_back (tunnel (length - 14.0 + 14.0 * k, length + 14.0 + 14.0 * k, 1000 + k));
     std::size_t k = 0, rescored = 0, added = 0, scan_points = 0;
+    const long faults_before = minorPageFaults ();
+    std::vector<double> wall_ms;   // per scan: the spread of the amortised growth
     for (auto _ : state)
     {
+      const auto start = std::chrono::steady_clock::now ();
       const auto& scan = *scans[k++ % scans.size ()];
       added += map.insert (scan).size ();
       rescored += frontiers.update ().rescored.size ();
       scan_points += scan.size ();
+      wall_ms.push_back (std::chrono::duration<double, std::milli> (
+          std::chrono::steady_clock::now () - start).count ());
     }
+    const long faults = minorPageFaults () - faults_before;
+    std::sort (wall_ms.begin (), wall_ms.end ());
+    state.counters["scan_ms_median"] = wall_ms[wall_ms.size () / 2];
+    state.counters["scan_ms_max"] = wall_ms.back ();
     const auto iterations = static_cast<double> (state.iterations ());
+    state.counters["page_faults_per_scan"] = static_cast<double> (faults) / iterations;
     state.counters["map_points"] = static_cast<double> (map_points);
     state.counters["scan_points"] = static_cast<double> (scan_points) / iterations;
     state.counters["added_per_scan"] = static_cast<double> (added) / iterations;
@@ -468,7 +518,7 @@ main (int argc, char** argv)
   }
   add ("PclBoundary/normal_estimation_omp+boundary_estimation", max_slow,
        [] (benchmark::State& s) { BM_PclBoundary (s); }, true);
-  add ("PointCloudMap/insert", max_fast, [] (benchmark::State& s) { BM_MapInsert (s); }, false);
+  add ("PointCloudMap/insert", max_fast, [] (benchmark::State& s) { BM_MapInsert (s); }, true);
 
   for (const auto t : threads)
     benchmark::RegisterBenchmark ("IncrementalFrontiers/update_30k_scan", BM_IncrementalUpdate)
@@ -484,6 +534,10 @@ main (int argc, char** argv)
       ->UseRealTime ()
       ->Unit (benchmark::kMillisecond)
       ->Iterations (1);
+  benchmark::RegisterBenchmark ("Memory/first_touch_4KiB_page", BM_FirstTouch)
+      ->UseRealTime ()
+      ->Unit (benchmark::kMillisecond)
+      ->Iterations (10);
   for (const auto t : threads)
     benchmark::RegisterBenchmark ("ReadBandwidth/sum_256MiB", BM_ReadBandwidth)
         ->Args ({t})

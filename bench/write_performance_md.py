@@ -173,8 +173,8 @@ def main():
     w("and IncrementalFrontiers::update (neighbour-count filter). The full recompute column is the")
     w("KdTreeFLANN build plus FrontierDetection over a map of the same size, from the tables above.")
     w("")
-    w("| map points | threads | ms per scan (process CPU / threads; wall) | scan points | added per scan | rescored per scan | full recompute with KdTreeFLANN, ms |")
-    w("|---|---|---|---|---|---|---|")
+    w("| map points | threads | ms per scan (process CPU / threads; wall) | wall ms per scan, median / largest | scan points | added per scan | rescored per scan | page faults per scan | full recompute with KdTreeFLANN, ms |")
+    w("|---|---|---|---|---|---|---|---|---|")
     for key, b in sorted(runs.items(), key=lambda kv: (kv[0][0], kv[0][1] or 0, kv[0][2])):
         if key[0] != "IncrementalFrontiers/update_30k_scan":
             continue
@@ -189,10 +189,26 @@ def main():
                     full += " (at the %s rates)" % size_label(m)
                 break
         seconds = b["cpu_seconds"] / t if a.rates == "cpu" else b["seconds"]
-        w("| %d | %d | %.1f (wall %.1f) | %.0f | %.0f | %.0f | %s |" % (
-            b.get("map_points", n), t, seconds * 1e3, b["seconds"] * 1e3, b.get("scan_points", 0),
-            b.get("added_per_scan", 0), b.get("rescored_per_scan", 0), full))
+        faults = "%.0f" % b["page_faults_per_scan"] if "page_faults_per_scan" in b else "-"
+        spread = ("%.1f / %.1f" % (b["scan_ms_median"], b["scan_ms_max"])
+                  if "scan_ms_median" in b else "-")
+        w("| %d | %d | %.1f (wall %.1f) | %s | %.0f | %.0f | %.0f | %s | %s |" % (
+            b.get("map_points", n), t, seconds * 1e3, b["seconds"] * 1e3, spread,
+            b.get("scan_points", 0), b.get("added_per_scan", 0), b.get("rescored_per_scan", 0),
+            faults, full))
     w("")
+    touch = [b["us_per_page"] for k, b in runs.items()
+             if k[0] == "Memory/first_touch_4KiB_page" and "us_per_page" in b]
+    faulted = [(k[2], b["page_faults_per_scan"]) for k, b in sorted(runs.items(), key=lambda kv: kv[0][2] or 0)
+               if k[0] == "IncrementalFrontiers/update_30k_scan" and "page_faults_per_scan" in b]
+    if touch and faulted:
+        w("Page faults per scan: the process's minor faults (first writes to pages of fresh memory)")
+        w("over the timed scans, divided by their number. A first write to a 4 KiB page costs")
+        w("%.1f us on this machine (`Memory/first_touch_4KiB_page`: 64 MiB allocated, one byte" % touch[0])
+        w("written per page), so the faults take about %s ms of a scan (%s)." % (
+            " and ".join("%.1f" % (f * touch[0] / 1e3) for _, f in faulted),
+            ", ".join("%d thread%s" % (t, "" if t == 1 else "s") for t, _ in faulted)))
+        w("")
 
     # Memory.
     for key, b in runs.items():
@@ -202,7 +218,9 @@ def main():
         w("")
         w("Measured on a %d point map (PointXYZ, %d bytes per point themselves), from the classes'"
           % (b.get("map_points", 0), b.get("point_bytes", 16)))
-        w("own byte counts (capacity of their arrays):")
+        w("own byte counts: the capacity of their std::vector arrays, and for the GrowingArray ones")
+        w("(CellHash's entries, IncrementalFrontiers' scores) the pages written, since their capacity")
+        w("beyond those is address space that no page backs:")
         w("")
         grown = None
         for k2, b2 in runs.items():

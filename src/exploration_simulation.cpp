@@ -144,6 +144,7 @@ ExplorationSimulation::setWorld (const World& world)
   lidar_.setNumberOfThreads (p.threads);
   map_.clear ();
   map_.setMinPointDistance (p.min_point_distance);
+  map_.setNumberOfThreads (p.threads);
   voxels_.setResolution (p.octomap_resolution);
   cells_.clear ();
   if (p.search == ExplorationSearch::CellHash)

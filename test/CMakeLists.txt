@@ -41,6 +41,7 @@ pcl_frontier_add_test(test_cli_goals)
 target_compile_definitions(test_cli_goals PRIVATE PCL_FRONTIER_GOALS_EXE="$<TARGET_FILE:pcl_frontier_goals>")
 add_dependencies(test_cli_goals pcl_frontier_goals)
 pcl_frontier_add_test(test_incremental_frontiers)
+pcl_frontier_add_test(test_growing_array)
 
 # Reliability.
 pcl_frontier_add_test(test_bad_input)

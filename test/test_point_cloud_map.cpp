@@ -70,6 +70,7 @@ TEST (PointCloudMap, DefaultsAndInvalidMinPointDistance)
   pcl_frontier::PointCloudMap<pcl::PointXYZ> map;
   EXPECT_DOUBLE_EQ (map.getMinPointDistance (), 0.1);
   EXPECT_EQ (map.size (), 0u);
+  EXPECT_GE (map.getNumberOfThreads (), 1u);
   map.setMinPointDistance (-1.0);
   EXPECT_DOUBLE_EQ (map.getMinPointDistance (), 0.1);
   map.setMinPointDistance (std::numeric_limits<double>::quiet_NaN ());
@@ -80,39 +81,46 @@ TEST (PointCloudMap, DefaultsAndInvalidMinPointDistance)
 
 TEST (PointCloudMap, KeepsMinimalPointDistanceAndMatchesGreedyReference)
 {
-  const double mpd = 0.1;
-  pcl_frontier::PointCloudMap<pcl::PointXYZ> map;
-  map.setMinPointDistance (mpd);
-  Cloud reference_map;
-  for (unsigned scan = 0; scan < 4; ++scan)
+  // insert() tests the map as it was in parallel, then the points added before in scan order:
+  // the same map as the sequential greedy filter for every thread count.
+  for (const unsigned threads : {1u, 2u, 4u})
   {
-    // Dense scans (about 8 points per MPD-square) that overlap each other.
-    const Cloud input = randomCloud (1500, 0.6f + 0.1f * scan, 17 + scan);
-    const auto expected = greedyReference (reference_map, input, mpd);
-    const std::size_t before = map.size ();
-    const pcl::Indices added = map.insert (input);
-    ASSERT_EQ (added.size (), expected.size ());
-    for (std::size_t k = 0; k < added.size (); ++k)
+    SCOPED_TRACE (threads);
+    const double mpd = 0.1;
+    pcl_frontier::PointCloudMap<pcl::PointXYZ> map;
+    map.setMinPointDistance (mpd);
+    map.setNumberOfThreads (threads);
+    Cloud reference_map;
+    for (unsigned scan = 0; scan < 4; ++scan)
     {
-      EXPECT_EQ (static_cast<std::size_t> (added[k]), before + k);
-      const auto& p = (*map.getCloud ())[added[k]];
-      const auto& q = input[expected[k]];
-      EXPECT_EQ (p.x, q.x);
-      EXPECT_EQ (p.y, q.y);
-      EXPECT_EQ (p.z, q.z);
-      reference_map.push_back (q);
+      // Dense scans (about 8 points per MPD-square) that overlap each other.
+      const Cloud input = randomCloud (1500, 0.6f + 0.1f * scan, 17 + scan);
+      const auto expected = greedyReference (reference_map, input, mpd);
+      const std::size_t before = map.size ();
+      const pcl::Indices added = map.insert (input);
+      ASSERT_EQ (added.size (), expected.size ());
+      for (std::size_t k = 0; k < added.size (); ++k)
+      {
+        EXPECT_EQ (static_cast<std::size_t> (added[k]), before + k);
+        const auto& p = (*map.getCloud ())[added[k]];
+        const auto& q = input[expected[k]];
+        EXPECT_EQ (p.x, q.x);
+        EXPECT_EQ (p.y, q.y);
+        EXPECT_EQ (p.z, q.z);
+        reference_map.push_back (q);
+      }
+      ASSERT_EQ (map.size (), reference_map.size ());
     }
-    ASSERT_EQ (map.size (), reference_map.size ());
+    // No two map points closer than MPD.
+    const Cloud& cloud = *map.getCloud ();
+    double min_sqr = std::numeric_limits<double>::infinity ();
+    for (std::size_t i = 0; i < cloud.size (); ++i)
+      for (std::size_t j = i + 1; j < cloud.size (); ++j)
+        min_sqr = std::min (min_sqr, sqrDistance (cloud[i], cloud[j]));
+    EXPECT_GE (min_sqr, mpd * mpd);
+    EXPECT_EQ (cloud.width, cloud.size ());
+    EXPECT_TRUE (cloud.is_dense);
   }
-  // No two map points closer than MPD.
-  const Cloud& cloud = *map.getCloud ();
-  double min_sqr = std::numeric_limits<double>::infinity ();
-  for (std::size_t i = 0; i < cloud.size (); ++i)
-    for (std::size_t j = i + 1; j < cloud.size (); ++j)
-      min_sqr = std::min (min_sqr, sqrDistance (cloud[i], cloud[j]));
-  EXPECT_GE (min_sqr, mpd * mpd);
-  EXPECT_EQ (cloud.width, cloud.size ());
-  EXPECT_TRUE (cloud.is_dense);
 }
 
 TEST (PointCloudMap, PairsJustInsideAndOutsideMpdAcrossCellBoundaries)

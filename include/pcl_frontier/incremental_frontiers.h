@@ -9,6 +9,7 @@
 #pragma once
 
 #include <pcl_frontier/frontier_detection.h>
+#include <pcl_frontier/growing_array.h>
 #include <pcl_frontier/point_types.h>
 #include <pcl_frontier/search/cell_hash.h>
 
@@ -101,8 +102,10 @@ namespace pcl_frontier
       Changes
       recompute ();
 
-      /** \brief One FrontierScore per map point (up to the last update()). */
-      inline const ScoreCloud&
+      /** \brief One FrontierScore per map point (up to the last update()), in a GrowingArray:
+        * the scores of a growing map are never copied when it grows. For a point cloud of them:
+        * ScoreCloud cloud; cloud.assign (getScores ().begin (), getScores ().end (), width). */
+      inline const GrowingArray<FrontierScore>&
       getScores () const
       {
         return (scores_);
@@ -140,7 +143,7 @@ namespace pcl_frontier
       PointCloudConstPtr cloud_;
       typename search::CellHash<PointT>::Ptr search_;
       FrontierParameters indexed_parameters_;
-      ScoreCloud scores_;
+      GrowingArray<FrontierScore> scores_;
       std::vector<std::uint8_t> labels_;
       /** \brief Work marks (all zero between calls), one per point. */
       std::unique_ptr<std::atomic<std::uint8_t>[]> marks_;

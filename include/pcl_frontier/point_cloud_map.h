@@ -28,8 +28,11 @@ namespace pcl_frontier
     * the same scan, in scan order. The test is exact: the map keeps a hash of cube cells of
     * 4 MPD (CellTable), so that the MPD ball of a point reaches at most two cells along each axis
     * (the point's own and the one on the side of the half it lies in): 8 cells are looked at,
-    * and no kd-tree is rebuilt per scan. Non-finite points are skipped. Points are only ever appended, so an index into
-    * getCloud() stays valid until clear().
+    * and no kd-tree is rebuilt per scan. Non-finite points are skipped. Points are only ever
+    * appended, so an index into getCloud() stays valid until clear(). On several threads
+    * (setNumberOfThreads) the scan's points are first tested against the map as it was, in
+    * parallel, then in scan order against the points the same insert added before them: the
+    * same map as one pass.
     *
     * It works after pcl::VoxelGrid and feeds FrontierDetection and IncrementalFrontiers:
     * \code
@@ -68,6 +71,19 @@ namespace pcl_frontier
         return (min_point_distance_);
       }
 
+      /** \brief Set the number of OpenMP threads of insert(); 0 (the default) uses all cores.
+        * (1 without OpenMP.) The map is the same for every thread count: the points are tested against the map as
+        * it was in parallel, then against the points added before them in scan order. */
+      void
+      setNumberOfThreads (unsigned int nr_threads = 0);
+
+      /** \brief The number of OpenMP threads of insert(). */
+      inline unsigned int
+      getNumberOfThreads () const
+      {
+        return (threads_);
+      }
+
       /** \brief Transform \a scan (sensor frame) by \a sensor_pose into the world frame (as
         * pcl::transformPointCloud, with normals rotated for point types that have them) and insert
         * it.
@@ -104,9 +120,11 @@ namespace pcl_frontier
       overheadBytes () const;
 
     private:
-      /** \brief Whether a map point lies closer than MPD to (x, y, z), whose cell is \a cell. */
+      /** \brief Whether a map point of index \a lowest or above lies closer than MPD to
+        * (x, y, z), whose cell is \a cell. */
       bool
-      occupied (const CellCoordinates& cell, double x, double y, double z) const;
+      occupied (const CellCoordinates& cell, double x, double y, double z,
+                std::uint32_t lowest) const;
 
       /** \brief Rebuild the cell table for the current MPD. */
       void
@@ -114,6 +132,8 @@ namespace pcl_frontier
 
       /** \brief MPD, in metres. */
       double min_point_distance_ = 0.1;
+      /** \brief OpenMP threads of insert(). */
+      unsigned int threads_ = 1;
       /** \brief 1 / cell size; the cell is 4 MPD (enlarged by 1e-5 relative), so the MPD ball is
         * a quarter cell: a point closer than MPD to a point in the lower (upper) half of a cell
         * along an axis lies in that cell or the one below (above), with a quarter cell to spare,

@@ -7,6 +7,7 @@
 #include <pcl_frontier/frontier_filter.h>
 #include <pcl_frontier/neighbour_order.h>
 #include <pcl_frontier/search/cell_hash.h>
+#include <pcl_frontier/thread_count.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/search/kdtree.h>
@@ -30,12 +31,7 @@ pcl_frontier::FrontierFilter<PointT>::FrontierFilter (bool extract_removed_indic
 template <typename PointT> void
 pcl_frontier::FrontierFilter<PointT>::setNumberOfThreads (unsigned int nr_threads)
 {
-#ifdef _OPENMP
-  threads_ = nr_threads == 0 ? static_cast<unsigned int> (omp_get_num_procs ()) : nr_threads;
-#else
-  threads_ = 1;
-  (void) nr_threads;
-#endif
+  threads_ = threadCount (nr_threads);
 }
 
 template <typename PointT> bool

@@ -52,7 +52,7 @@ template <typename PointT> std::size_t
 pcl_frontier::IncrementalFrontiers<PointT>::memoryBytes () const
 {
   return ((search_ ? search_->memoryBytes () : 0) +
-          scores_.points.capacity () * sizeof (FrontierScore) + labels_.capacity () +
+          scores_.memoryBytes () + labels_.capacity () +
           marks_capacity_);
 }
 
@@ -171,9 +171,8 @@ pcl_frontier::IncrementalFrontiers<PointT>::update ()
       affected->push_back (static_cast<pcl::index_t> (i));
       marks[i].store (0, std::memory_order_relaxed);
     }
-  // Room grows by a quarter at a time (not the vectors' doubling), as the CellHash's entries.
-  if (n > scores_.points.capacity ())
-    scores_.points.reserve (std::max (n, scores_.points.capacity () + scores_.points.capacity () / 4));
+  // The scores grow in place (GrowingArray); the labels' room grows by a quarter at a time,
+  // not the vector's doubling.
   if (n > labels_.capacity ())
     labels_.reserve (std::max (n, labels_.capacity () + labels_.capacity () / 4));
   scores_.resize (n);

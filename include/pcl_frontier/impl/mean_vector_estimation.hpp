@@ -7,6 +7,7 @@
 #include <pcl_frontier/mean_vector_estimation.h>
 #include <pcl_frontier/neighbourhood_statistics.h>
 #include <pcl_frontier/neighbour_order.h>
+#include <pcl_frontier/thread_count.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/search/kdtree.h>
@@ -21,13 +22,11 @@
 template <typename PointInT, typename PointOutT> void
 pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::setNumberOfThreads (unsigned int nr_threads)
 {
-#ifdef _OPENMP
-  threads_ = nr_threads == 0 ? static_cast<unsigned int> (omp_get_num_procs ()) : nr_threads;
-#else
+  threads_ = threadCount (nr_threads);
+#ifndef _OPENMP
   if (nr_threads > 1)
     PCL_WARN ("[pcl_frontier::%s::setNumberOfThreads] Built without OpenMP: %u threads "
               "requested, running on 1.\n", getClassName ().c_str (), nr_threads);
-  threads_ = 1;
 #endif
 }
 

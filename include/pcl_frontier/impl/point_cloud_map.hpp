@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_frontier/point_cloud_map.h>
+#include <pcl_frontier/thread_count.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/common/transforms.h>
@@ -72,37 +73,43 @@ pcl_frontier::PointCloudMap<PointT>::rebuildCells ()
 
 template <typename PointT> bool
 pcl_frontier::PointCloudMap<PointT>::occupied (const CellCoordinates& cell, double x, double y,
-                                               double z) const
+                                               double z, std::uint32_t lowest) const
 {
   const double sqr_mpd = min_point_distance_ * min_point_distance_;
   // Along each axis the MPD ball (half a cell) reaches the cell below when the point lies in the
   // lower half of its cell, the cell above otherwise, never both. (x * inverse_cell_size_ is the
-  // product CellTable::cellOf floors, so the half is that of the point's own cell.)
-  const auto first = [this] (double v, std::int32_t c)
+  // product CellTable::cellOf floors, so the half is that of the point's own cell.) The point's
+  // own cell, which holds most of the ball, is searched first.
+  const auto side = [this] (double v, std::int32_t c)
   {
-    return (v * inverse_cell_size_ - static_cast<double> (c) < 0.5 ? -1 : 0);
+    return (v * inverse_cell_size_ - static_cast<double> (c) < 0.5 ? -1 : 1);
   };
-  const int fx = first (x, cell.x), fy = first (y, cell.y), fz = first (z, cell.z);
+  const int sx = side (x, cell.x), sy = side (y, cell.y), sz = side (z, cell.z);
   CellCoordinates c;
-  for (int dx = fx; dx <= fx + 1; ++dx)
-    for (int dy = fy; dy <= fy + 1; ++dy)
-      for (int dz = fz; dz <= fz + 1; ++dz)
-      {
-        // Cells at the int32 limits wrap around: they are then only looked at needlessly.
-        c.x = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.x) + dx);
-        c.y = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.y) + dy);
-        c.z = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.z) + dz);
-        for (std::uint32_t j = cells_.find (c); j != CellTable::kEmpty; j = next_[j])
-        {
-          const PointT& q = (*cloud_)[j];
-          const double ex = static_cast<double> (q.x) - x;
-          const double ey = static_cast<double> (q.y) - y;
-          const double ez = static_cast<double> (q.z) - z;
-          if (ex * ex + ey * ey + ez * ez < sqr_mpd)
-            return (true);
-        }
-      }
+  for (int k = 0; k < 8; ++k)
+  {
+    // Cells at the int32 limits wrap around: they are then only looked at needlessly.
+    c.x = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.x) + ((k & 1) ? sx : 0));
+    c.y = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.y) + ((k & 2) ? sy : 0));
+    c.z = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.z) + ((k & 4) ? sz : 0));
+    // A chain runs from the newest point down (kEmpty, its end, is above every index).
+    for (std::uint32_t j = cells_.find (c); j != CellTable::kEmpty && j >= lowest; j = next_[j])
+    {
+      const PointT& q = (*cloud_)[j];
+      const double ex = static_cast<double> (q.x) - x;
+      const double ey = static_cast<double> (q.y) - y;
+      const double ez = static_cast<double> (q.z) - z;
+      if (ex * ex + ey * ey + ez * ez < sqr_mpd)
+        return (true);
+    }
+  }
   return (false);
+}
+
+template <typename PointT> void
+pcl_frontier::PointCloudMap<PointT>::setNumberOfThreads (unsigned int nr_threads)
+{
+  threads_ = threadCount (nr_threads);
 }
 
 template <typename PointT> pcl::Indices
@@ -119,15 +126,33 @@ pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
                world_points.size ());
     return (added);
   }
-  for (const auto& p : world_points)
+  // With several threads, two passes that give the result of one in scan order: first, in
+  // parallel and read-only, which points are free of the map as it was; then, in order, which of
+  // those are free of the points this insert adds before them (the newest links of their cells'
+  // chains, so this pass is short where the scan overlaps the map). One thread makes one pass.
+  const auto n = static_cast<std::ptrdiff_t> (world_points.size ());
+  std::vector<std::uint8_t> free_of_map (world_points.size (), 1);
+  if (threads_ > 1)
   {
-    if (!pcl::isXYZFinite (p))
-      continue;
-    const double x = p.x, y = p.y, z = p.z;
+#pragma omp parallel for num_threads(threads_) schedule(static, 1024) default(none) \
+    shared(world_points, free_of_map, n)
+    for (std::ptrdiff_t k = 0; k < n; ++k)
+    {
+      const PointT& p = world_points[k];
+      CellCoordinates cell;
+      free_of_map[k] = pcl::isXYZFinite (p) &&
+                       CellTable::cellOf (p.x, p.y, p.z, inverse_cell_size_, cell) &&
+                       !occupied (cell, p.x, p.y, p.z, 0);
+    }
+  }
+  const auto lowest = static_cast<std::uint32_t> (threads_ > 1 ? cloud_->size () : 0);
+  for (std::ptrdiff_t k = 0; k < n; ++k)
+  {
+    const PointT& p = world_points[k];
     CellCoordinates cell;
-    if (!CellTable::cellOf (x, y, z, inverse_cell_size_, cell))
-      continue;
-    if (occupied (cell, x, y, z))
+    if (!free_of_map[k] || !pcl::isXYZFinite (p) ||
+        !CellTable::cellOf (p.x, p.y, p.z, inverse_cell_size_, cell) ||
+        occupied (cell, p.x, p.y, p.z, lowest))
       continue;
     const auto index = static_cast<std::uint32_t> (cloud_->size ());
     cloud_->push_back (p);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <pcl_frontier/cell_table.h>
+#include <pcl_frontier/growing_array.h>
 #include <pcl_frontier/neighbourhood_statistics.h>
 
 #include <pcl/point_cloud.h>
@@ -279,7 +280,7 @@ namespace pcl_frontier
         void
         addPoint (std::uint32_t index);
 
-        /** \brief Append \a extra entry slots, the capacity growing by a quarter at a time. */
+        /** \brief Append \a extra entry slots (GrowingArray: no entry is copied). */
         void
         growEntries (std::size_t extra);
 
@@ -299,8 +300,8 @@ namespace pcl_frontier
         CellTable cells_;
         /** \brief Cell records, by cell number. */
         std::vector<Cell> cell_records_;
-        /** \brief The indexed points, cell by cell. */
-        std::vector<Entry> entries_;
+        /** \brief The indexed points, cell by cell (grown in place, GrowingArray). */
+        GrowingArray<Entry> entries_;
         /** \brief Number of indexed points. */
         std::size_t indexed_ = 0;
         /** \brief Number of entry slots lost to growth. */

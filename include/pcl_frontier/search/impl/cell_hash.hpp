@@ -42,7 +42,7 @@ pcl_frontier::search::CellHash<PointT>::reset ()
 {
   cells_ = CellTable ();
   cell_records_.clear ();
-  entries_.clear ();
+  entries_.release ();
   indexed_ = 0;
   free_entries_ = 0;
   seen_ = 0;
@@ -53,7 +53,7 @@ template <typename PointT> std::size_t
 pcl_frontier::search::CellHash<PointT>::memoryBytes () const
 {
   return (cells_.memoryBytes () + cell_records_.capacity () * sizeof (Cell) +
-          entries_.capacity () * sizeof (Entry));
+          entries_.memoryBytes ());
 }
 
 template <typename PointT> void
@@ -161,24 +161,20 @@ pcl_frontier::search::CellHash<PointT>::addPoint (std::uint32_t index)
 template <typename PointT> void
 pcl_frontier::search::CellHash<PointT>::growEntries (std::size_t extra)
 {
-  // Capacity grows by a quarter, not the vector's doubling: the entries are most of the
-  // index's memory, and a copy of them costs less than the room doubling would keep.
-  const std::size_t needed = entries_.size () + extra;
-  if (needed > entries_.capacity ())
-    entries_.reserve (std::max (needed, entries_.capacity () + entries_.capacity () / 4));
-  entries_.resize (needed);
+  // The entries grow in place (GrowingArray): the capacity is address space, the entries
+  // written so far are neither copied nor touched again.
+  entries_.resize (entries_.size () + extra);
 }
 
 template <typename PointT> void
 pcl_frontier::search::CellHash<PointT>::compact ()
 {
-  std::vector<Entry> entries;
+  GrowingArray<Entry> entries;
   entries.reserve (indexed_ + indexed_ / 8 + cell_records_.size ());
   for (auto& cell : cell_records_)
   {
     const auto begin = static_cast<std::uint32_t> (entries.size ());
-    entries.insert (entries.end (), entries_.begin () + cell.begin,
-                    entries_.begin () + cell.begin + cell.count);
+    entries.append (entries_.data () + cell.begin, cell.count);
     // Keep an eighth of room so that a growing map does not move every cell again at once.
     const std::uint32_t room = cell.count / 8 + 1;
     entries.resize (entries.size () + room);

@@ -1,0 +1,277 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file growing_array.h
+ *  \brief GrowingArray: a contiguous array of plain records that grows without copying them.
+ */
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <type_traits>
+#include <utility>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
+namespace pcl_frontier
+{
+  /** \brief A contiguous array of trivially copyable records, for the per-point arrays of a map
+    * that only grows (IncrementalFrontiers' scores, CellHash's entries).
+    *
+    * A std::vector grows by allocating a larger block and copying every record into it: the
+    * copy writes the whole array to fresh memory, whose pages the kernel must then fault in one
+    * by one (about 16 us per 4 KiB page on the virtual machine of doc/performance.md, so a
+    * 20 MB array costs some 80 ms each time it grows). On Linux, GrowingArray keeps its records
+    * in an anonymous memory mapping and grows it with mremap, which moves the page table and
+    * neither copies nor touches the records already written; only pages written for the first
+    * time are faulted in. Elsewhere it uses std::realloc (which may copy).
+    *
+    * Capacity beyond size() is address space only: its pages are never written until the array
+    * reaches them, so memoryBytes() counts the pages written, not the capacity.
+    *
+    * New records of resize() are zero-filled (value-initialised for the plain records this
+    * class holds). Iterators and pointers are invalidated by every growth.
+    * \tparam T a trivially copyable, trivially destructible record
+    */
+  template <typename T>
+  class GrowingArray
+  {
+    static_assert (std::is_trivially_copyable<T>::value && std::is_trivially_destructible<T>::value,
+                   "GrowingArray holds plain records only");
+
+    public:
+      using value_type = T;
+      using iterator = T*;
+      using const_iterator = const T*;
+
+      GrowingArray () = default;
+
+      GrowingArray (const GrowingArray& other)
+      {
+        *this = other;
+      }
+
+      GrowingArray (GrowingArray&& other) noexcept
+      {
+        swap (other);
+      }
+
+      GrowingArray&
+      operator= (const GrowingArray& other)
+      {
+        if (this != &other)
+        {
+          resize (0);
+          resize (other.size_);
+          if (other.size_ > 0)
+            std::memcpy (data_, other.data_, other.size_ * sizeof (T));
+        }
+        return (*this);
+      }
+
+      GrowingArray&
+      operator= (GrowingArray&& other) noexcept
+      {
+        if (this != &other)
+        {
+          release ();
+          swap (other);
+        }
+        return (*this);
+      }
+
+      ~GrowingArray ()
+      {
+        release ();
+      }
+
+      /** \brief Number of records. */
+      inline std::size_t
+      size () const
+      {
+        return (size_);
+      }
+
+      /** \brief Whether the array holds no record. */
+      inline bool
+      empty () const
+      {
+        return (size_ == 0);
+      }
+
+      /** \brief Number of records the storage holds before it must grow. */
+      inline std::size_t
+      capacity () const
+      {
+        return (capacity_);
+      }
+
+      inline T*
+      data ()
+      {
+        return (data_);
+      }
+
+      inline const T*
+      data () const
+      {
+        return (data_);
+      }
+
+      inline T&
+      operator[] (std::size_t i)
+      {
+        return (data_[i]);
+      }
+
+      inline const T&
+      operator[] (std::size_t i) const
+      {
+        return (data_[i]);
+      }
+
+      inline iterator
+      begin ()
+      {
+        return (data_);
+      }
+
+      inline iterator
+      end ()
+      {
+        return (data_ + size_);
+      }
+
+      inline const_iterator
+      begin () const
+      {
+        return (data_);
+      }
+
+      inline const_iterator
+      end () const
+      {
+        return (data_ + size_);
+      }
+
+      /** \brief Make room for at least \a n records without changing size(). Growth doubles the
+        * capacity (address space only, see the class comment). Throws std::bad_alloc when the
+        * system refuses. */
+      void
+      reserve (std::size_t n)
+      {
+        if (n <= capacity_)
+          return;
+        const std::size_t target = std::max (n, 2 * capacity_);
+        const std::size_t bytes = roundToPages (target * sizeof (T));
+        void* grown = nullptr;
+#if defined(__linux__)
+        if (!data_)
+          grown = ::mmap (nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        else
+          grown = ::mremap (data_, mapped_bytes_, bytes, MREMAP_MAYMOVE);
+        if (grown == MAP_FAILED)
+          throw std::bad_alloc ();
+#else
+        grown = std::realloc (data_, bytes);
+        if (!grown)
+          throw std::bad_alloc ();
+#endif
+        data_ = static_cast<T*> (grown);
+        mapped_bytes_ = bytes;
+        capacity_ = bytes / sizeof (T);
+      }
+
+      /** \brief Set the number of records to \a n; records added are zero-filled. */
+      void
+      resize (std::size_t n)
+      {
+        reserve (n);
+        if (n > size_)
+          std::memset (static_cast<void*> (data_ + size_), 0, (n - size_) * sizeof (T));
+        size_ = n;
+        written_ = std::max (written_, size_);
+      }
+
+      /** \brief Append \a count records copied from \a first. */
+      void
+      append (const T* first, std::size_t count)
+      {
+        const std::size_t at = size_;
+        reserve (size_ + count);
+        if (count > 0)
+          std::memcpy (static_cast<void*> (data_ + at), first, count * sizeof (T));
+        size_ += count;
+        written_ = std::max (written_, size_);
+      }
+
+      /** \brief Remove every record, keeping the storage. */
+      inline void
+      clear ()
+      {
+        size_ = 0;
+      }
+
+      /** \brief Remove every record and give the storage back to the system. */
+      void
+      release ()
+      {
+        if (data_)
+        {
+#if defined(__linux__)
+          ::munmap (data_, mapped_bytes_);
+#else
+          std::free (data_);
+#endif
+        }
+        data_ = nullptr;
+        size_ = capacity_ = written_ = mapped_bytes_ = 0;
+      }
+
+      /** \brief Exchange the contents of two arrays (no record is copied). */
+      void
+      swap (GrowingArray& other) noexcept
+      {
+        std::swap (data_, other.data_);
+        std::swap (size_, other.size_);
+        std::swap (capacity_, other.capacity_);
+        std::swap (written_, other.written_);
+        std::swap (mapped_bytes_, other.mapped_bytes_);
+      }
+
+      /** \brief Bytes of memory the array holds: the pages up to the furthest record ever
+        * written since the storage was allocated (the capacity beyond them is address space the
+        * system has not backed). */
+      inline std::size_t
+      memoryBytes () const
+      {
+        return (std::min (mapped_bytes_, roundToPages (written_ * sizeof (T))));
+      }
+
+    private:
+      static std::size_t
+      roundToPages (std::size_t bytes)
+      {
+#if defined(__linux__)
+        static const std::size_t page = static_cast<std::size_t> (::sysconf (_SC_PAGESIZE));
+#else
+        constexpr std::size_t page = 4096;
+#endif
+        return ((bytes + page - 1) / page * page);
+      }
+
+      T* data_ = nullptr;
+      std::size_t size_ = 0;
+      std::size_t capacity_ = 0;
+      /** \brief The furthest size() since the storage was allocated (its written pages). */
+      std::size_t written_ = 0;
+      std::size_t mapped_bytes_ = 0;
+  };
+} // namespace pcl_frontier

@@ -1,0 +1,132 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl_frontier/growing_array.h>
+#include <pcl_frontier/point_types.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#if defined(__linux__)
+#include <unistd.h>
+#endif
+
+using pcl_frontier::FrontierScore;
+using pcl_frontier::GrowingArray;
+
+namespace
+{
+  FrontierScore
+  record (std::uint32_t i)
+  {
+    return (FrontierScore {0.5f * static_cast<float> (i), i, 1.0f, -2.0f, static_cast<float> (i % 7)});
+  }
+
+  bool
+  same (const FrontierScore& a, const FrontierScore& b)
+  {
+    return (a.score == b.score && a.neighbours == b.neighbours && a.direction_x == b.direction_x &&
+            a.direction_y == b.direction_y && a.direction_z == b.direction_z);
+  }
+} // namespace
+
+TEST (GrowingArray, KeepsEveryRecordThroughGrowthAsVectorDoes)
+{
+  // Grown in random steps far past several capacities (the storage moves), the array holds what
+  // a std::vector given the same operations holds; new records are zero.
+  std::mt19937 rng (3);
+  std::uniform_int_distribution<std::uint32_t> step (1, 5000);
+  GrowingArray<FrontierScore> array;
+  std::vector<FrontierScore> reference;
+  EXPECT_TRUE (array.empty ());
+  std::size_t moves = 0;
+  const FrontierScore* last = array.data ();
+  while (reference.size () < 300000)
+  {
+    const std::size_t n = reference.size () + step (rng);
+    array.resize (n);
+    reference.resize (n, FrontierScore {0.0f, 0u, 0.0f, 0.0f, 0.0f});
+    if (array.data () != last)
+      ++moves;
+    last = array.data ();
+    for (std::size_t i = n - 10; i < n; ++i)
+    {
+      array[i] = record (static_cast<std::uint32_t> (i));
+      reference[i] = array[i];
+    }
+    ASSERT_GE (array.capacity (), array.size ());
+  }
+  EXPECT_GT (moves, 1u);
+  ASSERT_EQ (array.size (), reference.size ());
+  for (std::size_t i = 0; i < reference.size (); ++i)
+    ASSERT_TRUE (same (array[i], reference[i])) << i;
+  std::size_t visited = 0;
+  for (const auto& r : array)
+    EXPECT_TRUE (same (r, reference[visited++]));
+  EXPECT_EQ (visited, reference.size ());
+}
+
+TEST (GrowingArray, AppendCopySwapAndShrink)
+{
+  std::vector<std::uint32_t> source (1000);
+  for (std::size_t i = 0; i < source.size (); ++i)
+    source[i] = static_cast<std::uint32_t> (3 * i + 1);
+  GrowingArray<std::uint32_t> a;
+  a.append (source.data (), 600);
+  a.append (source.data () + 600, 400);
+  ASSERT_EQ (a.size (), source.size ());
+  for (std::size_t i = 0; i < source.size (); ++i)
+    ASSERT_EQ (a[i], source[i]);
+
+  GrowingArray<std::uint32_t> copy (a);
+  ASSERT_EQ (copy.size (), a.size ());
+  EXPECT_NE (copy.data (), a.data ());
+  for (std::size_t i = 0; i < source.size (); ++i)
+    ASSERT_EQ (copy[i], source[i]);
+
+  GrowingArray<std::uint32_t> b;
+  b.resize (3);
+  a.swap (b);
+  EXPECT_EQ (a.size (), 3u);
+  EXPECT_EQ (a[0], 0u);
+  EXPECT_EQ (b.size (), source.size ());
+  EXPECT_EQ (b[999], source[999]);
+
+  // Shrinking and growing again zero-fills the records added back.
+  b.resize (10);
+  b.resize (20);
+  EXPECT_EQ (b[9], source[9]);
+  for (std::size_t i = 10; i < 20; ++i)
+    EXPECT_EQ (b[i], 0u);
+
+  GrowingArray<std::uint32_t> moved (std::move (b));
+  EXPECT_EQ (moved.size (), 20u);
+  EXPECT_TRUE (b.empty ());
+  moved.release ();
+  EXPECT_TRUE (moved.empty ());
+  EXPECT_EQ (moved.capacity (), 0u);
+  EXPECT_EQ (moved.memoryBytes (), 0u);
+}
+
+TEST (GrowingArray, MemoryCountsTheWrittenPagesNotTheCapacity)
+{
+  std::size_t page = 4096;
+#if defined(__linux__)
+  page = static_cast<std::size_t> (sysconf (_SC_PAGESIZE));
+#endif
+  GrowingArray<std::uint32_t> a;
+  a.reserve (1 << 22);   // 16 MiB of address space
+  EXPECT_GE (a.capacity (), static_cast<std::size_t> (1 << 22));
+  EXPECT_EQ (a.memoryBytes (), 0u);
+  a.resize (10);
+  EXPECT_EQ (a.memoryBytes (), page);
+  a.resize (3 * page);   // 3 pages of records of 4 bytes: 12 pages written
+  EXPECT_EQ (a.memoryBytes (), 12 * page);
+  a.clear ();            // the pages stay written
+  EXPECT_EQ (a.memoryBytes (), 12 * page);
+  EXPECT_LE (a.memoryBytes (), a.capacity () * sizeof (std::uint32_t));
+}
