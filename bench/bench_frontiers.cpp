@@ -180,6 +180,15 @@ namespace
     setRate (state, cloud->size ());
   }
 
+  /** Minor page faults of the process so far (the first writes to pages of fresh memory). */
+  long
+  minorPageFaults ()
+  {
+    rusage usage {};
+    getrusage (RUSAGE_SELF, &usage);
+    return (usage.ru_minflt);
+  }
+
   /** MeanVectorEstimation over the whole map with a prebuilt search. */
   void
   BM_MeanVector (benchmark::State& state, bool cell_hash)
@@ -191,6 +200,7 @@ namespace
     mve.setRadiusSearch (kLnr);
     mve.setSearchMethod (search);
     pcl::PointCloud<pcl_frontier::FrontierScore> scores;
+    mve.compute (scores);   // warm-up: the output's first writes (see BM_Detection)
     for (auto _ : state)
       mve.compute (scores);
     setRate (state, cloud->size ());
@@ -212,8 +222,18 @@ namespace
     if (filter != Filter::None)
       fd.addFalsePositiveFilter (makeFilter (filter));
     pcl::Indices frontiers;
+    // Warm-up, not timed: the first call writes the detector's score array (20 bytes per point)
+    // for the first time, a page fault per 4 KiB (BM_FirstTouch); the timed calls are the
+    // steady state of a detector run again and again, as a robot runs it.
+    const auto start = std::chrono::steady_clock::now ();
+    fd.filter (frontiers);
+    state.counters["first_call_ms"] = std::chrono::duration<double, std::milli> (
+        std::chrono::steady_clock::now () - start).count ();
+    const long faults_before = minorPageFaults ();
     for (auto _ : state)
       fd.filter (frontiers);
+    state.counters["page_faults_per_call"] =
+        static_cast<double> (minorPageFaults () - faults_before) / static_cast<double> (state.iterations ());
     setRate (state, cloud->size ());
     state.counters["frontiers"] = static_cast<double> (frontiers.size ());
   }
@@ -235,6 +255,9 @@ namespace
     be.setRadiusSearch (kLnr);
     be.setSearchMethod (search);
     pcl::PointCloud<pcl::Boundary> boundary;
+    ne.compute (*normals);   // warm-up, as for ours (BM_Detection)
+    be.setInputNormals (normals);
+    be.compute (boundary);
     for (auto _ : state)
     {
       ne.compute (*normals);
@@ -269,15 +292,6 @@ namespace
     }
     setRate (state, cloud->size ());
     state.counters["added"] = static_cast<double> (added);
-  }
-
-  /** Minor page faults of the process so far (the first writes to pages of fresh memory). */
-  long
-  minorPageFaults ()
-  {
-    rusage usage {};
-    getrusage (RUSAGE_SELF, &usage);
-    return (usage.ru_minflt);
   }
 
   /** What a first write to a page of fresh memory costs: 64 MiB allocated, one byte written per

@@ -136,6 +136,23 @@ def main():
             w("| %s | %s |" % (fam, " | ".join(cells)))
         w("")
 
+    # The first call on a fresh detector.
+    first = [(n, t, runs[(f, n, t)]) for (f, n, t) in sorted(k for k in runs if k[1] is not None)
+             if f == "FrontierDetection/cell_hash/neighbour_count" and "first_call_ms" in runs[(f, n, t)]]
+    if first:
+        w("Every detection, estimation and PCL rate above is a steady state: the benchmark calls the")
+        w("class once before it times it. That first call writes the output arrays (the scores, 20")
+        w("bytes per point) for the first time, a page fault per 4 KiB page (`Memory/first_touch_4KiB_page`")
+        w("below), which the later calls reuse. FrontierDetection with CellHash and the neighbour-count")
+        w("filter, first call against a timed call, wall ms:")
+        w("")
+        w("| points | threads | first call | timed call | page faults per timed call |")
+        w("|---|---|---|---|---|")
+        for n, t, b in first:
+            w("| %s | %d | %.1f | %.1f | %.1f |" % (size_label(n), t, b["first_call_ms"], b["seconds"] * 1e3,
+                                               b.get("page_faults_per_call", float("nan"))))
+        w("")
+
     # Ratios.
     ours = "FrontierDetection/cell_hash/neighbour_count"
     kd = "FrontierDetection/kdtree/neighbour_count"

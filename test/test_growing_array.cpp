@@ -70,7 +70,7 @@ TEST (GrowingArray, KeepsEveryRecordThroughGrowthAsVectorDoes)
   EXPECT_EQ (visited, reference.size ());
 }
 
-TEST (GrowingArray, AppendCopySwapAndShrink)
+TEST (GrowingArray, AppendPushCopySwapAndShrink)
 {
   std::vector<std::uint32_t> source (1000);
   for (std::size_t i = 0; i < source.size (); ++i)
@@ -81,6 +81,13 @@ TEST (GrowingArray, AppendCopySwapAndShrink)
   ASSERT_EQ (a.size (), source.size ());
   for (std::size_t i = 0; i < source.size (); ++i)
     ASSERT_EQ (a[i], source[i]);
+
+  GrowingArray<std::uint32_t> pushed;
+  for (const auto v : source)
+    pushed.push_back (v);
+  ASSERT_EQ (pushed.size (), source.size ());
+  for (std::size_t i = 0; i < source.size (); ++i)
+    ASSERT_EQ (pushed[i], source[i]);
 
   GrowingArray<std::uint32_t> copy (a);
   ASSERT_EQ (copy.size (), a.size ());

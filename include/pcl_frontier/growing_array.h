@@ -23,7 +23,8 @@
 namespace pcl_frontier
 {
   /** \brief A contiguous array of trivially copyable records, for the per-point arrays of a map
-    * that only grows (IncrementalFrontiers' scores, CellHash's entries).
+    * that only grows (IncrementalFrontiers' scores, CellHash's entries, PointCloudMap's chain
+    * links).
     *
     * A std::vector grows by allocating a larger block and copying every record into it: the
     * copy writes the whole array to fresh memory, whose pages the kernel must then fault in one
@@ -197,6 +198,16 @@ namespace pcl_frontier
         if (n > size_)
           std::memset (static_cast<void*> (data_ + size_), 0, (n - size_) * sizeof (T));
         size_ = n;
+        written_ = std::max (written_, size_);
+      }
+
+      /** \brief Append one record. */
+      inline void
+      push_back (const T& value)
+      {
+        if (size_ == capacity_)
+          reserve (size_ + 1);
+        data_[size_++] = value;
         written_ = std::max (written_, size_);
       }
 

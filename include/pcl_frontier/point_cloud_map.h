@@ -9,6 +9,7 @@
 #pragma once
 
 #include <pcl_frontier/cell_table.h>
+#include <pcl_frontier/growing_array.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/types.h>
@@ -143,8 +144,9 @@ namespace pcl_frontier
       PointCloudPtr cloud_;
       /** \brief Cell -> first point of the cell. */
       CellTable cells_;
-      /** \brief Point -> next point of the same cell (CellTable::kEmpty ends the chain). */
-      std::vector<std::uint32_t> next_;
+      /** \brief Point -> next point of the same cell (CellTable::kEmpty ends the chain); grown
+        * in place (GrowingArray). */
+      GrowingArray<std::uint32_t> next_;
   };
 } // namespace pcl_frontier
 

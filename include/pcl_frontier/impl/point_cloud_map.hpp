@@ -11,6 +11,7 @@
 #include <pcl/common/transforms.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -50,14 +51,16 @@ pcl_frontier::PointCloudMap<PointT>::clear ()
 template <typename PointT> std::size_t
 pcl_frontier::PointCloudMap<PointT>::overheadBytes () const
 {
-  return (cells_.memoryBytes () + next_.capacity () * sizeof (std::uint32_t));
+  return (cells_.memoryBytes () + next_.memoryBytes ());
 }
 
 template <typename PointT> void
 pcl_frontier::PointCloudMap<PointT>::rebuildCells ()
 {
   cells_ = CellTable ();
-  next_.assign (cloud_->size (), CellTable::kEmpty);
+  next_.clear ();
+  next_.resize (cloud_->size ());
+  std::fill (next_.begin (), next_.end (), CellTable::kEmpty);
   cells_.reserve (cloud_->size ());
   for (std::size_t i = 0; i < cloud_->size (); ++i)
   {
