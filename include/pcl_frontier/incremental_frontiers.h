@@ -46,8 +46,9 @@ namespace pcl_frontier
     * }
     * \endcode
     *
-    * Memory beyond the points: the CellHash (about 20 bytes per point), one FrontierScore (20
-    * bytes), one label byte and one work byte per point.
+    * Memory beyond the points: the CellHash (25 to 30 bytes per point on a tunnel surface), one
+    * FrontierScore (20 bytes, in a GrowingArray that grows without copying), one label byte and
+    * one work byte per point (doc/performance.md).
     */
   template <typename PointT>
   class IncrementalFrontiers
