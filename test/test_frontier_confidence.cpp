@@ -332,38 +332,52 @@ TEST (RimConfidence, SameForEveryThreadCountAndBadInput)
   }
 }
 
+namespace
+{
+  /** On simulated organized scans with known truth (seeds 1 and 2, 320 x 240 table scenes, MPD
+    * twice the median pixel spacing, LNR 3.5 MPD), the score \a better ranks the frontiers at
+    * least as well as the score \a base, in AUC and in average precision. */
+  void
+  expectRanksAtLeastAsWell (float pcl_frontier::NeighbourhoodScores::*better,
+                            float pcl_frontier::NeighbourhoodScores::*base)
+  {
+    for (const std::uint32_t seed : {1u, 2u})
+    {
+      pcl_frontier::OrganizedScanSimulator simulator;
+      simulator.setImageSize (320, 240);
+      simulator.setSeed (seed);
+      simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
+      Cloud::Ptr scan (new Cloud);
+      simulator.scan (*scan);
+      pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
+      truth.setInputCloud (scan);
+      const double mpd = 2.0 * truth.medianPixelSpacing ();
+      Cloud::Ptr voxels (new Cloud);
+      std::vector<std::uint8_t> labels;
+      pcl::Indices voxel_of_pixel;
+      ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
+      std::vector<pcl_frontier::NeighbourhoodScores> scores;
+      pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, 3.5 * mpd, mpd, 0, scores);
+      std::vector<float> better_scores, base_scores;
+      for (const auto& s : scores)
+      {
+        better_scores.push_back (s.*better);
+        base_scores.push_back (s.*base);
+      }
+      const pcl_frontier::RocCurve base_roc = pcl_frontier::computeRoc (base_scores, labels);
+      const pcl_frontier::RocCurve better_roc = pcl_frontier::computeRoc (better_scores, labels);
+      EXPECT_GE (better_roc.auc, base_roc.auc) << "seed " << seed;
+      EXPECT_GE (better_roc.average_precision, base_roc.average_precision) << "seed " << seed;
+    }
+  }
+} // namespace
+
 // On simulated organized scans with known truth, the rim-localised confidence ranks the
 // frontiers at least as well as the confidence, in AUC and in average precision.
 TEST (RimConfidence, AtLeastTheConfidenceOnSimulatedOrganizedScans)
 {
-  for (const std::uint32_t seed : {1u, 2u})
-  {
-    pcl_frontier::OrganizedScanSimulator simulator;
-    simulator.setImageSize (320, 240);
-    simulator.setSeed (seed);
-    simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
-    Cloud::Ptr scan (new Cloud);
-    simulator.scan (*scan);
-    pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
-    truth.setInputCloud (scan);
-    const double mpd = 2.0 * truth.medianPixelSpacing ();
-    Cloud::Ptr voxels (new Cloud);
-    std::vector<std::uint8_t> labels;
-    pcl::Indices voxel_of_pixel;
-    ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
-    std::vector<pcl_frontier::NeighbourhoodScores> scores;
-    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, 3.5 * mpd, mpd, 0, scores);
-    std::vector<float> confidence, rim;
-    for (const auto& s : scores)
-    {
-      confidence.push_back (s.confidence);
-      rim.push_back (s.confidence_rim);
-    }
-    const pcl_frontier::RocCurve base = pcl_frontier::computeRoc (confidence, labels);
-    const pcl_frontier::RocCurve localised = pcl_frontier::computeRoc (rim, labels);
-    EXPECT_GE (localised.auc, base.auc) << "seed " << seed;
-    EXPECT_GE (localised.average_precision, base.average_precision) << "seed " << seed;
-  }
+  expectRanksAtLeastAsWell (&pcl_frontier::NeighbourhoodScores::confidence_rim,
+                            &pcl_frontier::NeighbourhoodScores::confidence);
 }
 
 namespace
@@ -522,32 +536,6 @@ TEST (GapConfidence, SameForEveryThreadCount)
 // least as well as the rim-localised confidence, in AUC and in average precision.
 TEST (GapConfidence, AtLeastTheRimConfidenceOnSimulatedOrganizedScans)
 {
-  for (const std::uint32_t seed : {1u, 2u})
-  {
-    pcl_frontier::OrganizedScanSimulator simulator;
-    simulator.setImageSize (320, 240);
-    simulator.setSeed (seed);
-    simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
-    Cloud::Ptr scan (new Cloud);
-    simulator.scan (*scan);
-    pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
-    truth.setInputCloud (scan);
-    const double mpd = 2.0 * truth.medianPixelSpacing ();
-    Cloud::Ptr voxels (new Cloud);
-    std::vector<std::uint8_t> labels;
-    pcl::Indices voxel_of_pixel;
-    ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
-    std::vector<pcl_frontier::NeighbourhoodScores> scores;
-    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, 3.5 * mpd, mpd, 0, scores);
-    std::vector<float> rim, gap;
-    for (const auto& s : scores)
-    {
-      rim.push_back (s.confidence_rim);
-      gap.push_back (s.confidence_gap);
-    }
-    const pcl_frontier::RocCurve base = pcl_frontier::computeRoc (rim, labels);
-    const pcl_frontier::RocCurve with_gap = pcl_frontier::computeRoc (gap, labels);
-    EXPECT_GE (with_gap.auc, base.auc) << "seed " << seed;
-    EXPECT_GE (with_gap.average_precision, base.average_precision) << "seed " << seed;
-  }
+  expectRanksAtLeastAsWell (&pcl_frontier::NeighbourhoodScores::confidence_gap,
+                            &pcl_frontier::NeighbourhoodScores::confidence_rim);
 }
