@@ -110,23 +110,35 @@ TEST (FrontierConfidence, AucAtLeastPlainOnSimulatedOrganizedScans)
   }
 }
 
+namespace
+{
+  /** A small organized scan (160 x 120, focal length 131.25 px) of the simulator's table scene
+    * 4, downsampled at MPD = twice its median pixel spacing: \a voxels and \a mpd. */
+  bool
+  smallTableScan (Cloud& voxels, double& mpd)
+  {
+    pcl_frontier::OrganizedScanSimulator simulator;
+    simulator.setImageSize (160, 120);
+    simulator.setFocalLength (131.25);
+    simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (4));
+    Cloud::Ptr scan (new Cloud);
+    simulator.scan (*scan);
+    pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
+    truth.setInputCloud (scan);
+    mpd = 2.0 * truth.medianPixelSpacing ();
+    std::vector<std::uint8_t> labels;
+    pcl::Indices voxel_of_pixel;
+    return (truth.downsample (mpd, voxels, labels, voxel_of_pixel));
+  }
+} // namespace
+
 // FrontierDetection with the confidence decision keeps exactly the points whose confidence
 // exceeds its threshold (no filter), with every thread count.
 TEST (FrontierConfidence, DecisionOfFrontierDetection)
 {
-  pcl_frontier::OrganizedScanSimulator simulator;
-  simulator.setImageSize (160, 120);
-  simulator.setFocalLength (131.25);
-  simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (4));
-  Cloud::Ptr scan (new Cloud);
-  simulator.scan (*scan);
-  pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
-  truth.setInputCloud (scan);
-  const double mpd = 2.0 * truth.medianPixelSpacing ();
   Cloud::Ptr voxels (new Cloud);
-  std::vector<std::uint8_t> labels;
-  pcl::Indices voxel_of_pixel;
-  ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
+  double mpd = 0.0;
+  ASSERT_TRUE (smallTableScan (*voxels, mpd));
   const double lnr = 3.5 * mpd;
   std::vector<pcl_frontier::NeighbourhoodScores> scores;
   pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, 1, scores);
@@ -281,19 +293,9 @@ TEST (RimConfidence, CreaseIsNotOpen)
 // point faces unobserved space; MPD outside (0, LNR) gives an empty result.
 TEST (RimConfidence, SameForEveryThreadCountAndBadInput)
 {
-  pcl_frontier::OrganizedScanSimulator simulator;
-  simulator.setImageSize (160, 120);
-  simulator.setFocalLength (131.25);
-  simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (4));
-  Cloud::Ptr scan (new Cloud);
-  simulator.scan (*scan);
-  pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
-  truth.setInputCloud (scan);
-  const double mpd = 2.0 * truth.medianPixelSpacing ();
   Cloud::Ptr voxels (new Cloud);
-  std::vector<std::uint8_t> labels;
-  pcl::Indices voxel_of_pixel;
-  ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
+  double mpd = 0.0;
+  ASSERT_TRUE (smallTableScan (*voxels, mpd));
   const double lnr = 3.5 * mpd;
   std::vector<pcl_frontier::NeighbourhoodScores> without, one;
   pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, 1, without);
@@ -485,19 +487,9 @@ TEST (AngularGap, AnalyticValues)
 // confidence_gap is gapConfidence() of the stored parts, angular gap and open_ahead.
 TEST (GapConfidence, SameForEveryThreadCount)
 {
-  pcl_frontier::OrganizedScanSimulator simulator;
-  simulator.setImageSize (160, 120);
-  simulator.setFocalLength (131.25);
-  simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (4));
-  Cloud::Ptr scan (new Cloud);
-  simulator.scan (*scan);
-  pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
-  truth.setInputCloud (scan);
-  const double mpd = 2.0 * truth.medianPixelSpacing ();
   Cloud::Ptr voxels (new Cloud);
-  std::vector<std::uint8_t> labels;
-  pcl::Indices voxel_of_pixel;
-  ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
+  double mpd = 0.0;
+  ASSERT_TRUE (smallTableScan (*voxels, mpd));
   const double lnr = 3.5 * mpd;
   std::vector<pcl_frontier::NeighbourhoodScores> without, one;
   pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, 1, without);
