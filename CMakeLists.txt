@@ -53,6 +53,7 @@ add_library(pcl_frontier
   src/cell_table.cpp
   src/point_cloud_map.cpp
   src/cell_hash.cpp
+  src/simd.cpp
   src/incremental_frontiers.cpp
   src/frontier_confidence.cpp
   src/density_relative_count_filter.cpp

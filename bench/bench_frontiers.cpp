@@ -24,6 +24,7 @@
 #include <pcl_frontier/plane_projection_filter.h>
 #include <pcl_frontier/point_cloud_map.h>
 #include <pcl_frontier/search/cell_hash.h>
+#include <pcl_frontier/search/simd.h>
 
 #include <pcl/features/boundary.h>
 #include <pcl/features/normal_3d_omp.h>
@@ -170,6 +171,11 @@ namespace
     return (search);
   }
 
+  /** BM_Detection with CellHash's block-wise loop held to SSE2 (search/simd.h), to show what the
+    * AVX2 kernel adds where the processor has it. */
+  void
+  BM_DetectionSse2 (benchmark::State& state, Filter filter);
+
   /** Building the search over the map. */
   void
   BM_SearchBuild (benchmark::State& state, bool cell_hash)
@@ -236,6 +242,15 @@ namespace
         static_cast<double> (minorPageFaults () - faults_before) / static_cast<double> (state.iterations ());
     setRate (state, cloud->size ());
     state.counters["frontiers"] = static_cast<double> (frontiers.size ());
+  }
+
+  void
+  BM_DetectionSse2 (benchmark::State& state, Filter filter)
+  {
+    const pcl_frontier::search::SimdLevel level = pcl_frontier::search::getSimdLevel ();
+    pcl_frontier::search::setSimdLevel (pcl_frontier::search::SimdLevel::sse2);
+    BM_Detection (state, true, filter);
+    pcl_frontier::search::setSimdLevel (level);
   }
 
   /** PCL's boundary pipeline on the same cloud: NormalEstimationOMP then BoundaryEstimation,
@@ -529,6 +544,9 @@ main (int argc, char** argv)
          [filter] (benchmark::State& s) { BM_Detection (s, false, filter); }, true);
     add ("FrontierDetection/cell_hash/" + suffix, max_fast,
          [filter] (benchmark::State& s) { BM_Detection (s, true, filter); }, true);
+    if (filter == Filter::None || filter == Filter::NeighbourCount)
+      add ("FrontierDetection/cell_hash_sse2/" + suffix, max_fast,
+           [filter] (benchmark::State& s) { BM_DetectionSse2 (s, filter); }, true);
   }
   add ("PclBoundary/normal_estimation_omp+boundary_estimation", max_slow,
        [] (benchmark::State& s) { BM_PclBoundary (s); }, true);

@@ -37,6 +37,7 @@ add_test(NAME installed_package_consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_consumer.cmake)
 set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 900)
 pcl_frontier_add_test(test_cell_hash)
+pcl_frontier_add_test(test_simd)
 pcl_frontier_add_test(test_cli_goals)
 target_compile_definitions(test_cli_goals PRIVATE PCL_FRONTIER_GOALS_EXE="$<TARGET_FILE:pcl_frontier_goals>")
 add_dependencies(test_cli_goals pcl_frontier_goals)

@@ -11,6 +11,8 @@
 #include <pcl_frontier/search/cell_hash.h>
 #include <pcl_frontier/shape_generator.h>
 
+#include "test_helpers.h"
+
 #include <pcl/features/normal_3d.h>
 #include <pcl/search/kdtree.h>
 
@@ -18,7 +20,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <random>
 
@@ -286,18 +287,6 @@ namespace
     fd.filter (frontiers);
     return {frontiers, fd.getScores ()};
   }
-
-  bool
-  sameBytes (const pcl::PointCloud<pcl_frontier::FrontierScore>& a,
-             const pcl::PointCloud<pcl_frontier::FrontierScore>& b)
-  {
-    if (a.size () != b.size ())
-      return (false);
-    for (std::size_t i = 0; i < a.size (); ++i)
-      if (std::memcmp (&a[i], &b[i], sizeof (pcl_frontier::FrontierScore)) != 0)
-        return (false);
-    return (true);
-  }
 } // namespace
 
 TEST (CellHash, FrontierDetectionIdenticalToKdTreeForEveryFilterAndThreadCount)
@@ -322,10 +311,10 @@ TEST (CellHash, FrontierDetectionIdenticalToKdTreeForEveryFilterAndThreadCount)
         const auto hashed = detect (
             cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35), threads, filter);
         EXPECT_EQ (hashed.first, reference.first) << "filter " << filter << " threads " << threads;
-        EXPECT_TRUE (sameBytes (hashed.second, reference.second)) << "filter " << filter;
+        EXPECT_TRUE (pcl_frontier_test::identical (hashed.second, reference.second)) << "filter " << filter;
         const auto kd = detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), threads, filter);
         EXPECT_EQ (kd.first, reference.first);
-        EXPECT_TRUE (sameBytes (kd.second, reference.second));
+        EXPECT_TRUE (pcl_frontier_test::identical (kd.second, reference.second));
       }
       // A subset of indices (the grouped path) and a cell size unlike the LNR.
       pcl::IndicesPtr subset (new pcl::Indices);
@@ -335,7 +324,7 @@ TEST (CellHash, FrontierDetectionIdenticalToKdTreeForEveryFilterAndThreadCount)
       const auto hash_subset = detect (
           cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.2), 2, filter, subset);
       EXPECT_EQ (hash_subset.first, ref_subset.first);
-      EXPECT_TRUE (sameBytes (hash_subset.second, ref_subset.second));
+      EXPECT_TRUE (pcl_frontier_test::identical (hash_subset.second, ref_subset.second));
     }
   }
 }
@@ -357,7 +346,7 @@ TEST (CellHash, FrontierDetectionNearTheOriginUsesTheSortedOrder)
   const auto reference = detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), 2, 0);
   const auto hashed = detect (cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35), 2, 0);
   EXPECT_EQ (hashed.first, reference.first);
-  EXPECT_TRUE (sameBytes (hashed.second, reference.second));
+  EXPECT_TRUE (pcl_frontier_test::identical (hashed.second, reference.second));
 }
 
 TEST (CellHash, MeanVectorEstimationIdenticalToKdTree)
@@ -374,6 +363,6 @@ TEST (CellHash, MeanVectorEstimationIdenticalToKdTree)
     mve.compute (with_kdtree);
     mve.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35));
     mve.compute (with_hash);
-    EXPECT_TRUE (sameBytes (with_hash, with_kdtree)) << "projection " << projection;
+    EXPECT_TRUE (pcl_frontier_test::identical (with_hash, with_kdtree)) << "projection " << projection;
   }
 }

@@ -105,6 +105,27 @@ namespace pcl_frontier
         }
       }
 
+      /** \brief Ask the processor to bring the slot where a look-up of \a cell starts into the
+        * cache (a hint: it changes no result). A loop that knows its next look-ups issues them
+        * ahead, so that their cache misses overlap with its work on the current ones. */
+      inline void
+      prefetch (const CellCoordinates& cell) const
+      {
+#if defined(__GNUC__) && defined(__x86_64__)
+        // An asm statement, not __builtin_prefetch: GCC 12 deletes the builtin here as dead code.
+        if (!slots_.empty ())
+        {
+          const Slot* const slot = slots_.data () + (hash (cell) & mask_);
+          __asm__ volatile ("prefetcht0 %0" : : "m" (*slot));
+        }
+#elif defined(__GNUC__)
+        if (!slots_.empty ())
+          __builtin_prefetch (slots_.data () + (hash (cell) & mask_));
+#else
+        (void) cell;
+#endif
+      }
+
       /** \brief Call f (cell, value) for every entry, in slot order. */
       template <typename F> void
       forEach (F&& f) const

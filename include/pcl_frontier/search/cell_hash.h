@@ -48,7 +48,8 @@ namespace pcl_frontier
       *
       * forEachNeighbourhood() is the block-wise path used by FrontierDetection: the queries of
       * one cell share the candidates of the surrounding cells that lie within reach of the
-      * block, and their distances are computed four at a time (SSE2); the statistics are those
+      * block, and their distances are computed four at a time (SSE2) or, where the processor
+      * has AVX2, eight at a time (search/simd.h; same results); the statistics are those
       * of computeNeighbourhoodStatistics() on the virtual path, in the canonical order of
       * neighbour_order.h, so the results are identical. Without the covariance the mean's sums
       * are added under the distance test's mask in the same loop whenever ExactSumCheck proves
@@ -187,8 +188,9 @@ namespace pcl_frontier
       protected:
         /** \brief The candidates of one block of queries (the entries of the cells that the
           * block's query balls touch), as structure-of-arrays for the vectorised distance loops.
-          * The arrays hold \a padded >= \a count entries, a multiple of 4: the ones past \a count
-          * are at +infinity (no finite query reaches them, and their doubles are never added). */
+          * The arrays hold \a padded >= \a count entries, a multiple of 8 (the AVX2 lanes): the
+          * ones past \a count are at +infinity (no finite query reaches them, and their doubles
+          * are never added). */
         struct CandidateBlock
         {
           const float* x = nullptr;

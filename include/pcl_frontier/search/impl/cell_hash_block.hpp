@@ -10,6 +10,7 @@
 
 #include <pcl_frontier/neighbour_order.h>
 #include <pcl_frontier/search/cell_hash.h>
+#include <pcl_frontier/search/simd.h>
 
 #include <pcl/common/point_tests.h>
 
@@ -38,6 +39,23 @@ namespace pcl_frontier
       /** \brief Where the padding candidates of a block lie: no finite query is within any radius
         * of it (q - inf = -inf, squared +inf, never below r^2). */
       constexpr float kFarAway = std::numeric_limits<float>::infinity ();
+
+      /** \brief The candidates of a block are padded to a multiple of this (the AVX2 lanes). */
+      constexpr std::size_t kCandidatePadding = 8;
+
+      /** \brief \a count rounded up to a multiple of kCandidatePadding. */
+      constexpr std::size_t
+      paddedCount (std::size_t count)
+      {
+        return ((count + kCandidatePadding - 1) / kCandidatePadding * kCandidatePadding);
+      }
+
+      /** \brief \a count rounded up to a multiple of 4 (the SSE2 lanes). */
+      constexpr std::size_t
+      sse2Count (std::size_t count)
+      {
+        return ((count + 3) / 4 * 4);
+      }
     } // namespace detail
   } // namespace search
 } // namespace pcl_frontier
@@ -176,7 +194,7 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
         pcl::Indices nn;
         std::vector<float> d;
         radiusSearch (p, radius, nn, d);
-        const std::size_t padded = (nn.size () + 3) / 4 * 4;
+        const std::size_t padded = detail::paddedCount (nn.size ());
         std::vector<float> x (padded, detail::kFarAway), y (padded, detail::kFarAway),
             z (padded, detail::kFarAway);
         std::vector<double> xd (padded, 0.0), yd (padded, 0.0), zd (padded, 0.0);
@@ -233,6 +251,42 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
 
   const auto block_count = static_cast<std::ptrdiff_t> (blocks);
 
+  // The table slots of the cells around a block's first query, prefetched while the block
+  // before it is processed: on a large map (a table of many MB) the 27 look-ups of a block miss
+  // the caches, and their misses then overlap with that work. A hint: it changes no result.
+  const std::int32_t reach = inverse_cell_size_ * radius <= 1.0 ? 1 : 2;
+  const auto prefetchBlock = [&] (std::ptrdiff_t b)
+  {
+    float p[3];
+    if (identity)
+    {
+      const Cell& cell = cell_records_[b];
+      if (cell.count == 0)
+        return;
+      const Entry& e = entries_[cell.begin];
+      p[0] = e.x;
+      p[1] = e.y;
+      p[2] = e.z;
+    }
+    else
+    {
+      const PointT& q = query_cloud[queries[block_slots[block_begin[b]]]];
+      p[0] = q.x;
+      p[1] = q.y;
+      p[2] = q.z;
+    }
+    CellCoordinates c;
+    if (!CellTable::cellOf (p[0], p[1], p[2], inverse_cell_size_, c))
+      return;
+    // Wrapping offsets: a cell at the edge of the 32-bit grid prefetches a harmless slot.
+    const auto offset = [] (std::int32_t v, std::int32_t d)
+    { return (static_cast<std::int32_t> (static_cast<std::uint32_t> (v) + static_cast<std::uint32_t> (d))); };
+    for (std::int32_t dx = -reach; dx <= reach; ++dx)
+      for (std::int32_t dy = -reach; dy <= reach; ++dy)
+        for (std::int32_t dz = -reach; dz <= reach; ++dz)
+          cells_.prefetch (CellCoordinates {offset (c.x, dx), offset (c.y, dy), offset (c.z, dz)});
+  };
+
   bool out_of_memory = false;
 #pragma omp parallel num_threads(threads)
   {
@@ -251,6 +305,8 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
     {
       try
       {
+        if (b + 1 < block_count)
+          prefetchBlock (b + 1);
         // The block's query slots and bounding box.
         slots.clear ();
         if (identity)
@@ -295,7 +351,7 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
         std::size_t in_cells = 0;
         for (const Cell* cell : cells)
           in_cells += cell->count;
-        const std::size_t capacity = (in_cells + 3) / 4 * 4;
+        const std::size_t capacity = detail::paddedCount (in_cells);
         if (cx.size () < capacity)
         {
           cx.resize (capacity);
@@ -345,7 +401,7 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
             wi[k] = e.index;
           }
         }
-        const std::size_t padded = (total + 3) / 4 * 4;
+        const std::size_t padded = detail::paddedCount (total);
         for (std::size_t k = total; k < padded; ++k)
         {
           cx[k] = detail::kFarAway;
@@ -492,7 +548,8 @@ pcl_frontier::search::CellHash<PointT>::selectNeighbours (const CandidateBlock& 
 #if defined(__SSE2__)
   const __m128 qx4 = _mm_set1_ps (qx), qy4 = _mm_set1_ps (qy), qz4 = _mm_set1_ps (qz);
   const __m128 r4 = _mm_set1_ps (sqr_radius);
-  for (std::size_t j = 0; j < block.padded; j += 4)
+  const std::size_t lanes_end = detail::sse2Count (block.count);
+  for (std::size_t j = 0; j < lanes_end; j += 4)
   {
     const __m128 dx = _mm_sub_ps (qx4, _mm_loadu_ps (px + j));
     const __m128 dy = _mm_sub_ps (qy4, _mm_loadu_ps (py + j));
@@ -544,7 +601,8 @@ pcl_frontier::search::CellHash<PointT>::sumNeighbours (const CandidateBlock& blo
   __m128d sy01 = _mm_setzero_pd (), sy23 = _mm_setzero_pd ();
   __m128d sz01 = _mm_setzero_pd (), sz23 = _mm_setzero_pd ();
   __m128i counts = _mm_setzero_si128 ();
-  for (std::size_t j = 0; j < block.padded; j += 4)
+  const std::size_t lanes_end = detail::sse2Count (block.count);
+  for (std::size_t j = 0; j < lanes_end; j += 4)
   {
     const __m128 dx = _mm_sub_ps (qx4, _mm_loadu_ps (px + j));
     const __m128 dy = _mm_sub_ps (qy4, _mm_loadu_ps (py + j));
@@ -633,6 +691,9 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
     pcl::Indices ordinal;
   };
   const float sqr_radius = static_cast<float> (radius * radius);
+#ifdef PCL_FRONTIER_AVX2_KERNEL
+  const bool avx2 = getSimdLevel () == SimdLevel::avx2;
+#endif
   // The statistics of one query's neighbours block->selected[0, count), in the canonical order
   // (neighbour_order.h): by index unless the order provably does not matter.
   const auto statistics = [&] (std::ptrdiff_t i, const CandidateBlock& block, std::size_t count,
@@ -698,8 +759,16 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
       // sums exact for this count, they are the bits of the canonical order without selecting
       // (or ordering) a single neighbour.
       double sums[3];
+#ifdef PCL_FRONTIER_AVX2_KERNEL
+      const std::size_t count =
+          avx2 ? detail::sumWithinRadiusAvx2 (block->x, block->y, block->z, block->x_double,
+                                              block->y_double, block->z_double, block->padded,
+                                              query.x, query.y, query.z, sqr_radius, sums)
+               : sumNeighbours (*block, query.x, query.y, query.z, sqr_radius, sums);
+#else
       const std::size_t count =
           sumNeighbours (*block, query.x, query.y, query.z, sqr_radius, sums);
+#endif
       if (count == 0)
       {
         visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));

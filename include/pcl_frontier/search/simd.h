@@ -1,0 +1,70 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file simd.h
+ *  \brief Which vector instructions CellHash's block-wise distance loop uses: SSE2 (the x86-64
+ *  baseline, always there) or AVX2, chosen at run time from the processor.
+ *
+ *  The library is built for baseline x86-64, without any -m flag (Debian's PCL is built so, and
+ *  Eigen's alignment must agree between the two). One kernel, the fused distance test and masked
+ *  sums of the mean, is also compiled for AVX2 through a function attribute, in a file that
+ *  includes no Eigen or PCL header and passes only plain float and double arrays; it runs only
+ *  when the processor and the operating system support AVX2. Both kernels make the same IEEE
+ *  float operations in their lanes, and their double sums are used only when ExactSumCheck proves
+ *  them exact (hence the same in every lane order), so every result is identical bit for bit
+ *  whichever kernel runs (test/test_simd.cpp).
+ */
+#pragma once
+
+#include <cstddef>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+/** \brief Defined where the library has the AVX2 kernel (x86-64 with GCC or Clang). */
+#define PCL_FRONTIER_AVX2_KERNEL 1
+#endif
+
+namespace pcl_frontier
+{
+  namespace search
+  {
+    /** \brief A set of vector instructions for the block-wise distance loop. */
+    enum class SimdLevel
+    {
+      sse2,   ///< four float lanes, two double lanes (every x86-64 processor)
+      avx2    ///< eight float lanes, four double lanes (AVX2 processors with OS support)
+    };
+
+    /** \brief The widest level that this processor and operating system support (SimdLevel::sse2
+      * where the library was built for another architecture than x86-64). */
+    SimdLevel
+    supportedSimdLevel ();
+
+    /** \brief The level the block-wise loop uses now: supportedSimdLevel() unless
+      * setSimdLevel() chose a narrower one. */
+    SimdLevel
+    getSimdLevel ();
+
+    /** \brief Use \a level, for comparisons and benchmarks (results never depend on it); a
+      * level above supportedSimdLevel() is refused with PCL_ERROR and changes nothing. Takes
+      * effect for traversals that start after it; safe to call from any thread.
+      * \return whether the level is now \a level */
+    bool
+    setSimdLevel (SimdLevel level);
+
+#ifdef PCL_FRONTIER_AVX2_KERNEL
+    namespace detail
+    {
+      /** \brief The AVX2 form of CellHash::sumNeighbours: over the candidates [0, padded) of a
+        * block (padded a multiple of 8, the ones past the real candidates at +infinity), count
+        * those whose float distance (dx^2 + dy^2) + dz^2 to (qx, qy, qz) is below \a sqr_radius
+        * and add their double coordinates into \a sums. Only to be called when
+        * supportedSimdLevel() is SimdLevel::avx2. */
+      std::size_t
+      sumWithinRadiusAvx2 (const float* x, const float* y, const float* z, const double* x_double,
+                           const double* y_double, const double* z_double, std::size_t padded,
+                           float qx, float qy, float qz, float sqr_radius, double sums[3]);
+    } // namespace detail
+#endif
+  } // namespace search
+} // namespace pcl_frontier

@@ -1,0 +1,113 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ *
+ * The AVX2 kernel lives in this file alone, compiled for AVX2 through a function attribute (no
+ * -m flag for the file or the library): nothing here includes Eigen or a PCL type whose layout
+ * could depend on the instruction set, and only plain arrays cross the call.
+ */
+#include <pcl_frontier/search/simd.h>
+
+#include <pcl/console/print.h>
+
+#include <atomic>
+#include <cstdint>
+
+#ifdef PCL_FRONTIER_AVX2_KERNEL
+#include <immintrin.h>
+#endif
+
+namespace
+{
+  std::atomic<int>&
+  chosenLevel ()
+  {
+    static std::atomic<int> level {static_cast<int> (pcl_frontier::search::supportedSimdLevel ())};
+    return (level);
+  }
+} // namespace
+
+pcl_frontier::search::SimdLevel
+pcl_frontier::search::supportedSimdLevel ()
+{
+#ifdef PCL_FRONTIER_AVX2_KERNEL
+  // libgcc's check covers the operating system too (XGETBV: the YMM state is saved).
+  static const bool avx2 = __builtin_cpu_supports ("avx2");
+  return (avx2 ? SimdLevel::avx2 : SimdLevel::sse2);
+#else
+  return (SimdLevel::sse2);
+#endif
+}
+
+pcl_frontier::search::SimdLevel
+pcl_frontier::search::getSimdLevel ()
+{
+  return (static_cast<SimdLevel> (chosenLevel ().load (std::memory_order_relaxed)));
+}
+
+bool
+pcl_frontier::search::setSimdLevel (SimdLevel level)
+{
+  if (static_cast<int> (level) > static_cast<int> (supportedSimdLevel ()))
+  {
+    PCL_ERROR ("[pcl_frontier::search::setSimdLevel] AVX2 is not supported by this processor "
+               "(or its operating system); the level stays SSE2.\n");
+    return (false);
+  }
+  chosenLevel ().store (static_cast<int> (level), std::memory_order_relaxed);
+  return (true);
+}
+
+#ifdef PCL_FRONTIER_AVX2_KERNEL
+// AVX2 only, not FMA: with FMA allowed the compiler could contract the products and sums of the
+// distance into fused operations, whose rounding differs from FLANN's.
+__attribute__ ((target ("avx2"))) std::size_t
+pcl_frontier::search::detail::sumWithinRadiusAvx2 (const float* x, const float* y, const float* z,
+                                                   const double* x_double,
+                                                   const double* y_double,
+                                                   const double* z_double, std::size_t padded,
+                                                   float qx, float qy, float qz, float sqr_radius,
+                                                   double sums[3])
+{
+  const __m256 qx8 = _mm256_set1_ps (qx), qy8 = _mm256_set1_ps (qy), qz8 = _mm256_set1_ps (qz);
+  const __m256 r8 = _mm256_set1_ps (sqr_radius);
+  __m256d sx0 = _mm256_setzero_pd (), sx1 = _mm256_setzero_pd ();
+  __m256d sy0 = _mm256_setzero_pd (), sy1 = _mm256_setzero_pd ();
+  __m256d sz0 = _mm256_setzero_pd (), sz1 = _mm256_setzero_pd ();
+  __m256i counts = _mm256_setzero_si256 ();
+  for (std::size_t j = 0; j < padded; j += 8)
+  {
+    const __m256 dx = _mm256_sub_ps (qx8, _mm256_loadu_ps (x + j));
+    const __m256 dy = _mm256_sub_ps (qy8, _mm256_loadu_ps (y + j));
+    const __m256 dz = _mm256_sub_ps (qz8, _mm256_loadu_ps (z + j));
+    const __m256 d = _mm256_add_ps (_mm256_add_ps (_mm256_mul_ps (dx, dx), _mm256_mul_ps (dy, dy)),
+                                    _mm256_mul_ps (dz, dz));
+    // Ordered, quiet "less than": false for NaN, as SSE2's cmplt and the scalar test.
+    const __m256i in = _mm256_castps_si256 (_mm256_cmp_ps (d, r8, _CMP_LT_OQ));
+    counts = _mm256_sub_epi32 (counts, in);   // -(-1) per lane inside
+    // The 32-bit masks of lanes 0-3 and 4-7 widened to 64 bits, for the doubles.
+    const __m256d in0 = _mm256_castsi256_pd (_mm256_cvtepi32_epi64 (_mm256_castsi256_si128 (in)));
+    const __m256d in1 =
+        _mm256_castsi256_pd (_mm256_cvtepi32_epi64 (_mm256_extracti128_si256 (in, 1)));
+    sx0 = _mm256_add_pd (sx0, _mm256_and_pd (in0, _mm256_loadu_pd (x_double + j)));
+    sx1 = _mm256_add_pd (sx1, _mm256_and_pd (in1, _mm256_loadu_pd (x_double + j + 4)));
+    sy0 = _mm256_add_pd (sy0, _mm256_and_pd (in0, _mm256_loadu_pd (y_double + j)));
+    sy1 = _mm256_add_pd (sy1, _mm256_and_pd (in1, _mm256_loadu_pd (y_double + j + 4)));
+    sz0 = _mm256_add_pd (sz0, _mm256_and_pd (in0, _mm256_loadu_pd (z_double + j)));
+    sz1 = _mm256_add_pd (sz1, _mm256_and_pd (in1, _mm256_loadu_pd (z_double + j + 4)));
+  }
+  // The sums, lane by lane (a lambda would not inherit the function's target).
+  alignas (32) double lanes[3][4];
+  _mm256_store_pd (lanes[0], _mm256_add_pd (sx0, sx1));
+  _mm256_store_pd (lanes[1], _mm256_add_pd (sy0, sy1));
+  _mm256_store_pd (lanes[2], _mm256_add_pd (sz0, sz1));
+  for (int axis = 0; axis < 3; ++axis)
+    sums[axis] = (lanes[axis][0] + lanes[axis][1]) + (lanes[axis][2] + lanes[axis][3]);
+  alignas (32) std::uint32_t lane_counts[8];
+  _mm256_store_si256 (reinterpret_cast<__m256i*> (lane_counts), counts);
+  std::size_t count = 0;
+  for (const std::uint32_t c : lane_counts)
+    count += c;
+  return (count);
+}
+#endif
