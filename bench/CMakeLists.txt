@@ -19,3 +19,9 @@ target_compile_options(pcl_frontier_bench_memory PRIVATE -Wall -Wextra)
 add_executable(pcl_frontier_bench_explore_sim bench_explore_sim.cpp)
 target_link_libraries(pcl_frontier_bench_explore_sim PRIVATE pcl_frontier_sim benchmark::benchmark)
 target_compile_options(pcl_frontier_bench_explore_sim PRIVATE -Wall -Wextra)
+# Both include the headers whose templates hold OpenMP pragmas; compiled with OpenMP like the
+# libraries, so that the headers mean the same here (and GCC has no unknown pragma to warn of).
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(pcl_frontier_bench_memory PRIVATE OpenMP::OpenMP_CXX)
+  target_link_libraries(pcl_frontier_bench_explore_sim PRIVATE OpenMP::OpenMP_CXX)
+endif()

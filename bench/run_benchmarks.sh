@@ -7,6 +7,8 @@
 #   PCL_FRONTIER_BENCH_MAX_POINTS_SLOW  largest cloud for the KdTreeFLANN and PCL runs (default 1000000)
 #   PCL_FRONTIER_BENCH_PROFILE=0        skip the callgrind profile (on by default when valgrind exists)
 #   PCL_FRONTIER_BENCH_FILTER           a --benchmark_filter regex (default: everything)
+#   PCL_FRONTIER_BENCH_REPETITIONS      repetitions of the 2 M point target rows (default 5; 0: none;
+#                                       skipped with a filter)
 # The default run takes about 6 to 10 minutes on 2 cores.
 set -euo pipefail
 
@@ -26,6 +28,18 @@ echo "before: $(uptime)" > "$work/load.txt"
 echo "Running $bench (this takes several minutes)..." >&2
 "$bench" --benchmark_out="$work/bench.json" --benchmark_out_format=json \
   ${PCL_FRONTIER_BENCH_FILTER:+--benchmark_filter="$PCL_FRONTIER_BENCH_FILTER"} >&2
+
+
+# The issue's target row (and its SSE2 twin) again, as repetitions: one run moves with the VM's
+# speed, the median and range of several say more.
+repeat_args=()
+if [ -z "${PCL_FRONTIER_BENCH_FILTER:-}" ] && [ "${PCL_FRONTIER_BENCH_REPETITIONS:-5}" != "0" ]; then
+  echo "Repeating the 2 M point target rows..." >&2
+  "$bench" --benchmark_filter='^FrontierDetection/cell_hash(_sse2)?/neighbour_count/points:2000000/threads:2' \
+    --benchmark_repetitions="${PCL_FRONTIER_BENCH_REPETITIONS:-5}" \
+    --benchmark_out="$work/repeat.json" --benchmark_out_format=json > /dev/null
+  repeat_args=(--repeat "$work/repeat.json")
+fi
 
 echo "after:  $(uptime)" >> "$work/load.txt"
 
@@ -65,10 +79,11 @@ flags="$(sed -n 's/^CMAKE_CXX_FLAGS_RELEASE:[A-Z]*=//p' "$build/CMakeCache.txt" 
 mkdir -p "$root/doc"
 python3 "$root/bench/write_performance_md.py" --json "$work/bench.json" --lscpu "$work/lscpu.txt" \
   --compiler "$work/compiler.txt" --notes "$root/bench/performance_notes.md" --load "$work/load.txt" \
-  "${profile_args[@]}" --out "$out_md.tmp"
+  "${profile_args[@]}" "${repeat_args[@]}" --out "$out_md.tmp"
 mv "$out_md.tmp" "$out_md"
 # The raw results behind the tables, to regenerate the page: write_performance_md.py --help.
 mkdir -p "$root/doc/performance"
 cp "$work"/bench.json "$work"/lscpu.txt "$work"/compiler.txt "$work"/load.txt "$root/doc/performance/"
 cp "$work"/callgrind*.txt "$work"/callgrind*.log "$root/doc/performance/" 2> /dev/null || true
+cp "$work"/repeat.json "$root/doc/performance/" 2> /dev/null || true
 echo "Wrote $out_md" >&2

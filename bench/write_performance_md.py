@@ -31,6 +31,49 @@ def parse(path):
     return data.get("context", {}), runs
 
 
+def write_repeat(w, path):
+    """The issue's target rows run again as repetitions (each a fresh search, warm-up and timed
+    calls): the median and the range of their rates, since one run moves with the VM's speed."""
+    with open(path) as f:
+        data = json.load(f)
+    reps = {}
+    for b in data["benchmarks"]:
+        if b.get("run_type", "iteration") != "iteration":
+            continue
+        parts = b["run_name"].split("/")
+        family = "/".join(p for p in parts if ":" not in p and p not in ("process_time", "real_time"))
+        threads = int(re.search(r"threads:(\d+)", b["run_name"]).group(1))
+        points = int(re.search(r"points:(\d+)", b["run_name"]).group(1))
+        unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b.get("time_unit", "ns")]
+        cpu = points / (b["cpu_time"] * unit) * threads
+        wall = points / (b["real_time"] * unit)
+        reps.setdefault((family, points, threads), []).append((cpu, wall))
+    if not reps:
+        return
+    w("## The detection target, repeated")
+    w("")
+    w("The issue's target row (CellHash, neighbour-count filter, 2 M points, 2 threads) and the same")
+    w("with the block-wise loop held to SSE2, each run as %d repetitions after the main run (each a"
+      % max(len(v) for v in reps.values()))
+    w("fresh search, warm-up call and timed calls): median and range, million points per second.")
+    w("")
+    w("| benchmark | points | threads | repetitions | CPU-time rate, median (min - max) | wall-clock rate, median (min - max) |")
+    w("|---|---|---|---|---|---|")
+
+    def median(values):
+        v = sorted(values)
+        return v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
+
+    for (family, points, threads), values in sorted(reps.items()):
+        cpu = [c for c, _ in values]
+        wall = [x for _, x in values]
+        w("| %s | %s | %d | %d | %s (%s - %s) | %s (%s - %s) |" % (
+            family, size_label(points), threads, len(values),
+            mps(median(cpu)), mps(min(cpu)), mps(max(cpu)),
+            mps(median(wall)), mps(min(wall)), mps(max(wall))))
+    w("")
+
+
 def mps(value):
     return "%.3g" % (value / 1e6)
 
@@ -52,6 +95,8 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--load", help="file with the load average before and after the run")
     ap.add_argument("--rates", choices=["cpu", "wall"], default="cpu")
+    ap.add_argument("--repeat", help="JSON of the repeated run of the issue's target rows "
+                                     "(--benchmark_repetitions)")
     a = ap.parse_args()
     context, runs = parse(a.json)
 
@@ -157,6 +202,8 @@ def main():
     ours = "FrontierDetection/cell_hash/neighbour_count"
     kd = "FrontierDetection/kdtree/neighbour_count"
     pcl = "PclBoundary/normal_estimation_omp+boundary_estimation"
+    if a.repeat:
+        write_repeat(w, a.repeat)
     w("## Ratios (same clouds, same run)")
     w("")
     w("FrontierDetection with the neighbour-count filter. `end to end` adds the search build to the")
