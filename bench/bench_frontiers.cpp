@@ -159,12 +159,15 @@ namespace
     }
   }
 
+  /** The CellHash cell size of the block-wise path (what IncrementalFrontiers and the CLI use). */
+  constexpr double kBlockCell = pcl_frontier::search::kBlockCellSizeInRadii * kLnr;
+
   pcl::search::Search<Point>::Ptr
-  makeSearch (bool cell_hash, const Cloud::Ptr& cloud)
+  makeSearch (bool cell_hash, const Cloud::Ptr& cloud, double cell = kBlockCell)
   {
     pcl::search::Search<Point>::Ptr search;
     if (cell_hash)
-      search.reset (new pcl_frontier::search::CellHash<Point> (kLnr));
+      search.reset (new pcl_frontier::search::CellHash<Point> (cell));
     else
       search.reset (new pcl::search::KdTree<Point> (false));
     search->setInputCloud (cloud);
@@ -195,12 +198,13 @@ namespace
     return (usage.ru_minflt);
   }
 
-  /** MeanVectorEstimation over the whole map with a prebuilt search. */
+  /** MeanVectorEstimation over the whole map with a prebuilt search (point-by-point
+    * radiusSearch, so a CellHash of one-LNR cells). */
   void
   BM_MeanVector (benchmark::State& state, bool cell_hash)
   {
     const auto cloud = cloudOfSize (static_cast<std::size_t> (state.range (0)));
-    const auto search = makeSearch (cell_hash, cloud);
+    const auto search = makeSearch (cell_hash, cloud, kLnr);
     pcl_frontier::MeanVectorEstimation<Point> mve (static_cast<unsigned> (state.range (1)));
     mve.setInputCloud (cloud);
     mve.setRadiusSearch (kLnr);
@@ -215,10 +219,10 @@ namespace
   /** FrontierDetection (filter = None: plain score; otherwise with that one false-positive
     * filter in the chain) over the whole map with a prebuilt search. */
   void
-  BM_Detection (benchmark::State& state, bool cell_hash, Filter filter)
+  BM_Detection (benchmark::State& state, bool cell_hash, Filter filter, double cell = kBlockCell)
   {
     const auto cloud = cloudOfSize (static_cast<std::size_t> (state.range (0)));
-    const auto search = makeSearch (cell_hash, cloud);
+    const auto search = makeSearch (cell_hash, cloud, cell);
     pcl_frontier::FrontierDetection<Point> fd;
     fd.setInputCloud (cloud);
     fd.setMinPointDistance (kMpd);
@@ -423,64 +427,72 @@ namespace
     state.counters["total_bytes_per_point"] =
         static_cast<double> (map_bytes + incremental_bytes) / static_cast<double> (points);
 
-    // Candidates per query: the points of the 27 LNR cells around each point's cell; those of
-    // them within LNR of the bounding box of the query's cell's points (what the block path of
-    // CellHash keeps); and the neighbours themselves.
-    using Key = std::tuple<std::int64_t, std::int64_t, std::int64_t>;
-    std::map<Key, std::vector<std::size_t> > members;
-    const auto key_of = [&cloud] (std::size_t i)
+    // Per query, for cells of one LNR and of kBlockCell (the block path's): the points of the 27
+    // cells around its cell; those of them within LNR of the bounding box of its cell's points
+    // (what the block path keeps); the neighbours themselves; and the queries of its block.
+    const auto blockStatistics = [&cloud, &state] (double cell, const std::string& suffix)
     {
-      const Point& p = (*cloud)[i];
-      return (Key {static_cast<std::int64_t> (std::floor (p.x / kLnr)),
-                   static_cast<std::int64_t> (std::floor (p.y / kLnr)),
-                   static_cast<std::int64_t> (std::floor (p.z / kLnr))});
-    };
-    for (std::size_t i = 0; i < cloud->size (); ++i)
-      members[key_of (i)].push_back (i);
-    double candidates = 0.0, reachable = 0.0, neighbours = 0.0;
-    const std::size_t sample = std::min<std::size_t> (cloud->size (), 20000);
-    for (std::size_t s = 0; s < sample; ++s)
-    {
-      const std::size_t i = s * (cloud->size () / sample);
-      const Key k = key_of (i);
-      double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-      for (const auto j : members[k])
+      using Key = std::tuple<std::int64_t, std::int64_t, std::int64_t>;
+      std::map<Key, std::vector<std::size_t> > members;
+      const auto key_of = [&cloud, cell] (std::size_t i)
       {
-        const double v[3] = {(*cloud)[j].x, (*cloud)[j].y, (*cloud)[j].z};
-        for (int a = 0; a < 3; ++a)
+        const Point& p = (*cloud)[i];
+        return (Key {static_cast<std::int64_t> (std::floor (p.x / cell)),
+                     static_cast<std::int64_t> (std::floor (p.y / cell)),
+                     static_cast<std::int64_t> (std::floor (p.z / cell))});
+      };
+      for (std::size_t i = 0; i < cloud->size (); ++i)
+        members[key_of (i)].push_back (i);
+      double candidates = 0.0, reachable = 0.0, neighbours = 0.0, block_queries = 0.0;
+      const std::size_t sample = std::min<std::size_t> (cloud->size (), 20000);
+      for (std::size_t s = 0; s < sample; ++s)
+      {
+        const std::size_t i = s * (cloud->size () / sample);
+        const Key k = key_of (i);
+        block_queries += static_cast<double> (members[k].size ());
+        double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+        for (const auto j : members[k])
         {
-          lo[a] = std::min (lo[a], v[a]);
-          hi[a] = std::max (hi[a], v[a]);
-        }
-      }
-      for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dz = -1; dz <= 1; ++dz)
+          const double v[3] = {(*cloud)[j].x, (*cloud)[j].y, (*cloud)[j].z};
+          for (int a = 0; a < 3; ++a)
           {
-            const auto it = members.find (
-                {std::get<0> (k) + dx, std::get<1> (k) + dy, std::get<2> (k) + dz});
-            if (it == members.end ())
-              continue;
-            candidates += static_cast<double> (it->second.size ());
-            for (const auto j : it->second)
-            {
-              const double v[3] = {(*cloud)[j].x, (*cloud)[j].y, (*cloud)[j].z};
-              const double q[3] = {(*cloud)[i].x, (*cloud)[i].y, (*cloud)[i].z};
-              double box = 0.0, query = 0.0;
-              for (int a = 0; a < 3; ++a)
-              {
-                const double g = std::max ({lo[a] - v[a], v[a] - hi[a], 0.0});
-                box += g * g;
-                query += (v[a] - q[a]) * (v[a] - q[a]);
-              }
-              reachable += box <= kLnr * kLnr ? 1.0 : 0.0;
-              neighbours += query < kLnr * kLnr ? 1.0 : 0.0;
-            }
+            lo[a] = std::min (lo[a], v[a]);
+            hi[a] = std::max (hi[a], v[a]);
           }
-    }
-    state.counters["reachable_per_query"] = reachable / static_cast<double> (sample);
-    state.counters["neighbours_per_query"] = neighbours / static_cast<double> (sample);
-    state.counters["candidates_per_query"] = candidates / static_cast<double> (sample);
+        }
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz)
+            {
+              const auto it = members.find (
+                  {std::get<0> (k) + dx, std::get<1> (k) + dy, std::get<2> (k) + dz});
+              if (it == members.end ())
+                continue;
+              candidates += static_cast<double> (it->second.size ());
+              for (const auto j : it->second)
+              {
+                const double v[3] = {(*cloud)[j].x, (*cloud)[j].y, (*cloud)[j].z};
+                const double q[3] = {(*cloud)[i].x, (*cloud)[i].y, (*cloud)[i].z};
+                double box = 0.0, query = 0.0;
+                for (int a = 0; a < 3; ++a)
+                {
+                  const double g = std::max ({lo[a] - v[a], v[a] - hi[a], 0.0});
+                  box += g * g;
+                  query += (v[a] - q[a]) * (v[a] - q[a]);
+                }
+                reachable += box <= kLnr * kLnr ? 1.0 : 0.0;
+                neighbours += query < kLnr * kLnr ? 1.0 : 0.0;
+              }
+            }
+      }
+      const double n = static_cast<double> (sample);
+      state.counters["reachable_per_query" + suffix] = reachable / n;
+      state.counters["neighbours_per_query" + suffix] = neighbours / n;
+      state.counters["candidates_per_query" + suffix] = candidates / n;
+      state.counters["queries_per_block" + suffix] = block_queries / n;
+    };
+    blockStatistics (kLnr, "_lnr_cells");
+    blockStatistics (kBlockCell, "");
   }
 
   /** Read bandwidth of main memory: a sum over 256 MiB on the given threads. */
@@ -547,6 +559,9 @@ main (int argc, char** argv)
     if (filter == Filter::None || filter == Filter::NeighbourCount)
       add ("FrontierDetection/cell_hash_sse2/" + suffix, max_fast,
            [filter] (benchmark::State& s) { BM_DetectionSse2 (s, filter); }, true);
+    if (filter == Filter::NeighbourCount)
+      add ("FrontierDetection/cell_hash_lnr_cells/" + suffix, max_fast,
+           [filter] (benchmark::State& s) { BM_Detection (s, true, filter, kLnr); }, true);
   }
   add ("PclBoundary/normal_estimation_omp+boundary_estimation", max_slow,
        [] (benchmark::State& s) { BM_PclBoundary (s); }, true);

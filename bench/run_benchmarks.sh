@@ -54,17 +54,21 @@ if [ "${PCL_FRONTIER_BENCH_PROFILE:-1}" != "0" ] && command -v valgrind > /dev/n
     valgrind --tool=callgrind --callgrind-out-file="$work/callgrind.out" \
       --toggle-collect='pcl_frontier::FrontierFilter<pcl::PointXYZ>::applyFilter(*' \
       "$bench" --benchmark_filter='^FrontierDetection/cell_hash/neighbour_count/points:100000/threads:1' \
-      --benchmark_min_time=0.01 > /dev/null 2> "$work/callgrind.log" || true
+      --benchmark_min_time=0.01 --benchmark_out="$work/callgrind_bench.json" --benchmark_out_format=json \
+      > /dev/null 2> "$work/callgrind.log" || true
   # The same for the KdTreeFLANN path, for the instructions per point of both.
   PCL_FRONTIER_BENCH_MAX_POINTS=100000 PCL_FRONTIER_BENCH_MAX_POINTS_SLOW=100000 \
     valgrind --tool=callgrind --callgrind-out-file="$work/callgrind_kdtree.out" \
       --toggle-collect='pcl_frontier::FrontierFilter<pcl::PointXYZ>::applyFilter(*' \
       "$bench" --benchmark_filter='^FrontierDetection/kdtree/neighbour_count/points:100000/threads:1' \
-      --benchmark_min_time=0.01 > /dev/null 2> "$work/callgrind_kdtree.log" || true
+      --benchmark_min_time=0.01 --benchmark_out="$work/callgrind_kdtree_bench.json" \
+      --benchmark_out_format=json > /dev/null 2> "$work/callgrind_kdtree.log" || true
   if [ -s "$work/callgrind.out" ]; then
     callgrind_annotate --inclusive=no "$work/callgrind.out" 2> /dev/null | head -60 > "$work/callgrind.txt" || true
     profile_args=(--callgrind "$work/callgrind.txt"
-                  --callgrind-log "$work/callgrind.log" --callgrind-kdtree-log "$work/callgrind_kdtree.log")
+                  --callgrind-log "$work/callgrind.log" --callgrind-kdtree-log "$work/callgrind_kdtree.log"
+                  --callgrind-bench "$work/callgrind_bench.json"
+                  --callgrind-kdtree-bench "$work/callgrind_kdtree_bench.json")
   fi
 fi
 
@@ -84,6 +88,8 @@ mv "$out_md.tmp" "$out_md"
 # The raw results behind the tables, to regenerate the page: write_performance_md.py --help.
 mkdir -p "$root/doc/performance"
 cp "$work"/bench.json "$work"/lscpu.txt "$work"/compiler.txt "$work"/load.txt "$root/doc/performance/"
-cp "$work"/callgrind*.txt "$work"/callgrind*.log "$root/doc/performance/" 2> /dev/null || true
+cp "$work"/callgrind*.txt "$work"/callgrind*.log "$work"/callgrind*_bench.json "$root/doc/performance/" \
+  2> /dev/null || true
+rm -f "$root/doc/performance/repeat.json"   # none from an earlier run beside this one's results
 cp "$work"/repeat.json "$root/doc/performance/" 2> /dev/null || true
 echo "Wrote $out_md" >&2

@@ -92,6 +92,9 @@ def main():
     ap.add_argument("--callgrind-inclusive")
     ap.add_argument("--callgrind-log")
     ap.add_argument("--callgrind-kdtree-log")
+    ap.add_argument("--callgrind-bench", help="benchmark JSON of the CellHash callgrind run "
+                                              "(its iterations: the calls to divide by)")
+    ap.add_argument("--callgrind-kdtree-bench", help="the same for the KdTreeFLANN run")
     ap.add_argument("--out", required=True)
     ap.add_argument("--load", help="file with the load average before and after the run")
     ap.add_argument("--rates", choices=["cpu", "wall"], default="cpu")
@@ -301,12 +304,23 @@ def main():
         w("|---|---|---|")
         g = (lambda f: "%.1f" % grown[f]) if grown else (lambda f: "-")
         w("| PointCloudMap (4 MPD cell table + chain link) | %.1f | %s |" % (b["map_bytes_per_point"], g("map_bytes_per_point")))
-        w("| CellHash (LNR cells, inside IncrementalFrontiers) | %.1f | %s |" % (b["cell_hash_bytes_per_point"], g("cell_hash_bytes_per_point")))
+        w("| CellHash (2 LNR cells, inside IncrementalFrontiers) | %.1f | %s |" % (b["cell_hash_bytes_per_point"], g("cell_hash_bytes_per_point")))
         inc = "%.1f" % (grown["bytes_per_point"] - grown["map_bytes_per_point"]) if grown else "-"
         w("| IncrementalFrontiers (CellHash + scores + labels + marks) | %.1f | %s |" % (b["incremental_bytes_per_point"], inc))
         w("| **total beyond the points** | **%.1f** | **%s** |" % (b["total_bytes_per_point"], g("bytes_per_point")))
         w("")
-        if "reachable_per_query" in b:
+        if "queries_per_block_lnr_cells" in b:
+            w("The block path's candidates, sampled over 20000 queries of this map (a query has %.1f"
+              % b["neighbours_per_query"])
+            w("neighbours within LNR):")
+            w("")
+            w("| cell size | queries per block | points in the 27 cells around the block | of them within LNR of the block's box |")
+            w("|---|---|---|---|")
+            w("| 1 LNR | %.1f | %.0f | %.0f |" % (b["queries_per_block_lnr_cells"], b["candidates_per_query_lnr_cells"],
+                                               b["reachable_per_query_lnr_cells"]))
+            w("| 2 LNR (IncrementalFrontiers, the CLI) | %.1f | %.0f | %.0f |" % (
+                b["queries_per_block"], b["candidates_per_query"], b["reachable_per_query"]))
+        elif "reachable_per_query" in b:
             w("The 27 LNR cells around a query's cell hold on average %.0f points; the block path keeps"
               % b["candidates_per_query"])
             w("the %.0f of them within LNR of the bounding box of the block's queries, and a query has"
@@ -374,11 +388,31 @@ def main():
             except OSError:
                 return None
             return None
+        def calls(path):
+            """filter() calls under callgrind: the benchmark's warm-up call and its iterations."""
+            if not path:
+                return None
+            try:
+                with open(path) as f:
+                    runs = [b for b in json.load(f)["benchmarks"]
+                            if b.get("run_type", "iteration") == "iteration"]
+            except (OSError, ValueError, KeyError):
+                return None
+            return 1 + sum(int(b["iterations"]) for b in runs) if runs else None
         ih, ik = collected(a.callgrind_log), collected(a.callgrind_kdtree_log)
-        if ih:
-            w("Instructions per point of the whole detection (filter() call), independent of the load")
-            w("of the machine: CellHash %.0f%s." % (ih / 1e5, (", KdTreeFLANN %.0f (%.1f times as many)"
-                                                              % (ik / 1e5, ik / ih)) if ik else ""))
+        ch, ck = calls(a.callgrind_bench), calls(a.callgrind_kdtree_bench)
+        if ih and ch and (ck or not ik):
+            w("Instructions per point and per filter() call (the whole detection; the warm-up call and")
+            w("the timed ones counted, %d and %d calls), independent of the load of the machine:"
+              % (ch, ck or 0))
+            w("CellHash %.0f%s." % (ih / 1e5 / ch, (", KdTreeFLANN %.0f (%.1f times as many)"
+                                                   % (ik / 1e5 / ck, (ik / ck) / (ih / ch))) if ik else ""))
+            w("")
+        elif ih:
+            w("Instructions per point of the whole detection, all the filter() calls of the run together")
+            w("(the warm-up call and the timed ones), independent of the load of the machine:")
+            w("CellHash %.0f%s." % (ih / 1e5, (", KdTreeFLANN %.0f (%.1f times as many)"
+                                              % (ik / 1e5, ik / ih)) if ik else ""))
             w("")
         w("```")
         def functions(path, count):

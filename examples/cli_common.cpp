@@ -199,7 +199,8 @@ configureDetector (const DetectionOptions& options,
     detector.setSearchMethod (pcl::make_shared<pcl::search::KdTree<Point> > (false));
   else
     detector.setSearchMethod (
-        pcl::make_shared<pcl_frontier::search::CellHash<Point> > (options.parameters.radius));
+        pcl::make_shared<pcl_frontier::search::CellHash<Point> > (
+            pcl_frontier::search::kBlockCellSizeInRadii * options.parameters.radius));
   detector.setFalsePositiveFilters ({});
   std::stringstream names (options.filter_names);
   std::string name;

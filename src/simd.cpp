@@ -51,7 +51,7 @@ pcl_frontier::search::setSimdLevel (SimdLevel level)
   if (static_cast<int> (level) > static_cast<int> (supportedSimdLevel ()))
   {
     PCL_ERROR ("[pcl_frontier::search::setSimdLevel] AVX2 is not supported by this processor "
-               "(or its operating system); the level stays SSE2.\n");
+               "(or its operating system, or this build); the level stays the baseline.\n");
     return (false);
   }
   chosenLevel ().store (static_cast<int> (level), std::memory_order_relaxed);
@@ -82,8 +82,8 @@ pcl_frontier::search::detail::sumWithinRadiusAvx2 (const float* x, const float* 
     const __m256 dz = _mm256_sub_ps (qz8, _mm256_loadu_ps (z + j));
     const __m256 d = _mm256_add_ps (_mm256_add_ps (_mm256_mul_ps (dx, dx), _mm256_mul_ps (dy, dy)),
                                     _mm256_mul_ps (dz, dz));
-    // Ordered, quiet "less than": false for NaN, as SSE2's cmplt and the scalar test.
-    const __m256i in = _mm256_castps_si256 (_mm256_cmp_ps (d, r8, _CMP_LT_OQ));
+    // Ordered, signalling "less than", SSE2's cmplt exactly: false for NaN, as the scalar test.
+    const __m256i in = _mm256_castps_si256 (_mm256_cmp_ps (d, r8, _CMP_LT_OS));
     counts = _mm256_sub_epi32 (counts, in);   // -(-1) per lane inside
     // The 32-bit masks of lanes 0-3 and 4-7 widened to 64 bits, for the doubles.
     const __m256d in0 = _mm256_castsi256_pd (_mm256_cvtepi32_epi64 (_mm256_castsi256_si128 (in)));

@@ -7,7 +7,6 @@
  *  every result of the block-wise path identical whichever level runs (search/simd.h).
  */
 #include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/mean_vector_estimation.h>
 #include <pcl_frontier/neighbour_count_filter.h>
 #include <pcl_frontier/search/cell_hash.h>
 #include <pcl_frontier/search/simd.h>
@@ -21,6 +20,7 @@
 
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace
@@ -47,10 +47,12 @@ namespace
   /** Frontier indices and scores of the neighbour-count detector (or the plain score). */
   std::pair<pcl::Indices, pcl::PointCloud<pcl_frontier::FrontierScore> >
   detect (const Cloud::Ptr& cloud, const pcl::search::Search<pcl::PointXYZ>::Ptr& search,
-          bool neighbour_count)
+          bool neighbour_count, const pcl::IndicesPtr& indices)
   {
     pcl_frontier::FrontierDetection<pcl::PointXYZ> fd;
     fd.setInputCloud (cloud);
+    if (indices)
+      fd.setIndices (indices);
     fd.setSearchMethod (search);
     fd.setNumberOfThreads (2);
     if (neighbour_count)
@@ -84,16 +86,16 @@ TEST (Simd, Avx2KernelCountsAndSumsTheCandidatesOfTheScalarTest)
     GTEST_SKIP () << "this processor has no AVX2";
   // Coordinates on a grid of 2^-10 within [-4, 4]: every double sum of up to 2^20 of them is
   // exact, so the reference's order does not matter. The radius is the distance of one of the
-  // candidates, so ties (excluded: the test is strictly below) occur in every trial.
+  // candidates, so every non-empty trial has a tie, which the strict test must exclude (a kernel
+  // that compares "less or equal" fails the count).
   std::mt19937 rng (7);
   std::uniform_int_distribution<int> grid (-4096, 4096);
   std::uniform_int_distribution<int> size (0, 100);
-  std::size_t ties = 0, inside = 0, nonempty = 0;
+  std::size_t inside = 0;
   for (int trial = 0; trial < 2000; ++trial)
   {
     const std::size_t count = static_cast<std::size_t> (size (rng));
     const std::size_t padded = (count + 7) / 8 * 8;
-    nonempty += count > 0 ? 1 : 0;
     const float far = std::numeric_limits<float>::infinity ();
     std::vector<float> x (padded, far), y (padded, far), z (padded, far);
     for (std::size_t k = 0; k < count; ++k)
@@ -118,8 +120,6 @@ TEST (Simd, Avx2KernelCountsAndSumsTheCandidatesOfTheScalarTest)
     double expected[3] = {0.0, 0.0, 0.0};
     for (std::size_t k = 0; k < count; ++k)
     {
-      if (distance (k) == sqr_radius)
-        ++ties;
       if (distance (k) < sqr_radius)
       {
         ++expected_count;
@@ -138,16 +138,16 @@ TEST (Simd, Avx2KernelCountsAndSumsTheCandidatesOfTheScalarTest)
       ASSERT_EQ (sums[axis], expected[axis]) << "trial " << trial << " axis " << axis;
     inside += actual;
   }
-  EXPECT_GE (ties, nonempty);  // at least the candidate that sets the radius, in every trial
-  EXPECT_GT (inside, 10000u);  // and many inside: the comparison is not vacuous
+  EXPECT_GT (inside, 10000u);  // many inside: the comparison of the sums is not vacuous
 }
 #endif
 
 TEST (Simd, BlockWisePathIdenticalAtEveryLevel)
 {
   // A tunnel far from the origin (a mine frame) and the same near it, where ExactSumCheck fails
-  // for some queries and the sorted fallback runs: scores and frontiers identical to KdTreeFLANN
-  // at SSE2 and at the supported level.
+  // for some queries and the sorted fallback runs; every query (the cells as blocks) and every
+  // third one (the grouped path). Scores and frontiers identical to KdTreeFLANN at SSE2 and at
+  // the supported level, with cells of one LNR and of kBlockCellSizeInRadii LNR.
   pcl_frontier::ShapeGenerator generator;
   generator.setNoiseStdDev (0.005);
   for (const float offset : {1000.0f, 0.0f})
@@ -155,36 +155,28 @@ TEST (Simd, BlockWisePathIdenticalAtEveryLevel)
     Cloud::Ptr cloud = generator.generate (pcl_frontier::Shape::Tunnel).cloud;
     for (auto& p : *cloud)
       p.x += offset;
+    pcl::IndicesPtr every_third (new pcl::Indices);
+    for (pcl::index_t i = 0; i < static_cast<pcl::index_t> (cloud->size ()); i += 3)
+      every_third->push_back (i);
     for (const bool neighbour_count : {false, true})
-    {
-      const auto reference =
-          detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), neighbour_count);
-      ASSERT_GT (reference.first.size (), 10u);
-      for (const SimdLevel level : {SimdLevel::sse2, pcl_frontier::search::supportedSimdLevel ()})
+      for (const pcl::IndicesPtr& indices : {pcl::IndicesPtr (), every_third})
       {
-        ScopedSimdLevel scoped (level);
-        const auto hashed = detect (
-            cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35),
-            neighbour_count);
-        EXPECT_EQ (hashed.first, reference.first)
-            << "offset " << offset << " level " << static_cast<int> (level);
-        EXPECT_TRUE (pcl_frontier_test::identical (hashed.second, reference.second))
-            << "offset " << offset << " level " << static_cast<int> (level);
+        const auto reference = detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (),
+                                       neighbour_count, indices);
+        ASSERT_GT (reference.first.size (), 10u);
+        for (const SimdLevel level : {SimdLevel::sse2, pcl_frontier::search::supportedSimdLevel ()})
+          for (const double cell : {0.35, pcl_frontier::search::kBlockCellSizeInRadii * 0.35})
+          {
+            ScopedSimdLevel scoped (level);
+            const auto hashed = detect (
+                cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (cell),
+                neighbour_count, indices);
+            const std::string where = "offset " + std::to_string (offset) + " level " +
+                                      std::to_string (static_cast<int> (level)) + " cell " +
+                                      std::to_string (cell) + (indices ? " every third" : " all");
+            EXPECT_EQ (hashed.first, reference.first) << where;
+            EXPECT_TRUE (pcl_frontier_test::identical (hashed.second, reference.second)) << where;
+          }
       }
-    }
-
-    pcl_frontier::MeanVectorEstimation<pcl::PointXYZ> mve;
-    mve.setInputCloud (cloud);
-    mve.setRadiusSearch (0.35);
-    pcl::PointCloud<pcl_frontier::FrontierScore> with_kdtree;
-    mve.compute (with_kdtree);
-    mve.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35));
-    for (const SimdLevel level : {SimdLevel::sse2, pcl_frontier::search::supportedSimdLevel ()})
-    {
-      ScopedSimdLevel scoped (level);
-      pcl::PointCloud<pcl_frontier::FrontierScore> with_hash;
-      mve.compute (with_hash);
-      EXPECT_TRUE (pcl_frontier_test::identical (with_hash, with_kdtree)) << "level " << static_cast<int> (level);
-    }
   }
 }

@@ -112,7 +112,8 @@ namespace pcl_frontier
       prefetch (const CellCoordinates& cell) const
       {
 #if defined(__GNUC__) && defined(__x86_64__)
-        // An asm statement, not __builtin_prefetch: GCC 12 deletes the builtin here as dead code.
+        // An asm statement, not __builtin_prefetch: in this function GCC 12.2 at -O1 and above
+        // dropped the builtin (the object code had no prefetch; -fno-tree-dce kept it).
         if (!slots_.empty ())
         {
           const Slot* const slot = slots_.data () + (hash (cell) & mask_);

@@ -28,8 +28,9 @@ namespace pcl_frontier
     * whole map would compute them.
     *
     * A point's neighbourhood within LNR changes only when a point is added within LNR of it, so
-    * update() indexes the points appended since the last call in a search::CellHash (cell = LNR),
-    * collects the map points within LNR of them (the new points included) and rescores just
+    * update() indexes the points appended since the last call in a search::CellHash (cells of
+    * search::kBlockCellSizeInRadii LNR), collects the map points within LNR of them (the new
+    * points included) and rescores just
     * those with the detector (same MPD, LNR, T and false-positive filters). Scores and labels are
     * identical, bit for bit, to a full recompute with any search (see neighbour_order.h).
     *
@@ -123,7 +124,7 @@ namespace pcl_frontier
       pcl::Indices
       getFrontiers () const;
 
-      /** \brief The neighbour search over the map that this class maintains (cell = LNR); it can
+      /** \brief The neighbour search over the map that this class maintains (cell = 2 LNR); it can
         * be passed to other classes that search the same map. */
       inline typename search::CellHash<PointT>::ConstPtr
       getSearch () const

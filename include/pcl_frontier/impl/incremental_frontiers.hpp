@@ -102,7 +102,7 @@ pcl_frontier::IncrementalFrontiers<PointT>::recompute ()
   if (!detector_->checkParameters ())
     return (Changes ());
   const FrontierParameters params = detector_->getParameters ();
-  search_.reset (new search::CellHash<PointT> (params.radius));
+  search_.reset (new search::CellHash<PointT> (search::kBlockCellSizeInRadii * params.radius));
   search_->setInputCloud (cloud_);
   indexed_parameters_ = params;
   const std::size_t n = cloud_->size ();

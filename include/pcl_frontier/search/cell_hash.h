@@ -24,9 +24,19 @@ namespace pcl_frontier
 {
   namespace search
   {
+    /** \brief The cell size, in search radii, for which the block-wise path of FrontierDetection
+      * and the false-positive filters ran fastest on the benchmark tunnel: 2 (cells of 2 LNR).
+      * A block then holds about four times the queries of a block of one-LNR cells, which shares
+      * the per-block work (27 cell look-ups, the gather, the box test) among them, while the box
+      * test keeps the candidates within reach (doc/performance.md, "Cell size"). Point-by-point
+      * radiusSearch() prefers cells of one radius (8 cells to scan instead of 27, but of 8 times
+      * the volume). IncrementalFrontiers and the CLI use it. */
+    constexpr double kBlockCellSizeInRadii = 2.0;
+
     /** \brief CellHash indexes a cloud in a hash of cube cells of a fixed size (setCellSize; one
-      * LNR is the natural choice) and answers radius and k-nearest queries by scanning the cells
-      * that the query ball touches. It is a pcl::search::Search, so setSearchMethod() of our
+      * search radius for point-by-point radiusSearch(), kBlockCellSizeInRadii radii for the
+      * block-wise path of FrontierDetection) and answers radius and k-nearest queries by scanning
+      * the cells that the query ball touches. It is a pcl::search::Search, so setSearchMethod() of our
       * classes and of PCL's features (pcl::NormalEstimation, ...) take it.
       *
       * radiusSearch() returns exactly the neighbour set of pcl::search::KdTree (KdTreeFLANN): a

@@ -251,10 +251,12 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
 
   const auto block_count = static_cast<std::ptrdiff_t> (blocks);
 
-  // The table slots of the cells around a block's first query, prefetched while the block
-  // before it is processed: on a large map (a table of many MB) the 27 look-ups of a block miss
-  // the caches, and their misses then overlap with that work. A hint: it changes no result.
-  const std::int32_t reach = inverse_cell_size_ * radius <= 1.0 ? 1 : 2;
+  // The table slots of the cells around a block's first query (27 when the cells are at least
+  // the radius wide, else 125), prefetched while the block before it is processed: on a large
+  // map (a table of many MB) a block's look-ups miss the caches, and their misses then overlap
+  // with that work. A hint: it changes no result. The tolerance keeps a cell size equal to the
+  // radius (up to rounding) at 27.
+  const std::int32_t reach = inverse_cell_size_ * radius <= 1.0 + 1e-9 ? 1 : 2;
   const auto prefetchBlock = [&] (std::ptrdiff_t b)
   {
     float p[3];
