@@ -7,13 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 #include <cstdint>
 #include <random>
 #include <vector>
-
-#if defined(__linux__)
-#include <unistd.h>
-#endif
 
 using pcl_frontier::FrontierScore;
 using pcl_frontier::GrowingArray;
@@ -136,4 +137,36 @@ TEST (GrowingArray, MemoryCountsTheWrittenPagesNotTheCapacity)
   a.clear ();            // the pages stay written
   EXPECT_EQ (a.memoryBytes (), 12 * page);
   EXPECT_LE (a.memoryBytes (), a.capacity () * sizeof (std::uint32_t));
+}
+
+TEST (GrowingArray, ReleasingTheUnusedPagesKeepsTheRecordsAndZeroFillsRegrowth)
+{
+  std::size_t page = 4096;
+#if defined(__linux__)
+  page = static_cast<std::size_t> (sysconf (_SC_PAGESIZE));
+#endif
+  const std::size_t per_page = page / sizeof (std::uint32_t);
+  GrowingArray<std::uint32_t> a;
+  a.resize (8 * per_page);
+  for (std::size_t i = 0; i < a.size (); ++i)
+    a[i] = static_cast<std::uint32_t> (i + 1);
+  a.resize (2 * per_page + 1);   // three pages hold the records left
+  a.releaseUnusedPages ();
+  for (std::size_t i = 0; i < a.size (); ++i)
+    ASSERT_EQ (a[i], static_cast<std::uint32_t> (i + 1)) << i;
+#if defined(__linux__)
+  EXPECT_EQ (a.memoryBytes (), 3 * page);
+  // And the system has the pages back: none of the five past the records is resident.
+  unsigned char resident[8] = {};
+  ASSERT_EQ (mincore (static_cast<void*> (a.data ()), 8 * page, resident), 0);
+  EXPECT_TRUE (resident[0] & 1u);
+  for (int k = 3; k < 8; ++k)
+    EXPECT_FALSE (resident[k] & 1u) << "page " << k;
+#else
+  EXPECT_EQ (a.memoryBytes (), 8 * page);
+#endif
+  a.resize (8 * per_page);       // over the released pages again: zero-filled, as resize promises
+  for (std::size_t i = 2 * per_page + 1; i < a.size (); ++i)
+    ASSERT_EQ (a[i], 0u) << i;
+  EXPECT_EQ (a.memoryBytes (), 8 * page);
 }

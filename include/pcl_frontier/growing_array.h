@@ -230,6 +230,23 @@ namespace pcl_frontier
         size_ = 0;
       }
 
+      /** \brief Give the whole pages past the last record back to the system, keeping the
+        * address space (Linux: madvise MADV_DONTNEED; elsewhere nothing is given back). A later
+        * growth writes them afresh (one page fault each). For an array that shrank and will not
+        * soon grow back over all of it; memoryBytes() then counts the records' pages only. */
+      void
+      releaseUnusedPages ()
+      {
+#if defined(__linux__)
+        const std::size_t keep = roundToPages (size_ * sizeof (T));
+        if (data_ && keep < mapped_bytes_)
+        {
+          ::madvise (reinterpret_cast<char*> (data_) + keep, mapped_bytes_ - keep, MADV_DONTNEED);
+          written_ = size_;
+        }
+#endif
+      }
+
       /** \brief Remove every record and give the storage back to the system. */
       void
       release ()

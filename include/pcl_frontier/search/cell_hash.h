@@ -53,8 +53,8 @@ namespace pcl_frontier
       * per cell record and the CellTable (16 bytes per slot, 3/8 to 3/4 full); at MPD 0.1 m and a
       * 0.35 m cell a cell of a curved surface holds about 5 points, so about 24 bytes per point
       * after setInputCloud(). Growth by addPoints() leaves room in the cells it moves (half their
-      * size) and compacts the entries when the free space passes a quarter of them (leaving an
-      * eighth of room per cell).
+      * size) and compacts the entries in place when the free space passes a quarter of them (no
+      * room left: most cells of a map never grow again).
       *
       * forEachNeighbourhood() is the block-wise path used by FrontierDetection: the queries of
       * one cell share the candidates of the surrounding cells that lie within reach of the

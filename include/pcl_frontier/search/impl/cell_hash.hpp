@@ -9,6 +9,8 @@
 #include <pcl/common/point_tests.h>
 
 #include <algorithm>
+#include <cstring>
+#include <numeric>
 #include <cmath>
 #include <queue>
 #include <utility>
@@ -169,19 +171,28 @@ pcl_frontier::search::CellHash<PointT>::growEntries (std::size_t extra)
 template <typename PointT> void
 pcl_frontier::search::CellHash<PointT>::compact ()
 {
-  GrowingArray<Entry> entries;
-  entries.reserve (indexed_ + indexed_ / 8 + cell_records_.size ());
-  for (auto& cell : cell_records_)
+  // In place: the cells in the order of their places in entries_, each slid down to the end of
+  // the one before. A cell never moves up, so nothing unread is overwritten, and no page is
+  // written for the first time (a fresh array would fault on every page of it). No room is kept:
+  // most cells of a map never grow again, and one that does moves once, to the end.
+  std::vector<std::uint32_t> order (cell_records_.size ());
+  std::iota (order.begin (), order.end (), 0u);
+  std::sort (order.begin (), order.end (), [this] (std::uint32_t a, std::uint32_t b)
+             { return (cell_records_[a].begin < cell_records_[b].begin); });
+  std::uint32_t end = 0;
+  for (const auto id : order)
   {
-    const auto begin = static_cast<std::uint32_t> (entries.size ());
-    entries.append (entries_.data () + cell.begin, cell.count);
-    // Keep an eighth of room so that a growing map does not move every cell again at once.
-    const std::uint32_t room = cell.count / 8 + 1;
-    entries.resize (entries.size () + room);
-    cell.begin = begin;
-    cell.capacity = cell.count + room;
+    Cell& cell = cell_records_[id];
+    if (cell.begin != end)
+      std::memmove (entries_.data () + end, entries_.data () + cell.begin,
+                    cell.count * sizeof (Entry));
+    cell.begin = end;
+    cell.capacity = cell.count;
+    end += cell.count;
   }
-  entries_.swap (entries);
+  entries_.resize (end);
+  // The freed quarter goes back to the system; the map's growth writes it again page by page.
+  entries_.releaseUnusedPages ();
   free_entries_ = 0;
 }
 
