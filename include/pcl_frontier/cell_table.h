@@ -4,7 +4,7 @@
  */
 /** \file cell_table.h
  *  \brief CellTable: a compact open-addressing hash table from integer cell coordinates to one
- *  32-bit value, shared by PointCloudMap (MPD-sized cells) and search::CellHash (LNR-sized cells).
+ *  32-bit value, shared by PointCloudMap (4 MPD cells) and search::CellHash (cells of 1 or 2 LNR).
  */
 #pragma once
 

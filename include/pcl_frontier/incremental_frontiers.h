@@ -47,7 +47,7 @@ namespace pcl_frontier
     * }
     * \endcode
     *
-    * Memory beyond the points: the CellHash (25 to 30 bytes per point on a tunnel surface), one
+    * Memory beyond the points: the CellHash (23 to 24 bytes per point on a tunnel surface), one
     * FrontierScore (20 bytes, in a GrowingArray that grows without copying), one label byte and
     * one work byte per point (doc/performance.md).
     */

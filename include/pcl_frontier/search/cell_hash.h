@@ -52,7 +52,7 @@ namespace pcl_frontier
       * Memory: 16 bytes per point (a copy of x, y, z and the index, stored cell by cell), 12 bytes
       * per cell record and the CellTable (16 bytes per slot, 3/8 to 3/4 full); at MPD 0.1 m and a
       * 0.35 m cell a cell of a curved surface holds about 5 points, so about 24 bytes per point
-      * after setInputCloud(). Growth by addPoints() leaves room in the cells it moves (half their
+      * after setInputCloud() (about 23 with 0.7 m cells, kBlockCellSizeInRadii LNR). Growth by addPoints() leaves room in the cells it moves (half their
       * size) and compacts the entries in place when the free space passes a quarter of them (no
       * room left: most cells of a map never grow again).
       *
