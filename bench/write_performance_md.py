@@ -10,10 +10,12 @@ import json
 import re
 
 
-def parse(path):
+def iterations(path):
+    """The iteration runs of a Google Benchmark JSON file, each with its family (the name
+    without its arguments), its arguments and its times in seconds; and the file's context."""
     with open(path) as f:
         data = json.load(f)
-    runs = {}
+    out = []
     for b in data["benchmarks"]:
         if b.get("run_type", "iteration") != "iteration":
             continue
@@ -27,26 +29,24 @@ def parse(path):
         unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b.get("time_unit", "ns")]
         b["seconds"] = b["real_time"] * unit
         b["cpu_seconds"] = b["cpu_time"] * unit
-        runs[(family, args.get("points", args.get("map_points")), args.get("threads", 1))] = b
-    return data.get("context", {}), runs
+        out.append((family, args, b))
+    return data.get("context", {}), out
+
+
+def parse(path):
+    context, runs = iterations(path)
+    return context, {(family, args.get("points", args.get("map_points")), args.get("threads", 1)): b
+                     for family, args, b in runs}
 
 
 def write_repeat(w, path):
     """The issue's target rows run again as repetitions (each a fresh search, warm-up and timed
     calls): the median and the range of their rates, since one run moves with the VM's speed."""
-    with open(path) as f:
-        data = json.load(f)
     reps = {}
-    for b in data["benchmarks"]:
-        if b.get("run_type", "iteration") != "iteration":
-            continue
-        parts = b["run_name"].split("/")
-        family = "/".join(p for p in parts if ":" not in p and p not in ("process_time", "real_time"))
-        threads = int(re.search(r"threads:(\d+)", b["run_name"]).group(1))
-        points = int(re.search(r"points:(\d+)", b["run_name"]).group(1))
-        unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b.get("time_unit", "ns")]
-        cpu = points / (b["cpu_time"] * unit) * threads
-        wall = points / (b["real_time"] * unit)
+    for family, args, b in iterations(path)[1]:
+        points, threads = args["points"], args.get("threads", 1)
+        cpu = points / b["cpu_seconds"] * threads
+        wall = points / b["seconds"]
         reps.setdefault((family, points, threads), []).append((cpu, wall))
     if not reps:
         return
