@@ -282,7 +282,10 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
       return;
     // Wrapping offsets: a cell at the edge of the 32-bit grid prefetches a harmless slot.
     const auto offset = [] (std::int32_t v, std::int32_t d)
-    { return (static_cast<std::int32_t> (static_cast<std::uint32_t> (v) + static_cast<std::uint32_t> (d))); };
+    {
+      return (static_cast<std::int32_t> (static_cast<std::uint32_t> (v) +
+                                         static_cast<std::uint32_t> (d)));
+    };
     for (std::int32_t dx = -reach; dx <= reach; ++dx)
       for (std::int32_t dy = -reach; dy <= reach; ++dy)
         for (std::int32_t dz = -reach; dz <= reach; ++dz)
