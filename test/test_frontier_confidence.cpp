@@ -78,9 +78,13 @@ TEST (FrontierConfidence, AnalyticPlaneAndStraightEdge)
 
 // The property: on simulated organized scans with known truth, the confidence ranks
 // the frontiers at least as well as the plain score.
-TEST (FrontierConfidence, AucAtLeastPlainOnSimulatedOrganizedScans)
+namespace
 {
-  for (const std::uint32_t seed : {1u, 2u})
+  /** A simulated organized scan (320 x 240) of the table scene \a seed, downsampled at MPD =
+    * twice its median pixel spacing: \a voxels, their frontier \a labels and \a mpd. */
+  bool
+  simulatedTableVoxels (std::uint32_t seed, Cloud& voxels, std::vector<std::uint8_t>& labels,
+                        double& mpd)
   {
     pcl_frontier::OrganizedScanSimulator simulator;
     simulator.setImageSize (320, 240);
@@ -90,11 +94,20 @@ TEST (FrontierConfidence, AucAtLeastPlainOnSimulatedOrganizedScans)
     simulator.scan (*scan);
     pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
     truth.setInputCloud (scan);
-    const double mpd = 2.0 * truth.medianPixelSpacing ();
+    mpd = 2.0 * truth.medianPixelSpacing ();
+    pcl::Indices voxel_of_pixel;
+    return (truth.downsample (mpd, voxels, labels, voxel_of_pixel));
+  }
+} // namespace
+
+TEST (FrontierConfidence, AucAtLeastPlainOnSimulatedOrganizedScans)
+{
+  for (const std::uint32_t seed : {1u, 2u})
+  {
     Cloud::Ptr voxels (new Cloud);
     std::vector<std::uint8_t> labels;
-    pcl::Indices voxel_of_pixel;
-    ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
+    double mpd = 0.0;
+    ASSERT_TRUE (simulatedTableVoxels (seed, *voxels, labels, mpd));
     std::vector<pcl_frontier::NeighbourhoodScores> scores;
     pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, 3.5 * mpd, 0, scores);
     std::vector<float> plain, confidence;
@@ -345,19 +358,10 @@ namespace
   {
     for (const std::uint32_t seed : {1u, 2u})
     {
-      pcl_frontier::OrganizedScanSimulator simulator;
-      simulator.setImageSize (320, 240);
-      simulator.setSeed (seed);
-      simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
-      Cloud::Ptr scan (new Cloud);
-      simulator.scan (*scan);
-      pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
-      truth.setInputCloud (scan);
-      const double mpd = 2.0 * truth.medianPixelSpacing ();
       Cloud::Ptr voxels (new Cloud);
       std::vector<std::uint8_t> labels;
-      pcl::Indices voxel_of_pixel;
-      ASSERT_TRUE (truth.downsample (mpd, *voxels, labels, voxel_of_pixel));
+      double mpd = 0.0;
+      ASSERT_TRUE (simulatedTableVoxels (seed, *voxels, labels, mpd));
       std::vector<pcl_frontier::NeighbourhoodScores> scores;
       pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, 3.5 * mpd, mpd, 0, scores);
       std::vector<float> better_scores, base_scores;
