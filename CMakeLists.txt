@@ -13,7 +13,7 @@ endif()
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(PCL_FRONTIER_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(PCL_FRONTIER_BUILD_EXAMPLES "Build the examples and CLIs" ON)
+option(PCL_FRONTIER_BUILD_EXAMPLES "Build the examples" ON)
 option(PCL_FRONTIER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PCL_FRONTIER_USE_OPENMP "Parallelise with OpenMP when it is found" ON)
 # Sanitizers (scripts/test_sanitizers.sh, scripts/test_tsan.sh): a comma-separated list for
@@ -40,23 +40,28 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+# Installed programs and libraries find the project's libraries relative to themselves, so an
+# install runs from any prefix without LD_LIBRARY_PATH or ldconfig.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # ---------------------------------------------------------------------------------------------
-# Core library: depends on PCL alone.
+# Core library, by module: needs PCL and OpenMP only.
 add_library(pcl_frontier
-  src/mean_vector_estimation.cpp
-  src/frontier_detection.cpp
-  src/neighbour_count_filter.cpp
-  src/plane_distance_filter.cpp
-  src/plane_projection_filter.cpp
-  src/frontier_clustering.cpp
-  src/cell_table.cpp
-  src/point_cloud_map.cpp
-  src/cell_hash.cpp
-  src/simd.cpp
-  src/incremental_frontiers.cpp
-  src/frontier_confidence.cpp
-  src/density_relative_count_filter.cpp
+  src/common/cell_table.cpp
+  src/search/cell_hash.cpp
+  src/search/simd.cpp
+  src/features/mean_vector_estimation.cpp
+  src/features/frontier_confidence.cpp
+  src/filters/frontier_detection.cpp
+  src/filters/neighbour_count_filter.cpp
+  src/filters/plane_distance_filter.cpp
+  src/filters/plane_projection_filter.cpp
+  src/filters/density_relative_count_filter.cpp
+  src/mapping/point_cloud_map.cpp
+  src/mapping/incremental_frontiers.cpp
+  src/exploration/frontier_clustering.cpp
+  src/io/pcd_reader.cpp
+  src/io/cloud_io.cpp
 )
 add_library(pcl_frontier::pcl_frontier ALIAS pcl_frontier)
 target_include_directories(pcl_frontier PUBLIC
@@ -73,48 +78,63 @@ set_target_properties(pcl_frontier PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 # ---------------------------------------------------------------------------------------------
-# Simulation and evaluation library: synthetic shapes with ground truth, ROC.
-add_library(pcl_frontier_sim
-  src/shape_generator.cpp
-  src/roc.cpp
-  src/shape_study.cpp
-  src/organized_ground_truth.cpp
-  src/organized_scan_simulator.cpp
-  src/organized_study.cpp
-  src/organized_report.cpp
-  # Underground simulation (issue 5): worlds, BVH lidar, OctoMap baseline, ground truth.
-  src/world.cpp
-  src/world_generator.cpp
-  src/triangle_bvh.cpp
-  src/lidar_simulator.cpp
-  src/trajectory.cpp
-  src/voxel_frontier_detector.cpp
-  src/surface_ground_truth.cpp
-  src/exploration_simulation.cpp
-)
-add_library(pcl_frontier::sim ALIAS pcl_frontier_sim)
-set_target_properties(pcl_frontier_sim PROPERTIES EXPORT_NAME sim
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_link_libraries(pcl_frontier_sim PUBLIC pcl_frontier)
-# OctoMap (Debian's liboctomap-dev) for the voxel-frontier baseline: the sim library only.
-find_package(octomap REQUIRED)
-target_include_directories(pcl_frontier_sim SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(pcl_frontier_sim PUBLIC ${OCTOMAP_LIBRARIES})
-if(OpenMP_CXX_FOUND)
-  target_link_libraries(pcl_frontier_sim PRIVATE OpenMP::OpenMP_CXX)
+# Simulation and evaluation library (modules sim and evaluation): needs OctoMap.
+option(PCL_FRONTIER_BUILD_SIM "Build pcl_frontier_sim (simulation and evaluation; needs OctoMap)" ON)
+if(PCL_FRONTIER_BUILD_SIM)
+  find_package(octomap REQUIRED)
+  add_library(pcl_frontier_sim
+    src/sim/world.cpp
+    src/sim/world_generator.cpp
+    src/sim/triangle_bvh.cpp
+    src/sim/lidar_simulator.cpp
+    src/sim/trajectory.cpp
+    src/sim/shape_generator.cpp
+    src/sim/organized_scan_simulator.cpp
+    src/evaluation/roc.cpp
+    src/evaluation/shape_study.cpp
+    src/evaluation/organized_ground_truth.cpp
+    src/evaluation/organized_study.cpp
+    src/evaluation/surface_ground_truth.cpp
+    src/evaluation/voxel_frontier_detector.cpp
+    src/evaluation/exploration_simulation.cpp
+  )
+  add_library(pcl_frontier::sim ALIAS pcl_frontier_sim)
+  set_target_properties(pcl_frontier_sim PROPERTIES EXPORT_NAME sim
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  target_include_directories(pcl_frontier_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(pcl_frontier_sim PUBLIC pcl_frontier)
+  target_include_directories(pcl_frontier_sim SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(pcl_frontier_sim PUBLIC ${OCTOMAP_LIBRARIES})
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(pcl_frontier_sim PRIVATE OpenMP::OpenMP_CXX)
+  endif()
+  target_compile_options(pcl_frontier_sim PRIVATE -Wall -Wextra)
 endif()
-target_compile_options(pcl_frontier_sim PRIVATE -Wall -Wextra)
 
 # ---------------------------------------------------------------------------------------------
-# Install and export, so that find_package(pcl_frontier) works from another project.
-install(TARGETS pcl_frontier pcl_frontier_sim EXPORT pcl_frontierTargets
+# Install and export, so that find_package(pcl_frontier [COMPONENTS sim]) works from another
+# project; the core's targets and the sim's are separate files, so the core needs no OctoMap.
+install(TARGETS pcl_frontier EXPORT pcl_frontierTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/pcl_frontier DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(PCL_FRONTIER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_frontier)
 install(EXPORT pcl_frontierTargets NAMESPACE pcl_frontier:: DESTINATION ${PCL_FRONTIER_CMAKE_DIR})
+set(core_modules common search features filters mapping exploration io)
+foreach(module ${core_modules})
+  install(DIRECTORY include/pcl_frontier/${module} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_frontier)
+endforeach()
+if(PCL_FRONTIER_BUILD_SIM)
+  install(TARGETS pcl_frontier_sim EXPORT pcl_frontierSimTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT pcl_frontierSimTargets NAMESPACE pcl_frontier:: DESTINATION ${PCL_FRONTIER_CMAKE_DIR})
+  install(DIRECTORY include/pcl_frontier/sim include/pcl_frontier/evaluation
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_frontier)
+endif()
 configure_package_config_file(cmake/pcl_frontierConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfig.cmake
   INSTALL_DESTINATION ${PCL_FRONTIER_CMAKE_DIR})
@@ -123,8 +143,13 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfigV
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfigVersion.cmake
   DESTINATION ${PCL_FRONTIER_CMAKE_DIR})
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/pcl_frontier)
 
-if(PCL_FRONTIER_BUILD_EXAMPLES)
+option(PCL_FRONTIER_BUILD_TOOLS "Build the command-line tools" ON)
+if(PCL_FRONTIER_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(PCL_FRONTIER_BUILD_EXAMPLES AND PCL_FRONTIER_BUILD_TOOLS)
   add_subdirectory(examples)
 endif()
 if(PCL_FRONTIER_BUILD_TESTS)

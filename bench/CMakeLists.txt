@@ -16,12 +16,16 @@ target_compile_options(pcl_frontier_bench_memory PRIVATE -Wall -Wextra)
 
 # Cost per lidar scan of the point-cloud chain and of the OctoMap baseline (issue 5;
 # doc/underground.md). Minutes of run time: not part of run_benchmarks.sh.
-add_executable(pcl_frontier_bench_explore_sim bench_explore_sim.cpp)
-target_link_libraries(pcl_frontier_bench_explore_sim PRIVATE pcl_frontier_sim benchmark::benchmark)
-target_compile_options(pcl_frontier_bench_explore_sim PRIVATE -Wall -Wextra)
+if(PCL_FRONTIER_BUILD_SIM)
+  add_executable(pcl_frontier_bench_explore_sim bench_explore_sim.cpp)
+  target_link_libraries(pcl_frontier_bench_explore_sim PRIVATE pcl_frontier_sim benchmark::benchmark)
+  target_compile_options(pcl_frontier_bench_explore_sim PRIVATE -Wall -Wextra)
+endif()
 # Both include the headers whose templates hold OpenMP pragmas; compiled with OpenMP like the
 # libraries, so that the headers mean the same here (and GCC has no unknown pragma to warn of).
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_frontier_bench_memory PRIVATE OpenMP::OpenMP_CXX)
-  target_link_libraries(pcl_frontier_bench_explore_sim PRIVATE OpenMP::OpenMP_CXX)
+  if(TARGET pcl_frontier_bench_explore_sim)
+    target_link_libraries(pcl_frontier_bench_explore_sim PRIVATE OpenMP::OpenMP_CXX)
+  endif()
 endif()

@@ -11,9 +11,9 @@
  *  Each iteration is the next scan of the route; its time is the method's own time (manual
  *  timing), so ray casting and ground truth are not counted.
  */
-#include <pcl_frontier/exploration_simulation.h>
-#include <pcl_frontier/trajectory.h>
-#include <pcl_frontier/world_generator.h>
+#include <pcl_frontier/evaluation/exploration_simulation.h>
+#include <pcl_frontier/sim/trajectory.h>
+#include <pcl_frontier/sim/world_generator.h>
 
 #include <benchmark/benchmark.h>
 

@@ -16,13 +16,13 @@
  *  PCL_FRONTIER_BENCH_MAX_POINTS_SLOW (default 1000000) those of the KdTreeFLANN and PCL runs,
  *  which are 30 to 100 times slower. Sizes: 10k, 100k, 1M, 2M, 4M.
  */
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/incremental_frontiers.h>
-#include <pcl_frontier/mean_vector_estimation.h>
-#include <pcl_frontier/neighbour_count_filter.h>
-#include <pcl_frontier/plane_distance_filter.h>
-#include <pcl_frontier/plane_projection_filter.h>
-#include <pcl_frontier/point_cloud_map.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/mapping/incremental_frontiers.h>
+#include <pcl_frontier/features/mean_vector_estimation.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
+#include <pcl_frontier/filters/plane_distance_filter.h>
+#include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/mapping/point_cloud_map.h>
 #include <pcl_frontier/search/cell_hash.h>
 #include <pcl_frontier/search/simd.h>
 

@@ -16,7 +16,7 @@
  *  LNR 0.35, T 0.22), no false-positive filter, extract_removed_indices off (as the CLI does
  *  not need it). Prints one line per stage and exits 1 when the peak exceeds 2 GiB.
  */
-#include <pcl_frontier/frontier_detection.h>
+#include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/search/cell_hash.h>
 
 #include <pcl/search/kdtree.h>

@@ -85,11 +85,12 @@ python3 "$root/bench/write_performance_md.py" --json "$work/bench.json" --lscpu 
   --compiler "$work/compiler.txt" --notes "$root/bench/performance_notes.md" --load "$work/load.txt" \
   "${profile_args[@]}" "${repeat_args[@]}" --out "$out_md.tmp"
 mv "$out_md.tmp" "$out_md"
-# The raw results behind the tables, to regenerate the page: write_performance_md.py --help.
-mkdir -p "$root/doc/performance"
-cp "$work"/bench.json "$work"/lscpu.txt "$work"/compiler.txt "$work"/load.txt "$root/doc/performance/"
-cp "$work"/callgrind*.txt "$work"/callgrind*.log "$work"/callgrind*_bench.json "$root/doc/performance/" \
-  2> /dev/null || true
-rm -f "$root/doc/performance/repeat.json"   # none from an earlier run beside this one's results
-cp "$work"/repeat.json "$root/doc/performance/" 2> /dev/null || true
+# The results behind the tables (not the profiler's raw logs), to regenerate the page:
+# write_performance_md.py --help.
+results="$root/bench/results"
+mkdir -p "$results"
+cp "$work"/bench.json "$work"/lscpu.txt "$work"/compiler.txt "$work"/load.txt "$results/"
+cp "$work"/callgrind*_bench.json "$results/" 2> /dev/null || true
+rm -f "$results/repeat.json"   # none from an earlier run beside this one's results
+cp "$work"/repeat.json "$results/" 2> /dev/null || true
 echo "Wrote $out_md" >&2

@@ -130,7 +130,7 @@ def main():
     w("")
     w("Written by `bench/run_benchmarks.sh` (Google Benchmark program `bench/bench_frontiers.cpp`) on %s."
       % datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"))
-    w("Do not edit by hand: run the script again (the raw results are in doc/performance/). Tests")
+    w("Do not edit by hand: run the script again (the raw results are in bench/results/). Tests")
     w("never assert times. Google Benchmark warns that Debian builds its own library as DEBUG; that")
     w("concerns the harness only, our code is built Release (-O3, no -march flags).")
     w("")

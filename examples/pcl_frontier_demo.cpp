@@ -9,13 +9,12 @@
  *
  *  Usage: pcl_frontier_demo [OUTPUT_DIR] (default: the current folder)
  */
-#include "cli_common.h"
-
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/neighbour_count_filter.h>
-#include <pcl_frontier/plane_distance_filter.h>
-#include <pcl_frontier/plane_projection_filter.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
+#include <pcl_frontier/filters/plane_distance_filter.h>
+#include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/io/cloud_io.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/common/io.h>
 #include <pcl/conversions.h>
@@ -45,10 +44,17 @@ main (int argc, char** argv)
                "points at MPD 0.1 m, %zu true frontier points, %zu on the wall-floor creases.\n",
                tunnel.cloud->size (), true_frontiers, edge_points);
 
-  pcl_frontier_cli::LoadedCloud frame;
+  // Written through a temporary file and a rename: no partial file, whatever happens.
+  const pcl_frontier::io::LoadedCloud frame;
+  auto save = [&frame] (const std::string& file, const pcl::PCLPointCloud2& cloud) {
+    const std::string error = pcl_frontier::io::saveCloud (file, cloud, frame);
+    if (!error.empty ())
+      std::fprintf (stderr, "Error: %s\n", error.c_str ());
+    return (error.empty ());
+  };
   pcl::PCLPointCloud2 blob;
   pcl::toPCLPointCloud2 (*tunnel.cloud, blob);
-  if (!pcl_frontier_cli::saveCloud (out_dir + "/tunnel.pcd", blob, frame))
+  if (!save (out_dir + "/tunnel.pcd", blob))
     return (1);
 
   struct Run
@@ -91,7 +97,7 @@ main (int argc, char** argv)
 
     pcl::PCLPointCloud2 out;
     pcl::copyPointCloud (blob, frontiers, out);
-    if (!pcl_frontier_cli::saveCloud (out_dir + "/frontiers_" + run.name + ".pcd", out, frame))
+    if (!save (out_dir + "/frontiers_" + run.name + ".pcd", out))
       return (1);
   }
   std::printf ("Wrote %s/tunnel.pcd and %s/frontiers_<filter>.pcd (view with pcl_viewer).\n",

@@ -15,12 +15,11 @@
  *  the frontier it drove to disappears by itself. Here a visited list stands in for that: a goal
  *  within 1.5 m of a goal already visited is skipped.
  */
-#include "cli_common.h"
-
-#include <pcl_frontier/frontier_clustering.h>
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/plane_projection_filter.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/exploration/frontier_clustering.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/io/cloud_io.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/console/parse.h>
 
@@ -61,13 +60,17 @@ namespace
 int
 main (int argc, char** argv)
 {
-  const std::vector<std::string> files = pcl_frontier_cli::positionalArguments (argc, argv);
+  const std::vector<int> files = pcl::console::parse_file_extension_argument (argc, argv, ".pcd");
   pcl::PointCloud<Point>::Ptr map;
   if (!files.empty ())
   {
-    pcl_frontier_cli::LoadedCloud loaded;
-    if (!pcl_frontier_cli::loadCloud (files[0], loaded))
+    pcl_frontier::io::LoadedCloud loaded;
+    const std::string error = pcl_frontier::io::loadCloud (argv[files[0]], loaded);
+    if (!error.empty ())
+    {
+      std::fprintf (stderr, "Error: %s\n", error.c_str ());
       return (1);
+    }
     map = loaded.xyz;
   }
   else
@@ -78,17 +81,16 @@ main (int argc, char** argv)
   if (pcl::console::parse_argument (argc, argv, "-robot", robot_text) >= 0 &&
       std::sscanf (robot_text.c_str (), "%f,%f,%f", &robot.x (), &robot.y (), &robot.z ()) != 3)
   {
-    pcl_frontier_cli::fail ("option -robot: '%s' is not a position x,y,z.", robot_text.c_str ());
+    std::fprintf (stderr, "Error: option -robot: '%s' is not a position x,y,z.\n", robot_text.c_str ());
     return (1);
   }
-  double steps = 5;
-  if (!pcl_frontier_cli::parseNumber (argc, argv, "-steps", steps))
-    return (1);
+  int steps = 5;
+  pcl::console::parse_argument (argc, argv, "-steps", steps);
 
   std::printf ("Map: %zu points. Robot at (%.2f, %.2f, %.2f).\n", map->size (), robot.x (),
                robot.y (), robot.z ());
   std::vector<Eigen::Vector3f> visited;
-  for (int step = 1; step <= static_cast<int> (steps); ++step)
+  for (int step = 1; step <= steps; ++step)
   {
     const auto goals = planStep (map, robot);
     const pcl_frontier::FrontierCluster* best = nullptr;

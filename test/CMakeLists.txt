@@ -1,71 +1,56 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per class (plus the CLI and the installed-package checks).
+# One test program per class, plus the tools' and the installed package's checks.
 function(pcl_frontier_add_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE pcl_frontier pcl_frontier_sim GTest::gtest GTest::gtest_main ${ARGN})
+  target_link_libraries(${name} PRIVATE pcl_frontier GTest::gtest GTest::gtest_main ${ARGN})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# Core classes.
-pcl_frontier_add_test(test_mean_vector_estimation)
-pcl_frontier_add_test(test_frontier_detection)
-pcl_frontier_add_test(test_false_positive_filters)
-pcl_frontier_add_test(test_point_cloud_map)
-pcl_frontier_add_test(test_shape_generator)
-pcl_frontier_add_test(test_roc)
-pcl_frontier_add_test(test_shape_study)
-pcl_frontier_add_test(test_frontier_clustering)
+# The core's tests draw their maps from ShapeGenerator. Without the sim library (no OctoMap)
+# its source, which needs PCL alone, is compiled into a support library for them.
+if(TARGET pcl_frontier_sim)
+  set(shapes pcl_frontier_sim)
+else()
+  add_library(pcl_frontier_test_shapes STATIC ${PROJECT_SOURCE_DIR}/src/sim/shape_generator.cpp)
+  target_include_directories(pcl_frontier_test_shapes PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(pcl_frontier_test_shapes PUBLIC pcl_frontier)
+  set(shapes pcl_frontier_test_shapes)
+endif()
 
-# The CLI, run as a user runs it.
-pcl_frontier_add_test(test_cli_detect)
+# common, search, features, filters, mapping, exploration
+pcl_frontier_add_test(test_growing_array)
+pcl_frontier_add_test(test_cell_hash ${shapes})
+pcl_frontier_add_test(test_simd ${shapes})
+pcl_frontier_add_test(test_mean_vector_estimation ${shapes})
+pcl_frontier_add_test(test_frontier_detection ${shapes})
+pcl_frontier_add_test(test_false_positive_filters ${shapes})
+pcl_frontier_add_test(test_point_cloud_map)
+pcl_frontier_add_test(test_incremental_frontiers)
+pcl_frontier_add_test(test_frontier_clustering ${shapes})
+
+# Reliability: bad input, far coordinates, out of memory (a PCL_ERROR and an empty result).
+pcl_frontier_add_test(test_bad_input ${shapes})
+pcl_frontier_add_test(test_large_coordinates ${shapes})
+pcl_frontier_add_test(test_out_of_memory)
+
+# io and the tools, run as a user runs them.
+pcl_frontier_add_test(test_pcd_reader)
+pcl_frontier_add_test(test_cli_detect ${shapes})
 add_dependencies(test_cli_detect pcl_frontier_detect)
 target_compile_definitions(test_cli_detect PRIVATE
   PCL_FRONTIER_DETECT_EXE="$<TARGET_FILE:pcl_frontier_detect>")
-
-# An outside project configured and built against the installed package.
-add_test(NAME installed_package_consumer
-  COMMAND ${CMAKE_COMMAND}
-    -DBUILD_DIR=${PROJECT_BINARY_DIR}
-    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
-    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-    # The same compilers and sanitizers, so that a sanitized package links (issue 8).
-    -DC_COMPILER=${CMAKE_C_COMPILER} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-    -DSANITIZE=${PCL_FRONTIER_SANITIZE}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_consumer.cmake)
-set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 900)
-pcl_frontier_add_test(test_cell_hash)
-pcl_frontier_add_test(test_simd)
 pcl_frontier_add_test(test_cli_goals)
-target_compile_definitions(test_cli_goals PRIVATE PCL_FRONTIER_GOALS_EXE="$<TARGET_FILE:pcl_frontier_goals>")
 add_dependencies(test_cli_goals pcl_frontier_goals)
-pcl_frontier_add_test(test_incremental_frontiers)
-pcl_frontier_add_test(test_growing_array)
-
-# Reliability.
-pcl_frontier_add_test(test_bad_input)
-pcl_frontier_add_test(test_large_coordinates)
-# Underground simulation (issue 5): lidar and worlds, OctoMap baseline, the exploration chain and its CLI.
-pcl_frontier_add_test(test_lidar_simulator)
-pcl_frontier_add_test(test_voxel_frontier_detector)
-pcl_frontier_add_test(test_explore_sim)
-if(TARGET pcl_frontier_explore_sim)
-  add_dependencies(test_explore_sim pcl_frontier_explore_sim)
-  target_compile_definitions(test_explore_sim PRIVATE
-    PCL_FRONTIER_EXPLORE_SIM_EXE="$<TARGET_FILE:pcl_frontier_explore_sim>")
-endif()
-# Out of memory: a PCL_ERROR and an empty result, never an abort (issue 8).
-pcl_frontier_add_test(test_out_of_memory)
-# The fuzzer's seed corpus and findings, replayed in every build (issue 8).
+target_compile_definitions(test_cli_goals PRIVATE
+  PCL_FRONTIER_GOALS_EXE="$<TARGET_FILE:pcl_frontier_goals>")
+# The fuzzer's seed corpus and findings, replayed in every build.
 pcl_frontier_add_test(test_fuzz_regressions pcl_frontier_cli)
 target_include_directories(test_fuzz_regressions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_fuzz_regressions PRIVATE
   PCL_FRONTIER_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus"
   PCL_FRONTIER_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions")
-# The CLIs' own PCD reader against pcl::PCDReader (issue 8).
-pcl_frontier_add_test(test_pcd_reader pcl_frontier_cli)
 # libFuzzer target (clang only; scripts/run_fuzz.sh builds it in build-fuzz).
 option(PCL_FRONTIER_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 if(PCL_FRONTIER_BUILD_FUZZERS)
@@ -74,6 +59,33 @@ if(PCL_FRONTIER_BUILD_FUZZERS)
   target_compile_options(fuzz_load_detect PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_load_detect PRIVATE -fsanitize=fuzzer)
 endif()
-pcl_frontier_add_test(test_organized_ground_truth)
-pcl_frontier_add_test(test_frontier_confidence)
-pcl_frontier_add_test(test_organized_study)
+
+# sim and evaluation
+if(TARGET pcl_frontier_sim)
+  pcl_frontier_add_test(test_shape_generator pcl_frontier_sim)
+  pcl_frontier_add_test(test_lidar_simulator pcl_frontier_sim)
+  pcl_frontier_add_test(test_roc pcl_frontier_sim)
+  pcl_frontier_add_test(test_shape_study pcl_frontier_sim)
+  pcl_frontier_add_test(test_voxel_frontier_detector pcl_frontier_sim)
+  pcl_frontier_add_test(test_organized_ground_truth pcl_frontier_sim)
+  pcl_frontier_add_test(test_frontier_confidence pcl_frontier_sim)
+  pcl_frontier_add_test(test_organized_study pcl_frontier_eval_report)
+  pcl_frontier_add_test(test_explore_sim pcl_frontier_sim)
+  add_dependencies(test_explore_sim pcl_frontier_explore_sim)
+  target_compile_definitions(test_explore_sim PRIVATE
+    PCL_FRONTIER_EXPLORE_SIM_EXE="$<TARGET_FILE:pcl_frontier_explore_sim>")
+endif()
+
+# An outside project configured and built against the installed package.
+add_test(NAME installed_package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -DWITH_SIM=${PCL_FRONTIER_BUILD_SIM}
+    # The same compilers and sanitizers, so that a sanitized package links.
+    -DC_COMPILER=${CMAKE_C_COMPILER} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DSANITIZE=${PCL_FRONTIER_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_consumer.cmake)
+set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 900)

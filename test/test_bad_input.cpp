@@ -7,12 +7,12 @@
  *  badly parameterised input gives a PCL_ERROR that names the class and the value, and an empty
  *  or NaN-marked result, never a crash or an escaping exception.
  */
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/mean_vector_estimation.h>
-#include <pcl_frontier/neighbour_count_filter.h>
-#include <pcl_frontier/plane_distance_filter.h>
-#include <pcl_frontier/plane_projection_filter.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/features/mean_vector_estimation.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
+#include <pcl_frontier/filters/plane_distance_filter.h>
+#include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <gtest/gtest.h>
 

@@ -2,14 +2,14 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/mean_vector_estimation.h>
-#include <pcl_frontier/neighbour_count_filter.h>
-#include <pcl_frontier/neighbour_order.h>
-#include <pcl_frontier/plane_distance_filter.h>
-#include <pcl_frontier/plane_projection_filter.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/features/mean_vector_estimation.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
+#include <pcl_frontier/common/neighbour_order.h>
+#include <pcl_frontier/filters/plane_distance_filter.h>
+#include <pcl_frontier/filters/plane_projection_filter.h>
 #include <pcl_frontier/search/cell_hash.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include "test_helpers.h"
 

@@ -4,10 +4,10 @@
  */
 #include "cli_test_helpers.h"
 
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/mean_vector_estimation.h>
-#include <pcl_frontier/plane_projection_filter.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/features/mean_vector_estimation.h>
+#include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/io/pcd_io.h>
 

@@ -7,9 +7,9 @@
 // line, a non-zero exit and no output file.
 #include "junction_map.h"
 
-#include <pcl_frontier/frontier_clustering.h>
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/plane_projection_filter.h>
+#include <pcl_frontier/exploration/frontier_clustering.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/filters/plane_projection_filter.h>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/common/io.h>

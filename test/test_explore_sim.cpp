@@ -8,9 +8,9 @@
  *  Then the CLI, run as a user runs it. */
 #include "cli_test_helpers.h"
 
-#include <pcl_frontier/exploration_simulation.h>
-#include <pcl_frontier/trajectory.h>
-#include <pcl_frontier/world_generator.h>
+#include <pcl_frontier/evaluation/exploration_simulation.h>
+#include <pcl_frontier/sim/trajectory.h>
+#include <pcl_frontier/sim/world_generator.h>
 
 #include <pcl/io/vtk_lib_io.h>
 #include <pcl/kdtree/kdtree_flann.h>

@@ -4,10 +4,10 @@
  */
 #include "junction_map.h"
 
-#include <pcl_frontier/frontier_clustering.h>
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/plane_projection_filter.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/exploration/frontier_clustering.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/common/io.h>
 #include <pcl/console/print.h>

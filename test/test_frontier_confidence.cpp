@@ -8,14 +8,14 @@
  *  FrontierDetection's decision, the density-relative count test, the rim-localised
  *  confidence, and the angular gap and the gap confidence.
  */
-#include <pcl_frontier/density_relative_count_filter.h>
-#include <pcl_frontier/frontier_confidence.h>
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/neighbour_count_filter.h>
-#include <pcl_frontier/organized_ground_truth.h>
-#include <pcl_frontier/organized_scan_simulator.h>
-#include <pcl_frontier/roc.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/filters/density_relative_count_filter.h>
+#include <pcl_frontier/features/frontier_confidence.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
+#include <pcl_frontier/evaluation/organized_ground_truth.h>
+#include <pcl_frontier/sim/organized_scan_simulator.h>
+#include <pcl_frontier/evaluation/roc.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/search/kdtree.h>
 

@@ -4,9 +4,9 @@
  */
 #include "test_helpers.h"
 
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/mean_vector_estimation.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/features/mean_vector_estimation.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/common/io.h>
 #include <pcl/filters/voxel_grid.h>

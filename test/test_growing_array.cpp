@@ -2,8 +2,8 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl_frontier/growing_array.h>
-#include <pcl_frontier/point_types.h>
+#include <pcl_frontier/common/growing_array.h>
+#include <pcl_frontier/common/point_types.h>
 
 #include <gtest/gtest.h>
 

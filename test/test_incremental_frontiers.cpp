@@ -2,12 +2,12 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/incremental_frontiers.h>
-#include <pcl_frontier/neighbour_count_filter.h>
-#include <pcl_frontier/plane_distance_filter.h>
-#include <pcl_frontier/plane_projection_filter.h>
-#include <pcl_frontier/point_cloud_map.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/mapping/incremental_frontiers.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
+#include <pcl_frontier/filters/plane_distance_filter.h>
+#include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/mapping/point_cloud_map.h>
 
 #include <pcl/search/kdtree.h>
 

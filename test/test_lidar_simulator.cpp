@@ -5,11 +5,11 @@
 /** Tests of the simulated world and lidar: TriangleBvh against brute force, scans of a box room
  *  against analytic ranges, the beam pattern, range noise, worlds from mesh files, the procedural
  *  worlds (closed meshes, reproducible) and the trajectories. */
-#include <pcl_frontier/lidar_simulator.h>
-#include <pcl_frontier/trajectory.h>
-#include <pcl_frontier/triangle_bvh.h>
-#include <pcl_frontier/world.h>
-#include <pcl_frontier/world_generator.h>
+#include <pcl_frontier/sim/lidar_simulator.h>
+#include <pcl_frontier/sim/trajectory.h>
+#include <pcl_frontier/sim/triangle_bvh.h>
+#include <pcl_frontier/sim/world.h>
+#include <pcl_frontier/sim/world_generator.h>
 
 #include <pcl/common/transforms.h>
 #include <pcl/io/vtk_lib_io.h>

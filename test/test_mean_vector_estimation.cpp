@@ -4,8 +4,8 @@
  */
 #include "test_helpers.h"
 
-#include <pcl_frontier/mean_vector_estimation.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/features/mean_vector_estimation.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/search/kdtree.h>
 

@@ -6,8 +6,8 @@
  *  \brief OrganizedGroundTruth: the pixel rule on a hand-made 5 x 5 organized cloud, the voxel
  *  labels against their pixels, and OrganizedScanSimulator's scans.
  */
-#include <pcl_frontier/organized_ground_truth.h>
-#include <pcl_frontier/organized_scan_simulator.h>
+#include <pcl_frontier/evaluation/organized_ground_truth.h>
+#include <pcl_frontier/sim/organized_scan_simulator.h>
 
 #include <gtest/gtest.h>
 

@@ -9,8 +9,8 @@
  */
 #include "test_helpers.h"
 
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/mean_vector_estimation.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/features/mean_vector_estimation.h>
 #include <pcl_frontier/search/cell_hash.h>
 
 #include <pcl/search/kdtree.h>

@@ -3,11 +3,11 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 /** \file test_pcd_reader.cpp
- *  \brief readPcdFile (examples/pcd_reader.h) agrees with pcl::PCDReader on every file PCL
+ *  \brief pcl_frontier::io::readPcdFile (io/pcd_reader.h) agrees with pcl::PCDReader on every file PCL
  *  writes, and rejects broken files with a reason and an empty cloud.
  */
 #include "cli_test_helpers.h"
-#include "pcd_reader.h"
+#include <pcl_frontier/io/pcd_reader.h>
 
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
@@ -61,7 +61,7 @@ namespace
     Eigen::Quaternionf our_orientation, their_orientation;
     int version = 0;
     ASSERT_EQ (pcl::PCDReader ().read (file, theirs, their_origin, their_orientation, version), 0) << file;
-    const std::string problem = pcl_frontier_cli::readPcdFile (file, ours, our_origin, our_orientation);
+    const std::string problem = pcl_frontier::io::readPcdFile (file, ours, our_origin, our_orientation);
     ASSERT_TRUE (problem.empty ()) << file << ": " << problem;
     EXPECT_EQ (ours.width, theirs.width);
     EXPECT_EQ (ours.height, theirs.height);
@@ -168,7 +168,7 @@ namespace
     pcl::PCLPointCloud2 cloud;
     Eigen::Vector4f origin;
     Eigen::Quaternionf orientation;
-    const std::string problem = pcl_frontier_cli::readPcdFile (file, cloud, origin, orientation);
+    const std::string problem = pcl_frontier::io::readPcdFile (file, cloud, origin, orientation);
     EXPECT_NE (problem.find (reason_part), std::string::npos) << file << ": '" << problem << "'";
     EXPECT_TRUE (cloud.data.empty ());
     EXPECT_TRUE (cloud.fields.empty ());
@@ -243,7 +243,7 @@ TEST (PcdReader, ReadsPcd06HeaderWithPointsOnly)
   pcl::PCLPointCloud2 cloud;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
-  ASSERT_EQ (pcl_frontier_cli::readPcdFile (file, cloud, origin, orientation), "");
+  ASSERT_EQ (pcl_frontier::io::readPcdFile (file, cloud, origin, orientation), "");
   EXPECT_EQ (cloud.width, 3u);
   EXPECT_EQ (cloud.height, 1u);
   EXPECT_FALSE (cloud.is_dense);

@@ -2,7 +2,7 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl_frontier/point_cloud_map.h>
+#include <pcl_frontier/mapping/point_cloud_map.h>
 
 #include <pcl/common/transforms.h>
 #include <pcl/point_types.h>

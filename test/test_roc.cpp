@@ -2,7 +2,7 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl_frontier/roc.h>
+#include <pcl_frontier/evaluation/roc.h>
 
 #include <gtest/gtest.h>
 

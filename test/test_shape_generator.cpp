@@ -2,7 +2,7 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/search/kdtree.h>
 

@@ -7,7 +7,7 @@
  *  frontier of the plane, gives monotone ROC curves and plausible best thresholds; pooling,
  *  averaging and thread independence hold as documented.
  */
-#include <pcl_frontier/shape_study.h>
+#include <pcl_frontier/evaluation/shape_study.h>
 
 #include <pcl/console/print.h>
 

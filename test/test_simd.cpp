@@ -6,11 +6,11 @@
  *  \brief The AVX2 kernel of CellHash's block-wise loop against the scalar distance test, and
  *  every result of the block-wise path identical whichever level runs (search/simd.h).
  */
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/neighbour_count_filter.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
 #include <pcl_frontier/search/cell_hash.h>
 #include <pcl_frontier/search/simd.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include "test_helpers.h"
 

@@ -5,10 +5,10 @@
 /** Tests of VoxelFrontierDetector: the definition on a single ray (analytic), agreement with a
  *  brute-force classification of every voxel, and the incremental update against recomputing
  *  from scratch over a sequence of simulated scans. */
-#include <pcl_frontier/lidar_simulator.h>
-#include <pcl_frontier/trajectory.h>
-#include <pcl_frontier/voxel_frontier_detector.h>
-#include <pcl_frontier/world_generator.h>
+#include <pcl_frontier/sim/lidar_simulator.h>
+#include <pcl_frontier/sim/trajectory.h>
+#include <pcl_frontier/evaluation/voxel_frontier_detector.h>
+#include <pcl_frontier/sim/world_generator.h>
 
 #include <gtest/gtest.h>
 

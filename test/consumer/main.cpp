@@ -1,6 +1,6 @@
 // Uses the installed pcl_frontier: PCL's headers and libraries come through its target.
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/neighbour_count_filter.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
 
 #include <pcl/point_types.h>
 

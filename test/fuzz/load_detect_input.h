@@ -12,7 +12,7 @@
 
 #include "cli_common.h"
 
-#include <pcl_frontier/frontier_detection.h>
+#include <pcl_frontier/filters/frontier_detection.h>
 
 #include <cmath>
 #include <cstdint>

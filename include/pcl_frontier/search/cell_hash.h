@@ -9,9 +9,9 @@
  */
 #pragma once
 
-#include <pcl_frontier/cell_table.h>
-#include <pcl_frontier/growing_array.h>
-#include <pcl_frontier/neighbourhood_statistics.h>
+#include <pcl_frontier/common/cell_table.h>
+#include <pcl_frontier/common/growing_array.h>
+#include <pcl_frontier/common/neighbourhood_statistics.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/search/search.h>

@@ -8,7 +8,7 @@
  */
 #pragma once
 
-#include <pcl_frontier/neighbour_order.h>
+#include <pcl_frontier/common/neighbour_order.h>
 #include <pcl_frontier/search/cell_hash.h>
 #include <pcl_frontier/search/simd.h>
 

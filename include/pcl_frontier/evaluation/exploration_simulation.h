@@ -1,0 +1,232 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file exploration_simulation.h
+ *  \brief ExplorationSimulation: the method's chapter 4 chain, scan by scan, on a simulated
+ *  world, with the OctoMap voxel-frontier baseline beside it (part of the pcl_frontier::sim
+ *  library).
+ */
+#pragma once
+
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/mapping/incremental_frontiers.h>
+#include <pcl_frontier/sim/lidar_simulator.h>
+#include <pcl_frontier/mapping/point_cloud_map.h>
+#include <pcl_frontier/evaluation/surface_ground_truth.h>
+#include <pcl_frontier/evaluation/voxel_frontier_detector.h>
+#include <pcl_frontier/sim/world.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace pcl_frontier
+{
+  /** \brief The neighbour search of ExplorationSimulation's local frontier update. Both give
+    * the same frontier labels (a test checks it). */
+  enum class ExplorationSearch
+  {
+    /** \brief IncrementalFrontiers over a search::CellHash of the whole map, kept across scans
+      * (the block-wise fast path; the default). */
+    CellHash,
+    /** \brief A pcl::search::KdTree (KdTreeFLANN) built each scan over the map points within
+      * 2 LNR of the added points, radius searches through the virtual Search interface. */
+    KdTree
+  };
+
+  /** \brief The parameters of both methods in an ExplorationSimulation. */
+  struct ExplorationParameters
+  {
+    /** \brief Minimal point distance MPD of the point-cloud map, in metres (default 0.1). */
+    double min_point_distance = 0.1;
+    /** \brief Local neighbourhood radius LNR, in metres (default 0.35). */
+    double radius = 0.35;
+    /** \brief Score threshold T (default 0.22). */
+    double threshold = 0.22;
+    /** \brief Leaf size of the pcl::VoxelGrid applied to each scan, in metres (default 0.1). */
+    double voxel_leaf = 0.1;
+    /** \brief OctoMap resolution of the voxel baseline, in metres (default 0.1). */
+    double octomap_resolution = 0.1;
+    /** \brief Also run the chain with the PlaneProjectionFilter instead of the
+      * NeighbourCountFilter (default false). */
+    bool plane_projection = false;
+    /** \brief T_p of the PlaneProjectionFilter (default 0.20). */
+    double projected_threshold = 0.20;
+    /** \brief OpenMP threads for ray casting and frontier detection; 0 (default) all cores. */
+    unsigned int threads = 0;
+    /** \brief The neighbour search of the frontier update (default ExplorationSearch::CellHash). */
+    ExplorationSearch search = ExplorationSearch::CellHash;
+  };
+
+  /** \brief What one scan did and cost; times in milliseconds. */
+  struct ScanRecord
+  {
+    std::size_t scan = 0;            ///< index, from 0
+    std::size_t beams = 0;           ///< beams cast
+    std::size_t scan_points = 0;     ///< beams that returned
+    std::size_t filtered_points = 0; ///< after pcl::VoxelGrid
+    std::size_t added_points = 0;    ///< added to the point-cloud map
+    std::size_t rescored_points = 0; ///< map points whose frontier test was redone
+    std::size_t map_points = 0;      ///< map size after the scan
+    std::size_t point_cloud_frontiers = 0;
+    std::size_t plane_projection_frontiers = 0;
+    std::size_t voxel_frontiers = 0;
+    double raycast_ms = 0.0;          ///< lidar simulation (not part of either method)
+    double ground_truth_ms = 0.0;     ///< marking observed surface (not part of either method)
+    double voxel_filter_ms = 0.0;     ///< pcl::VoxelGrid, shared by both methods
+    double mapper_ms = 0.0;           ///< PointCloudMap::insert (and the kd-tree path's LNR cell index)
+    double frontier_ms = 0.0;         ///< frontier update with the neighbour-count filter (search included)
+    double plane_projection_ms = 0.0; ///< the same with the plane-projection filter
+    double frontier_cpu_ms = 0.0;     ///< CPU time of frontier_ms, all threads (std::clock)
+    double plane_projection_cpu_ms = 0.0; ///< CPU time of plane_projection_ms, all threads
+    double octomap_insert_ms = 0.0;   ///< OctoMap ray casting
+    double voxel_frontier_ms = 0.0;   ///< voxel frontier update
+  };
+
+  /** \brief ExplorationSimulation runs the chain of the method's chapter 4 on a World, one
+    * sensor pose at a time:
+    *
+    *   lidar scan -> pcl::VoxelGrid -> PointCloudMap::insert (MPD) -> FrontierDetection with the
+    *   NeighbourCountFilter, and beside it VoxelFrontierDetector (OctoMap) on the same filtered
+    *   scan, while SurfaceGroundTruth records what the raw scan observed.
+    *
+    * The frontier update is local and exact: after each insert only the map points within LNR of
+    * an added point can change their score, so only they are tested again. By default
+    * (ExplorationSearch::CellHash) one IncrementalFrontiers per chain (neighbour count, and plane
+    * projection when enabled) keeps a search::CellHash of the whole map and rescores those points
+    * through its block-wise path; with ExplorationSearch::KdTree a kd-tree is built each scan over
+    * the map points within 2 LNR of the added points instead. Either way the result equals
+    * FrontierDetection on the whole map (detectOnWholeMap(), detectOnWholeMapWithPlaneProjection()),
+    * at a cost that follows the scan, not the map.
+    */
+  class ExplorationSimulation
+  {
+    public:
+      using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+      ExplorationSimulation ();
+
+      /** \brief Set both methods' parameters (defaults: ExplorationParameters). Call before
+        * setWorld(). */
+      inline void
+      setParameters (const ExplorationParameters& parameters)
+      {
+        parameters_ = parameters;
+      }
+
+      /** \brief Get both methods' parameters. */
+      inline const ExplorationParameters&
+      getParameters () const
+      {
+        return (parameters_);
+      }
+
+      /** \brief The lidar (beam pattern, noise, seed); configure it before the first step(). */
+      inline LidarSimulator&
+      getLidar ()
+      {
+        return (lidar_);
+      }
+
+      /** \brief The ground truth (its sampling and matching distances); configure it before
+        * setWorld(). */
+      inline SurfaceGroundTruth&
+      getGroundTruth ()
+      {
+        return (ground_truth_);
+      }
+
+      /** \brief The ground truth. */
+      inline const SurfaceGroundTruth&
+      getGroundTruth () const
+      {
+        return (ground_truth_);
+      }
+
+      /** \brief Check the parameters, take \a world (BVH, ground-truth samples) and reset both
+        * maps. False with a PCL_ERROR on an invalid parameter or an empty world. */
+      bool
+      setWorld (const World& world);
+
+      /** \brief Scan from \a sensor_pose and update both methods; \a record says what it cost.
+        * False when no world is set. */
+      bool
+      step (const Eigen::Affine3f& sensor_pose, ScanRecord& record);
+
+      /** \brief The point-cloud map. */
+      inline const PointCloudMap<pcl::PointXYZ>&
+      getMap () const
+      {
+        return (map_);
+      }
+
+      /** \brief The voxel baseline. */
+      inline const VoxelFrontierDetector<pcl::PointXYZ>&
+      getVoxelDetector () const
+      {
+        return (voxels_);
+      }
+
+      /** \brief Indices into the map of the point-cloud chain's frontiers (neighbour-count
+        * filter), ascending. */
+      pcl::Indices
+      getFrontierIndices () const;
+
+      /** \brief Indices of the plane-projection chain's frontiers (empty unless enabled). */
+      pcl::Indices
+      getPlaneProjectionFrontierIndices () const;
+
+      /** \brief The map points at \a indices. */
+      void
+      getMapPoints (const pcl::Indices& indices, Cloud& cloud) const;
+
+      /** \brief FrontierDetection with the neighbour-count filter on the whole map, from scratch
+        * (what the local update must agree with). */
+      pcl::Indices
+      detectOnWholeMap () const;
+
+      /** \brief FrontierDetection with the plane-projection filter on the whole map, from
+        * scratch (what the plane-projection chain's local update must agree with). */
+      pcl::Indices
+      detectOnWholeMapWithPlaneProjection () const;
+
+    private:
+      using CellKey = std::int64_t;
+
+      CellKey
+      cellKey (const pcl::PointXYZ& p) const;
+
+      /** \brief ExplorationSearch::CellHash: both chains' IncrementalFrontiers::update(). */
+      void
+      updateIncremental (ScanRecord& record);
+
+      /** \brief ExplorationSearch::KdTree: build the kd-tree over the map points of cells_
+        * within 2 cells of \a touched (the sorted cells of \a added) and rescore the points
+        * within LNR of \a added. */
+      void
+      updateWithKdTree (const pcl::Indices& added, const std::vector<std::int64_t>& touched,
+                        ScanRecord& record);
+
+      ExplorationParameters parameters_;
+      LidarSimulator lidar_;
+      SurfaceGroundTruth ground_truth_;
+      PointCloudMap<pcl::PointXYZ> map_;
+      VoxelFrontierDetector<pcl::PointXYZ> voxels_;
+      bool has_world_ = false;
+      std::size_t scans_ = 0;
+      /** IncrementalFrontiers of the neighbour-count chain and of the plane-projection chain
+        * (ExplorationSearch::CellHash). */
+      IncrementalFrontiers<pcl::PointXYZ> count_frontiers_;
+      IncrementalFrontiers<pcl::PointXYZ> plane_projection_frontiers_;
+      /** LNR-sized cell -> map indices in it (ExplorationSearch::KdTree). */
+      std::unordered_map<CellKey, std::vector<int> > cells_;
+      std::vector<std::uint8_t> frontier_;
+      std::vector<std::uint8_t> plane_projection_frontier_;
+  };
+} // namespace pcl_frontier

@@ -1,0 +1,145 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_frontier/features/mean_vector_estimation.h>
+#include <pcl_frontier/common/neighbourhood_statistics.h>
+#include <pcl_frontier/common/neighbour_order.h>
+#include <pcl_frontier/common/thread_count.h>
+
+#include <pcl/common/point_tests.h>
+#include <pcl/search/kdtree.h>
+
+#include <cmath>
+#include <new>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+template <typename PointInT, typename PointOutT> void
+pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::setNumberOfThreads (unsigned int nr_threads)
+{
+  threads_ = threadCount (nr_threads);
+#ifndef _OPENMP
+  if (nr_threads > 1)
+    PCL_WARN ("[pcl_frontier::%s::setNumberOfThreads] Built without OpenMP: %u threads "
+              "requested, running on 1.\n", getClassName ().c_str (), nr_threads);
+#endif
+}
+
+template <typename PointInT, typename PointOutT> bool
+pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::initCompute ()
+{
+  if (!input_)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::compute] No input cloud given.\n", getClassName ().c_str ());
+    return (false);
+  }
+  if (k_ != 0)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::compute] A k-nearest search (k = %d) is not supported: the "
+               "mean-vector method is defined on a radius. Call setKSearch (0) and "
+               "setRadiusSearch (LNR).\n", getClassName ().c_str (), k_);
+    return (false);
+  }
+  if (!(search_radius_ > 0.0) || !std::isfinite (search_radius_))
+  {
+    PCL_ERROR ("[pcl_frontier::%s::compute] Invalid local neighbourhood radius LNR = %g m: it "
+               "must be positive and finite (setRadiusSearch).\n", getClassName ().c_str (),
+               search_radius_);
+    return (false);
+  }
+  if (!tree_)
+    tree_.reset (new pcl::search::KdTree<PointInT> (false));
+  try // builds the search tree
+  {
+    if (!pcl::Feature<PointInT, PointOutT>::initCompute ())
+      return (false);
+  }
+  catch (const std::bad_alloc&)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::compute] Out of memory building the neighbour search of "
+               "%zu points.\n", getClassName ().c_str (), input_->size ());
+    return (false);
+  }
+  for (const auto index : *indices_)
+  {
+    if (index < 0 || static_cast<std::size_t> (index) >= input_->size ())
+    {
+      PCL_ERROR ("[pcl_frontier::%s::compute] Index %d is out of range: the input cloud has %zu "
+                 "points.\n", getClassName ().c_str (), static_cast<int> (index), input_->size ());
+      this->deinitCompute ();
+      return (false);
+    }
+  }
+  return (true);
+}
+
+template <typename PointInT, typename PointOutT> void
+pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::computeFeature (PointCloudOut& output)
+{
+  const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
+  const double radius = search_parameter_;
+  pcl::Indices nn_indices;
+  std::vector<float> nn_sqr_distances;
+  // Out of memory in a neighbour search: recorded here (no exception crosses the OpenMP
+  // region), then a PCL_ERROR and an empty output.
+  bool out_of_memory = false;
+
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 256) \
+  firstprivate(nn_indices, nn_sqr_distances)
+  for (std::ptrdiff_t i = 0; i < size; ++i)
+  {
+    try
+    {
+      const auto index = (*indices_)[i];
+      const PointInT& query = (*input_)[index];
+      if (!pcl::isXYZFinite (query) ||
+          this->searchForNeighbors (index, radius, nn_indices, nn_sqr_distances) <= 0)
+      {
+        setInvalidFrontierScore (output[i]);
+        continue;
+      }
+      // Canonical accumulation order, so that every search gives the same bits.
+      orderNeighbours (*surface_, nn_indices, plane_projection_);
+      NeighbourhoodStatistics stats;
+      computeNeighbourhoodStatistics (*surface_, nn_indices, query, plane_projection_, stats);
+      if (plane_projection_)
+      {
+        stats.fitPlane ();
+        setFrontierScore (output[i], stats.tangentialOffset (), stats.neighbours, radius);
+      }
+      else
+        setFrontierScore (output[i], stats.mean_offset, stats.neighbours, radius);
+    }
+    catch (const std::bad_alloc&)
+    {
+#pragma omp atomic write
+      out_of_memory = true;
+    }
+  }
+
+  if (out_of_memory)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::compute] Out of memory for %zu points (LNR = %g m): the "
+               "output is empty.\n", getClassName ().c_str (), indices_->size (), radius);
+    output.clear ();
+    output.width = output.height = 0;
+    output.is_dense = true;
+    return;
+  }
+
+  output.is_dense = true;
+  for (const auto& point : output)
+    if (!std::isfinite (point.score))
+    {
+      output.is_dense = false;
+      break;
+    }
+}
+
+#define PCL_INSTANTIATE_MeanVectorEstimation(T)                                                 \
+  template class PCL_EXPORTS pcl_frontier::MeanVectorEstimation<T, pcl_frontier::FrontierScore>;

@@ -1,0 +1,260 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file frontier_filter.h
+ *  \brief FrontierFilter: the pcl::FilterIndices base shared by FrontierDetection and the three
+ *  false-positive filters (neighbour count, plane distance, plane projection).
+ */
+#pragma once
+
+#include <pcl_frontier/features/frontier_confidence.h>
+#include <pcl_frontier/common/neighbourhood_statistics.h>
+#include <pcl_frontier/common/point_types.h>
+
+#include <pcl/filters/filter_indices.h>
+#include <pcl/search/search.h>
+
+#include <vector>
+
+namespace pcl_frontier
+{
+  /** \brief The parameters of the mean-vector method that every frontier filter shares. */
+  struct FrontierParameters
+  {
+    /** \brief Minimal point distance MPD of the map, in metres (default 0.1). */
+    double min_point_distance = 0.1;
+    /** \brief Local neighbourhood radius LNR, in metres (default 0.35). */
+    double radius = 0.35;
+    /** \brief Threshold T on the score ||P_t - P_m|| / LNR, in (0, 1) (default 0.22). */
+    double threshold = 0.22;
+  };
+
+  /** \brief FrontierFilter is the base of FrontierDetection and of the false-positive filters.
+    *
+    * It is a pcl::FilterIndices over a map (setInputCloud): for every index (setIndices, all
+    * points by default) it searches the map within LNR, computes the neighbourhood's moments
+    * once (NeighbourhoodStatistics), and keeps the point as a frontier when its score
+    * ||P_t - P_m|| / LNR exceeds T and isFrontier() of the concrete class accepts it.
+    * setNegative (true) returns the points that are not frontiers instead. Non-finite points are
+    * never returned, in either mode; they are reported as removed. setKeepOrganized and the
+    * removed indices behave as in PCL's own FilterIndices classes.
+    *
+    * Parameter errors (LNR <= 0, MPD <= 0, LNR <= MPD, T outside (0, 1), a class's own bad
+    * value) print a PCL_ERROR naming the class and the value, and filter() gives an empty result.
+    *
+    * The OpenMP loop fills one slot per index and the output is compacted afterwards in index
+    * order, so the output is identical for every number of threads.
+    */
+  template <typename PointT>
+  class FrontierFilter : public pcl::FilterIndices<PointT>
+  {
+    public:
+      using Ptr = pcl::shared_ptr<FrontierFilter<PointT> >;
+      using ConstPtr = pcl::shared_ptr<const FrontierFilter<PointT> >;
+      using PointCloud = pcl::PointCloud<PointT>;
+      using Search = pcl::search::Search<PointT>;
+      using SearchPtr = typename Search::Ptr;
+      using ScoreCloud = pcl::PointCloud<FrontierScore>;
+
+      /** \brief Constructor.
+        * \param[in] extract_removed_indices whether the removed indices are kept (default false)
+        */
+      explicit FrontierFilter (bool extract_removed_indices = false);
+
+      ~FrontierFilter () override = default;
+
+      /** \brief The class's name, as it appears in its error messages. */
+      using pcl::FilterIndices<PointT>::getClassName;
+
+      /** \brief Set the minimal point distance MPD of the map, in metres (default 0.1). */
+      inline void
+      setMinPointDistance (double min_point_distance)
+      {
+        params_.min_point_distance = min_point_distance;
+      }
+
+      /** \brief Get the minimal point distance MPD, in metres. */
+      inline double
+      getMinPointDistance () const
+      {
+        return (params_.min_point_distance);
+      }
+
+      /** \brief Set the local neighbourhood radius LNR, in metres (default 0.35); it must exceed
+        * MPD, and LNR / MPD between 3 and 4 is what the method recommends. */
+      inline void
+      setRadiusSearch (double radius)
+      {
+        params_.radius = radius;
+      }
+
+      /** \brief Get the local neighbourhood radius LNR, in metres. */
+      inline double
+      getRadiusSearch () const
+      {
+        return (params_.radius);
+      }
+
+      /** \brief Set the threshold T on the score ||P_t - P_m|| / LNR, in (0, 1) (default 0.22). */
+      inline void
+      setThreshold (double threshold)
+      {
+        params_.threshold = threshold;
+      }
+
+      /** \brief Get the threshold T on the score. */
+      inline double
+      getThreshold () const
+      {
+        return (params_.threshold);
+      }
+
+      /** \brief Set the score that decides whether a point is a frontier candidate:
+        * FrontierDecision::PlainScore (the default) compares ||P_t - P_m|| / LNR with T;
+        * FrontierDecision::Confidence compares frontierConfidence() (which needs the covariance)
+        * with \a confidence_threshold (dimensionless, default kDefaultConfidenceThreshold = 0.5).
+        * isFrontier() of the concrete class decides after it, as for the plain score. */
+      inline void
+      setDecision (FrontierDecision decision,
+                   double confidence_threshold = kDefaultConfidenceThreshold)
+      {
+        decision_ = decision;
+        confidence_threshold_ = confidence_threshold;
+      }
+
+      /** \brief Get the score that decides (default FrontierDecision::PlainScore). */
+      inline FrontierDecision
+      getDecision () const
+      {
+        return (decision_);
+      }
+
+      /** \brief Get the confidence threshold (used with FrontierDecision::Confidence). */
+      inline double
+      getConfidenceThreshold () const
+      {
+        return (confidence_threshold_);
+      }
+
+      /** \brief Get MPD, LNR and T together. */
+      inline const FrontierParameters&
+      getParameters () const
+      {
+        return (params_);
+      }
+
+      /** \brief Set the number of OpenMP threads; 0 (the default) uses all cores. */
+      void
+      setNumberOfThreads (unsigned int nr_threads = 0);
+
+      /** \brief Get the number of OpenMP threads. */
+      inline unsigned int
+      getNumberOfThreads () const
+      {
+        return (threads_);
+      }
+
+      /** \brief Set the neighbour search over the input cloud (default: a pcl::search::KdTree
+        * built on each call). A search whose input cloud is already the input is reused as is. */
+      inline void
+      setSearchMethod (const SearchPtr& search)
+      {
+        search_ = search;
+      }
+
+      /** \brief Get the neighbour search (null until one is set or a filter() call built it). */
+      inline SearchPtr
+      getSearchMethod () const
+      {
+        return (search_);
+      }
+
+      /** \brief The plain scores of the last filter() call: one FrontierScore per index, in
+        * index order (NaN score for a non-finite point). Empty after a parameter error. */
+      inline const ScoreCloud&
+      getScores () const
+      {
+        return (scores_);
+      }
+
+      /** \brief Free the scores of the last filter() call (getScores() is empty afterwards):
+        * for a caller that has copied them and keeps the filter, as IncrementalFrontiers does. */
+      inline void
+      releaseScores ()
+      {
+        scores_ = ScoreCloud ();
+      }
+
+      /** \brief Whether isFrontier() reads the covariance (and so the neighbourhood statistics
+        * must be computed with it). */
+      virtual bool
+      needsCovariance () const = 0;
+
+      /** \brief The decision of this class for a point whose plain score already exceeds T.
+        * \param[in,out] stats the moments of the point's neighbourhood (the covariance filled
+        * when needsCovariance()); the plane may be fitted in place
+        * \param[in] params MPD, LNR and T of the caller (the detector's, in a chain)
+        * \return true to keep the point as a frontier
+        */
+      virtual bool
+      isFrontier (NeighbourhoodStatistics& stats, const FrontierParameters& params) const = 0;
+
+      /** \brief Check this class's own parameters against \a params; PCL_ERROR and false when one
+        * is invalid. The base checks nothing. */
+      virtual bool
+      checkOwnParameters (const FrontierParameters& params) const;
+
+      /** \brief Check MPD, LNR, T, the indices (against the input cloud, when both are set) and
+        * the class's own parameters: a PCL_ERROR naming the class and the first invalid value,
+        * and false. filter() runs the same check. */
+      bool
+      checkParameters () const;
+
+      /** \brief Filter the input into \a output; empty on a parameter error. */
+      void
+      filter (PointCloud& output);
+
+      /** \brief Filter the input into \a indices (frontiers, or the rest with setNegative);
+        * empty on a parameter error. */
+      void
+      filter (pcl::Indices& indices);
+
+    protected:
+      using pcl::FilterIndices<PointT>::input_;
+      using pcl::FilterIndices<PointT>::indices_;
+      using pcl::FilterIndices<PointT>::negative_;
+      using pcl::FilterIndices<PointT>::removed_indices_;
+      using pcl::FilterIndices<PointT>::extract_removed_indices_;
+      using pcl::FilterIndices<PointT>::filter_name_;
+
+      void
+      applyFilter (pcl::Indices& indices) override;
+
+      /** \brief The body of applyFilter (indices) once the parameters are valid; may throw
+        * std::bad_alloc (only outside its OpenMP region), which applyFilter turns into a
+        * PCL_ERROR and an empty result. */
+      void
+      applyFilterIndices (pcl::Indices& indices);
+
+      void
+      applyFilter (PointCloud& output) override;
+
+      /** \brief MPD, LNR and T. */
+      FrontierParameters params_;
+      /** \brief Number of OpenMP threads. */
+      unsigned int threads_ = 1;
+      /** \brief Neighbour search over the input. */
+      SearchPtr search_;
+      /** \brief Plain scores of the last call, one per index. */
+      ScoreCloud scores_;
+      /** \brief The deciding score (default PlainScore). */
+      FrontierDecision decision_ = FrontierDecision::PlainScore;
+      /** \brief Threshold of the confidence decision (default 0.5). */
+      double confidence_threshold_ = kDefaultConfidenceThreshold;
+  };
+} // namespace pcl_frontier
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl_frontier/filters/impl/frontier_filter.hpp>
+#endif

@@ -1,0 +1,283 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_frontier/filters/frontier_filter.h>
+#include <pcl_frontier/common/neighbour_order.h>
+#include <pcl_frontier/search/cell_hash.h>
+#include <pcl_frontier/common/thread_count.h>
+
+#include <pcl/common/point_tests.h>
+#include <pcl/search/kdtree.h>
+
+#include <cmath>
+#include <cstdint>
+#include <new>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+template <typename PointT>
+pcl_frontier::FrontierFilter<PointT>::FrontierFilter (bool extract_removed_indices)
+  : pcl::FilterIndices<PointT> (extract_removed_indices)
+{
+  filter_name_ = "FrontierFilter";
+  setNumberOfThreads (0);
+}
+
+template <typename PointT> void
+pcl_frontier::FrontierFilter<PointT>::setNumberOfThreads (unsigned int nr_threads)
+{
+  threads_ = threadCount (nr_threads);
+}
+
+template <typename PointT> bool
+pcl_frontier::FrontierFilter<PointT>::checkOwnParameters (const FrontierParameters&) const
+{
+  return (true);
+}
+
+template <typename PointT> bool
+pcl_frontier::FrontierFilter<PointT>::checkParameters () const
+{
+  const char* name = getClassName ().c_str ();
+  const double mpd = params_.min_point_distance;
+  const double lnr = params_.radius;
+  const double t = params_.threshold;
+  if (!(mpd > 0.0) || !std::isfinite (mpd))
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Invalid minimal point distance MPD = %g m: it must be "
+               "positive and finite.\n", name, mpd);
+    return (false);
+  }
+  if (!(lnr > 0.0) || !std::isfinite (lnr))
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Invalid local neighbourhood radius LNR = %g m: it must "
+               "be positive and finite.\n", name, lnr);
+    return (false);
+  }
+  if (!(lnr > mpd))
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Invalid local neighbourhood radius LNR = %g m: it must "
+               "exceed the minimal point distance MPD = %g m (LNR / MPD = 3 to 4 is "
+               "recommended).\n", name, lnr, mpd);
+    return (false);
+  }
+  if (!(t > 0.0 && t < 1.0))
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Invalid threshold T = %g: it must lie in (0, 1).\n",
+               name, t);
+    return (false);
+  }
+  if (indices_ && input_)
+    for (const auto index : *indices_)
+      if (index < 0 || static_cast<std::size_t> (index) >= input_->size ())
+      {
+        PCL_ERROR ("[pcl_frontier::%s::filter] Index %d is out of range: the input cloud has %zu "
+                   "points.\n", name, static_cast<int> (index), input_->size ());
+        return (false);
+      }
+  if (decision_ == FrontierDecision::Confidence && !std::isfinite (confidence_threshold_))
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Invalid confidence threshold %g: it must be finite.\n",
+               name, confidence_threshold_);
+    return (false);
+  }
+  return (checkOwnParameters (params_));
+}
+
+template <typename PointT> void
+pcl_frontier::FrontierFilter<PointT>::filter (PointCloud& output)
+{
+  if (!input_)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] No input cloud given.\n", getClassName ().c_str ());
+    output.clear ();
+    scores_.clear ();
+    return;
+  }
+  try // PCL's initCompute allocates the indices of the whole cloud
+  {
+    pcl::FilterIndices<PointT>::filter (output);
+  }
+  catch (const std::bad_alloc&)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points: the result is "
+               "empty.\n", getClassName ().c_str (), input_->size ());
+    output.clear ();
+    ScoreCloud ().swap (scores_);
+  }
+}
+
+template <typename PointT> void
+pcl_frontier::FrontierFilter<PointT>::filter (pcl::Indices& indices)
+{
+  if (!input_)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] No input cloud given.\n", getClassName ().c_str ());
+    indices.clear ();
+    scores_.clear ();
+    return;
+  }
+  try // PCL's initCompute allocates the indices of the whole cloud
+  {
+    pcl::FilterIndices<PointT>::filter (indices);
+  }
+  catch (const std::bad_alloc&)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points: the result is "
+               "empty.\n", getClassName ().c_str (), input_->size ());
+    pcl::Indices ().swap (indices);
+    ScoreCloud ().swap (scores_);
+  }
+}
+
+template <typename PointT> void
+pcl_frontier::FrontierFilter<PointT>::applyFilter (PointCloud& output)
+{
+  if (!checkParameters ())
+  {
+    output.clear ();
+    removed_indices_->clear ();
+    scores_.clear ();
+    return;
+  }
+  try
+  {
+    pcl::FilterIndices<PointT>::applyFilter (output);
+  }
+  catch (const std::bad_alloc&) // copying the kept points; applyFilter (indices) catches its own
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory copying the result: it is empty.\n",
+               getClassName ().c_str ());
+    output.clear ();
+    pcl::Indices ().swap (*removed_indices_);
+    ScoreCloud ().swap (scores_);
+  }
+}
+
+template <typename PointT> void
+pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
+{
+  indices.clear ();
+  removed_indices_->clear ();
+  scores_.clear ();
+  if (!checkParameters ())
+    return;
+  // Out of memory (a map larger than the machine): a PCL_ERROR and an empty result, never an
+  // abort. No exception crosses the OpenMP region: its body records the failure in a flag.
+  try
+  {
+    applyFilterIndices (indices);
+  }
+  catch (const std::bad_alloc&)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points (LNR = %g m): the "
+               "result is empty.\n", getClassName ().c_str (), indices_->size (), params_.radius);
+    pcl::Indices ().swap (indices);
+    pcl::Indices ().swap (*removed_indices_);
+    ScoreCloud ().swap (scores_);
+  }
+}
+
+template <typename PointT> void
+pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
+{
+  const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
+  scores_.resize (indices_->size ());
+  scores_.header = input_->header;
+  if (size == 0)
+    return;
+
+  if (!search_)
+    search_.reset (new pcl::search::KdTree<PointT> (false));
+  if (search_->getInputCloud () != input_)
+    search_->setInputCloud (input_);
+
+  // Per index: 0 not a frontier, 1 frontier, 2 not finite.
+  enum Label : std::uint8_t { kInterior = 0, kFrontier = 1, kInvalid = 2 };
+  std::vector<std::uint8_t> labels (indices_->size (), kInvalid);
+  const FrontierParameters params = params_;
+  const FrontierDecision decision = decision_;
+  const double confidence_threshold = confidence_threshold_;
+  const bool with_covariance = needsCovariance () || decision == FrontierDecision::Confidence;
+  const Search& search = *search_;
+  const PointCloud& cloud = *input_;
+  pcl::Indices nn_indices;
+  std::vector<float> nn_sqr_distances;
+  bool out_of_memory = false;
+
+  // The decision for slot i from its neighbourhood's statistics (null: not finite or no
+  // neighbour); called once per slot, from either path below.
+  auto decide = [&] (std::ptrdiff_t i, NeighbourhoodStatistics* stats)
+  {
+    if (!stats)
+    {
+      setInvalidFrontierScore (scores_[i]);
+      return;
+    }
+    setFrontierScore (scores_[i], stats->mean_offset, stats->neighbours, params.radius);
+    const bool candidate = decision == FrontierDecision::Confidence
+                               ? frontierConfidence (*stats, params.radius) > confidence_threshold
+                               : static_cast<double> (scores_[i].score) > params.threshold;
+    const bool frontier = candidate &&
+                          isFrontier (*stats, params);
+    labels[i] = frontier ? kFrontier : kInterior;
+  };
+
+  if (const auto* cell_hash = dynamic_cast<const search::CellHash<PointT>*> (search_.get ()))
+  {
+    // Block-wise path of a CellHash: the same neighbour sets, the same statistics in the same
+    // canonical order (neighbour_order.h), so the same result, without a virtual call per query.
+    cell_hash->forEachNeighbourhood (cloud, *indices_, params.radius, with_covariance, threads_,
+                                     decide);
+  }
+  else
+  {
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 256) \
+  firstprivate(nn_indices, nn_sqr_distances)
+    for (std::ptrdiff_t i = 0; i < size; ++i)
+    {
+      try
+      {
+        const PointT& query = cloud[(*indices_)[i]];
+        if (!pcl::isXYZFinite (query) ||
+            search.radiusSearch (query, params.radius, nn_indices, nn_sqr_distances) <= 0)
+        {
+          decide (i, nullptr);
+          continue;
+        }
+        orderNeighbours (cloud, nn_indices, with_covariance);
+        NeighbourhoodStatistics stats;
+        computeNeighbourhoodStatistics (cloud, nn_indices, query, with_covariance, stats);
+        decide (i, &stats);
+      }
+      catch (const std::bad_alloc&)
+      {
+#pragma omp atomic write
+        out_of_memory = true;
+      }
+    }
+  }
+  if (out_of_memory)
+    throw std::bad_alloc ();
+
+  scores_.width = static_cast<std::uint32_t> (scores_.size ());
+  scores_.height = 1;
+  scores_.is_dense = true;
+  const std::uint8_t wanted = negative_ ? kInterior : kFrontier;
+  for (std::ptrdiff_t i = 0; i < size; ++i)
+  {
+    if (labels[i] == kInvalid)
+      scores_.is_dense = false;
+    if (labels[i] == wanted)
+      indices.push_back ((*indices_)[i]);
+    else if (extract_removed_indices_)
+      removed_indices_->push_back ((*indices_)[i]);
+  }
+}
+
+#define PCL_INSTANTIATE_FrontierFilter(T) template class PCL_EXPORTS pcl_frontier::FrontierFilter<T>;

@@ -1,0 +1,184 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_frontier/filters/impl/frontier_detection.hpp>
+#include <pcl_frontier/mapping/incremental_frontiers.h>
+#include <pcl_frontier/search/cell_hash.h>
+
+#include <numeric>
+
+template <typename PointT>
+pcl_frontier::IncrementalFrontiers<PointT>::IncrementalFrontiers ()
+  : detector_ (new Detector)
+{
+}
+
+template <typename PointT> void
+pcl_frontier::IncrementalFrontiers<PointT>::setDetector (const DetectorPtr& detector)
+{
+  if (!detector)
+  {
+    PCL_ERROR ("[pcl_frontier::IncrementalFrontiers::setDetector] Null detector; keeping the "
+               "current one.\n");
+    return;
+  }
+  detector_ = detector;
+  search_.reset ();   // the next update() recomputes
+}
+
+template <typename PointT> void
+pcl_frontier::IncrementalFrontiers<PointT>::setInputCloud (const PointCloudConstPtr& cloud)
+{
+  cloud_ = cloud;
+  search_.reset ();
+  scores_.clear ();
+  labels_.clear ();
+}
+
+template <typename PointT> pcl::Indices
+pcl_frontier::IncrementalFrontiers<PointT>::getFrontiers () const
+{
+  pcl::Indices frontiers;
+  for (std::size_t i = 0; i < labels_.size (); ++i)
+    if (labels_[i])
+      frontiers.push_back (static_cast<pcl::index_t> (i));
+  return (frontiers);
+}
+
+template <typename PointT> std::size_t
+pcl_frontier::IncrementalFrontiers<PointT>::memoryBytes () const
+{
+  return ((search_ ? search_->memoryBytes () : 0) +
+          scores_.memoryBytes () + labels_.capacity () +
+          marks_capacity_);
+}
+
+template <typename PointT> typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
+pcl_frontier::IncrementalFrontiers<PointT>::rescore (const pcl::IndicesPtr& indices)
+{
+  Changes changes;
+  detector_->setNegative (false);
+  detector_->setInputCloud (cloud_);
+  detector_->setIndices (indices);
+  detector_->setSearchMethod (search_);
+  pcl::Indices frontiers;
+  detector_->filter (frontiers);
+  const ScoreCloud& scores = detector_->getScores ();
+  if (scores.size () != indices->size ())
+    return (changes);   // parameter error, reported by the detector
+  std::size_t f = 0;
+  for (std::size_t k = 0; k < indices->size (); ++k)
+  {
+    const auto index = (*indices)[k];
+    std::uint8_t label = 0;
+    if (f < frontiers.size () && frontiers[f] == index)
+    {
+      label = 1;
+      ++f;
+    }
+    scores_[index] = scores[k];
+    if (label != labels_[index])
+      (label ? changes.became_frontier : changes.stopped_frontier).push_back (index);
+    labels_[index] = label;
+  }
+  // The detector's copy of the scores is no longer needed (after recompute() it holds one per
+  // map point).
+  detector_->releaseScores ();
+  changes.rescored = *indices;
+  return (changes);
+}
+
+template <typename PointT> typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
+pcl_frontier::IncrementalFrontiers<PointT>::recompute ()
+{
+  if (!cloud_)
+  {
+    PCL_ERROR ("[pcl_frontier::IncrementalFrontiers::recompute] No input cloud given.\n");
+    return (Changes ());
+  }
+  if (!detector_->checkParameters ())
+    return (Changes ());
+  const FrontierParameters params = detector_->getParameters ();
+  search_.reset (new search::CellHash<PointT> (search::kBlockCellSizeInRadii * params.radius));
+  search_->setInputCloud (cloud_);
+  indexed_parameters_ = params;
+  const std::size_t n = cloud_->size ();
+  scores_.resize (n);
+  labels_.resize (n, 0);
+  pcl::IndicesPtr all (new pcl::Indices (n));
+  std::iota (all->begin (), all->end (), 0);
+  return (rescore (all));
+}
+
+template <typename PointT> typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
+pcl_frontier::IncrementalFrontiers<PointT>::update ()
+{
+  if (!cloud_)
+  {
+    PCL_ERROR ("[pcl_frontier::IncrementalFrontiers::update] No input cloud given.\n");
+    return (Changes ());
+  }
+  if (cloud_->size () < scores_.size ())
+  {
+    PCL_ERROR ("[pcl_frontier::IncrementalFrontiers::update] The map shrank from %zu to %zu "
+               "points; scoring it again.\n", scores_.size (), cloud_->size ());
+    scores_.clear ();
+    labels_.clear ();
+    return (recompute ());
+  }
+  const FrontierParameters params = detector_->getParameters ();
+  if (!search_ || params.radius != indexed_parameters_.radius ||
+      params.min_point_distance != indexed_parameters_.min_point_distance ||
+      params.threshold != indexed_parameters_.threshold)
+    return (recompute ());
+  if (!detector_->checkParameters ())
+    return (Changes ());
+
+  const std::size_t n = cloud_->size ();
+  if (n == scores_.size ())
+    return (Changes ());
+  const pcl::Indices appended = search_->addAppendedPoints ();
+  if (marks_capacity_ < n)
+  {
+    marks_capacity_ = std::max (n, marks_capacity_ + marks_capacity_ / 4);
+    marks_.reset (new std::atomic<std::uint8_t>[marks_capacity_] ());
+  }
+
+  // The points whose LNR neighbourhood gained a point: the LNR neighbours of the new points
+  // (the distance test is symmetric, bit for bit), the new points included.
+  struct NoScratch {};
+  std::atomic<std::uint8_t>* const marks = marks_.get ();
+  using List = typename search::CellHash<PointT>::NeighbourList;
+  search_->template forEachNeighbourList<NoScratch> (
+      *cloud_, appended, params.radius, detector_->getNumberOfThreads (),
+      [marks] (std::ptrdiff_t, List* list, NoScratch&)
+  {
+    if (!list)
+      return;
+    for (std::size_t k = 0; k < list->count; ++k)
+      marks[list->index[list->selected[k]]].store (1, std::memory_order_relaxed);
+  });
+  for (const auto index : appended)
+    marks[index].store (1, std::memory_order_relaxed);
+
+  pcl::IndicesPtr affected (new pcl::Indices);
+  for (std::size_t i = 0; i < n; ++i)
+    if (marks[i].load (std::memory_order_relaxed))
+    {
+      affected->push_back (static_cast<pcl::index_t> (i));
+      marks[i].store (0, std::memory_order_relaxed);
+    }
+  // The scores grow in place (GrowingArray); the labels' room grows by a quarter at a time,
+  // not the vector's doubling.
+  if (n > labels_.capacity ())
+    labels_.reserve (std::max (n, labels_.capacity () + labels_.capacity () / 4));
+  scores_.resize (n);
+  labels_.resize (n, 0);
+  return (rescore (affected));
+}
+
+#define PCL_INSTANTIATE_IncrementalFrontiers(T) \
+  template class PCL_EXPORTS pcl_frontier::IncrementalFrontiers<T>;

@@ -1,0 +1,155 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file point_cloud_map.h
+ *  \brief PointCloudMap: the world-frame point-cloud map of the method (chapter 4.1.1), which
+ *  keeps a minimal point distance MPD between its points.
+ */
+#pragma once
+
+#include <pcl_frontier/common/cell_table.h>
+#include <pcl_frontier/common/growing_array.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/types.h>
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl_frontier
+{
+  /** \brief PointCloudMap accumulates scans into one world-frame cloud in which no two points are
+    * closer than the minimal point distance MPD.
+    *
+    * insert() adds a point only when no map point lies closer than MPD to it (Euclidean distance
+    * in double precision, strictly less than MPD rejects), including the points added earlier from
+    * the same scan, in scan order. The test is exact: the map keeps a hash of cube cells of
+    * 4 MPD (CellTable), so that the MPD ball of a point reaches at most two cells along each axis
+    * (the point's own and the one on the side of the half it lies in): 8 cells are looked at,
+    * and no kd-tree is rebuilt per scan. Non-finite points are skipped. Points are only ever
+    * appended, so an index into getCloud() stays valid until clear(). On several threads
+    * (setNumberOfThreads) the scan's points are first tested against the map as it was, in
+    * parallel, then in scan order against the points the same insert added before them: the
+    * same map as one pass.
+    *
+    * It works after pcl::VoxelGrid and feeds FrontierDetection and IncrementalFrontiers:
+    * \code
+    * pcl_frontier::PointCloudMap<pcl::PointXYZ> map;
+    * map.setMinPointDistance (0.1);
+    * const pcl::Indices added = map.insert (*scan, sensor_pose);   // scan in the sensor frame
+    * pcl_frontier::FrontierDetection<pcl::PointXYZ> fd;
+    * fd.setInputCloud (map.getCloud ());
+    * \endcode
+    *
+    * Memory: the cell table (16 bytes per slot, 3/8 to 3/4 full; a 4 MPD cell of a surface
+    * holds about 10 map points) and a 4-byte chain link per point, beyond the points themselves:
+    * about 6 to 10 bytes per point on a surface.
+    */
+  template <typename PointT>
+  class PointCloudMap
+  {
+    public:
+      using PointCloud = pcl::PointCloud<PointT>;
+      using PointCloudPtr = typename PointCloud::Ptr;
+      using PointCloudConstPtr = typename PointCloud::ConstPtr;
+
+      /** \brief An empty map with MPD 0.1 m. */
+      PointCloudMap ();
+
+      /** \brief Set the minimal point distance MPD, in metres (default 0.1); it must be positive
+        * and finite (otherwise a PCL_ERROR and the MPD is unchanged). Points already in the map are
+        * kept; the new MPD applies to later inserts. */
+      void
+      setMinPointDistance (double mpd);
+
+      /** \brief Get the minimal point distance MPD, in metres. */
+      inline double
+      getMinPointDistance () const
+      {
+        return (min_point_distance_);
+      }
+
+      /** \brief Set the number of OpenMP threads of insert(); 0 (the default) uses all cores.
+        * (1 without OpenMP.) The map is the same for every thread count: the points are tested against the map as
+        * it was in parallel, then against the points added before them in scan order. */
+      void
+      setNumberOfThreads (unsigned int nr_threads = 0);
+
+      /** \brief The number of OpenMP threads of insert(). */
+      inline unsigned int
+      getNumberOfThreads () const
+      {
+        return (threads_);
+      }
+
+      /** \brief Transform \a scan (sensor frame) by \a sensor_pose into the world frame (as
+        * pcl::transformPointCloud, with normals rotated for point types that have them) and insert
+        * it.
+        * \return the indices into getCloud() of the points that were added, in scan order */
+      pcl::Indices
+      insert (const PointCloud& scan, const Eigen::Affine3f& sensor_pose);
+
+      /** \brief Insert points that are already in the world frame.
+        * \return the indices into getCloud() of the points that were added, in input order */
+      pcl::Indices
+      insert (const PointCloud& world_points);
+
+      /** \brief The map, in the world frame (the same cloud object for the life of the map; it
+        * grows with every insert). */
+      inline PointCloudConstPtr
+      getCloud () const
+      {
+        return (cloud_);
+      }
+
+      /** \brief Number of map points. */
+      inline std::size_t
+      size () const
+      {
+        return (cloud_->size ());
+      }
+
+      /** \brief Remove every point (the cloud object stays the same). */
+      void
+      clear ();
+
+      /** \brief Bytes held beyond the points themselves (cell table and chain links). */
+      std::size_t
+      overheadBytes () const;
+
+    private:
+      /** \brief Whether a map point of index \a lowest or above lies closer than MPD to
+        * (x, y, z), whose cell is \a cell. */
+      bool
+      occupied (const CellCoordinates& cell, double x, double y, double z,
+                std::uint32_t lowest) const;
+
+      /** \brief Rebuild the cell table for the current MPD. */
+      void
+      rebuildCells ();
+
+      /** \brief MPD, in metres. */
+      double min_point_distance_ = 0.1;
+      /** \brief OpenMP threads of insert(). */
+      unsigned int threads_ = 1;
+      /** \brief 1 / cell size; the cell is 4 MPD (enlarged by 1e-5 relative), so the MPD ball is
+        * a quarter cell: a point closer than MPD to a point in the lower (upper) half of a cell
+        * along an axis lies in that cell or the one below (above), with a quarter cell to spare,
+        * far beyond the rounding of the products (an ulp of 2^31 cells is 5e-7 cells). */
+      double inverse_cell_size_ = 0.0;
+      /** \brief The map. */
+      PointCloudPtr cloud_;
+      /** \brief Cell -> first point of the cell. */
+      CellTable cells_;
+      /** \brief Point -> next point of the same cell (CellTable::kEmpty ends the chain); grown
+        * in place (GrowingArray). */
+      GrowingArray<std::uint32_t> next_;
+  };
+} // namespace pcl_frontier
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl_frontier/mapping/impl/point_cloud_map.hpp>
+#endif

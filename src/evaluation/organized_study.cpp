@@ -1,0 +1,286 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl_frontier/evaluation/organized_study.h>
+
+#include <pcl_frontier/filters/density_relative_count_filter.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
+#include <pcl_frontier/evaluation/organized_ground_truth.h>
+#include <pcl_frontier/filters/plane_distance_filter.h>
+#include <pcl_frontier/filters/plane_projection_filter.h>
+
+#include <pcl/common/time.h>
+#include <pcl/console/print.h>
+#include <pcl/features/boundary.h>
+#include <pcl/features/normal_3d_omp.h>
+#include <pcl/search/kdtree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace pcl_frontier
+{
+  namespace
+  {
+    using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+    /** PCL's boundary test (its public isBoundaryPoint and getCoordinateSystemOnPlane). */
+    using Boundary = pcl::BoundaryEstimation<pcl::PointXYZ, pcl::Normal, pcl::Boundary>;
+
+    OrganizedStudyLabels
+    scoreLabels (const std::string& name, const std::vector<std::uint8_t>& predicted,
+                 const std::vector<std::uint8_t>& truth)
+    {
+      OrganizedStudyLabels out;
+      out.name = name;
+      out.labels = predicted;
+      std::size_t tp = 0, fp = 0, p = 0, n = 0;
+      for (std::size_t i = 0; i < truth.size (); ++i)
+      {
+        if (truth[i])
+        {
+          ++p;
+          tp += predicted[i];
+        }
+        else
+        {
+          ++n;
+          fp += predicted[i];
+        }
+      }
+      out.tpr = static_cast<double> (tp) / static_cast<double> (p);
+      out.fpr = static_cast<double> (fp) / static_cast<double> (n);
+      out.auc = 0.5 * (1.0 + out.tpr - out.fpr);
+      out.precision = tp + fp > 0 ? static_cast<double> (tp) / static_cast<double> (tp + fp)
+                                  : std::numeric_limits<double>::quiet_NaN ();
+      return (out);
+    }
+
+    /** The ROC of a sweep of binary operating points (threshold, tpr, fpr), closed by (0, 0)
+      * and (1, 1), trapezoidal area, best by Youden's J; the average precision is the step sum
+      * over the same points in order of rising recall, each one threshold (averagePrecision),
+      * the closing point (everything positive) at the precision P / (P + N). */
+    RocCurve
+    sweepRoc (std::vector<RocPoint> points, std::size_t positives, std::size_t negatives)
+    {
+      RocCurve curve;
+      curve.positives = positives;
+      curve.negatives = negatives;
+      RocPoint origin, corner;
+      origin.threshold = std::numeric_limits<double>::infinity ();
+      corner.threshold = -std::numeric_limits<double>::infinity ();
+      corner.tpr = corner.fpr = 1.0;
+      points.push_back (origin);
+      points.push_back (corner);
+      std::sort (points.begin (), points.end (), [] (const RocPoint& a, const RocPoint& b) {
+        return (a.fpr < b.fpr || (a.fpr == b.fpr && a.tpr < b.tpr));
+      });
+      curve.points = points;
+      double best_j = -1.0;
+      for (std::size_t i = 0; i < points.size (); ++i)
+      {
+        if (i > 0)
+          curve.auc += 0.5 * (points[i].fpr - points[i - 1].fpr) *
+                       (points[i].tpr + points[i - 1].tpr);
+        const double j = points[i].tpr - points[i].fpr;
+        if (j > best_j)
+        {
+          best_j = j;
+          curve.best = points[i];
+        }
+      }
+      curve.average_precision = averagePrecision (curve.points, positives, negatives);
+      return (curve);
+    }
+  } // namespace
+
+  bool
+  OrganizedStudy::compute (const Cloud::ConstPtr& scan, OrganizedStudyResult& result) const
+  {
+    result = OrganizedStudyResult ();
+    if (!(ratio_ > 1.0) || !std::isfinite (ratio_) || !(mpd_ >= 0.0) || !std::isfinite (mpd_))
+    {
+      PCL_ERROR ("[pcl_frontier::OrganizedStudy::compute] Invalid parameters: r = LNR / MPD = %g "
+                 "(it must exceed 1), MPD = %g m (0 or positive).\n", ratio_, mpd_);
+      return (false);
+    }
+    OrganizedGroundTruth<pcl::PointXYZ> truth;
+    truth.setInputCloud (scan);
+    truth.setDepthJumpRatio (depth_jump_ratio_);
+    result.pixel_spacing = truth.medianPixelSpacing ();
+    if (!std::isfinite (result.pixel_spacing))
+      return (false);
+    result.image_width = scan->width;
+    result.min_point_distance = mpd_ > 0.0 ? mpd_ : 2.0 * result.pixel_spacing;
+    result.radius = ratio_ * result.min_point_distance;
+    result.voxels.reset (new Cloud);
+    if (!truth.downsample (result.min_point_distance, *result.voxels, result.truth,
+                           result.voxel_of_pixel))
+      return (false);
+    const std::size_t positives =
+        static_cast<std::size_t> (std::count (result.truth.begin (), result.truth.end (), 1));
+    const std::size_t negatives = result.truth.size () - positives;
+    if (positives == 0 || negatives == 0)
+    {
+      PCL_ERROR ("[pcl_frontier::OrganizedStudy::compute] The downsampled scan has %zu frontier "
+                 "and %zu interior voxels: both are needed.\n", positives, negatives);
+      return (false);
+    }
+    const Cloud::ConstPtr voxels = result.voxels;
+    const double lnr = result.radius, mpd = result.min_point_distance;
+
+    // The project's scores.
+    pcl::StopWatch watch;
+    computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, mpd, threads_, result.scores);
+    const std::size_t size = voxels->size ();
+    std::vector<float> plain (size), projected (size), confidence (size), confidence_rim (size),
+        confidence_gap (size), missing (size), anisotropy (size), angular_gap (size);
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      const NeighbourhoodScores& s = result.scores[i];
+      plain[i] = s.score;
+      projected[i] = s.projected_score;
+      confidence[i] = s.confidence;
+      confidence_rim[i] = s.confidence_rim;
+      confidence_gap[i] = s.confidence_gap;
+      angular_gap[i] = static_cast<float> (s.angular_gap);
+      missing[i] = static_cast<float> (s.parts.missing_area);
+      anisotropy[i] = static_cast<float> (s.parts.anisotropy);
+    }
+    result.project_ms = watch.getTime ();
+    result.rocs.push_back ({"plain", computeRoc (plain, result.truth)});
+    result.rocs.push_back ({"projected", computeRoc (projected, result.truth)});
+    result.rocs.push_back ({"confidence", computeRoc (confidence, result.truth)});
+    result.rocs.push_back ({"confidence_rim", computeRoc (confidence_rim, result.truth)});
+    result.rocs.push_back ({"confidence_gap", computeRoc (confidence_gap, result.truth)});
+    result.rocs.push_back ({"missing_area", computeRoc (missing, result.truth)});
+    result.rocs.push_back ({"anisotropy", computeRoc (anisotropy, result.truth)});
+    result.rocs.push_back ({"angular_gap", computeRoc (angular_gap, result.truth)});
+
+    // The detector's final labels with each false-positive filter.
+    using Detection = FrontierDetection<pcl::PointXYZ>;
+    using FilterPtr = Detection::FilterPtr;
+    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree (new pcl::search::KdTree<pcl::PointXYZ> (false));
+    tree->setInputCloud (voxels);
+    struct Setup
+    {
+      std::string name;
+      FrontierDecision decision;
+      FilterPtr filter;
+    };
+    const std::vector<Setup> setups = {
+        {"plain > 0.22", FrontierDecision::PlainScore, nullptr},
+        {"plain > 0.22 + NeighbourCountFilter", FrontierDecision::PlainScore,
+         pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ>> ()},
+        {"plain > 0.22 + DensityRelativeCountFilter", FrontierDecision::PlainScore,
+         pcl::make_shared<DensityRelativeCountFilter<pcl::PointXYZ>> ()},
+        {"plain > 0.22 + PlaneDistanceFilter", FrontierDecision::PlainScore,
+         pcl::make_shared<PlaneDistanceFilter<pcl::PointXYZ>> ()},
+        {"plain > 0.22 + PlaneProjectionFilter", FrontierDecision::PlainScore,
+         pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ>> ()},
+        {"confidence > 0.5", FrontierDecision::Confidence, nullptr},
+        {"confidence > 0.5 + NeighbourCountFilter", FrontierDecision::Confidence,
+         pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ>> ()}};
+    for (const Setup& setup : setups)
+    {
+      Detection detection;
+      detection.setInputCloud (voxels);
+      detection.setSearchMethod (tree);
+      detection.setMinPointDistance (mpd);
+      detection.setRadiusSearch (lnr);
+      detection.setNumberOfThreads (threads_);
+      detection.setDecision (setup.decision);
+      if (setup.filter)
+        detection.addFalsePositiveFilter (setup.filter);
+      pcl::Indices frontiers;
+      detection.filter (frontiers);
+      std::vector<std::uint8_t> predicted (size, 0);
+      for (const auto index : frontiers)
+        predicted[index] = 1;
+      result.labels.push_back (scoreLabels (setup.name, predicted, result.truth));
+    }
+
+    // PCL's peer: normals, then BoundaryEstimation's test swept over its angle threshold, on the
+    // same voxels with the same radius.
+    watch.reset ();
+    pcl::PointCloud<pcl::Normal> normals;
+    pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> normal_estimation;
+    normal_estimation.setInputCloud (voxels);
+    normal_estimation.setSearchMethod (tree);
+    normal_estimation.setRadiusSearch (lnr);
+#ifdef _OPENMP
+    normal_estimation.setNumberOfThreads (threads_ == 0 ? omp_get_num_procs () : threads_);
+#endif
+    normal_estimation.compute (normals);
+    std::vector<double> angles = angles_;
+    if (angles.empty ())
+      for (int k = 1; k <= 62; ++k)
+        angles.push_back (0.1 * k);
+    std::vector<std::size_t> tp (angles.size (), 0), fp (angles.size (), 0);
+    const auto count = static_cast<std::ptrdiff_t> (size);
+#ifdef _OPENMP
+    const int nr_threads = threads_ == 0 ? omp_get_num_procs () : static_cast<int> (threads_);
+#endif
+    std::vector<std::vector<std::uint8_t>> boundary (size,
+                                                    std::vector<std::uint8_t> (angles.size (), 0));
+#pragma omp parallel num_threads(nr_threads)
+    {
+      Boundary estimation;
+      pcl::Indices nn;
+      std::vector<float> nn_sqr;
+#pragma omp for schedule(dynamic, 256)
+      for (std::ptrdiff_t i = 0; i < count; ++i)
+      {
+        const pcl::Normal& normal = normals[i];
+        if (!std::isfinite (normal.normal_x) || !std::isfinite (normal.normal_y) ||
+            !std::isfinite (normal.normal_z))
+          continue;
+        if (tree->radiusSearch ((*voxels)[i], lnr, nn, nn_sqr) <= 0)
+          continue;
+        Eigen::Vector4f u = Eigen::Vector4f::Zero (), v = Eigen::Vector4f::Zero ();
+        estimation.getCoordinateSystemOnPlane (normal, u, v);
+        for (std::size_t a = 0; a < angles.size (); ++a)
+          boundary[i][a] = estimation.isBoundaryPoint (*voxels, static_cast<int> (i), nn, u, v,
+                                                       static_cast<float> (angles[a]));
+      }
+    }
+    std::vector<RocPoint> sweep;
+    for (std::size_t a = 0; a < angles.size (); ++a)
+    {
+      for (std::size_t i = 0; i < size; ++i)
+        if (boundary[i][a])
+          (result.truth[i] ? tp[a] : fp[a])++;
+      RocPoint point;
+      point.threshold = angles[a];
+      point.tpr = static_cast<double> (tp[a]) / static_cast<double> (positives);
+      point.fpr = static_cast<double> (fp[a]) / static_cast<double> (negatives);
+      sweep.push_back (point);
+    }
+    result.pcl_ms = watch.getTime ();
+    result.rocs.push_back ({"pcl_boundary", sweepRoc (sweep, positives, negatives)});
+    return (true);
+  }
+
+  std::vector<std::uint8_t>
+  OrganizedStudy::classifyPixels (const OrganizedStudyResult& result,
+                                  const std::vector<std::uint8_t>& predicted)
+  {
+    std::vector<std::uint8_t> classes (result.voxel_of_pixel.size (), 0);
+    for (std::size_t p = 0; p < classes.size (); ++p)
+    {
+      const pcl::index_t voxel = result.voxel_of_pixel[p];
+      if (voxel < 0 || static_cast<std::size_t> (voxel) >= predicted.size ())
+        continue;
+      const bool truth = result.truth[voxel] != 0, said = predicted[voxel] != 0;
+      classes[p] = truth ? (said ? 2 : 4) : (said ? 3 : 1);
+    }
+    return (classes);
+  }
+} // namespace pcl_frontier

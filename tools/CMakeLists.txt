@@ -1,0 +1,38 @@
+# The command-line programs. They share option parsing and the one-line error (cli_common).
+add_library(pcl_frontier_cli STATIC cli_common.cpp)
+target_link_libraries(pcl_frontier_cli PUBLIC pcl_frontier)
+target_include_directories(pcl_frontier_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(pcl_frontier_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(pcl_frontier_cli PRIVATE -Wall -Wextra)
+
+function(pcl_frontier_add_tool name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE pcl_frontier_cli ${ARGN})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+pcl_frontier_add_tool(pcl_frontier_detect)
+# Exploration goals: detection, filtering, clustering and ranking (doc/goals.md).
+pcl_frontier_add_tool(pcl_frontier_goals)
+
+if(PCL_FRONTIER_BUILD_SIM)
+  # The organized-scan report (tables, gnuplot plots, pictures) of pcl_frontier_eval --organized.
+  add_library(pcl_frontier_eval_report STATIC organized_report.cpp)
+  target_link_libraries(pcl_frontier_eval_report PUBLIC pcl_frontier_cli pcl_frontier_sim)
+  set_target_properties(pcl_frontier_eval_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(pcl_frontier_eval_report PRIVATE -Wall -Wextra)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(pcl_frontier_eval_report PRIVATE OpenMP::OpenMP_CXX)
+  endif()
+
+  # The chapter 3 study (ROC, AUC, Youden's J on the synthetic shapes); plots via plot_eval.py.
+  pcl_frontier_add_tool(pcl_frontier_eval pcl_frontier_eval_report)
+  target_compile_definitions(pcl_frontier_eval PRIVATE
+    PCL_FRONTIER_PLOT_EVAL_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_eval.py")
+  # Installed, it finds the script in share/pcl_frontier beside its bin folder.
+  install(PROGRAMS plot_eval.py DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
+
+  # The chapter 4 chain in a simulated underground, beside OctoMap (doc/underground.md).
+  pcl_frontier_add_tool(pcl_frontier_explore_sim pcl_frontier_sim)
+endif()

@@ -1,0 +1,85 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file cli_common.h
+ *  \brief What the command-line tools share: strict option parsing, the detector's options,
+ *  loading a PCD map with clear one-line errors, and writing a PCD without leaving a partial
+ *  file behind.
+ */
+#pragma once
+
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/io/cloud_io.h>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+namespace pcl_frontier_cli
+{
+  /** Print one error line to stderr (printf format, no trailing newline needed). */
+  void
+  fail (const char* format, ...);
+
+  /** The arguments that are neither options nor option values, in order. Every option of the
+    * tools takes one value, except the switches -h and --help. */
+  std::vector<std::string>
+  positionalArguments (int argc, char** argv);
+
+  /** Parse "-name value" as a number; false (after one error line) when the value is present
+    * but is not a number. \a value is left alone when the option is absent. */
+  bool
+  parseNumber (int argc, char** argv, const char* name, double& value);
+
+  /** The detector's options, shared by every CLI that detects frontiers. */
+  struct DetectionOptions
+  {
+    pcl_frontier::FrontierParameters parameters;
+    /** none, count, plane_distance, plane_projection, or a comma-separated chain. */
+    std::string filter_names = "none";
+    double count_threshold = 0.0; // 0: derived from LNR and MPD
+    double plane_distance_threshold = 0.05;
+    double projected_threshold = 0.20;
+    unsigned int threads = 0;
+    /** Neighbour search: cell_hash (default, the fast path) or kdtree (PCL's KdTreeFLANN);
+      * the results are identical. */
+    std::string search = "cell_hash";
+  };
+
+  /** Read -radius -mpd -thresh -filter -count_thresh -plane_dist -projected_thresh -threads
+    * -search. */
+  bool
+  parseDetectionOptions (int argc, char** argv, DetectionOptions& options);
+
+  /** Print the help lines of the options parseDetectionOptions reads, with their defaults;
+    * \a default_filter is the tool's default for -filter. */
+  void
+  printDetectionOptionsHelp (const char* default_filter);
+
+  /** Set the parameters and the filter chain of \a detector; false on an unknown filter name. */
+  bool
+  configureDetector (const DetectionOptions& options,
+                     pcl_frontier::FrontierDetection<pcl::PointXYZ>& detector);
+
+  using pcl_frontier::io::LoadedCloud;
+
+  /** Load \a file with pcl_frontier::io::loadCloud; false after its error line. */
+  bool
+  loadCloud (const std::string& file, LoadedCloud& cloud);
+
+  /** Write \a blob with pcl_frontier::io::saveCloud; false after its error line. */
+  bool
+  saveCloud (const std::string& file, const pcl::PCLPointCloud2& blob, const LoadedCloud& frame);
+
+  using pcl_frontier::io::xyzFields;
+
+  /** Write \a text with pcl_frontier::io::saveText; false after its error line. */
+  bool
+  saveText (const std::string& file, const std::string& text);
+} // namespace pcl_frontier_cli

@@ -1,0 +1,488 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file pcl_frontier_explore_sim.cpp
+ *  \brief pcl_frontier_explore_sim: the method's chapter 4 chain in a simulated underground
+ *  world, beside the OctoMap voxel-frontier baseline, scored against the world's ground truth.
+ */
+#include "cli_common.h"
+
+#include <pcl_frontier/evaluation/exploration_simulation.h>
+#include <pcl_frontier/sim/trajectory.h>
+#include <pcl_frontier/sim/world.h>
+#include <pcl_frontier/sim/world_generator.h>
+
+#include <pcl/conversions.h>
+#include <pcl/io/vtk_lib_io.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace
+{
+  using pcl_frontier_cli::fail;
+
+  void
+  printHelp (const char* program)
+  {
+    std::printf (
+      "Usage: %s (--world FILE | --scenario tunnel|cave|urban) --out DIR [options]\n"
+      "  Drives a simulated lidar through a world, maps each scan with the method's chapter 4 "
+      "chain\n  (pcl::VoxelGrid, PointCloudMap with MPD, FrontierDetection with the neighbour-"
+      "count filter)\n  and with the OctoMap voxel-frontier baseline, and scores both against the "
+      "world's ground truth.\n"
+      "  --world FILE        a triangle mesh (PLY, OBJ, STL); needs --trajectory\n"
+      "  --scenario NAME     a procedural world: tunnel, cave or urban\n"
+      "  --trajectory FILE   sensor poses, x,y,z,qw,qx,qy,qz per line (default: along the "
+      "scenario's centre line)\n"
+      "  --seed N            world, noise and sampling seed (default 1)\n"
+      "  --mpd X             minimal point distance MPD of the map, m (default 0.1)\n"
+      "  --radius X          local neighbourhood radius LNR, m (default 0.35)\n"
+      "  --threshold X       score threshold T (default 0.22)\n"
+      "  --voxel X           VoxelGrid leaf and OctoMap resolution, m (default 0.1)\n"
+      "  --lidar NAME        os1-64 (64 x 1024, +-22.5 deg, 30 m; default) or vlp-16\n"
+      "  --rings N           override the lidar's number of rings\n"
+      "  --columns N         override the lidar's number of columns\n"
+      "  --range X           override the lidar's maximal range, m\n"
+      "  --noise X           Gaussian range noise standard deviation, m (default 0.02)\n"
+      "  --step X            distance between poses along the centre line, m (default 1.5)\n"
+      "  --route NAME        main (the trunk / corridors; default) or all (every passage)\n"
+      "  --max-scans N       stop after N scans (default 0: the whole trajectory)\n"
+      "  --plane-projection B  1: also run the chain with the plane-projection filter "
+      "(default 0)\n"
+      "  --threads N         OpenMP threads (default 0: all cores)\n"
+      "  --search NAME       neighbour search of the frontier update: cell_hash (IncrementalFrontiers\n"
+      "                      over a CellHash of the map; default) or kdtree (a KdTreeFLANN built each\n"
+      "                      scan over the map near the added points); the same frontiers\n"
+      "  --save-world FILE   also write the world mesh (PLY, OBJ or STL by extension)\n"
+      "  --out DIR           output folder: summary.csv, timings.csv, openings.csv, map.pcd,\n"
+      "                      frontiers_point_cloud.pcd, frontiers_voxel.pcd, top_view.png\n",
+      program);
+  }
+
+  /** --name value options; false after one error line on a malformed command line. */
+  bool
+  parseOptions (int argc, char** argv, std::map<std::string, std::string>& options)
+  {
+    static const std::set<std::string> known{
+      "--world", "--scenario", "--trajectory", "--seed", "--mpd", "--radius", "--threshold",
+      "--voxel", "--lidar", "--rings", "--columns", "--range", "--noise", "--step", "--route",
+      "--max-scans", "--plane-projection", "--threads", "--search", "--save-world", "--out"};
+    for (int i = 1; i < argc; ++i)
+    {
+      const std::string name = argv[i];
+      if (!known.count (name))
+      {
+        fail ("unknown argument '%s' (see --help).", name.c_str ());
+        return (false);
+      }
+      if (i + 1 >= argc)
+      {
+        fail ("option %s needs a value.", name.c_str ());
+        return (false);
+      }
+      options[name] = argv[++i];
+    }
+    return (true);
+  }
+
+  bool
+  number (const std::map<std::string, std::string>& options, const std::string& name, double& value)
+  {
+    const auto it = options.find (name);
+    if (it == options.end ())
+      return (true);
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod (it->second.c_str (), &end);
+    if (end == it->second.c_str () || *end != '\0' || errno == ERANGE || !std::isfinite (v))
+    {
+      fail ("option %s needs a number, got '%s'.", name.c_str (), it->second.c_str ());
+      return (false);
+    }
+    value = v;
+    return (true);
+  }
+
+  bool
+  integer (const std::map<std::string, std::string>& options, const std::string& name, double low,
+           double high, double& value)
+  {
+    if (!options.count (name))
+      return (true);
+    if (!number (options, name, value))
+      return (false);
+    if (value != std::floor (value) || value < low || value > high)
+    {
+      fail ("option %s needs a whole number in [%g, %g], got %g.", name.c_str (), low, high, value);
+      return (false);
+    }
+    return (true);
+  }
+
+  std::string
+  formatNumber (double value)
+  {
+    if (std::isnan (value))
+      return ("nan");
+    char text[64];
+    std::snprintf (text, sizeof (text), "%.6g", value);
+    return (text);
+  }
+
+  bool
+  writeCloud (const std::string& file, const pcl::PointCloud<pcl::PointXYZ>& cloud)
+  {
+    pcl::PCLPointCloud2 blob;
+    pcl::toPCLPointCloud2 (cloud, blob);
+    return (pcl_frontier_cli::saveCloud (file, blob, pcl_frontier_cli::LoadedCloud ()));
+  }
+
+  /** top_view.png with gnuplot; false (and nothing written) when gnuplot fails. */
+  bool
+  plotTopView (const std::string& dir, const pcl::PointCloud<pcl::PointXYZ>& map,
+               const pcl::PointCloud<pcl::PointXYZ>& point_cloud,
+               const pcl::PointCloud<pcl::PointXYZ>& voxel, const std::string& title)
+  {
+    const std::string data = dir + "/.top_view.dat", script = dir + "/.top_view.gp";
+    const std::string temporary = dir + "/.top_view.png.tmp", target = dir + "/top_view.png";
+    {
+      std::ofstream out (data);
+      for (const auto* cloud : {&map, &point_cloud, &voxel})
+      {
+        for (const auto& p : *cloud)
+          out << p.x << " " << p.y << "\n";
+        out << "\n\n";
+      }
+      std::ofstream gp (script);
+      gp << "set terminal pngcairo size 1600,1200 font ',14'\n"
+         << "set output '" << temporary << "'\n"
+         << "set size ratio -1\nset key top left opaque\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+         << "set title '" << title << "' noenhanced\n"
+         << "plot '" << data << "' index 0 using 1:2 with dots lc rgb '#a8a8a8' title 'map (top view)', "
+         << "'' index 2 using 1:2 with points pt 7 ps 0.35 lc rgb '#1f4fd0' title 'voxel frontiers (OctoMap)', "
+         << "'' index 1 using 1:2 with points pt 7 ps 0.35 lc rgb '#10a020' title 'point-cloud frontiers (mean vector)'\n";
+      if (!out || !gp)
+        return (false);
+    }
+    const std::string command = "gnuplot '" + script + "' > /dev/null 2>&1";
+    const bool ok = std::system (command.c_str ()) == 0 && std::filesystem::exists (temporary);
+    std::error_code error;
+    if (ok)
+      std::filesystem::rename (temporary, target, error);
+    std::filesystem::remove (temporary, error);
+    std::filesystem::remove (data, error);
+    std::filesystem::remove (script, error);
+    return (ok && std::filesystem::exists (target));
+  }
+} // namespace
+
+int
+main (int argc, char** argv)
+{
+  for (int i = 1; i < argc; ++i)
+    if (std::string (argv[i]) == "-h" || std::string (argv[i]) == "--help")
+    {
+      printHelp (argv[0]);
+      return (0);
+    }
+  pcl::console::setVerbosityLevel (pcl::console::L_ALWAYS); // our own one-line errors only
+  std::map<std::string, std::string> options;
+  if (!parseOptions (argc, argv, options))
+    return (1);
+  auto has = [&] (const char* name) { return (options.count (name) > 0); };
+  if (has ("--world") == has ("--scenario"))
+  {
+    fail ("give exactly one of --world FILE and --scenario tunnel|cave|urban.");
+    return (1);
+  }
+  if (!has ("--out"))
+  {
+    fail ("--out DIR is required.");
+    return (1);
+  }
+  if (has ("--world") && !has ("--trajectory"))
+  {
+    fail ("a mesh world from --world has no centre line: give --trajectory FILE.");
+    return (1);
+  }
+
+  pcl_frontier::ExplorationParameters parameters;
+  double seed = 1.0, voxel = 0.1, noise = 0.02, step = 1.5, max_scans = 0.0, plane_projection = 0.0;
+  double threads = 0.0, rings = 0.0, columns = 0.0, range = 0.0;
+  if (!integer (options, "--seed", 0, 4294967295.0, seed) ||
+      !number (options, "--mpd", parameters.min_point_distance) ||
+      !number (options, "--radius", parameters.radius) ||
+      !number (options, "--threshold", parameters.threshold) || !number (options, "--voxel", voxel) ||
+      !number (options, "--noise", noise) || !number (options, "--step", step) ||
+      !number (options, "--range", range) || !integer (options, "--rings", 1, 4096, rings) ||
+      !integer (options, "--columns", 1, 65536, columns) ||
+      !integer (options, "--max-scans", 0, 1e9, max_scans) ||
+      !integer (options, "--plane-projection", 0, 1, plane_projection) ||
+      !integer (options, "--threads", 0, 1024, threads))
+    return (1);
+  const std::pair<const char*, double> positive[] = {
+    {"--mpd", parameters.min_point_distance}, {"--radius", parameters.radius},
+    {"--voxel", voxel}, {"--step", step}};
+  for (const auto& value : positive)
+    if (!(value.second > 0.0))
+    {
+      fail ("option %s must be positive, got %g.", value.first, value.second);
+      return (1);
+    }
+  if (!(parameters.radius > parameters.min_point_distance))
+  {
+    fail ("--radius (LNR = %g m) must exceed --mpd (MPD = %g m).", parameters.radius,
+          parameters.min_point_distance);
+    return (1);
+  }
+  if (!(parameters.threshold > 0.0 && parameters.threshold < 1.0))
+  {
+    fail ("--threshold must lie in (0, 1), got %g.", parameters.threshold);
+    return (1);
+  }
+  if (noise < 0.0)
+  {
+    fail ("--noise must be >= 0, got %g.", noise);
+    return (1);
+  }
+  if (has ("--range") && !(range > 0.0))
+  {
+    fail ("--range must be positive, got %g.", range);
+    return (1);
+  }
+  parameters.voxel_leaf = voxel;
+  parameters.octomap_resolution = voxel;
+  parameters.plane_projection = plane_projection > 0.0;
+  parameters.threads = static_cast<unsigned int> (threads);
+  if (has ("--search"))
+  {
+    if (options["--search"] == "kdtree")
+      parameters.search = pcl_frontier::ExplorationSearch::KdTree;
+    else if (options["--search"] != "cell_hash")
+    {
+      fail ("unknown --search '%s': use cell_hash or kdtree.", options["--search"].c_str ());
+      return (1);
+    }
+  }
+
+  pcl_frontier::BeamPattern pattern;
+  if (has ("--lidar") && !pcl_frontier::BeamPattern::fromName (options["--lidar"], pattern))
+  {
+    fail ("unknown --lidar '%s': use os1-64 or vlp-16.", options["--lidar"].c_str ());
+    return (1);
+  }
+  if (rings > 0.0)
+    pattern.rings = static_cast<int> (rings);
+  if (columns > 0.0)
+    pattern.columns = static_cast<int> (columns);
+  if (range > 0.0)
+    pattern.max_range = range;
+  pcl_frontier::Route route = pcl_frontier::Route::MainRoute;
+  if (has ("--route"))
+  {
+    if (options["--route"] == "all")
+      route = pcl_frontier::Route::AllEdges;
+    else if (options["--route"] != "main")
+    {
+      fail ("unknown --route '%s': use main or all.", options["--route"].c_str ());
+      return (1);
+    }
+  }
+
+  // The world and the trajectory.
+  pcl_frontier::World world;
+  std::string world_name;
+  if (has ("--world"))
+  {
+    if (!pcl_frontier::loadWorld (options["--world"], world))
+    {
+      fail ("cannot load the mesh world '%s' (PLY, OBJ or STL with triangles expected).",
+            options["--world"].c_str ());
+      return (1);
+    }
+    world_name = std::filesystem::path (options["--world"]).filename ().string ();
+  }
+  else
+  {
+    pcl_frontier::WorldType type;
+    if (!pcl_frontier::parseWorldType (options["--scenario"], type))
+    {
+      fail ("unknown --scenario '%s': use tunnel, cave or urban.", options["--scenario"].c_str ());
+      return (1);
+    }
+    pcl_frontier::WorldGenerator generator;
+    generator.setSeed (static_cast<std::uint32_t> (seed));
+    world = generator.generate (type);
+    if (world.empty ())
+    {
+      fail ("generating the %s world failed.", options["--scenario"].c_str ());
+      return (1);
+    }
+    world_name = options["--scenario"];
+  }
+  pcl_frontier::PoseVector poses;
+  if (has ("--trajectory"))
+  {
+    if (!pcl_frontier::loadTrajectory (options["--trajectory"], poses))
+    {
+      fail ("cannot read the trajectory '%s' (x,y,z,qw,qx,qy,qz per line expected).",
+            options["--trajectory"].c_str ());
+      return (1);
+    }
+  }
+  else
+    poses = pcl_frontier::centreLineTrajectory (world.centre_line, step, route);
+  if (max_scans > 0.0 && poses.size () > static_cast<std::size_t> (max_scans))
+    poses.resize (static_cast<std::size_t> (max_scans));
+  if (poses.empty ())
+  {
+    fail ("the trajectory has no pose.");
+    return (1);
+  }
+
+  pcl_frontier::ExplorationSimulation simulation;
+  simulation.setParameters (parameters);
+  simulation.getLidar ().setBeamPattern (pattern);
+  simulation.getLidar ().setRangeNoiseStdDev (noise);
+  simulation.getLidar ().setSeed (static_cast<std::uint32_t> (seed));
+  simulation.getGroundTruth ().setSeed (static_cast<std::uint32_t> (seed));
+  if (!simulation.getLidar ().checkParameters ())
+  {
+    fail ("invalid lidar pattern (rings %d, columns %d, range %g m).", pattern.rings,
+          pattern.columns, pattern.max_range);
+    return (1);
+  }
+
+  const std::string dir = options["--out"];
+  std::error_code error;
+  std::filesystem::create_directories (dir, error);
+  if (error || !std::filesystem::is_directory (dir))
+  {
+    fail ("cannot create the output folder '%s'.", dir.c_str ());
+    return (1);
+  }
+  if (has ("--save-world"))
+  {
+    pcl::PolygonMesh mesh;
+    world.toPolygonMesh (mesh);
+    if (pcl::io::savePolygonFile (options["--save-world"], mesh, true) == 0)
+    {
+      fail ("cannot write the world mesh '%s'.", options["--save-world"].c_str ());
+      return (1);
+    }
+  }
+  if (!simulation.setWorld (world))
+  {
+    fail ("the world cannot be simulated (see the parameters).");
+    return (1);
+  }
+  std::printf ("%s: %zu triangles, %.0f m^2 of surface, %zu ground-truth samples; %zu poses, "
+               "%d x %d beams, %g m range\n",
+               world_name.c_str (), world.triangles.size (), world.area (),
+               simulation.getGroundTruth ().getSamples ().size (), poses.size (), pattern.rings,
+               pattern.columns, pattern.max_range);
+
+  // The run, scan by scan.
+  std::ostringstream timings;
+  timings << "scan,beams,scan_points,filtered_points,added_points,rescored_points,map_points,"
+             "raycast_ms,ground_truth_ms,voxel_filter_ms,mapper_ms,frontier_ms,"
+             "plane_projection_ms,octomap_insert_ms,voxel_frontier_ms,point_cloud_frontiers,"
+             "plane_projection_frontiers,voxel_frontiers,frontier_cpu_ms,plane_projection_cpu_ms\n";
+  double point_cloud_ms = 0.0, projection_ms = 0.0, voxel_ms = 0.0;
+  for (std::size_t i = 0; i < poses.size (); ++i)
+  {
+    pcl_frontier::ScanRecord r;
+    if (!simulation.step (poses[i], r))
+    {
+      fail ("scan %zu failed.", i);
+      return (1);
+    }
+    point_cloud_ms += r.mapper_ms + r.frontier_ms;
+    projection_ms += r.mapper_ms + r.plane_projection_ms;
+    voxel_ms += r.octomap_insert_ms + r.voxel_frontier_ms;
+    timings << r.scan << "," << r.beams << "," << r.scan_points << "," << r.filtered_points << ","
+            << r.added_points << "," << r.rescored_points << "," << r.map_points << ","
+            << formatNumber (r.raycast_ms) << "," << formatNumber (r.ground_truth_ms) << ","
+            << formatNumber (r.voxel_filter_ms) << "," << formatNumber (r.mapper_ms) << ","
+            << formatNumber (r.frontier_ms) << "," << formatNumber (r.plane_projection_ms) << ","
+            << formatNumber (r.octomap_insert_ms) << "," << formatNumber (r.voxel_frontier_ms)
+            << "," << r.point_cloud_frontiers << "," << r.plane_projection_frontiers << ","
+            << r.voxel_frontiers << "," << formatNumber (r.frontier_cpu_ms) << ","
+            << formatNumber (r.plane_projection_cpu_ms) << "\n";
+    std::printf ("scan %zu/%zu: %zu returns, %zu after the voxel filter, map %zu points; frontiers "
+                 "%zu (point cloud) %zu (voxel); ms: mapper %.1f + frontiers %.1f | OctoMap %.1f + "
+                 "voxel frontiers %.1f\n",
+                 i + 1, poses.size (), r.scan_points, r.filtered_points, r.map_points,
+                 r.point_cloud_frontiers, r.voxel_frontiers, r.mapper_ms, r.frontier_ms,
+                 r.octomap_insert_ms, r.voxel_frontier_ms);
+    std::fflush (stdout);
+  }
+
+  // Scores against the ground truth.
+  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+  Cloud::Ptr point_cloud (new Cloud), projected (new Cloud), voxel_cloud (new Cloud);
+  simulation.getMapPoints (simulation.getFrontierIndices (), *point_cloud);
+  simulation.getMapPoints (simulation.getPlaneProjectionFrontierIndices (), *projected);
+  simulation.getVoxelDetector ().getFrontierCloud (*voxel_cloud);
+  std::vector<pcl_frontier::Opening> openings;
+  std::vector<Cloud::ConstPtr> clouds{point_cloud, voxel_cloud};
+  if (parameters.plane_projection)
+    clouds.push_back (projected);
+  const auto scores = simulation.getGroundTruth ().evaluate (clouds, &openings);
+  const double scans = static_cast<double> (poses.size ());
+  std::ostringstream summary;
+  summary << "method,scans,map_points,frontier_points,precision,recall,openings_total,"
+             "openings_found,ms_per_scan\n";
+  auto row = [&] (const char* method, std::size_t map_points, const pcl_frontier::FrontierEvaluation& e,
+                  double ms) {
+    summary << method << "," << poses.size () << "," << map_points << "," << e.frontier_points << ","
+            << formatNumber (e.precision) << "," << formatNumber (e.recall) << "," << e.openings_total
+            << "," << e.openings_found << "," << formatNumber (ms / scans) << "\n";
+  };
+  row ("point_cloud", simulation.getMap ().size (), scores[0], point_cloud_ms);
+  row ("voxel", simulation.getVoxelDetector ().occupiedCount (), scores[1], voxel_ms);
+  if (parameters.plane_projection)
+    row ("point_cloud_plane_projection", simulation.getMap ().size (), scores[2], projection_ms);
+  std::ostringstream opening_rows;
+  opening_rows << "opening,area_m2,border_x,border_y,border_z,found_point_cloud,found_voxel"
+               << (parameters.plane_projection ? ",found_plane_projection" : "") << "\n";
+  for (std::size_t k = 0; k < openings.size (); ++k)
+  {
+    const auto& o = openings[k];
+    opening_rows << k << "," << formatNumber (o.area) << "," << formatNumber (o.border_centroid.x ())
+                 << "," << formatNumber (o.border_centroid.y ()) << ","
+                 << formatNumber (o.border_centroid.z ()) << "," << int (scores[0].opening_found[k])
+                 << "," << int (scores[1].opening_found[k]);
+    if (parameters.plane_projection)
+      opening_rows << "," << int (scores[2].opening_found[k]);
+    opening_rows << "\n";
+  }
+  if (!pcl_frontier_cli::saveText (dir + "/summary.csv", summary.str ()) ||
+      !pcl_frontier_cli::saveText (dir + "/timings.csv", timings.str ()) ||
+      !pcl_frontier_cli::saveText (dir + "/openings.csv", opening_rows.str ()) ||
+      !writeCloud (dir + "/map.pcd", *simulation.getMap ().getCloud ()) ||
+      !writeCloud (dir + "/frontiers_point_cloud.pcd", *point_cloud) ||
+      !writeCloud (dir + "/frontiers_voxel.pcd", *voxel_cloud) ||
+      (parameters.plane_projection && !writeCloud (dir + "/frontiers_plane_projection.pcd", *projected)))
+    return (1);
+  std::printf ("%s", summary.str ().c_str ());
+  std::printf ("observed %.1f %% of the surface; %zu openings\n",
+               100.0 * simulation.getGroundTruth ().observedFraction (), openings.size ());
+
+  // The picture comes last: the numbers never depend on it.
+  if (!plotTopView (dir, *simulation.getMap ().getCloud (), *point_cloud, *voxel_cloud,
+                    world_name + ": map from above, frontiers of both methods"))
+    std::fprintf (stderr, "warning: gnuplot could not draw %s/top_view.png; the numbers are "
+                          "written.\n", dir.c_str ());
+  return (0);
+}
