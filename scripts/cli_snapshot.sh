@@ -11,6 +11,7 @@ mkdir -p "$out"
 cd "$out"
 
 # The demo's tunnel section is the input of detect and goals.
+mkdir demo
 "$bin/pcl_frontier_demo" demo > demo.txt
 map=demo/tunnel.pcd
 for chain in none count plane_distance plane_projection count,plane_projection \
@@ -26,7 +27,9 @@ done
 "$bin/pcl_frontier_explore_sim" --scenario tunnel --seed 3 --rings 16 --columns 256 \
   --max-scans 6 --out explore > /dev/null
 
-# Times vary from run to run: everything else must not.
-find . -type f ! -name SHA256SUMS ! -name 'timings.csv' ! -name 'demo.txt' \
+# Times vary from run to run (timings.csv, the demo's ms column, summary.csv's ms_per_scan):
+# everything else must not.
+cut -d, -f1-8 explore/summary.csv > explore/summary_without_times.csv
+find . -type f ! -name SHA256SUMS ! -name 'timings.csv' ! -name 'demo.txt' ! -name summary.csv \
   ! -name '*.png' | sort | xargs sha256sum > SHA256SUMS
 echo "cli_snapshot: $(wc -l < SHA256SUMS) files in $out/SHA256SUMS"
