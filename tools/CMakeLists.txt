@@ -4,6 +4,11 @@ target_link_libraries(pcl_frontier_cli PUBLIC pcl_frontier)
 target_include_directories(pcl_frontier_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(pcl_frontier_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(pcl_frontier_cli PRIVATE -Wall -Wextra)
+# The library's headers hold OpenMP pragmas in member templates: compiled with OpenMP here too,
+# so that they mean the same in the tools as in the library.
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(pcl_frontier_cli PUBLIC OpenMP::OpenMP_CXX)
+endif()
 
 function(pcl_frontier_add_tool name)
   add_executable(${name} ${name}.cpp)
