@@ -9,8 +9,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   liboctomap-dev
   gnuplot-nox python3-matplotlib
-  # Sanitizer runs (issue 8): clang with LLVM's libomp (TSan-aware, Archer) and libFuzzer.
+  # Sanitizer runs: clang with LLVM's libomp (TSan-aware, Archer) and libFuzzer.
   clang libomp-14-dev libclang-rt-14-dev
+  # The style check (scripts/check_style.sh).
+  clang-format-14 git
 )
 
 missing=()

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# The core alone, as on a machine without liboctomap-dev: PCL_FRONTIER_BUILD_SIM=OFF, with
+# find_package(octomap) disabled so that any use of it fails, then the core's tests, the detect
+# and goals tools' tests and the installed-package check (build-core).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install_deps.sh
+cmake -S . -B build-core -DCMAKE_BUILD_TYPE=Release -DPCL_FRONTIER_BUILD_SIM=OFF \
+  -DCMAKE_DISABLE_FIND_PACKAGE_octomap=ON -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF
+cmake --build build-core -j"$(nproc)"
+ctest --test-dir build-core --output-on-failure -j"$(nproc)"
