@@ -89,3 +89,11 @@ add_test(NAME installed_package_consumer
     -DSANITIZE=${PCL_FRONTIER_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_consumer.cmake)
 set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 900)
+
+# The examples, run on the demo's tunnel.
+if(TARGET pcl_frontier_demo)
+  add_test(NAME examples_run
+    COMMAND ${CMAKE_COMMAND} -DBIN_DIR=${PROJECT_BINARY_DIR}/examples
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/examples_check
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/examples_check.cmake)
+endif()
