@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The code's form, checked in CI: every C++ file as .clang-format lays it out (clang-format 14),
-# and no function longer than the project allows (scripts/check_function_length.py).
+# The form of the code and the docs, checked in CI: every C++ file as .clang-format lays it out
+# (clang-format 14), no function longer than the project allows (check_function_length.py) and
+# no broken relative link in README.md and doc/ (check_links.py).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
@@ -13,3 +14,4 @@ if ! "$format" --dry-run -Werror "${files[@]}"; then
 fi
 echo "check_style.sh: ${#files[@]} files formatted as .clang-format says"
 python3 scripts/check_function_length.py .
+python3 scripts/check_links.py .
