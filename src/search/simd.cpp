@@ -6,6 +6,7 @@
  * -m flag for the file or the library): nothing here includes Eigen or a PCL type whose layout
  * could depend on the instruction set, and only plain arrays cross the call.
  */
+#include <pcl_frontier/search/detail/distance_test.h>
 #include <pcl_frontier/search/simd.h>
 
 #include <pcl/console/print.h>

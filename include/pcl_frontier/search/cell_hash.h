@@ -12,11 +12,14 @@
 #include <pcl_frontier/common/cell_table.h>
 #include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/common/neighbourhood_statistics.h>
+#include <pcl_frontier/search/detail/candidate_block.h>
+#include <pcl_frontier/search/detail/gather.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/search/search.h>
 #include <pcl/types.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -80,13 +83,7 @@ namespace pcl_frontier
         using pcl::search::Search<PointT>::radiusSearch;
 
         /** \brief One indexed point: its coordinates and its index in the input cloud. */
-        struct Entry
-        {
-          float x;
-          float y;
-          float z;
-          std::uint32_t index;
-        };
+        using Entry = detail::CellEntry;
 
         /** \brief Constructor.
           * \param[in] cell_size edge of the cube cells, in metres (default 0.35, the default LNR)
@@ -196,28 +193,9 @@ namespace pcl_frontier
                               Visitor&& visit) const;
 
       protected:
-        /** \brief The candidates of one block of queries (the entries of the cells that the
-          * block's query balls touch), as structure-of-arrays for the vectorised distance loops.
-          * The arrays hold \a padded >= \a count entries, a multiple of 8 (the AVX2 lanes): the
-          * ones past \a count are at +infinity (no finite query reaches them, and their doubles
-          * are never added). */
-        struct CandidateBlock
-        {
-          const float* x = nullptr;
-          const float* y = nullptr;
-          const float* z = nullptr;
-          const std::uint32_t* index = nullptr;
-          /** \brief The coordinates as doubles, or null when the block was not asked for them. */
-          const double* x_double = nullptr;
-          const double* y_double = nullptr;
-          const double* z_double = nullptr;
-          /** \brief Room for \a padded candidate numbers, for selectNeighbours(). */
-          std::uint32_t* selected = nullptr;
-          std::size_t count = 0;
-          std::size_t padded = 0;
-          /** \brief As NeighbourList::exponent_span, over all the candidates. */
-          int exponent_span = 255;
-        };
+        /** \brief The candidates of one block of queries as structure-of-arrays, padded with
+          * candidates at +infinity (detail/candidate_block.h). */
+        using CandidateBlock = detail::CandidateBlock;
 
         /** \brief The block-wise traversal behind forEachNeighbourList() and
           * forEachNeighbourhood(): visit (i, block, scratch) for every query i, with the
@@ -229,41 +207,13 @@ namespace pcl_frontier
                               double radius, unsigned int threads, bool with_doubles,
                               Visitor&& visit) const;
 
-        /** \brief Compact the \a count records \a entries[0, count) in place to those that may
-          * lie within \a radius of a point of the box [lo, hi] (with a margin that never drops
-          * one), in their order; returns how many remain. */
-        static std::size_t
-        keepReachable (const double lo[3], const double hi[3], double radius, Entry* entries,
-                       std::size_t count);
-
-        /** \brief Write into block.selected the candidates whose squared float distance to
-          * (qx, qy, qz) is below \a sqr_radius (FLANN's L2_Simple test), in candidate order;
-          * returns how many. */
-        static std::size_t
-        selectNeighbours (const CandidateBlock& block, float qx, float qy, float qz,
-                          float sqr_radius);
-
-        /** \brief The double sums of the coordinates of the same candidates as
-          * selectNeighbours(), without selecting them (needs the block's doubles); returns how
-          * many there are. The sums are exact, hence the bits of every order, when
-          * ExactSumCheck::exactForSpan (block.exponent_span, count) holds; otherwise they are to
-          * be discarded. */
-        static std::size_t
-        sumNeighbours (const CandidateBlock& block, float qx, float qy, float qz,
-                       float sqr_radius, double sums[3]);
-
         using pcl::search::Search<PointT>::input_;
         using pcl::search::Search<PointT>::indices_;
         using pcl::search::Search<PointT>::sorted_results_;
 
         /** \brief One occupied cell: where its entries are in entries_ (its coordinates are
           * in cells_, which maps them to the record's number). */
-        struct Cell
-        {
-          std::uint32_t begin;
-          std::uint32_t count;
-          std::uint32_t capacity;
-        };
+        using Cell = detail::CellRecord;
 
         /** \brief Inclusive range of cell coordinates. */
         struct CellRange
@@ -277,11 +227,77 @@ namespace pcl_frontier
         bool
         cellRange (const double lo[3], const double hi[3], double radius, CellRange& range) const;
 
-        /** \brief An upper bound on E_max - E_min (ExactSumCheck) of the float coordinates, along
-          * one axis, of the points in the cells lo .. hi of that axis; -1 when the cells reach 0
-          * (no bound: a coordinate may be arbitrarily close to 0). */
+        /** \brief The queries of forEachQueryInBlocks() grouped into blocks that share their
+          * candidates, one per cell of this hash's grid. */
+        struct QueryBlocks
+        {
+          /** \brief Whether the queries are the whole indexed input in order: the cells are then
+            * the blocks, and an entry's index is its query's slot. */
+          bool identity = false;
+          /** \brief Number of blocks. */
+          std::size_t count = 0;
+          /** \brief Without identity: count + 1 offsets into slots, and the query slots block by
+            * block. */
+          std::vector<std::uint32_t> begin;
+          std::vector<std::uint32_t> slots;
+        };
+
+        /** \brief What one thread of forEachQueryInBlocks() reuses from block to block. */
+        struct BlockWorkspace
+        {
+          /** \brief The block's query slots. */
+          std::vector<std::uint32_t> slots;
+          /** \brief The cells that the block's query balls touch. */
+          std::vector<const Cell*> cells;
+          /** \brief Their records, then those within reach of the block. */
+          std::vector<Entry> gathered;
+          /** \brief The block's candidate arrays. */
+          detail::CandidateBuffer candidates;
+        };
+
+        /** \brief Group \a queries into \a blocks; the non-finite queries are visited here with
+          * a null block, and those out of the 32-bit grid with a block of their own. */
+        template <typename Scratch, typename Visitor> void
+        groupQueries (const PointCloud& query_cloud, const pcl::Indices& queries, double radius,
+                      bool with_doubles, Visitor& visit, QueryBlocks& blocks) const;
+
+        /** \brief Whether \a queries are the whole indexed input cloud, in order. */
+        bool
+        queriesAreTheIndexedInput (const PointCloud& query_cloud, const pcl::Indices& queries) const;
+
+        /** \brief The block of a query beyond the 32-bit grid: its radiusSearch neighbours,
+          * written into \a buffer. */
+        CandidateBlock
+        outOfGridBlock (const PointT& query, double radius, bool with_doubles,
+                        detail::CandidateBuffer& buffer) const;
+
+        /** \brief Prefetch the table slots of the cells within \a reach cells of block \a b's
+          * first query (a hint: changes no result). */
+        void
+        prefetchBlock (const PointCloud& query_cloud, const pcl::Indices& queries,
+                       const QueryBlocks& blocks, std::ptrdiff_t b, std::int32_t reach) const;
+
+        /** \brief The query slots of block \a b, into \a slots. */
+        void
+        blockQueries (const QueryBlocks& blocks, std::ptrdiff_t b,
+                      std::vector<std::uint32_t>& slots) const;
+
+        /** \brief The bounding box [lo, hi] of the (non-empty) queries \a slots. */
+        static void
+        queryBox (const PointCloud& query_cloud, const pcl::Indices& queries,
+                  const std::vector<std::uint32_t>& slots, double lo[3], double hi[3]);
+
+        /** \brief The candidates of the block whose queries span [lo, hi]: the entries of the
+          * cells their balls touch that lie within reach of the box, in \a workspace. */
+        CandidateBlock
+        gatherCandidates (const double lo[3], const double hi[3], double radius, bool with_doubles,
+                          BlockWorkspace& workspace) const;
+
+        /** \brief CandidateBlock::exponent_span of the \a count candidates, from the cell
+          * \a range where it keeps away from 0 (null: unknown), else from their coordinates. */
         int
-        exponentSpanBound (std::int32_t lo, std::int32_t hi) const;
+        blockExponentSpan (const CellRange* range, const detail::CandidateBuffer& candidates,
+                           std::size_t count) const;
 
         /** \brief Call f (const Cell&) for every occupied cell of \a range (every cell when the
           * range is larger than the number of occupied cells). */

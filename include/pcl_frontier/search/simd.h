@@ -8,9 +8,10 @@
  *
  *  The library is built for baseline x86-64, without any -m flag (Debian's PCL is built so, and
  *  Eigen's alignment must agree between the two). One kernel, the fused distance test and masked
- *  sums of the mean, is also compiled for AVX2 through a function attribute, in a file that
- *  includes no Eigen or PCL header and passes only plain float and double arrays; it runs only
- *  when the processor and the operating system support AVX2. Both kernels make the same IEEE
+ *  sums of the mean (detail::sumWithinRadiusAvx2, search/detail/distance_test.h), is also
+ *  compiled for AVX2 through a function attribute, in a file that includes no Eigen or PCL
+ *  header and passes only plain float and double arrays; it runs only when the processor and
+ *  the operating system support AVX2. Both kernels make the same IEEE
  *  float operations in their lanes, and their double sums are used only when ExactSumCheck proves
  *  them exact (hence the same in every lane order), so every result is identical bit for bit
  *  whichever kernel runs (test/test_simd.cpp).
@@ -51,20 +52,5 @@ namespace pcl_frontier
       * \return whether the level is now \a level */
     bool
     setSimdLevel (SimdLevel level);
-
-#ifdef PCL_FRONTIER_AVX2_KERNEL
-    namespace detail
-    {
-      /** \brief The AVX2 form of CellHash::sumNeighbours: over the candidates [0, padded) of a
-        * block (padded a multiple of 8, the ones past the real candidates at +infinity), count
-        * those whose float distance (dx^2 + dy^2) + dz^2 to (qx, qy, qz) is below \a sqr_radius
-        * and add their double coordinates into \a sums. Only to be called when
-        * supportedSimdLevel() is SimdLevel::avx2. */
-      std::size_t
-      sumWithinRadiusAvx2 (const float* x, const float* y, const float* z, const double* x_double,
-                           const double* y_double, const double* z_double, std::size_t padded,
-                           float qx, float qy, float qz, float sqr_radius, double sums[3]);
-    } // namespace detail
-#endif
   } // namespace search
 } // namespace pcl_frontier
