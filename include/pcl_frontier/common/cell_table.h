@@ -112,8 +112,7 @@ namespace pcl_frontier
       prefetch (const CellCoordinates& cell) const
       {
 #if defined(__GNUC__) && defined(__x86_64__)
-        // An asm statement, not __builtin_prefetch: in this function GCC 12.2 at -O1 and above
-        // dropped the builtin (the object code had no prefetch; -fno-tree-dce kept it).
+        // An asm statement, not __builtin_prefetch, which GCC may drop as dead code here.
         if (!slots_.empty ())
         {
           const Slot* const slot = slots_.data () + (hash (cell) & mask_);

@@ -28,8 +28,7 @@ namespace pcl_frontier
     *
     * A std::vector grows by allocating a larger block and copying every record into it: the
     * copy writes the whole array to fresh memory, whose pages the kernel must then fault in one
-    * by one (about 16 us per 4 KiB page on the virtual machine of doc/performance.md, so a
-    * 20 MB array costs some 80 ms each time it grows). On Linux, GrowingArray keeps its records
+    * by one. On Linux, GrowingArray keeps its records
     * in an anonymous memory mapping and grows it with mremap, which moves the page table and
     * neither copies nor touches the records already written; only pages written for the first
     * time are faulted in. Elsewhere it uses std::realloc (which may copy).

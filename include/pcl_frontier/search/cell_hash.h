@@ -27,13 +27,11 @@ namespace pcl_frontier
 {
   namespace search
   {
-    /** \brief The cell size, in search radii, for which the block-wise path of FrontierDetection
-      * and the false-positive filters ran fastest on the benchmark tunnel: 2 (cells of 2 LNR).
-      * A block then holds about four times the queries of a block of one-LNR cells, which shares
-      * the per-block work (27 cell look-ups, the gather, the box test) among them, while the box
-      * test keeps the candidates within reach (doc/performance.md, "Cell size"). Point-by-point
-      * radiusSearch() prefers cells of one radius (8 cells to scan instead of 27, but of 8 times
-      * the volume). IncrementalFrontiers and the CLI use it. */
+    /** \brief The cell size, in search radii, for the block-wise path of FrontierDetection and
+      * the false-positive filters: 2 (cells of 2 LNR). Larger blocks share the per-block work
+      * (cell look-ups, gather, box test) among more queries, and the box test keeps the
+      * candidates within reach. Point-by-point radiusSearch() prefers cells of one radius.
+      * IncrementalFrontiers and the CLI use it. */
     constexpr double kBlockCellSizeInRadii = 2.0;
 
     /** \brief CellHash indexes a cloud in a hash of cube cells of a fixed size (setCellSize; one
@@ -53,21 +51,16 @@ namespace pcl_frontier
       * (PointCloudMap only appends), in amortised constant time per point.
       *
       * Memory: 16 bytes per point (a copy of x, y, z and the index, stored cell by cell), 12 bytes
-      * per cell record and the CellTable (16 bytes per slot, 3/8 to 3/4 full); at MPD 0.1 m and a
-      * 0.35 m cell a cell of a curved surface holds about 5 points, so about 24 bytes per point
-      * after setInputCloud() (about 23 with 0.7 m cells, kBlockCellSizeInRadii LNR). Growth by addPoints() leaves room in the cells it moves (half their
-      * size) and compacts the entries in place when the free space passes a quarter of them (no
-      * room left: most cells of a map never grow again).
+      * per cell record and the CellTable (16 bytes per slot, 3/8 to 3/4 full). Growth by
+      * addPoints() leaves room in the cells it moves (half their size) and compacts the entries
+      * in place when the free space passes a quarter of them.
       *
       * forEachNeighbourhood() is the block-wise path used by FrontierDetection: the queries of
       * one cell share the candidates of the surrounding cells that lie within reach of the
-      * block, and their distances are computed four at a time (SSE2) or, where the processor
-      * has AVX2, eight at a time (search/simd.h; same results); the statistics are those
-      * of computeNeighbourhoodStatistics() on the virtual path, in the canonical order of
-      * neighbour_order.h, so the results are identical. Without the covariance the mean's sums
-      * are added under the distance test's mask in the same loop whenever ExactSumCheck proves
-      * them exact (no neighbour is selected), else computeNeighbourhoodMean() sums the selected
-      * neighbours.
+      * block, and their distances are computed four (SSE2) or eight (AVX2, search/simd.h) at a
+      * time; the statistics are those of computeNeighbourhoodStatistics() in the canonical
+      * order of neighbour_order.h, so the results are identical. The invariants that make them
+      * so are listed at the top of impl/cell_hash_block.hpp.
       * \ingroup search
       */
     template <typename PointT>
