@@ -5,9 +5,12 @@
 /** \file junction_map.h
  *  \brief Test maps for FrontierClustering: a T-junction of three round tunnel branches, each
  *  cut open a few metres from the junction, and a closed box; both sampled by dart throwing
- *  (a Poisson-disk process: no two points closer than MPD), as ShapeGenerator does.
+ *  with DartSampler (a Poisson-disk process: no two points closer than MPD), as ShapeGenerator
+ *  does.
  */
 #pragma once
+
+#include <pcl_frontier/sim/dart_sampler.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -18,7 +21,6 @@
 #include <cstdint>
 #include <functional>
 #include <random>
-#include <unordered_map>
 #include <vector>
 
 namespace junction_map
@@ -46,12 +48,11 @@ namespace junction_map
     double radius = 1.5;
   };
 
-  /** Poisson-disk sampling by dart throwing: darts uniform over the area, each kept when no
-    * kept point is closer than MPD (checked in a hash of MPD cells). */
+  /** Darts uniform over a surface, kept by DartSampler: a Poisson-disk sample at MPD. */
   class DartThrower
   {
     public:
-      DartThrower (double mpd, std::uint32_t seed) : mpd_ (mpd), engine_ (seed) {}
+      DartThrower (double mpd, std::uint32_t seed) : mpd_ (mpd), sampler_ (mpd), engine_ (seed) {}
 
       double
       uniform (double low, double high)
@@ -70,8 +71,8 @@ namespace junction_map
         for (std::size_t i = 0; i < darts; ++i)
         {
           const Eigen::Vector3d p = sample ();
-          if (keep (p) && isFree (p))
-            add (p);
+          if (keep (p))
+            sampler_.add (p);
         }
       }
 
@@ -79,58 +80,16 @@ namespace junction_map
       cloud () const
       {
         pcl::PointCloud<pcl::PointXYZ>::Ptr out (new pcl::PointCloud<pcl::PointXYZ>);
-        for (const auto& p : points_)
+        for (const auto& p : sampler_.getPoints ())
           out->push_back (pcl::PointXYZ (static_cast<float> (p.x ()), static_cast<float> (p.y ()),
                                          static_cast<float> (p.z ())));
         return (out);
       }
 
     private:
-      Eigen::Vector3i
-      cellOf (const Eigen::Vector3d& p) const
-      {
-        return (Eigen::Vector3i (static_cast<int> (std::floor (p.x () / mpd_)),
-                                 static_cast<int> (std::floor (p.y () / mpd_)),
-                                 static_cast<int> (std::floor (p.z () / mpd_))));
-      }
-
-      static std::int64_t
-      key (const Eigen::Vector3i& c)
-      {
-        return ((static_cast<std::int64_t> (c.x ()) & 0x1fffff) |
-                ((static_cast<std::int64_t> (c.y ()) & 0x1fffff) << 21) |
-                ((static_cast<std::int64_t> (c.z ()) & 0x1fffff) << 42));
-      }
-
-      bool
-      isFree (const Eigen::Vector3d& p) const
-      {
-        const Eigen::Vector3i c = cellOf (p);
-        for (int dx = -1; dx <= 1; ++dx)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dz = -1; dz <= 1; ++dz)
-            {
-              const auto it = cells_.find (key (c + Eigen::Vector3i (dx, dy, dz)));
-              if (it == cells_.end ())
-                continue;
-              for (const auto index : it->second)
-                if ((points_[index] - p).squaredNorm () < mpd_ * mpd_)
-                  return (false);
-            }
-        return (true);
-      }
-
-      void
-      add (const Eigen::Vector3d& p)
-      {
-        cells_[key (cellOf (p))].push_back (points_.size ());
-        points_.push_back (p);
-      }
-
       double mpd_;
+      pcl_frontier::DartSampler sampler_;
       std::mt19937 engine_;
-      std::vector<Eigen::Vector3d> points_;
-      std::unordered_map<std::int64_t, std::vector<std::size_t> > cells_;
   };
 
   /** A T-junction at the origin: a straight tunnel along x (branches +x, 4 m, and -x, 4.5 m)

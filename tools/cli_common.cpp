@@ -222,6 +222,16 @@ saveCloud (const std::string& file, const pcl::PCLPointCloud2& blob, const Loade
 }
 
 bool
+prepareDetection (const std::string& file, const DetectionOptions& options, LoadedCloud& input,
+                  pcl_frontier::FrontierDetection<pcl::PointXYZ>& detector)
+{
+  if (!pcl_frontier_cli::loadCloud (file, input) || !configureDetector (options, detector))
+    return (false);
+  detector.setInputCloud (input.xyz);
+  return (detector.checkParameters ());
+}
+
+bool
 saveText (const std::string& file, const std::string& text)
 {
   return (succeeded (pcl_frontier::io::saveText (file, text)));

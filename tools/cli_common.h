@@ -77,6 +77,12 @@ namespace pcl_frontier_cli
   bool
   saveCloud (const std::string& file, const pcl::PCLPointCloud2& blob, const LoadedCloud& frame);
 
+  /** Load \a file into \a input, configure \a detector with \a options and give it the
+    * cloud; false after one error line at the first step that fails. */
+  bool
+  prepareDetection (const std::string& file, const DetectionOptions& options, LoadedCloud& input,
+                    pcl_frontier::FrontierDetection<pcl::PointXYZ>& detector);
+
   using pcl_frontier::io::xyzFields;
 
   /** Write \a text with pcl_frontier::io::saveText; false after its error line. */

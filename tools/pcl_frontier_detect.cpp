@@ -101,14 +101,8 @@ main (int argc, char** argv)
   parse_argument (argc, argv, "-scores", scores_file);
 
   pcl_frontier_cli::LoadedCloud input;
-  if (!pcl_frontier_cli::loadCloud (input_file, input))
-    return (1);
-
   pcl_frontier::FrontierDetection<pcl::PointXYZ> detector (true);
-  if (!pcl_frontier_cli::configureDetector (options, detector))
-    return (1);
-  detector.setInputCloud (input.xyz);
-  if (!detector.checkParameters ())
+  if (!pcl_frontier_cli::prepareDetection (input_file, options, input, detector))
     return (1);
 
   TicToc tt;

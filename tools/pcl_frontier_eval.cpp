@@ -35,7 +35,7 @@
 #include <unistd.h>
 
 #ifndef PCL_FRONTIER_PLOT_EVAL_SCRIPT
-#define PCL_FRONTIER_PLOT_EVAL_SCRIPT "scripts/plot_eval.py"
+#define PCL_FRONTIER_PLOT_EVAL_SCRIPT "tools/plot_eval.py"
 #endif
 
 namespace
@@ -346,11 +346,9 @@ namespace
   /** Half-width of the J band reported in tables.md. */
   constexpr double kJTolerance = 0.01;
 
-  /** A row per shape, a column per ratio: the thresholds whose J is within kJTolerance of the
-    * best. */
+  /** The head of a markdown table with a row per shape and a column per ratio. */
   std::string
-  bandTable (const std::vector<ShapeStudyCell>& cells, const pcl_frontier::ShapeStudy& study,
-             ScoreMethod method)
+  ratioTableHead (const pcl_frontier::ShapeStudy& study)
   {
     std::ostringstream md;
     md << "| shape |";
@@ -360,6 +358,17 @@ namespace
     for (std::size_t i = 0; i < study.getRatios ().size (); ++i)
       md << "---|";
     md << '\n';
+    return (md.str ());
+  }
+
+  /** A row per shape, a column per ratio: the thresholds whose J is within kJTolerance of the
+    * best. */
+  std::string
+  bandTable (const std::vector<ShapeStudyCell>& cells, const pcl_frontier::ShapeStudy& study,
+             ScoreMethod method)
+  {
+    std::ostringstream md;
+    md << ratioTableHead (study);
     for (const Shape shape : study.getShapes ())
     {
       md << "| " << pcl_frontier::shapeName (shape) << " |";
@@ -383,13 +392,7 @@ namespace
                  ScoreMethod method, bool thresholds)
   {
     std::ostringstream md;
-    md << "| shape |";
-    for (const double r : study.getRatios ())
-      md << " r = " << ratioTag (r) << " |";
-    md << "\n|---|";
-    for (std::size_t i = 0; i < study.getRatios ().size (); ++i)
-      md << "---|";
-    md << '\n';
+    md << ratioTableHead (study);
     std::vector<std::vector<Row> > by_ratio;
     for (const double r : study.getRatios ())
       by_ratio.push_back (rowsFor (cells, study.getShapes (), r, method));

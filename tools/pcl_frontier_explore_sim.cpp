@@ -184,6 +184,274 @@ namespace
     std::filesystem::remove (script, error);
     return (ok && std::filesystem::exists (target));
   }
+
+  using Options = std::map<std::string, std::string>;
+
+  /** What the command line sets: the chain's parameters, the lidar, the route and the run. */
+  struct Settings
+  {
+    pcl_frontier::ExplorationParameters parameters;
+    pcl_frontier::BeamPattern pattern;
+    pcl_frontier::Route route = pcl_frontier::Route::MainRoute;
+    double seed = 1.0, noise = 0.02, step = 1.5, max_scans = 0.0;
+  };
+
+  /** Read and check every numeric and named option; false after one error line. */
+  bool
+  parseSettings (const Options& options, Settings& settings)
+  {
+    auto has = [&] (const char* name) { return (options.count (name) > 0); };
+    pcl_frontier::ExplorationParameters& parameters = settings.parameters;
+    double voxel = 0.1, plane_projection = 0.0, threads = 0.0, rings = 0.0, columns = 0.0,
+           range = 0.0;
+    if (!integer (options, "--seed", 0, 4294967295.0, settings.seed) ||
+        !number (options, "--mpd", parameters.min_point_distance) ||
+        !number (options, "--radius", parameters.radius) ||
+        !number (options, "--threshold", parameters.threshold) || !number (options, "--voxel", voxel) ||
+        !number (options, "--noise", settings.noise) || !number (options, "--step", settings.step) ||
+        !number (options, "--range", range) || !integer (options, "--rings", 1, 4096, rings) ||
+        !integer (options, "--columns", 1, 65536, columns) ||
+        !integer (options, "--max-scans", 0, 1e9, settings.max_scans) ||
+        !integer (options, "--plane-projection", 0, 1, plane_projection) ||
+        !integer (options, "--threads", 0, 1024, threads))
+      return (false);
+    const std::pair<const char*, double> positive[] = {
+      {"--mpd", parameters.min_point_distance}, {"--radius", parameters.radius},
+      {"--voxel", voxel}, {"--step", settings.step}};
+    for (const auto& value : positive)
+      if (!(value.second > 0.0))
+      {
+        fail ("option %s must be positive, got %g.", value.first, value.second);
+        return (false);
+      }
+    if (!(parameters.radius > parameters.min_point_distance))
+    {
+      fail ("--radius (LNR = %g m) must exceed --mpd (MPD = %g m).", parameters.radius,
+            parameters.min_point_distance);
+      return (false);
+    }
+    if (!(parameters.threshold > 0.0 && parameters.threshold < 1.0))
+    {
+      fail ("--threshold must lie in (0, 1), got %g.", parameters.threshold);
+      return (false);
+    }
+    if (settings.noise < 0.0)
+    {
+      fail ("--noise must be >= 0, got %g.", settings.noise);
+      return (false);
+    }
+    if (has ("--range") && !(range > 0.0))
+    {
+      fail ("--range must be positive, got %g.", range);
+      return (false);
+    }
+    parameters.voxel_leaf = voxel;
+    parameters.octomap_resolution = voxel;
+    parameters.plane_projection = plane_projection > 0.0;
+    parameters.threads = static_cast<unsigned int> (threads);
+    if (has ("--search"))
+    {
+      if (options.at ("--search") == "kdtree")
+        parameters.search = pcl_frontier::ExplorationSearch::KdTree;
+      else if (options.at ("--search") != "cell_hash")
+      {
+        fail ("unknown --search '%s': use cell_hash or kdtree.", options.at ("--search").c_str ());
+        return (false);
+      }
+    }
+
+    pcl_frontier::BeamPattern& pattern = settings.pattern;
+    if (has ("--lidar") && !pcl_frontier::BeamPattern::fromName (options.at ("--lidar"), pattern))
+    {
+      fail ("unknown --lidar '%s': use os1-64 or vlp-16.", options.at ("--lidar").c_str ());
+      return (false);
+    }
+    if (rings > 0.0)
+      pattern.rings = static_cast<int> (rings);
+    if (columns > 0.0)
+      pattern.columns = static_cast<int> (columns);
+    if (range > 0.0)
+      pattern.max_range = range;
+    if (has ("--route"))
+    {
+      if (options.at ("--route") == "all")
+        settings.route = pcl_frontier::Route::AllEdges;
+      else if (options.at ("--route") != "main")
+      {
+        fail ("unknown --route '%s': use main or all.", options.at ("--route").c_str ());
+        return (false);
+      }
+    }
+    return (true);
+  }
+
+  /** The world of --world or --scenario and its name for the output; false after one error line. */
+  bool
+  makeWorld (const Options& options, const Settings& settings, pcl_frontier::World& world,
+             std::string& world_name)
+  {
+    if (options.count ("--world"))
+    {
+      const std::string& file = options.at ("--world");
+      if (!pcl_frontier::loadWorld (file, world))
+      {
+        fail ("cannot load the mesh world '%s' (PLY, OBJ or STL with triangles expected).",
+              file.c_str ());
+        return (false);
+      }
+      world_name = std::filesystem::path (file).filename ().string ();
+      return (true);
+    }
+    const std::string& scenario = options.at ("--scenario");
+    pcl_frontier::WorldType type;
+    if (!pcl_frontier::parseWorldType (scenario, type))
+    {
+      fail ("unknown --scenario '%s': use tunnel, cave or urban.", scenario.c_str ());
+      return (false);
+    }
+    pcl_frontier::WorldGenerator generator;
+    generator.setSeed (static_cast<std::uint32_t> (settings.seed));
+    world = generator.generate (type);
+    if (world.empty ())
+    {
+      fail ("generating the %s world failed.", scenario.c_str ());
+      return (false);
+    }
+    world_name = scenario;
+    return (true);
+  }
+
+  /** The poses of --trajectory, or along the world's centre line, cut after --max-scans. */
+  bool
+  makePoses (const Options& options, const Settings& settings, const pcl_frontier::World& world,
+             pcl_frontier::PoseVector& poses)
+  {
+    if (options.count ("--trajectory"))
+    {
+      if (!pcl_frontier::loadTrajectory (options.at ("--trajectory"), poses))
+      {
+        fail ("cannot read the trajectory '%s' (x,y,z,qw,qx,qy,qz per line expected).",
+              options.at ("--trajectory").c_str ());
+        return (false);
+      }
+    }
+    else
+      poses = pcl_frontier::centreLineTrajectory (world.centre_line, settings.step, settings.route);
+    if (settings.max_scans > 0.0 && poses.size () > static_cast<std::size_t> (settings.max_scans))
+      poses.resize (static_cast<std::size_t> (settings.max_scans));
+    if (poses.empty ())
+    {
+      fail ("the trajectory has no pose.");
+      return (false);
+    }
+    return (true);
+  }
+
+  /** Summed milliseconds of each method over the run. */
+  struct MethodTimes
+  {
+    double point_cloud = 0.0, projection = 0.0, voxel = 0.0;
+  };
+
+  /** Every scan in turn, one progress line each; timings.csv's text in \a timings. */
+  bool
+  runScans (pcl_frontier::ExplorationSimulation& simulation, const pcl_frontier::PoseVector& poses,
+            std::ostringstream& timings, MethodTimes& times)
+  {
+    timings << "scan,beams,scan_points,filtered_points,added_points,rescored_points,map_points,"
+               "raycast_ms,ground_truth_ms,voxel_filter_ms,mapper_ms,frontier_ms,"
+               "plane_projection_ms,octomap_insert_ms,voxel_frontier_ms,point_cloud_frontiers,"
+               "plane_projection_frontiers,voxel_frontiers,frontier_cpu_ms,plane_projection_cpu_ms\n";
+    for (std::size_t i = 0; i < poses.size (); ++i)
+    {
+      pcl_frontier::ScanRecord r;
+      if (!simulation.step (poses[i], r))
+      {
+        fail ("scan %zu failed.", i);
+        return (false);
+      }
+      times.point_cloud += r.mapper_ms + r.frontier_ms;
+      times.projection += r.mapper_ms + r.plane_projection_ms;
+      times.voxel += r.octomap_insert_ms + r.voxel_frontier_ms;
+      timings << r.scan << "," << r.beams << "," << r.scan_points << "," << r.filtered_points << ","
+              << r.added_points << "," << r.rescored_points << "," << r.map_points << ","
+              << formatNumber (r.raycast_ms) << "," << formatNumber (r.ground_truth_ms) << ","
+              << formatNumber (r.voxel_filter_ms) << "," << formatNumber (r.mapper_ms) << ","
+              << formatNumber (r.frontier_ms) << "," << formatNumber (r.plane_projection_ms) << ","
+              << formatNumber (r.octomap_insert_ms) << "," << formatNumber (r.voxel_frontier_ms)
+              << "," << r.point_cloud_frontiers << "," << r.plane_projection_frontiers << ","
+              << r.voxel_frontiers << "," << formatNumber (r.frontier_cpu_ms) << ","
+              << formatNumber (r.plane_projection_cpu_ms) << "\n";
+      std::printf ("scan %zu/%zu: %zu returns, %zu after the voxel filter, map %zu points; frontiers "
+                   "%zu (point cloud) %zu (voxel); ms: mapper %.1f + frontiers %.1f | OctoMap %.1f + "
+                   "voxel frontiers %.1f\n",
+                   i + 1, poses.size (), r.scan_points, r.filtered_points, r.map_points,
+                   r.point_cloud_frontiers, r.voxel_frontiers, r.mapper_ms, r.frontier_ms,
+                   r.octomap_insert_ms, r.voxel_frontier_ms);
+      std::fflush (stdout);
+    }
+    return (true);
+  }
+
+  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+  /** Score the run against the ground truth and write summary.csv, timings.csv, openings.csv
+    * and the clouds into \a dir; false after a write error. */
+  bool
+  writeResults (const pcl_frontier::ExplorationSimulation& simulation, std::size_t scan_count,
+                const std::string& dir, const std::string& timings, const MethodTimes& times,
+                const Cloud::ConstPtr& point_cloud, const Cloud::ConstPtr& voxel_cloud)
+  {
+    const bool plane_projection = simulation.getParameters ().plane_projection;
+    Cloud::Ptr projected (new Cloud);
+    simulation.getMapPoints (simulation.getPlaneProjectionFrontierIndices (), *projected);
+    std::vector<pcl_frontier::Opening> openings;
+    std::vector<Cloud::ConstPtr> clouds{point_cloud, voxel_cloud};
+    if (plane_projection)
+      clouds.push_back (projected);
+    const auto scores = simulation.getGroundTruth ().evaluate (clouds, &openings);
+    const double scans = static_cast<double> (scan_count);
+    std::ostringstream summary;
+    summary << "method,scans,map_points,frontier_points,precision,recall,openings_total,"
+               "openings_found,ms_per_scan\n";
+    auto row = [&] (const char* method, std::size_t map_points,
+                    const pcl_frontier::FrontierEvaluation& e, double ms) {
+      summary << method << "," << scan_count << "," << map_points << "," << e.frontier_points << ","
+              << formatNumber (e.precision) << "," << formatNumber (e.recall) << ","
+              << e.openings_total << "," << e.openings_found << "," << formatNumber (ms / scans)
+              << "\n";
+    };
+    row ("point_cloud", simulation.getMap ().size (), scores[0], times.point_cloud);
+    row ("voxel", simulation.getVoxelDetector ().occupiedCount (), scores[1], times.voxel);
+    if (plane_projection)
+      row ("point_cloud_plane_projection", simulation.getMap ().size (), scores[2], times.projection);
+    std::ostringstream opening_rows;
+    opening_rows << "opening,area_m2,border_x,border_y,border_z,found_point_cloud,found_voxel"
+                 << (plane_projection ? ",found_plane_projection" : "") << "\n";
+    for (std::size_t k = 0; k < openings.size (); ++k)
+    {
+      const auto& o = openings[k];
+      opening_rows << k << "," << formatNumber (o.area) << "," << formatNumber (o.border_centroid.x ())
+                   << "," << formatNumber (o.border_centroid.y ()) << ","
+                   << formatNumber (o.border_centroid.z ()) << "," << int (scores[0].opening_found[k])
+                   << "," << int (scores[1].opening_found[k]);
+      if (plane_projection)
+        opening_rows << "," << int (scores[2].opening_found[k]);
+      opening_rows << "\n";
+    }
+    if (!pcl_frontier_cli::saveText (dir + "/summary.csv", summary.str ()) ||
+        !pcl_frontier_cli::saveText (dir + "/timings.csv", timings) ||
+        !pcl_frontier_cli::saveText (dir + "/openings.csv", opening_rows.str ()) ||
+        !writeCloud (dir + "/map.pcd", *simulation.getMap ().getCloud ()) ||
+        !writeCloud (dir + "/frontiers_point_cloud.pcd", *point_cloud) ||
+        !writeCloud (dir + "/frontiers_voxel.pcd", *voxel_cloud) ||
+        (plane_projection && !writeCloud (dir + "/frontiers_plane_projection.pcd", *projected)))
+      return (false);
+    std::printf ("%s", summary.str ().c_str ());
+    std::printf ("observed %.1f %% of the surface; %zu openings\n",
+                 100.0 * simulation.getGroundTruth ().observedFraction (), openings.size ());
+    return (true);
+  }
 } // namespace
 
 int
@@ -196,7 +464,7 @@ main (int argc, char** argv)
       return (0);
     }
   pcl::console::setVerbosityLevel (pcl::console::L_ALWAYS); // our own one-line errors only
-  std::map<std::string, std::string> options;
+  Options options;
   if (!parseOptions (argc, argv, options))
     return (1);
   auto has = [&] (const char* name) { return (options.count (name) > 0); };
@@ -215,147 +483,24 @@ main (int argc, char** argv)
     fail ("a mesh world from --world has no centre line: give --trajectory FILE.");
     return (1);
   }
+  Settings settings;
+  if (!parseSettings (options, settings))
+    return (1);
+  const pcl_frontier::BeamPattern& pattern = settings.pattern;
 
-  pcl_frontier::ExplorationParameters parameters;
-  double seed = 1.0, voxel = 0.1, noise = 0.02, step = 1.5, max_scans = 0.0, plane_projection = 0.0;
-  double threads = 0.0, rings = 0.0, columns = 0.0, range = 0.0;
-  if (!integer (options, "--seed", 0, 4294967295.0, seed) ||
-      !number (options, "--mpd", parameters.min_point_distance) ||
-      !number (options, "--radius", parameters.radius) ||
-      !number (options, "--threshold", parameters.threshold) || !number (options, "--voxel", voxel) ||
-      !number (options, "--noise", noise) || !number (options, "--step", step) ||
-      !number (options, "--range", range) || !integer (options, "--rings", 1, 4096, rings) ||
-      !integer (options, "--columns", 1, 65536, columns) ||
-      !integer (options, "--max-scans", 0, 1e9, max_scans) ||
-      !integer (options, "--plane-projection", 0, 1, plane_projection) ||
-      !integer (options, "--threads", 0, 1024, threads))
-    return (1);
-  const std::pair<const char*, double> positive[] = {
-    {"--mpd", parameters.min_point_distance}, {"--radius", parameters.radius},
-    {"--voxel", voxel}, {"--step", step}};
-  for (const auto& value : positive)
-    if (!(value.second > 0.0))
-    {
-      fail ("option %s must be positive, got %g.", value.first, value.second);
-      return (1);
-    }
-  if (!(parameters.radius > parameters.min_point_distance))
-  {
-    fail ("--radius (LNR = %g m) must exceed --mpd (MPD = %g m).", parameters.radius,
-          parameters.min_point_distance);
-    return (1);
-  }
-  if (!(parameters.threshold > 0.0 && parameters.threshold < 1.0))
-  {
-    fail ("--threshold must lie in (0, 1), got %g.", parameters.threshold);
-    return (1);
-  }
-  if (noise < 0.0)
-  {
-    fail ("--noise must be >= 0, got %g.", noise);
-    return (1);
-  }
-  if (has ("--range") && !(range > 0.0))
-  {
-    fail ("--range must be positive, got %g.", range);
-    return (1);
-  }
-  parameters.voxel_leaf = voxel;
-  parameters.octomap_resolution = voxel;
-  parameters.plane_projection = plane_projection > 0.0;
-  parameters.threads = static_cast<unsigned int> (threads);
-  if (has ("--search"))
-  {
-    if (options["--search"] == "kdtree")
-      parameters.search = pcl_frontier::ExplorationSearch::KdTree;
-    else if (options["--search"] != "cell_hash")
-    {
-      fail ("unknown --search '%s': use cell_hash or kdtree.", options["--search"].c_str ());
-      return (1);
-    }
-  }
-
-  pcl_frontier::BeamPattern pattern;
-  if (has ("--lidar") && !pcl_frontier::BeamPattern::fromName (options["--lidar"], pattern))
-  {
-    fail ("unknown --lidar '%s': use os1-64 or vlp-16.", options["--lidar"].c_str ());
-    return (1);
-  }
-  if (rings > 0.0)
-    pattern.rings = static_cast<int> (rings);
-  if (columns > 0.0)
-    pattern.columns = static_cast<int> (columns);
-  if (range > 0.0)
-    pattern.max_range = range;
-  pcl_frontier::Route route = pcl_frontier::Route::MainRoute;
-  if (has ("--route"))
-  {
-    if (options["--route"] == "all")
-      route = pcl_frontier::Route::AllEdges;
-    else if (options["--route"] != "main")
-    {
-      fail ("unknown --route '%s': use main or all.", options["--route"].c_str ());
-      return (1);
-    }
-  }
-
-  // The world and the trajectory.
   pcl_frontier::World world;
   std::string world_name;
-  if (has ("--world"))
-  {
-    if (!pcl_frontier::loadWorld (options["--world"], world))
-    {
-      fail ("cannot load the mesh world '%s' (PLY, OBJ or STL with triangles expected).",
-            options["--world"].c_str ());
-      return (1);
-    }
-    world_name = std::filesystem::path (options["--world"]).filename ().string ();
-  }
-  else
-  {
-    pcl_frontier::WorldType type;
-    if (!pcl_frontier::parseWorldType (options["--scenario"], type))
-    {
-      fail ("unknown --scenario '%s': use tunnel, cave or urban.", options["--scenario"].c_str ());
-      return (1);
-    }
-    pcl_frontier::WorldGenerator generator;
-    generator.setSeed (static_cast<std::uint32_t> (seed));
-    world = generator.generate (type);
-    if (world.empty ())
-    {
-      fail ("generating the %s world failed.", options["--scenario"].c_str ());
-      return (1);
-    }
-    world_name = options["--scenario"];
-  }
   pcl_frontier::PoseVector poses;
-  if (has ("--trajectory"))
-  {
-    if (!pcl_frontier::loadTrajectory (options["--trajectory"], poses))
-    {
-      fail ("cannot read the trajectory '%s' (x,y,z,qw,qx,qy,qz per line expected).",
-            options["--trajectory"].c_str ());
-      return (1);
-    }
-  }
-  else
-    poses = pcl_frontier::centreLineTrajectory (world.centre_line, step, route);
-  if (max_scans > 0.0 && poses.size () > static_cast<std::size_t> (max_scans))
-    poses.resize (static_cast<std::size_t> (max_scans));
-  if (poses.empty ())
-  {
-    fail ("the trajectory has no pose.");
+  if (!makeWorld (options, settings, world, world_name) ||
+      !makePoses (options, settings, world, poses))
     return (1);
-  }
 
   pcl_frontier::ExplorationSimulation simulation;
-  simulation.setParameters (parameters);
+  simulation.setParameters (settings.parameters);
   simulation.getLidar ().setBeamPattern (pattern);
-  simulation.getLidar ().setRangeNoiseStdDev (noise);
-  simulation.getLidar ().setSeed (static_cast<std::uint32_t> (seed));
-  simulation.getGroundTruth ().setSeed (static_cast<std::uint32_t> (seed));
+  simulation.getLidar ().setRangeNoiseStdDev (settings.noise);
+  simulation.getLidar ().setSeed (static_cast<std::uint32_t> (settings.seed));
+  simulation.getGroundTruth ().setSeed (static_cast<std::uint32_t> (settings.seed));
   if (!simulation.getLidar ().checkParameters ())
   {
     fail ("invalid lidar pattern (rings %d, columns %d, range %g m).", pattern.rings,
@@ -392,92 +537,15 @@ main (int argc, char** argv)
                simulation.getGroundTruth ().getSamples ().size (), poses.size (), pattern.rings,
                pattern.columns, pattern.max_range);
 
-  // The run, scan by scan.
   std::ostringstream timings;
-  timings << "scan,beams,scan_points,filtered_points,added_points,rescored_points,map_points,"
-             "raycast_ms,ground_truth_ms,voxel_filter_ms,mapper_ms,frontier_ms,"
-             "plane_projection_ms,octomap_insert_ms,voxel_frontier_ms,point_cloud_frontiers,"
-             "plane_projection_frontiers,voxel_frontiers,frontier_cpu_ms,plane_projection_cpu_ms\n";
-  double point_cloud_ms = 0.0, projection_ms = 0.0, voxel_ms = 0.0;
-  for (std::size_t i = 0; i < poses.size (); ++i)
-  {
-    pcl_frontier::ScanRecord r;
-    if (!simulation.step (poses[i], r))
-    {
-      fail ("scan %zu failed.", i);
-      return (1);
-    }
-    point_cloud_ms += r.mapper_ms + r.frontier_ms;
-    projection_ms += r.mapper_ms + r.plane_projection_ms;
-    voxel_ms += r.octomap_insert_ms + r.voxel_frontier_ms;
-    timings << r.scan << "," << r.beams << "," << r.scan_points << "," << r.filtered_points << ","
-            << r.added_points << "," << r.rescored_points << "," << r.map_points << ","
-            << formatNumber (r.raycast_ms) << "," << formatNumber (r.ground_truth_ms) << ","
-            << formatNumber (r.voxel_filter_ms) << "," << formatNumber (r.mapper_ms) << ","
-            << formatNumber (r.frontier_ms) << "," << formatNumber (r.plane_projection_ms) << ","
-            << formatNumber (r.octomap_insert_ms) << "," << formatNumber (r.voxel_frontier_ms)
-            << "," << r.point_cloud_frontiers << "," << r.plane_projection_frontiers << ","
-            << r.voxel_frontiers << "," << formatNumber (r.frontier_cpu_ms) << ","
-            << formatNumber (r.plane_projection_cpu_ms) << "\n";
-    std::printf ("scan %zu/%zu: %zu returns, %zu after the voxel filter, map %zu points; frontiers "
-                 "%zu (point cloud) %zu (voxel); ms: mapper %.1f + frontiers %.1f | OctoMap %.1f + "
-                 "voxel frontiers %.1f\n",
-                 i + 1, poses.size (), r.scan_points, r.filtered_points, r.map_points,
-                 r.point_cloud_frontiers, r.voxel_frontiers, r.mapper_ms, r.frontier_ms,
-                 r.octomap_insert_ms, r.voxel_frontier_ms);
-    std::fflush (stdout);
-  }
-
-  // Scores against the ground truth.
-  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
-  Cloud::Ptr point_cloud (new Cloud), projected (new Cloud), voxel_cloud (new Cloud);
-  simulation.getMapPoints (simulation.getFrontierIndices (), *point_cloud);
-  simulation.getMapPoints (simulation.getPlaneProjectionFrontierIndices (), *projected);
-  simulation.getVoxelDetector ().getFrontierCloud (*voxel_cloud);
-  std::vector<pcl_frontier::Opening> openings;
-  std::vector<Cloud::ConstPtr> clouds{point_cloud, voxel_cloud};
-  if (parameters.plane_projection)
-    clouds.push_back (projected);
-  const auto scores = simulation.getGroundTruth ().evaluate (clouds, &openings);
-  const double scans = static_cast<double> (poses.size ());
-  std::ostringstream summary;
-  summary << "method,scans,map_points,frontier_points,precision,recall,openings_total,"
-             "openings_found,ms_per_scan\n";
-  auto row = [&] (const char* method, std::size_t map_points, const pcl_frontier::FrontierEvaluation& e,
-                  double ms) {
-    summary << method << "," << poses.size () << "," << map_points << "," << e.frontier_points << ","
-            << formatNumber (e.precision) << "," << formatNumber (e.recall) << "," << e.openings_total
-            << "," << e.openings_found << "," << formatNumber (ms / scans) << "\n";
-  };
-  row ("point_cloud", simulation.getMap ().size (), scores[0], point_cloud_ms);
-  row ("voxel", simulation.getVoxelDetector ().occupiedCount (), scores[1], voxel_ms);
-  if (parameters.plane_projection)
-    row ("point_cloud_plane_projection", simulation.getMap ().size (), scores[2], projection_ms);
-  std::ostringstream opening_rows;
-  opening_rows << "opening,area_m2,border_x,border_y,border_z,found_point_cloud,found_voxel"
-               << (parameters.plane_projection ? ",found_plane_projection" : "") << "\n";
-  for (std::size_t k = 0; k < openings.size (); ++k)
-  {
-    const auto& o = openings[k];
-    opening_rows << k << "," << formatNumber (o.area) << "," << formatNumber (o.border_centroid.x ())
-                 << "," << formatNumber (o.border_centroid.y ()) << ","
-                 << formatNumber (o.border_centroid.z ()) << "," << int (scores[0].opening_found[k])
-                 << "," << int (scores[1].opening_found[k]);
-    if (parameters.plane_projection)
-      opening_rows << "," << int (scores[2].opening_found[k]);
-    opening_rows << "\n";
-  }
-  if (!pcl_frontier_cli::saveText (dir + "/summary.csv", summary.str ()) ||
-      !pcl_frontier_cli::saveText (dir + "/timings.csv", timings.str ()) ||
-      !pcl_frontier_cli::saveText (dir + "/openings.csv", opening_rows.str ()) ||
-      !writeCloud (dir + "/map.pcd", *simulation.getMap ().getCloud ()) ||
-      !writeCloud (dir + "/frontiers_point_cloud.pcd", *point_cloud) ||
-      !writeCloud (dir + "/frontiers_voxel.pcd", *voxel_cloud) ||
-      (parameters.plane_projection && !writeCloud (dir + "/frontiers_plane_projection.pcd", *projected)))
+  MethodTimes times;
+  if (!runScans (simulation, poses, timings, times))
     return (1);
-  std::printf ("%s", summary.str ().c_str ());
-  std::printf ("observed %.1f %% of the surface; %zu openings\n",
-               100.0 * simulation.getGroundTruth ().observedFraction (), openings.size ());
+  Cloud::Ptr point_cloud (new Cloud), voxel_cloud (new Cloud);
+  simulation.getMapPoints (simulation.getFrontierIndices (), *point_cloud);
+  simulation.getVoxelDetector ().getFrontierCloud (*voxel_cloud);
+  if (!writeResults (simulation, poses.size (), dir, timings.str (), times, point_cloud, voxel_cloud))
+    return (1);
 
   // The picture comes last: the numbers never depend on it.
   if (!plotTopView (dir, *simulation.getMap ().getCloud (), *point_cloud, *voxel_cloud,

@@ -99,6 +99,117 @@ namespace pcl_frontier
       curve.average_precision = averagePrecision (curve.points, positives, negatives);
       return (curve);
     }
+
+    using Tree = pcl::search::KdTree<pcl::PointXYZ>;
+
+    /** The detector's labels on \a voxels with no filter and with each false-positive filter,
+      * for the plain-score and the confidence decisions, scored against \a truth. */
+    void
+    detectorLabels (const Cloud::ConstPtr& voxels, const Tree::Ptr& tree, double mpd, double lnr,
+                    unsigned int threads, const std::vector<std::uint8_t>& truth,
+                    std::vector<OrganizedStudyLabels>& labels)
+    {
+      using Detection = FrontierDetection<pcl::PointXYZ>;
+      using FilterPtr = Detection::FilterPtr;
+      struct Setup
+      {
+        std::string name;
+        FrontierDecision decision;
+        FilterPtr filter;
+      };
+      const std::vector<Setup> setups = {
+          {"plain > 0.22", FrontierDecision::PlainScore, nullptr},
+          {"plain > 0.22 + NeighbourCountFilter", FrontierDecision::PlainScore,
+           pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ>> ()},
+          {"plain > 0.22 + DensityRelativeCountFilter", FrontierDecision::PlainScore,
+           pcl::make_shared<DensityRelativeCountFilter<pcl::PointXYZ>> ()},
+          {"plain > 0.22 + PlaneDistanceFilter", FrontierDecision::PlainScore,
+           pcl::make_shared<PlaneDistanceFilter<pcl::PointXYZ>> ()},
+          {"plain > 0.22 + PlaneProjectionFilter", FrontierDecision::PlainScore,
+           pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ>> ()},
+          {"confidence > 0.5", FrontierDecision::Confidence, nullptr},
+          {"confidence > 0.5 + NeighbourCountFilter", FrontierDecision::Confidence,
+           pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ>> ()}};
+      for (const Setup& setup : setups)
+      {
+        Detection detection;
+        detection.setInputCloud (voxels);
+        detection.setSearchMethod (tree);
+        detection.setMinPointDistance (mpd);
+        detection.setRadiusSearch (lnr);
+        detection.setNumberOfThreads (threads);
+        detection.setDecision (setup.decision);
+        if (setup.filter)
+          detection.addFalsePositiveFilter (setup.filter);
+        pcl::Indices frontiers;
+        detection.filter (frontiers);
+        std::vector<std::uint8_t> predicted (voxels->size (), 0);
+        for (const auto index : frontiers)
+          predicted[index] = 1;
+        labels.push_back (scoreLabels (setup.name, predicted, truth));
+      }
+    }
+
+    /** PCL's BoundaryEstimation test on \a voxels (normals at radius \a lnr) at each angle
+      * threshold of \a angles, as one swept ROC against \a truth. */
+    RocCurve
+    boundaryRoc (const Cloud::ConstPtr& voxels, const Tree::Ptr& tree, double lnr,
+                 unsigned int threads, const std::vector<double>& angles,
+                 const std::vector<std::uint8_t>& truth, std::size_t positives,
+                 std::size_t negatives)
+    {
+      const std::size_t size = voxels->size ();
+      pcl::PointCloud<pcl::Normal> normals;
+      pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> normal_estimation;
+      normal_estimation.setInputCloud (voxels);
+      normal_estimation.setSearchMethod (tree);
+      normal_estimation.setRadiusSearch (lnr);
+#ifdef _OPENMP
+      normal_estimation.setNumberOfThreads (threads == 0 ? omp_get_num_procs () : threads);
+#endif
+      normal_estimation.compute (normals);
+      std::vector<std::size_t> tp (angles.size (), 0), fp (angles.size (), 0);
+      const auto count = static_cast<std::ptrdiff_t> (size);
+#ifdef _OPENMP
+      const int nr_threads = threads == 0 ? omp_get_num_procs () : static_cast<int> (threads);
+#endif
+      std::vector<std::vector<std::uint8_t>> boundary (size,
+                                                      std::vector<std::uint8_t> (angles.size (), 0));
+#pragma omp parallel num_threads(nr_threads)
+      {
+        Boundary estimation;
+        pcl::Indices nn;
+        std::vector<float> nn_sqr;
+#pragma omp for schedule(dynamic, 256)
+        for (std::ptrdiff_t i = 0; i < count; ++i)
+        {
+          const pcl::Normal& normal = normals[i];
+          if (!std::isfinite (normal.normal_x) || !std::isfinite (normal.normal_y) ||
+              !std::isfinite (normal.normal_z))
+            continue;
+          if (tree->radiusSearch ((*voxels)[i], lnr, nn, nn_sqr) <= 0)
+            continue;
+          Eigen::Vector4f u = Eigen::Vector4f::Zero (), v = Eigen::Vector4f::Zero ();
+          estimation.getCoordinateSystemOnPlane (normal, u, v);
+          for (std::size_t a = 0; a < angles.size (); ++a)
+            boundary[i][a] = estimation.isBoundaryPoint (*voxels, static_cast<int> (i), nn, u, v,
+                                                         static_cast<float> (angles[a]));
+        }
+      }
+      std::vector<RocPoint> sweep;
+      for (std::size_t a = 0; a < angles.size (); ++a)
+      {
+        for (std::size_t i = 0; i < size; ++i)
+          if (boundary[i][a])
+            (truth[i] ? tp[a] : fp[a])++;
+        RocPoint point;
+        point.threshold = angles[a];
+        point.tpr = static_cast<double> (tp[a]) / static_cast<double> (positives);
+        point.fpr = static_cast<double> (fp[a]) / static_cast<double> (negatives);
+        sweep.push_back (point);
+      }
+      return (sweepRoc (sweep, positives, negatives));
+    }
   } // namespace
 
   bool
@@ -165,106 +276,21 @@ namespace pcl_frontier
     result.rocs.push_back ({"angular_gap", computeRoc (angular_gap, result.truth)});
 
     // The detector's final labels with each false-positive filter.
-    using Detection = FrontierDetection<pcl::PointXYZ>;
-    using FilterPtr = Detection::FilterPtr;
-    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree (new pcl::search::KdTree<pcl::PointXYZ> (false));
+    Tree::Ptr tree (new Tree (false));
     tree->setInputCloud (voxels);
-    struct Setup
-    {
-      std::string name;
-      FrontierDecision decision;
-      FilterPtr filter;
-    };
-    const std::vector<Setup> setups = {
-        {"plain > 0.22", FrontierDecision::PlainScore, nullptr},
-        {"plain > 0.22 + NeighbourCountFilter", FrontierDecision::PlainScore,
-         pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ>> ()},
-        {"plain > 0.22 + DensityRelativeCountFilter", FrontierDecision::PlainScore,
-         pcl::make_shared<DensityRelativeCountFilter<pcl::PointXYZ>> ()},
-        {"plain > 0.22 + PlaneDistanceFilter", FrontierDecision::PlainScore,
-         pcl::make_shared<PlaneDistanceFilter<pcl::PointXYZ>> ()},
-        {"plain > 0.22 + PlaneProjectionFilter", FrontierDecision::PlainScore,
-         pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ>> ()},
-        {"confidence > 0.5", FrontierDecision::Confidence, nullptr},
-        {"confidence > 0.5 + NeighbourCountFilter", FrontierDecision::Confidence,
-         pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ>> ()}};
-    for (const Setup& setup : setups)
-    {
-      Detection detection;
-      detection.setInputCloud (voxels);
-      detection.setSearchMethod (tree);
-      detection.setMinPointDistance (mpd);
-      detection.setRadiusSearch (lnr);
-      detection.setNumberOfThreads (threads_);
-      detection.setDecision (setup.decision);
-      if (setup.filter)
-        detection.addFalsePositiveFilter (setup.filter);
-      pcl::Indices frontiers;
-      detection.filter (frontiers);
-      std::vector<std::uint8_t> predicted (size, 0);
-      for (const auto index : frontiers)
-        predicted[index] = 1;
-      result.labels.push_back (scoreLabels (setup.name, predicted, result.truth));
-    }
+    detectorLabels (voxels, tree, mpd, lnr, threads_, result.truth, result.labels);
 
     // PCL's peer: normals, then BoundaryEstimation's test swept over its angle threshold, on the
     // same voxels with the same radius.
     watch.reset ();
-    pcl::PointCloud<pcl::Normal> normals;
-    pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> normal_estimation;
-    normal_estimation.setInputCloud (voxels);
-    normal_estimation.setSearchMethod (tree);
-    normal_estimation.setRadiusSearch (lnr);
-#ifdef _OPENMP
-    normal_estimation.setNumberOfThreads (threads_ == 0 ? omp_get_num_procs () : threads_);
-#endif
-    normal_estimation.compute (normals);
     std::vector<double> angles = angles_;
     if (angles.empty ())
       for (int k = 1; k <= 62; ++k)
         angles.push_back (0.1 * k);
-    std::vector<std::size_t> tp (angles.size (), 0), fp (angles.size (), 0);
-    const auto count = static_cast<std::ptrdiff_t> (size);
-#ifdef _OPENMP
-    const int nr_threads = threads_ == 0 ? omp_get_num_procs () : static_cast<int> (threads_);
-#endif
-    std::vector<std::vector<std::uint8_t>> boundary (size,
-                                                    std::vector<std::uint8_t> (angles.size (), 0));
-#pragma omp parallel num_threads(nr_threads)
-    {
-      Boundary estimation;
-      pcl::Indices nn;
-      std::vector<float> nn_sqr;
-#pragma omp for schedule(dynamic, 256)
-      for (std::ptrdiff_t i = 0; i < count; ++i)
-      {
-        const pcl::Normal& normal = normals[i];
-        if (!std::isfinite (normal.normal_x) || !std::isfinite (normal.normal_y) ||
-            !std::isfinite (normal.normal_z))
-          continue;
-        if (tree->radiusSearch ((*voxels)[i], lnr, nn, nn_sqr) <= 0)
-          continue;
-        Eigen::Vector4f u = Eigen::Vector4f::Zero (), v = Eigen::Vector4f::Zero ();
-        estimation.getCoordinateSystemOnPlane (normal, u, v);
-        for (std::size_t a = 0; a < angles.size (); ++a)
-          boundary[i][a] = estimation.isBoundaryPoint (*voxels, static_cast<int> (i), nn, u, v,
-                                                       static_cast<float> (angles[a]));
-      }
-    }
-    std::vector<RocPoint> sweep;
-    for (std::size_t a = 0; a < angles.size (); ++a)
-    {
-      for (std::size_t i = 0; i < size; ++i)
-        if (boundary[i][a])
-          (result.truth[i] ? tp[a] : fp[a])++;
-      RocPoint point;
-      point.threshold = angles[a];
-      point.tpr = static_cast<double> (tp[a]) / static_cast<double> (positives);
-      point.fpr = static_cast<double> (fp[a]) / static_cast<double> (negatives);
-      sweep.push_back (point);
-    }
+    const RocCurve boundary_roc = boundaryRoc (voxels, tree, lnr, threads_, angles, result.truth,
+                                               positives, negatives);
     result.pcl_ms = watch.getTime ();
-    result.rocs.push_back ({"pcl_boundary", sweepRoc (sweep, positives, negatives)});
+    result.rocs.push_back ({"pcl_boundary", boundary_roc});
     return (true);
   }
 

@@ -125,8 +125,7 @@ loadCloud (const std::string& file, LoadedCloud& cloud)
   if (!is_double)
   {
     // PCL 1.13's fromPCLPointCloud2 binds a reference to element 0 of an empty cloud when the
-    // header gives no points (undefined behaviour, found by the fuzzer:
-    // test/fuzz_regressions/no_points.pcd), so an empty map is made here.
+    // header gives no points (undefined behaviour), so an empty map is made here.
     if (static_cast<std::size_t> (cloud.blob.width) * cloud.blob.height > 0)
       pcl::fromPCLPointCloud2 (cloud.blob, *cloud.xyz);
     return (std::string ());

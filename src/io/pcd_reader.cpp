@@ -339,6 +339,117 @@ namespace
               std::to_string (n) + ")");
     return ("");
   }
+  /** Decompress a binary_compressed body into \a cloud's data (sized and laid out already);
+    * "" or the reason it failed. */
+  std::string
+  readCompressedBody (std::istream& in, const Header& header, double body,
+                      const std::string& announced, pcl::PCLPointCloud2& cloud)
+  {
+    const std::size_t size = cloud.data.size ();
+    const std::size_t n = static_cast<std::size_t> (header.width * header.height);
+    std::uint32_t sizes[2] = {0, 0}; // compressed, uncompressed (little-endian, as PCL writes)
+    if (!in.read (reinterpret_cast<char*> (sizes), sizeof (sizes)))
+      return ("it is truncated: its compressed body has no size words");
+    if (static_cast<double> (sizes[0]) + 8.0 > body)
+      return ("it is truncated: its compressed body announces " + std::to_string (sizes[0]) +
+              " bytes, the file holds " + number (body - 8.0));
+    if (sizes[1] != size)
+      return ("its compressed body holds " + std::to_string (sizes[1]) + " bytes where " +
+              announced + " of " + std::to_string (cloud.point_step) + " bytes");
+    if (size == 0)
+      return ("");
+    std::vector<char> compressed;
+    std::vector<std::uint8_t> columns;
+    try
+    {
+      compressed.resize (sizes[0]);
+      columns.resize (size);
+    }
+    catch (const std::bad_alloc&)
+    {
+      return (announced + ", more memory than there is");
+    }
+    if (!in.read (compressed.data (), static_cast<std::streamsize> (compressed.size ())))
+      return ("it is truncated");
+    if (pcl::lzfDecompress (compressed.data (), sizes[0], columns.data (), sizes[1]) != sizes[1])
+      return ("its compressed body does not decompress to the points its header announces");
+    // PCL stores the points field by field (all x, then all y, ...); put them back point by point.
+    std::size_t column = 0;
+    for (std::size_t f = 0; f < header.fields.size (); ++f)
+    {
+      const std::size_t field_bytes = header.fields[f].size * header.fields[f].count;
+      for (std::size_t i = 0; i < n; ++i)
+        std::memcpy (&cloud.data[i * cloud.point_step + cloud.fields[f].offset],
+                     &columns[column + i * field_bytes], field_bytes);
+      column += n * field_bytes;
+    }
+    return ("");
+  }
+
+  /** Parse an ascii body, one point a line, into \a cloud's data; "" or the reason it failed. */
+  std::string
+  readAsciiBody (std::istream& in, const Header& header, std::uint64_t values_per_point,
+                 const std::string& announced, pcl::PCLPointCloud2& cloud)
+  {
+    const std::uint64_t n = header.width * header.height;
+    std::string line;
+    std::size_t line_number = 0;
+    for (std::size_t i = 0; i < n;)
+    {
+      if (!std::getline (in, line))
+        return ("it is truncated: " + announced + ", the file holds " + std::to_string (i));
+      ++line_number;
+      const std::vector<std::string> words = tokens (line);
+      if (words.empty ())
+        continue;
+      if (words.size () != values_per_point)
+        return ("its point line " + std::to_string (line_number) + " after DATA has " +
+                std::to_string (words.size ()) + " values where the header announces " +
+                std::to_string (values_per_point));
+      std::size_t word = 0;
+      for (std::size_t f = 0; f < header.fields.size (); ++f)
+        for (std::size_t c = 0; c < header.fields[f].count; ++c, ++word)
+          if (!parseValue (words[word], header.fields[f],
+                           &cloud.data[i * cloud.point_step + cloud.fields[f].offset +
+                                       c * header.fields[f].size]))
+            return ("its point line " + std::to_string (line_number) + " after DATA has '" +
+                    words[word].substr (0, 32) + "', not a value of field '" +
+                    header.fields[f].name.substr (0, 32) + "'");
+      ++i;
+    }
+    return ("");
+  }
+
+  /** is_dense as PCL sets it: no NaN or infinite float value anywhere. */
+  bool
+  isDense (const Header& header, const pcl::PCLPointCloud2& cloud)
+  {
+    const std::uint64_t n = header.width * header.height;
+    for (std::size_t f = 0; f < header.fields.size (); ++f)
+    {
+      const Field& field = header.fields[f];
+      if (field.type != 'F')
+        continue;
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t c = 0; c < field.count; ++c)
+        {
+          const std::uint8_t* at =
+            &cloud.data[i * cloud.point_step + cloud.fields[f].offset + c * field.size];
+          double v;
+          if (field.size == 4)
+          {
+            float x;
+            std::memcpy (&x, at, sizeof (x));
+            v = x;
+          }
+          else
+            std::memcpy (&v, at, sizeof (v));
+          if (!std::isfinite (v))
+            return (false);
+        }
+    }
+    return (true);
+  }
 } // namespace
 
 std::string
@@ -424,101 +535,15 @@ readPcdFile (const std::string& file, pcl::PCLPointCloud2& cloud, Eigen::Vector4
     if (size > 0 && !in.read (reinterpret_cast<char*> (cloud.data.data ()), static_cast<std::streamsize> (size)))
       return (failed ("it is truncated"));
   }
-  else if (header.format == "binary_compressed")
-  {
-    std::uint32_t sizes[2] = {0, 0}; // compressed, uncompressed (little-endian, as PCL writes)
-    if (!in.read (reinterpret_cast<char*> (sizes), sizeof (sizes)))
-      return (failed ("it is truncated: its compressed body has no size words"));
-    if (static_cast<double> (sizes[0]) + 8.0 > body)
-      return (failed ("it is truncated: its compressed body announces " + std::to_string (sizes[0]) +
-                      " bytes, the file holds " + number (body - 8.0)));
-    if (sizes[1] != size)
-      return (failed ("its compressed body holds " + std::to_string (sizes[1]) + " bytes where " +
-                      announced + " of " + std::to_string (point_step) + " bytes"));
-    if (size > 0)
-    {
-      std::vector<char> compressed;
-      std::vector<std::uint8_t> columns;
-      try
-      {
-        compressed.resize (sizes[0]);
-        columns.resize (size);
-      }
-      catch (const std::bad_alloc&)
-      {
-        return (failed (announced + ", more memory than there is"));
-      }
-      if (!in.read (compressed.data (), static_cast<std::streamsize> (compressed.size ())))
-        return (failed ("it is truncated"));
-      if (pcl::lzfDecompress (compressed.data (), sizes[0], columns.data (), sizes[1]) != sizes[1])
-        return (failed ("its compressed body does not decompress to the points its header announces"));
-      // PCL stores the points field by field (all x, then all y, ...); put them back point by point.
-      std::size_t column = 0;
-      for (std::size_t f = 0; f < header.fields.size (); ++f)
-      {
-        const std::size_t field_bytes = header.fields[f].size * header.fields[f].count;
-        for (std::size_t i = 0; i < n; ++i)
-          std::memcpy (&cloud.data[i * point_step + cloud.fields[f].offset],
-                       &columns[column + i * field_bytes], field_bytes);
-        column += n * field_bytes;
-      }
-    }
-  }
   else
   {
-    std::string line;
-    std::size_t line_number = 0;
-    for (std::size_t i = 0; i < n;)
-    {
-      if (!std::getline (in, line))
-        return (failed ("it is truncated: " + announced + ", the file holds " + std::to_string (i)));
-      ++line_number;
-      const std::vector<std::string> words = tokens (line);
-      if (words.empty ())
-        continue;
-      if (words.size () != values_per_point)
-        return (failed ("its point line " + std::to_string (line_number) + " after DATA has " +
-                        std::to_string (words.size ()) + " values where the header announces " +
-                        std::to_string (values_per_point)));
-      std::size_t word = 0;
-      for (std::size_t f = 0; f < header.fields.size (); ++f)
-        for (std::size_t c = 0; c < header.fields[f].count; ++c, ++word)
-          if (!parseValue (words[word], header.fields[f],
-                           &cloud.data[i * point_step + cloud.fields[f].offset + c * header.fields[f].size]))
-            return (failed ("its point line " + std::to_string (line_number) + " after DATA has '" +
-                            words[word].substr (0, 32) + "', not a value of field '" +
-                            header.fields[f].name.substr (0, 32) + "'"));
-      ++i;
-    }
+    const std::string body_problem = header.format == "binary_compressed"
+                                       ? readCompressedBody (in, header, body, announced, cloud)
+                                       : readAsciiBody (in, header, values_per_point, announced, cloud);
+    if (!body_problem.empty ())
+      return (failed (body_problem));
   }
-
-  // is_dense as PCL sets it: no NaN or infinite float value anywhere.
-  cloud.is_dense = true;
-  for (std::size_t f = 0; f < header.fields.size () && cloud.is_dense; ++f)
-  {
-    const Field& field = header.fields[f];
-    if (field.type != 'F')
-      continue;
-    for (std::size_t i = 0; i < n && cloud.is_dense; ++i)
-      for (std::size_t c = 0; c < field.count; ++c)
-      {
-        const std::uint8_t* at = &cloud.data[i * point_step + cloud.fields[f].offset + c * field.size];
-        double v;
-        if (field.size == 4)
-        {
-          float x;
-          std::memcpy (&x, at, sizeof (x));
-          v = x;
-        }
-        else
-          std::memcpy (&v, at, sizeof (v));
-        if (!std::isfinite (v))
-        {
-          cloud.is_dense = false;
-          break;
-        }
-      }
-  }
+  cloud.is_dense = isDense (header, cloud);
   origin = header.origin;
   orientation = header.orientation;
   return ("");

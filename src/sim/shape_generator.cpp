@@ -4,6 +4,8 @@
  */
 #include <pcl_frontier/sim/shape_generator.h>
 
+#include <pcl_frontier/sim/dart_sampler.h>
+
 #include "sim/sim_random.h"
 
 #include <pcl/console/print.h>
@@ -16,7 +18,6 @@
 #include <limits>
 #include <memory>
 #include <random>
-#include <unordered_map>
 
 namespace pcl_frontier
 {
@@ -158,58 +159,6 @@ namespace
     }
     return (patches);
   }
-
-  /** Hash of MPD-sized cells for the dart test. */
-  class DartGrid
-  {
-    public:
-      explicit DartGrid (double cell) : cell_ (cell) {}
-
-      bool
-      isFree (const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& points) const
-      {
-        const Eigen::Vector3i c = cellOf (p);
-        const double limit = cell_ * cell_;
-        for (int dx = -1; dx <= 1; ++dx)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dz = -1; dz <= 1; ++dz)
-            {
-              const auto it = cells_.find (key (c + Eigen::Vector3i (dx, dy, dz)));
-              if (it == cells_.end ())
-                continue;
-              for (const auto index : it->second)
-                if ((points[index] - p).squaredNorm () < limit)
-                  return (false);
-            }
-        return (true);
-      }
-
-      void
-      add (const Eigen::Vector3d& p, std::size_t index)
-      {
-        cells_[key (cellOf (p))].push_back (index);
-      }
-
-    private:
-      Eigen::Vector3i
-      cellOf (const Eigen::Vector3d& p) const
-      {
-        return (Eigen::Vector3i (static_cast<int> (std::floor (p.x () / cell_)),
-                                 static_cast<int> (std::floor (p.y () / cell_)),
-                                 static_cast<int> (std::floor (p.z () / cell_))));
-      }
-
-      static std::int64_t
-      key (const Eigen::Vector3i& c)
-      {
-        return ((static_cast<std::int64_t> (c.x ()) & 0x1fffff) |
-                ((static_cast<std::int64_t> (c.y ()) & 0x1fffff) << 21) |
-                ((static_cast<std::int64_t> (c.z ()) & 0x1fffff) << 42));
-      }
-
-      double cell_;
-      std::unordered_map<std::int64_t, std::vector<std::size_t> > cells_;
-  };
 } // namespace
 
 std::string
@@ -265,8 +214,7 @@ ShapeGenerator::generate (Shape shape) const
     cumulative_area.push_back (total_area += patch->area ());
 
   Random random (seed_);
-  DartGrid grid (mpd);
-  std::vector<Eigen::Vector3d> points;
+  DartSampler sampler (mpd);
   const auto darts = static_cast<std::size_t> (darts_per_area_ * total_area / (mpd * mpd));
   for (std::size_t dart = 0; dart < darts; ++dart)
   {
@@ -275,14 +223,13 @@ ShapeGenerator::generate (Shape shape) const
         std::lower_bound (cumulative_area.begin (), cumulative_area.end (), pick) -
         cumulative_area.begin ());
     const Sample s = patches[std::min (which, patches.size () - 1)]->sample (random);
-    if (!grid.isFree (s.position, points))
+    if (!sampler.add (s.position))
       continue;
-    grid.add (s.position, points.size ());
-    points.push_back (s.position);
     result.frontier.push_back (s.open_distance < mpd ? 1 : 0);
     result.geometric_edge.push_back (s.geometric_distance < mpd ? 1 : 0);
   }
 
+  const std::vector<Eigen::Vector3d>& points = sampler.getPoints ();
   result.cloud->reserve (points.size ());
   for (const auto& p : points)
   {

@@ -3,24 +3,14 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 // The angular-gap experiment of doc/real_scans.md ("Angular gap", not part of the project's
-// build; see CMakeLists.txt here). "Why BoundaryEstimation leads" found that PCL's continuous
-// test, the largest angular gap between the neighbours projected onto the tangent plane, does
-// not depend on how the neighbours are spaced (oblique surfaces, line-shaped neighbourhoods),
-// which is where the confidence loses. This program adds a fourth part from the same LNR
-// neighbourhood:
-//
-//   angular_gap: the largest angle between consecutive directions of the neighbours' offsets
-//   o = P_j - P_t projected into OUR fitted plane (NeighbourhoodStatistics::normal after
-//   fitPlane()), the wrap-around included, divided by pi. Neighbours whose projected offset is
-//   ~0 (at most 1e-6 of the largest projected offset in the neighbourhood: the test point
-//   itself, duplicates, a neighbour straight along the normal) have no direction and are
-//   skipped; with fewer than 2 usable neighbours the value is 2 (the full circle / pi).
-//   An ideal straight open edge (half disc) gives 1, a 90 deg corner 1.5, a densely sampled
-//   interior a small value (2 pi / N / pi for N evenly spread neighbours).
-//
-// Variants, fixed before any run (doc/real_scans.md, "Angular gap"), with p, m, a the
-// confidence's parts, c = (p + m + a) / 3 the confidence, g = angular_gap, and the rim bonus
-// kRimBonus = 1 where openAhead() (the confidence_rim test):
+// build; see CMakeLists.txt here). PCL's continuous boundary test, the largest angular gap
+// between the neighbours projected onto the tangent plane, does not depend on how the
+// neighbours are spaced (oblique surfaces, line-shaped neighbourhoods), where the confidence
+// loses. This program adds it as a fourth part, g = pcl_frontier::angularGap() in units of pi
+// (NeighbourhoodScores::angular_gap: 1 on an ideal straight open edge, 1.5 at a 90 deg corner,
+// small inside a densely sampled surface), and compares four ways to combine it, with p, m, a
+// the confidence's parts, c = (p + m + a) / 3 the confidence and the rim bonus kRimBonus = 1
+// where openAhead() (the confidence_rim test):
 //   (a) (p + m + a + g) / 4 + bonus
 //   (b) (c + g) / 2 + bonus
 //   (c) g + bonus
@@ -32,90 +22,21 @@
 // score on the scans given after it (which take no part in the decision).
 //
 // Usage: angular_gap DEV_SCAN ... --held-out SCAN ...   (a PCD file or sim:SEED)
-#include <pcl_frontier/features/frontier_confidence.h>
-#include <pcl_frontier/common/neighbour_order.h>
-#include <pcl_frontier/common/neighbourhood_statistics.h>
-#include <pcl_frontier/sim/organized_scan_simulator.h>
-#include <pcl_frontier/evaluation/organized_study.h>
-#include <pcl_frontier/evaluation/roc.h>
-#include <pcl_frontier/sim/shape_generator.h>
+#include "analysis_common.h"
 
-#include <pcl/io/pcd_io.h>
-#include <pcl/search/kdtree.h>
+#include <pcl_frontier/evaluation/organized_study.h>
+#include <pcl_frontier/features/frontier_confidence.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace
 {
-  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
-
-  /** The angular gap of one neighbourhood (see the head of this file), in units of pi. */
-  double
-  angularGap (const Cloud& surface, const pcl::Indices& nn_indices, const pcl::PointXYZ& query,
-              const pcl_frontier::NeighbourhoodStatistics& stats)
-  {
-    const Eigen::Vector3d& n = stats.normal;
-    if (!stats.plane_fitted || !(n.squaredNorm () > 0.0))
-      return (2.0);
-    const Eigen::Vector3d u = n.unitOrthogonal (), v = n.cross (u);
-    const Eigen::Vector3d origin (query.x, query.y, query.z);
-    std::vector<std::pair<double, double>> directions; // (angle, projected length)
-    directions.reserve (nn_indices.size ());
-    double longest = 0.0;
-    for (const auto index : nn_indices)
-    {
-      const pcl::PointXYZ& p = surface[index];
-      if (!pcl::isXYZFinite (p))
-        continue;
-      const Eigen::Vector3d o = Eigen::Vector3d (p.x, p.y, p.z) - origin;
-      const double x = o.dot (u), y = o.dot (v);
-      const double length = std::hypot (x, y);
-      longest = std::max (longest, length);
-      directions.emplace_back (std::atan2 (y, x), length);
-    }
-    std::vector<double> angles;
-    angles.reserve (directions.size ());
-    for (const auto& d : directions)
-      if (d.second > 1e-6 * longest)
-        angles.push_back (d.first);
-    if (angles.size () < 2)
-      return (2.0);
-    std::sort (angles.begin (), angles.end ());
-    double largest = 2.0 * M_PI - (angles.back () - angles.front ());
-    for (std::size_t k = 1; k < angles.size (); ++k)
-      largest = std::max (largest, angles[k] - angles[k - 1]);
-    return (largest / M_PI);
-  }
-
-  /** The angular gap of every point, from the same neighbourhoods as computeNeighbourhoodScores
-    * (KdTree radius search, canonical order, statistics with the covariance, plane fitted). */
-  std::vector<double>
-  angularGaps (const Cloud::ConstPtr& cloud, double lnr)
-  {
-    std::vector<double> gap (cloud->size (), std::numeric_limits<double>::quiet_NaN ());
-    pcl::search::KdTree<pcl::PointXYZ> tree (false);
-    tree.setInputCloud (cloud);
-    pcl::Indices nn;
-    std::vector<float> d2;
-    for (std::size_t i = 0; i < cloud->size (); ++i)
-    {
-      const pcl::PointXYZ& p = (*cloud)[i];
-      if (!pcl::isXYZFinite (p) || tree.radiusSearch (p, lnr, nn, d2) <= 0)
-        continue;
-      pcl_frontier::orderNeighbours (*cloud, nn, true);
-      pcl_frontier::NeighbourhoodStatistics stats;
-      pcl_frontier::computeNeighbourhoodStatistics (*cloud, nn, p, true, stats);
-      stats.fitPlane ();
-      gap[i] = angularGap (*cloud, nn, p, stats);
-    }
-    return (gap);
-  }
+  using analysis::Cloud;
 
   const char* const kVariantNames[] = {"(a) (p+m+a+g)/4 + rim", "(b) (c+g)/2 + rim",
                                        "(c) g + rim", "(d) min(c,g) + rim"};
@@ -126,14 +47,11 @@ namespace
   {
     std::vector<float> confidence, rim, variant[kVariants], gap;
     std::vector<std::uint8_t> truth;
-    /** Points where the library's NeighbourhoodScores::confidence_gap (added after the run, as
-      * the adopted variant (a)) differs from (a) computed here; and those where its
-      * angular_gap differs from angularGap() here. */
-    std::size_t library_differs = 0, library_gap_differs = 0;
 
+    /** Append the scores of one cloud; g is the library's NeighbourhoodScores::angular_gap. */
     void
     append (const std::vector<pcl_frontier::NeighbourhoodScores>& s,
-            const std::vector<double>& g, const std::vector<std::uint8_t>& labels)
+            const std::vector<std::uint8_t>& labels)
     {
       for (std::size_t i = 0; i < s.size (); ++i)
       {
@@ -141,17 +59,15 @@ namespace
         const double c = (q.projected + q.missing_area + q.anisotropy) / 3.0;
         const bool finite = std::isfinite (s[i].confidence);
         const double nan = std::numeric_limits<double>::quiet_NaN ();
-        const double values[kVariants] = {(q.projected + q.missing_area + q.anisotropy + g[i]) / 4.0,
-                                          (c + g[i]) / 2.0, g[i], std::min (c, g[i])};
+        const double g = s[i].angular_gap;
+        const double values[kVariants] = {(q.projected + q.missing_area + q.anisotropy + g) / 4.0,
+                                          (c + g) / 2.0, g, std::min (c, g)};
         confidence.push_back (s[i].confidence);
         rim.push_back (s[i].confidence_rim);
         for (int k = 0; k < kVariants; ++k)
           variant[k].push_back (static_cast<float> (
               finite ? pcl_frontier::rimConfidence (values[k], s[i].open_ahead) : nan));
-        gap.push_back (static_cast<float> (finite ? g[i] : nan));
-        const float a = variant[0].back (), library = s[i].confidence_gap;
-        library_differs += !(a == library || (std::isnan (a) && std::isnan (library)));
-        library_gap_differs += finite && !(s[i].angular_gap == g[i]);
+        gap.push_back (static_cast<float> (finite ? g : nan));
         truth.push_back (labels[i]);
       }
     }
@@ -163,7 +79,7 @@ namespace
     bool shape = false, held_out = false;
     pcl_frontier::RocCurve confidence, rim, variant[kVariants], gap;
     std::string peer = "-";
-    std::size_t points = 0, positives = 0, library_differs = 0, library_gap_differs = 0;
+    std::size_t points = 0, positives = 0;
   };
 
   Result
@@ -177,8 +93,6 @@ namespace
     r.peer = peer;
     r.points = s.truth.size ();
     r.positives = static_cast<std::size_t> (std::count (s.truth.begin (), s.truth.end (), 1));
-    r.library_differs = s.library_differs;
-    r.library_gap_differs = s.library_gap_differs;
     r.confidence = pcl_frontier::computeRoc (s.confidence, s.truth);
     r.rim = pcl_frontier::computeRoc (s.rim, s.truth);
     for (int k = 0; k < kVariants; ++k)
@@ -188,13 +102,7 @@ namespace
     return (r);
   }
 
-  std::string
-  pair (const pcl_frontier::RocCurve& c)
-  {
-    char text[64];
-    std::snprintf (text, sizeof (text), "%.5f / %.5f", c.auc, c.average_precision);
-    return (text);
-  }
+  using analysis::aucAp;
 
   void
   table (const std::vector<Result>& results, bool held_out, int adopted)
@@ -210,10 +118,10 @@ namespace
       if (r.held_out == held_out)
       {
         std::printf ("| %s | %zu / %zu | %s | %s", r.name.c_str (), r.points, r.positives,
-                     pair (r.confidence).c_str (), pair (r.rim).c_str ());
+                     aucAp (r.confidence).c_str (), aucAp (r.rim).c_str ());
         for (int k = 0; k < kVariants; ++k)
-          std::printf (" | %s", pair (r.variant[k]).c_str ());
-        std::printf (" | %s | %s |\n", pair (r.gap).c_str (), r.peer.c_str ());
+          std::printf (" | %s", aucAp (r.variant[k]).c_str ());
+        std::printf (" | %s | %s |\n", aucAp (r.gap).c_str (), r.peer.c_str ());
       }
   }
 } // namespace
@@ -226,21 +134,16 @@ main (int argc, char** argv)
     for (const pcl_frontier::Shape shape : pcl_frontier::allShapes ())
     {
       Scores pooled;
-      for (unsigned int seed = 1; seed <= 5; ++seed)
+      for (unsigned int seed = 1; seed <= analysis::kShapeSeeds; ++seed)
       {
-        pcl_frontier::ShapeGenerator generator;
-        generator.setMinPointDistance (0.1);
-        generator.setNoiseStdDev (noise);
-        generator.setSeed (seed);
-        const pcl_frontier::LabelledCloud labelled = generator.generate (shape);
+        const pcl_frontier::LabelledCloud labelled = analysis::shapeCloud (shape, noise, seed);
         std::vector<pcl_frontier::NeighbourhoodScores> scores;
-        pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, 0.35, 0.1, 0,
-                                                                 scores);
-        pooled.append (scores, angularGaps (labelled.cloud, 0.35), labelled.frontier);
+        pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (
+            labelled.cloud, analysis::kShapeLnr, analysis::kShapeMpd, 0, scores);
+        pooled.append (scores, labelled.frontier);
       }
-      results.push_back (evaluate (pcl_frontier::shapeName (shape) +
-                                       (noise > 0.0 ? " (noise 0.01 m)" : ""),
-                                   true, false, pooled, "-"));
+      results.push_back (
+          evaluate (analysis::shapeSetName (shape, noise), true, false, pooled, "-"));
     }
   bool held_out = false;
   for (int a = 1; a < argc; ++a)
@@ -252,30 +155,16 @@ main (int argc, char** argv)
       continue;
     }
     Cloud::Ptr scan (new Cloud);
-    if (name.rfind ("sim:", 0) == 0)
-    {
-      // The same simulated scan as pcl_frontier_eval --organized sim:SEED.
-      const auto seed = static_cast<std::uint32_t> (std::stoul (name.substr (4)));
-      pcl_frontier::OrganizedScanSimulator simulator;
-      simulator.setImageSize (640, 480);
-      simulator.setFocalLength (525.0);
-      simulator.setSeed (seed);
-      simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
-      simulator.scan (*scan);
-    }
-    else if (pcl::io::loadPCDFile (name, *scan) < 0)
+    if (!analysis::loadScan (name, *scan))
       return (1);
     pcl_frontier::OrganizedStudy study;
     pcl_frontier::OrganizedStudyResult result;
     if (!study.compute (scan, result))
       return (1);
     Scores s;
-    s.append (result.scores, angularGaps (result.voxels, result.radius), result.truth);
-    std::string short_name = name.substr (name.find_last_of ('/') + 1);
-    if (short_name.size () > 4 && short_name.substr (short_name.size () - 4) == ".pcd")
-      short_name.resize (short_name.size () - 4);
-    results.push_back (evaluate (short_name, false, held_out, s,
-                                 pair (result.rocs.back ().roc)));
+    s.append (result.scores, result.truth);
+    results.push_back (evaluate (analysis::shortName (name), false, held_out, s,
+                                 aucAp (result.rocs.back ().roc)));
   }
 
   // The rule, per variant, on the development data only.
@@ -326,15 +215,5 @@ main (int argc, char** argv)
   table (results, false, adopted);
   std::printf ("\n## AUC / AP on the held-out scans\n\n");
   table (results, true, adopted);
-  std::size_t points = 0, differs = 0, gap_differs = 0;
-  for (const Result& r : results)
-  {
-    points += r.points;
-    differs += r.library_differs;
-    gap_differs += r.library_gap_differs;
-  }
-  std::printf ("\nThe library's computeNeighbourhoodScores (added after the run): "
-               "confidence_gap differs from (a) here on %zu and angular_gap from g here on %zu "
-               "of the %zu points above.\n", differs, gap_differs, points);
   return (0);
 }

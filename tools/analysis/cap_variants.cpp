@@ -16,11 +16,10 @@
 //                      c = max(1, projected): a line's midpoint has a mean vector of 0, a corner
 //                      (less than half the disc seen) one longer than a half disc's
 // Nothing is fitted: 1 is each part's analytic straight-edge value.
-#include <pcl_frontier/features/frontier_confidence.h>
-#include <pcl_frontier/sim/organized_scan_simulator.h>
+#include "analysis_common.h"
+
 #include <pcl_frontier/evaluation/organized_study.h>
-#include <pcl_frontier/evaluation/roc.h>
-#include <pcl_frontier/sim/shape_generator.h>
+#include <pcl_frontier/features/frontier_confidence.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -48,10 +47,7 @@ namespace
     }
     std::printf ("| %s", what.c_str ());
     for (const auto& score : variant)
-    {
-      const pcl_frontier::RocCurve roc = pcl_frontier::computeRoc (score, truth);
-      std::printf (" | %.5f / %.5f", roc.auc, roc.average_precision);
-    }
+      std::printf (" | %s", analysis::aucAp (pcl_frontier::computeRoc (score, truth)).c_str ());
     std::printf (" |\n");
   }
 } // namespace
@@ -66,34 +62,24 @@ main (int argc, char** argv)
     {
       std::vector<FrontierConfidenceParts> parts;
       std::vector<std::uint8_t> truth;
-      for (unsigned int seed = 1; seed <= 5; ++seed)
+      for (unsigned int seed = 1; seed <= analysis::kShapeSeeds; ++seed)
       {
-        pcl_frontier::ShapeGenerator generator;
-        generator.setMinPointDistance (0.1);
-        generator.setNoiseStdDev (noise);
-        generator.setSeed (seed);
-        const pcl_frontier::LabelledCloud labelled = generator.generate (shape);
+        const pcl_frontier::LabelledCloud labelled = analysis::shapeCloud (shape, noise, seed);
         std::vector<pcl_frontier::NeighbourhoodScores> scores;
-        pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, 0.35, 0, scores);
+        pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, analysis::kShapeLnr,
+                                                                 0, scores);
         for (std::size_t i = 0; i < scores.size (); ++i)
         {
           parts.push_back (scores[i].parts);
           truth.push_back (labelled.frontier[i]);
         }
       }
-      report (pcl_frontier::shapeName (shape) + (noise > 0.0 ? " (noise 0.01 m)" : ""), parts,
-              truth);
+      report (analysis::shapeSetName (shape, noise), parts, truth);
     }
   for (int a = 1; a < argc; ++a)
   {
-    const auto seed = static_cast<std::uint32_t> (std::stoul (argv[a]));
-    pcl::PointCloud<pcl::PointXYZ>::Ptr scan (new pcl::PointCloud<pcl::PointXYZ>);
-    pcl_frontier::OrganizedScanSimulator simulator;
-    simulator.setImageSize (640, 480);
-    simulator.setFocalLength (525.0);
-    simulator.setSeed (seed);
-    simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
-    simulator.scan (*scan);
+    analysis::Cloud::Ptr scan (new analysis::Cloud);
+    analysis::loadScan (std::string ("sim:") + argv[a], *scan);
     pcl_frontier::OrganizedStudy study;
     study.setBoundaryAngles ({1.2}); // the sweep is not used here
     pcl_frontier::OrganizedStudyResult result;

@@ -9,13 +9,12 @@
 // plane of NormalEstimationOMP's normal, the quantity isBoundaryPoint thresholds. It prints
 // markdown: the kinds of frontier voxels, AUC and AP of every ranking, what each ranking puts in
 // its top P (P = number of true frontiers) and top P / 10, and where they differ.
-#include <pcl_frontier/sim/organized_scan_simulator.h>
+#include "analysis_common.h"
+
 #include <pcl_frontier/evaluation/organized_study.h>
-#include <pcl_frontier/evaluation/roc.h>
 
 #include <pcl/features/boundary.h>
 #include <pcl/features/normal_3d_omp.h>
-#include <pcl/io/pcd_io.h>
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
@@ -28,7 +27,7 @@
 
 namespace
 {
-  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+  using analysis::Cloud;
 
   enum Kind { kBorder = 1, kNoReturn = 2, kNearSide = 4, kFarSide = 8 };
 
@@ -55,6 +54,114 @@ namespace
       in[order[t]] = 1;
     return (in);
   }
+
+  /** Why each voxel is a frontier: the pixel rule of OrganizedGroundTruth, split by reason
+    * (a bit set of Kind per voxel). */
+  std::vector<int>
+  frontierKinds (const Cloud& scan, const pcl_frontier::OrganizedStudyResult& result)
+  {
+    std::vector<int> kind (result.voxels->size (), 0);
+    const int width = static_cast<int> (scan.width), height = static_cast<int> (scan.height);
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+      {
+        const pcl::index_t v = result.voxel_of_pixel[y * width + x];
+        const pcl::PointXYZ& p = scan (x, y);
+        if (v < 0 || !std::isfinite (p.z))
+          continue;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+          {
+            if (dx == 0 && dy == 0)
+              continue;
+            const int xx = x + dx, yy = y + dy;
+            if (xx < 0 || yy < 0 || xx >= width || yy >= height)
+              kind[v] |= kBorder;
+            else if (!std::isfinite (scan (xx, yy).z))
+              kind[v] |= kNoReturn;
+            else if (scan (xx, yy).z - p.z > 0.05 * p.z)
+              kind[v] |= kNearSide; // the neighbour lies behind: p is on the occluding rim
+            else if (p.z - scan (xx, yy).z > 0.05 * p.z)
+              kind[v] |= kFarSide; // the neighbour lies in front: p starts the shadow
+          }
+      }
+    return (kind);
+  }
+
+  /** PCL's normals as the study computes them, and per voxel the largest angular gap
+    * (isBoundaryPoint's quantity), the neighbour count and |n . viewing ray|. */
+  void
+  boundaryView (const pcl_frontier::OrganizedStudyResult& result, std::vector<float>& gap,
+                std::vector<double>& count, std::vector<double>& incidence)
+  {
+    const Cloud& voxels = *result.voxels;
+    const std::size_t n = voxels.size ();
+    const double lnr = result.radius;
+    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree (new pcl::search::KdTree<pcl::PointXYZ> (false));
+    tree->setInputCloud (result.voxels);
+    pcl::PointCloud<pcl::Normal> normals;
+    pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> estimation;
+    estimation.setInputCloud (result.voxels);
+    estimation.setSearchMethod (tree);
+    estimation.setRadiusSearch (lnr);
+    estimation.compute (normals);
+    pcl::BoundaryEstimation<pcl::PointXYZ, pcl::Normal, pcl::Boundary> boundary;
+    gap.assign (n, 0.0f);
+    count.assign (n, 0.0);
+    incidence.assign (n, std::nan (""));
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      pcl::Indices nn;
+      std::vector<float> sqr;
+      count[i] = tree->radiusSearch (voxels[i], lnr, nn, sqr);
+      const pcl::Normal& normal = normals[i];
+      if (!std::isfinite (normal.normal_x))
+        continue;
+      const Eigen::Vector3f ray = voxels[i].getVector3fMap ().normalized ();
+      incidence[i] = std::abs (normal.getNormalVector3fMap ().dot (ray));
+      Eigen::Vector4f u, v;
+      boundary.getCoordinateSystemOnPlane (normal, u, v);
+      std::vector<float> angles;
+      for (const auto j : nn)
+      {
+        Eigen::Vector4f delta = voxels[j].getVector4fMap () - voxels[i].getVector4fMap ();
+        delta[3] = 0.0f;
+        if (delta.isZero ())
+          continue;
+        angles.push_back (std::atan2 (v.dot (delta), u.dot (delta)));
+      }
+      if (angles.empty ())
+        continue;
+      std::sort (angles.begin (), angles.end ());
+      float largest = 2.0f * static_cast<float> (M_PI) - angles.back () + angles.front ();
+      for (std::size_t k = 1; k < angles.size (); ++k)
+        largest = std::max (largest, angles[k] - angles[k - 1]);
+      gap[i] = largest;
+    }
+  }
+
+  /** Distance of every interior voxel to the nearest true frontier voxel (0 on frontiers). */
+  std::vector<double>
+  distanceToFrontier (const pcl_frontier::OrganizedStudyResult& result)
+  {
+    const Cloud& voxels = *result.voxels;
+    Cloud::Ptr frontier (new Cloud);
+    for (std::size_t i = 0; i < voxels.size (); ++i)
+      if (result.truth[i])
+        frontier->push_back (voxels[i]);
+    pcl::search::KdTree<pcl::PointXYZ> frontier_tree;
+    frontier_tree.setInputCloud (frontier);
+    std::vector<double> distance (voxels.size (), 0.0);
+    for (std::size_t i = 0; i < voxels.size (); ++i)
+      if (!result.truth[i])
+      {
+        pcl::Indices k;
+        std::vector<float> sqr;
+        frontier_tree.nearestKSearch (voxels[i], 1, k, sqr);
+        distance[i] = std::sqrt (sqr[0]);
+      }
+    return (distance);
+  }
 } // namespace
 
 int
@@ -67,18 +174,7 @@ main (int argc, char** argv)
   }
   const std::string scan_name = argv[1];
   Cloud::Ptr scan (new Cloud);
-  if (scan_name.rfind ("sim:", 0) == 0)
-  {
-    // The same simulated scan as pcl_frontier_eval --organized sim:SEED.
-    const auto seed = static_cast<std::uint32_t> (std::stoul (scan_name.substr (4)));
-    pcl_frontier::OrganizedScanSimulator simulator;
-    simulator.setImageSize (640, 480);
-    simulator.setFocalLength (525.0);
-    simulator.setSeed (seed);
-    simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
-    simulator.scan (*scan);
-  }
-  else if (pcl::io::loadPCDFile (scan_name, *scan) < 0)
+  if (!analysis::loadScan (scan_name, *scan))
     return (1);
 
   pcl_frontier::OrganizedStudy study;
@@ -90,32 +186,7 @@ main (int argc, char** argv)
   const std::size_t n = voxels.size ();
   const double mpd = result.min_point_distance, lnr = result.radius;
 
-  // Why each voxel is a frontier: the pixel rule of OrganizedGroundTruth, split by reason.
-  std::vector<int> kind (n, 0);
-  const int width = static_cast<int> (scan->width), height = static_cast<int> (scan->height);
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-    {
-      const pcl::index_t v = result.voxel_of_pixel[y * width + x];
-      const pcl::PointXYZ& p = (*scan) (x, y);
-      if (v < 0 || !std::isfinite (p.z))
-        continue;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          if (dx == 0 && dy == 0)
-            continue;
-          const int xx = x + dx, yy = y + dy;
-          if (xx < 0 || yy < 0 || xx >= width || yy >= height)
-            kind[v] |= kBorder;
-          else if (!std::isfinite ((*scan) (xx, yy).z))
-            kind[v] |= kNoReturn;
-          else if ((*scan) (xx, yy).z - p.z > 0.05 * p.z)
-            kind[v] |= kNearSide; // the neighbour lies behind: p is on the occluding rim
-          else if (p.z - (*scan) (xx, yy).z > 0.05 * p.z)
-            kind[v] |= kFarSide; // the neighbour lies in front: p starts the shadow
-        }
-    }
+  const std::vector<int> kind = frontierKinds (*scan, result);
   std::size_t positives = 0, disagree = 0, kinds[16] = {0};
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -125,65 +196,10 @@ main (int argc, char** argv)
       ++kinds[kind[i]];
   }
 
-  // PCL's normals as the study computes them, the largest angular gap (isBoundaryPoint's
-  // quantity), the neighbour count and |n . viewing ray|.
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree (new pcl::search::KdTree<pcl::PointXYZ> (false));
-  tree->setInputCloud (result.voxels);
-  pcl::PointCloud<pcl::Normal> normals;
-  pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> estimation;
-  estimation.setInputCloud (result.voxels);
-  estimation.setSearchMethod (tree);
-  estimation.setRadiusSearch (lnr);
-  estimation.compute (normals);
-  pcl::BoundaryEstimation<pcl::PointXYZ, pcl::Normal, pcl::Boundary> boundary;
-  std::vector<float> gap (n, 0.0f);
-  std::vector<double> count (n, 0.0), incidence (n, std::nan (""));
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    pcl::Indices nn;
-    std::vector<float> sqr;
-    count[i] = tree->radiusSearch (voxels[i], lnr, nn, sqr);
-    const pcl::Normal& normal = normals[i];
-    if (!std::isfinite (normal.normal_x))
-      continue;
-    const Eigen::Vector3f ray = voxels[i].getVector3fMap ().normalized ();
-    incidence[i] = std::abs (normal.getNormalVector3fMap ().dot (ray));
-    Eigen::Vector4f u, v;
-    boundary.getCoordinateSystemOnPlane (normal, u, v);
-    std::vector<float> angles;
-    for (const auto j : nn)
-    {
-      Eigen::Vector4f delta = voxels[j].getVector4fMap () - voxels[i].getVector4fMap ();
-      delta[3] = 0.0f;
-      if (delta.isZero ())
-        continue;
-      angles.push_back (std::atan2 (v.dot (delta), u.dot (delta)));
-    }
-    if (angles.empty ())
-      continue;
-    std::sort (angles.begin (), angles.end ());
-    float largest = 2.0f * static_cast<float> (M_PI) - angles.back () + angles.front ();
-    for (std::size_t k = 1; k < angles.size (); ++k)
-      largest = std::max (largest, angles[k] - angles[k - 1]);
-    gap[i] = largest;
-  }
-
-  // Distance of every interior voxel to the nearest true frontier voxel.
-  Cloud::Ptr frontier (new Cloud);
-  for (std::size_t i = 0; i < n; ++i)
-    if (result.truth[i])
-      frontier->push_back (voxels[i]);
-  pcl::search::KdTree<pcl::PointXYZ> frontier_tree;
-  frontier_tree.setInputCloud (frontier);
-  std::vector<double> distance (n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    if (!result.truth[i])
-    {
-      pcl::Indices k;
-      std::vector<float> sqr;
-      frontier_tree.nearestKSearch (voxels[i], 1, k, sqr);
-      distance[i] = std::sqrt (sqr[0]);
-    }
+  std::vector<float> gap;
+  std::vector<double> count, incidence;
+  boundaryView (result, gap, count, incidence);
+  const std::vector<double> distance = distanceToFrontier (result);
 
   std::vector<float> confidence (n), projected (n), plain (n), clamped (n);
   for (std::size_t i = 0; i < n; ++i)

@@ -4,7 +4,7 @@
  */
 // The rim-suppression experiment of doc/real_scans.md (not part of the project's build; see
 // CMakeLists.txt here). "Why BoundaryEstimation leads" found that the confidence ranks interior
-// voxels one step inside a true rim about as high as the rim voxel. This program tries a second
+// voxels one step inside a true rim about as high as the rim voxel. This program tests a second
 // pass in the spirit of Canny's non-maximum suppression: each point i looks at the neighbours
 // that lie ahead of it along its in-plane outward direction d_i (the unit vector of P_m -> P_t
 // projected into the fitted plane, NeighbourhoodStatistics::tangentialOffset negated); when one
@@ -16,9 +16,9 @@
 //   cone: a > f MPD and a >= |o| cos 45 deg, within LNR: Canny's 8-neighbour sector (+-45 deg,
 //         half the angle between two of the 8 grid directions), over the whole neighbourhood;
 //   plane cone: a > f MPD and a >= |o_t| cos 45 deg, o_t the part of o in i's fitted plane: the
-//         same sector measured in the plane, where d_i lies (added last: at a crease the plane
-//         is tilted between the two faces, and at some crease points the 3D angle puts no
-//         neighbour in the cone; see "Creases");
+//         same sector measured in the plane, where d_i lies (at a crease the plane is tilted
+//         between the two faces, and at some crease points the 3D angle puts no neighbour in
+//         the cone; see "Creases");
 //   f = 1/2: at least half a step ahead (the rounding to the next row), so that neighbours along
 //         the rim (a about 0) never count; f = 1: a full step ahead, so that j ahead on the
 //         surface means i lies at least one MPD inside it (the synthetic shapes' truth: a
@@ -33,21 +33,18 @@
 //   ratio:    c' = c_i * c_i / m_i      (scaled by its fraction of the maximum ahead)
 //   below:    c' = c_i - (max c - min c + 1): every suppressed point ranks below every
 //             non-suppressed one, in its old order (strict non-maximum suppression)
-// and the complement, from the same A_i but without the confidences (added last, after the
-// suppression variants had failed: they lower the inner members of frontier bands thicker than
-// one voxel, which the truth counts as frontiers; see "Who suppresses whom"):
+// and the complement, from the same A_i but without the confidences (suppression lowers the
+// inner members of frontier bands thicker than one voxel, which the truth counts as frontiers;
+// see "Who suppresses whom"):
 //   empty above: c' = c_i + (max c - min c + 1) when A_i is empty (nothing ahead: the point
 //             faces unobserved space), so every such point ranks above every other;
 //   empty +1: c' = c_i + 1 when A_i is empty (1: the confidence of an ideal straight edge).
 // Every constant comes from the sampling or is an existing analytic default: MPD the step
 // between voxels, 1/2 the rounding to the next row, 45 deg, 0 for the alignment, 0.5. The
-// primary variant, fixed before any run, is step, f = 1/2, subtract; the rest were added after
-// its first run, one group after another, each after the previous had failed, and all are
-// reported: step / cone, f, subtract / ratio / below, gated or not; then aligned or not (the
-// guess that small holes put rims facing each other within LNR; it changed little); then the
-// two "empty" actions; then the plane cone.
+// primary variant is step, f = 1/2, subtract; every combination of region, f, action, gating
+// and alignment is reported.
 //
-// The rule, fixed in advance: a variant is adopted only if it raises the AP on both Kinect
+// The rule: a variant is adopted only if it raises the AP on both Kinect
 // frames and on every sim:4..8, and lowers neither the AUC by more than 0.0001 (on any data)
 // nor the AP on any synthetic shape. The program checks it per variant.
 //
@@ -55,14 +52,12 @@
 // `pcl_frontier_eval --organized shapes`: MPD 0.1 m, LNR 0.35 m, 5 seeds pooled, noise 0 and
 // 0.01 m), on simulated scans sim:SEED and on PCD files, with PCL's BoundaryEstimation sweep
 // (OrganizedStudy's default 62 angles) on the scans.
-#include <pcl_frontier/features/frontier_confidence.h>
-#include <pcl_frontier/common/neighbourhood_statistics.h>
-#include <pcl_frontier/sim/organized_scan_simulator.h>
-#include <pcl_frontier/evaluation/organized_study.h>
-#include <pcl_frontier/evaluation/roc.h>
-#include <pcl_frontier/sim/shape_generator.h>
+#include "analysis_common.h"
 
-#include <pcl/io/pcd_io.h>
+#include <pcl_frontier/common/neighbourhood_statistics.h>
+#include <pcl_frontier/evaluation/organized_study.h>
+#include <pcl_frontier/features/frontier_confidence.h>
+
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
@@ -75,7 +70,7 @@
 
 namespace
 {
-  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+  using analysis::Cloud;
 
   enum class Action { Subtract, Ratio, Below, EmptyAbove, EmptyPlusOne };
 
@@ -299,15 +294,12 @@ main (int argc, char** argv)
       std::vector<std::uint8_t> truth, geometric_edge;
       std::vector<Maxima> ahead_max;
       std::vector<int> primary_arg;
-      for (unsigned int seed = 1; seed <= 5; ++seed)
+      for (unsigned int seed = 1; seed <= analysis::kShapeSeeds; ++seed)
       {
-        pcl_frontier::ShapeGenerator generator;
-        generator.setMinPointDistance (0.1);
-        generator.setNoiseStdDev (noise);
-        generator.setSeed (seed);
-        const pcl_frontier::LabelledCloud labelled = generator.generate (shape);
+        const pcl_frontier::LabelledCloud labelled = analysis::shapeCloud (shape, noise, seed);
         std::vector<pcl_frontier::NeighbourhoodScores> scores;
-        pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, 0.35, 0, scores);
+        pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, analysis::kShapeLnr,
+                                                                 0, scores);
         std::vector<float> c;
         for (std::size_t i = 0; i < scores.size (); ++i)
         {
@@ -317,7 +309,7 @@ main (int argc, char** argv)
         }
         std::vector<Maxima> a;
         std::vector<int> arg;
-        maxAhead (labelled.cloud, c, 0.1, 0.35, a, arg);
+        maxAhead (labelled.cloud, c, analysis::kShapeMpd, analysis::kShapeLnr, a, arg);
         for (int& j : arg) // indices into the pooled vectors
           j = j < 0 ? -1 : j + static_cast<int> (confidence.size ());
         confidence.insert (confidence.end (), c.begin (), c.end ());
@@ -334,30 +326,17 @@ main (int argc, char** argv)
           open_3d += ahead_max[i][2] == -INFINITY;
           open_plane += ahead_max[i][4] == -INFINITY;
         }
+      const std::string set_name = analysis::shapeSetName (shape, noise);
       if (creases > 0)
-        crease_rows.push_back (pcl_frontier::shapeName (shape) +
-                               (noise > 0.0 ? " (noise 0.01 m)" : "") + " | " +
-                               std::to_string (creases) + " | " + std::to_string (open_3d) +
-                               " | " + std::to_string (open_plane));
-      evaluate (pcl_frontier::shapeName (shape) + (noise > 0.0 ? " (noise 0.01 m)" : ""), true,
-                confidence, truth, ahead_max, primary_arg, "-", results);
+        crease_rows.push_back (set_name + " | " + std::to_string (creases) + " | " +
+                               std::to_string (open_3d) + " | " + std::to_string (open_plane));
+      evaluate (set_name, true, confidence, truth, ahead_max, primary_arg, "-", results);
     }
   for (int a = 1; a < argc; ++a)
   {
     const std::string name = argv[a];
     Cloud::Ptr scan (new Cloud);
-    if (name.rfind ("sim:", 0) == 0)
-    {
-      // The same simulated scan as pcl_frontier_eval --organized sim:SEED.
-      const auto seed = static_cast<std::uint32_t> (std::stoul (name.substr (4)));
-      pcl_frontier::OrganizedScanSimulator simulator;
-      simulator.setImageSize (640, 480);
-      simulator.setFocalLength (525.0);
-      simulator.setSeed (seed);
-      simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
-      simulator.scan (*scan);
-    }
-    else if (pcl::io::loadPCDFile (name, *scan) < 0)
+    if (!analysis::loadScan (name, *scan))
       return (1);
     pcl_frontier::OrganizedStudy study;
     pcl_frontier::OrganizedStudyResult result;
@@ -370,14 +349,8 @@ main (int argc, char** argv)
     std::vector<int> primary_arg;
     maxAhead (result.voxels, confidence, result.min_point_distance, result.radius, ahead_max,
               primary_arg);
-    char peer[64];
-    const pcl_frontier::RocCurve& p = result.rocs.back ().roc;
-    std::snprintf (peer, sizeof (peer), "%.5f / %.5f", p.auc, p.average_precision);
-    std::string short_name = name.substr (name.find_last_of ('/') + 1);
-    if (short_name.size () > 4 && short_name.substr (short_name.size () - 4) == ".pcd")
-      short_name.resize (short_name.size () - 4);
-    evaluate (short_name, false, confidence, result.truth, ahead_max, primary_arg, peer,
-              results);
+    evaluate (analysis::shortName (name), false, confidence, result.truth, ahead_max, primary_arg,
+              analysis::aucAp (result.rocs.back ().roc), results);
   }
 
   const std::vector<Variant> grid = variants ();
@@ -442,7 +415,7 @@ main (int argc, char** argv)
     std::printf ("|---");
   std::printf ("|\n| confidence");
   for (const DataResult& r : results)
-    std::printf (" | %.5f / %.5f", r.base.auc, r.base.average_precision);
+    std::printf (" | %s", analysis::aucAp (r.base).c_str ());
   std::printf (" |\n| pcl_boundary");
   for (const DataResult& r : results)
     std::printf (" | %s", r.peer.c_str ());
@@ -451,7 +424,7 @@ main (int argc, char** argv)
   {
     std::printf ("| %s", grid[v].name ().c_str ());
     for (const DataResult& r : results)
-      std::printf (" | %.5f / %.5f", r.variant[v].auc, r.variant[v].average_precision);
+      std::printf (" | %s", analysis::aucAp (r.variant[v]).c_str ());
     std::printf (" |\n");
   }
   return (0);

@@ -6,15 +6,12 @@
  *  \brief A strict PCD reader: the file is checked before anything is
  *  allocated or copied, so a broken or hostile file gives one clear reason and never a crash.
  *
- *  PCL 1.13's pcl::PCDReader trusts the header: a header line with an unknown keyword or no DATA
- *  line dereferences a null pointer, a negative COUNT reads past its buffers, a header that
+ *  PCL 1.13's pcl::PCDReader trusts the header: an unknown keyword or a missing DATA line
+ *  dereferences a null pointer, a negative COUNT reads past its buffers, a header that
  *  announces more points than the file holds allocates the announced size first, and an ASCII
- *  body with a huge token asks std::string for an impossible size (all found by the fuzzer,
- *  test/fuzz/fuzz_load_detect.cpp; the inputs are in test/fuzz_regressions/). Checking the
- *  header before PCL reads it closed the first four, not the last; reading the file ourselves
- *  closes the whole class. The result is the pcl::PCLPointCloud2 that pcl::PCDReader gives for
- *  every file PCL writes (test/test_pcd_reader.cpp checks this for the three encodings, every
- *  field type, counts above one, organized clouds and NaN).
+ *  body with a huge token asks std::string for an impossible size (test/fuzz_regressions/ holds
+ *  one input of each). This reader parses the file itself and gives, for every file PCL
+ *  writes, the pcl::PCLPointCloud2 that pcl::PCDReader gives (test/test_pcd_reader.cpp).
  */
 #pragma once
 

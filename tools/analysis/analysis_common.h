@@ -1,0 +1,83 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file analysis_common.h
+ *  \brief What the analysis programs share: their inputs (a simulated organized scan or a PCD
+ *  file, the synthetic shape sets of `pcl_frontier_eval --organized shapes`) and the
+ *  "AUC / AP" cell of their tables.
+ */
+#pragma once
+
+#include <pcl_frontier/evaluation/roc.h>
+#include <pcl_frontier/sim/organized_scan_simulator.h>
+#include <pcl_frontier/sim/shape_generator.h>
+
+#include <pcl/io/pcd_io.h>
+
+#include <cstdio>
+#include <string>
+
+namespace analysis
+{
+  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+  /** Seeds pooled per shape set: 1 to kShapeSeeds. */
+  constexpr unsigned int kShapeSeeds = 5;
+  /** MPD and LNR of the shape sets, m. */
+  constexpr double kShapeMpd = 0.1, kShapeLnr = 0.35;
+
+  /** The scan \a name: "sim:SEED" (the simulated table scene of
+    * `pcl_frontier_eval --organized sim:SEED`) or a PCD file; false when the file cannot be read. */
+  inline bool
+  loadScan (const std::string& name, Cloud& scan)
+  {
+    if (name.rfind ("sim:", 0) != 0)
+      return (pcl::io::loadPCDFile (name, scan) >= 0);
+    const auto seed = static_cast<std::uint32_t> (std::stoul (name.substr (4)));
+    pcl_frontier::OrganizedScanSimulator simulator;
+    simulator.setImageSize (640, 480);
+    simulator.setFocalLength (525.0);
+    simulator.setSeed (seed);
+    simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
+    simulator.scan (scan);
+    return (true);
+  }
+
+  /** \a name without its folder and its ".pcd", for a table column. */
+  inline std::string
+  shortName (const std::string& name)
+  {
+    std::string out = name.substr (name.find_last_of ('/') + 1);
+    if (out.size () > 4 && out.substr (out.size () - 4) == ".pcd")
+      out.resize (out.size () - 4);
+    return (out);
+  }
+
+  /** One synthetic shape at MPD kShapeMpd with Gaussian noise \a noise (m) and \a seed. */
+  inline pcl_frontier::LabelledCloud
+  shapeCloud (pcl_frontier::Shape shape, double noise, unsigned int seed)
+  {
+    pcl_frontier::ShapeGenerator generator;
+    generator.setMinPointDistance (kShapeMpd);
+    generator.setNoiseStdDev (noise);
+    generator.setSeed (seed);
+    return (generator.generate (shape));
+  }
+
+  /** The row name of a shape set: the shape, and the noise when there is one. */
+  inline std::string
+  shapeSetName (pcl_frontier::Shape shape, double noise)
+  {
+    return (pcl_frontier::shapeName (shape) + (noise > 0.0 ? " (noise 0.01 m)" : ""));
+  }
+
+  /** "AUC / AP" of \a curve, 5 decimals each. */
+  inline std::string
+  aucAp (const pcl_frontier::RocCurve& curve)
+  {
+    char text[64];
+    std::snprintf (text, sizeof (text), "%.5f / %.5f", curve.auc, curve.average_precision);
+    return (text);
+  }
+} // namespace analysis
