@@ -30,17 +30,17 @@ namespace
 {
   /** The README's pipeline: detection with the plane projection filter (defaults MPD 0.1,
     * LNR 0.35, T 0.22, T_p 0.20), then clustering with its defaults. */
-  std::vector<FrontierCluster>
-  goalsOf (const Cloud::Ptr& map, const Eigen::Vector3f& robot = Eigen::Vector3f::Zero ())
+  template <typename PointT = pcl::PointXYZ> std::vector<FrontierCluster>
+  goalsOf (const typename pcl::PointCloud<PointT>::Ptr& map,
+           const Eigen::Vector3f& robot = Eigen::Vector3f::Zero ())
   {
-    FrontierDetection<pcl::PointXYZ> detector;
+    FrontierDetection<PointT> detector;
     detector.setInputCloud (map);
-    detector.addFalsePositiveFilter (
-        pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
+    detector.addFalsePositiveFilter (pcl::make_shared<pcl_frontier::PlaneProjectionFilter<PointT> > ());
     pcl::IndicesPtr frontiers (new pcl::Indices);
     detector.filter (*frontiers);
 
-    FrontierClustering<pcl::PointXYZ> clustering;
+    FrontierClustering<PointT> clustering;
     clustering.setInputCloud (map);
     clustering.setIndices (frontiers);
     clustering.setScores (detector);
@@ -439,19 +439,7 @@ TEST (FrontierClustering, OtherPointTypesAgree)
   const auto reference = goalsOf (junction.cloud);
   pcl::PointCloud<pcl::PointXYZI>::Ptr map (new pcl::PointCloud<pcl::PointXYZI>);
   pcl::copyPointCloud (*junction.cloud, *map);
-  FrontierDetection<pcl::PointXYZI> detector;
-  detector.setInputCloud (map);
-  detector.addFalsePositiveFilter (
-      pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZI> > ());
-  pcl::IndicesPtr frontiers (new pcl::Indices);
-  detector.filter (*frontiers);
-  FrontierClustering<pcl::PointXYZI> clustering;
-  clustering.setInputCloud (map);
-  clustering.setIndices (frontiers);
-  clustering.setScores (detector);
-  std::vector<FrontierCluster> clusters;
-  clustering.extract (clusters);
-  EXPECT_TRUE (sameClusters (clusters, reference));
+  EXPECT_TRUE (sameClusters (goalsOf<pcl::PointXYZI> (map), reference));
 }
 
 TEST (FrontierClustering, ParameterErrorsGiveEmptyResults)

@@ -9,6 +9,7 @@
  */
 #pragma once
 
+#include <pcl_frontier/evaluation/organized_study.h>
 #include <pcl_frontier/evaluation/roc.h>
 #include <pcl_frontier/sim/organized_scan_simulator.h>
 #include <pcl_frontier/sim/shape_generator.h>
@@ -17,6 +18,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace analysis
 {
@@ -42,6 +44,21 @@ namespace analysis
     simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
     simulator.scan (scan);
     return (true);
+  }
+
+  /** OrganizedStudy's result on the scan \a name (see loadScan), into \a scan and \a result;
+    * without \a boundary_sweep PCL's boundary test runs at one angle only. False on failure. */
+  inline bool
+  studyScan (const std::string& name, Cloud::Ptr& scan,
+             pcl_frontier::OrganizedStudyResult& result, bool boundary_sweep = true)
+  {
+    scan.reset (new Cloud);
+    if (!loadScan (name, *scan))
+      return (false);
+    pcl_frontier::OrganizedStudy study;
+    if (!boundary_sweep)
+      study.setBoundaryAngles ({1.2});
+    return (study.compute (scan, result));
   }
 
   /** \a name without its folder and its ".pcd", for a table column. */

@@ -154,12 +154,9 @@ main (int argc, char** argv)
       held_out = true;
       continue;
     }
-    Cloud::Ptr scan (new Cloud);
-    if (!analysis::loadScan (name, *scan))
-      return (1);
-    pcl_frontier::OrganizedStudy study;
+    Cloud::Ptr scan;
     pcl_frontier::OrganizedStudyResult result;
-    if (!study.compute (scan, result))
+    if (!analysis::studyScan (name, scan, result))
       return (1);
     Scores s;
     s.append (result.scores, result.truth);

@@ -78,12 +78,9 @@ main (int argc, char** argv)
     }
   for (int a = 1; a < argc; ++a)
   {
-    analysis::Cloud::Ptr scan (new analysis::Cloud);
-    analysis::loadScan (std::string ("sim:") + argv[a], *scan);
-    pcl_frontier::OrganizedStudy study;
-    study.setBoundaryAngles ({1.2}); // the sweep is not used here
+    analysis::Cloud::Ptr scan;
     pcl_frontier::OrganizedStudyResult result;
-    if (!study.compute (scan, result))
+    if (!analysis::studyScan (std::string ("sim:") + argv[a], scan, result, false))
       return (1);
     std::vector<FrontierConfidenceParts> parts;
     for (const auto& s : result.scores)

@@ -173,14 +173,9 @@ main (int argc, char** argv)
     return (1);
   }
   const std::string scan_name = argv[1];
-  Cloud::Ptr scan (new Cloud);
-  if (!analysis::loadScan (scan_name, *scan))
-    return (1);
-
-  pcl_frontier::OrganizedStudy study;
-  study.setBoundaryAngles ({1.2}); // the sweep is not used here
+  Cloud::Ptr scan;
   pcl_frontier::OrganizedStudyResult result;
-  if (!study.compute (scan, result))
+  if (!analysis::studyScan (scan_name, scan, result, false))
     return (1);
   const Cloud& voxels = *result.voxels;
   const std::size_t n = voxels.size ();

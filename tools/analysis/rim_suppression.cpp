@@ -335,12 +335,9 @@ main (int argc, char** argv)
   for (int a = 1; a < argc; ++a)
   {
     const std::string name = argv[a];
-    Cloud::Ptr scan (new Cloud);
-    if (!analysis::loadScan (name, *scan))
-      return (1);
-    pcl_frontier::OrganizedStudy study;
+    Cloud::Ptr scan;
     pcl_frontier::OrganizedStudyResult result;
-    if (!study.compute (scan, result))
+    if (!analysis::studyScan (name, scan, result))
       return (1);
     std::vector<float> confidence;
     for (const auto& sc : result.scores)
