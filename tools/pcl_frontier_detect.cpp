@@ -40,6 +40,8 @@ namespace
   };
 } // namespace
 
+// One field a line, as PCL registers its own types.
+// clang-format off
 POINT_CLOUD_REGISTER_POINT_STRUCT (ScoreFields,
                                    (float, score, score)
                                    (std::uint32_t, neighbours, neighbours)
@@ -51,6 +53,7 @@ POINT_CLOUD_REGISTER_POINT_STRUCT (ScoreFields,
                                    (float, confidence_rim, confidence_rim)
                                    (float, confidence_gap, confidence_gap)
                                    (std::uint8_t, frontier, frontier))
+// clang-format on
 
 namespace
 {

@@ -16,8 +16,11 @@
 
 /** \brief The point types the library is compiled for (PCL_INSTANTIATE sequence). Any other
   * type with x, y, z works header-only when PCL_NO_PRECOMPILE is defined, as in PCL. */
+// clang-format off
 #define PCL_FRONTIER_XYZ_POINT_TYPES \
-  (pcl::PointXYZ)(pcl::PointXYZI)(pcl::PointXYZRGB)(pcl::PointXYZRGBA)(pcl::PointNormal)(pcl::PointXYZINormal)
+  (pcl::PointXYZ)(pcl::PointXYZI)(pcl::PointXYZRGB)(pcl::PointXYZRGBA)(pcl::PointNormal) \
+  (pcl::PointXYZINormal)
+// clang-format on
 
 namespace pcl_frontier
 {
@@ -49,9 +52,12 @@ namespace pcl_frontier
   }
 } // namespace pcl_frontier
 
+// One field a line, as PCL registers its own types.
+// clang-format off
 POINT_CLOUD_REGISTER_POINT_STRUCT (pcl_frontier::FrontierScore,
                                    (float, score, score)
                                    (std::uint32_t, neighbours, neighbours)
                                    (float, direction_x, direction_x)
                                    (float, direction_y, direction_y)
                                    (float, direction_z, direction_z))
+// clang-format on
