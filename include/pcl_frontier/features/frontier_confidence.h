@@ -28,21 +28,6 @@
 
 namespace pcl_frontier
 {
-  /** \brief Which score a FrontierFilter (FrontierDetection) compares with its threshold. */
-  enum class FrontierDecision
-  {
-    /** The plain score ||P_t - P_m|| / LNR against T (the method's test; the default). */
-    PlainScore,
-    /** frontierConfidence() against the confidence threshold (default
-      * kDefaultConfidenceThreshold). */
-    Confidence
-  };
-
-  /** \brief The default threshold of the confidence: 0.5, halfway between the confidence of an
-    * ideal interior point (0) and of an ideal straight open edge (1); the Youden thresholds of
-    * the synthetic study lie around it (doc/real_scans.md). */
-  constexpr double kDefaultConfidenceThreshold = 0.5;
-
   /** \brief The parts of the frontier confidence, each an "edge evidence" scaled so that a point
     * inside a uniformly sampled plane gives 0 and a point on a straight open edge of it (its
     * neighbourhood a half disc of radius LNR) gives 1; larger values are possible (corners, ends,

@@ -17,12 +17,15 @@ namespace pcl_frontier
     * between the explored surface and unexplored space (the mean-vector method).
     *
     * A point P_t is a candidate when ||P_t - P_m|| / LNR > T, where P_m is the mean of the map
-    * points within LNR of P_t. The score also fires on the edges of objects; the false-positive
-    * filters (NeighbourCountFilter, PlaneDistanceFilter, PlaneProjectionFilter) added with
-    * addFalsePositiveFilter() then judge each candidate on the same neighbourhood, without
-    * searching again, and a point is a frontier when every filter of the chain keeps it. The
-    * filters' decisions use this detector's MPD, LNR and T; their own setters for those are
-    * ignored in a chain.
+    * points within LNR of P_t. The score also fires on the edges of objects; the chain of
+    * FrontierTest objects (NeighbourCountTest, PlaneDistanceTest, PlaneProjectionTest,
+    * DensityRelativeCountTest) added with addFrontierTest() then judges each candidate on the
+    * same neighbourhood, without searching again, and a point is a frontier when every test of
+    * the chain keeps it. A test holds only its own threshold; MPD, LNR, T, the search and the
+    * threads are this detector's.
+    *
+    * addFalsePositiveFilter() takes a false-positive filter (NeighbourCountFilter, ...) instead
+    * and adds its test: the filter's own MPD, LNR, T, search and threads are not used.
     *
     * It drops into a pipeline right after pcl::VoxelGrid:
     * \code
@@ -35,7 +38,7 @@ namespace pcl_frontier
     * fd.setMinPointDistance (0.1);
     * fd.setRadiusSearch (0.35);
     * fd.setThreshold (0.22);
-    * fd.addFalsePositiveFilter (pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ>> ());
+    * fd.addFrontierTest (pcl::make_shared<pcl_frontier::NeighbourCountTest> ());
     * pcl::Indices frontiers;
     * fd.filter (frontiers);
     * \endcode
@@ -55,53 +58,53 @@ namespace pcl_frontier
         * \param[in] extract_removed_indices whether the removed indices are kept (default false)
         */
       explicit FrontierDetection (bool extract_removed_indices = false)
-        : FrontierFilter<PointT> (extract_removed_indices)
+        : FrontierFilter<PointT> (extract_removed_indices, "FrontierDetection")
       {
-        filter_name_ = "FrontierDetection";
       }
 
-      /** \brief Append a false-positive filter to the chain (empty by default: plain
-        * detection). A candidate is a frontier when every filter of the chain keeps it. */
+      /** \brief Append a test to the chain (empty by default: plain detection); a null test is
+        * ignored. A candidate is a frontier when every test of the chain keeps it. */
+      inline void
+      addFrontierTest (const FrontierTest::ConstPtr& test)
+      {
+        if (test)
+          tests_.push_back (test);
+      }
+
+      /** \brief Replace the chain of tests (an empty vector: plain detection). */
+      inline void
+      setFrontierTests (const std::vector<FrontierTest::ConstPtr>& tests)
+      {
+        tests_.clear ();
+        for (const auto& test : tests)
+          addFrontierTest (test);
+      }
+
+      /** \brief Append the tests of a false-positive filter (its one test; a detector's whole
+        * chain) to the chain; a null filter is ignored. Only the tests take part: the filter's
+        * MPD, LNR, T, search and threads are not used, this detector's are. */
       inline void
       addFalsePositiveFilter (const FilterPtr& filter)
       {
-        if (filter)
-          filters_.push_back (filter);
+        if (!filter)
+          return;
+        const std::vector<FrontierTest::ConstPtr> tests = filter->getFrontierTests ();
+        for (const auto& test : tests)
+          addFrontierTest (test);
       }
 
-      /** \brief Replace the chain of false-positive filters (an empty vector: plain detection). */
+      /** \brief Replace the chain by the tests of \a filters, in order (an empty vector: plain
+        * detection). */
       inline void
       setFalsePositiveFilters (const std::vector<FilterPtr>& filters)
       {
-        filters_.clear ();
+        tests_.clear ();
         for (const auto& filter : filters)
           addFalsePositiveFilter (filter);
       }
 
-      /** \brief The chain of false-positive filters, in the order they are applied. */
-      inline const std::vector<FilterPtr>&
-      getFalsePositiveFilters () const
-      {
-        return (filters_);
-      }
-
-      /** \brief True when a filter of the chain reads the covariance. */
-      bool
-      needsCovariance () const override;
-
-      /** \brief True when every filter of the chain keeps the candidate. */
-      bool
-      isFrontier (NeighbourhoodStatistics& stats, const FrontierParameters& params) const override;
-
-      /** \brief Checks the parameters of every filter of the chain against \a params. */
-      bool
-      checkOwnParameters (const FrontierParameters& params) const override;
-
     protected:
-      using FrontierFilter<PointT>::filter_name_;
-
-      /** \brief The false-positive filters, applied in order. */
-      std::vector<FilterPtr> filters_;
+      using FrontierFilter<PointT>::tests_;
   };
 } // namespace pcl_frontier
 

@@ -3,14 +3,16 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 /** \file frontier_filter.h
- *  \brief FrontierFilter: the pcl::FilterIndices base shared by FrontierDetection and the three
- *  false-positive filters (neighbour count, plane distance, plane projection).
+ *  \brief FrontierFilter: the pcl::FilterIndices base shared by FrontierDetection and the
+ *  false-positive filters; FalsePositiveFilter: the base of a filter that runs one FrontierTest.
  */
 #pragma once
 
-#include <pcl_frontier/features/frontier_confidence.h>
 #include <pcl_frontier/common/neighbourhood_statistics.h>
 #include <pcl_frontier/common/point_types.h>
+#include <pcl_frontier/filters/frontier_decision.h>
+#include <pcl_frontier/filters/frontier_test.h>
+#include <pcl_frontier/search/neighbourhood_search.h>
 
 #include <pcl/filters/filter_indices.h>
 #include <pcl/search/search.h>
@@ -19,29 +21,20 @@
 
 namespace pcl_frontier
 {
-  /** \brief The parameters of the mean-vector method that every frontier filter shares. */
-  struct FrontierParameters
-  {
-    /** \brief Minimal point distance MPD of the map, in metres (default 0.1). */
-    double min_point_distance = 0.1;
-    /** \brief Local neighbourhood radius LNR, in metres (default 0.35). */
-    double radius = 0.35;
-    /** \brief Threshold T on the score ||P_t - P_m|| / LNR, in (0, 1) (default 0.22). */
-    double threshold = 0.22;
-  };
-
   /** \brief FrontierFilter is the base of FrontierDetection and of the false-positive filters.
     *
     * It is a pcl::FilterIndices over a map (setInputCloud): for every index (setIndices, all
     * points by default) it searches the map within LNR, computes the neighbourhood's moments
     * once (NeighbourhoodStatistics), and keeps the point as a frontier when its score
-    * ||P_t - P_m|| / LNR exceeds T and isFrontier() of the concrete class accepts it.
+    * ||P_t - P_m|| / LNR exceeds T and every FrontierTest it holds (getFrontierTests()) accepts
+    * it, with this filter's MPD, LNR and T.
     * setNegative (true) returns the points that are not frontiers instead. Non-finite points are
     * never returned, in either mode; they are reported as removed. setKeepOrganized and the
     * removed indices behave as in PCL's own FilterIndices classes.
     *
-    * Parameter errors (LNR <= 0, MPD <= 0, LNR <= MPD, T outside (0, 1), a class's own bad
-    * value) print a PCL_ERROR naming the class and the value, and filter() gives an empty result.
+    * Parameter errors (LNR <= 0, MPD <= 0, LNR <= MPD, T outside (0, 1), a test's own bad
+    * value) print a PCL_ERROR naming the class and the value, and filter() gives an empty result;
+    * so does running out of memory, whichever way filter() is called (applyFilter catches it).
     *
     * The OpenMP loop fills one slot per index and the output is compacted afterwards in index
     * order, so the output is identical for every number of threads.
@@ -56,11 +49,6 @@ namespace pcl_frontier
       using Search = pcl::search::Search<PointT>;
       using SearchPtr = typename Search::Ptr;
       using ScoreCloud = pcl::PointCloud<FrontierScore>;
-
-      /** \brief Constructor.
-        * \param[in] extract_removed_indices whether the removed indices are kept (default false)
-        */
-      explicit FrontierFilter (bool extract_removed_indices = false);
 
       ~FrontierFilter () override = default;
 
@@ -114,7 +102,7 @@ namespace pcl_frontier
         * FrontierDecision::PlainScore (the default) compares ||P_t - P_m|| / LNR with T;
         * FrontierDecision::Confidence compares frontierConfidence() (which needs the covariance)
         * with \a confidence_threshold (dimensionless, default kDefaultConfidenceThreshold = 0.5).
-        * isFrontier() of the concrete class decides after it, as for the plain score. */
+        * The tests decide after it, as for the plain score. */
       inline void
       setDecision (FrontierDecision decision,
                    double confidence_threshold = kDefaultConfidenceThreshold)
@@ -156,11 +144,14 @@ namespace pcl_frontier
       }
 
       /** \brief Set the neighbour search over the input cloud (default: a pcl::search::KdTree
-        * built on each call). A search whose input cloud is already the input is reused as is. */
+        * built on each call). A search whose input cloud is already the input is reused as is;
+        * one that also implements search::NeighbourhoodSearch (search::CellHash does) computes
+        * the statistics block-wise, with the same result. */
       inline void
       setSearchMethod (const SearchPtr& search)
       {
         search_ = search;
+        block_search_ = dynamic_cast<const search::NeighbourhoodSearch<PointT>*> (search.get ());
       }
 
       /** \brief Get the neighbour search (null until one is set or a filter() call built it). */
@@ -186,41 +177,44 @@ namespace pcl_frontier
         scores_ = ScoreCloud ();
       }
 
-      /** \brief Whether isFrontier() reads the covariance (and so the neighbourhood statistics
-        * must be computed with it). */
-      virtual bool
-      needsCovariance () const = 0;
+      /** \brief The tests a candidate must pass, in the order they run (FrontierDetection's
+        * chain, or the one test of a false-positive filter). */
+      inline const std::vector<FrontierTest::ConstPtr>&
+      getFrontierTests () const
+      {
+        return (tests_);
+      }
 
-      /** \brief The decision of this class for a point whose plain score already exceeds T.
-        * \param[in,out] stats the moments of the point's neighbourhood (the covariance filled
-        * when needsCovariance()); the plane may be fitted in place
-        * \param[in] params MPD, LNR and T of the caller (the detector's, in a chain)
-        * \return true to keep the point as a frontier
+      /** \brief Whether a test reads the covariance. */
+      bool
+      needsCovariance () const;
+
+      /** \brief Whether every test keeps a candidate whose plain score exceeds T.
+        * \param[in,out] stats the moments of its neighbourhood (with the covariance when
+        * needsCovariance()); the plane may be fitted in place
+        * \param[in] params MPD, LNR and T to judge with
         */
-      virtual bool
-      isFrontier (NeighbourhoodStatistics& stats, const FrontierParameters& params) const = 0;
+      bool
+      isFrontier (NeighbourhoodStatistics& stats, const FrontierParameters& params) const;
 
-      /** \brief Check this class's own parameters against \a params; PCL_ERROR and false when one
-        * is invalid. The base checks nothing. */
-      virtual bool
+      /** \brief Check the tests' own thresholds against \a params (PCL_ERROR and false on the
+        * first invalid one). */
+      bool
       checkOwnParameters (const FrontierParameters& params) const;
 
       /** \brief Check MPD, LNR, T, the indices (against the input cloud, when both are set) and
-        * the class's own parameters: a PCL_ERROR naming the class and the first invalid value,
-        * and false. filter() runs the same check. */
+        * the tests' thresholds: a PCL_ERROR naming the class and the first invalid value, and
+        * false. filter() runs the same check. */
       bool
       checkParameters () const;
 
-      /** \brief Filter the input into \a output; empty on a parameter error. */
-      void
-      filter (PointCloud& output);
-
-      /** \brief Filter the input into \a indices (frontiers, or the rest with setNegative);
-        * empty on a parameter error. */
-      void
-      filter (pcl::Indices& indices);
-
     protected:
+      /** \brief Constructor, for the derived classes.
+        * \param[in] extract_removed_indices whether the removed indices are kept
+        * \param[in] name the class's name, for its error messages
+        */
+      FrontierFilter (bool extract_removed_indices, const char* name);
+
       using pcl::FilterIndices<PointT>::input_;
       using pcl::FilterIndices<PointT>::indices_;
       using pcl::FilterIndices<PointT>::negative_;
@@ -228,17 +222,24 @@ namespace pcl_frontier
       using pcl::FilterIndices<PointT>::extract_removed_indices_;
       using pcl::FilterIndices<PointT>::filter_name_;
 
+      /** \brief The frontiers (or the rest, with setNegative) among the indices; empty, with a
+        * PCL_ERROR, on a parameter error or out of memory. */
       void
       applyFilter (pcl::Indices& indices) override;
 
+      /** \brief As applyFilter (indices), into a point cloud. */
+      void
+      applyFilter (PointCloud& output) override;
+
       /** \brief The body of applyFilter (indices) once the parameters are valid; may throw
-        * std::bad_alloc (only outside its OpenMP region), which applyFilter turns into a
-        * PCL_ERROR and an empty result. */
+        * std::bad_alloc (only outside its OpenMP region). */
       void
       applyFilterIndices (pcl::Indices& indices);
 
+      /** \brief Empty the removed indices and the scores after running out of memory, freeing
+        * their storage. */
       void
-      applyFilter (PointCloud& output) override;
+      clearOnOutOfMemory ();
 
       /** \brief MPD, LNR and T. */
       FrontierParameters params_;
@@ -246,12 +247,51 @@ namespace pcl_frontier
       unsigned int threads_ = 1;
       /** \brief Neighbour search over the input. */
       SearchPtr search_;
+      /** \brief search_ as a block-wise search, or null when it is not one. */
+      const search::NeighbourhoodSearch<PointT>* block_search_ = nullptr;
+      /** \brief The tests a candidate must pass. */
+      std::vector<FrontierTest::ConstPtr> tests_;
       /** \brief Plain scores of the last call, one per index. */
       ScoreCloud scores_;
       /** \brief The deciding score (default PlainScore). */
       FrontierDecision decision_ = FrontierDecision::PlainScore;
       /** \brief Threshold of the confidence decision (default 0.5). */
       double confidence_threshold_ = kDefaultConfidenceThreshold;
+  };
+
+  /** \brief FalsePositiveFilter is the base of a false-positive filter: a FrontierFilter that
+    * runs one test of type \a TestT (a FrontierTest), so that the rule can be used alone, as a
+    * pcl::FilterIndices with its own MPD, LNR, T, search and threads.
+    *
+    * In FrontierDetection's chain only the test takes part (addFalsePositiveFilter adds
+    * getFrontierTest()): its threshold counts, the filter's MPD, LNR, T, search, threads and
+    * input do not; the detector's are used. The test is shared, not copied, so changing the
+    * filter's threshold later changes the chain's too.
+    */
+  template <typename PointT, typename TestT>
+  class FalsePositiveFilter : public FrontierFilter<PointT>
+  {
+    public:
+      /** \brief The test that decides (shared with every chain the filter was added to). */
+      inline const pcl::shared_ptr<TestT>&
+      getFrontierTest () const
+      {
+        return (test_);
+      }
+
+    protected:
+      /** \brief Constructor, for the derived classes.
+        * \param[in] extract_removed_indices whether the removed indices are kept
+        * \param[in] name the class's name, for its error messages
+        */
+      FalsePositiveFilter (bool extract_removed_indices, const char* name)
+        : FrontierFilter<PointT> (extract_removed_indices, name), test_ (new TestT)
+      {
+        this->tests_.push_back (test_);
+      }
+
+      /** \brief The test, also the only element of tests_. */
+      pcl::shared_ptr<TestT> test_;
   };
 } // namespace pcl_frontier
 

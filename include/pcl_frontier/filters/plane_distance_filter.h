@@ -12,27 +12,21 @@
 namespace pcl_frontier
 {
   /** \brief PlaneDistanceFilter, the method's "distance from fitted plane" false-positive filter
-    * (section 3.3.2).
+    * (section 3.3.2), as a pcl::FilterIndices (the rule is PlaneDistanceTest).
     *
     * A plane is fitted to the candidate's LNR neighbourhood: through the mean P_m, with the
-    * normal n the eigenvector of the smallest eigenvalue of the neighbourhood covariance
-    * (pcl::computeMeanAndCovarianceMatrix, pcl::eigen33). The quantity is
-    *   d = |(P_t - P_m) . n|, in metres,
-    * the component of the mean vector along the plane normal: how far the test point leaves the
-    * plane of its neighbourhood. On a flat frontier the mean vector lies in the plane and d is
-    * about 0; on an object edge or crease the neighbourhood bends and the mean vector points
-    * into the bend (d = 0.3 LNR on a 90 degree crease). A candidate is removed as an object edge
-    * when d > T_f.
+    * normal n the eigenvector of the smallest eigenvalue of the neighbourhood covariance. The
+    * quantity d = |(P_t - P_m) . n|, in metres, is how far the test point leaves the plane of
+    * its neighbourhood: about 0 on a flat frontier, 0.3 LNR on a 90 degree crease. A candidate
+    * is removed as an object edge when d > T_f.
     *
-    * Default T_f = 0.05 m (the method found 0.02 to 0.08 m usable at MPD 0.1 m, LNR 0.35 m);
-    * T_f is in metres, so scale it with LNR for other radii.
-    * Known weakness: a frontier point that lies on a crease (where the open edge of a surface
-    * meets an object edge, or on rough terrain) is removed too; small values also remove frontier
-    * points on curved surfaces.
+    * Default T_f = 0.05 m, for MPD 0.1 m and LNR 0.35 m; T_f is in metres, so scale it with LNR.
+    * A frontier point on a crease or on rough terrain is removed too; small values also remove
+    * frontier points on curved surfaces.
     * \ingroup filters
     */
   template <typename PointT>
-  class PlaneDistanceFilter : public FrontierFilter<PointT>
+  class PlaneDistanceFilter : public FalsePositiveFilter<PointT, PlaneDistanceTest>
   {
     public:
       using Ptr = pcl::shared_ptr<PlaneDistanceFilter<PointT> >;
@@ -42,9 +36,8 @@ namespace pcl_frontier
         * \param[in] extract_removed_indices whether the removed indices are kept (default false)
         */
       explicit PlaneDistanceFilter (bool extract_removed_indices = false)
-        : FrontierFilter<PointT> (extract_removed_indices)
+        : FalsePositiveFilter<PointT, PlaneDistanceTest> (extract_removed_indices, "PlaneDistanceFilter")
       {
-        filter_name_ = "PlaneDistanceFilter";
       }
 
       /** \brief Set T_f, the largest distance of P_t from its fitted plane for a frontier, in
@@ -52,39 +45,17 @@ namespace pcl_frontier
       inline void
       setPlaneDistanceThreshold (double plane_distance_threshold)
       {
-        plane_distance_threshold_ = plane_distance_threshold;
+        test_->setPlaneDistanceThreshold (plane_distance_threshold);
       }
 
       /** \brief Get T_f, in metres. */
       inline double
       getPlaneDistanceThreshold () const
       {
-        return (plane_distance_threshold_);
+        return (test_->getPlaneDistanceThreshold ());
       }
-
-      /** \brief True: the plane is fitted to the covariance. */
-      bool
-      needsCovariance () const override
-      {
-        return (true);
-      }
-
-      /** \brief Keep the candidate when |(P_t - P_m) . n| <= T_f. */
-      bool
-      isFrontier (NeighbourhoodStatistics& stats, const FrontierParameters& params) const override;
-
-      /** \brief T_f must be positive and finite. */
-      bool
-      checkOwnParameters (const FrontierParameters& params) const override;
 
     protected:
-      using FrontierFilter<PointT>::filter_name_;
-
-      /** \brief T_f, in metres. */
-      double plane_distance_threshold_ = 0.05;
+      using FalsePositiveFilter<PointT, PlaneDistanceTest>::test_;
   };
 } // namespace pcl_frontier
-
-#ifdef PCL_NO_PRECOMPILE
-#include <pcl_frontier/filters/impl/plane_distance_filter.hpp>
-#endif

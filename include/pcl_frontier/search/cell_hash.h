@@ -12,6 +12,7 @@
 #include <pcl_frontier/common/cell_table.h>
 #include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/common/neighbourhood_statistics.h>
+#include <pcl_frontier/search/neighbourhood_search.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/search/search.h>
@@ -68,7 +69,8 @@ namespace pcl_frontier
       * \ingroup search
       */
     template <typename PointT>
-    class CellHash : public pcl::search::Search<PointT>
+    class CellHash : public pcl::search::Search<PointT>,
+                     public NeighbourhoodSearchOf<PointT, CellHash<PointT> >
     {
       public:
         using Ptr = pcl::shared_ptr<CellHash<PointT> >;

@@ -6,8 +6,8 @@
 
 #include <pcl_frontier/filters/frontier_filter.h>
 #include <pcl_frontier/common/neighbour_order.h>
-#include <pcl_frontier/search/cell_hash.h>
 #include <pcl_frontier/common/thread_count.h>
+#include <pcl_frontier/features/frontier_confidence.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/search/kdtree.h>
@@ -21,10 +21,11 @@
 #endif
 
 template <typename PointT>
-pcl_frontier::FrontierFilter<PointT>::FrontierFilter (bool extract_removed_indices)
+pcl_frontier::FrontierFilter<PointT>::FrontierFilter (bool extract_removed_indices,
+                                                      const char* name)
   : pcl::FilterIndices<PointT> (extract_removed_indices)
 {
-  filter_name_ = "FrontierFilter";
+  filter_name_ = name;
   setNumberOfThreads (0);
 }
 
@@ -35,8 +36,30 @@ pcl_frontier::FrontierFilter<PointT>::setNumberOfThreads (unsigned int nr_thread
 }
 
 template <typename PointT> bool
-pcl_frontier::FrontierFilter<PointT>::checkOwnParameters (const FrontierParameters&) const
+pcl_frontier::FrontierFilter<PointT>::needsCovariance () const
 {
+  for (const auto& test : tests_)
+    if (test->needsCovariance ())
+      return (true);
+  return (false);
+}
+
+template <typename PointT> bool
+pcl_frontier::FrontierFilter<PointT>::isFrontier (NeighbourhoodStatistics& stats,
+                                                  const FrontierParameters& params) const
+{
+  for (const auto& test : tests_)
+    if (!test->accept (stats, params))
+      return (false);
+  return (true);
+}
+
+template <typename PointT> bool
+pcl_frontier::FrontierFilter<PointT>::checkOwnParameters (const FrontierParameters& params) const
+{
+  for (const auto& test : tests_)
+    if (!test->checkParameters (params, getClassName ().c_str ()))
+      return (false);
   return (true);
 }
 
@@ -90,49 +113,10 @@ pcl_frontier::FrontierFilter<PointT>::checkParameters () const
 }
 
 template <typename PointT> void
-pcl_frontier::FrontierFilter<PointT>::filter (PointCloud& output)
+pcl_frontier::FrontierFilter<PointT>::clearOnOutOfMemory ()
 {
-  if (!input_)
-  {
-    PCL_ERROR ("[pcl_frontier::%s::filter] No input cloud given.\n", getClassName ().c_str ());
-    output.clear ();
-    scores_.clear ();
-    return;
-  }
-  try // PCL's initCompute allocates the indices of the whole cloud
-  {
-    pcl::FilterIndices<PointT>::filter (output);
-  }
-  catch (const std::bad_alloc&)
-  {
-    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points: the result is "
-               "empty.\n", getClassName ().c_str (), input_->size ());
-    output.clear ();
-    ScoreCloud ().swap (scores_);
-  }
-}
-
-template <typename PointT> void
-pcl_frontier::FrontierFilter<PointT>::filter (pcl::Indices& indices)
-{
-  if (!input_)
-  {
-    PCL_ERROR ("[pcl_frontier::%s::filter] No input cloud given.\n", getClassName ().c_str ());
-    indices.clear ();
-    scores_.clear ();
-    return;
-  }
-  try // PCL's initCompute allocates the indices of the whole cloud
-  {
-    pcl::FilterIndices<PointT>::filter (indices);
-  }
-  catch (const std::bad_alloc&)
-  {
-    PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points: the result is "
-               "empty.\n", getClassName ().c_str (), input_->size ());
-    pcl::Indices ().swap (indices);
-    ScoreCloud ().swap (scores_);
-  }
+  pcl::Indices ().swap (*removed_indices_);
+  ScoreCloud ().swap (scores_);
 }
 
 template <typename PointT> void
@@ -154,8 +138,7 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (PointCloud& output)
     PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory copying the result: it is empty.\n",
                getClassName ().c_str ());
     output.clear ();
-    pcl::Indices ().swap (*removed_indices_);
-    ScoreCloud ().swap (scores_);
+    clearOnOutOfMemory ();
   }
 }
 
@@ -167,8 +150,8 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
   scores_.clear ();
   if (!checkParameters ())
     return;
-  // Out of memory (a map larger than the machine): a PCL_ERROR and an empty result, never an
-  // abort. No exception crosses the OpenMP region: its body records the failure in a flag.
+  // Out of memory (a map larger than the machine) gives a PCL_ERROR and an empty result, never
+  // an abort; no exception crosses the OpenMP region: its body records the failure in a flag.
   try
   {
     applyFilterIndices (indices);
@@ -178,8 +161,7 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
     PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points (LNR = %g m): the "
                "result is empty.\n", getClassName ().c_str (), indices_->size (), params_.radius);
     pcl::Indices ().swap (indices);
-    pcl::Indices ().swap (*removed_indices_);
-    ScoreCloud ().swap (scores_);
+    clearOnOutOfMemory ();
   }
 }
 
@@ -223,17 +205,16 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     const bool candidate = decision == FrontierDecision::Confidence
                                ? frontierConfidence (*stats, params.radius) > confidence_threshold
                                : static_cast<double> (scores_[i].score) > params.threshold;
-    const bool frontier = candidate &&
-                          isFrontier (*stats, params);
+    const bool frontier = candidate && isFrontier (*stats, params);
     labels[i] = frontier ? kFrontier : kInterior;
   };
 
-  if (const auto* cell_hash = dynamic_cast<const search::CellHash<PointT>*> (search_.get ()))
+  if (block_search_)
   {
-    // Block-wise path of a CellHash: the same neighbour sets, the same statistics in the same
-    // canonical order (neighbour_order.h), so the same result, without a virtual call per query.
-    cell_hash->forEachNeighbourhood (cloud, *indices_, params.radius, with_covariance, threads_,
-                                     decide);
+    // Block-wise: the same neighbour sets and statistics in the same canonical order
+    // (neighbour_order.h), so the same result, without a virtual search call per query.
+    block_search_->visitNeighbourhoods (cloud, *indices_, params.radius, with_covariance,
+                                        threads_, decide);
   }
   else
   {
