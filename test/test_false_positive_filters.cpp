@@ -9,6 +9,8 @@
 #include <pcl_frontier/filters/neighbour_count_filter.h>
 #include <pcl_frontier/filters/plane_distance_filter.h>
 #include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/filters/density_relative_count_filter.h>
+#include <pcl_frontier/search/cell_hash.h>
 #include <pcl_frontier/sim/shape_generator.h>
 
 #include <gtest/gtest.h>
@@ -219,6 +221,55 @@ TEST (FalsePositiveFilters, StandAloneOnCandidatesEqualsTheChain)
   for (const auto i : all_three)
     for (const auto& filter : {count (), distance (), projection ()})
       EXPECT_EQ (detect (box, filter).indices.count (i), 1u);
+}
+
+TEST (FalsePositiveFilters, SameIndicesThroughAFilterIndicesReference)
+{
+  const auto box = make (Shape::Cube, 2);
+  const FilterPtr filters[] = {count (), distance (), projection (),
+                               pcl::make_shared<DensityRelativeCountFilter<Point> > ()};
+  for (const FilterPtr& filter : filters)
+  {
+    filter->setInputCloud (box.cloud);
+    pcl::Indices direct, through_base;
+    filter->filter (direct);
+    pcl::FilterIndices<Point>& base = *filter;
+    base.filter (through_base);
+    EXPECT_FALSE (direct.empty ()) << filter->getClassName ();
+    EXPECT_EQ (through_base, direct) << filter->getClassName ();
+  }
+}
+
+TEST (FalsePositiveFilters, ATestAloneGivesTheLabelsOfItsFilter)
+{
+  const auto box = make (Shape::Cube, 3);
+  auto filter = pcl::make_shared<NeighbourCountFilter<Point> > ();
+  filter->setCountThreshold (15);
+  auto test = pcl::make_shared<NeighbourCountTest> ();
+  test->setCountThreshold (15);
+  FrontierDetection<Point> with_filter, with_test, plain;
+  with_filter.addFalsePositiveFilter (filter);
+  with_test.addFrontierTest (test);
+  pcl::Indices by_filter, by_test, by_plain;
+  for (auto* detector : {&with_filter, &with_test, &plain})
+    detector->setInputCloud (box.cloud);
+  with_filter.filter (by_filter);
+  with_test.filter (by_test);
+  plain.filter (by_plain);
+  EXPECT_EQ (by_test, by_filter);
+  EXPECT_LT (by_test.size (), by_plain.size ());
+
+  // The chain shares the filter's test: a later threshold is seen, the filter's LNR is not.
+  filter->setCountThreshold (1000);
+  filter->setRadiusSearch (0.6);
+  with_filter.filter (by_filter);
+  EXPECT_EQ (by_filter, by_plain);
+
+  // Block-wise (CellHash) and point by point give the same labels.
+  with_test.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<Point> > (0.7));
+  pcl::Indices block;
+  with_test.filter (block);
+  EXPECT_EQ (block, by_test);
 }
 
 TEST (FalsePositiveFilters, CountThresholdFollowsEquationThreePointTwo)

@@ -388,7 +388,7 @@ TEST (FrontierClustering, ScoresOfADetectorOnASubsetOfIndices)
   FrontierDetection<pcl::PointXYZ> subset;
   subset.setInputCloud (junction.cloud);
   subset.setIndices (reversed);
-  subset.setFalsePositiveFilters (whole.getFalsePositiveFilters ());
+  subset.setFrontierTests (whole.getFrontierTests ());
   pcl::IndicesPtr again (new pcl::Indices);
   subset.filter (*again);
   ASSERT_EQ (subset.getScores ().size (), reversed->size ());

@@ -10,6 +10,7 @@
 #include "test_helpers.h"
 
 #include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
 #include <pcl_frontier/features/mean_vector_estimation.h>
 #include <pcl_frontier/search/cell_hash.h>
 
@@ -24,6 +25,7 @@
 #include <fstream>
 #include <new>
 #include <string>
+#include <vector>
 #include <unistd.h>
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
@@ -65,14 +67,11 @@ namespace
       float fail_above_x_;
   };
 
-  /** A false-positive filter that runs out of memory (throws std::bad_alloc) whenever it is
+  /** A false-positive test that runs out of memory (throws std::bad_alloc) whenever it is
     * asked about a candidate: inside the detector's OpenMP region, on whichever search path. */
-  class ExhaustedFilter : public pcl_frontier::FrontierFilter<pcl::PointXYZ>
+  class ExhaustedTest : public pcl_frontier::FrontierTest
   {
     public:
-      ExhaustedFilter () { filter_name_ = "ExhaustedFilter"; }
-
-    protected:
       bool
       needsCovariance () const override
       {
@@ -80,9 +79,15 @@ namespace
       }
 
       bool
-      isFrontier (pcl_frontier::NeighbourhoodStatistics&, const pcl_frontier::FrontierParameters&) const override
+      accept (pcl_frontier::NeighbourhoodStatistics&, const pcl_frontier::FrontierParameters&) const override
       {
         throw std::bad_alloc ();
+      }
+
+      bool
+      checkParameters (const pcl_frontier::FrontierParameters&, const char*) const override
+      {
+        return (true);
       }
   };
 
@@ -147,7 +152,7 @@ TEST (OutOfMemory, CellHashBlockPathInsideTheParallelRegion)
     detector.setInputCloud (cloud);
     detector.setNumberOfThreads (threads);
     detector.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35));
-    detector.addFalsePositiveFilter (pcl::make_shared<ExhaustedFilter> ());
+    detector.addFrontierTest (pcl::make_shared<ExhaustedTest> ());
     pcl::Indices frontiers {1, 2, 3};
     testing::internal::CaptureStderr ();
     detector.filter (frontiers);
@@ -162,6 +167,41 @@ TEST (OutOfMemory, CellHashBlockPathInsideTheParallelRegion)
     detector.filter (frontiers);
     EXPECT_FALSE (frontiers.empty ());
     EXPECT_EQ (detector.getScores ().size (), cloud->size ());
+  }
+}
+
+TEST (OutOfMemory, ThroughAFilterIndicesReference)
+{
+  // filter() is PCL's non-virtual one: the handling must sit in applyFilter to be reached from
+  // a pcl::FilterIndices reference, for the detector and for a false-positive filter alone.
+  const Cloud::Ptr cloud = grid ();
+  pcl_frontier::FrontierDetection<pcl::PointXYZ> detector (true);
+  pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> count (true);
+  for (pcl::FilterIndices<pcl::PointXYZ>* filter :
+       std::vector<pcl::FilterIndices<pcl::PointXYZ>*> {&detector, &count})
+  {
+    pcl::FilterIndices<pcl::PointXYZ>& base = *filter;
+    base.setInputCloud (cloud);
+    auto& frontier_filter = dynamic_cast<pcl_frontier::FrontierFilter<pcl::PointXYZ>&> (base);
+    const std::string name = frontier_filter.getClassName ();
+    frontier_filter.setSearchMethod (pcl::make_shared<ExhaustedSearch> (2.0f));
+    pcl::Indices frontiers {1, 2, 3};
+    testing::internal::CaptureStderr ();
+    base.filter (frontiers);
+    std::string err = testing::internal::GetCapturedStderr ();
+    EXPECT_TRUE (frontiers.empty ()) << name;
+    EXPECT_TRUE (base.getRemovedIndices ()->empty ()) << name;
+    EXPECT_TRUE (frontier_filter.getScores ().empty ()) << name;
+    EXPECT_NE (err.find (name), std::string::npos) << err;
+    EXPECT_NE (err.find ("Out of memory"), std::string::npos) << err;
+
+    Cloud out;
+    out.push_back (pcl::PointXYZ (1.0f, 2.0f, 3.0f));
+    testing::internal::CaptureStderr ();
+    base.filter (out);
+    err = testing::internal::GetCapturedStderr ();
+    EXPECT_TRUE (out.empty ()) << name;
+    EXPECT_NE (err.find ("Out of memory"), std::string::npos) << err;
   }
 }
 
