@@ -84,9 +84,8 @@ namespace pcl_frontier
 
   /** \brief The frontier confidence of one neighbourhood: the mean of the three parts of
     * FrontierConfidenceParts (0 for a point inside a plane, 1 on a straight open edge), so that
-    * one weak cue (a noisy mean vector, a thin spread along a crease) does not decide alone.
-    * Equal weights were chosen on the synthetic shapes and simulated organized scans, not on
-    * real scans (doc/real_scans.md). Needs the covariance; fits the plane in place.
+    * one weak cue (a noisy mean vector, a thin spread along a crease) does not decide alone
+    * (doc/real_scans.md). Needs the covariance; fits the plane in place.
     * \param[in,out] stats the neighbourhood's statistics, computed with the covariance
     * \param[in] radius LNR, in metres */
   inline double
@@ -115,8 +114,8 @@ namespace pcl_frontier
     * a crease, where the fitted plane is tilted between the two faces, the neighbours on the
     * faces still count). Inside a surface sampled at MPD some neighbour always lies there; on
     * the outermost row of an open edge none does; one row inside it, the outermost row does.
-    * The constants are the sampling's (MPD, 1/2, 45 deg), none was fitted; the variants tried
-    * and measured are in doc/real_scans.md ("Rim localisation").
+    * The constants are the sampling's (MPD, 1/2, 45 deg), not fitted (doc/real_scans.md,
+    * "Rim localisation").
     * \param[in] surface the cloud the neighbours index
     * \param[in] nn_indices the LNR neighbours of \a query (non-finite ones are skipped)
     * \param[in] query the test point P_t
@@ -229,9 +228,8 @@ namespace pcl_frontier
     * kRimBonus when the point faces unobserved space (openAhead()), as rimConfidence() adds it.
     * Like the confidence it is 0 inside a uniformly sampled plane and 1 on a straight open edge
     * (before the bonus). The fourth part weighs the neighbours' directions beside their moments,
-    * where the moments misjudge stretched or line-shaped neighbourhoods of a depth scan. Chosen
-    * by a rule fixed before the run, among four combinations, on development data; tested on
-    * six held-out simulated scans (doc/real_scans.md, "Angular gap").
+    * where the moments misjudge stretched or line-shaped neighbourhoods of a depth scan
+    * (doc/real_scans.md, "Angular gap").
     * \param[in] parts the confidence's parts (frontierConfidenceParts())
     * \param[in] angular_gap angularGap(), in units of pi
     * \param[in] open_ahead openAhead() */
