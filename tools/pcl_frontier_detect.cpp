@@ -7,6 +7,7 @@
  */
 #include "cli_common.h"
 
+#include <pcl_frontier/features/frontier_confidence.h>
 #include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/features/mean_vector_estimation.h>
 

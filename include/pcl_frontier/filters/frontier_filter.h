@@ -55,6 +55,14 @@ namespace pcl_frontier
       /** \brief The class's name, as it appears in its error messages. */
       using pcl::FilterIndices<PointT>::getClassName;
 
+      /** \brief Set the map to filter. Without one (null, the default) filter() gives an empty
+        * result and a PCL_ERROR, and getInputCloud() returns an empty cloud. */
+      void
+      setInputCloud (const typename PointCloud::ConstPtr& cloud) override
+      {
+        pcl::FilterIndices<PointT>::setInputCloud (cloud ? cloud : no_input_);
+      }
+
       /** \brief Set the minimal point distance MPD of the map, in metres (default 0.1). */
       inline void
       setMinPointDistance (double min_point_distance)
@@ -236,11 +244,19 @@ namespace pcl_frontier
       void
       applyFilterIndices (pcl::Indices& indices);
 
+      /** \brief Whether there is an input cloud and the parameters are valid (a PCL_ERROR and
+        * false otherwise). */
+      bool
+      canFilter () const;
+
       /** \brief Empty the removed indices and the scores after running out of memory, freeing
         * their storage. */
       void
       clearOnOutOfMemory ();
 
+      /** \brief The input while none is set: an empty cloud, so that PCL's filter() reaches
+        * applyFilter, which reports it. */
+      const typename PointCloud::ConstPtr no_input_ {new PointCloud};
       /** \brief MPD, LNR and T. */
       FrontierParameters params_;
       /** \brief Number of OpenMP threads. */

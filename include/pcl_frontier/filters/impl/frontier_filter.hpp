@@ -26,7 +26,19 @@ pcl_frontier::FrontierFilter<PointT>::FrontierFilter (bool extract_removed_indic
   : pcl::FilterIndices<PointT> (extract_removed_indices)
 {
   filter_name_ = name;
+  input_ = no_input_;
   setNumberOfThreads (0);
+}
+
+template <typename PointT> bool
+pcl_frontier::FrontierFilter<PointT>::canFilter () const
+{
+  if (input_ == no_input_)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] No input cloud given.\n", getClassName ().c_str ());
+    return (false);
+  }
+  return (checkParameters ());
 }
 
 template <typename PointT> void
@@ -122,7 +134,7 @@ pcl_frontier::FrontierFilter<PointT>::clearOnOutOfMemory ()
 template <typename PointT> void
 pcl_frontier::FrontierFilter<PointT>::applyFilter (PointCloud& output)
 {
-  if (!checkParameters ())
+  if (!canFilter ())
   {
     output.clear ();
     removed_indices_->clear ();
@@ -148,7 +160,7 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
   indices.clear ();
   removed_indices_->clear ();
   scores_.clear ();
-  if (!checkParameters ())
+  if (!canFilter ())
     return;
   // Out of memory (a map larger than the machine) gives a PCL_ERROR and an empty result, never
   // an abort; no exception crosses the OpenMP region: its body records the failure in a flag.
