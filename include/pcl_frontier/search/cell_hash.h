@@ -14,6 +14,7 @@
 #include <pcl_frontier/common/neighbourhood_statistics.h>
 #include <pcl_frontier/search/detail/candidate_block.h>
 #include <pcl_frontier/search/detail/gather.h>
+#include <pcl_frontier/search/neighbourhood_search.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/search/search.h>
@@ -64,7 +65,8 @@ namespace pcl_frontier
       * \ingroup search
       */
     template <typename PointT>
-    class CellHash : public pcl::search::Search<PointT>
+    class CellHash : public pcl::search::Search<PointT>,
+                     public NeighbourhoodSearchOf<PointT, CellHash<PointT> >
     {
       public:
         using Ptr = pcl::shared_ptr<CellHash<PointT> >;
