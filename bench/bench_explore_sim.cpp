@@ -24,10 +24,10 @@ namespace
 {
   struct Scenario
   {
-    pcl_frontier::World world;
-    pcl_frontier::PoseVector poses;
-    std::unique_ptr<pcl_frontier::ExplorationSimulation> simulation;
-    std::size_t next = 0;
+      pcl_frontier::World world;
+      pcl_frontier::PoseVector poses;
+      std::unique_ptr<pcl_frontier::ExplorationSimulation> simulation;
+      std::size_t next = 0;
   };
 
   /** One simulation per (rings, method), so both methods see the same scans. */
@@ -55,7 +55,8 @@ namespace
     return (s);
   }
 
-  template <typename Pick> void
+  template <typename Pick>
+  void
   perScan (benchmark::State& state, int method, Pick pick)
   {
     const int rings = static_cast<int> (state.range (0));
@@ -69,25 +70,42 @@ namespace
       filtered += static_cast<double> (record.filtered_points);
     }
     state.counters["beams"] = rings * 1024.0;
-    state.counters["filtered_points"] = benchmark::Counter (filtered, benchmark::Counter::kAvgIterations);
+    state.counters["filtered_points"] =
+      benchmark::Counter (filtered, benchmark::Counter::kAvgIterations);
   }
 
   void
   BM_PointCloudChainPerScan (benchmark::State& state)
   {
-    perScan (state, 0, [] (const pcl_frontier::ScanRecord& r) { return (r.mapper_ms + r.frontier_ms); });
+    perScan (state, 0,
+             [] (const pcl_frontier::ScanRecord& r)
+             {
+               return (r.mapper_ms + r.frontier_ms);
+             });
   }
 
   void
   BM_OctoMapPerScan (benchmark::State& state)
   {
-    perScan (state, 1, [] (const pcl_frontier::ScanRecord& r) {
-      return (r.octomap_insert_ms + r.voxel_frontier_ms);
-    });
+    perScan (state, 1,
+             [] (const pcl_frontier::ScanRecord& r)
+             {
+               return (r.octomap_insert_ms + r.voxel_frontier_ms);
+             });
   }
 } // namespace
 
-BENCHMARK (BM_PointCloudChainPerScan)->Arg (32)->Arg (64)->Iterations (8)->UseManualTime ()->Unit (benchmark::kMillisecond);
-BENCHMARK (BM_OctoMapPerScan)->Arg (32)->Arg (64)->Iterations (8)->UseManualTime ()->Unit (benchmark::kMillisecond);
+BENCHMARK (BM_PointCloudChainPerScan)
+  ->Arg (32)
+  ->Arg (64)
+  ->Iterations (8)
+  ->UseManualTime ()
+  ->Unit (benchmark::kMillisecond);
+BENCHMARK (BM_OctoMapPerScan)
+  ->Arg (32)
+  ->Arg (64)
+  ->Iterations (8)
+  ->UseManualTime ()
+  ->Unit (benchmark::kMillisecond);
 
 BENCHMARK_MAIN ();

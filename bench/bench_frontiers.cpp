@@ -86,7 +86,7 @@ namespace
         if (max_points && cloud->size () >= max_points)
           return (cloud);
         const double x = x_row + jitter (rng);
-        const double s = (j + 0.5) * kSpacing + jitter (rng);   // along the perimeter
+        const double s = (j + 0.5) * kSpacing + jitter (rng); // along the perimeter
         double y, z;
         if (s < kFloor)
         {
@@ -95,12 +95,13 @@ namespace
         }
         else
         {
-          const double a = (s - kFloor) / kRadius;   // 0 .. pi over the vault
-          const double r = kRadius + noise (rng);   // the vault meets the floor at y = +-2.5
+          const double a = (s - kFloor) / kRadius; // 0 .. pi over the vault
+          const double r = kRadius + noise (rng);  // the vault meets the floor at y = +-2.5
           y = r * std::cos (a);
           z = r * std::sin (a);
         }
-        cloud->push_back (Point (static_cast<float> (x), static_cast<float> (y), static_cast<float> (z)));
+        cloud->push_back (
+          Point (static_cast<float> (x), static_cast<float> (y), static_cast<float> (z)));
       }
     }
     return (cloud);
@@ -127,22 +128,32 @@ namespace
   void
   setRate (benchmark::State& state, std::size_t points)
   {
-    state.counters["points_per_s"] =
-        benchmark::Counter (static_cast<double> (points), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["points_per_s"] = benchmark::Counter (
+      static_cast<double> (points), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["points"] = static_cast<double> (points);
   }
 
-  enum class Filter { None, NeighbourCount, PlaneDistance, PlaneProjection };
+  enum class Filter
+  {
+    None,
+    NeighbourCount,
+    PlaneDistance,
+    PlaneProjection
+  };
 
   const char*
   filterName (Filter filter)
   {
     switch (filter)
     {
-      case Filter::None: return ("none");
-      case Filter::NeighbourCount: return ("neighbour_count");
-      case Filter::PlaneDistance: return ("plane_distance");
-      case Filter::PlaneProjection: return ("plane_projection");
+      case Filter::None:
+        return ("none");
+      case Filter::NeighbourCount:
+        return ("neighbour_count");
+      case Filter::PlaneDistance:
+        return ("plane_distance");
+      case Filter::PlaneProjection:
+        return ("plane_projection");
     }
     return ("");
   }
@@ -152,10 +163,14 @@ namespace
   {
     switch (filter)
     {
-      case Filter::NeighbourCount: return (pcl::make_shared<pcl_frontier::NeighbourCountFilter<Point> > ());
-      case Filter::PlaneDistance: return (pcl::make_shared<pcl_frontier::PlaneDistanceFilter<Point> > ());
-      case Filter::PlaneProjection: return (pcl::make_shared<pcl_frontier::PlaneProjectionFilter<Point> > ());
-      default: return (pcl_frontier::FrontierFilter<Point>::Ptr ());
+      case Filter::NeighbourCount:
+        return (pcl::make_shared<pcl_frontier::NeighbourCountFilter<Point> > ());
+      case Filter::PlaneDistance:
+        return (pcl::make_shared<pcl_frontier::PlaneDistanceFilter<Point> > ());
+      case Filter::PlaneProjection:
+        return (pcl::make_shared<pcl_frontier::PlaneProjectionFilter<Point> > ());
+      default:
+        return (pcl_frontier::FrontierFilter<Point>::Ptr ());
     }
   }
 
@@ -193,7 +208,7 @@ namespace
   long
   minorPageFaults ()
   {
-    rusage usage {};
+    rusage usage{};
     getrusage (RUSAGE_SELF, &usage);
     return (usage.ru_minflt);
   }
@@ -210,7 +225,7 @@ namespace
     mve.setRadiusSearch (kLnr);
     mve.setSearchMethod (search);
     pcl::PointCloud<pcl_frontier::FrontierScore> scores;
-    mve.compute (scores);   // warm-up: the output's first writes (see BM_Detection)
+    mve.compute (scores); // warm-up: the output's first writes (see BM_Detection)
     for (auto _ : state)
       mve.compute (scores);
     setRate (state, cloud->size ());
@@ -237,13 +252,15 @@ namespace
     // steady state of a detector run again and again, as a robot runs it.
     const auto start = std::chrono::steady_clock::now ();
     fd.filter (frontiers);
-    state.counters["first_call_ms"] = std::chrono::duration<double, std::milli> (
-        std::chrono::steady_clock::now () - start).count ();
+    state.counters["first_call_ms"] =
+      std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start)
+        .count ();
     const long faults_before = minorPageFaults ();
     for (auto _ : state)
       fd.filter (frontiers);
     state.counters["page_faults_per_call"] =
-        static_cast<double> (minorPageFaults () - faults_before) / static_cast<double> (state.iterations ());
+      static_cast<double> (minorPageFaults () - faults_before) /
+      static_cast<double> (state.iterations ());
     setRate (state, cloud->size ());
     state.counters["frontiers"] = static_cast<double> (frontiers.size ());
   }
@@ -274,7 +291,7 @@ namespace
     be.setRadiusSearch (kLnr);
     be.setSearchMethod (search);
     pcl::PointCloud<pcl::Boundary> boundary;
-    ne.compute (*normals);   // warm-up, as for ours (BM_Detection)
+    ne.compute (*normals); // warm-up, as for ours (BM_Detection)
     be.setInputNormals (normals);
     be.compute (boundary);
     for (auto _ : state)
@@ -334,8 +351,8 @@ namespace
     }
     // Millions of pages per iteration as a rate, inverted: microseconds per page.
     state.counters["us_per_page"] = benchmark::Counter (
-        static_cast<double> (bytes / page) / 1e6,
-        benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+      static_cast<double> (bytes / page) / 1e6,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   }
 
   /** A 30 k point scan merged into a map of n points and its frontiers refreshed (map insert +
@@ -367,7 +384,7 @@ namespace
       scans.push_back (tunnel (length - 14.0 + 14.0 * k, length + 14.0 + 14.0 * k, 1000 + k));
     std::size_t k = 0, rescored = 0, added = 0, scan_points = 0;
     const long faults_before = minorPageFaults ();
-    std::vector<double> wall_ms;   // per scan: the spread of the amortised growth
+    std::vector<double> wall_ms; // per scan: the spread of the amortised growth
     for (auto _ : state)
     {
       const auto start = std::chrono::steady_clock::now ();
@@ -375,8 +392,9 @@ namespace
       added += map.insert (scan).size ();
       rescored += frontiers.update ().rescored.size ();
       scan_points += scan.size ();
-      wall_ms.push_back (std::chrono::duration<double, std::milli> (
-          std::chrono::steady_clock::now () - start).count ());
+      wall_ms.push_back (
+        std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start)
+          .count ());
     }
     const long faults = minorPageFaults () - faults_before;
     std::sort (wall_ms.begin (), wall_ms.end ());
@@ -391,10 +409,10 @@ namespace
     // Memory after the map has grown scan by scan (the growth path of the CellHash).
     const auto size = static_cast<double> (map.size ());
     state.counters["bytes_per_point"] =
-        static_cast<double> (map.overheadBytes () + frontiers.memoryBytes ()) / size;
+      static_cast<double> (map.overheadBytes () + frontiers.memoryBytes ()) / size;
     state.counters["map_bytes_per_point"] = static_cast<double> (map.overheadBytes ()) / size;
     state.counters["cell_hash_bytes_per_point"] =
-        static_cast<double> (frontiers.getSearch ()->memoryBytes ()) / size;
+      static_cast<double> (frontiers.getSearch ()->memoryBytes ()) / size;
   }
 
   /** Memory per map point of PointCloudMap + IncrementalFrontiers (with its CellHash), beyond
@@ -417,15 +435,16 @@ namespace
       incremental_bytes = frontiers.memoryBytes ();
       points = map.size ();
       state.counters["cell_hash_bytes_per_point"] =
-          static_cast<double> (frontiers.getSearch ()->memoryBytes ()) / static_cast<double> (points);
+        static_cast<double> (frontiers.getSearch ()->memoryBytes ()) / static_cast<double> (points);
     }
     state.counters["map_points"] = static_cast<double> (points);
     state.counters["point_bytes"] = static_cast<double> (sizeof (Point));
-    state.counters["map_bytes_per_point"] = static_cast<double> (map_bytes) / static_cast<double> (points);
+    state.counters["map_bytes_per_point"] =
+      static_cast<double> (map_bytes) / static_cast<double> (points);
     state.counters["incremental_bytes_per_point"] =
-        static_cast<double> (incremental_bytes) / static_cast<double> (points);
+      static_cast<double> (incremental_bytes) / static_cast<double> (points);
     state.counters["total_bytes_per_point"] =
-        static_cast<double> (map_bytes + incremental_bytes) / static_cast<double> (points);
+      static_cast<double> (map_bytes + incremental_bytes) / static_cast<double> (points);
 
     // Per query, for cells of one LNR and of kBlockCell (the block path's): the points of the 27
     // cells around its cell; those of them within LNR of the bounding box of its cell's points
@@ -437,9 +456,9 @@ namespace
       const auto key_of = [&cloud, cell] (std::size_t i)
       {
         const Point& p = (*cloud)[i];
-        return (Key {static_cast<std::int64_t> (std::floor (p.x / cell)),
-                     static_cast<std::int64_t> (std::floor (p.y / cell)),
-                     static_cast<std::int64_t> (std::floor (p.z / cell))});
+        return (Key{static_cast<std::int64_t> (std::floor (p.x / cell)),
+                    static_cast<std::int64_t> (std::floor (p.y / cell)),
+                    static_cast<std::int64_t> (std::floor (p.z / cell))});
       };
       for (std::size_t i = 0; i < cloud->size (); ++i)
         members[key_of (i)].push_back (i);
@@ -464,8 +483,8 @@ namespace
           for (int dy = -1; dy <= 1; ++dy)
             for (int dz = -1; dz <= 1; ++dz)
             {
-              const auto it = members.find (
-                  {std::get<0> (k) + dx, std::get<1> (k) + dy, std::get<2> (k) + dz});
+              const auto it =
+                members.find ({std::get<0> (k) + dx, std::get<1> (k) + dy, std::get<2> (k) + dz});
               if (it == members.end ())
                 continue;
               candidates += static_cast<double> (it->second.size ());
@@ -505,13 +524,13 @@ namespace
     for (auto _ : state)
     {
       double total = 0.0;
-#pragma omp parallel for num_threads(threads) reduction(+:total) schedule(static)
+#pragma omp parallel for num_threads(threads) reduction(+ : total) schedule(static)
       for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t> (n); i += 4)
         total += static_cast<double> (data[i] + data[i + 1] + data[i + 2] + data[i + 3]);
       benchmark::DoNotOptimize (total);
     }
     state.counters["bytes_per_s"] = benchmark::Counter (
-        static_cast<double> (n * sizeof (float)), benchmark::Counter::kIsIterationInvariantRate);
+      static_cast<double> (n * sizeof (float)), benchmark::Counter::kIsIterationInvariantRate);
   }
 } // namespace
 
@@ -523,8 +542,8 @@ main (int argc, char** argv)
   const std::vector<std::int64_t> sizes = {10000, 100000, 1000000, 2000000, 4000000};
   const std::vector<std::int64_t> threads = {1, 2};
 
-  auto add = [&] (const std::string& name, std::size_t max_points, auto&& function,
-                  bool with_threads)
+  auto add =
+    [&] (const std::string& name, std::size_t max_points, auto&& function, bool with_threads)
   {
     for (const auto n : sizes)
     {
@@ -535,62 +554,118 @@ main (int argc, char** argv)
         if (!with_threads && t != 1)
           continue;
         benchmark::RegisterBenchmark (name.c_str (), function)
-            ->Args ({n, t})
-            ->ArgNames ({"points", "threads"})
-            ->UseRealTime ()
-            ->MeasureProcessCPUTime ()
-            ->Unit (benchmark::kMillisecond)
-            ->MinTime (0.3);
+          ->Args ({n, t})
+          ->ArgNames ({"points", "threads"})
+          ->UseRealTime ()
+          ->MeasureProcessCPUTime ()
+          ->Unit (benchmark::kMillisecond)
+          ->MinTime (0.3);
       }
     }
   };
 
-  add ("SearchBuild/kdtree", max_slow, [] (benchmark::State& s) { BM_SearchBuild (s, false); }, false);
-  add ("SearchBuild/cell_hash", max_fast, [] (benchmark::State& s) { BM_SearchBuild (s, true); }, false);
-  add ("MeanVectorEstimation/kdtree", max_slow, [] (benchmark::State& s) { BM_MeanVector (s, false); }, true);
-  add ("MeanVectorEstimation/cell_hash", max_fast, [] (benchmark::State& s) { BM_MeanVector (s, true); }, true);
-  for (const auto filter : {Filter::None, Filter::NeighbourCount, Filter::PlaneDistance, Filter::PlaneProjection})
+  add (
+    "SearchBuild/kdtree", max_slow,
+    [] (benchmark::State& s)
+    {
+      BM_SearchBuild (s, false);
+    },
+    false);
+  add (
+    "SearchBuild/cell_hash", max_fast,
+    [] (benchmark::State& s)
+    {
+      BM_SearchBuild (s, true);
+    },
+    false);
+  add (
+    "MeanVectorEstimation/kdtree", max_slow,
+    [] (benchmark::State& s)
+    {
+      BM_MeanVector (s, false);
+    },
+    true);
+  add (
+    "MeanVectorEstimation/cell_hash", max_fast,
+    [] (benchmark::State& s)
+    {
+      BM_MeanVector (s, true);
+    },
+    true);
+  for (const auto filter :
+       {Filter::None, Filter::NeighbourCount, Filter::PlaneDistance, Filter::PlaneProjection})
   {
     const std::string suffix = filterName (filter);
-    add ("FrontierDetection/kdtree/" + suffix, max_slow,
-         [filter] (benchmark::State& s) { BM_Detection (s, false, filter); }, true);
-    add ("FrontierDetection/cell_hash/" + suffix, max_fast,
-         [filter] (benchmark::State& s) { BM_Detection (s, true, filter); }, true);
+    add (
+      "FrontierDetection/kdtree/" + suffix, max_slow,
+      [filter] (benchmark::State& s)
+      {
+        BM_Detection (s, false, filter);
+      },
+      true);
+    add (
+      "FrontierDetection/cell_hash/" + suffix, max_fast,
+      [filter] (benchmark::State& s)
+      {
+        BM_Detection (s, true, filter);
+      },
+      true);
     if (filter == Filter::None || filter == Filter::NeighbourCount)
-      add ("FrontierDetection/cell_hash_sse2/" + suffix, max_fast,
-           [filter] (benchmark::State& s) { BM_DetectionSse2 (s, filter); }, true);
+      add (
+        "FrontierDetection/cell_hash_sse2/" + suffix, max_fast,
+        [filter] (benchmark::State& s)
+        {
+          BM_DetectionSse2 (s, filter);
+        },
+        true);
     if (filter == Filter::NeighbourCount)
-      add ("FrontierDetection/cell_hash_lnr_cells/" + suffix, max_fast,
-           [filter] (benchmark::State& s) { BM_Detection (s, true, filter, kLnr); }, true);
+      add (
+        "FrontierDetection/cell_hash_lnr_cells/" + suffix, max_fast,
+        [filter] (benchmark::State& s)
+        {
+          BM_Detection (s, true, filter, kLnr);
+        },
+        true);
   }
-  add ("PclBoundary/normal_estimation_omp+boundary_estimation", max_slow,
-       [] (benchmark::State& s) { BM_PclBoundary (s); }, true);
-  add ("PointCloudMap/insert", max_fast, [] (benchmark::State& s) { BM_MapInsert (s); }, true);
+  add (
+    "PclBoundary/normal_estimation_omp+boundary_estimation", max_slow,
+    [] (benchmark::State& s)
+    {
+      BM_PclBoundary (s);
+    },
+    true);
+  add (
+    "PointCloudMap/insert", max_fast,
+    [] (benchmark::State& s)
+    {
+      BM_MapInsert (s);
+    },
+    true);
 
   for (const auto t : threads)
     benchmark::RegisterBenchmark ("IncrementalFrontiers/update_30k_scan", BM_IncrementalUpdate)
-        ->Args ({static_cast<std::int64_t> (std::min<std::size_t> (max_fast, 1000000)), t})
-        ->ArgNames ({"map_points", "threads"})
-        ->UseRealTime ()
-        ->MeasureProcessCPUTime ()
-        ->Unit (benchmark::kMillisecond)
-        ->Iterations (20);
+      ->Args ({static_cast<std::int64_t> (std::min<std::size_t> (max_fast, 1000000)), t})
+      ->ArgNames ({"map_points", "threads"})
+      ->UseRealTime ()
+      ->MeasureProcessCPUTime ()
+      ->Unit (benchmark::kMillisecond)
+      ->Iterations (20);
   benchmark::RegisterBenchmark ("Memory/map+cell_hash+incremental", BM_Memory)
-      ->Args ({static_cast<std::int64_t> (std::min<std::size_t> (max_fast, 1000000))})
-      ->ArgNames ({"points"})
-      ->UseRealTime ()
-      ->Unit (benchmark::kMillisecond)
-      ->Iterations (1);
+    ->Args ({static_cast<std::int64_t> (std::min<std::size_t> (max_fast, 1000000))})
+    ->ArgNames ({"points"})
+    ->UseRealTime ()
+    ->Unit (benchmark::kMillisecond)
+    ->Iterations (1);
   benchmark::RegisterBenchmark ("Memory/first_touch_4KiB_page", BM_FirstTouch)
-      ->UseRealTime ()
-      ->Unit (benchmark::kMillisecond)
-      ->Iterations (10);
+    ->UseRealTime ()
+    ->Unit (benchmark::kMillisecond)
+    ->Iterations (10);
   for (const auto t : threads)
     benchmark::RegisterBenchmark ("ReadBandwidth/sum_256MiB", BM_ReadBandwidth)
-        ->Args ({t})
-        ->ArgNames ({"threads"})
-        ->UseRealTime ()
-        ->Unit (benchmark::kMillisecond);
+      ->Args ({t})
+      ->ArgNames ({"threads"})
+      ->UseRealTime ()
+      ->Unit (benchmark::kMillisecond);
 
   benchmark::Initialize (&argc, argv);
   if (benchmark::ReportUnrecognizedArguments (argc, argv))

@@ -78,8 +78,9 @@ main (int argc, char** argv)
   }
   const double cloud_mib = points * sizeof (pcl::PointXYZ) / (1024.0 * 1024.0);
   std::printf ("map: %zu points (%zu rings of %zu, %.0f m of tunnel), %.1f MiB of points, "
-               "built in %.1f s; peak RSS %.1f MiB\n", points, (points + per_ring - 1) / per_ring,
-               per_ring, points / per_ring * mpd, cloud_mib, seconds (start), peakMiB ());
+               "built in %.1f s; peak RSS %.1f MiB\n",
+               points, (points + per_ring - 1) / per_ring, per_ring, points / per_ring * mpd,
+               cloud_mib, seconds (start), peakMiB ());
 
   pcl_frontier::FrontierDetection<pcl::PointXYZ> detector (false);
   detector.setInputCloud (cloud);
@@ -88,7 +89,7 @@ main (int argc, char** argv)
     detector.setSearchMethod (pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (false));
   else
     detector.setSearchMethod (
-        pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35));
+      pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35));
   start = std::chrono::steady_clock::now ();
   pcl::Indices frontiers;
   detector.filter (frontiers);

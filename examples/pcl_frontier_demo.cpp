@@ -46,7 +46,8 @@ main (int argc, char** argv)
 
   // Written through a temporary file and a rename: no partial file, whatever happens.
   const pcl_frontier::io::LoadedCloud frame;
-  auto save = [&frame] (const std::string& file, const pcl::PCLPointCloud2& cloud) {
+  auto save = [&frame] (const std::string& file, const pcl::PCLPointCloud2& cloud)
+  {
     const std::string error = pcl_frontier::io::saveCloud (file, cloud, frame);
     if (!error.empty ())
       std::fprintf (stderr, "Error: %s\n", error.c_str ());
@@ -59,14 +60,14 @@ main (int argc, char** argv)
 
   struct Run
   {
-    const char* name;
-    pcl_frontier::FrontierFilter<Point>::Ptr filter;
+      const char* name;
+      pcl_frontier::FrontierFilter<Point>::Ptr filter;
   };
   const Run runs[] = {
-      {"none", nullptr},
-      {"count", pcl::make_shared<pcl_frontier::NeighbourCountFilter<Point> > ()},
-      {"plane_distance", pcl::make_shared<pcl_frontier::PlaneDistanceFilter<Point> > ()},
-      {"plane_projection", pcl::make_shared<pcl_frontier::PlaneProjectionFilter<Point> > ()}};
+    {"none", nullptr},
+    {"count", pcl::make_shared<pcl_frontier::NeighbourCountFilter<Point> > ()},
+    {"plane_distance", pcl::make_shared<pcl_frontier::PlaneDistanceFilter<Point> > ()},
+    {"plane_projection", pcl::make_shared<pcl_frontier::PlaneProjectionFilter<Point> > ()}};
 
   std::printf ("%-17s %9s %9s %9s %12s %9s\n", "filter", "frontiers", "precision", "recall",
                "crease hits", "ms");

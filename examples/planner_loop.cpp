@@ -40,7 +40,8 @@ namespace
     //    edges (defaults: MPD 0.1 m, LNR 0.35 m, T 0.22, T_p 0.20).
     pcl_frontier::FrontierDetection<Point> detector;
     detector.setInputCloud (map);
-    detector.addFalsePositiveFilter (pcl::make_shared<pcl_frontier::PlaneProjectionFilter<Point> > ());
+    detector.addFalsePositiveFilter (
+      pcl::make_shared<pcl_frontier::PlaneProjectionFilter<Point> > ());
     pcl::IndicesPtr frontiers (new pcl::Indices);
     detector.filter (*frontiers);
 
@@ -81,7 +82,8 @@ main (int argc, char** argv)
   if (pcl::console::parse_argument (argc, argv, "-robot", robot_text) >= 0 &&
       std::sscanf (robot_text.c_str (), "%f,%f,%f", &robot.x (), &robot.y (), &robot.z ()) != 3)
   {
-    std::fprintf (stderr, "Error: option -robot: '%s' is not a position x,y,z.\n", robot_text.c_str ());
+    std::fprintf (stderr, "Error: option -robot: '%s' is not a position x,y,z.\n",
+                  robot_text.c_str ());
     return (1);
   }
   int steps = 5;

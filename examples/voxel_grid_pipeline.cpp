@@ -56,7 +56,8 @@ main (int argc, char** argv)
   detector.setInputCloud (map);
   detector.setMinPointDistance (mpd);
   detector.setRadiusSearch (radius);
-  detector.addFalsePositiveFilter (pcl::make_shared<pcl_frontier::PlaneProjectionFilter<Point> > ());
+  detector.addFalsePositiveFilter (
+    pcl::make_shared<pcl_frontier::PlaneProjectionFilter<Point> > ());
   pcl::Indices frontiers;
   detector.filter (frontiers);
   std::printf ("%zu points, %zu after VoxelGrid at %g m, %zu frontier points.\n",
@@ -65,8 +66,8 @@ main (int argc, char** argv)
   // 3. Write them as float x y z; a double-precision (UTM-scale) map stays relative to its
   //    local origin, which float could not resolve.
   if (!input.local_origin.isZero ())
-    std::printf ("Output relative to the local origin (%.0f, %.0f, %.0f).\n", input.local_origin.x (),
-                 input.local_origin.y (), input.local_origin.z ());
+    std::printf ("Output relative to the local origin (%.0f, %.0f, %.0f).\n",
+                 input.local_origin.x (), input.local_origin.y (), input.local_origin.z ());
   pcl::PointCloud<Point> out;
   pcl::copyPointCloud (*map, frontiers, out);
   pcl::PCLPointCloud2 blob;

@@ -23,7 +23,8 @@ namespace pcl_frontier_test
     public:
       ScratchFolder ()
       {
-        std::string pattern = (std::filesystem::temp_directory_path () / "pcl_frontier_XXXXXX").string ();
+        std::string pattern =
+          (std::filesystem::temp_directory_path () / "pcl_frontier_XXXXXX").string ();
         path_ = ::mkdtemp (pattern.data ()) ? pattern : std::string ();
       }
       ~ScratchFolder ()
@@ -50,6 +51,7 @@ namespace pcl_frontier_test
           n += e.path ().empty () ? 0 : 1;
         return (n);
       }
+
     private:
       std::string path_;
   };
@@ -57,8 +59,8 @@ namespace pcl_frontier_test
   /** What a command did. */
   struct CommandResult
   {
-    int exit_code = -1;
-    std::string output; ///< stdout and stderr together
+      int exit_code = -1;
+      std::string output; ///< stdout and stderr together
   };
 
   /** Run a shell command line, capturing stdout and stderr. */

@@ -30,29 +30,31 @@ namespace junction_map
     * open: the map ends there. */
   struct Branch
   {
-    Eigen::Vector3d axis;
-    double length;
+      Eigen::Vector3d axis;
+      double length;
 
-    /** The centre of the open end (the branch mouth). */
-    Eigen::Vector3d
-    mouth () const
-    {
-      return (length * axis);
-    }
+      /** The centre of the open end (the branch mouth). */
+      Eigen::Vector3d
+      mouth () const
+      {
+        return (length * axis);
+      }
   };
 
   struct Junction
   {
-    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
-    std::vector<Branch> branches;
-    double radius = 1.5;
+      pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
+      std::vector<Branch> branches;
+      double radius = 1.5;
   };
 
   /** Darts uniform over a surface, kept by DartSampler: a Poisson-disk sample at MPD. */
   class DartThrower
   {
     public:
-      DartThrower (double mpd, std::uint32_t seed) : mpd_ (mpd), sampler_ (mpd), engine_ (seed) {}
+      DartThrower (double mpd, std::uint32_t seed) : mpd_ (mpd), sampler_ (mpd), engine_ (seed)
+      {
+      }
 
       double
       uniform (double low, double high)
@@ -106,7 +108,8 @@ namespace junction_map
                          {-Eigen::Vector3d::UnitX (), 4.5}};
     const double r = junction.radius;
     const auto& branches = junction.branches;
-    auto inside = [&] (const Eigen::Vector3d& p, std::size_t j) {
+    auto inside = [&] (const Eigen::Vector3d& p, std::size_t j)
+    {
       const double s = p.dot (branches[j].axis);
       const double radial = (p - s * branches[j].axis).norm ();
       return (s >= 0.0 && s <= branches[j].length && radial < r - 1e-9);
@@ -118,19 +121,21 @@ namespace junction_map
       const Eigen::Vector3d n = Eigen::Vector3d::UnitZ ().cross (a);
       const double length = branches[i].length;
       thrower.throwDarts (
-          2.0 * M_PI * r * length,
-          [&] () {
-            const double s = thrower.uniform (0.0, length);
-            const double theta = thrower.uniform (0.0, 2.0 * M_PI);
-            return (Eigen::Vector3d (s * a + r * (std::cos (theta) * n +
-                                                  std::sin (theta) * Eigen::Vector3d::UnitZ ())));
-          },
-          [&] (const Eigen::Vector3d& p) {
-            for (std::size_t j = 0; j < branches.size (); ++j)
-              if (j != i && inside (p, j))
-                return (false);
-            return (true);
-          });
+        2.0 * M_PI * r * length,
+        [&] ()
+        {
+          const double s = thrower.uniform (0.0, length);
+          const double theta = thrower.uniform (0.0, 2.0 * M_PI);
+          return (Eigen::Vector3d (
+            s * a + r * (std::cos (theta) * n + std::sin (theta) * Eigen::Vector3d::UnitZ ())));
+        },
+        [&] (const Eigen::Vector3d& p)
+        {
+          for (std::size_t j = 0; j < branches.size (); ++j)
+            if (j != i && inside (p, j))
+              return (false);
+          return (true);
+        });
     }
     junction.cloud = thrower.cloud ();
     return (junction);
@@ -146,15 +151,19 @@ namespace junction_map
       {
         const int u = (axis + 1) % 3, v = (axis + 2) % 3;
         thrower.throwDarts (
-            size[u] * size[v],
-            [&] () {
-              Eigen::Vector3d p;
-              p[axis] = side * size[axis];
-              p[u] = thrower.uniform (0.0, size[u]);
-              p[v] = thrower.uniform (0.0, size[v]);
-              return (p);
-            },
-            [] (const Eigen::Vector3d&) { return (true); });
+          size[u] * size[v],
+          [&] ()
+          {
+            Eigen::Vector3d p;
+            p[axis] = side * size[axis];
+            p[u] = thrower.uniform (0.0, size[u]);
+            p[v] = thrower.uniform (0.0, size[v]);
+            return (p);
+          },
+          [] (const Eigen::Vector3d&)
+          {
+            return (true);
+          });
       }
     return (thrower.cloud ());
   }

@@ -36,7 +36,8 @@ namespace
   }
 
   /** What a call printed on stderr (PCL's console). */
-  template <typename F> std::string
+  template <typename F>
+  std::string
   stderrOf (F&& f)
   {
     testing::internal::CaptureStderr ();
@@ -48,7 +49,8 @@ namespace
 // The four FrontierFilter classes share the battery.
 template <typename FilterT>
 class FrontierFilterBadInput : public testing::Test
-{};
+{
+};
 using FilterTypes = testing::Types<FrontierDetection<Point>, NeighbourCountFilter<Point>,
                                    PlaneDistanceFilter<Point>, PlaneProjectionFilter<Point> >;
 TYPED_TEST_SUITE (FrontierFilterBadInput, FilterTypes);
@@ -57,8 +59,8 @@ TYPED_TEST (FrontierFilterBadInput, ParameterErrorsNameTheClassAndTheValue)
 {
   struct Case
   {
-    double mpd, lnr, t;
-    const char* value; // as printed
+      double mpd, lnr, t;
+      const char* value; // as printed
   };
   const Case cases[] = {{0.1, 0.05, 0.22, "0.05"},   // LNR < MPD
                         {0.1, -0.35, 0.22, "-0.35"}, // LNR <= 0
@@ -74,7 +76,11 @@ TYPED_TEST (FrontierFilterBadInput, ParameterErrorsNameTheClassAndTheValue)
     filter.setRadiusSearch (c.lnr);
     filter.setThreshold (c.t);
     pcl::Indices indices{0, 1};
-    const std::string message = stderrOf ([&] { filter.filter (indices); });
+    const std::string message = stderrOf (
+      [&]
+      {
+        filter.filter (indices);
+      });
     EXPECT_TRUE (indices.empty ());
     EXPECT_NE (message.find (filter.getClassName ()), std::string::npos) << message;
     EXPECT_NE (message.find (c.value), std::string::npos) << message;
@@ -84,7 +90,8 @@ TYPED_TEST (FrontierFilterBadInput, ParameterErrorsNameTheClassAndTheValue)
 
 TYPED_TEST (FrontierFilterBadInput, DegenerateCloudsGiveEmptyResults)
 {
-  auto run = [] (const Cloud::Ptr& cloud) {
+  auto run = [] (const Cloud::Ptr& cloud)
+  {
     TypeParam filter (true);
     filter.setInputCloud (cloud);
     pcl::Indices indices{0};
@@ -176,7 +183,11 @@ TYPED_TEST (FrontierFilterBadInput, IndicesOutOfRange)
     filter.setInputCloud (cloud);
     filter.setIndices (pcl::IndicesPtr (new pcl::Indices{0, bad}));
     pcl::Indices indices{0};
-    const std::string message = stderrOf ([&] { filter.filter (indices); });
+    const std::string message = stderrOf (
+      [&]
+      {
+        filter.filter (indices);
+      });
     EXPECT_TRUE (indices.empty ());
     EXPECT_NE (message.find (std::to_string (bad)), std::string::npos) << message;
   }
@@ -196,7 +207,11 @@ TEST (MeanVectorEstimationBadInput, Battery)
     mve.setKSearch (k);
     mve.setRadiusSearch (k ? 0.35 : -2.5);
     out.resize (3);
-    const std::string message = stderrOf ([&] { mve.compute (out); });
+    const std::string message = stderrOf (
+      [&]
+      {
+        mve.compute (out);
+      });
     EXPECT_TRUE (out.empty ());
     EXPECT_NE (message.find ("MeanVectorEstimation"), std::string::npos);
     EXPECT_NE (message.find (k ? "k = 8" : "-2.5"), std::string::npos) << message;
@@ -217,8 +232,8 @@ TEST (MeanVectorEstimationBadInput, Battery)
   for (std::size_t i = 0; i < cloud->size (); ++i)
   {
     const float to_surface =
-        std::min (((*cloud)[i].getVector3fMap () - (*cloud)[0].getVector3fMap ()).norm (),
-                  ((*cloud)[i].getVector3fMap () - (*cloud)[1].getVector3fMap ()).norm ());
+      std::min (((*cloud)[i].getVector3fMap () - (*cloud)[0].getVector3fMap ()).norm (),
+                ((*cloud)[i].getVector3fMap () - (*cloud)[1].getVector3fMap ()).norm ());
     if (to_surface < 0.3f)
       EXPECT_TRUE (std::isfinite (out[i].score));
     if (to_surface > 0.4f)

@@ -96,7 +96,7 @@ TEST (CellHash, RadiusSearchMatchesKdTreeOnRandomClouds)
   for (std::size_t i = 0; i < cloud->size (); i += 67)
     queries.push_back ((*cloud)[i]);
   queries += *off;
-  const std::size_t on_cloud = queries.size () - off->size ();   // each finds itself at least
+  const std::size_t on_cloud = queries.size () - off->size (); // each finds itself at least
   for (const double cell : {0.35, 0.1, 1.0})
     for (const double radius : {0.05, 0.1, 0.2, 0.35, 0.5, 1.0})
       EXPECT_GE (expectSameRadiusSets (cloud, queries, cell, radius), on_cloud);
@@ -150,7 +150,7 @@ TEST (CellHash, NearestKSearchMatchesKdTreeDistances)
       std::vector<float> kd, hd;
       ASSERT_EQ (kdtree.nearestKSearch (q, k, ki, kd), k);
       ASSERT_EQ (hash.nearestKSearch (q, k, hi, hd), k);
-      EXPECT_EQ (hd, kd);   // ascending squared distances, bit for bit (ties may swap indices)
+      EXPECT_EQ (hd, kd); // ascending squared distances, bit for bit (ties may swap indices)
       for (std::size_t j = 0; j < hi.size (); ++j)
       {
         const auto& p = (*cloud)[hi[j]];
@@ -193,7 +193,7 @@ TEST (CellHash, IndicesNonFiniteAndGrowth)
   kdtree.setInputCloud (cloud, subset);
   pcl_frontier::search::CellHash<pcl::PointXYZ> hash (0.3);
   hash.setInputCloud (cloud, subset);
-  EXPECT_EQ (hash.size (), subset->size () - 1);   // the NaN point is not indexed
+  EXPECT_EQ (hash.size (), subset->size () - 1); // the NaN point is not indexed
   for (std::size_t i = 0; i < cloud->size (); i += 11)
     if (pcl::isXYZFinite ((*cloud)[i]))
       EXPECT_EQ (neighbourSet (hash, (*cloud)[i], 0.3), neighbourSet (kdtree, (*cloud)[i], 0.3));
@@ -215,7 +215,8 @@ TEST (CellHash, IndicesNonFiniteAndGrowth)
   pcl_frontier::search::CellHash<pcl::PointXYZ> rebuilt (0.3);
   rebuilt.setInputCloud (growing);
   for (std::size_t i = 0; i < growing->size (); i += 17)
-    EXPECT_EQ (neighbourSet (grown, (*growing)[i], 0.3), neighbourSet (rebuilt, (*growing)[i], 0.3));
+    EXPECT_EQ (neighbourSet (grown, (*growing)[i], 0.3),
+               neighbourSet (rebuilt, (*growing)[i], 0.3));
 
   hash.setCellSize (-1.0);
   EXPECT_DOUBLE_EQ (hash.getCellSize (), 0.3);
@@ -237,7 +238,8 @@ TEST (CellHash, WorksInPclNormalEstimation)
   for (std::size_t i = 0; i < with_hash.size (); ++i)
   {
     // PCL's covariance depends on the neighbour order, so only to rounding.
-    const float dot = with_hash[i].getNormalVector3fMap ().dot (with_kdtree[i].getNormalVector3fMap ());
+    const float dot =
+      with_hash[i].getNormalVector3fMap ().dot (with_kdtree[i].getNormalVector3fMap ());
     EXPECT_NEAR (std::abs (dot), 1.0f, 1e-4f) << i;
     EXPECT_NEAR (with_hash[i].curvature, with_kdtree[i].curvature, 1e-4f) << i;
   }
@@ -278,11 +280,14 @@ namespace
     fd.setSearchMethod (search);
     fd.setNumberOfThreads (threads);
     if (filter == 1)
-      fd.addFalsePositiveFilter (pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> > ());
+      fd.addFalsePositiveFilter (
+        pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> > ());
     if (filter == 2)
-      fd.addFalsePositiveFilter (pcl::make_shared<pcl_frontier::PlaneDistanceFilter<pcl::PointXYZ> > ());
+      fd.addFalsePositiveFilter (
+        pcl::make_shared<pcl_frontier::PlaneDistanceFilter<pcl::PointXYZ> > ());
     if (filter == 3)
-      fd.addFalsePositiveFilter (pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
+      fd.addFalsePositiveFilter (
+        pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
     pcl::Indices frontiers;
     fd.filter (frontiers);
     return {frontiers, fd.getScores ()};
@@ -304,15 +309,19 @@ TEST (CellHash, FrontierDetectionIdenticalToKdTreeForEveryFilterAndThreadCount)
     cloud->is_dense = false;
     for (int filter = 0; filter < 4; ++filter)
     {
-      const auto reference = detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), 1, filter);
+      const auto reference =
+        detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), 1, filter);
       ASSERT_GT (reference.first.size (), 10u);
       for (const unsigned threads : {1u, 2u, 4u})
       {
-        const auto hashed = detect (
-            cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35), threads, filter);
+        const auto hashed =
+          detect (cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35),
+                  threads, filter);
         EXPECT_EQ (hashed.first, reference.first) << "filter " << filter << " threads " << threads;
-        EXPECT_TRUE (pcl_frontier_test::identical (hashed.second, reference.second)) << "filter " << filter;
-        const auto kd = detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), threads, filter);
+        EXPECT_TRUE (pcl_frontier_test::identical (hashed.second, reference.second))
+          << "filter " << filter;
+        const auto kd =
+          detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), threads, filter);
         EXPECT_EQ (kd.first, reference.first);
         EXPECT_TRUE (pcl_frontier_test::identical (kd.second, reference.second));
       }
@@ -320,9 +329,11 @@ TEST (CellHash, FrontierDetectionIdenticalToKdTreeForEveryFilterAndThreadCount)
       pcl::IndicesPtr subset (new pcl::Indices);
       for (pcl::index_t i = 0; i < static_cast<pcl::index_t> (cloud->size ()); i += 3)
         subset->push_back (i);
-      const auto ref_subset = detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), 2, filter, subset);
-      const auto hash_subset = detect (
-          cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.2), 2, filter, subset);
+      const auto ref_subset =
+        detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), 2, filter, subset);
+      const auto hash_subset =
+        detect (cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.2), 2,
+                filter, subset);
       EXPECT_EQ (hash_subset.first, ref_subset.first);
       EXPECT_TRUE (pcl_frontier_test::identical (hash_subset.second, ref_subset.second));
     }
@@ -343,8 +354,10 @@ TEST (CellHash, FrontierDetectionNearTheOriginUsesTheSortedOrder)
       x = 1e-9f * u (rng);
     cloud->push_back (pcl::PointXYZ (x, y, 0.0f));
   }
-  const auto reference = detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), 2, 0);
-  const auto hashed = detect (cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35), 2, 0);
+  const auto reference =
+    detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), 2, 0);
+  const auto hashed =
+    detect (cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35), 2, 0);
   EXPECT_EQ (hashed.first, reference.first);
   EXPECT_TRUE (pcl_frontier_test::identical (hashed.second, reference.second));
 }
@@ -363,6 +376,7 @@ TEST (CellHash, MeanVectorEstimationIdenticalToKdTree)
     mve.compute (with_kdtree);
     mve.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35));
     mve.compute (with_hash);
-    EXPECT_TRUE (pcl_frontier_test::identical (with_hash, with_kdtree)) << "projection " << projection;
+    EXPECT_TRUE (pcl_frontier_test::identical (with_hash, with_kdtree))
+      << "projection " << projection;
   }
 }

@@ -42,7 +42,7 @@ namespace
     detector.setInputCloud (cloud);
     detector.setThreshold (threshold);
     detector.addFalsePositiveFilter (
-        pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
+      pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
     pcl::Indices indices;
     detector.filter (indices);
     return (indices);
@@ -73,8 +73,9 @@ TEST (CliDetect, RoundTripAgreesWithTheLibrary)
       pcl::io::savePCDFileBinaryCompressed (in, map);
     const std::string out = dir / ("frontiers_" + format + ".pcd");
     const std::string scores = dir / ("scores_" + format + ".pcd");
-    const auto result = run (kExe + " " + in + " " + out + " -filter plane_projection -thresh 0.25 -scores " +
-                             scores + " -threads 2");
+    const auto result =
+      run (kExe + " " + in + " " + out + " -filter plane_projection -thresh 0.25 -scores " +
+           scores + " -threads 2");
     ASSERT_EQ (result.exit_code, 0) << result.output;
     EXPECT_NE (result.output.find ("ms"), std::string::npos) << "reports the time taken";
 
@@ -91,9 +92,9 @@ TEST (CliDetect, RoundTripAgreesWithTheLibrary)
     // -scores: every input point in input order, with the detector's fields.
     pcl::PCLPointCloud2 blob;
     ASSERT_EQ (pcl::io::loadPCDFile (scores, blob), 0);
-    for (const char* field : {"x", "y", "z", "score", "neighbours", "direction_x", "direction_y",
-                              "direction_z", "projected_score", "confidence", "confidence_rim",
-                              "confidence_gap", "frontier"})
+    for (const char* field :
+         {"x", "y", "z", "score", "neighbours", "direction_x", "direction_y", "direction_z",
+          "projected_score", "confidence", "confidence_rim", "confidence_gap", "frontier"})
       EXPECT_GE (pcl::getFieldIndex (blob, field), 0) << field;
     pcl::PointCloud<pcl_frontier::FrontierScore> score_cloud;
     pcl::fromPCLPointCloud2 (blob, score_cloud);
@@ -129,13 +130,15 @@ TEST (CliDetect, KdTreeAndCellHashSearchesWriteTheSameFiles)
   ScratchFolder dir;
   const auto shape = box ();
   pcl::io::savePCDFileBinary (dir / "map.pcd", *shape.cloud);
-  auto slurp = [] (const std::string& file) {
+  auto slurp = [] (const std::string& file)
+  {
     std::ifstream in (file, std::ios::binary);
     std::ostringstream bytes;
     bytes << in.rdbuf ();
     return (bytes.str ());
   };
-  for (const std::string filter : {"none", "count", "plane_distance", "plane_projection", "count,plane_projection"})
+  for (const std::string filter :
+       {"none", "count", "plane_distance", "plane_projection", "count,plane_projection"})
   {
     std::array<std::string, 2> frontiers, scores;
     const std::array<std::string, 2> searches = {"kdtree", "cell_hash"};
@@ -188,32 +191,38 @@ TEST (CliDetect, BadInputExitsNonZeroWithOneLineAndNoFile)
   pcl::PointCloud<pcl::Intensity> no_xyz;
   no_xyz.resize (10);
   pcl::io::savePCDFileASCII (dir / "no_xyz.pcd", no_xyz);
-  { std::ofstream (dir / "empty.pcd"); }
-  { std::ofstream (dir / "garbage.pcd") << "ply\nformat ascii 1.0\nelement vertex 1\nend_header\n0 0 0\n"; }
+  {
+    std::ofstream (dir / "empty.pcd");
+  }
+  {
+    std::ofstream (dir / "garbage.pcd")
+      << "ply\nformat ascii 1.0\nelement vertex 1\nend_header\n0 0 0\n";
+  }
   std::filesystem::create_directory (dir / "folder.pcd");
 
   const std::string out = dir / "out.pcd";
   const std::string cases[] = {
-      kExe + " " + (dir / "missing.pcd") + " " + out,
-      kExe + " " + (dir / "empty.pcd") + " " + out,
-      kExe + " " + (dir / "garbage.pcd") + " " + out,
-      kExe + " " + (dir / "no_xyz.pcd") + " " + out,
-      kExe + " " + (dir / "folder.pcd") + " " + out,
-      kExe + " " + good + " " + out + " -thresh 1.5",
-      kExe + " " + good + " " + out + " -thresh abc",
-      kExe + " " + good + " " + out + " -radius 0.05",
-      kExe + " " + good + " " + out + " -mpd -1",
-      kExe + " " + good + " " + out + " -filter magic",
-      kExe + " " + good + " " + out + " -filter count -count_thresh -2",
-      kExe + " " + good + " " + out + " -threads 1.5",
-      kExe + " " + good + " " + (dir / "no/such/folder/out.pcd"),
-      kExe + " " + good,
+    kExe + " " + (dir / "missing.pcd") + " " + out,
+    kExe + " " + (dir / "empty.pcd") + " " + out,
+    kExe + " " + (dir / "garbage.pcd") + " " + out,
+    kExe + " " + (dir / "no_xyz.pcd") + " " + out,
+    kExe + " " + (dir / "folder.pcd") + " " + out,
+    kExe + " " + good + " " + out + " -thresh 1.5",
+    kExe + " " + good + " " + out + " -thresh abc",
+    kExe + " " + good + " " + out + " -radius 0.05",
+    kExe + " " + good + " " + out + " -mpd -1",
+    kExe + " " + good + " " + out + " -filter magic",
+    kExe + " " + good + " " + out + " -filter count -count_thresh -2",
+    kExe + " " + good + " " + out + " -threads 1.5",
+    kExe + " " + good + " " + (dir / "no/such/folder/out.pcd"),
+    kExe + " " + good,
   };
   for (const std::string& command : cases)
   {
     const auto result = run (command);
     EXPECT_NE (result.exit_code, 0) << command;
-    EXPECT_EQ (pcl_frontier_test::lineCount (result.output), 1u) << command << "\n" << result.output;
+    EXPECT_EQ (pcl_frontier_test::lineCount (result.output), 1u) << command << "\n"
+                                                                 << result.output;
     EXPECT_FALSE (std::filesystem::exists (out)) << command;
   }
   // Nothing but the inputs is left in the folder: no temporary or partial file.
@@ -315,7 +324,8 @@ TEST (CliDetect, DoubleCoordinatesAtUtmScaleRoundTrip)
   for (const auto i : expected)
   {
     const auto& p = (*shape.cloud)[i];
-    expected_mm.insert ({std::lround (p.x * 1e3), std::lround (p.y * 1e3), std::lround (p.z * 1e3)});
+    expected_mm.insert (
+      {std::lround (p.x * 1e3), std::lround (p.y * 1e3), std::lround (p.z * 1e3)});
   }
   std::size_t matched = 0;
   for (std::size_t i = 0; i < out.width * out.height; ++i)

@@ -38,7 +38,7 @@
 namespace
 {
   const std::string kHeader =
-      "rank,size,goal_x,goal_y,goal_z,dir_x,dir_y,dir_z,centroid_x,centroid_y,centroid_z,utility";
+    "rank,size,goal_x,goal_y,goal_z,dir_x,dir_y,dir_z,centroid_x,centroid_y,centroid_z,utility";
 
   class CliGoals : public ::testing::Test
   {
@@ -70,8 +70,8 @@ namespace
       {
         const std::string err_file = dir_ + "/stderr.txt";
         const std::string command = std::string ("\"") + PCL_FRONTIER_GOALS_EXE + "\" " +
-                                    arguments + " > \"" + dir_ + "/stdout.txt\" 2> \"" +
-                                    err_file + "\"";
+                                    arguments + " > \"" + dir_ + "/stdout.txt\" 2> \"" + err_file +
+                                    "\"";
         const int status = std::system (command.c_str ());
         if (err)
           *err = readFile (err_file);
@@ -137,7 +137,7 @@ namespace
         pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
         detector.setInputCloud (map);
         detector.addFalsePositiveFilter (
-            pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
+          pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
         pcl::IndicesPtr frontiers (new pcl::Indices);
         detector.filter (*frontiers);
         pcl_frontier::FrontierClustering<pcl::PointXYZ> clustering;
@@ -200,8 +200,8 @@ TEST_F (CliGoals, JunctionGoalsAgreeWithTheLibrary)
   // The PCD: every clustered frontier point, then the cluster's goal, rank by rank.
   pcl::PCLPointCloud2 blob;
   ASSERT_EQ (pcl::io::loadPCDFile (pcd, blob), 0);
-  for (const char* field : {"x", "y", "z", "rgb", "rank", "goal", "direction_x", "direction_y",
-                            "direction_z"})
+  for (const char* field :
+       {"x", "y", "z", "rgb", "rank", "goal", "direction_x", "direction_y", "direction_z"})
     EXPECT_GE (pcl::getFieldIndex (blob, field), 0) << field;
   pcl::PointCloud<pcl::PointXYZ> xyz;
   pcl::fromPCLPointCloud2 (blob, xyz);
@@ -233,7 +233,8 @@ TEST_F (CliGoals, RobotStandOffAndMinSizeOptions)
 {
   const std::string csv = dir_ + "/goals_options.csv";
   ASSERT_EQ (run ("\"" + dir_ + "/junction.pcd\" \"" + csv +
-                  "\" -robot 0.5,-6,1.25 -standoff 2.5 -min_size 20"), 0);
+                  "\" -robot 0.5,-6,1.25 -standoff 2.5 -min_size 20"),
+             0);
   std::string header;
   auto rows = readCsv (csv, header);
   EXPECT_EQ (header, kHeader);
@@ -246,8 +247,9 @@ TEST_F (CliGoals, RobotStandOffAndMinSizeOptions)
   std::size_t largest = 0;
   for (const auto& c : clusters)
     largest = std::max (largest, c.size ());
-  ASSERT_EQ (run ("\"" + dir_ + "/junction.pcd\" \"" + csv + "\" -min_size " +
-                  std::to_string (largest + 1)), 0);
+  ASSERT_EQ (
+    run ("\"" + dir_ + "/junction.pcd\" \"" + csv + "\" -min_size " + std::to_string (largest + 1)),
+    0);
   rows = readCsv (csv, header);
   EXPECT_EQ (header, kHeader);
   EXPECT_TRUE (rows.empty ());
@@ -320,22 +322,22 @@ TEST_F (CliGoals, BadInputGivesOneLineAndNoFile)
 {
   const std::string map = "\"" + dir_ + "/junction.pcd\" ";
   const std::vector<std::string> bad = {
-      "\"" + dir_ + "/missing.pcd\" ",
-      map + "-robot 1,2",
-      map + "-robot 1,2,x",
-      map + "-min_size 0",
-      map + "-min_size 2.5",
-      map + "-standoff -1",
-      map + "-standoff abc",
-      map + "-filter bogus",
-      map + "-radius 0.05",  // LNR below MPD: the detector's one-line PCL_ERROR
+    "\"" + dir_ + "/missing.pcd\" ",
+    map + "-robot 1,2",
+    map + "-robot 1,2,x",
+    map + "-min_size 0",
+    map + "-min_size 2.5",
+    map + "-standoff -1",
+    map + "-standoff abc",
+    map + "-filter bogus",
+    map + "-radius 0.05", // LNR below MPD: the detector's one-line PCL_ERROR
   };
   for (const auto& arguments : bad)
   {
     const std::string csv = dir_ + "/bad.csv";
     std::string err;
     EXPECT_NE (run (arguments + "\"" + csv + "\" -goals \"" + dir_ + "/bad.pcd\"", &err), 0)
-        << arguments;
+      << arguments;
     EXPECT_EQ (std::count (err.begin (), err.end (), '\n'), 1) << arguments << ": " << err;
     EXPECT_EQ (countFiles ("bad."), 0u) << arguments;
   }

@@ -30,7 +30,8 @@ namespace
     pcl_frontier::CentreLine line;
     line.nodes = {Eigen::Vector3f (0, 0, 1), Eigen::Vector3f (10, 0, 1), Eigen::Vector3f (18, 0, 1),
                   Eigen::Vector3f (10, 9, 1)};
-    line.edges = {{0, 1, {line.nodes[0], line.nodes[1]}}, {1, 2, {line.nodes[1], line.nodes[2]}},
+    line.edges = {{0, 1, {line.nodes[0], line.nodes[1]}},
+                  {1, 2, {line.nodes[1], line.nodes[2]}},
                   {1, 3, {line.nodes[1], line.nodes[3]}}};
     line.main_route = {0, 1, 2};
     pcl_frontier::WorldGenerator generator;
@@ -64,29 +65,29 @@ namespace
   /** One run of the chain, shared by the tests below (it is the expensive part). */
   struct ChainRun
   {
-    pcl_frontier::World world;
-    pcl_frontier::ExplorationSimulation simulation;
-    std::vector<pcl_frontier::FrontierEvaluation> scores;
-    std::vector<pcl_frontier::Opening> openings;
-    pcl::PointCloud<pcl::PointXYZ>::Ptr point_cloud{new pcl::PointCloud<pcl::PointXYZ>};
-    pcl::PointCloud<pcl::PointXYZ>::Ptr voxel{new pcl::PointCloud<pcl::PointXYZ>};
+      pcl_frontier::World world;
+      pcl_frontier::ExplorationSimulation simulation;
+      std::vector<pcl_frontier::FrontierEvaluation> scores;
+      std::vector<pcl_frontier::Opening> openings;
+      pcl::PointCloud<pcl::PointXYZ>::Ptr point_cloud{new pcl::PointCloud<pcl::PointXYZ>};
+      pcl::PointCloud<pcl::PointXYZ>::Ptr voxel{new pcl::PointCloud<pcl::PointXYZ>};
 
-    explicit ChainRun (const pcl_frontier::ExplorationParameters& parameters = {})
-    {
-      world = branchWorld ();
-      simulation.setParameters (parameters);
-      simulation.getLidar ().setBeamPattern (sparsePattern ());
-      if (!simulation.setWorld (world))
-        return;
-      for (const auto& pose : trunkPoses ())
+      explicit ChainRun (const pcl_frontier::ExplorationParameters& parameters = {})
       {
-        pcl_frontier::ScanRecord record;
-        simulation.step (pose, record);
+        world = branchWorld ();
+        simulation.setParameters (parameters);
+        simulation.getLidar ().setBeamPattern (sparsePattern ());
+        if (!simulation.setWorld (world))
+          return;
+        for (const auto& pose : trunkPoses ())
+        {
+          pcl_frontier::ScanRecord record;
+          simulation.step (pose, record);
+        }
+        simulation.getMapPoints (simulation.getFrontierIndices (), *point_cloud);
+        simulation.getVoxelDetector ().getFrontierCloud (*voxel);
+        scores = simulation.getGroundTruth ().evaluate ({point_cloud, voxel}, &openings);
       }
-      simulation.getMapPoints (simulation.getFrontierIndices (), *point_cloud);
-      simulation.getVoxelDetector ().getFrontierCloud (*voxel);
-      scores = simulation.getGroundTruth ().evaluate ({point_cloud, voxel}, &openings);
-    }
   };
 
   const ChainRun&
@@ -163,12 +164,14 @@ TEST (ExplorationSimulation, LocalUpdateEqualsDetectionOnTheWholeMap)
 
 TEST (ExplorationSimulation, DefaultSearchIsTheIncrementalCellHash)
 {
-  EXPECT_EQ (pcl_frontier::ExplorationParameters ().search, pcl_frontier::ExplorationSearch::CellHash);
+  EXPECT_EQ (pcl_frontier::ExplorationParameters ().search,
+             pcl_frontier::ExplorationSearch::CellHash);
 }
 
 TEST (ExplorationSimulation, PlaneProjectionChainEqualsDetectionOnTheWholeMap)
 {
-  for (const auto search : {pcl_frontier::ExplorationSearch::CellHash, pcl_frontier::ExplorationSearch::KdTree})
+  for (const auto search :
+       {pcl_frontier::ExplorationSearch::CellHash, pcl_frontier::ExplorationSearch::KdTree})
   {
     const ChainRun& r = runBothChains (search);
     const char* name = search == pcl_frontier::ExplorationSearch::KdTree ? "kdtree" : "cellhash";
@@ -219,10 +222,12 @@ TEST (ExplorationSimulation, PrecisionAndRecallAreMeasured)
     ASSERT_GT (s.true_frontier_samples, 0u) << name;
     EXPECT_TRUE (s.precision >= 0.0 && s.precision <= 1.0) << name;
     EXPECT_TRUE (s.recall >= 0.0 && s.recall <= 1.0) << name;
-    ::testing::Test::RecordProperty (std::string (name) + "_precision", std::to_string (s.precision));
+    ::testing::Test::RecordProperty (std::string (name) + "_precision",
+                                     std::to_string (s.precision));
     ::testing::Test::RecordProperty (std::string (name) + "_recall", std::to_string (s.recall));
-    std::printf ("%s: %zu frontier points, precision %.3f, recall %.3f, openings %zu of %zu\n", name,
-                 s.frontier_points, s.precision, s.recall, s.openings_found, s.openings_total);
+    std::printf ("%s: %zu frontier points, precision %.3f, recall %.3f, openings %zu of %zu\n",
+                 name, s.frontier_points, s.precision, s.recall, s.openings_found,
+                 s.openings_total);
   }
   // Precision by its definition: recount the reported points near a true frontier sample.
   std::vector<pcl_frontier::Opening> openings;
@@ -272,7 +277,8 @@ TEST (ExploreSimCli, WritesTheResultsForAMeshWorldAndATrajectory)
   while (std::getline (timings, line))
     ++lines;
   EXPECT_EQ (lines, 4u); // header and one line per scan
-  for (const char* file : {"map.pcd", "frontiers_point_cloud.pcd", "frontiers_voxel.pcd", "openings.csv"})
+  for (const char* file :
+       {"map.pcd", "frontiers_point_cloud.pcd", "frontiers_voxel.pcd", "openings.csv"})
     EXPECT_TRUE (std::filesystem::exists (out + "/" + file)) << file;
   // The progress shows every scan.
   EXPECT_NE (result.output.find ("scan 3/3"), std::string::npos);
@@ -292,7 +298,8 @@ TEST (ExploreSimCli, BadInputGivesOneLineAndNoFiles)
   {
     const auto result = pcl_frontier_test::run (exe + " " + arguments);
     EXPECT_NE (result.exit_code, 0) << arguments;
-    EXPECT_EQ (pcl_frontier_test::lineCount (result.output), 1u) << arguments << "\n" << result.output;
+    EXPECT_EQ (pcl_frontier_test::lineCount (result.output), 1u) << arguments << "\n"
+                                                                 << result.output;
     EXPECT_FALSE (std::filesystem::exists (out)) << arguments;
   }
 }

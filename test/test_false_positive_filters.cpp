@@ -29,11 +29,11 @@ namespace
   /** What one detection run found, split by the ground truth of the shape. */
   struct Tally
   {
-    std::size_t frontier = 0;  ///< true frontiers detected
-    std::size_t edge = 0;      ///< detections on geometric edges that are not frontiers
-    std::size_t corner = 0;    ///< detections at the box's closed three-face corners
-    std::size_t crease_frontier = 0; ///< true frontiers within LNR of a crease of the box
-    std::set<int> indices;
+      std::size_t frontier = 0;        ///< true frontiers detected
+      std::size_t edge = 0;            ///< detections on geometric edges that are not frontiers
+      std::size_t corner = 0;          ///< detections at the box's closed three-face corners
+      std::size_t crease_frontier = 0; ///< true frontiers within LNR of a crease of the box
+      std::set<int> indices;
   };
 
   /** The two corners of the open box where three observed faces meet. */
@@ -60,9 +60,11 @@ namespace
   {
     using V = Eigen::Vector3f;
     const V q = p.getVector3fMap ();
-    const std::pair<V, V> creases[] = {
-        {V (0, 0, 0), V (2, 0, 0)}, {V (0, 2, 0), V (2, 2, 0)}, {V (0, 0, 0), V (0, 2, 0)},
-        {V (0, 0, 0), V (0, 0, 2)}, {V (0, 2, 0), V (0, 2, 2)}};
+    const std::pair<V, V> creases[] = {{V (0, 0, 0), V (2, 0, 0)},
+                                       {V (0, 2, 0), V (2, 2, 0)},
+                                       {V (0, 0, 0), V (0, 2, 0)},
+                                       {V (0, 0, 0), V (0, 0, 2)},
+                                       {V (0, 2, 0), V (0, 2, 2)}};
     for (const auto& c : creases)
       if (segmentDistance (q, c.first, c.second) < 0.35f)
         return (true);
@@ -99,9 +101,21 @@ namespace
     return (generator.generate (shape));
   }
 
-  FilterPtr count () { return (pcl::make_shared<NeighbourCountFilter<Point> > ()); }
-  FilterPtr distance () { return (pcl::make_shared<PlaneDistanceFilter<Point> > ()); }
-  FilterPtr projection () { return (pcl::make_shared<PlaneProjectionFilter<Point> > ()); }
+  FilterPtr
+  count ()
+  {
+    return (pcl::make_shared<NeighbourCountFilter<Point> > ());
+  }
+  FilterPtr
+  distance ()
+  {
+    return (pcl::make_shared<PlaneDistanceFilter<Point> > ());
+  }
+  FilterPtr
+  projection ()
+  {
+    return (pcl::make_shared<PlaneProjectionFilter<Point> > ());
+  }
 } // namespace
 
 TEST (FalsePositiveFilters, OpenBox)
@@ -121,7 +135,8 @@ TEST (FalsePositiveFilters, OpenBox)
   const Tally by_projection = detect (box, projection ());
   std::printf ("projection: %zu frontier, %zu edge, %zu corner\n", by_projection.frontier,
                by_projection.edge, by_projection.corner);
-  EXPECT_LE (by_projection.edge, plain.edge / 10) << "at least 90% of edge and corner detections go";
+  EXPECT_LE (by_projection.edge, plain.edge / 10)
+    << "at least 90% of edge and corner detections go";
   EXPECT_GE (by_projection.frontier, 0.9 * plain.frontier) << "at least 90% of true frontiers stay";
 
   const Tally by_distance = detect (box, distance ());
@@ -186,7 +201,7 @@ TEST (FalsePositiveFilters, IdenticalForOneAndFourThreads)
       pcl::Indices alone;
       filter->filter (alone);
       EXPECT_EQ (std::set<int> (alone.begin (), alone.end ()), one.indices)
-          << filter->getClassName () << " alone, " << threads << " threads";
+        << filter->getClassName () << " alone, " << threads << " threads";
     }
   }
 }
@@ -207,7 +222,7 @@ TEST (FalsePositiveFilters, StandAloneOnCandidatesEqualsTheChain)
     filter->filter (kept);
     const auto removed = filter->getRemovedIndices ();
     EXPECT_EQ (std::set<int> (kept.begin (), kept.end ()), detect (box, filter).indices)
-        << filter->getClassName ();
+      << filter->getClassName ();
     for (const auto i : kept)
       EXPECT_TRUE (std::binary_search (candidates->begin (), candidates->end (), i));
   }
@@ -331,8 +346,8 @@ TEST (FalsePositiveFilters, OwnParameterErrorsGiveEmptyResults)
   bad_distance->setPlaneDistanceThreshold (0.0);
   auto bad_projection = pcl::make_shared<PlaneProjectionFilter<Point> > ();
   bad_projection->setProjectedThreshold (1.5);
-  for (const FilterPtr& filter : {FilterPtr (bad_count), FilterPtr (bad_distance),
-                                  FilterPtr (bad_projection)})
+  for (const FilterPtr& filter :
+       {FilterPtr (bad_count), FilterPtr (bad_distance), FilterPtr (bad_projection)})
   {
     // Alone ...
     filter->setInputCloud (plane.cloud);

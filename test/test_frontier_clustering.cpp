@@ -30,13 +30,15 @@ namespace
 {
   /** The README's pipeline: detection with the plane projection filter (defaults MPD 0.1,
     * LNR 0.35, T 0.22, T_p 0.20), then clustering with its defaults. */
-  template <typename PointT = pcl::PointXYZ> std::vector<FrontierCluster>
+  template <typename PointT = pcl::PointXYZ>
+  std::vector<FrontierCluster>
   goalsOf (const typename pcl::PointCloud<PointT>::Ptr& map,
            const Eigen::Vector3f& robot = Eigen::Vector3f::Zero ())
   {
     FrontierDetection<PointT> detector;
     detector.setInputCloud (map);
-    detector.addFalsePositiveFilter (pcl::make_shared<pcl_frontier::PlaneProjectionFilter<PointT> > ());
+    detector.addFalsePositiveFilter (
+      pcl::make_shared<pcl_frontier::PlaneProjectionFilter<PointT> > ());
     pcl::IndicesPtr frontiers (new pcl::Indices);
     detector.filter (*frontiers);
 
@@ -60,46 +62,48 @@ namespace
   /** Points with given directions as a map, its scores (one per point) and all indices. */
   struct Synthetic
   {
-    Cloud::Ptr cloud{new Cloud};
-    ScoreCloud::Ptr scores{new ScoreCloud};
+      Cloud::Ptr cloud{new Cloud};
+      ScoreCloud::Ptr scores{new ScoreCloud};
 
-    void
-    add (const Eigen::Vector3f& p, const Eigen::Vector3f& direction)
-    {
-      cloud->push_back (pcl::PointXYZ (p.x (), p.y (), p.z ()));
-      FrontierScore s;
-      s.score = 0.4f;
-      s.neighbours = 10;
-      s.direction_x = direction.x ();
-      s.direction_y = direction.y ();
-      s.direction_z = direction.z ();
-      scores->push_back (s);
-    }
+      void
+      add (const Eigen::Vector3f& p, const Eigen::Vector3f& direction)
+      {
+        cloud->push_back (pcl::PointXYZ (p.x (), p.y (), p.z ()));
+        FrontierScore s;
+        s.score = 0.4f;
+        s.neighbours = 10;
+        s.direction_x = direction.x ();
+        s.direction_y = direction.y ();
+        s.direction_z = direction.z ();
+        scores->push_back (s);
+      }
 
-    /** \a n points evenly spaced on the segment a-b, all with \a direction. */
-    void
-    line (const Eigen::Vector3f& a, const Eigen::Vector3f& b, int n, const Eigen::Vector3f& direction)
-    {
-      for (int i = 0; i < n; ++i)
-        add (a + (b - a) * (static_cast<float> (i) / static_cast<float> (n - 1)), direction);
-    }
+      /** \a n points evenly spaced on the segment a-b, all with \a direction. */
+      void
+      line (const Eigen::Vector3f& a, const Eigen::Vector3f& b, int n,
+            const Eigen::Vector3f& direction)
+      {
+        for (int i = 0; i < n; ++i)
+          add (a + (b - a) * (static_cast<float> (i) / static_cast<float> (n - 1)), direction);
+      }
 
-    std::vector<FrontierCluster>
-    cluster (FrontierClustering<pcl::PointXYZ>& clustering) const
-    {
-      clustering.setInputCloud (cloud);
-      clustering.setScores (scores);
-      std::vector<FrontierCluster> clusters;
-      clustering.extract (clusters);
-      return (clusters);
-    }
+      std::vector<FrontierCluster>
+      cluster (FrontierClustering<pcl::PointXYZ>& clustering) const
+      {
+        clustering.setInputCloud (cloud);
+        clustering.setScores (scores);
+        std::vector<FrontierCluster> clusters;
+        clustering.extract (clusters);
+        return (clusters);
+      }
   };
 } // namespace
 
 // The junction: three round branches meeting at a T, each unexplored beyond a few
 // metres. Exactly one goal per branch, near its mouth, looking out of the branch.
 class TunnelJunction : public ::testing::TestWithParam<std::uint32_t>
-{};
+{
+};
 
 TEST_P (TunnelJunction, GivesOneGoalPerBranchMouth)
 {
@@ -126,8 +130,8 @@ TEST_P (TunnelJunction, GivesOneGoalPerBranchMouth)
     const FrontierCluster& goal = goals[best];
     EXPECT_LT (best_distance, 1.5) << "branch along " << branch.axis.transpose ();
     EXPECT_LT (angleDeg (goal.direction, branch.axis.cast<float> ()), 30.0)
-        << "branch along " << branch.axis.transpose () << ": direction "
-        << goal.direction.transpose ();
+      << "branch along " << branch.axis.transpose () << ": direction "
+      << goal.direction.transpose ();
     // Beyond the mouth, in the branch's continuation: away from the junction.
     EXPECT_GT (goal.goal.cast<double> ().dot (branch.axis), branch.length);
     EXPECT_NEAR (goal.direction.norm (), 1.0f, 1e-5f);
@@ -147,7 +151,8 @@ TEST_P (TunnelJunction, GivesOneGoalPerBranchMouth)
     for (const auto index : c.indices)
     {
       EXPECT_TRUE (seen.insert (index).second);
-      nearest = std::min (nearest, ((*junction.cloud)[index].getVector3fMap () - c.centroid).norm ());
+      nearest =
+        std::min (nearest, ((*junction.cloud)[index].getVector3fMap () - c.centroid).norm ());
     }
     EXPECT_FLOAT_EQ (((*junction.cloud)[c.nearest_index].getVector3fMap () - c.centroid).norm (),
                      nearest);
@@ -225,7 +230,7 @@ TEST (FrontierClustering, RingRimKeepsTheAxialPartOfTheDirections)
   const auto& c = clusters[0];
   EXPECT_EQ (c.size (), static_cast<std::size_t> (n));
   EXPECT_LT (angleDeg (c.direction, axis), 1e-3);
-  EXPECT_NEAR (c.coherence, 1.0 / std::sqrt (1.25), 1e-5);  // the axial part of each unit vector
+  EXPECT_NEAR (c.coherence, 1.0 / std::sqrt (1.25), 1e-5); // the axial part of each unit vector
   EXPECT_LT ((c.centroid - Eigen::Vector3f (2.0f, 0.0f, 0.0f)).norm (), 1e-5f);
   EXPECT_LT ((c.goal - Eigen::Vector3f (4.5f, 0.0f, 0.0f)).norm (), 1e-5f);
   EXPECT_NEAR (c.heading, 0.0f, 1e-6f);
@@ -235,7 +240,8 @@ TEST (FrontierClustering, RingRimKeepsTheAxialPartOfTheDirections)
   EXPECT_NEAR (c.extent[2], 0.0f, 1e-5f);
   EXPECT_NEAR (std::abs (c.axes.col (2).dot (axis)), 1.0f, 1e-5f);
   EXPECT_NEAR (c.axes.determinant (), 1.0f, 1e-5f);
-  EXPECT_NEAR (((*ring.cloud)[c.nearest_index].getVector3fMap () - c.centroid).norm (), 1.0f, 1e-5f);
+  EXPECT_NEAR (((*ring.cloud)[c.nearest_index].getVector3fMap () - c.centroid).norm (), 1.0f,
+               1e-5f);
 }
 
 // A flat ring whose directions all point to its centre (a hole in a floor): they cancel, the
@@ -291,7 +297,8 @@ TEST (FrontierClustering, RankingFollowsTheDocumentedUtility)
   map.line (Eigen::Vector3f (10.0f, 0.0f, 0.0f), Eigen::Vector3f (10.0f, 2.9f, 0.0f), 30, out);
   map.line (Eigen::Vector3f (2.0f, 0.0f, 0.0f), Eigen::Vector3f (2.0f, 1.4f, 0.0f), 15, out);
   const Eigen::Vector3f robot (0.0f, 0.0f, 0.0f);
-  auto utility = [&] (const FrontierCluster& c, double ws, double wd) {
+  auto utility = [&] (const FrontierCluster& c, double ws, double wd)
+  {
     return (ws * static_cast<double> (c.size ()) - wd * (c.goal - robot).norm ());
   };
 
@@ -348,11 +355,11 @@ sameClusters (const std::vector<FrontierCluster>& a, const std::vector<FrontierC
   if (a.size () != b.size ())
     return (false);
   for (std::size_t i = 0; i < a.size (); ++i)
-    if (a[i].indices != b[i].indices || a[i].centroid != b[i].centroid ||
-        a[i].axes != b[i].axes || a[i].extent != b[i].extent ||
-        a[i].direction != b[i].direction || a[i].coherence != b[i].coherence ||
-        a[i].goal != b[i].goal || a[i].heading != b[i].heading ||
-        a[i].nearest_index != b[i].nearest_index || a[i].utility != b[i].utility)
+    if (a[i].indices != b[i].indices || a[i].centroid != b[i].centroid || a[i].axes != b[i].axes ||
+        a[i].extent != b[i].extent || a[i].direction != b[i].direction ||
+        a[i].coherence != b[i].coherence || a[i].goal != b[i].goal ||
+        a[i].heading != b[i].heading || a[i].nearest_index != b[i].nearest_index ||
+        a[i].utility != b[i].utility)
       return (false);
   return (true);
 }
@@ -365,7 +372,7 @@ TEST (FrontierClustering, ScoresOfADetectorOnASubsetOfIndices)
   FrontierDetection<pcl::PointXYZ> whole;
   whole.setInputCloud (junction.cloud);
   whole.addFalsePositiveFilter (
-      pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
+    pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
   pcl::IndicesPtr frontiers (new pcl::Indices);
   whole.filter (*frontiers);
 
@@ -447,17 +454,20 @@ TEST (FrontierClustering, ParameterErrorsGiveEmptyResults)
   const auto level = pcl::console::getVerbosityLevel ();
   pcl::console::setVerbosityLevel (pcl::console::L_ALWAYS);
   Synthetic map;
-  map.line (Eigen::Vector3f::Zero (), Eigen::Vector3f (2.0f, 0.0f, 0.0f), 21, Eigen::Vector3f::UnitY ());
+  map.line (Eigen::Vector3f::Zero (), Eigen::Vector3f (2.0f, 0.0f, 0.0f), 21,
+            Eigen::Vector3f::UnitY ());
   FrontierClustering<pcl::PointXYZ> valid;
   ASSERT_EQ (map.cluster (valid).size (), 1u);
 
-  auto expectEmpty = [&] (FrontierClustering<pcl::PointXYZ>& clustering, const char* what) {
+  auto expectEmpty = [&] (FrontierClustering<pcl::PointXYZ>& clustering, const char* what)
+  {
     std::vector<FrontierCluster> clusters (1);
     clustering.extract (clusters);
     EXPECT_TRUE (clusters.empty ()) << what;
     EXPECT_FALSE (clustering.checkParameters ()) << what;
   };
-  auto configured = [&] () {
+  auto configured = [&] ()
+  {
     FrontierClustering<pcl::PointXYZ> clustering;
     clustering.setInputCloud (map.cloud);
     clustering.setScores (map.scores);
@@ -552,7 +562,8 @@ TEST (FrontierClustering, ParameterErrorsGiveEmptyResults)
 TEST (FrontierClustering, NonFinitePointsAreLeftOut)
 {
   Synthetic map;
-  map.line (Eigen::Vector3f::Zero (), Eigen::Vector3f (2.0f, 0.0f, 0.0f), 21, Eigen::Vector3f::UnitY ());
+  map.line (Eigen::Vector3f::Zero (), Eigen::Vector3f (2.0f, 0.0f, 0.0f), 21,
+            Eigen::Vector3f::UnitY ());
   const float nan = std::numeric_limits<float>::quiet_NaN ();
   map.add (Eigen::Vector3f (nan, nan, nan), Eigen::Vector3f::UnitY ());
   FrontierClustering<pcl::PointXYZ> clustering;

@@ -183,7 +183,7 @@ TEST (FrontierConfidence, DecisionOfFrontierDetection)
   bad.setRadiusSearch (lnr);
   bad.setDecision (pcl_frontier::FrontierDecision::Confidence,
                    std::numeric_limits<double>::quiet_NaN ());
-  pcl::Indices frontiers {1};
+  pcl::Indices frontiers{1};
   bad.filter (frontiers);
   EXPECT_TRUE (frontiers.empty ());
 }
@@ -193,7 +193,7 @@ TEST (FrontierConfidence, DecisionOfFrontierDetection)
 // against the neighbourhood's own density removes it at both densities, and keeps the edge.
 TEST (DensityRelativeCountFilter, IndependentOfDensity)
 {
-  pcl_frontier::FrontierParameters params;  // MPD 0.1 m, LNR 0.35 m
+  pcl_frontier::FrontierParameters params; // MPD 0.1 m, LNR 0.35 m
   pcl_frontier::DensityRelativeCountFilter<pcl::PointXYZ> relative;
   pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> fixed;
   std::vector<double> inside_ratio;
@@ -280,8 +280,7 @@ TEST (RimConfidence, CreaseIsNotOpen)
       generator.setSeed (seed);
       const pcl_frontier::LabelledCloud labelled = generator.generate (shape);
       std::vector<pcl_frontier::NeighbourhoodScores> scores;
-      pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, lnr, mpd, 1,
-                                                               scores);
+      pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, lnr, mpd, 1, scores);
       ASSERT_EQ (scores.size (), labelled.cloud->size ());
       for (std::size_t i = 0; i < scores.size (); ++i)
         if (labelled.frontier[i])
@@ -292,8 +291,8 @@ TEST (RimConfidence, CreaseIsNotOpen)
         else if (labelled.geometric_edge[i])
         {
           ++creases;
-          EXPECT_FALSE (scores[i].open_ahead) << pcl_frontier::shapeName (shape) << " seed "
-                                              << seed << " point " << i;
+          EXPECT_FALSE (scores[i].open_ahead)
+            << pcl_frontier::shapeName (shape) << " seed " << seed << " point " << i;
         }
     }
   EXPECT_GT (creases, 500u);
@@ -322,7 +321,7 @@ TEST (RimConfidence, SameForEveryThreadCountAndBadInput)
     EXPECT_TRUE (std::isnan (without[i].confidence_rim));
     EXPECT_EQ (one[i].confidence_rim,
                static_cast<float> (pcl_frontier::rimConfidence (
-                   static_cast<double> (one[i].confidence), one[i].open_ahead)));
+                 static_cast<double> (one[i].confidence), one[i].open_ahead)));
     open += one[i].open_ahead;
   }
   EXPECT_GT (open, 0u);
@@ -336,7 +335,7 @@ TEST (RimConfidence, SameForEveryThreadCountAndBadInput)
     {
       EXPECT_EQ (many[i].open_ahead, one[i].open_ahead) << "threads " << threads;
       EXPECT_EQ (std::memcmp (&many[i].confidence_rim, &one[i].confidence_rim, sizeof (float)), 0)
-          << "threads " << threads;
+        << "threads " << threads;
     }
   }
   for (const double bad : {0.0, -mpd, lnr, 2.0 * lnr, std::numeric_limits<double>::quiet_NaN ()})
@@ -464,12 +463,13 @@ TEST (AngularGap, HalfDiscAndInteriorSampledAtMpd)
 TEST (AngularGap, AnalyticValues)
 {
   const double mpd = 0.1, lnr = 3.5 * mpd;
-  auto grid = [&] (int x0, int x1, int y0, int y1) {
+  auto grid = [&] (int x0, int x1, int y0, int y1)
+  {
     Cloud::Ptr cloud (new Cloud);
     for (int i = x0; i <= x1; ++i)
       for (int k = y0; k <= y1; ++k)
-        cloud->push_back (pcl::PointXYZ (static_cast<float> (i * mpd),
-                                         static_cast<float> (k * mpd), 0.0f));
+        cloud->push_back (
+          pcl::PointXYZ (static_cast<float> (i * mpd), static_cast<float> (k * mpd), 0.0f));
     return (cloud);
   };
   EXPECT_NEAR (gapAtOrigin (grid (-6, 6, -6, 0), lnr), 1.0, 1e-9);
@@ -506,9 +506,8 @@ TEST (GapConfidence, SameForEveryThreadCount)
     EXPECT_TRUE (std::isnan (without[i].confidence_gap));
     ASSERT_GE (one[i].angular_gap, 0.0);
     ASSERT_LE (one[i].angular_gap, 2.0);
-    EXPECT_EQ (one[i].confidence_gap,
-               static_cast<float> (pcl_frontier::gapConfidence (
-                   one[i].parts, one[i].angular_gap, one[i].open_ahead)));
+    EXPECT_EQ (one[i].confidence_gap, static_cast<float> (pcl_frontier::gapConfidence (
+                                        one[i].parts, one[i].angular_gap, one[i].open_ahead)));
     edges += one[i].angular_gap >= 1.0;
   }
   EXPECT_GT (edges, 0u);
@@ -521,9 +520,9 @@ TEST (GapConfidence, SameForEveryThreadCount)
     for (std::size_t i = 0; i < one.size (); ++i)
     {
       EXPECT_EQ (std::memcmp (&many[i].angular_gap, &one[i].angular_gap, sizeof (double)), 0)
-          << "threads " << threads;
-      EXPECT_EQ (std::memcmp (&many[i].confidence_gap, &one[i].confidence_gap, sizeof (float)),
-                 0) << "threads " << threads;
+        << "threads " << threads;
+      EXPECT_EQ (std::memcmp (&many[i].confidence_gap, &one[i].confidence_gap, sizeof (float)), 0)
+        << "threads " << threads;
     }
   }
 }

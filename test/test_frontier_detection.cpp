@@ -211,13 +211,13 @@ TEST (FrontierDetection, ParameterErrorsGiveEmptyResults)
   const auto shape = plane ();
   struct Case
   {
-    double mpd, lnr, threshold;
+      double mpd, lnr, threshold;
   };
   const double nan = std::numeric_limits<double>::quiet_NaN ();
-  const Case cases[] = {{0.1, 0.0, 0.22},  {0.1, -1.0, 0.22}, {0.0, 0.35, 0.22},
+  const Case cases[] = {{0.1, 0.0, 0.22},   {0.1, -1.0, 0.22}, {0.0, 0.35, 0.22},
                         {-0.1, 0.35, 0.22}, {0.4, 0.35, 0.22}, {0.35, 0.35, 0.22},
-                        {0.1, 0.35, 0.0},  {0.1, 0.35, 1.0},  {0.1, 0.35, -0.5},
-                        {0.1, nan, 0.22},  {0.1, 0.35, nan}};
+                        {0.1, 0.35, 0.0},   {0.1, 0.35, 1.0},  {0.1, 0.35, -0.5},
+                        {0.1, nan, 0.22},   {0.1, 0.35, nan}};
   for (const Case& c : cases)
   {
     auto detector = detectorFor (shape.cloud);

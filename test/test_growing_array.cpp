@@ -24,7 +24,8 @@ namespace
   FrontierScore
   record (std::uint32_t i)
   {
-    return (FrontierScore {0.5f * static_cast<float> (i), i, 1.0f, -2.0f, static_cast<float> (i % 7)});
+    return (
+      FrontierScore{0.5f * static_cast<float> (i), i, 1.0f, -2.0f, static_cast<float> (i % 7)});
   }
 
   bool
@@ -50,7 +51,7 @@ TEST (GrowingArray, KeepsEveryRecordThroughGrowthAsVectorDoes)
   {
     const std::size_t n = reference.size () + step (rng);
     array.resize (n);
-    reference.resize (n, FrontierScore {0.0f, 0u, 0.0f, 0.0f, 0.0f});
+    reference.resize (n, FrontierScore{0.0f, 0u, 0.0f, 0.0f, 0.0f});
     if (array.data () != last)
       ++moves;
     last = array.data ();
@@ -127,14 +128,14 @@ TEST (GrowingArray, MemoryCountsTheWrittenPagesNotTheCapacity)
   page = static_cast<std::size_t> (sysconf (_SC_PAGESIZE));
 #endif
   GrowingArray<std::uint32_t> a;
-  a.reserve (1 << 22);   // 16 MiB of address space
+  a.reserve (1 << 22); // 16 MiB of address space
   EXPECT_GE (a.capacity (), static_cast<std::size_t> (1 << 22));
   EXPECT_EQ (a.memoryBytes (), 0u);
   a.resize (10);
   EXPECT_EQ (a.memoryBytes (), page);
-  a.resize (3 * page);   // 3 pages of records of 4 bytes: 12 pages written
+  a.resize (3 * page); // 3 pages of records of 4 bytes: 12 pages written
   EXPECT_EQ (a.memoryBytes (), 12 * page);
-  a.clear ();            // the pages stay written
+  a.clear (); // the pages stay written
   EXPECT_EQ (a.memoryBytes (), 12 * page);
   EXPECT_LE (a.memoryBytes (), a.capacity () * sizeof (std::uint32_t));
 }
@@ -150,7 +151,7 @@ TEST (GrowingArray, ReleasingTheUnusedPagesKeepsTheRecordsAndZeroFillsRegrowth)
   a.resize (8 * per_page);
   for (std::size_t i = 0; i < a.size (); ++i)
     a[i] = static_cast<std::uint32_t> (i + 1);
-  a.resize (2 * per_page + 1);   // three pages hold the records left
+  a.resize (2 * per_page + 1); // three pages hold the records left
   a.releaseUnusedPages ();
   for (std::size_t i = 0; i < a.size (); ++i)
     ASSERT_EQ (a[i], static_cast<std::uint32_t> (i + 1)) << i;
@@ -165,7 +166,7 @@ TEST (GrowingArray, ReleasingTheUnusedPagesKeepsTheRecordsAndZeroFillsRegrowth)
 #else
   EXPECT_EQ (a.memoryBytes (), 8 * page);
 #endif
-  a.resize (8 * per_page);       // over the released pages again: zero-filled, as resize promises
+  a.resize (8 * per_page); // over the released pages again: zero-filled, as resize promises
   for (std::size_t i = 2 * per_page + 1; i < a.size (); ++i)
     ASSERT_EQ (a[i], 0u) << i;
   EXPECT_EQ (a.memoryBytes (), 8 * page);

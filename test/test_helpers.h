@@ -34,7 +34,8 @@ namespace pcl_frontier_test
   }
 
   /** True when two clouds of FrontierScore-like points hold the same bytes. */
-  template <typename PointT> inline bool
+  template <typename PointT>
+  inline bool
   identical (const pcl::PointCloud<PointT>& a, const pcl::PointCloud<PointT>& b)
   {
     if (a.size () != b.size ())

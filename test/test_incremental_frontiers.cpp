@@ -37,15 +37,15 @@ namespace
     {
       const float x = along (rng);
       if (i % 3 == 0)
-        scan.push_back (pcl::PointXYZ (x, across (rng), noise (rng)));   // floor
+        scan.push_back (pcl::PointXYZ (x, across (rng), noise (rng))); // floor
       else
       {
         const float a = angle (rng);
-        scan.push_back (pcl::PointXYZ (x, 2.0f * std::cos (a) + noise (rng),
-                                       2.0f * std::sin (a) + noise (rng)));
+        scan.push_back (
+          pcl::PointXYZ (x, 2.0f * std::cos (a) + noise (rng), 2.0f * std::sin (a) + noise (rng)));
       }
     }
-    (void) sensor_x;
+    (void)sensor_x;
     return (scan);
   }
 
@@ -54,11 +54,14 @@ namespace
   {
     auto fd = pcl::make_shared<pcl_frontier::FrontierDetection<pcl::PointXYZ> > ();
     if (filter == 1)
-      fd->addFalsePositiveFilter (pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> > ());
+      fd->addFalsePositiveFilter (
+        pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> > ());
     if (filter == 2)
-      fd->addFalsePositiveFilter (pcl::make_shared<pcl_frontier::PlaneDistanceFilter<pcl::PointXYZ> > ());
+      fd->addFalsePositiveFilter (
+        pcl::make_shared<pcl_frontier::PlaneDistanceFilter<pcl::PointXYZ> > ());
     if (filter == 3)
-      fd->addFalsePositiveFilter (pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
+      fd->addFalsePositiveFilter (
+        pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
     return (fd);
   }
 } // namespace
@@ -115,9 +118,10 @@ TEST (IncrementalFrontiers, IdenticalToFullRecomputeAfterEveryInsertForEveryFilt
       EXPECT_EQ (changes.became_frontier, became);
       EXPECT_EQ (changes.stopped_frontier, stopped);
       for (const auto index : added)
-        EXPECT_TRUE (std::binary_search (changes.rescored.begin (), changes.rescored.end (), index));
+        EXPECT_TRUE (
+          std::binary_search (changes.rescored.begin (), changes.rescored.end (), index));
       if (step > 0)
-        EXPECT_LT (changes.rescored.size (), map.size ());   // not a full recompute
+        EXPECT_LT (changes.rescored.size (), map.size ()); // not a full recompute
       total_changes += became.size () + stopped.size ();
       previous = labels;
     }
@@ -131,10 +135,10 @@ TEST (IncrementalFrontiers, ParameterChangeRecomputesAndErrorsGiveNoChanges)
   pcl_frontier::PointCloudMap<pcl::PointXYZ> map;
   map.insert (tunnelScan (0.0f, 7));
   pcl_frontier::IncrementalFrontiers<pcl::PointXYZ> incremental;
-  EXPECT_TRUE (incremental.update ().rescored.empty ());   // no cloud: error, nothing
+  EXPECT_TRUE (incremental.update ().rescored.empty ()); // no cloud: error, nothing
   incremental.setInputCloud (map.getCloud ());
   EXPECT_EQ (incremental.update ().rescored.size (), map.size ());
-  EXPECT_TRUE (incremental.update ().rescored.empty ());   // nothing appended
+  EXPECT_TRUE (incremental.update ().rescored.empty ()); // nothing appended
 
   incremental.getDetector ()->setRadiusSearch (0.3);
   const auto changes = incremental.update ();
@@ -146,6 +150,6 @@ TEST (IncrementalFrontiers, ParameterChangeRecomputesAndErrorsGiveNoChanges)
   reference.filter (expected);
   EXPECT_EQ (incremental.getFrontiers (), expected);
 
-  incremental.getDetector ()->setThreshold (1.5);   // invalid
+  incremental.getDetector ()->setThreshold (1.5); // invalid
   EXPECT_TRUE (incremental.update ().rescored.empty ());
 }

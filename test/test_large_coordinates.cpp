@@ -49,7 +49,8 @@ TEST (LargeCoordinates, SameFrontiersAndScoresAtOneHundredKilometres)
   ShapeGenerator generator;
   generator.setNoiseStdDev (0.01);
   const auto box = generator.generate (Shape::Cube);
-  for (const Eigen::Vector3d offset : {Eigen::Vector3d (1e5, 0, 0), Eigen::Vector3d (1e5, -1e5, 1e3)})
+  for (const Eigen::Vector3d offset :
+       {Eigen::Vector3d (1e5, 0, 0), Eigen::Vector3d (1e5, -1e5, 1e3)})
   {
     Cloud::Ptr near, far;
     makePair (*box.cloud, offset, near, far);

@@ -41,8 +41,10 @@ namespace
                              {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
     for (const auto& f : faces)
     {
-      world.triangles.push_back ({std::uint32_t (f[0]), std::uint32_t (f[1]), std::uint32_t (f[2])});
-      world.triangles.push_back ({std::uint32_t (f[0]), std::uint32_t (f[2]), std::uint32_t (f[3])});
+      world.triangles.push_back (
+        {std::uint32_t (f[0]), std::uint32_t (f[1]), std::uint32_t (f[2])});
+      world.triangles.push_back (
+        {std::uint32_t (f[0]), std::uint32_t (f[2]), std::uint32_t (f[3])});
     }
     return (world);
   }
@@ -228,7 +230,8 @@ TEST (LidarSimulator, GaussianRangeNoiseIsUnbiasedWithTheSetDeviation)
   {
     const Eigen::Vector3f local = p.getVector3fMap ();
     const float range = local.norm ();
-    const double error = range - exitDistance (pose.translation (), pose.linear () * (local / range), lo, hi);
+    const double error =
+      range - exitDistance (pose.translation (), pose.linear () * (local / range), lo, hi);
     sum += error;
     sum2 += error * error;
   }
@@ -262,7 +265,8 @@ TEST (World, MeshFilesScanLikeTheGeneratedWorld)
 {
   const World world = smallTunnels ();
   ASSERT_FALSE (world.empty ());
-  const std::string dir = (std::filesystem::temp_directory_path () / "pcl_frontier_world_test").string ();
+  const std::string dir =
+    (std::filesystem::temp_directory_path () / "pcl_frontier_world_test").string ();
   std::filesystem::create_directories (dir);
   pcl::PolygonMesh mesh;
   world.toPolygonMesh (mesh);
@@ -275,7 +279,8 @@ TEST (World, MeshFilesScanLikeTheGeneratedWorld)
   pattern.columns = 128;
   Eigen::Affine3f pose = Eigen::Affine3f::Identity ();
   pose.translation () = Eigen::Vector3f (2.0f, 0.0f, 1.0f);
-  auto scanOf = [&] (const World& w) {
+  auto scanOf = [&] (const World& w)
+  {
     pcl_frontier::LidarSimulator lidar;
     lidar.setWorld (w);
     lidar.setBeamPattern (pattern);
@@ -295,7 +300,8 @@ TEST (World, MeshFilesScanLikeTheGeneratedWorld)
     const auto scan = scanOf (loaded);
     ASSERT_EQ (scan.size (), reference.size ()) << file;
     for (std::size_t i = 0; i < scan.size (); ++i)
-      EXPECT_LT ((scan[i].getVector3fMap () - reference[i].getVector3fMap ()).norm (), 1e-4f) << file;
+      EXPECT_LT ((scan[i].getVector3fMap () - reference[i].getVector3fMap ()).norm (), 1e-4f)
+        << file;
   }
   World missing;
   EXPECT_FALSE (pcl_frontier::loadWorld (dir + "/no_such_file.ply", missing));
@@ -363,14 +369,16 @@ TEST (WorldGenerator, SeededAndReproducible)
 
 TEST (Trajectory, CsvRoundTripAndErrors)
 {
-  const std::string dir = (std::filesystem::temp_directory_path () / "pcl_frontier_traj_test").string ();
+  const std::string dir =
+    (std::filesystem::temp_directory_path () / "pcl_frontier_traj_test").string ();
   std::filesystem::create_directories (dir);
   pcl_frontier::PoseVector poses;
   for (int i = 0; i < 5; ++i)
   {
     Eigen::Affine3f pose = Eigen::Affine3f::Identity ();
     pose.translation () = Eigen::Vector3f (1.5f * i, -0.25f * i, 1.0f);
-    pose.linear () = Eigen::AngleAxisf (0.3f * i, Eigen::Vector3f (0.2f, 0.1f, 1.0f).normalized ()).toRotationMatrix ();
+    pose.linear () = Eigen::AngleAxisf (0.3f * i, Eigen::Vector3f (0.2f, 0.1f, 1.0f).normalized ())
+                       .toRotationMatrix ();
     poses.push_back (pose);
   }
   const std::string file = dir + "/poses.csv";
@@ -381,7 +389,8 @@ TEST (Trajectory, CsvRoundTripAndErrors)
   for (std::size_t i = 0; i < poses.size (); ++i)
     EXPECT_TRUE (loaded[i].matrix ().isApprox (poses[i].matrix (), 1e-5f)) << i;
 
-  auto write = [&] (const std::string& text) {
+  auto write = [&] (const std::string& text)
+  {
     std::ofstream (file) << text;
     return (pcl_frontier::loadTrajectory (file, loaded));
   };
@@ -389,9 +398,9 @@ TEST (Trajectory, CsvRoundTripAndErrors)
   ASSERT_TRUE (write ("x,y,z,qw,qx,qy,qz\n# start\n1,2,3,2,0,0,0\n"));
   ASSERT_EQ (loaded.size (), 1u);
   EXPECT_TRUE (loaded[0].linear ().isIdentity (1e-6f));
-  EXPECT_FALSE (write ("1,2,3,1,0,0\n"));           // six fields
+  EXPECT_FALSE (write ("1,2,3,1,0,0\n"));                  // six fields
   EXPECT_FALSE (write ("1,2,3,1,0,0,0\n1,2,x,1,0,0,0\n")); // not a number
-  EXPECT_FALSE (write ("1,2,3,0,0,0,0\n"));          // zero quaternion
+  EXPECT_FALSE (write ("1,2,3,0,0,0,0\n"));                // zero quaternion
   EXPECT_FALSE (write ("# nothing\n"));
   EXPECT_TRUE (loaded.empty ());
   EXPECT_FALSE (pcl_frontier::loadTrajectory (dir + "/missing.csv", loaded));
@@ -403,7 +412,8 @@ TEST (Trajectory, AlongTheCentreLine)
   pcl_frontier::CentreLine line;
   line.nodes = {Eigen::Vector3f (0, 0, 1), Eigen::Vector3f (10, 0, 1), Eigen::Vector3f (10, 6, 1),
                 Eigen::Vector3f (20, 0, 1)};
-  line.edges = {{0, 1, {line.nodes[0], line.nodes[1]}}, {1, 2, {line.nodes[1], line.nodes[2]}},
+  line.edges = {{0, 1, {line.nodes[0], line.nodes[1]}},
+                {1, 2, {line.nodes[1], line.nodes[2]}},
                 {1, 3, {line.nodes[1], line.nodes[3]}}};
   // Main route unset: the longest path from node 0, 0 -> 1 -> 3, 20 m: poses at 0, 2, ..., 20.
   const auto main = pcl_frontier::centreLineTrajectory (line, 2.0);
@@ -413,12 +423,14 @@ TEST (Trajectory, AlongTheCentreLine)
     EXPECT_NEAR (main[i].translation ().x (), 2.0f * i, 1e-4f);
     EXPECT_NEAR (main[i].translation ().y (), 0.0f, 1e-4f);
     // Looking along the direction of travel (+x), level.
-    EXPECT_TRUE ((main[i].linear () * Eigen::Vector3f::UnitX ()).isApprox (Eigen::Vector3f::UnitX (), 1e-5f));
+    EXPECT_TRUE (
+      (main[i].linear () * Eigen::Vector3f::UnitX ()).isApprox (Eigen::Vector3f::UnitX (), 1e-5f));
   }
   // Every edge: 0-1 and 1-2 (0..16 m of arc: 9 poses) and then 1-3 after a jump (10 m: 6 poses).
   const auto all = pcl_frontier::centreLineTrajectory (line, 2.0, pcl_frontier::Route::AllEdges);
   ASSERT_EQ (all.size (), 15u);
-  EXPECT_TRUE ((all[7].linear () * Eigen::Vector3f::UnitX ()).isApprox (Eigen::Vector3f::UnitY (), 1e-5f));
+  EXPECT_TRUE (
+    (all[7].linear () * Eigen::Vector3f::UnitX ()).isApprox (Eigen::Vector3f::UnitY (), 1e-5f));
   EXPECT_NEAR (all[9].translation ().x (), 10.0f, 1e-4f);
   EXPECT_NEAR (all[9].translation ().y (), 0.0f, 1e-4f);
   EXPECT_TRUE (pcl_frontier::centreLineTrajectory (line, 0.0).empty ());

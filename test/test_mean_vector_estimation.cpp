@@ -103,7 +103,7 @@ TEST (MeanVectorEstimation, IdenticalForEveryThreadCount)
         reference = scores;
       else
         EXPECT_TRUE (pcl_frontier_test::identical (scores, reference))
-            << threads << " threads, projection " << projection;
+          << threads << " threads, projection " << projection;
     }
   }
 }

@@ -50,11 +50,11 @@ TEST (OrganizedGroundTruth, HandMadeFiveByFive)
   // touches the missing (4, 0); (1, 3) differs by 0.2 m from its neighbours, so it and its
   // inner neighbours (1, 2), (2, 2), (2, 3) are frontiers; (3, 3)'s 4 cm is under 5 % of 1 m
   // and of 1.04 m, so (3, 3) and its neighbours stay interior.
-  const char* expected[5] = {"FFFFN",   // v = 0
-                             "FIIFF",   // v = 1
-                             "FFFIF",   // v = 2
-                             "FFFIF",   // v = 3
-                             "FFFFF"};  // v = 4
+  const char* expected[5] = {"FFFFN",  // v = 0
+                             "FIIFF",  // v = 1
+                             "FFFIF",  // v = 2
+                             "FFFIF",  // v = 3
+                             "FFFFF"}; // v = 4
   for (int v = 0; v < 5; ++v)
     for (int u = 0; u < 5; ++u)
     {
@@ -71,11 +71,11 @@ TEST (OrganizedGroundTruth, DepthJumpRatioIsASetting)
 {
   pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
   truth.setInputCloud (handMade ());
-  truth.setDepthJumpRatio (0.03);  // now the 4 % step of (3, 3) is an occlusion
+  truth.setDepthJumpRatio (0.03); // now the 4 % step of (3, 3) is an occlusion
   std::vector<std::uint8_t> labels;
   ASSERT_TRUE (truth.labelPixels (labels));
   EXPECT_EQ (labels[3 * 5 + 3], kPixelFrontier);
-  EXPECT_EQ (labels[2 * 5 + 3], kPixelFrontier);  // (3, 2) touches (3, 3)
+  EXPECT_EQ (labels[2 * 5 + 3], kPixelFrontier); // (3, 2) touches (3, 3)
   EXPECT_EQ (labels[1 * 5 + 1], kPixelInterior);
 }
 
@@ -154,25 +154,25 @@ TEST (OrganizedGroundTruth, SimulatorIsDeterministicAndDepthIsZ)
       EXPECT_EQ (a[i].z, b[i].z);
   // Without noise a pixel's ray hits the floor plane y = 1 m at depth f / (v - cy) m.
   simulator.setNoiseCoefficient (0.0);
-  simulator.setScene ({pcl_frontier::SceneBox {Eigen::Vector3f (-50.f, 1.f, 0.1f),
-                                               Eigen::Vector3f (50.f, 2.f, 50.f)}});
+  simulator.setScene ({pcl_frontier::SceneBox{Eigen::Vector3f (-50.f, 1.f, 0.1f),
+                                              Eigen::Vector3f (50.f, 2.f, 50.f)}});
   simulator.scan (a);
   const int v = 47, u = 20;
   const double expected_z = 52.5 / (v - 23.5);
   EXPECT_NEAR (a (u, v).z, expected_z, 1e-4);
   EXPECT_NEAR (a (u, v).y, 1.0, 1e-5);
-  EXPECT_FALSE (std::isfinite (a (u, 0).z));  // rays above the horizon hit nothing
+  EXPECT_FALSE (std::isfinite (a (u, 0).z)); // rays above the horizon hit nothing
 }
 
 TEST (OrganizedGroundTruth, BadInput)
 {
   pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
-  std::vector<std::uint8_t> labels {1};
-  EXPECT_FALSE (truth.labelPixels (labels));  // no cloud
+  std::vector<std::uint8_t> labels{1};
+  EXPECT_FALSE (truth.labelPixels (labels)); // no cloud
   EXPECT_TRUE (labels.empty ());
   Cloud::Ptr flat (new Cloud);
   flat->push_back (pcl::PointXYZ (0.f, 0.f, 1.f));
-  truth.setInputCloud (flat);  // height 1: not organized
+  truth.setInputCloud (flat); // height 1: not organized
   EXPECT_FALSE (truth.labelPixels (labels));
   EXPECT_TRUE (std::isnan (truth.medianPixelSpacing ()));
   truth.setInputCloud (handMade ());

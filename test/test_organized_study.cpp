@@ -102,16 +102,17 @@ TEST_F (OrganizedStudyTest, AveragePrecisionOfEveryScoreIsComputeRocsOnTheStudys
     if (score.name == "pcl_boundary")
       continue;
     ASSERT_TRUE (scores.count (score.name)) << score.name;
-    EXPECT_DOUBLE_EQ (ap, pcl_frontier::computeRoc (scores[score.name], result_.truth)
-                              .average_precision) << score.name;
+    EXPECT_DOUBLE_EQ (
+      ap, pcl_frontier::computeRoc (scores[score.name], result_.truth).average_precision)
+      << score.name;
   }
   // The sweep's AP is the step sum over its own operating points, closed by (1, 1).
   const auto& sweep = result_.rocs.back ();
   ASSERT_EQ (sweep.name, "pcl_boundary");
   EXPECT_EQ (sweep.roc.points.back ().tpr, 1.0);
-  EXPECT_DOUBLE_EQ (sweep.roc.average_precision,
-                    pcl_frontier::averagePrecision (sweep.roc.points, sweep.roc.positives,
-                                                    sweep.roc.negatives));
+  EXPECT_DOUBLE_EQ (
+    sweep.roc.average_precision,
+    pcl_frontier::averagePrecision (sweep.roc.points, sweep.roc.positives, sweep.roc.negatives));
   // Each label set's precision is TP / (TP + FP) of its labels.
   for (const auto& labels : result_.labels)
   {
@@ -130,8 +131,8 @@ TEST_F (OrganizedStudyTest, ReportTablesCarryTheAveragePrecision)
 {
   ASSERT_TRUE (ok_);
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path () /
-      ("pcl_frontier_organized_study_" + std::to_string (::getpid ()));
+    std::filesystem::temp_directory_path () /
+    ("pcl_frontier_organized_study_" + std::to_string (::getpid ()));
   ASSERT_TRUE (pcl_frontier::writeOrganizedReport (result_, "sim", dir.string ()));
   const auto auc = readCsv ((dir / "auc.csv").string ());
   ASSERT_GE (auc.size (), 1u + result_.rocs.size ());

@@ -33,8 +33,8 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define PCL_FRONTIER_TEST_SANITIZED 1
 #elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) ||                      \
-    __has_feature(memory_sanitizer)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+  __has_feature(memory_sanitizer)
 #define PCL_FRONTIER_TEST_SANITIZED 1
 #endif
 #endif
@@ -79,7 +79,8 @@ namespace
       }
 
       bool
-      accept (pcl_frontier::NeighbourhoodStatistics&, const pcl_frontier::FrontierParameters&) const override
+      accept (pcl_frontier::NeighbourhoodStatistics&,
+              const pcl_frontier::FrontierParameters&) const override
       {
         throw std::bad_alloc ();
       }
@@ -115,7 +116,7 @@ TEST (OutOfMemory, FrontierDetectionInsideTheParallelRegion)
     detector.setInputCloud (cloud);
     detector.setNumberOfThreads (threads);
     detector.setSearchMethod (pcl::make_shared<ExhaustedSearch> (2.0f)); // half the queries fail
-    pcl::Indices frontiers {1, 2, 3};
+    pcl::Indices frontiers{1, 2, 3};
     testing::internal::CaptureStderr ();
     detector.filter (frontiers);
     const std::string err = testing::internal::GetCapturedStderr ();
@@ -151,9 +152,10 @@ TEST (OutOfMemory, CellHashBlockPathInsideTheParallelRegion)
     pcl_frontier::FrontierDetection<pcl::PointXYZ> detector (true);
     detector.setInputCloud (cloud);
     detector.setNumberOfThreads (threads);
-    detector.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35));
+    detector.setSearchMethod (
+      pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35));
     detector.addFrontierTest (pcl::make_shared<ExhaustedTest> ());
-    pcl::Indices frontiers {1, 2, 3};
+    pcl::Indices frontiers{1, 2, 3};
     testing::internal::CaptureStderr ();
     detector.filter (frontiers);
     const std::string err = testing::internal::GetCapturedStderr ();
@@ -178,14 +180,14 @@ TEST (OutOfMemory, ThroughAFilterIndicesReference)
   pcl_frontier::FrontierDetection<pcl::PointXYZ> detector (true);
   pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> count (true);
   for (pcl::FilterIndices<pcl::PointXYZ>* filter :
-       std::vector<pcl::FilterIndices<pcl::PointXYZ>*> {&detector, &count})
+       std::vector<pcl::FilterIndices<pcl::PointXYZ>*>{&detector, &count})
   {
     pcl::FilterIndices<pcl::PointXYZ>& base = *filter;
     base.setInputCloud (cloud);
     auto& frontier_filter = dynamic_cast<pcl_frontier::FrontierFilter<pcl::PointXYZ>&> (base);
     const std::string name = frontier_filter.getClassName ();
     frontier_filter.setSearchMethod (pcl::make_shared<ExhaustedSearch> (2.0f));
-    pcl::Indices frontiers {1, 2, 3};
+    pcl::Indices frontiers{1, 2, 3};
     testing::internal::CaptureStderr ();
     base.filter (frontiers);
     std::string err = testing::internal::GetCapturedStderr ();
@@ -269,7 +271,7 @@ namespace
     limit.rlim_cur = limit.rlim_max = mappedBytes () + (64u << 20);
     if (setrlimit (RLIMIT_AS, &limit) != 0)
       std::exit (4);
-    pcl::Indices frontiers {1};
+    pcl::Indices frontiers{1};
     detector.filter (frontiers);
     std::exit (frontiers.empty () && detector.getScores ().empty () ? 0 : 3);
   }

@@ -28,12 +28,19 @@ namespace
 {
   using pcl_frontier_test::ScratchFolder;
 
-  enum class Encoding { ascii, binary, binary_compressed };
+  enum class Encoding
+  {
+    ascii,
+    binary,
+    binary_compressed
+  };
 
   const char*
   encodingName (Encoding e)
   {
-    return (e == Encoding::ascii ? "ascii" : e == Encoding::binary ? "binary" : "binary_compressed");
+    return (e == Encoding::ascii    ? "ascii"
+            : e == Encoding::binary ? "binary"
+                                    : "binary_compressed");
   }
 
   /** Writes \a blob with PCL's own writer. */
@@ -60,8 +67,10 @@ namespace
     Eigen::Vector4f our_origin, their_origin;
     Eigen::Quaternionf our_orientation, their_orientation;
     int version = 0;
-    ASSERT_EQ (pcl::PCDReader ().read (file, theirs, their_origin, their_orientation, version), 0) << file;
-    const std::string problem = pcl_frontier::io::readPcdFile (file, ours, our_origin, our_orientation);
+    ASSERT_EQ (pcl::PCDReader ().read (file, theirs, their_origin, their_orientation, version), 0)
+      << file;
+    const std::string problem =
+      pcl_frontier::io::readPcdFile (file, ours, our_origin, our_orientation);
     ASSERT_TRUE (problem.empty ()) << file << ": " << problem;
     EXPECT_EQ (ours.width, theirs.width);
     EXPECT_EQ (ours.height, theirs.height);
@@ -101,9 +110,9 @@ namespace
   {
     using F = pcl::PCLPointField;
     const std::vector<std::tuple<const char*, std::uint8_t, std::uint32_t> > layout = {
-        {"x", F::FLOAT32, 1},  {"y", F::FLOAT32, 1},  {"z", F::FLOAT32, 1}, {"i8", F::INT8, 2},
-        {"u8", F::UINT8, 3},   {"i16", F::INT16, 1},  {"u16", F::UINT16, 1}, {"i32", F::INT32, 1},
-        {"u32", F::UINT32, 2}, {"f64", F::FLOAT64, 2}, {"hist", F::FLOAT32, 33}};
+      {"x", F::FLOAT32, 1},  {"y", F::FLOAT32, 1},   {"z", F::FLOAT32, 1},    {"i8", F::INT8, 2},
+      {"u8", F::UINT8, 3},   {"i16", F::INT16, 1},   {"u16", F::UINT16, 1},   {"i32", F::INT32, 1},
+      {"u32", F::UINT32, 2}, {"f64", F::FLOAT64, 2}, {"hist", F::FLOAT32, 33}};
     pcl::PCLPointCloud2 blob;
     for (const auto& [name, type, count] : layout)
     {
@@ -126,18 +135,36 @@ namespace
       for (const auto& field : blob.fields)
         for (std::uint32_t c = 0; c < field.count; ++c)
         {
-          std::uint8_t* at = &blob.data[i * blob.point_step + field.offset + c * pcl::getFieldSize (field.datatype)];
+          std::uint8_t* at =
+            &blob.data[i * blob.point_step + field.offset + c * pcl::getFieldSize (field.datatype)];
           const double u = unit (random);
-          auto put = [at] (auto v) { std::memcpy (at, &v, sizeof (v)); };
+          auto put = [at] (auto v)
+          {
+            std::memcpy (at, &v, sizeof (v));
+          };
           switch (field.datatype)
           {
-            case F::INT8: put (static_cast<std::int8_t> (std::lround (127 * u))); break;
-            case F::UINT8: put (static_cast<std::uint8_t> (std::lround (127.5 + 127.5 * u))); break;
-            case F::INT16: put (static_cast<std::int16_t> (std::lround (32767 * u))); break;
-            case F::UINT16: put (static_cast<std::uint16_t> (std::lround (32767.5 + 32767.5 * u))); break;
-            case F::INT32: put (static_cast<std::int32_t> (std::lround (2147483647.0 * u))); break;
-            case F::UINT32: put (static_cast<std::uint32_t> (std::llround (2147483647.5 + 2147483647.5 * u))); break;
-            case F::FLOAT64: put (1e5 * u); break;
+            case F::INT8:
+              put (static_cast<std::int8_t> (std::lround (127 * u)));
+              break;
+            case F::UINT8:
+              put (static_cast<std::uint8_t> (std::lround (127.5 + 127.5 * u)));
+              break;
+            case F::INT16:
+              put (static_cast<std::int16_t> (std::lround (32767 * u)));
+              break;
+            case F::UINT16:
+              put (static_cast<std::uint16_t> (std::lround (32767.5 + 32767.5 * u)));
+              break;
+            case F::INT32:
+              put (static_cast<std::int32_t> (std::lround (2147483647.0 * u)));
+              break;
+            case F::UINT32:
+              put (static_cast<std::uint32_t> (std::llround (2147483647.5 + 2147483647.5 * u)));
+              break;
+            case F::FLOAT64:
+              put (1e5 * u);
+              break;
             default:
               put (with_nan && i % 6 == 3 ? std::numeric_limits<float>::quiet_NaN ()
                                           : static_cast<float> (20.0 * u));
@@ -174,8 +201,9 @@ namespace
     EXPECT_TRUE (cloud.fields.empty ());
   }
 
-  const char* kXyzHeader = "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-                           "WIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\n";
+  const char* kXyzHeader =
+    "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+    "WIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\n";
 } // namespace
 
 TEST (PcdReader, AgreesWithPclOnEveryEncodingAndFieldType)
@@ -187,7 +215,8 @@ TEST (PcdReader, AgreesWithPclOnEveryEncodingAndFieldType)
     for (const bool with_nan : {false, true})
     {
       SCOPED_TRACE (std::string (encodingName (encoding)) + (with_nan ? " with NaN" : ""));
-      const std::string file = dir / (std::string (encodingName (encoding)) + (with_nan ? "_nan" : "") + ".pcd");
+      const std::string file =
+        dir / (std::string (encodingName (encoding)) + (with_nan ? "_nan" : "") + ".pcd");
       writeWithPcl (file, everyTypeCloud (with_nan), encoding, origin, orientation);
       expectSameAsPcl (file);
     }
@@ -204,13 +233,20 @@ TEST (PcdReader, AgreesWithPclOnPaddedPointTypes)
   for (int i = 0; i < 300; ++i)
   {
     pcl::PointXYZRGBNormal p;
-    p.x = unit (random); p.y = unit (random); p.z = unit (random);
+    p.x = unit (random);
+    p.y = unit (random);
+    p.z = unit (random);
     p.rgba = static_cast<std::uint32_t> (random ());
-    p.normal_x = unit (random); p.normal_y = unit (random); p.normal_z = unit (random);
+    p.normal_x = unit (random);
+    p.normal_y = unit (random);
+    p.normal_z = unit (random);
     p.curvature = unit (random);
     normals.push_back (p);
     pcl::PointXYZI q;
-    q.x = p.x; q.y = p.y; q.z = p.z; q.intensity = unit (random);
+    q.x = p.x;
+    q.y = p.y;
+    q.z = p.z;
+    q.intensity = unit (random);
     intensities.push_back (q);
   }
   pcl::PCLPointCloud2 normal_blob, intensity_blob;
@@ -220,14 +256,19 @@ TEST (PcdReader, AgreesWithPclOnPaddedPointTypes)
   // the padding before normal_x as COUNT -20, on which PCL's own reader loops forever (our
   // reader rejects the negative COUNT). Fields in offset order give well-formed "_" padding.
   std::sort (normal_blob.fields.begin (), normal_blob.fields.end (),
-             [] (const pcl::PCLPointField& a, const pcl::PCLPointField& b) { return (a.offset < b.offset); });
+             [] (const pcl::PCLPointField& a, const pcl::PCLPointField& b)
+             {
+               return (a.offset < b.offset);
+             });
   for (const Encoding encoding : {Encoding::ascii, Encoding::binary, Encoding::binary_compressed})
   {
     SCOPED_TRACE (encodingName (encoding));
     const std::string a = dir / (std::string ("normals_") + encodingName (encoding) + ".pcd");
     const std::string b = dir / (std::string ("intensity_") + encodingName (encoding) + ".pcd");
-    writeWithPcl (a, normal_blob, encoding, Eigen::Vector4f::Zero (), Eigen::Quaternionf::Identity ());
-    writeWithPcl (b, intensity_blob, encoding, Eigen::Vector4f::Zero (), Eigen::Quaternionf::Identity ());
+    writeWithPcl (a, normal_blob, encoding, Eigen::Vector4f::Zero (),
+                  Eigen::Quaternionf::Identity ());
+    writeWithPcl (b, intensity_blob, encoding, Eigen::Vector4f::Zero (),
+                  Eigen::Quaternionf::Identity ());
     expectSameAsPcl (a);
     expectSameAsPcl (b);
   }
@@ -238,8 +279,9 @@ TEST (PcdReader, ReadsPcd06HeaderWithPointsOnly)
   // PCD 0.6 gives POINTS and no WIDTH / HEIGHT: an unorganized cloud of POINTS points.
   ScratchFolder dir;
   const std::string file = dir / "v06.pcd";
-  spit (file, "VERSION .6\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 3\nDATA ascii\n"
-              "1 2 3\n\n4 5 6\n7 8 nan\n");
+  spit (file,
+        "VERSION .6\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nPOINTS 3\nDATA ascii\n"
+        "1 2 3\n\n4 5 6\n7 8 nan\n");
   pcl::PCLPointCloud2 cloud;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
@@ -259,28 +301,36 @@ TEST (PcdReader, RejectsBrokenFilesWithAReasonAndAnEmptyCloud)
   const std::string header = kXyzHeader;
   struct Case
   {
-    const char* name;
-    std::string bytes;
-    const char* reason;
+      const char* name;
+      std::string bytes;
+      const char* reason;
   };
   std::string two_points (24, '\0');
   const std::vector<Case> cases = {
-      {"no_data", header, "no DATA line"},
-      {"unknown_line", header + "COLOR red\nDATA ascii\n1 2 3\n4 5 6\n", "unknown line 'COLOR'"},
-      {"bad_pair", "FIELDS x y z\nSIZE 4 4 2\nTYPE F F F\nWIDTH 1\nDATA ascii\n1 2 3\n", "SIZE 2 and TYPE F"},
-      {"negative_count", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 -1 1\nWIDTH 1\nDATA ascii\n1 2 3\n",
-       "COUNT line has an invalid value"},
-      {"points_mismatch", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nPOINTS 3\nDATA ascii\n",
-       "POINTS (3) is not WIDTH x HEIGHT (4)"},
-      {"short_line", header + "DATA ascii\n1.5 2.5 3.5\n4.5 5.5\n", "has 2 values where the header announces 3"},
-      {"not_a_number", header + "DATA ascii\n1 2 3\n4 five 6\n", "'five', not a value of field 'y'"},
-      {"ascii_too_few", header + "DATA ascii\n1.25 2.25 3.25\n", "truncated"},
-      {"int_out_of_range", "FIELDS x y z n\nSIZE 4 4 4 1\nTYPE F F F U\nWIDTH 1\nDATA ascii\n1 2 3 256\n",
-       "'256', not a value of field 'n'"},
-      {"binary_truncated", header + "DATA binary\n" + two_points.substr (0, 20), "more than the 20 bytes"},
-      {"claims_billions", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 100000\nHEIGHT 40000\nDATA binary\n" + two_points,
-       "announces 4000000000 points"},
-      {"compressed_no_sizes", header + "DATA binary_compressed\n" + std::string (3, '\0'), "no size words"},
+    {"no_data", header, "no DATA line"},
+    {"unknown_line", header + "COLOR red\nDATA ascii\n1 2 3\n4 5 6\n", "unknown line 'COLOR'"},
+    {"bad_pair", "FIELDS x y z\nSIZE 4 4 2\nTYPE F F F\nWIDTH 1\nDATA ascii\n1 2 3\n",
+     "SIZE 2 and TYPE F"},
+    {"negative_count",
+     "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 -1 1\nWIDTH 1\nDATA ascii\n1 2 3\n",
+     "COUNT line has an invalid value"},
+    {"points_mismatch",
+     "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 2\nPOINTS 3\nDATA ascii\n",
+     "POINTS (3) is not WIDTH x HEIGHT (4)"},
+    {"short_line", header + "DATA ascii\n1.5 2.5 3.5\n4.5 5.5\n",
+     "has 2 values where the header announces 3"},
+    {"not_a_number", header + "DATA ascii\n1 2 3\n4 five 6\n", "'five', not a value of field 'y'"},
+    {"ascii_too_few", header + "DATA ascii\n1.25 2.25 3.25\n", "truncated"},
+    {"int_out_of_range",
+     "FIELDS x y z n\nSIZE 4 4 4 1\nTYPE F F F U\nWIDTH 1\nDATA ascii\n1 2 3 256\n",
+     "'256', not a value of field 'n'"},
+    {"binary_truncated", header + "DATA binary\n" + two_points.substr (0, 20),
+     "more than the 20 bytes"},
+    {"claims_billions",
+     "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 100000\nHEIGHT 40000\nDATA binary\n" + two_points,
+     "announces 4000000000 points"},
+    {"compressed_no_sizes", header + "DATA binary_compressed\n" + std::string (3, '\0'),
+     "no size words"},
   };
   for (const Case& c : cases)
   {
@@ -301,7 +351,8 @@ TEST (PcdReader, RejectsCompressedBodiesThatDisagreeWithTheHeader)
   ASSERT_EQ (pcl::PCDWriter ().writeBinaryCompressed (good, cloud), 0);
   expectSameAsPcl (good);
   const std::string bytes = slurp (good);
-  const std::size_t body = bytes.find ("DATA binary_compressed\n") + std::strlen ("DATA binary_compressed\n");
+  const std::size_t body =
+    bytes.find ("DATA binary_compressed\n") + std::strlen ("DATA binary_compressed\n");
   std::uint32_t sizes[2];
   std::memcpy (sizes, &bytes[body], sizeof (sizes));
   ASSERT_EQ (sizes[1], 500u * 12u);

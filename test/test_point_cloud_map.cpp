@@ -189,10 +189,10 @@ TEST (PointCloudMap, ExactlyMinPointDistanceApartIsKept)
   map.setMinPointDistance (0.125);
   Cloud input;
   input.push_back (pcl::PointXYZ (0.0f, 0.0f, 0.0f));
-  input.push_back (pcl::PointXYZ (0.125f, 0.0f, 0.0f));     // exactly MPD: kept
-  input.push_back (pcl::PointXYZ (0.0f, 0.0f, -0.125f));    // exactly MPD across a cell border
-  input.push_back (pcl::PointXYZ (0.0f, 0.124f, 0.0f));     // closer than MPD: rejected
-  input.push_back (pcl::PointXYZ (0.0f, 0.0f, 0.0f));       // duplicate within the same scan
+  input.push_back (pcl::PointXYZ (0.125f, 0.0f, 0.0f));  // exactly MPD: kept
+  input.push_back (pcl::PointXYZ (0.0f, 0.0f, -0.125f)); // exactly MPD across a cell border
+  input.push_back (pcl::PointXYZ (0.0f, 0.124f, 0.0f));  // closer than MPD: rejected
+  input.push_back (pcl::PointXYZ (0.0f, 0.0f, 0.0f));    // duplicate within the same scan
   const pcl::Indices added = map.insert (input);
   ASSERT_EQ (added.size (), 3u);
   EXPECT_EQ (map.size (), 3u);
@@ -242,10 +242,15 @@ TEST (PointCloudMap, NormalsAreRotatedWithThePose)
 {
   pcl::PointCloud<pcl::PointNormal> scan;
   pcl::PointNormal p;
-  p.x = 1.0f; p.y = 0.0f; p.z = 0.0f;
-  p.normal_x = 1.0f; p.normal_y = 0.0f; p.normal_z = 0.0f;
+  p.x = 1.0f;
+  p.y = 0.0f;
+  p.z = 0.0f;
+  p.normal_x = 1.0f;
+  p.normal_y = 0.0f;
+  p.normal_z = 0.0f;
   scan.push_back (p);
-  Eigen::Affine3f pose (Eigen::AngleAxisf (static_cast<float> (M_PI / 2), Eigen::Vector3f::UnitZ ()));
+  Eigen::Affine3f pose (
+    Eigen::AngleAxisf (static_cast<float> (M_PI / 2), Eigen::Vector3f::UnitZ ()));
   pcl_frontier::PointCloudMap<pcl::PointNormal> map;
   ASSERT_EQ (map.insert (scan, pose).size (), 1u);
   const auto& q = (*map.getCloud ())[0];
@@ -263,7 +268,7 @@ TEST (PointCloudMap, ClearAndChangingMinPointDistance)
   EXPECT_GT (map.size (), 0u);
   map.clear ();
   EXPECT_EQ (map.size (), 0u);
-  EXPECT_EQ (map.getCloud (), cloud);   // the same cloud object
+  EXPECT_EQ (map.getCloud (), cloud); // the same cloud object
   // After a change of MPD the existing points still reject close newcomers at the new MPD.
   map.insert (input);
   const std::size_t n = map.size ();

@@ -35,10 +35,14 @@ namespace
   {
     switch (shape)
     {
-      case Shape::Plane: return (9.0);
-      case Shape::Cube: return (4 * 4.0);
-      case Shape::Sphere: return (2 * M_PI * 1.5 * (1.5 + 0.75));
-      case Shape::Tunnel: return (4.0 * 3.0 + 4.0 * M_PI * 1.5);
+      case Shape::Plane:
+        return (9.0);
+      case Shape::Cube:
+        return (4 * 4.0);
+      case Shape::Sphere:
+        return (2 * M_PI * 1.5 * (1.5 + 0.75));
+      case Shape::Tunnel:
+        return (4.0 * 3.0 + 4.0 * M_PI * 1.5);
     }
     return (0.0);
   }

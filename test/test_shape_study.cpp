@@ -26,7 +26,8 @@ namespace
   const std::vector<ShapeStudyCell>&
   smallRun ()
   {
-    static const std::vector<ShapeStudyCell> cells = [] {
+    static const std::vector<ShapeStudyCell> cells = []
+    {
       ShapeStudy study;
       study.setRatios ({1.5, 3.5});
       study.setNumberOfSeeds (1);
@@ -130,7 +131,7 @@ TEST (ShapeStudy, ProjectionRemovesTheCreasesOfTheCubeAndTunnel)
   for (const Shape shape : {Shape::Cube, Shape::Tunnel})
     EXPECT_GT (cellOf (shape, 3.5, ScoreMethod::Projected).roc.auc,
                cellOf (shape, 3.5, ScoreMethod::Plain).roc.auc)
-        << pcl_frontier::shapeName (shape);
+      << pcl_frontier::shapeName (shape);
 }
 
 TEST (ShapeStudy, NearOptimalBandHoldsTheBestThreshold)
@@ -178,8 +179,7 @@ TEST (ShapeStudy, PlainAndProjectedAgreeOnThePlane)
   pcl_frontier::ShapeGenerator generator;
   const auto plane = generator.generate (Shape::Plane);
   const auto plain = pcl_frontier::computeShapeScores (plane, 0.35, ScoreMethod::Plain, 1);
-  const auto projected =
-      pcl_frontier::computeShapeScores (plane, 0.35, ScoreMethod::Projected, 1);
+  const auto projected = pcl_frontier::computeShapeScores (plane, 0.35, ScoreMethod::Projected, 1);
   ASSERT_EQ (plain.size (), plane.cloud->size ());
   ASSERT_EQ (projected.size (), plain.size ());
   for (std::size_t i = 0; i < plain.size (); ++i)
@@ -252,7 +252,8 @@ TEST (ShapeStudy, MeanRowAveragesTheShapes)
   EXPECT_NEAR (mean.tpr, tpr, 1e-12);
   EXPECT_NEAR (mean.fpr, fpr, 1e-12);
   EXPECT_EQ (pcl_frontier::meanOverShapes (smallRun (), 9.0, ScoreMethod::Plain).shapes, 0u);
-  EXPECT_TRUE (std::isnan (pcl_frontier::meanOverShapes (smallRun (), 9.0, ScoreMethod::Plain).auc));
+  EXPECT_TRUE (
+    std::isnan (pcl_frontier::meanOverShapes (smallRun (), 9.0, ScoreMethod::Plain).auc));
 }
 
 TEST (ShapeStudy, SameResultForEveryThreadCount)
@@ -282,12 +283,14 @@ TEST (ShapeStudy, ReportsProgressUpToTheTotal)
   study.setRatios ({2.0, 3.0, 4.0});
   study.setNumberOfSeeds (2);
   std::size_t calls = 0, last_done = 0, last_total = 0;
-  study.setProgressCallback ([&] (std::size_t done, std::size_t total, const std::string&) {
-    EXPECT_EQ (done, last_done + 1);
-    last_done = done;
-    last_total = total;
-    ++calls;
-  });
+  study.setProgressCallback (
+    [&] (std::size_t done, std::size_t total, const std::string&)
+    {
+      EXPECT_EQ (done, last_done + 1);
+      last_done = done;
+      last_total = total;
+      ++calls;
+    });
   std::vector<ShapeStudyCell> cells;
   ASSERT_TRUE (study.compute (cells));
   EXPECT_EQ (last_total, 2u * 2u * 3u * 2u); // shapes x seeds x ratios x methods
@@ -327,6 +330,7 @@ TEST_F (QuietPcl, InvalidParametersGiveNoCells)
   EXPECT_TRUE (cells.empty ());
 
   pcl_frontier::ShapeGenerator generator;
-  EXPECT_TRUE (pcl_frontier::computeShapeScores (generator.generate (Shape::Plane), -1.0,
-                                                 ScoreMethod::Plain).empty ());
+  EXPECT_TRUE (
+    pcl_frontier::computeShapeScores (generator.generate (Shape::Plane), -1.0, ScoreMethod::Plain)
+      .empty ());
 }

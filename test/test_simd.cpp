@@ -44,9 +44,13 @@ namespace
       {
         EXPECT_TRUE (pcl_frontier::search::setSimdLevel (level));
       }
-      ~ScopedSimdLevel () { pcl_frontier::search::setSimdLevel (previous_); }
+      ~ScopedSimdLevel ()
+      {
+        pcl_frontier::search::setSimdLevel (previous_);
+      }
       ScopedSimdLevel (const ScopedSimdLevel&) = delete;
-      ScopedSimdLevel& operator= (const ScopedSimdLevel&) = delete;
+      ScopedSimdLevel&
+      operator= (const ScopedSimdLevel&) = delete;
 
     private:
       SimdLevel previous_;
@@ -64,7 +68,8 @@ namespace
     fd.setSearchMethod (search);
     fd.setNumberOfThreads (2);
     if (neighbour_count)
-      fd.addFalsePositiveFilter (pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> > ());
+      fd.addFalsePositiveFilter (
+        pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> > ());
     pcl::Indices frontiers;
     fd.filter (frontiers);
     return {frontiers, fd.getScores ()};
@@ -75,52 +80,52 @@ namespace
     * the candidates, so every non-empty trial has a tie, which the strict test must exclude. */
   struct DistanceTrial
   {
-    DistanceTrial (std::mt19937& rng, int trial)
-    {
-      std::uniform_int_distribution<int> grid (-4096, 4096);
-      std::uniform_int_distribution<int> size (0, 100);
-      count = static_cast<std::size_t> (size (rng));
-      const std::size_t padded = (count + 7) / 8 * 8;
-      const float far = std::numeric_limits<float>::infinity ();
-      x.assign (padded, far);
-      y.assign (padded, far);
-      z.assign (padded, far);
-      for (std::size_t k = 0; k < count; ++k)
+      DistanceTrial (std::mt19937& rng, int trial)
       {
-        x[k] = static_cast<float> (grid (rng)) / 1024.0f;
-        y[k] = static_cast<float> (grid (rng)) / 1024.0f;
-        z[k] = static_cast<float> (grid (rng)) / 1024.0f;
+        std::uniform_int_distribution<int> grid (-4096, 4096);
+        std::uniform_int_distribution<int> size (0, 100);
+        count = static_cast<std::size_t> (size (rng));
+        const std::size_t padded = (count + 7) / 8 * 8;
+        const float far = std::numeric_limits<float>::infinity ();
+        x.assign (padded, far);
+        y.assign (padded, far);
+        z.assign (padded, far);
+        for (std::size_t k = 0; k < count; ++k)
+        {
+          x[k] = static_cast<float> (grid (rng)) / 1024.0f;
+          y[k] = static_cast<float> (grid (rng)) / 1024.0f;
+          z[k] = static_cast<float> (grid (rng)) / 1024.0f;
+        }
+        xd.assign (x.begin (), x.end ());
+        yd.assign (y.begin (), y.end ());
+        zd.assign (z.begin (), z.end ());
+        qx = static_cast<float> (grid (rng)) / 1024.0f;
+        qy = static_cast<float> (grid (rng)) / 1024.0f;
+        qz = static_cast<float> (grid (rng)) / 1024.0f;
+        sqr_radius = count > 0 ? distance (static_cast<std::size_t> (trial) % count) : 1.0f;
       }
-      xd.assign (x.begin (), x.end ());
-      yd.assign (y.begin (), y.end ());
-      zd.assign (z.begin (), z.end ());
-      qx = static_cast<float> (grid (rng)) / 1024.0f;
-      qy = static_cast<float> (grid (rng)) / 1024.0f;
-      qz = static_cast<float> (grid (rng)) / 1024.0f;
-      sqr_radius = count > 0 ? distance (static_cast<std::size_t> (trial) % count) : 1.0f;
-    }
 
-    /** FLANN's L2_Simple distance of candidate k. */
-    float
-    distance (std::size_t k) const
-    {
-      const float dx = qx - x[k], dy = qy - y[k], dz = qz - z[k];
-      return ((dx * dx + dy * dy) + dz * dz);
-    }
+      /** FLANN's L2_Simple distance of candidate k. */
+      float
+      distance (std::size_t k) const
+      {
+        const float dx = qx - x[k], dy = qy - y[k], dz = qz - z[k];
+        return ((dx * dx + dy * dy) + dz * dz);
+      }
 
-    /** The count and the sums of the candidates within the radius, by the scalar reference. */
-    std::size_t
-    sumScalar (double sums[3]) const
-    {
-      return (pcl_frontier::search::detail::sumWithinRadiusScalar (
+      /** The count and the sums of the candidates within the radius, by the scalar reference. */
+      std::size_t
+      sumScalar (double sums[3]) const
+      {
+        return (pcl_frontier::search::detail::sumWithinRadiusScalar (
           x.data (), y.data (), z.data (), xd.data (), yd.data (), zd.data (), count, qx, qy, qz,
           sqr_radius, sums));
-    }
+      }
 
-    std::size_t count = 0;
-    std::vector<float> x, y, z;
-    std::vector<double> xd, yd, zd;
-    float qx = 0.0f, qy = 0.0f, qz = 0.0f, sqr_radius = 0.0f;
+      std::size_t count = 0;
+      std::vector<float> x, y, z;
+      std::vector<double> xd, yd, zd;
+      float qx = 0.0f, qy = 0.0f, qz = 0.0f, sqr_radius = 0.0f;
   };
 } // namespace
 
@@ -152,17 +157,15 @@ TEST (Simd, Avx2KernelCountsAndSumsTheCandidatesOfTheScalarTest)
     const DistanceTrial t (rng, trial);
     double expected[3], sums[3];
     const std::size_t expected_count = t.sumScalar (expected);
-    const std::size_t actual =
-        pcl_frontier::search::detail::sumWithinRadiusAvx2 (t.x.data (), t.y.data (), t.z.data (),
-                                                           t.xd.data (), t.yd.data (), t.zd.data (),
-                                                           t.x.size (), t.qx, t.qy, t.qz,
-                                                           t.sqr_radius, sums);
+    const std::size_t actual = pcl_frontier::search::detail::sumWithinRadiusAvx2 (
+      t.x.data (), t.y.data (), t.z.data (), t.xd.data (), t.yd.data (), t.zd.data (), t.x.size (),
+      t.qx, t.qy, t.qz, t.sqr_radius, sums);
     ASSERT_EQ (actual, expected_count) << "trial " << trial;
     for (int axis = 0; axis < 3; ++axis)
       ASSERT_EQ (sums[axis], expected[axis]) << "trial " << trial << " axis " << axis;
     inside += actual;
   }
-  EXPECT_GT (inside, 10000u);  // many inside: the comparison of the sums is not vacuous
+  EXPECT_GT (inside, 10000u); // many inside: the comparison of the sums is not vacuous
 }
 #endif
 
@@ -178,11 +181,11 @@ TEST (Simd, SelectAndSumKernelsMatchTheScalarReference)
     const DistanceTrial t (rng, trial);
     std::vector<std::uint32_t> expected_selected (t.x.size () + 1), selected (t.x.size () + 1);
     const std::size_t expected_count =
-        detail::selectWithinRadiusScalar (t.x.data (), t.y.data (), t.z.data (), t.count, t.qx,
-                                          t.qy, t.qz, t.sqr_radius, expected_selected.data ());
+      detail::selectWithinRadiusScalar (t.x.data (), t.y.data (), t.z.data (), t.count, t.qx, t.qy,
+                                        t.qz, t.sqr_radius, expected_selected.data ());
     const std::size_t count =
-        detail::selectWithinRadius (t.x.data (), t.y.data (), t.z.data (), t.count, t.qx, t.qy,
-                                    t.qz, t.sqr_radius, selected.data ());
+      detail::selectWithinRadius (t.x.data (), t.y.data (), t.z.data (), t.count, t.qx, t.qy, t.qz,
+                                  t.sqr_radius, selected.data ());
     ASSERT_EQ (count, expected_count) << "trial " << trial;
     for (std::size_t k = 0; k < count; ++k)
       ASSERT_EQ (selected[k], expected_selected[k]) << "trial " << trial << " neighbour " << k;
@@ -199,7 +202,8 @@ TEST (Simd, SelectAndSumKernelsMatchTheScalarReference)
     block.count = t.count;
     block.padded = t.x.size ();
     ASSERT_EQ (detail::sumWithinRadius (block, t.qx, t.qy, t.qz, t.sqr_radius, false, sums),
-               expected_count) << "trial " << trial;
+               expected_count)
+      << "trial " << trial;
     for (int axis = 0; axis < 3; ++axis)
       ASSERT_EQ (sums[axis], expected[axis]) << "trial " << trial << " axis " << axis;
     inside += count;
@@ -226,11 +230,11 @@ TEST (Simd, BoxTestMatchesTheScalarReference)
     const detail::ReachBox box = detail::reachBox (lo, hi, 0.35);
     std::vector<detail::CellEntry> entries (static_cast<std::size_t> (size (rng)));
     for (std::size_t k = 0; k < entries.size (); ++k)
-      entries[k] = detail::CellEntry {coordinate (rng), coordinate (rng), coordinate (rng),
-                                      static_cast<std::uint32_t> (k)};
+      entries[k] = detail::CellEntry{coordinate (rng), coordinate (rng), coordinate (rng),
+                                     static_cast<std::uint32_t> (k)};
     std::vector<detail::CellEntry> expected = entries;
     const std::size_t expected_kept =
-        detail::keepReachableScalar (box, expected.data (), 0, expected.size ());
+      detail::keepReachableScalar (box, expected.data (), 0, expected.size ());
     const std::size_t kept = detail::keepReachable (box, entries.data (), entries.size ());
     ASSERT_EQ (kept, expected_kept) << "trial " << trial;
     for (std::size_t k = 0; k < kept; ++k)
@@ -238,7 +242,7 @@ TEST (Simd, BoxTestMatchesTheScalarReference)
     kept_total += kept;
     dropped_total += entries.size () - kept;
   }
-  EXPECT_GT (kept_total, 1000u);   // both outcomes happen often
+  EXPECT_GT (kept_total, 1000u); // both outcomes happen often
   EXPECT_GT (dropped_total, 1000u);
 }
 
@@ -272,8 +276,8 @@ TEST (Simd, BoxTestKeepsEveryNeighbourOfTheBox)
       float d[3] = {direction (rng), direction (rng), direction (rng)};
       const float length = std::sqrt (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       const float scale = static_cast<float> (radius) * (0.99999f + 2e-5f * unit (rng)) / length;
-      entries.push_back (detail::CellEntry {q[0] + d[0] * scale, q[1] + d[1] * scale,
-                                            q[2] + d[2] * scale, static_cast<std::uint32_t> (k)});
+      entries.push_back (detail::CellEntry{q[0] + d[0] * scale, q[1] + d[1] * scale,
+                                           q[2] + d[2] * scale, static_cast<std::uint32_t> (k)});
     }
     std::vector<detail::CellEntry> kept_entries = entries;
     const std::size_t kept = detail::keepReachable (detail::reachBox (lo, hi, radius),
@@ -305,7 +309,7 @@ TEST (Simd, TransposeAndWidenMatchTheScalarReference)
   {
     std::vector<detail::CellEntry> entries (count);
     for (auto& e : entries)
-      e = detail::CellEntry {coordinate (rng), coordinate (rng), coordinate (rng), index (rng)};
+      e = detail::CellEntry{coordinate (rng), coordinate (rng), coordinate (rng), index (rng)};
     std::vector<float> x (count), y (count), z (count), ex (count), ey (count), ez (count);
     std::vector<std::uint32_t> i (count), ei (count);
     detail::transposeEntries (entries.data (), count, x.data (), y.data (), z.data (), i.data ());
@@ -391,7 +395,7 @@ TEST (Simd, ExponentSpanOfCellsBoundsTheirPoints)
         values.push_back (v);
     }
     EXPECT_LE (detail::magnitudeRange (values.data (), values.size ()).span (), bound)
-        << lo << " " << hi;
+      << lo << " " << hi;
   }
   EXPECT_GT (bounded, 1000);
 }
@@ -415,16 +419,17 @@ TEST (Simd, BlockWisePathIdenticalAtEveryLevel)
     for (const bool neighbour_count : {false, true})
       for (const pcl::IndicesPtr& indices : {pcl::IndicesPtr (), every_third})
       {
-        const auto reference = detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (),
-                                       neighbour_count, indices);
+        const auto reference =
+          detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), neighbour_count,
+                  indices);
         ASSERT_GT (reference.first.size (), 10u);
         for (const SimdLevel level : {SimdLevel::sse2, pcl_frontier::search::supportedSimdLevel ()})
           for (const double cell : {0.35, pcl_frontier::search::kBlockCellSizeInRadii * 0.35})
           {
             ScopedSimdLevel scoped (level);
             const auto hashed = detect (
-                cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (cell),
-                neighbour_count, indices);
+              cloud, pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (cell),
+              neighbour_count, indices);
             const std::string where = "offset " + std::to_string (offset) + " level " +
                                       std::to_string (static_cast<int> (level)) + " cell " +
                                       std::to_string (cell) + (indices ? " every third" : " all");

@@ -40,16 +40,16 @@ namespace pcl_frontier_cli
   /** The detector's options, shared by every CLI that detects frontiers. */
   struct DetectionOptions
   {
-    pcl_frontier::FrontierParameters parameters;
-    /** none, count, plane_distance, plane_projection, or a comma-separated chain. */
-    std::string filter_names = "none";
-    double count_threshold = 0.0; // 0: derived from LNR and MPD
-    double plane_distance_threshold = 0.05;
-    double projected_threshold = 0.20;
-    unsigned int threads = 0;
-    /** Neighbour search: cell_hash (default, the fast path) or kdtree (PCL's KdTreeFLANN);
+      pcl_frontier::FrontierParameters parameters;
+      /** none, count, plane_distance, plane_projection, or a comma-separated chain. */
+      std::string filter_names = "none";
+      double count_threshold = 0.0; // 0: derived from LNR and MPD
+      double plane_distance_threshold = 0.05;
+      double projected_threshold = 0.20;
+      unsigned int threads = 0;
+      /** Neighbour search: cell_hash (default, the fast path) or kdtree (PCL's KdTreeFLANN);
       * the results are identical. */
-    std::string search = "cell_hash";
+      std::string search = "cell_hash";
   };
 
   /** Read -radius -mpd -thresh -filter -count_thresh -plane_dist -projected_thresh -threads

@@ -59,12 +59,12 @@ namespace pcl_frontier
     {
       // 0 no return, 1 TN, 2 TP, 3 FP, 4 FN.
       static const unsigned char colours[5][3] = {
-          {0, 0, 0}, {150, 150, 150}, {20, 190, 40}, {230, 30, 30}, {40, 90, 255}};
+        {0, 0, 0}, {150, 150, 150}, {20, 190, 40}, {230, 30, 30}, {40, 90, 255}};
       std::vector<unsigned char> rgb (static_cast<std::size_t> (width) * height * 3);
       for (std::size_t p = 0; p < classes.size () && p * 3 < rgb.size (); ++p)
         for (int c = 0; c < 3; ++c)
           rgb[3 * p + c] = colours[classes[p]][c];
-      (void) result;
+      (void)result;
       const std::string temporary = file + ".tmp.png";
       pcl::io::saveRgbPNGFile (temporary, rgb.data (), static_cast<int> (width),
                                static_cast<int> (height));
@@ -123,11 +123,11 @@ namespace pcl_frontier
     std::ostringstream md, csv;
     md << "# " << scan_name << "\n\n"
        << "Median pixel spacing " << format ("%.4f", result.pixel_spacing) << " m, MPD "
-       << format ("%.4f", result.min_point_distance) << " m, LNR "
-       << format ("%.4f", result.radius) << " m; " << result.voxels->size () << " voxels, "
-       << positives << " true frontiers (positive fraction "
-       << format ("%.4f", static_cast<double> (positives) /
-                              static_cast<double> (result.truth.size ()))
+       << format ("%.4f", result.min_point_distance) << " m, LNR " << format ("%.4f", result.radius)
+       << " m; " << result.voxels->size () << " voxels, " << positives
+       << " true frontiers (positive fraction "
+       << format ("%.4f",
+                  static_cast<double> (positives) / static_cast<double> (result.truth.size ()))
        << ": the AP of a random ranking).\n\n"
        << "| score | AUC | AP | Youden threshold | TPR | FPR | J |\n"
           "|---|---|---|---|---|---|---|\n";
@@ -136,17 +136,17 @@ namespace pcl_frontier
     {
       const RocPoint& best = score.roc.best;
       md << "| " << score.name << " | " << format ("%.3f", score.roc.auc) << " | "
-         << format ("%.3f", score.roc.average_precision) << " | "
-         << format ("%.3f", best.threshold) << " | " << format ("%.3f", best.tpr) << " | "
-         << format ("%.3f", best.fpr) << " | " << format ("%.3f", best.tpr - best.fpr) << " |\n";
+         << format ("%.3f", score.roc.average_precision) << " | " << format ("%.3f", best.threshold)
+         << " | " << format ("%.3f", best.tpr) << " | " << format ("%.3f", best.fpr) << " | "
+         << format ("%.3f", best.tpr - best.fpr) << " |\n";
       csv << score.name << "," << format ("%.5f", score.roc.auc) << ","
           << format ("%.5f", best.threshold) << "," << format ("%.5f", best.tpr) << ","
           << format ("%.5f", best.fpr) << "," << format ("%.5f", score.roc.average_precision)
           << ",\n";
       std::ostringstream roc;
       roc << "threshold,fpr,tpr\n";
-      for (const auto& p : score.name == "pcl_boundary" ? score.roc.points
-                                                        : thinRoc (score.roc, 400))
+      for (const auto& p :
+           score.name == "pcl_boundary" ? score.roc.points : thinRoc (score.roc, 400))
         roc << format ("%.6g", p.threshold) << "," << format ("%.6f", p.fpr) << ","
             << format ("%.6f", p.tpr) << "\n";
       if (!writeAtomically (dir + "/roc_" + score.name + ".csv", roc.str ()))
@@ -157,7 +157,7 @@ namespace pcl_frontier
       std::ostringstream pr;
       pr << "threshold,recall,precision\n";
       const auto pr_points =
-          precisionRecall (score.roc.points, score.roc.positives, score.roc.negatives);
+        precisionRecall (score.roc.points, score.roc.positives, score.roc.negatives);
       for (std::size_t k = 0, last = 0; k < pr_points.size (); ++k)
       {
         const PrPoint& p = pr_points[k];
@@ -183,9 +183,9 @@ namespace pcl_frontier
          << format ("%.3f", labels.fpr) << " | " << format ("%.3f", labels.tpr - labels.fpr)
          << " | " << format ("%.3f", labels.auc) << " | " << format ("%.3f", labels.precision)
          << " |\n";
-      csv << labels.name << "," << format ("%.5f", labels.auc) << ",," << format ("%.5f", labels.tpr)
-          << "," << format ("%.5f", labels.fpr) << ",," << format ("%.5f", labels.precision)
-          << "\n";
+      csv << labels.name << "," << format ("%.5f", labels.auc) << ",,"
+          << format ("%.5f", labels.tpr) << "," << format ("%.5f", labels.fpr) << ",,"
+          << format ("%.5f", labels.precision) << "\n";
     }
     md << "\nTimes: project scores " << format ("%.0f", result.project_ms)
        << " ms, PCL normals + boundary sweep " << format ("%.0f", result.pcl_ms) << " ms.\n";
@@ -228,7 +228,8 @@ namespace pcl_frontier
     if (std::system ("gnuplot --version > /dev/null 2>&1") == 0)
     {
       std::ostringstream gp;
-      gp << "set terminal pngcairo size 760,640 noenhanced\nset output '" << dir << "/roc.png.tmp'\n"
+      gp << "set terminal pngcairo size 760,640 noenhanced\nset output '" << dir
+         << "/roc.png.tmp'\n"
          << "set title '" << scan_name << ": ROC'\nset xlabel 'false positive rate'\n"
          << "set ylabel 'true positive rate'\nset key bottom right\nset datafile separator ','\n"
          << "set xrange [0:1]\nset yrange [0:1]\nset grid\nplot ";
@@ -271,8 +272,9 @@ namespace pcl_frontier
            << format ("%.3f", score.roc.average_precision) << ")'";
         first = false;
       }
-      pr << ", " << format ("%.6f", static_cast<double> (positives) /
-                                        static_cast<double> (result.truth.size ()))
+      pr << ", "
+         << format ("%.6f",
+                    static_cast<double> (positives) / static_cast<double> (result.truth.size ()))
          << " with lines dt 2 lc 'grey' title 'random'\n";
       const std::string pr_script = dir + "/pr.gp";
       if (!writeAtomically (pr_script, pr.str ()))
@@ -319,8 +321,7 @@ namespace pcl_frontier
         }
       }
       md << "| " << shapeName (shape);
-      for (const auto* score :
-           {&plain, &projected, &confidence, &confidence_rim, &confidence_gap})
+      for (const auto* score : {&plain, &projected, &confidence, &confidence_rim, &confidence_gap})
       {
         const RocCurve roc = computeRoc (*score, truth);
         md << " | " << format ("%.3f", roc.auc) << " | " << format ("%.3f", roc.average_precision);
@@ -369,7 +370,8 @@ namespace pcl_frontier
       }
       else
       {
-        std::fprintf (stderr, "pcl_frontier_eval: error: unknown option '%s' with --organized "
+        std::fprintf (stderr,
+                      "pcl_frontier_eval: error: unknown option '%s' with --organized "
                       "(use --organized SCAN --out DIR [--mpd M] [--r R] [--threads N]).\n",
                       arg.c_str ());
         return (1);
@@ -404,8 +406,10 @@ namespace pcl_frontier
       const unsigned long seed = std::strtoul (scan.c_str () + 4, &end, 10);
       if (end == scan.c_str () + 4 || *end != '\0')
       {
-        std::fprintf (stderr, "pcl_frontier_eval: error: invalid simulated scan '%s' (use "
-                      "sim:SEED).\n", scan.c_str ());
+        std::fprintf (stderr,
+                      "pcl_frontier_eval: error: invalid simulated scan '%s' (use "
+                      "sim:SEED).\n",
+                      scan.c_str ());
         return (1);
       }
       OrganizedScanSimulator simulator;
@@ -430,8 +434,10 @@ namespace pcl_frontier
     }
     if (cloud->height <= 1)
     {
-      std::fprintf (stderr, "pcl_frontier_eval: error: '%s' is not an organized scan (height "
-                    "%u).\n", scan.c_str (), cloud->height);
+      std::fprintf (stderr,
+                    "pcl_frontier_eval: error: '%s' is not an organized scan (height "
+                    "%u).\n",
+                    scan.c_str (), cloud->height);
       return (1);
     }
     OrganizedStudy study;
@@ -453,7 +459,8 @@ namespace pcl_frontier
     }
     std::ifstream summary (out + "/summary.md");
     std::printf ("%s", std::string ((std::istreambuf_iterator<char> (summary)),
-                                    std::istreambuf_iterator<char> ()).c_str ());
+                                    std::istreambuf_iterator<char> ())
+                         .c_str ());
     return (0);
   }
 } // namespace pcl_frontier

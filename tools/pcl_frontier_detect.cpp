@@ -28,16 +28,16 @@ namespace
   /** What the detector says of every input point: the -scores file's fields after x y z. */
   struct ScoreFields
   {
-    float score;
-    std::uint32_t neighbours;
-    float direction_x;
-    float direction_y;
-    float direction_z;
-    float projected_score;
-    float confidence;
-    float confidence_rim;
-    float confidence_gap;
-    std::uint8_t frontier;
+      float score;
+      std::uint32_t neighbours;
+      float direction_x;
+      float direction_y;
+      float direction_z;
+      float projected_score;
+      float confidence;
+      float confidence_rim;
+      float confidence_gap;
+      std::uint8_t frontier;
   };
 } // namespace
 
@@ -68,8 +68,10 @@ namespace
     print_info ("  where options are:\n");
     pcl_frontier_cli::printDetectionOptionsHelp ("none");
     print_info ("     -scores FILE        = also write every input point, in input order, with x y "
-                "z, score, neighbours, direction_x/y/z, projected_score, confidence, confidence_rim, confidence_gap (frontier_confidence.h) and frontier (0/1)\n");
-    print_info ("  output.pcd holds the frontier points with all the input's fields (binary PCD).\n");
+                "z, score, neighbours, direction_x/y/z, projected_score, confidence, "
+                "confidence_rim, confidence_gap (frontier_confidence.h) and frontier (0/1)\n");
+    print_info (
+      "  output.pcd holds the frontier points with all the input's fields (binary PCD).\n");
   }
 } // namespace
 
@@ -78,8 +80,9 @@ main (int argc, char** argv)
 {
   if (argc < 2)
   {
-    print_info ("Find exploration frontiers in a point-cloud map. For more information, use: %s -h\n",
-                argv[0]);
+    print_info (
+      "Find exploration frontiers in a point-cloud map. For more information, use: %s -h\n",
+      argv[0]);
     printHelp (argv[0]);
     return (1);
   }
@@ -130,9 +133,9 @@ main (int argc, char** argv)
     pcl::PointCloud<pcl_frontier::FrontierScore> projected_scores;
     projected.compute (projected_scores);
     std::vector<pcl_frontier::NeighbourhoodScores> confidences;
-    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (
-        input.xyz, options.parameters.radius, options.parameters.min_point_distance,
-        options.threads, confidences);
+    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (input.xyz, options.parameters.radius,
+                                                             options.parameters.min_point_distance,
+                                                             options.threads, confidences);
 
     const auto& scores = detector.getScores ();
     std::vector<std::uint8_t> is_frontier (input.xyz->size (), 0);
@@ -165,13 +168,22 @@ main (int argc, char** argv)
       return (1);
   }
 
-  print_info ("Found "); print_value ("%zu", frontiers.size ());
-  print_info (" frontier points of "); print_value ("%zu", input.xyz->size ());
-  print_info (" (filter: "); print_value ("%s", options.filter_names.c_str ());
-  print_info (", LNR "); print_value ("%g", options.parameters.radius);
-  print_info (" m, MPD "); print_value ("%g", options.parameters.min_point_distance);
-  print_info (" m, T "); print_value ("%g", options.parameters.threshold);
-  print_info (") in "); print_value ("%g", detect_ms); print_info (" ms: ");
-  print_value ("%s", output_file.c_str ()); print_info ("\n");
+  print_info ("Found ");
+  print_value ("%zu", frontiers.size ());
+  print_info (" frontier points of ");
+  print_value ("%zu", input.xyz->size ());
+  print_info (" (filter: ");
+  print_value ("%s", options.filter_names.c_str ());
+  print_info (", LNR ");
+  print_value ("%g", options.parameters.radius);
+  print_info (" m, MPD ");
+  print_value ("%g", options.parameters.min_point_distance);
+  print_info (" m, T ");
+  print_value ("%g", options.parameters.threshold);
+  print_info (") in ");
+  print_value ("%g", detect_ms);
+  print_info (" ms: ");
+  print_value ("%s", output_file.c_str ());
+  print_info ("\n");
   return (0);
 }

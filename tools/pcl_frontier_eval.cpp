@@ -51,7 +51,7 @@ namespace
     if (!error)
     {
       const std::filesystem::path installed =
-          program.parent_path ().parent_path () / "share" / "pcl_frontier" / "plot_eval.py";
+        program.parent_path ().parent_path () / "share" / "pcl_frontier" / "plot_eval.py";
       if (std::filesystem::is_regular_file (installed, error))
         return (installed.string ());
     }
@@ -73,47 +73,47 @@ namespace
 
   struct Options
   {
-    std::string out;
-    unsigned int seeds = 20;
-    unsigned int first_seed = 1;
-    bool quick = false;
-    double mpd = 0.1;
-    double darts = 30.0;
-    unsigned int threads = 0;
-    bool plots = true;
-    std::string plot_script = defaultPlotScript ();
+      std::string out;
+      unsigned int seeds = 20;
+      unsigned int first_seed = 1;
+      bool quick = false;
+      double mpd = 0.1;
+      double darts = 30.0;
+      unsigned int threads = 0;
+      bool plots = true;
+      std::string plot_script = defaultPlotScript ();
   };
 
   void
   printHelp (const char* program)
   {
     std::printf (
-        "Usage: %s --out DIR [options]\n"
-        "Rebuilds the method's chapter 3 study on synthetic incomplete shapes (plane, open box,\n"
-        "sphere cap, tunnel): ROC, AUC and the best threshold (Youden's J) of the plain and the\n"
-        "plane-projected score for r = LNR / MPD in {1.5, 2.12, 2.75, 3.38, 4.0}, the points of\n"
-        "all seeds pooled into one ROC per shape, r and score.\n"
-        "Writes into DIR: thresholds.csv, roc/<shape>_r<r>_<method>.csv, tables.md,\n"
-        "classified/*.csv and, when python3 with matplotlib is found, PNG plots.\n"
-        "Options:\n"
-        "  --out DIR           output folder, created when missing (required)\n"
-        "  --seeds N           seeds pooled per cell (default 20)\n"
-        "  --first-seed S      seeds are S, S + 1, ... (default 1)\n"
-        "  --quick             coarse run: one seed\n"
-        "  --mpd MPD           minimal point distance of the shapes, metres (default 0.1);\n"
-        "                      LNR = r * MPD\n"
-        "  --darts D           darts thrown per MPD^2 of surface (default 30: near\n"
-        "                      saturation, about 0.66 points per MPD^2; fewer: sparser)\n"
-        "  --threads N         OpenMP threads, 0 = all cores (default 0)\n"
-        "  --no-plots          write the numbers only\n"
-        "  --plot-script FILE  the plotting script (default %s)\n"
-        "  -h, --help          this text\n",
-        program, defaultPlotScript ().c_str ());
+      "Usage: %s --out DIR [options]\n"
+      "Rebuilds the method's chapter 3 study on synthetic incomplete shapes (plane, open box,\n"
+      "sphere cap, tunnel): ROC, AUC and the best threshold (Youden's J) of the plain and the\n"
+      "plane-projected score for r = LNR / MPD in {1.5, 2.12, 2.75, 3.38, 4.0}, the points of\n"
+      "all seeds pooled into one ROC per shape, r and score.\n"
+      "Writes into DIR: thresholds.csv, roc/<shape>_r<r>_<method>.csv, tables.md,\n"
+      "classified/*.csv and, when python3 with matplotlib is found, PNG plots.\n"
+      "Options:\n"
+      "  --out DIR           output folder, created when missing (required)\n"
+      "  --seeds N           seeds pooled per cell (default 20)\n"
+      "  --first-seed S      seeds are S, S + 1, ... (default 1)\n"
+      "  --quick             coarse run: one seed\n"
+      "  --mpd MPD           minimal point distance of the shapes, metres (default 0.1);\n"
+      "                      LNR = r * MPD\n"
+      "  --darts D           darts thrown per MPD^2 of surface (default 30: near\n"
+      "                      saturation, about 0.66 points per MPD^2; fewer: sparser)\n"
+      "  --threads N         OpenMP threads, 0 = all cores (default 0)\n"
+      "  --no-plots          write the numbers only\n"
+      "  --plot-script FILE  the plotting script (default %s)\n"
+      "  -h, --help          this text\n",
+      program, defaultPlotScript ().c_str ());
   }
 
   bool
-  parseCount (const std::string& name, const std::string& text, unsigned int low,
-              unsigned int high, unsigned int& value)
+  parseCount (const std::string& name, const std::string& text, unsigned int low, unsigned int high,
+              unsigned int& value)
   {
     char* end = nullptr;
     errno = 0;
@@ -121,8 +121,8 @@ namespace
     if (text.empty () || *end != '\0' || errno == ERANGE || parsed < static_cast<long> (low) ||
         parsed > static_cast<long> (high))
     {
-      fail ("option %s: '%s' is not a whole number in [%u, %u].", name.c_str (), text.c_str (),
-            low, high);
+      fail ("option %s: '%s' is not a whole number in [%u, %u].", name.c_str (), text.c_str (), low,
+            high);
       return (false);
     }
     value = static_cast<unsigned int> (parsed);
@@ -152,8 +152,8 @@ namespace
         continue;
       }
       const bool takes_value = arg == "--out" || arg == "--seeds" || arg == "--mpd" ||
-                               arg == "--darts" || arg == "--first-seed" ||
-                               arg == "--threads" || arg == "--plot-script";
+                               arg == "--darts" || arg == "--first-seed" || arg == "--threads" ||
+                               arg == "--plot-script";
       if (!takes_value)
       {
         fail ("unknown argument '%s' (see --help).", arg.c_str ());
@@ -213,13 +213,13 @@ namespace
   publishedThreshold (const std::string& row, ScoreMethod method, std::size_t ratio_index)
   {
     static const std::map<std::string, std::vector<double> > plain = {
-        {"plane", {0.23, 0.18, 0.17, 0.20, 0.23}},
-        {"cube", {0.33, 0.25, 0.24, 0.24, 0.25}},
-        {"sphere", {0.23, 0.18, 0.21, 0.23, 0.26}},
-        {"tunnel", {0.24, 0.20, 0.19, 0.21, 0.24}},
-        {"mean", {0.26, 0.21, 0.20, 0.22, 0.25}}};
+      {"plane", {0.23, 0.18, 0.17, 0.20, 0.23}},
+      {"cube", {0.33, 0.25, 0.24, 0.24, 0.25}},
+      {"sphere", {0.23, 0.18, 0.21, 0.23, 0.26}},
+      {"tunnel", {0.24, 0.20, 0.19, 0.21, 0.24}},
+      {"mean", {0.26, 0.21, 0.20, 0.22, 0.25}}};
     static const std::map<std::string, std::vector<double> > projected = {
-        {"cube", {0.24, 0.19, 0.19, 0.20, 0.20}}, {"tunnel", {0.21, 0.19, 0.19, 0.19, 0.21}}};
+      {"cube", {0.24, 0.19, 0.19, 0.20, 0.20}}, {"tunnel", {0.21, 0.19, 0.19, 0.19, 0.21}}};
     const auto& table = method == ScoreMethod::Plain ? plain : projected;
     const auto it = table.find (row);
     if (it == table.end () || ratio_index >= it->second.size ())
@@ -287,21 +287,21 @@ namespace
 
   struct Row
   {
-    std::string name;
-    double auc, threshold, tpr, fpr;
+      std::string name;
+      double auc, threshold, tpr, fpr;
   };
 
   /** The rows of one method: the shapes, then the mean of the shapes, for one ratio. */
   std::vector<Row>
-  rowsFor (const std::vector<ShapeStudyCell>& cells, const std::vector<Shape>& shapes,
-           double ratio, ScoreMethod method)
+  rowsFor (const std::vector<ShapeStudyCell>& cells, const std::vector<Shape>& shapes, double ratio,
+           ScoreMethod method)
   {
     std::vector<Row> rows;
     for (const Shape shape : shapes)
     {
       const ShapeStudyCell* cell = pcl_frontier::findStudyCell (cells, shape, ratio, method);
-      rows.push_back (Row{pcl_frontier::shapeName (shape), cell->roc.auc,
-                          cell->roc.best.threshold, cell->roc.best.tpr, cell->roc.best.fpr});
+      rows.push_back (Row{pcl_frontier::shapeName (shape), cell->roc.auc, cell->roc.best.threshold,
+                          cell->roc.best.tpr, cell->roc.best.fpr});
     }
     const auto mean = pcl_frontier::meanOverShapes (cells, ratio, method);
     rows.push_back (Row{"mean", mean.auc, mean.best_threshold, mean.tpr, mean.fpr});
@@ -376,7 +376,7 @@ namespace
       {
         double low, high;
         pcl_frontier::nearOptimalThresholds (
-            pcl_frontier::findStudyCell (cells, shape, r, method)->roc, kJTolerance, low, high);
+          pcl_frontier::findStudyCell (cells, shape, r, method)->roc, kJTolerance, low, high);
         md << ' ' << format ("%.2f", low) << "–" << format ("%.2f", high) << " |";
       }
       md << '\n';
@@ -396,7 +396,8 @@ namespace
     std::vector<std::vector<Row> > by_ratio;
     for (const double r : study.getRatios ())
       by_ratio.push_back (rowsFor (cells, study.getShapes (), r, method));
-    const bool published_ratios = study.getRatios () == pcl_frontier::ShapeStudy::publishedRatios ();
+    const bool published_ratios =
+      study.getRatios () == pcl_frontier::ShapeStudy::publishedRatios ();
     for (std::size_t row = 0; row < by_ratio.front ().size (); ++row)
     {
       md << "| " << by_ratio.front ()[row].name << " |";
@@ -409,7 +410,7 @@ namespace
           continue;
         }
         const double published =
-            published_ratios ? publishedThreshold (x.name, method, ri) : std::nan ("");
+          published_ratios ? publishedThreshold (x.name, method, ri) : std::nan ("");
         const std::string ours = format ("%.2f", x.threshold);
         if (std::isnan (published))
           md << ' ' << ours << " (—) |";
@@ -445,17 +446,20 @@ namespace
     for (const ScoreMethod method : study.getMethods ())
     {
       md << "### AUC, " << (method == ScoreMethod::Plain ? "plain" : "plane-projected")
-         << " score\n\n" << markdownTable (cells, study, method, false) << '\n';
+         << " score\n\n"
+         << markdownTable (cells, study, method, false) << '\n';
     }
     for (const ScoreMethod method : study.getMethods ())
       md << "### Thresholds whose Youden's J is within " << format ("%.2f", kJTolerance)
          << " of the best, " << (method == ScoreMethod::Plain ? "plain" : "plane-projected")
-         << " score\n\n" << bandTable (cells, study, method) << '\n';
-    md << "### Points per shape (all seeds)\n\n| shape | points | true frontiers |\n|---|---|---|\n";
+         << " score\n\n"
+         << bandTable (cells, study, method) << '\n';
+    md
+      << "### Points per shape (all seeds)\n\n| shape | points | true frontiers |\n|---|---|---|\n";
     for (const Shape shape : study.getShapes ())
     {
       const ShapeStudyCell* cell = pcl_frontier::findStudyCell (
-          cells, shape, study.getRatios ().front (), study.getMethods ().front ());
+        cells, shape, study.getRatios ().front (), study.getMethods ().front ());
       md << "| " << pcl_frontier::shapeName (shape) << " | " << cell->points << " | "
          << cell->roc.positives << " |\n";
     }
@@ -502,7 +506,7 @@ namespace
           if (r != kPictureRatio && method != ScoreMethod::Plain)
             continue;
           const auto scores =
-              pcl_frontier::computeShapeScores (sample, r * options.mpd, method, options.threads);
+            pcl_frontier::computeShapeScores (sample, r * options.mpd, method, options.threads);
           if (scores.size () != sample.cloud->size ())
           {
             fail ("scoring the %s at r = %g failed.", pcl_frontier::shapeName (shape).c_str (), r);
@@ -533,8 +537,8 @@ namespace
   {
     for (const char* candidate : {"python3", "/usr/bin/python3"})
     {
-      const std::string probe = std::string (candidate) +
-                                " -c 'import matplotlib' > /dev/null 2>&1";
+      const std::string probe =
+        std::string (candidate) + " -c 'import matplotlib' > /dev/null 2>&1";
       if (std::system (probe.c_str ()) == 0)
         return (candidate);
     }
@@ -573,9 +577,10 @@ main (int argc, char** argv)
   study.setNumberOfThreads (options.threads);
   Progress progress;
   study.setProgressCallback (
-      [&progress] (std::size_t done, std::size_t total, const std::string& step) {
-        progress.update (done, total, step);
-      });
+    [&progress] (std::size_t done, std::size_t total, const std::string& step)
+    {
+      progress.update (done, total, step);
+    });
   std::printf ("Shape study: 4 shapes x %zu ratios x 2 scores, %u seed(s), MPD %g m%s.\n",
                study.getRatios ().size (), options.seeds, options.mpd,
                options.quick ? " (quick)" : "");
@@ -630,7 +635,8 @@ main (int argc, char** argv)
     }
   }
   std::printf ("Study took %.1f s. Wrote %s/thresholds.csv, tables.md, roc/ (%zu curves), "
-               "classified/.\n", study_ms / 1000.0, options.out.c_str (), cells.size ());
+               "classified/.\n",
+               study_ms / 1000.0, options.out.c_str (), cells.size ());
 
   if (!options.plots)
   {
@@ -651,8 +657,8 @@ main (int argc, char** argv)
     return (0);
   }
   std::fflush (stdout);
-  const std::string command = python + " " + shellQuote (options.plot_script) + " " +
-                              shellQuote (options.out);
+  const std::string command =
+    python + " " + shellQuote (options.plot_script) + " " + shellQuote (options.out);
   if (std::system (command.c_str ()) != 0)
   {
     fail ("the plotting script failed (%s); the CSV and markdown files are complete.",

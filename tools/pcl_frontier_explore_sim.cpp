@@ -60,8 +60,10 @@ namespace
       "  --plane-projection B  1: also run the chain with the plane-projection filter "
       "(default 0)\n"
       "  --threads N         OpenMP threads (default 0: all cores)\n"
-      "  --search NAME       neighbour search of the frontier update: cell_hash (IncrementalFrontiers\n"
-      "                      over a CellHash of the map; default) or kdtree (a KdTreeFLANN built each\n"
+      "  --search NAME       neighbour search of the frontier update: cell_hash "
+      "(IncrementalFrontiers\n"
+      "                      over a CellHash of the map; default) or kdtree (a KdTreeFLANN built "
+      "each\n"
       "                      scan over the map near the added points); the same frontiers\n"
       "  --save-world FILE   also write the world mesh (PLY, OBJ or STL by extension)\n"
       "  --out DIR           output folder: summary.csv, timings.csv, openings.csv, map.pcd,\n"
@@ -73,10 +75,27 @@ namespace
   bool
   parseOptions (int argc, char** argv, std::map<std::string, std::string>& options)
   {
-    static const std::set<std::string> known{
-      "--world", "--scenario", "--trajectory", "--seed", "--mpd", "--radius", "--threshold",
-      "--voxel", "--lidar", "--rings", "--columns", "--range", "--noise", "--step", "--route",
-      "--max-scans", "--plane-projection", "--threads", "--search", "--save-world", "--out"};
+    static const std::set<std::string> known{"--world",
+                                             "--scenario",
+                                             "--trajectory",
+                                             "--seed",
+                                             "--mpd",
+                                             "--radius",
+                                             "--threshold",
+                                             "--voxel",
+                                             "--lidar",
+                                             "--rings",
+                                             "--columns",
+                                             "--range",
+                                             "--noise",
+                                             "--step",
+                                             "--route",
+                                             "--max-scans",
+                                             "--plane-projection",
+                                             "--threads",
+                                             "--search",
+                                             "--save-world",
+                                             "--out"};
     for (int i = 1; i < argc; ++i)
     {
       const std::string name = argv[i];
@@ -168,9 +187,12 @@ namespace
          << "set output '" << temporary << "'\n"
          << "set size ratio -1\nset key top left opaque\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
          << "set title '" << title << "' noenhanced\n"
-         << "plot '" << data << "' index 0 using 1:2 with dots lc rgb '#a8a8a8' title 'map (top view)', "
-         << "'' index 2 using 1:2 with points pt 7 ps 0.35 lc rgb '#1f4fd0' title 'voxel frontiers (OctoMap)', "
-         << "'' index 1 using 1:2 with points pt 7 ps 0.35 lc rgb '#10a020' title 'point-cloud frontiers (mean vector)'\n";
+         << "plot '" << data
+         << "' index 0 using 1:2 with dots lc rgb '#a8a8a8' title 'map (top view)', "
+         << "'' index 2 using 1:2 with points pt 7 ps 0.35 lc rgb '#1f4fd0' title 'voxel frontiers "
+            "(OctoMap)', "
+         << "'' index 1 using 1:2 with points pt 7 ps 0.35 lc rgb '#10a020' title 'point-cloud "
+            "frontiers (mean vector)'\n";
       if (!out || !gp)
         return (false);
     }
@@ -190,34 +212,39 @@ namespace
   /** What the command line sets: the chain's parameters, the lidar, the route and the run. */
   struct Settings
   {
-    pcl_frontier::ExplorationParameters parameters;
-    pcl_frontier::BeamPattern pattern;
-    pcl_frontier::Route route = pcl_frontier::Route::MainRoute;
-    double seed = 1.0, noise = 0.02, step = 1.5, max_scans = 0.0;
+      pcl_frontier::ExplorationParameters parameters;
+      pcl_frontier::BeamPattern pattern;
+      pcl_frontier::Route route = pcl_frontier::Route::MainRoute;
+      double seed = 1.0, noise = 0.02, step = 1.5, max_scans = 0.0;
   };
 
   /** Read and check every numeric and named option; false after one error line. */
   bool
   parseSettings (const Options& options, Settings& settings)
   {
-    auto has = [&] (const char* name) { return (options.count (name) > 0); };
+    auto has = [&] (const char* name)
+    {
+      return (options.count (name) > 0);
+    };
     pcl_frontier::ExplorationParameters& parameters = settings.parameters;
     double voxel = 0.1, plane_projection = 0.0, threads = 0.0, rings = 0.0, columns = 0.0,
            range = 0.0;
     if (!integer (options, "--seed", 0, 4294967295.0, settings.seed) ||
         !number (options, "--mpd", parameters.min_point_distance) ||
         !number (options, "--radius", parameters.radius) ||
-        !number (options, "--threshold", parameters.threshold) || !number (options, "--voxel", voxel) ||
-        !number (options, "--noise", settings.noise) || !number (options, "--step", settings.step) ||
-        !number (options, "--range", range) || !integer (options, "--rings", 1, 4096, rings) ||
+        !number (options, "--threshold", parameters.threshold) ||
+        !number (options, "--voxel", voxel) || !number (options, "--noise", settings.noise) ||
+        !number (options, "--step", settings.step) || !number (options, "--range", range) ||
+        !integer (options, "--rings", 1, 4096, rings) ||
         !integer (options, "--columns", 1, 65536, columns) ||
         !integer (options, "--max-scans", 0, 1e9, settings.max_scans) ||
         !integer (options, "--plane-projection", 0, 1, plane_projection) ||
         !integer (options, "--threads", 0, 1024, threads))
       return (false);
-    const std::pair<const char*, double> positive[] = {
-      {"--mpd", parameters.min_point_distance}, {"--radius", parameters.radius},
-      {"--voxel", voxel}, {"--step", settings.step}};
+    const std::pair<const char*, double> positive[] = {{"--mpd", parameters.min_point_distance},
+                                                       {"--radius", parameters.radius},
+                                                       {"--voxel", voxel},
+                                                       {"--step", settings.step}};
     for (const auto& value : positive)
       if (!(value.second > 0.0))
       {
@@ -350,7 +377,7 @@ namespace
   /** Summed milliseconds of each method over the run. */
   struct MethodTimes
   {
-    double point_cloud = 0.0, projection = 0.0, voxel = 0.0;
+      double point_cloud = 0.0, projection = 0.0, voxel = 0.0;
   };
 
   /** Every scan in turn, one progress line each; timings.csv's text in \a timings. */
@@ -358,10 +385,11 @@ namespace
   runScans (pcl_frontier::ExplorationSimulation& simulation, const pcl_frontier::PoseVector& poses,
             std::ostringstream& timings, MethodTimes& times)
   {
-    timings << "scan,beams,scan_points,filtered_points,added_points,rescored_points,map_points,"
-               "raycast_ms,ground_truth_ms,voxel_filter_ms,mapper_ms,frontier_ms,"
-               "plane_projection_ms,octomap_insert_ms,voxel_frontier_ms,point_cloud_frontiers,"
-               "plane_projection_frontiers,voxel_frontiers,frontier_cpu_ms,plane_projection_cpu_ms\n";
+    timings
+      << "scan,beams,scan_points,filtered_points,added_points,rescored_points,map_points,"
+         "raycast_ms,ground_truth_ms,voxel_filter_ms,mapper_ms,frontier_ms,"
+         "plane_projection_ms,octomap_insert_ms,voxel_frontier_ms,point_cloud_frontiers,"
+         "plane_projection_frontiers,voxel_frontiers,frontier_cpu_ms,plane_projection_cpu_ms\n";
     for (std::size_t i = 0; i < poses.size (); ++i)
     {
       pcl_frontier::ScanRecord r;
@@ -382,12 +410,13 @@ namespace
               << "," << r.point_cloud_frontiers << "," << r.plane_projection_frontiers << ","
               << r.voxel_frontiers << "," << formatNumber (r.frontier_cpu_ms) << ","
               << formatNumber (r.plane_projection_cpu_ms) << "\n";
-      std::printf ("scan %zu/%zu: %zu returns, %zu after the voxel filter, map %zu points; frontiers "
-                   "%zu (point cloud) %zu (voxel); ms: mapper %.1f + frontiers %.1f | OctoMap %.1f + "
-                   "voxel frontiers %.1f\n",
-                   i + 1, poses.size (), r.scan_points, r.filtered_points, r.map_points,
-                   r.point_cloud_frontiers, r.voxel_frontiers, r.mapper_ms, r.frontier_ms,
-                   r.octomap_insert_ms, r.voxel_frontier_ms);
+      std::printf (
+        "scan %zu/%zu: %zu returns, %zu after the voxel filter, map %zu points; frontiers "
+        "%zu (point cloud) %zu (voxel); ms: mapper %.1f + frontiers %.1f | OctoMap %.1f + "
+        "voxel frontiers %.1f\n",
+        i + 1, poses.size (), r.scan_points, r.filtered_points, r.map_points,
+        r.point_cloud_frontiers, r.voxel_frontiers, r.mapper_ms, r.frontier_ms, r.octomap_insert_ms,
+        r.voxel_frontier_ms);
       std::fflush (stdout);
     }
     return (true);
@@ -415,7 +444,8 @@ namespace
     summary << "method,scans,map_points,frontier_points,precision,recall,openings_total,"
                "openings_found,ms_per_scan\n";
     auto row = [&] (const char* method, std::size_t map_points,
-                    const pcl_frontier::FrontierEvaluation& e, double ms) {
+                    const pcl_frontier::FrontierEvaluation& e, double ms)
+    {
       summary << method << "," << scan_count << "," << map_points << "," << e.frontier_points << ","
               << formatNumber (e.precision) << "," << formatNumber (e.recall) << ","
               << e.openings_total << "," << e.openings_found << "," << formatNumber (ms / scans)
@@ -424,17 +454,19 @@ namespace
     row ("point_cloud", simulation.getMap ().size (), scores[0], times.point_cloud);
     row ("voxel", simulation.getVoxelDetector ().occupiedCount (), scores[1], times.voxel);
     if (plane_projection)
-      row ("point_cloud_plane_projection", simulation.getMap ().size (), scores[2], times.projection);
+      row ("point_cloud_plane_projection", simulation.getMap ().size (), scores[2],
+           times.projection);
     std::ostringstream opening_rows;
     opening_rows << "opening,area_m2,border_x,border_y,border_z,found_point_cloud,found_voxel"
                  << (plane_projection ? ",found_plane_projection" : "") << "\n";
     for (std::size_t k = 0; k < openings.size (); ++k)
     {
       const auto& o = openings[k];
-      opening_rows << k << "," << formatNumber (o.area) << "," << formatNumber (o.border_centroid.x ())
-                   << "," << formatNumber (o.border_centroid.y ()) << ","
-                   << formatNumber (o.border_centroid.z ()) << "," << int (scores[0].opening_found[k])
-                   << "," << int (scores[1].opening_found[k]);
+      opening_rows << k << "," << formatNumber (o.area) << ","
+                   << formatNumber (o.border_centroid.x ()) << ","
+                   << formatNumber (o.border_centroid.y ()) << ","
+                   << formatNumber (o.border_centroid.z ()) << ","
+                   << int (scores[0].opening_found[k]) << "," << int (scores[1].opening_found[k]);
       if (plane_projection)
         opening_rows << "," << int (scores[2].opening_found[k]);
       opening_rows << "\n";
@@ -467,7 +499,10 @@ main (int argc, char** argv)
   Options options;
   if (!parseOptions (argc, argv, options))
     return (1);
-  auto has = [&] (const char* name) { return (options.count (name) > 0); };
+  auto has = [&] (const char* name)
+  {
+    return (options.count (name) > 0);
+  };
   if (has ("--world") == has ("--scenario"))
   {
     fail ("give exactly one of --world FILE and --scenario tunnel|cave|urban.");
@@ -544,13 +579,16 @@ main (int argc, char** argv)
   Cloud::Ptr point_cloud (new Cloud), voxel_cloud (new Cloud);
   simulation.getMapPoints (simulation.getFrontierIndices (), *point_cloud);
   simulation.getVoxelDetector ().getFrontierCloud (*voxel_cloud);
-  if (!writeResults (simulation, poses.size (), dir, timings.str (), times, point_cloud, voxel_cloud))
+  if (!writeResults (simulation, poses.size (), dir, timings.str (), times, point_cloud,
+                     voxel_cloud))
     return (1);
 
   // The picture comes last: the numbers never depend on it.
   if (!plotTopView (dir, *simulation.getMap ().getCloud (), *point_cloud, *voxel_cloud,
                     world_name + ": map from above, frontiers of both methods"))
-    std::fprintf (stderr, "warning: gnuplot could not draw %s/top_view.png; the numbers are "
-                          "written.\n", dir.c_str ());
+    std::fprintf (stderr,
+                  "warning: gnuplot could not draw %s/top_view.png; the numbers are "
+                  "written.\n",
+                  dir.c_str ());
   return (0);
 }

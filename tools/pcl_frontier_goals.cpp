@@ -30,7 +30,7 @@ using namespace pcl::console;
 namespace
 {
   const char* const kCsvHeader =
-      "rank,size,goal_x,goal_y,goal_z,dir_x,dir_y,dir_z,centroid_x,centroid_y,centroid_z,utility";
+    "rank,size,goal_x,goal_y,goal_z,dir_x,dir_y,dir_z,centroid_x,centroid_y,centroid_z,utility";
 
   void
   printHelp (const char* program)
@@ -44,12 +44,15 @@ namespace
     print_info ("  where options are:\n");
     pcl_frontier_cli::printDetectionOptionsHelp ("plane_projection");
     print_info ("     -robot x,y,z        = robot position in metres, for the ranking (default: ");
-    print_value ("0,0,0"); print_info (")\n");
+    print_value ("0,0,0");
+    print_info (")\n");
     print_info ("     -min_size N         = smallest cluster, in frontier points (default: ");
-    print_value ("%u", clustering.getMinClusterSize ()); print_info (")\n");
+    print_value ("%u", clustering.getMinClusterSize ());
+    print_info (")\n");
     print_info ("     -standoff S         = distance of the goal from the cluster's centroid "
                 "along its outward direction, in metres (default: ");
-    print_value ("%g", clustering.getStandOff ()); print_info (")\n");
+    print_value ("%g", clustering.getStandOff ());
+    print_info (")\n");
     print_info ("     -goals FILE         = also write the clustered frontier points and the goals "
                 "as PCD: x y z rgb (by cluster) rank goal (0 frontier point, 1 goal) "
                 "direction_x/y/z\n");
@@ -91,7 +94,7 @@ namespace
       explicit GoalCloudWriter (bool double_xyz) : xyz_size_ (double_xyz ? 8 : 4)
       {
         const std::uint8_t xyz_type =
-            double_xyz ? pcl::PCLPointField::FLOAT64 : pcl::PCLPointField::FLOAT32;
+          double_xyz ? pcl::PCLPointField::FLOAT64 : pcl::PCLPointField::FLOAT32;
         add ("x", xyz_type, xyz_size_);
         add ("y", xyz_type, xyz_size_);
         add ("z", xyz_type, xyz_size_);
@@ -174,7 +177,8 @@ namespace
     const int order[6][2] = {{0, 1}, {1, 0}, {1, 2}, {2, 1}, {2, 0}, {0, 2}};
     rgb[order[sector][0]] = 1.0;
     rgb[order[sector][1]] = x;
-    const auto channel = [&] (int c) {
+    const auto channel = [&] (int c)
+    {
       return (static_cast<std::uint32_t> (std::lround (255.0 * rgb[c])));
     };
     return ((channel (0) << 16) | (channel (1) << 8) | channel (2)); // PCL's packed rgb
@@ -192,7 +196,8 @@ main (int argc, char** argv)
   if (argc < 3)
   {
     print_info ("Find ranked exploration goals in a point-cloud map. For more information, use: "
-                "%s -h\n", argv[0]);
+                "%s -h\n",
+                argv[0]);
     printHelp (argv[0]);
     return (1);
   }
@@ -200,7 +205,8 @@ main (int argc, char** argv)
   if (files.size () != 2)
   {
     pcl_frontier_cli::fail ("expected an input PCD file and an output CSV file, got %zu file "
-                            "arguments.", files.size ());
+                            "arguments.",
+                            files.size ());
     return (1);
   }
   const std::string& input_file = files[0];
@@ -310,27 +316,45 @@ main (int argc, char** argv)
   if (!goals_file.empty () && !pcl_frontier_cli::saveCloud (goals_file, writer.blob (), input))
     return (1);
 
-  print_info ("Found "); print_value ("%zu", goals.size ());
-  print_info (" goals from "); print_value ("%zu", frontiers->size ());
-  print_info (" frontier points of "); print_value ("%zu", input.xyz->size ());
-  print_info (" (filter: "); print_value ("%s", options.filter_names.c_str ());
-  print_info (", LNR "); print_value ("%g", options.parameters.radius);
-  print_info (" m, MPD "); print_value ("%g", options.parameters.min_point_distance);
-  print_info (" m, T "); print_value ("%g", options.parameters.threshold);
-  print_info (", tolerance "); print_value ("%g", clustering.getClusterTolerance ());
-  print_info (" m, min size "); print_value ("%u", clustering.getMinClusterSize ());
-  print_info (", stand-off "); print_value ("%g", stand_off);
-  print_info (" m) in "); print_value ("%g", detect_ms);
-  print_info (" ms detection + "); print_value ("%g", cluster_ms);
-  print_info (" ms clustering: "); print_value ("%s", csv_file.c_str ()); print_info ("\n");
+  print_info ("Found ");
+  print_value ("%zu", goals.size ());
+  print_info (" goals from ");
+  print_value ("%zu", frontiers->size ());
+  print_info (" frontier points of ");
+  print_value ("%zu", input.xyz->size ());
+  print_info (" (filter: ");
+  print_value ("%s", options.filter_names.c_str ());
+  print_info (", LNR ");
+  print_value ("%g", options.parameters.radius);
+  print_info (" m, MPD ");
+  print_value ("%g", options.parameters.min_point_distance);
+  print_info (" m, T ");
+  print_value ("%g", options.parameters.threshold);
+  print_info (", tolerance ");
+  print_value ("%g", clustering.getClusterTolerance ());
+  print_info (" m, min size ");
+  print_value ("%u", clustering.getMinClusterSize ());
+  print_info (", stand-off ");
+  print_value ("%g", stand_off);
+  print_info (" m) in ");
+  print_value ("%g", detect_ms);
+  print_info (" ms detection + ");
+  print_value ("%g", cluster_ms);
+  print_info (" ms clustering: ");
+  print_value ("%s", csv_file.c_str ());
+  print_info ("\n");
   if (!goals.empty ())
   {
     const Eigen::Vector3d best = goals[0].goal.cast<double> () + origin;
-    print_info ("Best goal: ("); print_value ("%.2f, %.2f, %.2f", best.x (), best.y (), best.z ());
-    print_info (") looking along ("); print_value ("%.2f, %.2f, %.2f", goals[0].direction.x (),
-                                                   goals[0].direction.y (), goals[0].direction.z ());
-    print_info ("), "); print_value ("%zu", goals[0].size ());
-    print_info (" frontier points, "); print_value ("%.2f", goals[0].distance);
+    print_info ("Best goal: (");
+    print_value ("%.2f, %.2f, %.2f", best.x (), best.y (), best.z ());
+    print_info (") looking along (");
+    print_value ("%.2f, %.2f, %.2f", goals[0].direction.x (), goals[0].direction.y (),
+                 goals[0].direction.z ());
+    print_info ("), ");
+    print_value ("%zu", goals[0].size ());
+    print_info (" frontier points, ");
+    print_value ("%.2f", goals[0].distance);
     print_info (" m from the robot\n");
   }
   return (0);

@@ -23,405 +23,417 @@
 
 namespace pcl_frontier
 {
-namespace
-{
-  using Clock = std::chrono::steady_clock;
-
-  double
-  millisecondsSince (Clock::time_point& start)
+  namespace
   {
-    const Clock::time_point now = Clock::now ();
-    const double ms = std::chrono::duration<double, std::milli> (now - start).count ();
-    start = now;
-    return (ms);
-  }
+    using Clock = std::chrono::steady_clock;
 
-  /** Process CPU time (all threads) since \a start, in ms; resets \a start. On a shared
+    double
+    millisecondsSince (Clock::time_point& start)
+    {
+      const Clock::time_point now = Clock::now ();
+      const double ms = std::chrono::duration<double, std::milli> (now - start).count ();
+      start = now;
+      return (ms);
+    }
+
+    /** Process CPU time (all threads) since \a start, in ms; resets \a start. On a shared
     * machine it follows the work, where the wall time follows the load. */
-  double
-  cpuMillisecondsSince (std::clock_t& start)
+    double
+    cpuMillisecondsSince (std::clock_t& start)
+    {
+      const std::clock_t now = std::clock ();
+      const double ms = 1000.0 * static_cast<double> (now - start) / CLOCKS_PER_SEC;
+      start = now;
+      return (ms);
+    }
+
+    std::int64_t
+    packCell (int x, int y, int z)
+    {
+      return ((static_cast<std::int64_t> (x & 0x1FFFFF) << 42) |
+              (static_cast<std::int64_t> (y & 0x1FFFFF) << 21) |
+              static_cast<std::int64_t> (z & 0x1FFFFF));
+    }
+
+    void
+    unpackCell (std::int64_t key, int& x, int& y, int& z)
+    {
+      auto field = [] (std::int64_t v)
+      {
+        const int f = static_cast<int> (v & 0x1FFFFF);
+        return (f >= 0x100000 ? f - 0x200000 : f);
+      };
+      x = field (key >> 42);
+      y = field (key >> 21);
+      z = field (key);
+    }
+
+    /** The cells within \a ring cells (Chebyshev) of \a cells. */
+    std::unordered_set<std::int64_t>
+    dilate (const std::vector<std::int64_t>& cells, int ring)
+    {
+      std::unordered_set<std::int64_t> out;
+      out.reserve (cells.size () * (2 * ring + 1) * (2 * ring + 1) * 2);
+      for (const auto key : cells)
+      {
+        int x, y, z;
+        unpackCell (key, x, y, z);
+        for (int dx = -ring; dx <= ring; ++dx)
+          for (int dy = -ring; dy <= ring; ++dy)
+            for (int dz = -ring; dz <= ring; ++dz)
+              out.insert (packCell (x + dx, y + dy, z + dz));
+      }
+      return (out);
+    }
+
+    template <typename Filter>
+    void
+    configure (FrontierDetection<pcl::PointXYZ>& detector, const ExplorationParameters& p,
+               const typename Filter::Ptr& filter)
+    {
+      detector.setMinPointDistance (p.min_point_distance);
+      detector.setRadiusSearch (p.radius);
+      detector.setThreshold (p.threshold);
+      detector.setNumberOfThreads (p.threads);
+      detector.setFalsePositiveFilters ({filter});
+    }
+  } // namespace
+
+  ExplorationSimulation::ExplorationSimulation () = default;
+
+  ExplorationSimulation::CellKey
+  ExplorationSimulation::cellKey (const pcl::PointXYZ& p) const
   {
-    const std::clock_t now = std::clock ();
-    const double ms = 1000.0 * static_cast<double> (now - start) / CLOCKS_PER_SEC;
-    start = now;
-    return (ms);
+    const double inv = 1.0 / parameters_.radius;
+    return (packCell (static_cast<int> (std::floor (p.x * inv)),
+                      static_cast<int> (std::floor (p.y * inv)),
+                      static_cast<int> (std::floor (p.z * inv))));
   }
 
-  std::int64_t
-  packCell (int x, int y, int z)
+  bool
+  ExplorationSimulation::setWorld (const World& world)
   {
-    return ((static_cast<std::int64_t> (x & 0x1FFFFF) << 42) |
-            (static_cast<std::int64_t> (y & 0x1FFFFF) << 21) | static_cast<std::int64_t> (z & 0x1FFFFF));
+    has_world_ = false;
+    const ExplorationParameters& p = parameters_;
+    const std::pair<const char*, double> positive[] = {
+      {"minimal point distance MPD", p.min_point_distance},
+      {"LNR radius", p.radius},
+      {"voxel filter leaf", p.voxel_leaf},
+      {"OctoMap resolution", p.octomap_resolution}};
+    for (const auto& value : positive)
+      if (!(value.second > 0.0) || !std::isfinite (value.second))
+      {
+        PCL_ERROR ("[pcl_frontier::ExplorationSimulation::setWorld] Invalid %s %g m: it must be "
+                   "positive.\n",
+                   value.first, value.second);
+        return (false);
+      }
+    if (!(p.radius > p.min_point_distance))
+    {
+      PCL_ERROR ("[pcl_frontier::ExplorationSimulation::setWorld] Invalid LNR radius %g m: it must "
+                 "exceed MPD = %g m.\n",
+                 p.radius, p.min_point_distance);
+      return (false);
+    }
+    if (!(p.threshold > 0.0 && p.threshold < 1.0) ||
+        !(p.projected_threshold > 0.0 && p.projected_threshold < 1.0))
+    {
+      PCL_ERROR (
+        "[pcl_frontier::ExplorationSimulation::setWorld] Invalid threshold T = %g or T_p = "
+        "%g: both must lie in (0, 1).\n",
+        p.threshold, p.projected_threshold);
+      return (false);
+    }
+    if (world.empty ())
+    {
+      PCL_ERROR ("[pcl_frontier::ExplorationSimulation::setWorld] The world has no triangle.\n");
+      return (false);
+    }
+    if (!ground_truth_.setWorld (world))
+      return (false);
+    lidar_.setWorld (world);
+    lidar_.setNumberOfThreads (p.threads);
+    map_.clear ();
+    map_.setMinPointDistance (p.min_point_distance);
+    map_.setNumberOfThreads (p.threads);
+    voxels_.setResolution (p.octomap_resolution);
+    cells_.clear ();
+    if (p.search == ExplorationSearch::CellHash)
+    {
+      auto count = pcl::make_shared<FrontierDetection<pcl::PointXYZ> > ();
+      configure<NeighbourCountFilter<pcl::PointXYZ> > (
+        *count, p, pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ> > ());
+      count_frontiers_.setDetector (count);
+      count_frontiers_.setInputCloud (map_.getCloud ());
+      if (p.plane_projection)
+      {
+        auto filter = pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ> > ();
+        filter->setProjectedThreshold (p.projected_threshold);
+        auto projected = pcl::make_shared<FrontierDetection<pcl::PointXYZ> > ();
+        configure<PlaneProjectionFilter<pcl::PointXYZ> > (*projected, p, filter);
+        plane_projection_frontiers_.setDetector (projected);
+        plane_projection_frontiers_.setInputCloud (map_.getCloud ());
+      }
+    }
+    frontier_.clear ();
+    plane_projection_frontier_.clear ();
+    scans_ = 0;
+    has_world_ = true;
+    return (true);
+  }
+
+  bool
+  ExplorationSimulation::step (const Eigen::Affine3f& sensor_pose, ScanRecord& record)
+  {
+    record = ScanRecord ();
+    if (!has_world_)
+    {
+      PCL_ERROR ("[pcl_frontier::ExplorationSimulation::step] No world set.\n");
+      return (false);
+    }
+    const ExplorationParameters& p = parameters_;
+    record.scan = scans_++;
+    record.beams = static_cast<std::size_t> (lidar_.getBeamPattern ().beams ());
+    Clock::time_point clock = Clock::now ();
+
+    Cloud::Ptr raw (new Cloud);
+    if (!lidar_.scan (sensor_pose, *raw))
+      return (false);
+    record.scan_points = raw->size ();
+    record.raycast_ms = millisecondsSince (clock);
+
+    Cloud raw_world;
+    pcl::transformPointCloud (*raw, raw_world, sensor_pose);
+    ground_truth_.observe (raw_world);
+    record.ground_truth_ms = millisecondsSince (clock);
+
+    Cloud::Ptr filtered (new Cloud);
+    pcl::VoxelGrid<pcl::PointXYZ> grid;
+    const auto leaf = static_cast<float> (p.voxel_leaf);
+    grid.setLeafSize (leaf, leaf, leaf);
+    grid.setInputCloud (raw);
+    grid.filter (*filtered);
+    record.filtered_points = filtered->size ();
+    record.voxel_filter_ms = millisecondsSince (clock);
+
+    // The point-cloud chain: map insert, then the local frontier update.
+    const pcl::Indices added = map_.insert (*filtered, sensor_pose);
+    const Cloud& map = *map_.getCloud ();
+    std::vector<CellKey> touched;
+    if (p.search == ExplorationSearch::KdTree)
+    {
+      touched.reserve (added.size ());
+      for (const auto index : added)
+      {
+        const CellKey key = cellKey (map[index]);
+        cells_[key].push_back (static_cast<int> (index));
+        touched.push_back (key);
+      }
+      std::sort (touched.begin (), touched.end ());
+      touched.erase (std::unique (touched.begin (), touched.end ()), touched.end ());
+    }
+    frontier_.resize (map.size (), 0);
+    if (p.plane_projection)
+      plane_projection_frontier_.resize (map.size (), 0);
+    record.added_points = added.size ();
+    record.map_points = map.size ();
+    record.mapper_ms = millisecondsSince (clock);
+
+    if (!added.empty ())
+    {
+      if (p.search == ExplorationSearch::KdTree)
+        updateWithKdTree (added, touched, record);
+      else
+        updateIncremental (record);
+    }
+    plane_projection_frontier_.resize (p.plane_projection ? map.size () : 0, 0);
+    record.point_cloud_frontiers =
+      static_cast<std::size_t> (std::count (frontier_.begin (), frontier_.end (), 1));
+    record.plane_projection_frontiers = static_cast<std::size_t> (
+      std::count (plane_projection_frontier_.begin (), plane_projection_frontier_.end (), 1));
+    clock = Clock::now ();
+
+    // The voxel baseline on the same filtered scan.
+    Cloud filtered_world;
+    pcl::transformPointCloud (*filtered, filtered_world, sensor_pose);
+    voxels_.insertScan (filtered_world, Eigen::Vector3f (sensor_pose.translation ()));
+    record.octomap_insert_ms = millisecondsSince (clock);
+    voxels_.updateFrontiers ();
+    record.voxel_frontier_ms = millisecondsSince (clock);
+    record.voxel_frontiers = voxels_.size ();
+    return (true);
   }
 
   void
-  unpackCell (std::int64_t key, int& x, int& y, int& z)
+  ExplorationSimulation::updateIncremental (ScanRecord& record)
   {
-    auto field = [] (std::int64_t v) {
-      const int f = static_cast<int> (v & 0x1FFFFF);
-      return (f >= 0x100000 ? f - 0x200000 : f);
-    };
-    x = field (key >> 42);
-    y = field (key >> 21);
-    z = field (key);
-  }
-
-  /** The cells within \a ring cells (Chebyshev) of \a cells. */
-  std::unordered_set<std::int64_t>
-  dilate (const std::vector<std::int64_t>& cells, int ring)
-  {
-    std::unordered_set<std::int64_t> out;
-    out.reserve (cells.size () * (2 * ring + 1) * (2 * ring + 1) * 2);
-    for (const auto key : cells)
-    {
-      int x, y, z;
-      unpackCell (key, x, y, z);
-      for (int dx = -ring; dx <= ring; ++dx)
-        for (int dy = -ring; dy <= ring; ++dy)
-          for (int dz = -ring; dz <= ring; ++dz)
-            out.insert (packCell (x + dx, y + dy, z + dz));
-    }
-    return (out);
-  }
-
-  template <typename Filter> void
-  configure (FrontierDetection<pcl::PointXYZ>& detector, const ExplorationParameters& p,
-             const typename Filter::Ptr& filter)
-  {
-    detector.setMinPointDistance (p.min_point_distance);
-    detector.setRadiusSearch (p.radius);
-    detector.setThreshold (p.threshold);
-    detector.setNumberOfThreads (p.threads);
-    detector.setFalsePositiveFilters ({filter});
-  }
-} // namespace
-
-ExplorationSimulation::ExplorationSimulation () = default;
-
-ExplorationSimulation::CellKey
-ExplorationSimulation::cellKey (const pcl::PointXYZ& p) const
-{
-  const double inv = 1.0 / parameters_.radius;
-  return (packCell (static_cast<int> (std::floor (p.x * inv)), static_cast<int> (std::floor (p.y * inv)),
-                    static_cast<int> (std::floor (p.z * inv))));
-}
-
-bool
-ExplorationSimulation::setWorld (const World& world)
-{
-  has_world_ = false;
-  const ExplorationParameters& p = parameters_;
-  const std::pair<const char*, double> positive[] = {
-    {"minimal point distance MPD", p.min_point_distance}, {"LNR radius", p.radius},
-    {"voxel filter leaf", p.voxel_leaf}, {"OctoMap resolution", p.octomap_resolution}};
-  for (const auto& value : positive)
-    if (!(value.second > 0.0) || !std::isfinite (value.second))
-    {
-      PCL_ERROR ("[pcl_frontier::ExplorationSimulation::setWorld] Invalid %s %g m: it must be "
-                 "positive.\n", value.first, value.second);
-      return (false);
-    }
-  if (!(p.radius > p.min_point_distance))
-  {
-    PCL_ERROR ("[pcl_frontier::ExplorationSimulation::setWorld] Invalid LNR radius %g m: it must "
-               "exceed MPD = %g m.\n", p.radius, p.min_point_distance);
-    return (false);
-  }
-  if (!(p.threshold > 0.0 && p.threshold < 1.0) || !(p.projected_threshold > 0.0 && p.projected_threshold < 1.0))
-  {
-    PCL_ERROR ("[pcl_frontier::ExplorationSimulation::setWorld] Invalid threshold T = %g or T_p = "
-               "%g: both must lie in (0, 1).\n", p.threshold, p.projected_threshold);
-    return (false);
-  }
-  if (world.empty ())
-  {
-    PCL_ERROR ("[pcl_frontier::ExplorationSimulation::setWorld] The world has no triangle.\n");
-    return (false);
-  }
-  if (!ground_truth_.setWorld (world))
-    return (false);
-  lidar_.setWorld (world);
-  lidar_.setNumberOfThreads (p.threads);
-  map_.clear ();
-  map_.setMinPointDistance (p.min_point_distance);
-  map_.setNumberOfThreads (p.threads);
-  voxels_.setResolution (p.octomap_resolution);
-  cells_.clear ();
-  if (p.search == ExplorationSearch::CellHash)
-  {
-    auto count = pcl::make_shared<FrontierDetection<pcl::PointXYZ> > ();
-    configure<NeighbourCountFilter<pcl::PointXYZ> > (
-      *count, p, pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ> > ());
-    count_frontiers_.setDetector (count);
-    count_frontiers_.setInputCloud (map_.getCloud ());
+    const ExplorationParameters& p = parameters_;
+    Clock::time_point clock = Clock::now ();
+    std::clock_t cpu = std::clock ();
+    const auto changes = count_frontiers_.update ();
+    const std::vector<std::uint8_t>& labels = count_frontiers_.getLabels ();
+    for (const auto i : changes.rescored)
+      frontier_[i] = labels[i];
+    record.rescored_points = changes.rescored.size ();
+    record.frontier_ms = millisecondsSince (clock);
+    record.frontier_cpu_ms = cpuMillisecondsSince (cpu);
     if (p.plane_projection)
     {
-      auto filter = pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ> > ();
-      filter->setProjectedThreshold (p.projected_threshold);
-      auto projected = pcl::make_shared<FrontierDetection<pcl::PointXYZ> > ();
-      configure<PlaneProjectionFilter<pcl::PointXYZ> > (*projected, p, filter);
-      plane_projection_frontiers_.setDetector (projected);
-      plane_projection_frontiers_.setInputCloud (map_.getCloud ());
+      const auto projected = plane_projection_frontiers_.update ();
+      const std::vector<std::uint8_t>& projected_labels = plane_projection_frontiers_.getLabels ();
+      for (const auto i : projected.rescored)
+        plane_projection_frontier_[i] = projected_labels[i];
+      record.plane_projection_ms = millisecondsSince (clock);
+      record.plane_projection_cpu_ms = cpuMillisecondsSince (cpu);
     }
   }
-  frontier_.clear ();
-  plane_projection_frontier_.clear ();
-  scans_ = 0;
-  has_world_ = true;
-  return (true);
-}
 
-bool
-ExplorationSimulation::step (const Eigen::Affine3f& sensor_pose, ScanRecord& record)
-{
-  record = ScanRecord ();
-  if (!has_world_)
+  void
+  ExplorationSimulation::updateWithKdTree (const pcl::Indices& added,
+                                           const std::vector<CellKey>& touched, ScanRecord& record)
   {
-    PCL_ERROR ("[pcl_frontier::ExplorationSimulation::step] No world set.\n");
-    return (false);
-  }
-  const ExplorationParameters& p = parameters_;
-  record.scan = scans_++;
-  record.beams = static_cast<std::size_t> (lidar_.getBeamPattern ().beams ());
-  Clock::time_point clock = Clock::now ();
-
-  Cloud::Ptr raw (new Cloud);
-  if (!lidar_.scan (sensor_pose, *raw))
-    return (false);
-  record.scan_points = raw->size ();
-  record.raycast_ms = millisecondsSince (clock);
-
-  Cloud raw_world;
-  pcl::transformPointCloud (*raw, raw_world, sensor_pose);
-  ground_truth_.observe (raw_world);
-  record.ground_truth_ms = millisecondsSince (clock);
-
-  Cloud::Ptr filtered (new Cloud);
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  const auto leaf = static_cast<float> (p.voxel_leaf);
-  grid.setLeafSize (leaf, leaf, leaf);
-  grid.setInputCloud (raw);
-  grid.filter (*filtered);
-  record.filtered_points = filtered->size ();
-  record.voxel_filter_ms = millisecondsSince (clock);
-
-  // The point-cloud chain: map insert, then the local frontier update.
-  const pcl::Indices added = map_.insert (*filtered, sensor_pose);
-  const Cloud& map = *map_.getCloud ();
-  std::vector<CellKey> touched;
-  if (p.search == ExplorationSearch::KdTree)
-  {
-    touched.reserve (added.size ());
-    for (const auto index : added)
+    const ExplorationParameters& p = parameters_;
+    const Cloud& map = *map_.getCloud ();
+    Clock::time_point clock = Clock::now ();
+    std::clock_t cpu = std::clock ();
+    // The search surface: the map points within 2 LNR cells of an added point (every neighbour
+    // of a point within LNR of an added point is among them).
+    const std::unordered_set<CellKey> surface = dilate (touched, 2);
+    std::vector<CellKey> surface_sorted (surface.begin (), surface.end ());
+    std::sort (surface_sorted.begin (), surface_sorted.end ());
+    Cloud::Ptr local (new Cloud);
+    std::vector<int> origin;
+    for (const auto key : surface_sorted)
     {
-      const CellKey key = cellKey (map[index]);
-      cells_[key].push_back (static_cast<int> (index));
-      touched.push_back (key);
+      const auto it = cells_.find (key);
+      if (it == cells_.end ())
+        continue;
+      for (const int index : it->second)
+      {
+        local->push_back (map[index]);
+        origin.push_back (index);
+      }
     }
-    std::sort (touched.begin (), touched.end ());
-    touched.erase (std::unique (touched.begin (), touched.end ()), touched.end ());
-  }
-  frontier_.resize (map.size (), 0);
-  if (p.plane_projection)
-    plane_projection_frontier_.resize (map.size (), 0);
-  record.added_points = added.size ();
-  record.map_points = map.size ();
-  record.mapper_ms = millisecondsSince (clock);
-
-  if (!added.empty ())
-  {
-    if (p.search == ExplorationSearch::KdTree)
-      updateWithKdTree (added, touched, record);
-    else
-      updateIncremental (record);
-  }
-  plane_projection_frontier_.resize (p.plane_projection ? map.size () : 0, 0);
-  record.point_cloud_frontiers = static_cast<std::size_t> (std::count (frontier_.begin (), frontier_.end (), 1));
-  record.plane_projection_frontiers = static_cast<std::size_t> (
-    std::count (plane_projection_frontier_.begin (), plane_projection_frontier_.end (), 1));
-  clock = Clock::now ();
-
-  // The voxel baseline on the same filtered scan.
-  Cloud filtered_world;
-  pcl::transformPointCloud (*filtered, filtered_world, sensor_pose);
-  voxels_.insertScan (filtered_world, Eigen::Vector3f (sensor_pose.translation ()));
-  record.octomap_insert_ms = millisecondsSince (clock);
-  voxels_.updateFrontiers ();
-  record.voxel_frontier_ms = millisecondsSince (clock);
-  record.voxel_frontiers = voxels_.size ();
-  return (true);
-}
-
-void
-ExplorationSimulation::updateIncremental (ScanRecord& record)
-{
-  const ExplorationParameters& p = parameters_;
-  Clock::time_point clock = Clock::now ();
-  std::clock_t cpu = std::clock ();
-  const auto changes = count_frontiers_.update ();
-  const std::vector<std::uint8_t>& labels = count_frontiers_.getLabels ();
-  for (const auto i : changes.rescored)
-    frontier_[i] = labels[i];
-  record.rescored_points = changes.rescored.size ();
-  record.frontier_ms = millisecondsSince (clock);
-  record.frontier_cpu_ms = cpuMillisecondsSince (cpu);
-  if (p.plane_projection)
-  {
-    const auto projected = plane_projection_frontiers_.update ();
-    const std::vector<std::uint8_t>& projected_labels = plane_projection_frontiers_.getLabels ();
-    for (const auto i : projected.rescored)
-      plane_projection_frontier_[i] = projected_labels[i];
-    record.plane_projection_ms = millisecondsSince (clock);
-    record.plane_projection_cpu_ms = cpuMillisecondsSince (cpu);
-  }
-}
-
-void
-ExplorationSimulation::updateWithKdTree (const pcl::Indices& added,
-                                         const std::vector<CellKey>& touched, ScanRecord& record)
-{
-  const ExplorationParameters& p = parameters_;
-  const Cloud& map = *map_.getCloud ();
-  Clock::time_point clock = Clock::now ();
-  std::clock_t cpu = std::clock ();
-  // The search surface: the map points within 2 LNR cells of an added point (every neighbour
-  // of a point within LNR of an added point is among them).
-  const std::unordered_set<CellKey> surface = dilate (touched, 2);
-  std::vector<CellKey> surface_sorted (surface.begin (), surface.end ());
-  std::sort (surface_sorted.begin (), surface_sorted.end ());
-  Cloud::Ptr local (new Cloud);
-  std::vector<int> origin;
-  for (const auto key : surface_sorted)
-  {
-    const auto it = cells_.find (key);
-    if (it == cells_.end ())
-      continue;
-    for (const int index : it->second)
-    {
-      local->push_back (map[index]);
-      origin.push_back (index);
-    }
-  }
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree (new pcl::search::KdTree<pcl::PointXYZ> (false));
-  tree->setInputCloud (local);
-  // The points to test again: exactly those within LNR of an added point.
-  std::vector<pcl::Indices> near (added.size ());
-  const auto n_added = static_cast<std::ptrdiff_t> (added.size ());
+    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree (new pcl::search::KdTree<pcl::PointXYZ> (false));
+    tree->setInputCloud (local);
+    // The points to test again: exactly those within LNR of an added point.
+    std::vector<pcl::Indices> near (added.size ());
+    const auto n_added = static_cast<std::ptrdiff_t> (added.size ());
 #ifdef _OPENMP
-  const int threads = p.threads == 0 ? omp_get_num_procs () : static_cast<int> (p.threads);
+    const int threads = p.threads == 0 ? omp_get_num_procs () : static_cast<int> (p.threads);
 #endif
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
-  for (std::ptrdiff_t i = 0; i < n_added; ++i)
-  {
-    std::vector<float> distances;
-    tree->radiusSearch (map[added[i]], p.radius, near[i], distances);
-  }
-  std::vector<std::uint8_t> mark (local->size (), 0);
-  for (const auto& list : near)
-    for (const auto j : list)
-      mark[j] = 1;
-  pcl::IndicesPtr rescored (new pcl::Indices);
-  for (std::size_t j = 0; j < mark.size (); ++j)
-    if (mark[j])
-      rescored->push_back (static_cast<int> (j));
-  const double search_ms = millisecondsSince (clock);
-  const double search_cpu_ms = cpuMillisecondsSince (cpu);
+    for (std::ptrdiff_t i = 0; i < n_added; ++i)
+    {
+      std::vector<float> distances;
+      tree->radiusSearch (map[added[i]], p.radius, near[i], distances);
+    }
+    std::vector<std::uint8_t> mark (local->size (), 0);
+    for (const auto& list : near)
+      for (const auto j : list)
+        mark[j] = 1;
+    pcl::IndicesPtr rescored (new pcl::Indices);
+    for (std::size_t j = 0; j < mark.size (); ++j)
+      if (mark[j])
+        rescored->push_back (static_cast<int> (j));
+    const double search_ms = millisecondsSince (clock);
+    const double search_cpu_ms = cpuMillisecondsSince (cpu);
 
-  FrontierDetection<pcl::PointXYZ> detector;
-  configure<NeighbourCountFilter<pcl::PointXYZ> > (
-    detector, p, pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ> > ());
-  detector.setInputCloud (local);
-  detector.setIndices (rescored);
-  detector.setSearchMethod (tree);
-  pcl::Indices found;
-  detector.filter (found);
-  for (const auto i : *rescored)
-    frontier_[origin[i]] = 0;
-  for (const auto i : found)
-    frontier_[origin[i]] = 1;
-  record.rescored_points = rescored->size ();
-  record.frontier_ms = search_ms + millisecondsSince (clock);
-  record.frontier_cpu_ms = search_cpu_ms + cpuMillisecondsSince (cpu);
-
-  if (p.plane_projection)
-  {
-    plane_projection_frontier_.resize (map.size (), 0);
-    auto filter = pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ> > ();
-    filter->setProjectedThreshold (p.projected_threshold);
-    FrontierDetection<pcl::PointXYZ> projected;
-    configure<PlaneProjectionFilter<pcl::PointXYZ> > (projected, p, filter);
-    projected.setInputCloud (local);
-    projected.setIndices (rescored);
-    projected.setSearchMethod (tree);
-    projected.filter (found);
+    FrontierDetection<pcl::PointXYZ> detector;
+    configure<NeighbourCountFilter<pcl::PointXYZ> > (
+      detector, p, pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ> > ());
+    detector.setInputCloud (local);
+    detector.setIndices (rescored);
+    detector.setSearchMethod (tree);
+    pcl::Indices found;
+    detector.filter (found);
     for (const auto i : *rescored)
-      plane_projection_frontier_[origin[i]] = 0;
+      frontier_[origin[i]] = 0;
     for (const auto i : found)
-      plane_projection_frontier_[origin[i]] = 1;
-    record.plane_projection_ms = search_ms + millisecondsSince (clock);
-    record.plane_projection_cpu_ms = search_cpu_ms + cpuMillisecondsSince (cpu);
+      frontier_[origin[i]] = 1;
+    record.rescored_points = rescored->size ();
+    record.frontier_ms = search_ms + millisecondsSince (clock);
+    record.frontier_cpu_ms = search_cpu_ms + cpuMillisecondsSince (cpu);
+
+    if (p.plane_projection)
+    {
+      plane_projection_frontier_.resize (map.size (), 0);
+      auto filter = pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ> > ();
+      filter->setProjectedThreshold (p.projected_threshold);
+      FrontierDetection<pcl::PointXYZ> projected;
+      configure<PlaneProjectionFilter<pcl::PointXYZ> > (projected, p, filter);
+      projected.setInputCloud (local);
+      projected.setIndices (rescored);
+      projected.setSearchMethod (tree);
+      projected.filter (found);
+      for (const auto i : *rescored)
+        plane_projection_frontier_[origin[i]] = 0;
+      for (const auto i : found)
+        plane_projection_frontier_[origin[i]] = 1;
+      record.plane_projection_ms = search_ms + millisecondsSince (clock);
+      record.plane_projection_cpu_ms = search_cpu_ms + cpuMillisecondsSince (cpu);
+    }
   }
-}
 
-pcl::Indices
-ExplorationSimulation::getFrontierIndices () const
-{
-  pcl::Indices indices;
-  for (std::size_t i = 0; i < frontier_.size (); ++i)
-    if (frontier_[i])
-      indices.push_back (static_cast<int> (i));
-  return (indices);
-}
+  pcl::Indices
+  ExplorationSimulation::getFrontierIndices () const
+  {
+    pcl::Indices indices;
+    for (std::size_t i = 0; i < frontier_.size (); ++i)
+      if (frontier_[i])
+        indices.push_back (static_cast<int> (i));
+    return (indices);
+  }
 
-pcl::Indices
-ExplorationSimulation::getPlaneProjectionFrontierIndices () const
-{
-  pcl::Indices indices;
-  for (std::size_t i = 0; i < plane_projection_frontier_.size (); ++i)
-    if (plane_projection_frontier_[i])
-      indices.push_back (static_cast<int> (i));
-  return (indices);
-}
+  pcl::Indices
+  ExplorationSimulation::getPlaneProjectionFrontierIndices () const
+  {
+    pcl::Indices indices;
+    for (std::size_t i = 0; i < plane_projection_frontier_.size (); ++i)
+      if (plane_projection_frontier_[i])
+        indices.push_back (static_cast<int> (i));
+    return (indices);
+  }
 
-void
-ExplorationSimulation::getMapPoints (const pcl::Indices& indices, Cloud& cloud) const
-{
-  const Cloud& map = *map_.getCloud ();
-  cloud.clear ();
-  cloud.reserve (indices.size ());
-  for (const auto i : indices)
-    cloud.push_back (map[i]);
-  cloud.width = static_cast<std::uint32_t> (cloud.size ());
-  cloud.height = 1;
-  cloud.is_dense = true;
-}
+  void
+  ExplorationSimulation::getMapPoints (const pcl::Indices& indices, Cloud& cloud) const
+  {
+    const Cloud& map = *map_.getCloud ();
+    cloud.clear ();
+    cloud.reserve (indices.size ());
+    for (const auto i : indices)
+      cloud.push_back (map[i]);
+    cloud.width = static_cast<std::uint32_t> (cloud.size ());
+    cloud.height = 1;
+    cloud.is_dense = true;
+  }
 
-pcl::Indices
-ExplorationSimulation::detectOnWholeMap () const
-{
-  pcl::Indices found;
-  if (map_.size () == 0)
+  pcl::Indices
+  ExplorationSimulation::detectOnWholeMap () const
+  {
+    pcl::Indices found;
+    if (map_.size () == 0)
+      return (found);
+    FrontierDetection<pcl::PointXYZ> detector;
+    configure<NeighbourCountFilter<pcl::PointXYZ> > (
+      detector, parameters_, pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ> > ());
+    detector.setInputCloud (map_.getCloud ());
+    detector.filter (found);
     return (found);
-  FrontierDetection<pcl::PointXYZ> detector;
-  configure<NeighbourCountFilter<pcl::PointXYZ> > (
-    detector, parameters_, pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ> > ());
-  detector.setInputCloud (map_.getCloud ());
-  detector.filter (found);
-  return (found);
-}
+  }
 
-pcl::Indices
-ExplorationSimulation::detectOnWholeMapWithPlaneProjection () const
-{
-  pcl::Indices found;
-  if (map_.size () == 0)
+  pcl::Indices
+  ExplorationSimulation::detectOnWholeMapWithPlaneProjection () const
+  {
+    pcl::Indices found;
+    if (map_.size () == 0)
+      return (found);
+    auto filter = pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ> > ();
+    filter->setProjectedThreshold (parameters_.projected_threshold);
+    FrontierDetection<pcl::PointXYZ> detector;
+    configure<PlaneProjectionFilter<pcl::PointXYZ> > (detector, parameters_, filter);
+    detector.setInputCloud (map_.getCloud ());
+    detector.filter (found);
     return (found);
-  auto filter = pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ> > ();
-  filter->setProjectedThreshold (parameters_.projected_threshold);
-  FrontierDetection<pcl::PointXYZ> detector;
-  configure<PlaneProjectionFilter<pcl::PointXYZ> > (detector, parameters_, filter);
-  detector.setInputCloud (map_.getCloud ());
-  detector.filter (found);
-  return (found);
-}
+  }
 } // namespace pcl_frontier

@@ -79,16 +79,18 @@ namespace pcl_frontier
       corner.tpr = corner.fpr = 1.0;
       points.push_back (origin);
       points.push_back (corner);
-      std::sort (points.begin (), points.end (), [] (const RocPoint& a, const RocPoint& b) {
-        return (a.fpr < b.fpr || (a.fpr == b.fpr && a.tpr < b.tpr));
-      });
+      std::sort (points.begin (), points.end (),
+                 [] (const RocPoint& a, const RocPoint& b)
+                 {
+                   return (a.fpr < b.fpr || (a.fpr == b.fpr && a.tpr < b.tpr));
+                 });
       curve.points = points;
       double best_j = -1.0;
       for (std::size_t i = 0; i < points.size (); ++i)
       {
         if (i > 0)
-          curve.auc += 0.5 * (points[i].fpr - points[i - 1].fpr) *
-                       (points[i].tpr + points[i - 1].tpr);
+          curve.auc +=
+            0.5 * (points[i].fpr - points[i - 1].fpr) * (points[i].tpr + points[i - 1].tpr);
         const double j = points[i].tpr - points[i].fpr;
         if (j > best_j)
         {
@@ -113,23 +115,23 @@ namespace pcl_frontier
       using FilterPtr = Detection::FilterPtr;
       struct Setup
       {
-        std::string name;
-        FrontierDecision decision;
-        FilterPtr filter;
+          std::string name;
+          FrontierDecision decision;
+          FilterPtr filter;
       };
       const std::vector<Setup> setups = {
-          {"plain > 0.22", FrontierDecision::PlainScore, nullptr},
-          {"plain > 0.22 + NeighbourCountFilter", FrontierDecision::PlainScore,
-           pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ>> ()},
-          {"plain > 0.22 + DensityRelativeCountFilter", FrontierDecision::PlainScore,
-           pcl::make_shared<DensityRelativeCountFilter<pcl::PointXYZ>> ()},
-          {"plain > 0.22 + PlaneDistanceFilter", FrontierDecision::PlainScore,
-           pcl::make_shared<PlaneDistanceFilter<pcl::PointXYZ>> ()},
-          {"plain > 0.22 + PlaneProjectionFilter", FrontierDecision::PlainScore,
-           pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ>> ()},
-          {"confidence > 0.5", FrontierDecision::Confidence, nullptr},
-          {"confidence > 0.5 + NeighbourCountFilter", FrontierDecision::Confidence,
-           pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ>> ()}};
+        {"plain > 0.22", FrontierDecision::PlainScore, nullptr},
+        {"plain > 0.22 + NeighbourCountFilter", FrontierDecision::PlainScore,
+         pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ>> ()},
+        {"plain > 0.22 + DensityRelativeCountFilter", FrontierDecision::PlainScore,
+         pcl::make_shared<DensityRelativeCountFilter<pcl::PointXYZ>> ()},
+        {"plain > 0.22 + PlaneDistanceFilter", FrontierDecision::PlainScore,
+         pcl::make_shared<PlaneDistanceFilter<pcl::PointXYZ>> ()},
+        {"plain > 0.22 + PlaneProjectionFilter", FrontierDecision::PlainScore,
+         pcl::make_shared<PlaneProjectionFilter<pcl::PointXYZ>> ()},
+        {"confidence > 0.5", FrontierDecision::Confidence, nullptr},
+        {"confidence > 0.5 + NeighbourCountFilter", FrontierDecision::Confidence,
+         pcl::make_shared<NeighbourCountFilter<pcl::PointXYZ>> ()}};
       for (const Setup& setup : setups)
       {
         Detection detection;
@@ -173,8 +175,8 @@ namespace pcl_frontier
 #ifdef _OPENMP
       const int nr_threads = threads == 0 ? omp_get_num_procs () : static_cast<int> (threads);
 #endif
-      std::vector<std::vector<std::uint8_t>> boundary (size,
-                                                      std::vector<std::uint8_t> (angles.size (), 0));
+      std::vector<std::vector<std::uint8_t>> boundary (
+        size, std::vector<std::uint8_t> (angles.size (), 0));
 #pragma omp parallel num_threads(nr_threads)
       {
         Boundary estimation;
@@ -219,7 +221,8 @@ namespace pcl_frontier
     if (!(ratio_ > 1.0) || !std::isfinite (ratio_) || !(mpd_ >= 0.0) || !std::isfinite (mpd_))
     {
       PCL_ERROR ("[pcl_frontier::OrganizedStudy::compute] Invalid parameters: r = LNR / MPD = %g "
-                 "(it must exceed 1), MPD = %g m (0 or positive).\n", ratio_, mpd_);
+                 "(it must exceed 1), MPD = %g m (0 or positive).\n",
+                 ratio_, mpd_);
       return (false);
     }
     OrganizedGroundTruth<pcl::PointXYZ> truth;
@@ -236,12 +239,13 @@ namespace pcl_frontier
                            result.voxel_of_pixel))
       return (false);
     const std::size_t positives =
-        static_cast<std::size_t> (std::count (result.truth.begin (), result.truth.end (), 1));
+      static_cast<std::size_t> (std::count (result.truth.begin (), result.truth.end (), 1));
     const std::size_t negatives = result.truth.size () - positives;
     if (positives == 0 || negatives == 0)
     {
       PCL_ERROR ("[pcl_frontier::OrganizedStudy::compute] The downsampled scan has %zu frontier "
-                 "and %zu interior voxels: both are needed.\n", positives, negatives);
+                 "and %zu interior voxels: both are needed.\n",
+                 positives, negatives);
       return (false);
     }
     const Cloud::ConstPtr voxels = result.voxels;
@@ -252,7 +256,7 @@ namespace pcl_frontier
     computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, mpd, threads_, result.scores);
     const std::size_t size = voxels->size ();
     std::vector<float> plain (size), projected (size), confidence (size), confidence_rim (size),
-        confidence_gap (size), missing (size), anisotropy (size), angular_gap (size);
+      confidence_gap (size), missing (size), anisotropy (size), angular_gap (size);
     for (std::size_t i = 0; i < size; ++i)
     {
       const NeighbourhoodScores& s = result.scores[i];
@@ -287,8 +291,8 @@ namespace pcl_frontier
     if (angles.empty ())
       for (int k = 1; k <= 62; ++k)
         angles.push_back (0.1 * k);
-    const RocCurve boundary_roc = boundaryRoc (voxels, tree, lnr, threads_, angles, result.truth,
-                                               positives, negatives);
+    const RocCurve boundary_roc =
+      boundaryRoc (voxels, tree, lnr, threads_, angles, result.truth, positives, negatives);
     result.pcl_ms = watch.getTime ();
     result.rocs.push_back ({"pcl_boundary", boundary_roc});
     return (true);

@@ -16,9 +16,9 @@ pcl_frontier::DensityRelativeCountTest::countRatio (const NeighbourhoodStatistic
 {
   Eigen::Matrix3d vectors;
   Eigen::Vector3d values;
-  pcl::eigen33 (stats.covariance, vectors, values);  // ascending
-  const double area_ratio = 4.0 * std::sqrt (std::max (values[1], 0.0) *
-                                             std::max (values[2], 0.0)) / (radius * radius);
+  pcl::eigen33 (stats.covariance, vectors, values); // ascending
+  const double area_ratio =
+    4.0 * std::sqrt (std::max (values[1], 0.0) * std::max (values[2], 0.0)) / (radius * radius);
   return (std::min (1.0, area_ratio));
 }
 
@@ -42,7 +42,8 @@ pcl_frontier::DensityRelativeCountTest::checkParameters (const FrontierParameter
   if (!(count_fraction_ > 0.0 && count_fraction_ <= 1.0))
   {
     PCL_ERROR ("[pcl_frontier::%s::filter] Invalid count fraction f = %g: it must lie in "
-               "(0, 1].\n", class_name, count_fraction_);
+               "(0, 1].\n",
+               class_name, count_fraction_);
     return (false);
   }
   return (true);

@@ -29,7 +29,8 @@ pcl_frontier::PlaneDistanceTest::checkParameters (const FrontierParameters&,
   if (!(plane_distance_threshold_ > 0.0) || !std::isfinite (plane_distance_threshold_))
   {
     PCL_ERROR ("[pcl_frontier::%s::filter] Invalid plane distance threshold T_f = %g m: it must "
-               "be positive and finite.\n", class_name, plane_distance_threshold_);
+               "be positive and finite.\n",
+               class_name, plane_distance_threshold_);
     return (false);
   }
   return (true);

@@ -27,7 +27,8 @@ pcl_frontier::PlaneProjectionTest::checkParameters (const FrontierParameters&,
   if (!(projected_threshold_ > 0.0 && projected_threshold_ < 1.0))
   {
     PCL_ERROR ("[pcl_frontier::%s::filter] Invalid projected threshold T_p = %g: it must lie in "
-               "(0, 1).\n", class_name, projected_threshold_);
+               "(0, 1).\n",
+               class_name, projected_threshold_);
     return (false);
   }
   return (true);

@@ -23,7 +23,7 @@ namespace
   std::atomic<int>&
   chosenLevel ()
   {
-    static std::atomic<int> level {static_cast<int> (pcl_frontier::search::supportedSimdLevel ())};
+    static std::atomic<int> level{static_cast<int> (pcl_frontier::search::supportedSimdLevel ())};
     return (level);
   }
 } // namespace
@@ -64,8 +64,7 @@ pcl_frontier::search::setSimdLevel (SimdLevel level)
 // distance into fused operations, whose rounding differs from FLANN's.
 __attribute__ ((target ("avx2"))) std::size_t
 pcl_frontier::search::detail::sumWithinRadiusAvx2 (const float* x, const float* y, const float* z,
-                                                   const double* x_double,
-                                                   const double* y_double,
+                                                   const double* x_double, const double* y_double,
                                                    const double* z_double, std::size_t padded,
                                                    float qx, float qy, float qz, float sqr_radius,
                                                    double sums[3])
@@ -85,11 +84,11 @@ pcl_frontier::search::detail::sumWithinRadiusAvx2 (const float* x, const float* 
                                     _mm256_mul_ps (dz, dz));
     // Ordered, signalling "less than", SSE2's cmplt exactly: false for NaN, as the scalar test.
     const __m256i in = _mm256_castps_si256 (_mm256_cmp_ps (d, r8, _CMP_LT_OS));
-    counts = _mm256_sub_epi32 (counts, in);   // -(-1) per lane inside
+    counts = _mm256_sub_epi32 (counts, in); // -(-1) per lane inside
     // The 32-bit masks of lanes 0-3 and 4-7 widened to 64 bits, for the doubles.
     const __m256d in0 = _mm256_castsi256_pd (_mm256_cvtepi32_epi64 (_mm256_castsi256_si128 (in)));
     const __m256d in1 =
-        _mm256_castsi256_pd (_mm256_cvtepi32_epi64 (_mm256_extracti128_si256 (in, 1)));
+      _mm256_castsi256_pd (_mm256_cvtepi32_epi64 (_mm256_extracti128_si256 (in, 1)));
     sx0 = _mm256_add_pd (sx0, _mm256_and_pd (in0, _mm256_loadu_pd (x_double + j)));
     sx1 = _mm256_add_pd (sx1, _mm256_and_pd (in1, _mm256_loadu_pd (x_double + j + 4)));
     sy0 = _mm256_add_pd (sy0, _mm256_and_pd (in0, _mm256_loadu_pd (y_double + j)));

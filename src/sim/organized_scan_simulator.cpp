@@ -63,14 +63,14 @@ namespace pcl_frontier
     // Floor (ends before the wall on one side) and back wall (narrower than the view).
     boxes.push_back (makeBox (-3.0f, floor_y, 0.3f, 3.0f, floor_y + 0.05f, wall_z));
     const float wall_left = uniform (-2.2f, -1.0f), wall_right = uniform (0.8f, 2.0f);
-    boxes.push_back (makeBox (wall_left, -2.0f, wall_z, wall_right, floor_y + 0.05f,
-                              wall_z + 0.1f));
+    boxes.push_back (
+      makeBox (wall_left, -2.0f, wall_z, wall_right, floor_y + 0.05f, wall_z + 0.1f));
     // Table: top slab and four legs.
     const float table_z = uniform (1.3f, 2.2f), table_x = uniform (-0.5f, 0.3f);
     const float table_w = uniform (0.8f, 1.2f), table_d = uniform (0.5f, 0.8f);
     const float top_y = floor_y - uniform (0.65f, 0.8f);
-    boxes.push_back (makeBox (table_x, top_y, table_z, table_x + table_w, top_y + 0.04f,
-                              table_z + table_d));
+    boxes.push_back (
+      makeBox (table_x, top_y, table_z, table_x + table_w, top_y + 0.04f, table_z + table_d));
     for (const float lx : {table_x + 0.02f, table_x + table_w - 0.06f})
       for (const float lz : {table_z + 0.02f, table_z + table_d - 0.06f})
         boxes.push_back (makeBox (lx, top_y + 0.04f, lz, lx + 0.04f, floor_y, lz + 0.04f));
@@ -98,8 +98,8 @@ namespace pcl_frontier
         !(noise_coefficient_ >= 0.0))
     {
       PCL_ERROR ("[pcl_frontier::OrganizedScanSimulator::scan] Invalid parameters: image %u x %u, "
-                 "focal length %g px, maximal depth %g m, noise coefficient %g.\n", width_,
-                 height_, focal_, max_depth_, noise_coefficient_);
+                 "focal length %g px, maximal depth %g m, noise coefficient %g.\n",
+                 width_, height_, focal_, max_depth_, noise_coefficient_);
       return;
     }
     cloud.resize (static_cast<std::size_t> (width_) * height_);
@@ -118,7 +118,7 @@ namespace pcl_frontier
         float t = std::numeric_limits<float>::infinity ();
         for (const auto& box : boxes_)
           t = std::min (t, rayBox (direction, box));
-        const float noise = gauss (random);  // drawn for every pixel: the same seed, same noise
+        const float noise = gauss (random); // drawn for every pixel: the same seed, same noise
         pcl::PointXYZ& p = cloud (u, v);
         if (!(t <= static_cast<float> (max_depth_)))
         {

@@ -17,446 +17,863 @@
 
 namespace pcl_frontier
 {
-namespace
-{
-  using sim_detail::Random;
-
-  /** A tube along a polyline (points at sensor height), with a width and a height per point. */
-  struct Passage
+  namespace
   {
-    std::vector<Eigen::Vector3f> points;
-    std::vector<float> width;
-    std::vector<float> height;
-  };
+    using sim_detail::Random;
 
-  /** Free space as a box. */
-  struct Box
-  {
-    Eigen::Vector3f min_pt, max_pt;
-  };
+    /** A tube along a polyline (points at sensor height), with a width and a height per point. */
+    struct Passage
+    {
+        std::vector<Eigen::Vector3f> points;
+        std::vector<float> width;
+        std::vector<float> height;
+    };
 
-  /** What the implicit free-space function is made of. */
-  struct FieldSpec
-  {
-    std::vector<Passage> passages;
-    std::vector<Box> boxes;
-    float exponent = 4.0f;        ///< superellipse exponent of the cross-section
-    float centre_fraction = 0.4f; ///< height of the cross-section's centre over the floor, / height
-    float sensor_height = 1.0f;
-    float coarse_amplitude = 0.0f, coarse_wavelength = 1.0f;
-    float fine_amplitude = 0.0f, fine_wavelength = 1.0f;
-    std::uint32_t noise_seed = 1;
-  };
+    /** Free space as a box. */
+    struct Box
+    {
+        Eigen::Vector3f min_pt, max_pt;
+    };
 
-  /** One segment of a passage, ready for evaluation. */
-  struct Segment
-  {
-    Eigen::Vector3f a, b;
-    float width_a, width_b, height_a, height_b;
-  };
+    /** What the implicit free-space function is made of. */
+    struct FieldSpec
+    {
+        std::vector<Passage> passages;
+        std::vector<Box> boxes;
+        float exponent = 4.0f; ///< superellipse exponent of the cross-section
+        float centre_fraction =
+          0.4f; ///< height of the cross-section's centre over the floor, / height
+        float sensor_height = 1.0f;
+        float coarse_amplitude = 0.0f, coarse_wavelength = 1.0f;
+        float fine_amplitude = 0.0f, fine_wavelength = 1.0f;
+        std::uint32_t noise_seed = 1;
+    };
 
-  std::uint32_t
-  fmix32 (std::uint32_t h)
-  {
-    h ^= h >> 16;
-    h *= 0x85EBCA6Bu;
-    h ^= h >> 13;
-    h *= 0xC2B2AE35u;
-    h ^= h >> 16;
-    return (h);
-  }
+    /** One segment of a passage, ready for evaluation. */
+    struct Segment
+    {
+        Eigen::Vector3f a, b;
+        float width_a, width_b, height_a, height_b;
+    };
 
-  float
-  lattice (int x, int y, int z, std::uint32_t seed)
-  {
-    std::uint32_t h = fmix32 (seed ^ 0x9E3779B9u);
-    h = fmix32 (h ^ static_cast<std::uint32_t> (x) * 0x8DA6B343u);
-    h = fmix32 (h ^ static_cast<std::uint32_t> (y) * 0xD8163841u);
-    h = fmix32 (h ^ static_cast<std::uint32_t> (z) * 0xCB1AB31Fu);
-    return (static_cast<float> (h) * (2.0f / 4294967296.0f) - 1.0f);
-  }
+    std::uint32_t
+    fmix32 (std::uint32_t h)
+    {
+      h ^= h >> 16;
+      h *= 0x85EBCA6Bu;
+      h ^= h >> 13;
+      h *= 0xC2B2AE35u;
+      h ^= h >> 16;
+      return (h);
+    }
 
-  /** Smooth value noise in [-1, 1] with unit lattice spacing. */
-  float
-  valueNoise (const Eigen::Vector3f& p, std::uint32_t seed)
-  {
-    const float fx = std::floor (p.x ()), fy = std::floor (p.y ()), fz = std::floor (p.z ());
-    const int x = static_cast<int> (fx), y = static_cast<int> (fy), z = static_cast<int> (fz);
-    auto smooth = [] (float t) { return (t * t * (3.0f - 2.0f * t)); };
-    const float tx = smooth (p.x () - fx), ty = smooth (p.y () - fy), tz = smooth (p.z () - fz);
-    auto lerp = [] (float a, float b, float t) { return (a + (b - a) * t); };
-    float c[2][2];
-    for (int dz = 0; dz < 2; ++dz)
-      for (int dy = 0; dy < 2; ++dy)
-        c[dz][dy] = lerp (lattice (x, y + dy, z + dz, seed), lattice (x + 1, y + dy, z + dz, seed), tx);
-    return (lerp (lerp (c[0][0], c[0][1], ty), lerp (c[1][0], c[1][1], ty), tz));
-  }
+    float
+    lattice (int x, int y, int z, std::uint32_t seed)
+    {
+      std::uint32_t h = fmix32 (seed ^ 0x9E3779B9u);
+      h = fmix32 (h ^ static_cast<std::uint32_t> (x) * 0x8DA6B343u);
+      h = fmix32 (h ^ static_cast<std::uint32_t> (y) * 0xD8163841u);
+      h = fmix32 (h ^ static_cast<std::uint32_t> (z) * 0xCB1AB31Fu);
+      return (static_cast<float> (h) * (2.0f / 4294967296.0f) - 1.0f);
+    }
 
-  /** The implicit function: negative in free space, positive in rock, about metric near the
+    /** Smooth value noise in [-1, 1] with unit lattice spacing. */
+    float
+    valueNoise (const Eigen::Vector3f& p, std::uint32_t seed)
+    {
+      const float fx = std::floor (p.x ()), fy = std::floor (p.y ()), fz = std::floor (p.z ());
+      const int x = static_cast<int> (fx), y = static_cast<int> (fy), z = static_cast<int> (fz);
+      auto smooth = [] (float t)
+      {
+        return (t * t * (3.0f - 2.0f * t));
+      };
+      const float tx = smooth (p.x () - fx), ty = smooth (p.y () - fy), tz = smooth (p.z () - fz);
+      auto lerp = [] (float a, float b, float t)
+      {
+        return (a + (b - a) * t);
+      };
+      float c[2][2];
+      for (int dz = 0; dz < 2; ++dz)
+        for (int dy = 0; dy < 2; ++dy)
+          c[dz][dy] =
+            lerp (lattice (x, y + dy, z + dz, seed), lattice (x + 1, y + dy, z + dz, seed), tx);
+      return (lerp (lerp (c[0][0], c[0][1], ty), lerp (c[1][0], c[1][1], ty), tz));
+    }
+
+    /** The implicit function: negative in free space, positive in rock, about metric near the
     * surface. Segments are bucketed on a 2D grid for speed. */
-  class Field
-  {
-    public:
-      explicit Field (const FieldSpec& spec) : spec_ (spec)
-      {
-        float reach = 0.0f;
-        for (const auto& passage : spec.passages)
-          for (std::size_t i = 0; i + 1 < passage.points.size (); ++i)
+    class Field
+    {
+      public:
+        explicit Field (const FieldSpec& spec) : spec_ (spec)
+        {
+          float reach = 0.0f;
+          for (const auto& passage : spec.passages)
+            for (std::size_t i = 0; i + 1 < passage.points.size (); ++i)
+            {
+              segments_.push_back (Segment{passage.points[i], passage.points[i + 1],
+                                           passage.width[i], passage.width[i + 1],
+                                           passage.height[i], passage.height[i + 1]});
+              reach = std::max ({reach, passage.width[i], passage.width[i + 1], passage.height[i],
+                                 passage.height[i + 1]});
+            }
+          noise_ = spec.coarse_amplitude + spec.fine_amplitude;
+          reach_ = reach + noise_ + 1.0f;
+          min_pt_ = Eigen::Vector3f::Constant (std::numeric_limits<float>::max ());
+          max_pt_ = -min_pt_;
+          for (const auto& s : segments_)
           {
-            segments_.push_back (Segment{passage.points[i], passage.points[i + 1], passage.width[i],
-                                         passage.width[i + 1], passage.height[i],
-                                         passage.height[i + 1]});
-            reach = std::max ({reach, passage.width[i], passage.width[i + 1], passage.height[i],
-                               passage.height[i + 1]});
+            min_pt_ = min_pt_.cwiseMin (s.a.cwiseMin (s.b) - Eigen::Vector3f::Constant (reach_));
+            max_pt_ = max_pt_.cwiseMax (s.a.cwiseMax (s.b) + Eigen::Vector3f::Constant (reach_));
           }
-        noise_ = spec.coarse_amplitude + spec.fine_amplitude;
-        reach_ = reach + noise_ + 1.0f;
-        min_pt_ = Eigen::Vector3f::Constant (std::numeric_limits<float>::max ());
-        max_pt_ = -min_pt_;
-        for (const auto& s : segments_)
-        {
-          min_pt_ = min_pt_.cwiseMin (s.a.cwiseMin (s.b) - Eigen::Vector3f::Constant (reach_));
-          max_pt_ = max_pt_.cwiseMax (s.a.cwiseMax (s.b) + Eigen::Vector3f::Constant (reach_));
+          for (const auto& box : spec.boxes)
+          {
+            min_pt_ = min_pt_.cwiseMin (box.min_pt - Eigen::Vector3f::Constant (noise_ + 1.0f));
+            max_pt_ = max_pt_.cwiseMax (box.max_pt + Eigen::Vector3f::Constant (noise_ + 1.0f));
+          }
+          for (std::size_t i = 0; i < segments_.size (); ++i)
+          {
+            const auto& s = segments_[i];
+            const Eigen::Vector3f lo = s.a.cwiseMin (s.b) - Eigen::Vector3f::Constant (reach_);
+            const Eigen::Vector3f hi = s.a.cwiseMax (s.b) + Eigen::Vector3f::Constant (reach_);
+            for (int bx = bucket (lo.x ()); bx <= bucket (hi.x ()); ++bx)
+              for (int by = bucket (lo.y ()); by <= bucket (hi.y ()); ++by)
+                buckets_[key (bx, by)].push_back (static_cast<int> (i));
+          }
         }
-        for (const auto& box : spec.boxes)
+
+        bool
+        empty () const
         {
-          min_pt_ = min_pt_.cwiseMin (box.min_pt - Eigen::Vector3f::Constant (noise_ + 1.0f));
-          max_pt_ = max_pt_.cwiseMax (box.max_pt + Eigen::Vector3f::Constant (noise_ + 1.0f));
+          return (segments_.empty () && spec_.boxes.empty ());
         }
-        for (std::size_t i = 0; i < segments_.size (); ++i)
+
+        const Eigen::Vector3f&
+        minPoint () const
         {
-          const auto& s = segments_[i];
-          const Eigen::Vector3f lo = s.a.cwiseMin (s.b) - Eigen::Vector3f::Constant (reach_);
-          const Eigen::Vector3f hi = s.a.cwiseMax (s.b) + Eigen::Vector3f::Constant (reach_);
-          for (int bx = bucket (lo.x ()); bx <= bucket (hi.x ()); ++bx)
-            for (int by = bucket (lo.y ()); by <= bucket (hi.y ()); ++by)
-              buckets_[key (bx, by)].push_back (static_cast<int> (i));
+          return (min_pt_);
         }
-      }
 
-      bool
-      empty () const
-      {
-        return (segments_.empty () && spec_.boxes.empty ());
-      }
+        const Eigen::Vector3f&
+        maxPoint () const
+        {
+          return (max_pt_);
+        }
 
-      const Eigen::Vector3f&
-      minPoint () const
-      {
-        return (min_pt_);
-      }
+        float
+        operator() (const Eigen::Vector3f& p) const
+        {
+          float value = std::numeric_limits<float>::max ();
+          const auto it = buckets_.find (key (bucket (p.x ()), bucket (p.y ())));
+          if (it != buckets_.end ())
+            for (const int index : it->second)
+              value = std::min (value, segmentValue (segments_[index], p));
+          for (const auto& box : spec_.boxes)
+            value = std::min (value, boxValue (box, p));
+          if (value > noise_ + 2.0f)
+            return (std::min (value, 10.0f)); // far in the rock: noise cannot matter
+          if (spec_.coarse_amplitude > 0.0f)
+            value +=
+              spec_.coarse_amplitude * valueNoise (p / spec_.coarse_wavelength, spec_.noise_seed);
+          if (spec_.fine_amplitude > 0.0f)
+            value += spec_.fine_amplitude *
+                     valueNoise (p / spec_.fine_wavelength, spec_.noise_seed ^ 0x5BD1E995u);
+          return (value);
+        }
 
-      const Eigen::Vector3f&
-      maxPoint () const
-      {
-        return (max_pt_);
-      }
+      private:
+        static constexpr float kBucket = 4.0f;
 
-      float
-      operator() (const Eigen::Vector3f& p) const
-      {
-        float value = std::numeric_limits<float>::max ();
-        const auto it = buckets_.find (key (bucket (p.x ()), bucket (p.y ())));
-        if (it != buckets_.end ())
-          for (const int index : it->second)
-            value = std::min (value, segmentValue (segments_[index], p));
-        for (const auto& box : spec_.boxes)
-          value = std::min (value, boxValue (box, p));
-        if (value > noise_ + 2.0f)
-          return (std::min (value, 10.0f)); // far in the rock: noise cannot matter
-        if (spec_.coarse_amplitude > 0.0f)
-          value += spec_.coarse_amplitude *
-                   valueNoise (p / spec_.coarse_wavelength, spec_.noise_seed);
-        if (spec_.fine_amplitude > 0.0f)
-          value += spec_.fine_amplitude *
-                   valueNoise (p / spec_.fine_wavelength, spec_.noise_seed ^ 0x5BD1E995u);
-        return (value);
-      }
+        static int
+        bucket (float v)
+        {
+          return (static_cast<int> (std::floor (v / kBucket)));
+        }
 
-    private:
-      static constexpr float kBucket = 4.0f;
+        static std::int64_t
+        key (int bx, int by)
+        {
+          // Shifted as unsigned: a left shift of a negative value is undefined (UBSan).
+          return (static_cast<std::int64_t> (
+            (static_cast<std::uint64_t> (static_cast<std::uint32_t> (bx)) << 32) |
+            static_cast<std::uint32_t> (by)));
+        }
 
-      static int
-      bucket (float v)
-      {
-        return (static_cast<int> (std::floor (v / kBucket)));
-      }
+        float
+        segmentValue (const Segment& s, const Eigen::Vector3f& p) const
+        {
+          const Eigen::Vector2f d = (s.b - s.a).head<2> ();
+          const float len2 = d.squaredNorm ();
+          float t = len2 > 1e-12f ? d.dot ((p - s.a).head<2> ()) / len2 : 0.0f;
+          t = std::clamp (t, 0.0f, 1.0f);
+          const Eigen::Vector3f c = s.a + t * (s.b - s.a);
+          const float width = s.width_a + t * (s.width_b - s.width_a);
+          const float height = s.height_a + t * (s.height_b - s.height_a);
+          const float floor_z = c.z () - spec_.sensor_height;
+          const float half_width = 0.5f * width;
+          const float centre_z = floor_z + spec_.centre_fraction * height;
+          const float half_height = (1.0f - spec_.centre_fraction) * height;
+          const float u = (p - c).head<2> ().norm () / half_width;
+          const float v = std::abs (p.z () - centre_z) / half_height;
+          const float e = spec_.exponent;
+          const float radius = std::pow (std::pow (u, e) + std::pow (v, e), 1.0f / e);
+          const float tube = (radius - 1.0f) * std::min (half_width, half_height);
+          return (std::max (tube, floor_z - p.z ()));
+        }
 
-      static std::int64_t
-      key (int bx, int by)
-      {
-        // Shifted as unsigned: a left shift of a negative value is undefined (UBSan).
-        return (static_cast<std::int64_t> ((static_cast<std::uint64_t> (static_cast<std::uint32_t> (bx)) << 32) |
-                                           static_cast<std::uint32_t> (by)));
-      }
+        static float
+        boxValue (const Box& box, const Eigen::Vector3f& p)
+        {
+          const Eigen::Vector3f centre = 0.5f * (box.min_pt + box.max_pt);
+          const Eigen::Vector3f half = 0.5f * (box.max_pt - box.min_pt);
+          const Eigen::Vector3f q = (p - centre).cwiseAbs () - half;
+          return (q.cwiseMax (0.0f).norm () + std::min (q.maxCoeff (), 0.0f));
+        }
 
-      float
-      segmentValue (const Segment& s, const Eigen::Vector3f& p) const
-      {
-        const Eigen::Vector2f d = (s.b - s.a).head<2> ();
-        const float len2 = d.squaredNorm ();
-        float t = len2 > 1e-12f ? d.dot ((p - s.a).head<2> ()) / len2 : 0.0f;
-        t = std::clamp (t, 0.0f, 1.0f);
-        const Eigen::Vector3f c = s.a + t * (s.b - s.a);
-        const float width = s.width_a + t * (s.width_b - s.width_a);
-        const float height = s.height_a + t * (s.height_b - s.height_a);
-        const float floor_z = c.z () - spec_.sensor_height;
-        const float half_width = 0.5f * width;
-        const float centre_z = floor_z + spec_.centre_fraction * height;
-        const float half_height = (1.0f - spec_.centre_fraction) * height;
-        const float u = (p - c).head<2> ().norm () / half_width;
-        const float v = std::abs (p.z () - centre_z) / half_height;
-        const float e = spec_.exponent;
-        const float radius = std::pow (std::pow (u, e) + std::pow (v, e), 1.0f / e);
-        const float tube = (radius - 1.0f) * std::min (half_width, half_height);
-        return (std::max (tube, floor_z - p.z ()));
-      }
+        const FieldSpec& spec_;
+        std::vector<Segment> segments_;
+        std::unordered_map<std::int64_t, std::vector<int> > buckets_;
+        Eigen::Vector3f min_pt_, max_pt_;
+        float reach_ = 0.0f, noise_ = 0.0f;
+    };
 
-      static float
-      boxValue (const Box& box, const Eigen::Vector3f& p)
-      {
-        const Eigen::Vector3f centre = 0.5f * (box.min_pt + box.max_pt);
-        const Eigen::Vector3f half = 0.5f * (box.max_pt - box.min_pt);
-        const Eigen::Vector3f q = (p - centre).cwiseAbs () - half;
-        return (q.cwiseMax (0.0f).norm () + std::min (q.maxCoeff (), 0.0f));
-      }
-
-      const FieldSpec& spec_;
-      std::vector<Segment> segments_;
-      std::unordered_map<std::int64_t, std::vector<int> > buckets_;
-      Eigen::Vector3f min_pt_, max_pt_;
-      float reach_ = 0.0f, noise_ = 0.0f;
-  };
-
-  /** Marching tetrahedra (six per cube, around the main diagonal, so that the face diagonals of
+    /** Marching tetrahedra (six per cube, around the main diagonal, so that the face diagonals of
     * neighbouring cubes agree and the mesh is closed) on the zero level of \a field. */
-  void
-  extractSurface (const Field& field, double cell, World& world)
-  {
-    const float h = static_cast<float> (cell);
-    const Eigen::Vector3f origin = field.minPoint () - Eigen::Vector3f::Constant (2.0f * h);
-    const Eigen::Vector3f extent = field.maxPoint () + Eigen::Vector3f::Constant (2.0f * h) - origin;
-    const int nx = static_cast<int> (std::ceil (extent.x () / h)) + 1;
-    const int ny = static_cast<int> (std::ceil (extent.y () / h)) + 1;
-    const int nz = static_cast<int> (std::ceil (extent.z () / h)) + 1;
-    const std::size_t count = static_cast<std::size_t> (nx) * ny * nz;
-    std::vector<float> values (count);
-    auto id = [nx, ny] (int i, int j, int k) {
-      return ((static_cast<std::size_t> (k) * ny + j) * nx + i);
-    };
+    void
+    extractSurface (const Field& field, double cell, World& world)
+    {
+      const float h = static_cast<float> (cell);
+      const Eigen::Vector3f origin = field.minPoint () - Eigen::Vector3f::Constant (2.0f * h);
+      const Eigen::Vector3f extent =
+        field.maxPoint () + Eigen::Vector3f::Constant (2.0f * h) - origin;
+      const int nx = static_cast<int> (std::ceil (extent.x () / h)) + 1;
+      const int ny = static_cast<int> (std::ceil (extent.y () / h)) + 1;
+      const int nz = static_cast<int> (std::ceil (extent.z () / h)) + 1;
+      const std::size_t count = static_cast<std::size_t> (nx) * ny * nz;
+      std::vector<float> values (count);
+      auto id = [nx, ny] (int i, int j, int k)
+      {
+        return ((static_cast<std::size_t> (k) * ny + j) * nx + i);
+      };
 #pragma omp parallel for schedule(dynamic, 4)
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
-        {
-          float v = field (origin + h * Eigen::Vector3f (static_cast<float> (i),
-                                                         static_cast<float> (j),
-                                                         static_cast<float> (k)));
-          if (i == 0 || j == 0 || k == 0 || i == nx - 1 || j == ny - 1 || k == nz - 1)
-            v = std::max (v, h); // rock all around: a closed surface
-          if (v == 0.0f)
-            v = 1e-6f; // no vertex exactly on the level: no degenerate triangle
-          values[id (i, j, k)] = v;
-        }
-
-    auto position = [&] (std::size_t index) {
-      const int i = static_cast<int> (index % nx);
-      const int j = static_cast<int> ((index / nx) % ny);
-      const int k = static_cast<int> (index / (static_cast<std::size_t> (nx) * ny));
-      return (Eigen::Vector3f (origin + h * Eigen::Vector3f (static_cast<float> (i),
-                                                             static_cast<float> (j),
-                                                             static_cast<float> (k))));
-    };
-    std::unordered_map<std::uint64_t, std::uint32_t> edge_vertex;
-    auto vertexOn = [&] (std::size_t a, std::size_t b) {
-      if (a > b)
-        std::swap (a, b);
-      const std::uint64_t key = static_cast<std::uint64_t> (a) * count + b;
-      const auto it = edge_vertex.find (key);
-      if (it != edge_vertex.end ())
-        return (it->second);
-      const float fa = values[a], fb = values[b];
-      const float t = fa / (fa - fb);
-      world.vertices.push_back (position (a) + t * (position (b) - position (a)));
-      const auto index = static_cast<std::uint32_t> (world.vertices.size () - 1);
-      edge_vertex.emplace (key, index);
-      return (index);
-    };
-    auto addTriangle = [&] (std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-      // Slivers of (near) zero area are kept: dropping one would open the mesh along its
-      // edges, and the ray test skips them anyway.
-      if (a == b || b == c || a == c)
-        return;
-      world.triangles.push_back (World::Triangle{a, b, c});
-    };
-
-    static const int corner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                                     {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-    static const int tets[6][4] = {{0, 5, 1, 6}, {0, 1, 2, 6}, {0, 2, 3, 6},
-                                   {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}};
-    for (int k = 0; k + 1 < nz; ++k)
-      for (int j = 0; j + 1 < ny; ++j)
-        for (int i = 0; i + 1 < nx; ++i)
-        {
-          std::size_t ids[8];
-          bool any_in = false, any_out = false;
-          for (int c = 0; c < 8; ++c)
+      for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i)
           {
-            ids[c] = id (i + corner[c][0], j + corner[c][1], k + corner[c][2]);
-            (values[ids[c]] < 0.0f ? any_in : any_out) = true;
+            float v =
+              field (origin + h * Eigen::Vector3f (static_cast<float> (i), static_cast<float> (j),
+                                                   static_cast<float> (k)));
+            if (i == 0 || j == 0 || k == 0 || i == nx - 1 || j == ny - 1 || k == nz - 1)
+              v = std::max (v, h); // rock all around: a closed surface
+            if (v == 0.0f)
+              v = 1e-6f; // no vertex exactly on the level: no degenerate triangle
+            values[id (i, j, k)] = v;
           }
-          if (!(any_in && any_out))
-            continue;
-          for (const auto& tet : tets)
+
+      auto position = [&] (std::size_t index)
+      {
+        const int i = static_cast<int> (index % nx);
+        const int j = static_cast<int> ((index / nx) % ny);
+        const int k = static_cast<int> (index / (static_cast<std::size_t> (nx) * ny));
+        return (Eigen::Vector3f (origin + h * Eigen::Vector3f (static_cast<float> (i),
+                                                               static_cast<float> (j),
+                                                               static_cast<float> (k))));
+      };
+      std::unordered_map<std::uint64_t, std::uint32_t> edge_vertex;
+      auto vertexOn = [&] (std::size_t a, std::size_t b)
+      {
+        if (a > b)
+          std::swap (a, b);
+        const std::uint64_t key = static_cast<std::uint64_t> (a) * count + b;
+        const auto it = edge_vertex.find (key);
+        if (it != edge_vertex.end ())
+          return (it->second);
+        const float fa = values[a], fb = values[b];
+        const float t = fa / (fa - fb);
+        world.vertices.push_back (position (a) + t * (position (b) - position (a)));
+        const auto index = static_cast<std::uint32_t> (world.vertices.size () - 1);
+        edge_vertex.emplace (key, index);
+        return (index);
+      };
+      auto addTriangle = [&] (std::uint32_t a, std::uint32_t b, std::uint32_t c)
+      {
+        // Slivers of (near) zero area are kept: dropping one would open the mesh along its
+        // edges, and the ray test skips them anyway.
+        if (a == b || b == c || a == c)
+          return;
+        world.triangles.push_back (World::Triangle{a, b, c});
+      };
+
+      static const int corner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                       {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+      static const int tets[6][4] = {{0, 5, 1, 6}, {0, 1, 2, 6}, {0, 2, 3, 6},
+                                     {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}};
+      for (int k = 0; k + 1 < nz; ++k)
+        for (int j = 0; j + 1 < ny; ++j)
+          for (int i = 0; i + 1 < nx; ++i)
           {
-            std::size_t in[4], out[4];
-            int n_in = 0, n_out = 0;
-            for (int c = 0; c < 4; ++c)
+            std::size_t ids[8];
+            bool any_in = false, any_out = false;
+            for (int c = 0; c < 8; ++c)
             {
-              const std::size_t v = ids[tet[c]];
-              if (values[v] < 0.0f)
-                in[n_in++] = v;
-              else
-                out[n_out++] = v;
+              ids[c] = id (i + corner[c][0], j + corner[c][1], k + corner[c][2]);
+              (values[ids[c]] < 0.0f ? any_in : any_out) = true;
             }
-            if (n_in == 1)
-              addTriangle (vertexOn (in[0], out[0]), vertexOn (in[0], out[1]),
-                           vertexOn (in[0], out[2]));
-            else if (n_in == 3)
-              addTriangle (vertexOn (out[0], in[0]), vertexOn (out[0], in[1]),
-                           vertexOn (out[0], in[2]));
-            else if (n_in == 2)
+            if (!(any_in && any_out))
+              continue;
+            for (const auto& tet : tets)
             {
-              const std::uint32_t a = vertexOn (in[0], out[0]), b = vertexOn (in[0], out[1]);
-              const std::uint32_t c = vertexOn (in[1], out[1]), d = vertexOn (in[1], out[0]);
-              addTriangle (a, b, c);
-              addTriangle (a, c, d);
+              std::size_t in[4], out[4];
+              int n_in = 0, n_out = 0;
+              for (int c = 0; c < 4; ++c)
+              {
+                const std::size_t v = ids[tet[c]];
+                if (values[v] < 0.0f)
+                  in[n_in++] = v;
+                else
+                  out[n_out++] = v;
+              }
+              if (n_in == 1)
+                addTriangle (vertexOn (in[0], out[0]), vertexOn (in[0], out[1]),
+                             vertexOn (in[0], out[2]));
+              else if (n_in == 3)
+                addTriangle (vertexOn (out[0], in[0]), vertexOn (out[0], in[1]),
+                             vertexOn (out[0], in[2]));
+              else if (n_in == 2)
+              {
+                const std::uint32_t a = vertexOn (in[0], out[0]), b = vertexOn (in[0], out[1]);
+                const std::uint32_t c = vertexOn (in[1], out[1]), d = vertexOn (in[1], out[0]);
+                addTriangle (a, b, c);
+                addTriangle (a, c, d);
+              }
             }
           }
-        }
-  }
+    }
 
-  /** Shortest distance in the xy plane between point p and segment ab. */
-  float
-  planarDistance (const Eigen::Vector3f& p, const Eigen::Vector3f& a, const Eigen::Vector3f& b)
-  {
-    const Eigen::Vector2f d = (b - a).head<2> ();
-    const float len2 = d.squaredNorm ();
-    const float t = len2 > 0.0f ? std::clamp (d.dot ((p - a).head<2> ()) / len2, 0.0f, 1.0f) : 0.0f;
-    return (((a + t * (b - a)) - p).head<2> ().norm ());
-  }
-
-  /** Layout helper: the polylines placed so far, to keep new ones clear of them. */
-  struct Layout
-  {
-    struct Placed
+    /** Shortest distance in the xy plane between point p and segment ab. */
+    float
+    planarDistance (const Eigen::Vector3f& p, const Eigen::Vector3f& a, const Eigen::Vector3f& b)
     {
-      Eigen::Vector3f a, b;
-      float width;
-    };
-    std::vector<Placed> placed;
+      const Eigen::Vector2f d = (b - a).head<2> ();
+      const float len2 = d.squaredNorm ();
+      const float t =
+        len2 > 0.0f ? std::clamp (d.dot ((p - a).head<2> ()) / len2, 0.0f, 1.0f) : 0.0f;
+      return (((a + t * (b - a)) - p).head<2> ().norm ());
+    }
 
-    /** True when the polyline piece from \a root (the junction it grows from, exempt within
+    /** Layout helper: the polylines placed so far, to keep new ones clear of them. */
+    struct Layout
+    {
+        struct Placed
+        {
+            Eigen::Vector3f a, b;
+            float width;
+        };
+        std::vector<Placed> placed;
+
+        /** True when the polyline piece from \a root (the junction it grows from, exempt within
       * \a exempt metres) to \a q keeps \a gap metres of rock to every placed piece. */
-    bool
-    clear (const Eigen::Vector3f& root, const Eigen::Vector3f& p, const Eigen::Vector3f& q,
-           float width, float gap, float exempt) const
-    {
-      for (int s = 0; s <= 10; ++s)
-      {
-        const Eigen::Vector3f x = p + (q - p) * (static_cast<float> (s) / 10.0f);
-        if ((x - root).head<2> ().norm () < exempt)
-          continue;
-        for (const auto& other : placed)
-          if (planarDistance (x, other.a, other.b) < 0.5f * (width + other.width) + gap)
-            return (false);
-      }
-      return (true);
-    }
-  };
-
-  void
-  buildTunnelNetwork (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
-  {
-    Layout layout;
-    line.nodes.push_back (Eigen::Vector3f (0.0f, 0.0f, sensor_height));
-    auto addEdge = [&] (int from, const Eigen::Vector3f& to_point, float width) {
-      line.nodes.push_back (to_point);
-      const int to = static_cast<int> (line.nodes.size () - 1);
-      CentreLine::Edge edge;
-      edge.from = from;
-      edge.to = to;
-      edge.points = {line.nodes[from], to_point};
-      line.edges.push_back (edge);
-      const float height = std::clamp (0.75f * width, 2.6f, 5.0f);
-      spec.passages.push_back (Passage{edge.points, {width, width}, {height, height}});
-      layout.placed.push_back (Layout::Placed{line.nodes[from], to_point, width});
-      return (to);
-    };
-    auto grow = [&] (int from, float heading, float length, float width, float& out_heading) {
-      for (int attempt = 0; attempt < 30; ++attempt)
-      {
-        const float h = heading + static_cast<float> (random.uniform (-0.45, 0.45)) *
-                                    (1.0f + 0.1f * static_cast<float> (attempt));
-        const float dz = static_cast<float> (random.uniform (-0.5, 0.5));
-        const Eigen::Vector3f p = line.nodes[from];
-        const Eigen::Vector3f q = p + Eigen::Vector3f (length * std::cos (h), length * std::sin (h), dz);
-        if (!layout.clear (p, p, q, width, 3.0f, 0.5f * width + 7.5f))
-          continue;
-        out_heading = h;
-        return (addEdge (from, q, width));
-      }
-      return (-1);
-    };
-
-    // The trunk: six straight tunnels with bends between them.
-    const float trunk_width = static_cast<float> (random.uniform (3.5, 6.0));
-    std::vector<int> trunk{0};
-    std::vector<float> trunk_heading{0.0f};
-    float heading = 0.0f;
-    for (int k = 0; k < 6; ++k)
-    {
-      const float width = std::clamp (trunk_width * static_cast<float> (random.uniform (0.85, 1.15)),
-                                      2.0f, 8.0f);
-      float out = heading;
-      const int node = grow (trunk.back (), heading, static_cast<float> (random.uniform (9.0, 14.0)),
-                             width, out);
-      if (node < 0)
-        break;
-      heading = out;
-      trunk.push_back (node);
-      trunk_heading.push_back (heading);
-    }
-    line.main_route = trunk;
-
-    // Branches off the trunk's inner nodes, one or two tunnels long, some with a sub-branch.
-    for (std::size_t t = 1; t + 1 < trunk.size (); ++t)
-    {
-      if (random.uniform () < 0.35)
-        continue;
-      const float side = random.uniform () < 0.5 ? -1.0f : 1.0f;
-      float branch_heading = trunk_heading[t] + side * static_cast<float> (random.uniform (1.1, 1.9));
-      const float width = static_cast<float> (random.uniform (2.0, 8.0));
-      int node = trunk[t];
-      const int pieces = random.uniform () < 0.5 ? 1 : 2;
-      for (int piece = 0; piece < pieces; ++piece)
-      {
-        float out = branch_heading;
-        const int next = grow (node, branch_heading, static_cast<float> (random.uniform (8.0, 13.0)),
-                               width, out);
-        if (next < 0)
-          break;
-        if (piece == 0 && pieces == 2 && random.uniform () < 0.6)
+        bool
+        clear (const Eigen::Vector3f& root, const Eigen::Vector3f& p, const Eigen::Vector3f& q,
+               float width, float gap, float exempt) const
         {
-          float sub_out = 0.0f;
-          const float sub_side = random.uniform () < 0.5 ? -1.0f : 1.0f;
-          grow (next, out + sub_side * static_cast<float> (random.uniform (1.0, 1.6)),
-                static_cast<float> (random.uniform (7.0, 10.0)),
-                static_cast<float> (random.uniform (2.0, 5.0)), sub_out);
+          for (int s = 0; s <= 10; ++s)
+          {
+            const Eigen::Vector3f x = p + (q - p) * (static_cast<float> (s) / 10.0f);
+            if ((x - root).head<2> ().norm () < exempt)
+              continue;
+            for (const auto& other : placed)
+              if (planarDistance (x, other.a, other.b) < 0.5f * (width + other.width) + gap)
+                return (false);
+          }
+          return (true);
         }
-        node = next;
-        branch_heading = out;
+    };
+
+    void
+    buildTunnelNetwork (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
+    {
+      Layout layout;
+      line.nodes.push_back (Eigen::Vector3f (0.0f, 0.0f, sensor_height));
+      auto addEdge = [&] (int from, const Eigen::Vector3f& to_point, float width)
+      {
+        line.nodes.push_back (to_point);
+        const int to = static_cast<int> (line.nodes.size () - 1);
+        CentreLine::Edge edge;
+        edge.from = from;
+        edge.to = to;
+        edge.points = {line.nodes[from], to_point};
+        line.edges.push_back (edge);
+        const float height = std::clamp (0.75f * width, 2.6f, 5.0f);
+        spec.passages.push_back (Passage{edge.points, {width, width}, {height, height}});
+        layout.placed.push_back (Layout::Placed{line.nodes[from], to_point, width});
+        return (to);
+      };
+      auto grow = [&] (int from, float heading, float length, float width, float& out_heading)
+      {
+        for (int attempt = 0; attempt < 30; ++attempt)
+        {
+          const float h = heading + static_cast<float> (random.uniform (-0.45, 0.45)) *
+                                      (1.0f + 0.1f * static_cast<float> (attempt));
+          const float dz = static_cast<float> (random.uniform (-0.5, 0.5));
+          const Eigen::Vector3f p = line.nodes[from];
+          const Eigen::Vector3f q =
+            p + Eigen::Vector3f (length * std::cos (h), length * std::sin (h), dz);
+          if (!layout.clear (p, p, q, width, 3.0f, 0.5f * width + 7.5f))
+            continue;
+          out_heading = h;
+          return (addEdge (from, q, width));
+        }
+        return (-1);
+      };
+
+      // The trunk: six straight tunnels with bends between them.
+      const float trunk_width = static_cast<float> (random.uniform (3.5, 6.0));
+      std::vector<int> trunk{0};
+      std::vector<float> trunk_heading{0.0f};
+      float heading = 0.0f;
+      for (int k = 0; k < 6; ++k)
+      {
+        const float width =
+          std::clamp (trunk_width * static_cast<float> (random.uniform (0.85, 1.15)), 2.0f, 8.0f);
+        float out = heading;
+        const int node = grow (trunk.back (), heading,
+                               static_cast<float> (random.uniform (9.0, 14.0)), width, out);
+        if (node < 0)
+          break;
+        heading = out;
+        trunk.push_back (node);
+        trunk_heading.push_back (heading);
       }
+      line.main_route = trunk;
+
+      // Branches off the trunk's inner nodes, one or two tunnels long, some with a sub-branch.
+      for (std::size_t t = 1; t + 1 < trunk.size (); ++t)
+      {
+        if (random.uniform () < 0.35)
+          continue;
+        const float side = random.uniform () < 0.5 ? -1.0f : 1.0f;
+        float branch_heading =
+          trunk_heading[t] + side * static_cast<float> (random.uniform (1.1, 1.9));
+        const float width = static_cast<float> (random.uniform (2.0, 8.0));
+        int node = trunk[t];
+        const int pieces = random.uniform () < 0.5 ? 1 : 2;
+        for (int piece = 0; piece < pieces; ++piece)
+        {
+          float out = branch_heading;
+          const int next = grow (node, branch_heading,
+                                 static_cast<float> (random.uniform (8.0, 13.0)), width, out);
+          if (next < 0)
+            break;
+          if (piece == 0 && pieces == 2 && random.uniform () < 0.6)
+          {
+            float sub_out = 0.0f;
+            const float sub_side = random.uniform () < 0.5 ? -1.0f : 1.0f;
+            grow (next, out + sub_side * static_cast<float> (random.uniform (1.0, 1.6)),
+                  static_cast<float> (random.uniform (7.0, 10.0)),
+                  static_cast<float> (random.uniform (2.0, 5.0)), sub_out);
+          }
+          node = next;
+          branch_heading = out;
+        }
+      }
+      spec.exponent = 4.0f;
+      spec.centre_fraction = 0.4f;
+      spec.coarse_amplitude = 0.12f;
+      spec.coarse_wavelength = 1.6f;
+      spec.fine_amplitude = 0.04f;
+      spec.fine_wavelength = 0.5f;
+    }
+
+    /** A curved passage growing from \a start: a random walk of the heading, 1 m a step. */
+    Passage
+    growCave (Random& random, const Eigen::Vector3f& start, float heading, float length,
+              float mean_width, const Layout& layout, float exempt_from_start)
+    {
+      Passage passage;
+      Eigen::Vector3f p = start;
+      float curvature = 0.0f, slope = 0.0f;
+      const float phase_w1 = static_cast<float> (random.uniform (0.0, 2.0 * M_PI));
+      const float phase_w2 = static_cast<float> (random.uniform (0.0, 2.0 * M_PI));
+      const float phase_h = static_cast<float> (random.uniform (0.0, 2.0 * M_PI));
+      for (int s = 0; static_cast<float> (s) <= length; ++s)
+      {
+        const float arc = static_cast<float> (s);
+        const float width =
+          std::clamp (mean_width + 1.6f * std::sin (2.0f * float (M_PI) * arc / 23.0f + phase_w1) +
+                        0.9f * std::sin (2.0f * float (M_PI) * arc / 9.0f + phase_w2),
+                      3.0f, 8.0f);
+        const float height = std::clamp (
+          4.0f + 1.0f * std::sin (2.0f * float (M_PI) * arc / 17.0f + phase_h), 3.0f, 6.0f);
+        if (s > 0)
+        {
+          curvature = std::clamp (curvature + static_cast<float> (random.uniform (-0.04, 0.04)),
+                                  -0.11f, 0.11f);
+          slope =
+            std::clamp (slope + static_cast<float> (random.uniform (-0.03, 0.03)), -0.08f, 0.08f);
+          heading += curvature;
+          const Eigen::Vector3f q =
+            p + Eigen::Vector3f (std::cos (heading), std::sin (heading), slope);
+          if (!layout.clear (start, p, q, width, 2.5f, exempt_from_start))
+            break;
+          p = q;
+        }
+        passage.points.push_back (p);
+        passage.width.push_back (width);
+        passage.height.push_back (height);
+      }
+      return (passage);
+    }
+
+    void
+    buildCave (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
+    {
+      Layout layout;
+      const Passage trunk =
+        growCave (random, Eigen::Vector3f (0.0f, 0.0f, sensor_height), 0.0f,
+                  static_cast<float> (random.uniform (65.0, 75.0)), 5.5f, layout, 0.0f);
+      spec.passages.push_back (trunk);
+      for (std::size_t i = 0; i + 1 < trunk.points.size (); ++i)
+        layout.placed.push_back (Layout::Placed{trunk.points[i], trunk.points[i + 1],
+                                                std::max (trunk.width[i], trunk.width[i + 1])});
+      // Two branches from the trunk, at about a third and two thirds of its length.
+      const int n = static_cast<int> (trunk.points.size ());
+      std::vector<int> junctions;
+      std::vector<Passage> branches;
+      for (const double fraction : {0.33, 0.66})
+      {
+        const int j =
+          std::clamp (static_cast<int> (fraction * n + random.uniform (-4.0, 4.0)), 2, n - 3);
+        const Eigen::Vector3f dir = trunk.points[j + 1] - trunk.points[j - 1];
+        const float trunk_heading = std::atan2 (dir.y (), dir.x ());
+        const float side = random.uniform () < 0.5 ? -1.0f : 1.0f;
+        Passage branch =
+          growCave (random, trunk.points[j],
+                    trunk_heading + side * static_cast<float> (random.uniform (1.0, 1.5)),
+                    static_cast<float> (random.uniform (16.0, 24.0)), 4.0f, layout,
+                    0.5f * trunk.width[j] + 7.5f);
+        if (branch.points.size () < 6)
+          continue;
+        for (std::size_t i = 0; i + 1 < branch.points.size (); ++i)
+          layout.placed.push_back (Layout::Placed{branch.points[i], branch.points[i + 1],
+                                                  std::max (branch.width[i], branch.width[i + 1])});
+        junctions.push_back (j);
+        branches.push_back (branch);
+        spec.passages.push_back (branch);
+      }
+      // The graph: the trunk split at the junctions, and the branches.
+      std::vector<int> order (junctions.size ());
+      for (std::size_t i = 0; i < order.size (); ++i)
+        order[i] = static_cast<int> (i);
+      std::sort (order.begin (), order.end (),
+                 [&] (int a, int b)
+                 {
+                   return (junctions[a] < junctions[b]);
+                 });
+      line.nodes.push_back (trunk.points.front ());
+      line.main_route.push_back (0);
+      std::vector<int> junction_node (junctions.size ());
+      int previous_index = 0, previous_node = 0;
+      auto addEdge = [&] (int from, const std::vector<Eigen::Vector3f>& points)
+      {
+        line.nodes.push_back (points.back ());
+        CentreLine::Edge edge;
+        edge.from = from;
+        edge.to = static_cast<int> (line.nodes.size () - 1);
+        edge.points = points;
+        line.edges.push_back (edge);
+        return (edge.to);
+      };
+      for (const int b : order)
+      {
+        if (junctions[b] == previous_index)
+        {
+          junction_node[b] = previous_node;
+          continue;
+        }
+        previous_node = addEdge (
+          previous_node, std::vector<Eigen::Vector3f> (trunk.points.begin () + previous_index,
+                                                       trunk.points.begin () + junctions[b] + 1));
+        previous_index = junctions[b];
+        junction_node[b] = previous_node;
+        line.main_route.push_back (previous_node);
+      }
+      line.main_route.push_back (
+        addEdge (previous_node, std::vector<Eigen::Vector3f> (
+                                  trunk.points.begin () + previous_index, trunk.points.end ())));
+      for (std::size_t b = 0; b < branches.size (); ++b)
+        addEdge (junction_node[b], branches[b].points);
+
+      spec.exponent = 2.0f;
+      spec.centre_fraction = 0.45f;
+      spec.coarse_amplitude = 0.45f;
+      spec.coarse_wavelength = 3.0f;
+      spec.fine_amplitude = 0.12f;
+      spec.fine_wavelength = 0.9f;
+    }
+
+    void
+    buildUrban (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
+    {
+      const float wall = 0.4f, height = 3.0f, door_width = 1.0f, door_height = 2.1f;
+      const float half = 1.2f;                  // corridor half width
+      const float x_end = 37.0f, y_end = 17.0f; // corridor 1 along x to x_end, corridor 2 along y
+      auto box = [&] (float x0, float y0, float z0, float x1, float y1, float z1)
+      {
+        spec.boxes.push_back (Box{Eigen::Vector3f (x0, y0, z0), Eigen::Vector3f (x1, y1, z1)});
+      };
+      box (-1.0f, -half, 0.0f, x_end, half, height);
+      box (x_end - 2.0f * half, -half, 0.0f, x_end, y_end, height);
+
+      // Corridor nodes: (coordinate along the corridor, room edge) for each door.
+      struct Door
+      {
+          float along;
+          std::vector<Eigen::Vector3f> path; // from the corridor's centre line into the room
+      };
+      std::vector<Door> doors1, doors2;
+      // Rooms along a side: [lo, hi] along the corridor, the side's wall at `face` (a coordinate
+      // across), rooms extending by `sign` across. `along_x`: corridor 1 (along x) or 2 (along y).
+      auto side = [&] (bool along_x, float lo, float hi, float face, float sign,
+                       float centre_across, std::vector<Door>& doors)
+      {
+        float start = lo;
+        float previous_end = -1.0f;
+        float previous_mid = 0.0f;
+        while (hi - start >= 3.0f)
+        {
+          float room = static_cast<float> (random.uniform (4.0, 7.0));
+          if (hi - (start + room) < 3.0f)
+            room = hi - start;
+          const float depth = static_cast<float> (random.uniform (4.0, 6.0));
+          const float a0 = start, a1 = start + room;
+          const float c0 = face + sign * wall, c1 = face + sign * (wall + depth);
+          const float across_lo = std::min (c0, c1), across_hi = std::max (c0, c1);
+          if (along_x)
+            box (a0, across_lo, 0.0f, a1, across_hi, height);
+          else
+            box (across_lo, a0, 0.0f, across_hi, a1, height);
+          // The doorway to the corridor.
+          const float door = static_cast<float> (random.uniform (a0 + 0.9, a1 - 0.9));
+          const float d_lo = std::min (face - sign * 0.1f, face + sign * (wall + 0.1f));
+          const float d_hi = std::max (face - sign * 0.1f, face + sign * (wall + 0.1f));
+          if (along_x)
+            box (door - 0.5f * door_width, d_lo, 0.0f, door + 0.5f * door_width, d_hi, door_height);
+          else
+            box (d_lo, door - 0.5f * door_width, 0.0f, d_hi, door + 0.5f * door_width, door_height);
+          const float room_mid = 0.5f * (a0 + a1), room_across = 0.5f * (c0 + c1);
+          Door d;
+          d.along = door;
+          auto point = [&] (float along, float across)
+          {
+            return (along_x ? Eigen::Vector3f (along, across, sensor_height)
+                            : Eigen::Vector3f (across, along, sensor_height));
+          };
+          d.path = {point (door, centre_across), point (door, face + sign * 0.5f * wall),
+                    point (room_mid, room_across)};
+          doors.push_back (d);
+          // Sometimes a doorway to the previous room as well.
+          if (previous_end >= 0.0f && random.uniform () < 0.35)
+          {
+            const float across = room_across + static_cast<float> (random.uniform (-1.0, 1.0));
+            (void)previous_mid;
+            if (along_x)
+              box (previous_end - 0.1f, across - 0.5f * door_width, 0.0f, a0 + 0.1f,
+                   across + 0.5f * door_width, door_height);
+            else
+              box (across - 0.5f * door_width, previous_end - 0.1f, 0.0f,
+                   across + 0.5f * door_width, a0 + 0.1f, door_height);
+          }
+          previous_end = a1;
+          previous_mid = room_mid;
+          start = a1 + wall;
+        }
+      };
+      side (true, -1.0f, x_end - 2.0f * half - wall, half, 1.0f, 0.0f,
+            doors1);                                                       // north of corridor 1
+      side (true, -1.0f, x_end, -half, -1.0f, 0.0f, doors1);               // south of corridor 1
+      side (false, half + wall, y_end, x_end, 1.0f, x_end - half, doors2); // east of corridor 2
+
+      // The centre line: corridor 1 from node 0, then corridor 2, with an edge into every room.
+      const Eigen::Vector3f start (-0.2f, 0.0f, sensor_height);
+      const Eigen::Vector3f corner (x_end - half, 0.0f, sensor_height);
+      const Eigen::Vector3f end (x_end - half, y_end - 0.8f, sensor_height);
+      line.nodes.push_back (start);
+      line.main_route.push_back (0);
+      auto chain = [&] (int from, const Eigen::Vector3f& from_point,
+                        const Eigen::Vector3f& to_point, std::vector<Door>& doors, bool along_x)
+      {
+        std::sort (doors.begin (), doors.end (),
+                   [] (const Door& a, const Door& b)
+                   {
+                     return (a.along < b.along);
+                   });
+        int node = from;
+        Eigen::Vector3f previous = from_point;
+        std::vector<std::pair<int, const Door*> > rooms;
+        for (const auto& door : doors)
+        {
+          const float along_from = along_x ? from_point.x () : from_point.y ();
+          const float along_to = along_x ? to_point.x () : to_point.y ();
+          if (door.along <= along_from + 0.2f || door.along >= along_to - 0.2f)
+          {
+            rooms.emplace_back (door.along <= along_from + 0.2f ? from : -1, &door);
+            continue;
+          }
+          const Eigen::Vector3f p = door.path.front ();
+          if ((p - previous).norm () > 0.2f)
+          {
+            line.nodes.push_back (p);
+            line.edges.push_back (
+              CentreLine::Edge{node, static_cast<int> (line.nodes.size () - 1), {previous, p}});
+            node = static_cast<int> (line.nodes.size () - 1);
+            line.main_route.push_back (node);
+            previous = p;
+          }
+          rooms.emplace_back (node, &door);
+        }
+        line.nodes.push_back (to_point);
+        line.edges.push_back (
+          CentreLine::Edge{node, static_cast<int> (line.nodes.size () - 1), {previous, to_point}});
+        const int last = static_cast<int> (line.nodes.size () - 1);
+        line.main_route.push_back (last);
+        for (auto& room : rooms)
+        {
+          const int root = room.first < 0 ? last : room.first;
+          std::vector<Eigen::Vector3f> path = room.second->path;
+          path.front () = line.nodes[root];
+          line.nodes.push_back (path.back ());
+          line.edges.push_back (
+            CentreLine::Edge{root, static_cast<int> (line.nodes.size () - 1), path});
+        }
+        return (last);
+      };
+      const int corner_node = chain (0, start, corner, doors1, true);
+      chain (corner_node, corner, end, doors2, false);
+      spec.coarse_amplitude = 0.0f;
+      spec.fine_amplitude = 0.0f;
+    }
+
+    World
+    makeWorld (FieldSpec& spec, CentreLine line, double cell, const std::string& name)
+    {
+      World world;
+      world.name = name;
+      Field field (spec);
+      if (field.empty ())
+        return (world);
+      extractSurface (field, cell, world);
+      world.centre_line = std::move (line);
+      return (world);
+    }
+  } // namespace
+
+  std::string
+  worldTypeName (WorldType type)
+  {
+    switch (type)
+    {
+      case WorldType::Tunnel:
+        return ("tunnel");
+      case WorldType::Cave:
+        return ("cave");
+      case WorldType::Urban:
+        return ("urban");
+    }
+    return ("unknown");
+  }
+
+  bool
+  parseWorldType (const std::string& name, WorldType& type)
+  {
+    for (const WorldType t : {WorldType::Tunnel, WorldType::Cave, WorldType::Urban})
+      if (worldTypeName (t) == name)
+      {
+        type = t;
+        return (true);
+      }
+    return (false);
+  }
+
+  World
+  WorldGenerator::generate (WorldType type) const
+  {
+    if (!(cell_size_ >= 0.0) || !std::isfinite (cell_size_) ||
+        (cell_size_ > 0.0 && cell_size_ < 0.02))
+    {
+      PCL_ERROR ("[pcl_frontier::WorldGenerator::generate] Invalid cell size %g m: it must be 0 "
+                 "(per world type) or at least 0.02 m.\n",
+                 cell_size_);
+      return (World ());
+    }
+    if (!(sensor_height_ > 0.2 && sensor_height_ < 2.5))
+    {
+      PCL_ERROR ("[pcl_frontier::WorldGenerator::generate] Invalid sensor height %g m: it must lie "
+                 "in (0.2, 2.5) m.\n",
+                 sensor_height_);
+      return (World ());
+    }
+    Random random (seed_);
+    FieldSpec spec;
+    spec.sensor_height = static_cast<float> (sensor_height_);
+    spec.noise_seed = seed_ * 2654435761u + 17u;
+    CentreLine line;
+    double cell = cell_size_;
+    switch (type)
+    {
+      case WorldType::Tunnel:
+        buildTunnelNetwork (random, spec.sensor_height, spec, line);
+        cell = cell > 0.0 ? cell : 0.25;
+        break;
+      case WorldType::Cave:
+        buildCave (random, spec.sensor_height, spec, line);
+        cell = cell > 0.0 ? cell : 0.25;
+        break;
+      case WorldType::Urban:
+        buildUrban (random, spec.sensor_height, spec, line);
+        cell = cell > 0.0 ? cell : 0.15;
+        break;
+    }
+    return (makeWorld (spec, line, cell, worldTypeName (type)));
+  }
+
+  World
+  WorldGenerator::generateTunnels (const CentreLine& centre_line,
+                                   const std::vector<float>& widths) const
+  {
+    if (widths.size () != centre_line.edges.size () || centre_line.edges.empty ())
+    {
+      PCL_ERROR ("[pcl_frontier::WorldGenerator::generateTunnels] %zu widths for %zu edges: give "
+                 "one width per edge.\n",
+                 widths.size (), centre_line.edges.size ());
+      return (World ());
+    }
+    for (const float w : widths)
+      if (!(w >= 1.0f && w <= 20.0f))
+      {
+        PCL_ERROR ("[pcl_frontier::WorldGenerator::generateTunnels] Invalid tunnel width %g m: it "
+                   "must lie in [1, 20] m.\n",
+                   static_cast<double> (w));
+        return (World ());
+      }
+    for (const auto& edge : centre_line.edges)
+      if (edge.points.size () < 2)
+      {
+        PCL_ERROR (
+          "[pcl_frontier::WorldGenerator::generateTunnels] An edge has %zu points: it needs "
+          "at least two.\n",
+          edge.points.size ());
+        return (World ());
+      }
+    FieldSpec spec;
+    spec.sensor_height = static_cast<float> (sensor_height_);
+    spec.noise_seed = seed_ * 2654435761u + 17u;
+    for (std::size_t e = 0; e < widths.size (); ++e)
+    {
+      const float height = std::clamp (0.75f * widths[e], 2.6f, 5.0f);
+      const auto& points = centre_line.edges[e].points;
+      spec.passages.push_back (Passage{points, std::vector<float> (points.size (), widths[e]),
+                                       std::vector<float> (points.size (), height)});
     }
     spec.exponent = 4.0f;
     spec.centre_fraction = 0.4f;
@@ -464,367 +881,6 @@ namespace
     spec.coarse_wavelength = 1.6f;
     spec.fine_amplitude = 0.04f;
     spec.fine_wavelength = 0.5f;
+    return (makeWorld (spec, centre_line, cell_size_ > 0.0 ? cell_size_ : 0.25, "tunnels"));
   }
-
-  /** A curved passage growing from \a start: a random walk of the heading, 1 m a step. */
-  Passage
-  growCave (Random& random, const Eigen::Vector3f& start, float heading, float length,
-            float mean_width, const Layout& layout, float exempt_from_start)
-  {
-    Passage passage;
-    Eigen::Vector3f p = start;
-    float curvature = 0.0f, slope = 0.0f;
-    const float phase_w1 = static_cast<float> (random.uniform (0.0, 2.0 * M_PI));
-    const float phase_w2 = static_cast<float> (random.uniform (0.0, 2.0 * M_PI));
-    const float phase_h = static_cast<float> (random.uniform (0.0, 2.0 * M_PI));
-    for (int s = 0; static_cast<float> (s) <= length; ++s)
-    {
-      const float arc = static_cast<float> (s);
-      const float width = std::clamp (mean_width + 1.6f * std::sin (2.0f * float (M_PI) * arc / 23.0f + phase_w1) +
-                                        0.9f * std::sin (2.0f * float (M_PI) * arc / 9.0f + phase_w2),
-                                      3.0f, 8.0f);
-      const float height = std::clamp (4.0f + 1.0f * std::sin (2.0f * float (M_PI) * arc / 17.0f + phase_h),
-                                        3.0f, 6.0f);
-      if (s > 0)
-      {
-        curvature = std::clamp (curvature + static_cast<float> (random.uniform (-0.04, 0.04)), -0.11f, 0.11f);
-        slope = std::clamp (slope + static_cast<float> (random.uniform (-0.03, 0.03)), -0.08f, 0.08f);
-        heading += curvature;
-        const Eigen::Vector3f q = p + Eigen::Vector3f (std::cos (heading), std::sin (heading), slope);
-        if (!layout.clear (start, p, q, width, 2.5f, exempt_from_start))
-          break;
-        p = q;
-      }
-      passage.points.push_back (p);
-      passage.width.push_back (width);
-      passage.height.push_back (height);
-    }
-    return (passage);
-  }
-
-  void
-  buildCave (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
-  {
-    Layout layout;
-    const Passage trunk = growCave (random, Eigen::Vector3f (0.0f, 0.0f, sensor_height), 0.0f,
-                                    static_cast<float> (random.uniform (65.0, 75.0)), 5.5f, layout, 0.0f);
-    spec.passages.push_back (trunk);
-    for (std::size_t i = 0; i + 1 < trunk.points.size (); ++i)
-      layout.placed.push_back (Layout::Placed{trunk.points[i], trunk.points[i + 1],
-                                              std::max (trunk.width[i], trunk.width[i + 1])});
-    // Two branches from the trunk, at about a third and two thirds of its length.
-    const int n = static_cast<int> (trunk.points.size ());
-    std::vector<int> junctions;
-    std::vector<Passage> branches;
-    for (const double fraction : {0.33, 0.66})
-    {
-      const int j = std::clamp (static_cast<int> (fraction * n + random.uniform (-4.0, 4.0)), 2, n - 3);
-      const Eigen::Vector3f dir = trunk.points[j + 1] - trunk.points[j - 1];
-      const float trunk_heading = std::atan2 (dir.y (), dir.x ());
-      const float side = random.uniform () < 0.5 ? -1.0f : 1.0f;
-      Passage branch = growCave (random, trunk.points[j],
-                                 trunk_heading + side * static_cast<float> (random.uniform (1.0, 1.5)),
-                                 static_cast<float> (random.uniform (16.0, 24.0)), 4.0f, layout,
-                                 0.5f * trunk.width[j] + 7.5f);
-      if (branch.points.size () < 6)
-        continue;
-      for (std::size_t i = 0; i + 1 < branch.points.size (); ++i)
-        layout.placed.push_back (Layout::Placed{branch.points[i], branch.points[i + 1],
-                                                std::max (branch.width[i], branch.width[i + 1])});
-      junctions.push_back (j);
-      branches.push_back (branch);
-      spec.passages.push_back (branch);
-    }
-    // The graph: the trunk split at the junctions, and the branches.
-    std::vector<int> order (junctions.size ());
-    for (std::size_t i = 0; i < order.size (); ++i)
-      order[i] = static_cast<int> (i);
-    std::sort (order.begin (), order.end (), [&] (int a, int b) { return (junctions[a] < junctions[b]); });
-    line.nodes.push_back (trunk.points.front ());
-    line.main_route.push_back (0);
-    std::vector<int> junction_node (junctions.size ());
-    int previous_index = 0, previous_node = 0;
-    auto addEdge = [&] (int from, const std::vector<Eigen::Vector3f>& points) {
-      line.nodes.push_back (points.back ());
-      CentreLine::Edge edge;
-      edge.from = from;
-      edge.to = static_cast<int> (line.nodes.size () - 1);
-      edge.points = points;
-      line.edges.push_back (edge);
-      return (edge.to);
-    };
-    for (const int b : order)
-    {
-      if (junctions[b] == previous_index)
-      {
-        junction_node[b] = previous_node;
-        continue;
-      }
-      previous_node = addEdge (previous_node, std::vector<Eigen::Vector3f> (
-        trunk.points.begin () + previous_index, trunk.points.begin () + junctions[b] + 1));
-      previous_index = junctions[b];
-      junction_node[b] = previous_node;
-      line.main_route.push_back (previous_node);
-    }
-    line.main_route.push_back (addEdge (previous_node, std::vector<Eigen::Vector3f> (
-      trunk.points.begin () + previous_index, trunk.points.end ())));
-    for (std::size_t b = 0; b < branches.size (); ++b)
-      addEdge (junction_node[b], branches[b].points);
-
-    spec.exponent = 2.0f;
-    spec.centre_fraction = 0.45f;
-    spec.coarse_amplitude = 0.45f;
-    spec.coarse_wavelength = 3.0f;
-    spec.fine_amplitude = 0.12f;
-    spec.fine_wavelength = 0.9f;
-  }
-
-  void
-  buildUrban (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
-  {
-    const float wall = 0.4f, height = 3.0f, door_width = 1.0f, door_height = 2.1f;
-    const float half = 1.2f;                  // corridor half width
-    const float x_end = 37.0f, y_end = 17.0f; // corridor 1 along x to x_end, corridor 2 along y
-    auto box = [&] (float x0, float y0, float z0, float x1, float y1, float z1) {
-      spec.boxes.push_back (Box{Eigen::Vector3f (x0, y0, z0), Eigen::Vector3f (x1, y1, z1)});
-    };
-    box (-1.0f, -half, 0.0f, x_end, half, height);
-    box (x_end - 2.0f * half, -half, 0.0f, x_end, y_end, height);
-
-    // Corridor nodes: (coordinate along the corridor, room edge) for each door.
-    struct Door
-    {
-      float along;
-      std::vector<Eigen::Vector3f> path; // from the corridor's centre line into the room
-    };
-    std::vector<Door> doors1, doors2;
-    // Rooms along a side: [lo, hi] along the corridor, the side's wall at `face` (a coordinate
-    // across), rooms extending by `sign` across. `along_x`: corridor 1 (along x) or 2 (along y).
-    auto side = [&] (bool along_x, float lo, float hi, float face, float sign, float centre_across,
-                     std::vector<Door>& doors) {
-      float start = lo;
-      float previous_end = -1.0f;
-      float previous_mid = 0.0f;
-      while (hi - start >= 3.0f)
-      {
-        float room = static_cast<float> (random.uniform (4.0, 7.0));
-        if (hi - (start + room) < 3.0f)
-          room = hi - start;
-        const float depth = static_cast<float> (random.uniform (4.0, 6.0));
-        const float a0 = start, a1 = start + room;
-        const float c0 = face + sign * wall, c1 = face + sign * (wall + depth);
-        const float across_lo = std::min (c0, c1), across_hi = std::max (c0, c1);
-        if (along_x)
-          box (a0, across_lo, 0.0f, a1, across_hi, height);
-        else
-          box (across_lo, a0, 0.0f, across_hi, a1, height);
-        // The doorway to the corridor.
-        const float door = static_cast<float> (random.uniform (a0 + 0.9, a1 - 0.9));
-        const float d_lo = std::min (face - sign * 0.1f, face + sign * (wall + 0.1f));
-        const float d_hi = std::max (face - sign * 0.1f, face + sign * (wall + 0.1f));
-        if (along_x)
-          box (door - 0.5f * door_width, d_lo, 0.0f, door + 0.5f * door_width, d_hi, door_height);
-        else
-          box (d_lo, door - 0.5f * door_width, 0.0f, d_hi, door + 0.5f * door_width, door_height);
-        const float room_mid = 0.5f * (a0 + a1), room_across = 0.5f * (c0 + c1);
-        Door d;
-        d.along = door;
-        auto point = [&] (float along, float across) {
-          return (along_x ? Eigen::Vector3f (along, across, sensor_height)
-                          : Eigen::Vector3f (across, along, sensor_height));
-        };
-        d.path = {point (door, centre_across), point (door, face + sign * 0.5f * wall),
-                  point (room_mid, room_across)};
-        doors.push_back (d);
-        // Sometimes a doorway to the previous room as well.
-        if (previous_end >= 0.0f && random.uniform () < 0.35)
-        {
-          const float across = room_across + static_cast<float> (random.uniform (-1.0, 1.0));
-          (void) previous_mid;
-          if (along_x)
-            box (previous_end - 0.1f, across - 0.5f * door_width, 0.0f, a0 + 0.1f,
-                 across + 0.5f * door_width, door_height);
-          else
-            box (across - 0.5f * door_width, previous_end - 0.1f, 0.0f,
-                 across + 0.5f * door_width, a0 + 0.1f, door_height);
-        }
-        previous_end = a1;
-        previous_mid = room_mid;
-        start = a1 + wall;
-      }
-    };
-    side (true, -1.0f, x_end - 2.0f * half - wall, half, 1.0f, 0.0f, doors1);   // north of corridor 1
-    side (true, -1.0f, x_end, -half, -1.0f, 0.0f, doors1);                      // south of corridor 1
-    side (false, half + wall, y_end, x_end, 1.0f, x_end - half, doors2);        // east of corridor 2
-
-    // The centre line: corridor 1 from node 0, then corridor 2, with an edge into every room.
-    const Eigen::Vector3f start (-0.2f, 0.0f, sensor_height);
-    const Eigen::Vector3f corner (x_end - half, 0.0f, sensor_height);
-    const Eigen::Vector3f end (x_end - half, y_end - 0.8f, sensor_height);
-    line.nodes.push_back (start);
-    line.main_route.push_back (0);
-    auto chain = [&] (int from, const Eigen::Vector3f& from_point, const Eigen::Vector3f& to_point,
-                      std::vector<Door>& doors, bool along_x) {
-      std::sort (doors.begin (), doors.end (), [] (const Door& a, const Door& b) { return (a.along < b.along); });
-      int node = from;
-      Eigen::Vector3f previous = from_point;
-      std::vector<std::pair<int, const Door*> > rooms;
-      for (const auto& door : doors)
-      {
-        const float along_from = along_x ? from_point.x () : from_point.y ();
-        const float along_to = along_x ? to_point.x () : to_point.y ();
-        if (door.along <= along_from + 0.2f || door.along >= along_to - 0.2f)
-        {
-          rooms.emplace_back (door.along <= along_from + 0.2f ? from : -1, &door);
-          continue;
-        }
-        const Eigen::Vector3f p = door.path.front ();
-        if ((p - previous).norm () > 0.2f)
-        {
-          line.nodes.push_back (p);
-          line.edges.push_back (CentreLine::Edge{node, static_cast<int> (line.nodes.size () - 1), {previous, p}});
-          node = static_cast<int> (line.nodes.size () - 1);
-          line.main_route.push_back (node);
-          previous = p;
-        }
-        rooms.emplace_back (node, &door);
-      }
-      line.nodes.push_back (to_point);
-      line.edges.push_back (CentreLine::Edge{node, static_cast<int> (line.nodes.size () - 1), {previous, to_point}});
-      const int last = static_cast<int> (line.nodes.size () - 1);
-      line.main_route.push_back (last);
-      for (auto& room : rooms)
-      {
-        const int root = room.first < 0 ? last : room.first;
-        std::vector<Eigen::Vector3f> path = room.second->path;
-        path.front () = line.nodes[root];
-        line.nodes.push_back (path.back ());
-        line.edges.push_back (CentreLine::Edge{root, static_cast<int> (line.nodes.size () - 1), path});
-      }
-      return (last);
-    };
-    const int corner_node = chain (0, start, corner, doors1, true);
-    chain (corner_node, corner, end, doors2, false);
-    spec.coarse_amplitude = 0.0f;
-    spec.fine_amplitude = 0.0f;
-  }
-
-  World
-  makeWorld (FieldSpec& spec, CentreLine line, double cell, const std::string& name)
-  {
-    World world;
-    world.name = name;
-    Field field (spec);
-    if (field.empty ())
-      return (world);
-    extractSurface (field, cell, world);
-    world.centre_line = std::move (line);
-    return (world);
-  }
-} // namespace
-
-std::string
-worldTypeName (WorldType type)
-{
-  switch (type)
-  {
-    case WorldType::Tunnel: return ("tunnel");
-    case WorldType::Cave: return ("cave");
-    case WorldType::Urban: return ("urban");
-  }
-  return ("unknown");
-}
-
-bool
-parseWorldType (const std::string& name, WorldType& type)
-{
-  for (const WorldType t : {WorldType::Tunnel, WorldType::Cave, WorldType::Urban})
-    if (worldTypeName (t) == name)
-    {
-      type = t;
-      return (true);
-    }
-  return (false);
-}
-
-World
-WorldGenerator::generate (WorldType type) const
-{
-  if (!(cell_size_ >= 0.0) || !std::isfinite (cell_size_) || (cell_size_ > 0.0 && cell_size_ < 0.02))
-  {
-    PCL_ERROR ("[pcl_frontier::WorldGenerator::generate] Invalid cell size %g m: it must be 0 "
-               "(per world type) or at least 0.02 m.\n", cell_size_);
-    return (World ());
-  }
-  if (!(sensor_height_ > 0.2 && sensor_height_ < 2.5))
-  {
-    PCL_ERROR ("[pcl_frontier::WorldGenerator::generate] Invalid sensor height %g m: it must lie "
-               "in (0.2, 2.5) m.\n", sensor_height_);
-    return (World ());
-  }
-  Random random (seed_);
-  FieldSpec spec;
-  spec.sensor_height = static_cast<float> (sensor_height_);
-  spec.noise_seed = seed_ * 2654435761u + 17u;
-  CentreLine line;
-  double cell = cell_size_;
-  switch (type)
-  {
-    case WorldType::Tunnel:
-      buildTunnelNetwork (random, spec.sensor_height, spec, line);
-      cell = cell > 0.0 ? cell : 0.25;
-      break;
-    case WorldType::Cave:
-      buildCave (random, spec.sensor_height, spec, line);
-      cell = cell > 0.0 ? cell : 0.25;
-      break;
-    case WorldType::Urban:
-      buildUrban (random, spec.sensor_height, spec, line);
-      cell = cell > 0.0 ? cell : 0.15;
-      break;
-  }
-  return (makeWorld (spec, line, cell, worldTypeName (type)));
-}
-
-World
-WorldGenerator::generateTunnels (const CentreLine& centre_line, const std::vector<float>& widths) const
-{
-  if (widths.size () != centre_line.edges.size () || centre_line.edges.empty ())
-  {
-    PCL_ERROR ("[pcl_frontier::WorldGenerator::generateTunnels] %zu widths for %zu edges: give "
-               "one width per edge.\n", widths.size (), centre_line.edges.size ());
-    return (World ());
-  }
-  for (const float w : widths)
-    if (!(w >= 1.0f && w <= 20.0f))
-    {
-      PCL_ERROR ("[pcl_frontier::WorldGenerator::generateTunnels] Invalid tunnel width %g m: it "
-                 "must lie in [1, 20] m.\n", static_cast<double> (w));
-      return (World ());
-    }
-  for (const auto& edge : centre_line.edges)
-    if (edge.points.size () < 2)
-    {
-      PCL_ERROR ("[pcl_frontier::WorldGenerator::generateTunnels] An edge has %zu points: it needs "
-                 "at least two.\n", edge.points.size ());
-      return (World ());
-    }
-  FieldSpec spec;
-  spec.sensor_height = static_cast<float> (sensor_height_);
-  spec.noise_seed = seed_ * 2654435761u + 17u;
-  for (std::size_t e = 0; e < widths.size (); ++e)
-  {
-    const float height = std::clamp (0.75f * widths[e], 2.6f, 5.0f);
-    const auto& points = centre_line.edges[e].points;
-    spec.passages.push_back (Passage{points, std::vector<float> (points.size (), widths[e]),
-                                     std::vector<float> (points.size (), height)});
-  }
-  spec.exponent = 4.0f;
-  spec.centre_fraction = 0.4f;
-  spec.coarse_amplitude = 0.12f;
-  spec.coarse_wavelength = 1.6f;
-  spec.fine_amplitude = 0.04f;
-  spec.fine_wavelength = 0.5f;
-  return (makeWorld (spec, centre_line, cell_size_ > 0.0 ? cell_size_ : 0.25, "tunnels"));
-}
 } // namespace pcl_frontier

@@ -17,7 +17,7 @@ main ()
   pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
   detector.setInputCloud (map);
   detector.addFalsePositiveFilter (
-      pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> > ());
+    pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> > ());
   pcl::Indices frontiers;
   detector.filter (frontiers);
   bool centre = false;

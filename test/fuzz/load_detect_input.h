@@ -26,13 +26,13 @@ namespace pcl_frontier_fuzz
   /** What became of one input. */
   struct Outcome
   {
-    /** loadCloud accepted the bytes (otherwise it printed one error line). */
-    bool loaded = false;
-    /** Number of points loaded, and of frontiers found (with the defaults, 1 thread). */
-    std::size_t points = 0;
-    std::size_t frontiers = 0;
-    /** Empty when every invariant held; otherwise which one failed. */
-    std::string violation;
+      /** loadCloud accepted the bytes (otherwise it printed one error line). */
+      bool loaded = false;
+      /** Number of points loaded, and of frontiers found (with the defaults, 1 thread). */
+      std::size_t points = 0;
+      std::size_t frontiers = 0;
+      /** Empty when every invariant held; otherwise which one failed. */
+      std::string violation;
   };
 
   /** Largest map that is run through the detector (larger ones are only loaded), so that one
@@ -47,7 +47,8 @@ namespace pcl_frontier_fuzz
     if (path.empty ())
     {
       const char* dir = std::getenv ("TMPDIR");
-      std::string pattern = std::string (dir && *dir ? dir : "/tmp") + "/pcl_frontier_fuzz_XXXXXX.pcd";
+      std::string pattern =
+        std::string (dir && *dir ? dir : "/tmp") + "/pcl_frontier_fuzz_XXXXXX.pcd";
       const int fd = ::mkstemps (&pattern[0], 4);
       if (fd < 0)
         std::abort ();
@@ -131,11 +132,13 @@ namespace pcl_frontier_fuzz
     const double threshold = pcl_frontier::FrontierParameters ().threshold;
     for (std::size_t i = 0; i < n; ++i)
     {
-      const bool is_frontier = f < frontiers.size () && frontiers[f] == static_cast<pcl::index_t> (i);
+      const bool is_frontier =
+        f < frontiers.size () && frontiers[f] == static_cast<pcl::index_t> (i);
       const bool is_removed = r < removed.size () && removed[r] == static_cast<pcl::index_t> (i);
       if (is_frontier == is_removed)
       {
-        outcome.violation = "point " + std::to_string (i) + " is not in exactly one of the "
+        outcome.violation = "point " + std::to_string (i) +
+                            " is not in exactly one of the "
                             "frontiers and the removed indices (or they are not increasing)";
         return (outcome);
       }

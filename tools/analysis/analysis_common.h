@@ -49,8 +49,8 @@ namespace analysis
   /** OrganizedStudy's result on the scan \a name (see loadScan), into \a scan and \a result;
     * without \a boundary_sweep PCL's boundary test runs at one angle only. False on failure. */
   inline bool
-  studyScan (const std::string& name, Cloud::Ptr& scan,
-             pcl_frontier::OrganizedStudyResult& result, bool boundary_sweep = true)
+  studyScan (const std::string& name, Cloud::Ptr& scan, pcl_frontier::OrganizedStudyResult& result,
+             bool boundary_sweep = true)
   {
     scan.reset (new Cloud);
     if (!loadScan (name, *scan))

@@ -38,48 +38,48 @@ namespace
 {
   using analysis::Cloud;
 
-  const char* const kVariantNames[] = {"(a) (p+m+a+g)/4 + rim", "(b) (c+g)/2 + rim",
-                                       "(c) g + rim", "(d) min(c,g) + rim"};
+  const char* const kVariantNames[] = {"(a) (p+m+a+g)/4 + rim", "(b) (c+g)/2 + rim", "(c) g + rim",
+                                       "(d) min(c,g) + rim"};
   constexpr int kVariants = 4;
 
   /** The scores of one data set: confidence, confidence_rim, the four variants, g alone. */
   struct Scores
   {
-    std::vector<float> confidence, rim, variant[kVariants], gap;
-    std::vector<std::uint8_t> truth;
+      std::vector<float> confidence, rim, variant[kVariants], gap;
+      std::vector<std::uint8_t> truth;
 
-    /** Append the scores of one cloud; g is the library's NeighbourhoodScores::angular_gap. */
-    void
-    append (const std::vector<pcl_frontier::NeighbourhoodScores>& s,
-            const std::vector<std::uint8_t>& labels)
-    {
-      for (std::size_t i = 0; i < s.size (); ++i)
+      /** Append the scores of one cloud; g is the library's NeighbourhoodScores::angular_gap. */
+      void
+      append (const std::vector<pcl_frontier::NeighbourhoodScores>& s,
+              const std::vector<std::uint8_t>& labels)
       {
-        const pcl_frontier::FrontierConfidenceParts& q = s[i].parts;
-        const double c = (q.projected + q.missing_area + q.anisotropy) / 3.0;
-        const bool finite = std::isfinite (s[i].confidence);
-        const double nan = std::numeric_limits<double>::quiet_NaN ();
-        const double g = s[i].angular_gap;
-        const double values[kVariants] = {(q.projected + q.missing_area + q.anisotropy + g) / 4.0,
-                                          (c + g) / 2.0, g, std::min (c, g)};
-        confidence.push_back (s[i].confidence);
-        rim.push_back (s[i].confidence_rim);
-        for (int k = 0; k < kVariants; ++k)
-          variant[k].push_back (static_cast<float> (
+        for (std::size_t i = 0; i < s.size (); ++i)
+        {
+          const pcl_frontier::FrontierConfidenceParts& q = s[i].parts;
+          const double c = (q.projected + q.missing_area + q.anisotropy) / 3.0;
+          const bool finite = std::isfinite (s[i].confidence);
+          const double nan = std::numeric_limits<double>::quiet_NaN ();
+          const double g = s[i].angular_gap;
+          const double values[kVariants] = {(q.projected + q.missing_area + q.anisotropy + g) / 4.0,
+                                            (c + g) / 2.0, g, std::min (c, g)};
+          confidence.push_back (s[i].confidence);
+          rim.push_back (s[i].confidence_rim);
+          for (int k = 0; k < kVariants; ++k)
+            variant[k].push_back (static_cast<float> (
               finite ? pcl_frontier::rimConfidence (values[k], s[i].open_ahead) : nan));
-        gap.push_back (static_cast<float> (finite ? g : nan));
-        truth.push_back (labels[i]);
+          gap.push_back (static_cast<float> (finite ? g : nan));
+          truth.push_back (labels[i]);
+        }
       }
-    }
   };
 
   struct Result
   {
-    std::string name;
-    bool shape = false, held_out = false;
-    pcl_frontier::RocCurve confidence, rim, variant[kVariants], gap;
-    std::string peer = "-";
-    std::size_t points = 0, positives = 0;
+      std::string name;
+      bool shape = false, held_out = false;
+      pcl_frontier::RocCurve confidence, rim, variant[kVariants], gap;
+      std::string peer = "-";
+      std::size_t points = 0, positives = 0;
   };
 
   Result
@@ -139,11 +139,11 @@ main (int argc, char** argv)
         const pcl_frontier::LabelledCloud labelled = analysis::shapeCloud (shape, noise, seed);
         std::vector<pcl_frontier::NeighbourhoodScores> scores;
         pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (
-            labelled.cloud, analysis::kShapeLnr, analysis::kShapeMpd, 0, scores);
+          labelled.cloud, analysis::kShapeLnr, analysis::kShapeMpd, 0, scores);
         pooled.append (scores, labelled.frontier);
       }
       results.push_back (
-          evaluate (analysis::shapeSetName (shape, noise), true, false, pooled, "-"));
+        evaluate (analysis::shapeSetName (shape, noise), true, false, pooled, "-"));
     }
   bool held_out = false;
   for (int a = 1; a < argc; ++a)
@@ -160,8 +160,8 @@ main (int argc, char** argv)
       return (1);
     Scores s;
     s.append (result.scores, result.truth);
-    results.push_back (evaluate (analysis::shortName (name), false, held_out, s,
-                                 aucAp (result.rocs.back ().roc)));
+    results.push_back (
+      evaluate (analysis::shortName (name), false, held_out, s, aucAp (result.rocs.back ().roc)));
   }
 
   // The rule, per variant, on the development data only.
@@ -190,8 +190,8 @@ main (int argc, char** argv)
         continue;
       auc_fall = std::max (auc_fall, r.rim.auc - r.variant[k].auc);
       if (r.shape)
-        shape_ap_fall = std::max (shape_ap_fall,
-                                  r.rim.average_precision - r.variant[k].average_precision);
+        shape_ap_fall =
+          std::max (shape_ap_fall, r.rim.average_precision - r.variant[k].average_precision);
       else
       {
         scans_rise = scans_rise && r.variant[k].average_precision > r.rim.average_precision;

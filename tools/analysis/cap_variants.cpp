@@ -38,12 +38,14 @@ namespace
     for (const FrontierConfidenceParts& p : parts)
     {
       const double area = std::min (p.missing_area, 1.0), spread = std::min (p.anisotropy, 1.0);
-      variant[0].push_back (static_cast<float> ((p.projected + p.missing_area + p.anisotropy) / 3.0));
-      variant[1].push_back (static_cast<float> ((std::min (p.projected, 1.0) + area + spread) / 3.0));
+      variant[0].push_back (
+        static_cast<float> ((p.projected + p.missing_area + p.anisotropy) / 3.0));
+      variant[1].push_back (
+        static_cast<float> ((std::min (p.projected, 1.0) + area + spread) / 3.0));
       variant[2].push_back (static_cast<float> ((p.projected + area + spread) / 3.0));
       const double c = std::max (1.0, p.projected);
       variant[3].push_back (static_cast<float> (
-          (p.projected + std::min (p.missing_area, c) + std::min (p.anisotropy, c)) / 3.0));
+        (p.projected + std::min (p.missing_area, c) + std::min (p.anisotropy, c)) / 3.0));
     }
     std::printf ("| %s", what.c_str ());
     for (const auto& score : variant)
@@ -66,8 +68,8 @@ main (int argc, char** argv)
       {
         const pcl_frontier::LabelledCloud labelled = analysis::shapeCloud (shape, noise, seed);
         std::vector<pcl_frontier::NeighbourhoodScores> scores;
-        pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, analysis::kShapeLnr,
-                                                                 0, scores);
+        pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud,
+                                                                 analysis::kShapeLnr, 0, scores);
         for (std::size_t i = 0; i < scores.size (); ++i)
         {
           parts.push_back (scores[i].parts);

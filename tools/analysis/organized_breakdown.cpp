@@ -29,7 +29,13 @@ namespace
 {
   using analysis::Cloud;
 
-  enum Kind { kBorder = 1, kNoReturn = 2, kNearSide = 4, kFarSide = 8 };
+  enum Kind
+  {
+    kBorder = 1,
+    kNoReturn = 2,
+    kNearSide = 4,
+    kFarSide = 8
+  };
 
   double
   median (std::vector<double> v)
@@ -46,9 +52,15 @@ namespace
   {
     std::vector<std::size_t> order (score.size ());
     std::iota (order.begin (), order.end (), 0);
-    auto value = [&] (std::size_t i) { return std::isnan (score[i]) ? -INFINITY : score[i]; };
+    auto value = [&] (std::size_t i)
+    {
+      return std::isnan (score[i]) ? -INFINITY : score[i];
+    };
     std::stable_sort (order.begin (), order.end (),
-                      [&] (std::size_t a, std::size_t b) { return value (a) > value (b); });
+                      [&] (std::size_t a, std::size_t b)
+                      {
+                        return value (a) > value (b);
+                      });
     std::vector<char> in (score.size (), 0);
     for (std::size_t t = 0; t < k && t < order.size (); ++t)
       in[order[t]] = 1;
@@ -205,27 +217,30 @@ main (int argc, char** argv)
     plain[i] = s.score;
     // An experiment: each part capped at its straight-edge value 1 (an analytic bound).
     clamped[i] = std::isfinite (s.confidence)
-                     ? static_cast<float> ((std::min (s.parts.projected, 1.0) +
-                                            std::min (s.parts.missing_area, 1.0) +
-                                            std::min (s.parts.anisotropy, 1.0)) / 3.0)
-                     : s.confidence;
+                   ? static_cast<float> ((std::min (s.parts.projected, 1.0) +
+                                          std::min (s.parts.missing_area, 1.0) +
+                                          std::min (s.parts.anisotropy, 1.0)) /
+                                         3.0)
+                   : s.confidence;
   }
 
   std::printf ("# %s\n\n%zu voxels, %zu true frontiers (MPD %.4f m, LNR %.4f m); voxels whose "
-               "reason disagrees with the truth: %zu.\n\n", scan_name.c_str (), n, positives, mpd,
-               lnr, disagree);
+               "reason disagrees with the truth: %zu.\n\n",
+               scan_name.c_str (), n, positives, mpd, lnr, disagree);
   std::printf ("Frontier voxels by reason: no return only %zu, near side only %zu, far side only "
-               "%zu, image border only %zu, several %zu.\n\n", kinds[kNoReturn], kinds[kNearSide],
-               kinds[kFarSide], kinds[kBorder],
+               "%zu, image border only %zu, several %zu.\n\n",
+               kinds[kNoReturn], kinds[kNearSide], kinds[kFarSide], kinds[kBorder],
                positives - kinds[kNoReturn] - kinds[kNearSide] - kinds[kFarSide] - kinds[kBorder]);
 
   struct Ranking
   {
-    const char* name;
-    const std::vector<float>* score;
+      const char* name;
+      const std::vector<float>* score;
   };
-  const std::vector<Ranking> rankings = {{"confidence", &confidence}, {"projected", &projected},
-                                         {"plain", &plain}, {"largest gap (PCL)", &gap},
+  const std::vector<Ranking> rankings = {{"confidence", &confidence},
+                                         {"projected", &projected},
+                                         {"plain", &plain},
+                                         {"largest gap (PCL)", &gap},
                                          {"confidence, parts capped at 1", &clamped}};
   std::printf ("| ranking | AUC | AP | precision in top P/10 | precision in top P | interior in "
                "top P within 1.5 MPD of a frontier / within LNR / farther |\n"
@@ -255,7 +270,8 @@ main (int argc, char** argv)
   }
 
   const auto gap_top = top (gap, positives), confidence_top = top (confidence, positives);
-  auto describe = [&] (const char* what, const std::function<bool (std::size_t)>& pick) {
+  auto describe = [&] (const char* what, const std::function<bool (std::size_t)>& pick)
+  {
     std::vector<double> inc, nbrs;
     std::size_t grazing = 0, by_kind[16] = {0};
     for (std::size_t i = 0; i < n; ++i)
@@ -268,20 +284,37 @@ main (int argc, char** argv)
         ++by_kind[kind[i]];
       }
     std::printf ("- %s: %zu; median |n . ray| %.2f, %zu below 0.3; median neighbours %.0f; "
-                 "no return / near / far / border only %zu / %zu / %zu / %zu\n", what,
-                 nbrs.size (), median (inc), grazing, median (nbrs), by_kind[kNoReturn],
+                 "no return / near / far / border only %zu / %zu / %zu / %zu\n",
+                 what, nbrs.size (), median (inc), grazing, median (nbrs), by_kind[kNoReturn],
                  by_kind[kNearSide], by_kind[kFarSide], by_kind[kBorder]);
   };
   std::printf ("\nTop P of the largest gap against the confidence's:\n\n");
   describe ("frontiers only the gap ranks in its top P",
-            [&] (std::size_t i) { return result.truth[i] && gap_top[i] && !confidence_top[i]; });
+            [&] (std::size_t i)
+            {
+              return result.truth[i] && gap_top[i] && !confidence_top[i];
+            });
   describe ("frontiers only the confidence ranks in its top P",
-            [&] (std::size_t i) { return result.truth[i] && confidence_top[i] && !gap_top[i]; });
-  describe ("all frontiers", [&] (std::size_t i) { return result.truth[i] != 0; });
-  describe ("all interior voxels", [&] (std::size_t i) { return result.truth[i] == 0; });
+            [&] (std::size_t i)
+            {
+              return result.truth[i] && confidence_top[i] && !gap_top[i];
+            });
+  describe ("all frontiers",
+            [&] (std::size_t i)
+            {
+              return result.truth[i] != 0;
+            });
+  describe ("all interior voxels",
+            [&] (std::size_t i)
+            {
+              return result.truth[i] == 0;
+            });
   const auto confidence_tenth = top (confidence, positives / 10);
   describe ("interior voxels in the confidence's top P/10",
-            [&] (std::size_t i) { return !result.truth[i] && confidence_tenth[i]; });
+            [&] (std::size_t i)
+            {
+              return !result.truth[i] && confidence_tenth[i];
+            });
   double parts[3] = {0.0, 0.0, 0.0}, raw_projected = 0.0;
   std::size_t fp = 0;
   for (std::size_t i = 0; i < n; ++i)
@@ -295,7 +328,7 @@ main (int argc, char** argv)
     }
   if (fp > 0)
     std::printf ("  their mean parts (straight edge 1): projected %.2f (raw %.3f), missing_area "
-                 "%.2f, anisotropy %.2f\n", parts[0] / fp, raw_projected / fp, parts[1] / fp,
-                 parts[2] / fp);
+                 "%.2f, anisotropy %.2f\n",
+                 parts[0] / fp, raw_projected / fp, parts[1] / fp, parts[2] / fp);
   return (0);
 }

@@ -72,29 +72,41 @@ namespace
 {
   using analysis::Cloud;
 
-  enum class Action { Subtract, Ratio, Below, EmptyAbove, EmptyPlusOne };
+  enum class Action
+  {
+    Subtract,
+    Ratio,
+    Below,
+    EmptyAbove,
+    EmptyPlusOne
+  };
 
   /** The regions "ahead". */
-  enum class Region { Step, Cone, PlaneCone };
+  enum class Region
+  {
+    Step,
+    Cone,
+    PlaneCone
+  };
 
   struct Variant
   {
-    double f;      // ahead by more than f MPD
-    Region region;
-    Action action;
-    bool gated;   // only when m_i >= 0.5
-    bool aligned; // only neighbours with d_i . d_j > 0
+      double f; // ahead by more than f MPD
+      Region region;
+      Action action;
+      bool gated;   // only when m_i >= 0.5
+      bool aligned; // only neighbours with d_i . d_j > 0
 
-    std::string
-    name () const
-    {
-      static const char* const actions[] = {"subtract", "ratio", "below", "empty above",
-                                            "empty +1"};
-      static const char* const regions[] = {"step", "cone", "plane cone"};
-      return (std::string (regions[static_cast<int> (region)]) + (f < 1.0 ? " 1/2 " : " 1 ") +
-              actions[static_cast<int> (action)] + (gated ? " gated" : "") +
-              (aligned ? " aligned" : ""));
-    }
+      std::string
+      name () const
+      {
+        static const char* const actions[] = {"subtract", "ratio", "below", "empty above",
+                                              "empty +1"};
+        static const char* const regions[] = {"step", "cone", "plane cone"};
+        return (std::string (regions[static_cast<int> (region)]) + (f < 1.0 ? " 1/2 " : " 1 ") +
+                actions[static_cast<int> (action)] + (gated ? " gated" : "") +
+                (aligned ? " aligned" : ""));
+      }
   };
 
   std::vector<Variant>
@@ -136,7 +148,7 @@ namespace
     std::vector<float> d2;
     // Pass 1: the in-plane outward direction of every point (zero where undefined).
     std::vector<Eigen::Vector3d> direction (n, Eigen::Vector3d::Zero ()),
-        normal (n, Eigen::Vector3d::Zero ());
+      normal (n, Eigen::Vector3d::Zero ());
     for (std::size_t i = 0; i < n; ++i)
     {
       const pcl::PointXYZ& p = (*cloud)[i];
@@ -227,8 +239,8 @@ namespace
         out[i] = static_cast<float> (r);
         continue;
       }
-      const bool s = std::isfinite (c) && m > c &&
-                     (!v.gated || m >= pcl_frontier::kDefaultConfidenceThreshold);
+      const bool s =
+        std::isfinite (c) && m > c && (!v.gated || m >= pcl_frontier::kDefaultConfidenceThreshold);
       suppressed += s;
       if (s)
         r = v.action == Action::Subtract ? 2.0 * c - m
@@ -241,22 +253,22 @@ namespace
 
   struct DataResult
   {
-    std::string name;
-    bool shape = false;
-    pcl_frontier::RocCurve base;
-    std::string peer = "-";
-    std::vector<pcl_frontier::RocCurve> variant;
-    std::vector<double> suppressed_fraction;
-    std::size_t points = 0, positives = 0;
-    /** Points the primary variant suppresses, by [truth of i][truth of the j ahead]. */
-    std::size_t primary[2][2] = {{0, 0}, {0, 0}};
+      std::string name;
+      bool shape = false;
+      pcl_frontier::RocCurve base;
+      std::string peer = "-";
+      std::vector<pcl_frontier::RocCurve> variant;
+      std::vector<double> suppressed_fraction;
+      std::size_t points = 0, positives = 0;
+      /** Points the primary variant suppresses, by [truth of i][truth of the j ahead]. */
+      std::size_t primary[2][2] = {{0, 0}, {0, 0}};
   };
 
   void
   evaluate (const std::string& name, bool shape, const std::vector<float>& confidence,
-            const std::vector<std::uint8_t>& truth,
-            const std::vector<Maxima>& ahead_max, const std::vector<int>& primary_arg,
-            const std::string& peer, std::vector<DataResult>& results)
+            const std::vector<std::uint8_t>& truth, const std::vector<Maxima>& ahead_max,
+            const std::vector<int>& primary_arg, const std::string& peer,
+            std::vector<DataResult>& results)
   {
     DataResult r;
     r.points = confidence.size ();
@@ -273,8 +285,8 @@ namespace
     for (const Variant& v : variants ())
     {
       std::size_t suppressed = 0;
-      r.variant.push_back (pcl_frontier::computeRoc (apply (v, confidence, ahead_max, suppressed),
-                                                     truth));
+      r.variant.push_back (
+        pcl_frontier::computeRoc (apply (v, confidence, ahead_max, suppressed), truth));
       r.suppressed_fraction.push_back (static_cast<double> (suppressed) / confidence.size ());
     }
     std::fprintf (stderr, "%s done\n", name.c_str ());
@@ -298,8 +310,8 @@ main (int argc, char** argv)
       {
         const pcl_frontier::LabelledCloud labelled = analysis::shapeCloud (shape, noise, seed);
         std::vector<pcl_frontier::NeighbourhoodScores> scores;
-        pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, analysis::kShapeLnr,
-                                                                 0, scores);
+        pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud,
+                                                                 analysis::kShapeLnr, 0, scores);
         std::vector<float> c;
         for (std::size_t i = 0; i < scores.size (); ++i)
         {
@@ -373,8 +385,8 @@ main (int argc, char** argv)
     {
       auc_fall = std::max (auc_fall, r.base.auc - r.variant[v].auc);
       if (r.shape)
-        shape_ap_fall = std::max (shape_ap_fall, r.base.average_precision -
-                                                     r.variant[v].average_precision);
+        shape_ap_fall =
+          std::max (shape_ap_fall, r.base.average_precision - r.variant[v].average_precision);
       else
         scans_rise = scans_rise && r.variant[v].average_precision > r.base.average_precision;
       lo = std::min (lo, r.suppressed_fraction[v]);

@@ -21,15 +21,15 @@ namespace pcl_frontier
   /** \brief Integer coordinates of a cube cell of a regular grid: floor (coordinate / cell size). */
   struct CellCoordinates
   {
-    std::int32_t x = 0;
-    std::int32_t y = 0;
-    std::int32_t z = 0;
+      std::int32_t x = 0;
+      std::int32_t y = 0;
+      std::int32_t z = 0;
 
-    inline bool
-    operator== (const CellCoordinates& other) const
-    {
-      return (x == other.x && y == other.y && z == other.z);
-    }
+      inline bool
+      operator== (const CellCoordinates& other) const
+      {
+        return (x == other.x && y == other.y && z == other.z);
+      }
   };
 
   /** \brief CellTable maps the integer coordinates of the occupied cells of a grid to one 32-bit
@@ -61,7 +61,8 @@ namespace pcl_frontier
       static inline bool
       cellOf (double x, double y, double z, double inverse_cell_size, CellCoordinates& cell)
       {
-        return (cellIndex (x, inverse_cell_size, cell.x) && cellIndex (y, inverse_cell_size, cell.y) &&
+        return (cellIndex (x, inverse_cell_size, cell.x) &&
+                cellIndex (y, inverse_cell_size, cell.y) &&
                 cellIndex (z, inverse_cell_size, cell.z));
       }
 
@@ -116,18 +117,19 @@ namespace pcl_frontier
         if (!slots_.empty ())
         {
           const Slot* const slot = slots_.data () + (hash (cell) & mask_);
-          __asm__ volatile ("prefetcht0 %0" : : "m" (*slot));
+          __asm__ volatile("prefetcht0 %0" : : "m"(*slot));
         }
 #elif defined(__GNUC__)
         if (!slots_.empty ())
           __builtin_prefetch (slots_.data () + (hash (cell) & mask_));
 #else
-        (void) cell;
+        (void)cell;
 #endif
       }
 
       /** \brief Call f (cell, value) for every entry, in slot order. */
-      template <typename F> void
+      template <typename F>
+      void
       forEach (F&& f) const
       {
         for (const Slot& s : slots_)
@@ -144,8 +146,8 @@ namespace pcl_frontier
     private:
       struct Slot
       {
-        CellCoordinates cell;
-        std::uint32_t value = kEmpty;
+          CellCoordinates cell;
+          std::uint32_t value = kEmpty;
       };
 
       static inline std::size_t

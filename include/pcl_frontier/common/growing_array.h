@@ -43,8 +43,9 @@ namespace pcl_frontier
   template <typename T>
   class GrowingArray
   {
-    static_assert (std::is_trivially_copyable<T>::value && std::is_trivially_destructible<T>::value,
-                   "GrowingArray holds plain records only");
+      static_assert (std::is_trivially_copyable<T>::value &&
+                       std::is_trivially_destructible<T>::value,
+                     "GrowingArray holds plain records only");
 
     public:
       using value_type = T;
@@ -174,7 +175,8 @@ namespace pcl_frontier
         void* grown = nullptr;
 #if defined(__linux__)
         if (!data_)
-          grown = ::mmap (nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+          grown =
+            ::mmap (nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
         else
           grown = ::mremap (data_, mapped_bytes_, bytes, MREMAP_MAYMOVE);
         if (grown == MAP_FAILED)

@@ -65,7 +65,7 @@ namespace pcl_frontier
       {
         // ceil (log2 n): the bits above the highest set bit of n - 1 (0 for n <= 1).
         const int log2n =
-            n <= 1 ? 0 : 64 - __builtin_clzll (static_cast<unsigned long long> (n - 1));
+          n <= 1 ? 0 : 64 - __builtin_clzll (static_cast<unsigned long long> (n - 1));
         return (span + 24 + log2n <= 53);
       }
 
@@ -92,7 +92,8 @@ namespace pcl_frontier
   /** \brief Put \a nn_indices (indices into \a surface) into the canonical accumulation order:
     * sorted by index, unless the statistics need no covariance and ExactSumCheck proves the order
     * irrelevant. */
-  template <typename PointT> inline void
+  template <typename PointT>
+  inline void
   orderNeighbours (const pcl::PointCloud<PointT>& surface, pcl::Indices& nn_indices,
                    bool with_covariance)
   {

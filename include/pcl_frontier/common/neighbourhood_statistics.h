@@ -42,70 +42,71 @@ namespace pcl_frontier
     */
   struct NeighbourhoodStatistics
   {
-    /** \brief Number of neighbours N (P_t included when it is part of the search surface). */
-    std::uint32_t neighbours = 0;
-    /** \brief P_m - P_t, in metres. */
-    Eigen::Vector3d mean_offset = Eigen::Vector3d::Zero ();
-    /** \brief Covariance of the neighbours (population, divided by N), in square metres; only
+      /** \brief Number of neighbours N (P_t included when it is part of the search surface). */
+      std::uint32_t neighbours = 0;
+      /** \brief P_m - P_t, in metres. */
+      Eigen::Vector3d mean_offset = Eigen::Vector3d::Zero ();
+      /** \brief Covariance of the neighbours (population, divided by N), in square metres; only
       * filled when the statistics were computed with covariance. */
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero ();
-    /** \brief Unit normal of the fitted plane; valid after fitPlane(). */
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero ();
-    /** \brief Smallest eigenvalue of the covariance (the variance along the normal), after
+      Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero ();
+      /** \brief Unit normal of the fitted plane; valid after fitPlane(). */
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero ();
+      /** \brief Smallest eigenvalue of the covariance (the variance along the normal), after
       * fitPlane(). */
-    double normal_variance = 0.0;
-    /** \brief Whether fitPlane() has run. */
-    bool plane_fitted = false;
+      double normal_variance = 0.0;
+      /** \brief Whether fitPlane() has run. */
+      bool plane_fitted = false;
 
-    /** \brief ||P_t - P_m|| / radius. */
-    inline double
-    score (double radius) const
-    {
-      return (mean_offset.norm () / radius);
-    }
+      /** \brief ||P_t - P_m|| / radius. */
+      inline double
+      score (double radius) const
+      {
+        return (mean_offset.norm () / radius);
+      }
 
-    /** \brief Fit the plane (once): the normal is the eigenvector of the covariance's smallest
+      /** \brief Fit the plane (once): the normal is the eigenvector of the covariance's smallest
       * eigenvalue (pcl::eigen33). Needs the covariance. */
-    inline void
-    fitPlane ()
-    {
-      if (plane_fitted)
-        return;
-      plane_fitted = true;
-      pcl::eigen33 (covariance, normal_variance, normal);
-      const double length = normal.norm ();
-      if (length > 0.0 && std::isfinite (length))
-        normal /= length;
-      else
-        normal = Eigen::Vector3d::Zero ();
-    }
+      inline void
+      fitPlane ()
+      {
+        if (plane_fitted)
+          return;
+        plane_fitted = true;
+        pcl::eigen33 (covariance, normal_variance, normal);
+        const double length = normal.norm ();
+        if (length > 0.0 && std::isfinite (length))
+          normal /= length;
+        else
+          normal = Eigen::Vector3d::Zero ();
+      }
 
-    /** \brief |(P_t - P_m) . n|, in metres. Needs fitPlane(). */
-    inline double
-    planeDistance () const
-    {
-      return (std::abs (mean_offset.dot (normal)));
-    }
+      /** \brief |(P_t - P_m) . n|, in metres. Needs fitPlane(). */
+      inline double
+      planeDistance () const
+      {
+        return (std::abs (mean_offset.dot (normal)));
+      }
 
-    /** \brief The component of P_m - P_t in the fitted plane. Needs fitPlane(). */
-    inline Eigen::Vector3d
-    tangentialOffset () const
-    {
-      return (mean_offset - mean_offset.dot (normal) * normal);
-    }
+      /** \brief The component of P_m - P_t in the fitted plane. Needs fitPlane(). */
+      inline Eigen::Vector3d
+      tangentialOffset () const
+      {
+        return (mean_offset - mean_offset.dot (normal) * normal);
+      }
 
-    /** \brief ||(P_t - P_m)_tangential|| / radius. Needs fitPlane(). */
-    inline double
-    projectedScore (double radius) const
-    {
-      return (tangentialOffset ().norm () / radius);
-    }
+      /** \brief ||(P_t - P_m)_tangential|| / radius. Needs fitPlane(). */
+      inline double
+      projectedScore (double radius) const
+      {
+        return (tangentialOffset ().norm () / radius);
+      }
   };
 
   /** \brief Set \a stats.neighbours and \a stats.mean_offset from the double sums of the
     * neighbours' coordinates: P_m = sum / N (a division per axis, as pcl::compute3DCentroid's
     * centroid /= N), then P_m - P_t. */
-  template <typename PointT> inline void
+  template <typename PointT>
+  inline void
   setNeighbourhoodMean (double sum_x, double sum_y, double sum_z, std::uint32_t count,
                         const PointT& query, NeighbourhoodStatistics& stats)
   {
@@ -129,12 +130,11 @@ namespace pcl_frontier
     * the covariance is pcl::computeMeanAndCovarianceMatrix's, in double, which shifts by the
     * first neighbour and so stays accurate far from the origin.
     */
-  template <typename PointT> inline void
+  template <typename PointT>
+  inline void
   computeNeighbourhoodStatistics (const pcl::PointCloud<PointT>& surface,
-                                  const pcl::Indices& nn_indices,
-                                  const PointT& query,
-                                  bool with_covariance,
-                                  NeighbourhoodStatistics& stats)
+                                  const pcl::Indices& nn_indices, const PointT& query,
+                                  bool with_covariance, NeighbourhoodStatistics& stats)
   {
     stats = NeighbourhoodStatistics ();
     if (nn_indices.empty ())
@@ -179,7 +179,8 @@ namespace pcl_frontier
     * result is the same bits as computeNeighbourhoodStatistics() on the same neighbours in the
     * same order (the block path of search::CellHash calls this without copying the neighbours
     * into a cloud). The coordinates must be finite. */
-  template <typename PointT> inline void
+  template <typename PointT>
+  inline void
   computeNeighbourhoodMean (const float* x, const float* y, const float* z,
                             const std::uint32_t* order, std::size_t count, const PointT& query,
                             NeighbourhoodStatistics& stats)
@@ -199,7 +200,8 @@ namespace pcl_frontier
   /** \brief Write a score into a FrontierScore-like point: score = ||offset|| / radius,
     * direction = -offset / ||offset|| (from P_m towards P_t), zero when offset is zero.
     * \param[in] offset P_m - P_t (or its in-plane part), in metres */
-  template <typename PointOutT> inline void
+  template <typename PointOutT>
+  inline void
   setFrontierScore (PointOutT& out, const Eigen::Vector3d& offset, std::uint32_t neighbours,
                     double radius)
   {
@@ -207,7 +209,7 @@ namespace pcl_frontier
     out.score = static_cast<float> (length / radius);
     out.neighbours = neighbours;
     const Eigen::Vector3d direction =
-        length > 0.0 ? Eigen::Vector3d (-offset / length) : Eigen::Vector3d::Zero ();
+      length > 0.0 ? Eigen::Vector3d (-offset / length) : Eigen::Vector3d::Zero ();
     out.direction_x = static_cast<float> (direction.x ());
     out.direction_y = static_cast<float> (direction.y ());
     out.direction_z = static_cast<float> (direction.z ());
@@ -215,7 +217,8 @@ namespace pcl_frontier
 
   /** \brief Mark a FrontierScore-like point as undefined: NaN score, no neighbours, zero
     * direction. */
-  template <typename PointOutT> inline void
+  template <typename PointOutT>
+  inline void
   setInvalidFrontierScore (PointOutT& out)
   {
     out.score = std::numeric_limits<float>::quiet_NaN ();

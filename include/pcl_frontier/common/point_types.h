@@ -37,11 +37,11 @@ namespace pcl_frontier
     */
   struct FrontierScore
   {
-    float score;
-    std::uint32_t neighbours;
-    float direction_x;
-    float direction_y;
-    float direction_z;
+      float score;
+      std::uint32_t neighbours;
+      float direction_x;
+      float direction_y;
+      float direction_z;
   };
 
   inline std::ostream&

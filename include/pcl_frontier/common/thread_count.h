@@ -21,7 +21,7 @@ namespace pcl_frontier
 #ifdef _OPENMP
     return (requested == 0 ? static_cast<unsigned int> (omp_get_num_procs ()) : requested);
 #else
-    (void) requested;
+    (void)requested;
     return (1);
 #endif
   }

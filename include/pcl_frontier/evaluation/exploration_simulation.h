@@ -43,50 +43,51 @@ namespace pcl_frontier
   /** \brief The parameters of both methods in an ExplorationSimulation. */
   struct ExplorationParameters
   {
-    /** \brief Minimal point distance MPD of the point-cloud map, in metres (default 0.1). */
-    double min_point_distance = 0.1;
-    /** \brief Local neighbourhood radius LNR, in metres (default 0.35). */
-    double radius = 0.35;
-    /** \brief Score threshold T (default 0.22). */
-    double threshold = 0.22;
-    /** \brief Leaf size of the pcl::VoxelGrid applied to each scan, in metres (default 0.1). */
-    double voxel_leaf = 0.1;
-    /** \brief OctoMap resolution of the voxel baseline, in metres (default 0.1). */
-    double octomap_resolution = 0.1;
-    /** \brief Also run the chain with the PlaneProjectionFilter instead of the
+      /** \brief Minimal point distance MPD of the point-cloud map, in metres (default 0.1). */
+      double min_point_distance = 0.1;
+      /** \brief Local neighbourhood radius LNR, in metres (default 0.35). */
+      double radius = 0.35;
+      /** \brief Score threshold T (default 0.22). */
+      double threshold = 0.22;
+      /** \brief Leaf size of the pcl::VoxelGrid applied to each scan, in metres (default 0.1). */
+      double voxel_leaf = 0.1;
+      /** \brief OctoMap resolution of the voxel baseline, in metres (default 0.1). */
+      double octomap_resolution = 0.1;
+      /** \brief Also run the chain with the PlaneProjectionFilter instead of the
       * NeighbourCountFilter (default false). */
-    bool plane_projection = false;
-    /** \brief T_p of the PlaneProjectionFilter (default 0.20). */
-    double projected_threshold = 0.20;
-    /** \brief OpenMP threads for ray casting and frontier detection; 0 (default) all cores. */
-    unsigned int threads = 0;
-    /** \brief The neighbour search of the frontier update (default ExplorationSearch::CellHash). */
-    ExplorationSearch search = ExplorationSearch::CellHash;
+      bool plane_projection = false;
+      /** \brief T_p of the PlaneProjectionFilter (default 0.20). */
+      double projected_threshold = 0.20;
+      /** \brief OpenMP threads for ray casting and frontier detection; 0 (default) all cores. */
+      unsigned int threads = 0;
+      /** \brief The neighbour search of the frontier update (default ExplorationSearch::CellHash). */
+      ExplorationSearch search = ExplorationSearch::CellHash;
   };
 
   /** \brief What one scan did and cost; times in milliseconds. */
   struct ScanRecord
   {
-    std::size_t scan = 0;            ///< index, from 0
-    std::size_t beams = 0;           ///< beams cast
-    std::size_t scan_points = 0;     ///< beams that returned
-    std::size_t filtered_points = 0; ///< after pcl::VoxelGrid
-    std::size_t added_points = 0;    ///< added to the point-cloud map
-    std::size_t rescored_points = 0; ///< map points whose frontier test was redone
-    std::size_t map_points = 0;      ///< map size after the scan
-    std::size_t point_cloud_frontiers = 0;
-    std::size_t plane_projection_frontiers = 0;
-    std::size_t voxel_frontiers = 0;
-    double raycast_ms = 0.0;          ///< lidar simulation (not part of either method)
-    double ground_truth_ms = 0.0;     ///< marking observed surface (not part of either method)
-    double voxel_filter_ms = 0.0;     ///< pcl::VoxelGrid, shared by both methods
-    double mapper_ms = 0.0;           ///< PointCloudMap::insert (and the kd-tree path's LNR cell index)
-    double frontier_ms = 0.0;         ///< frontier update with the neighbour-count filter (search included)
-    double plane_projection_ms = 0.0; ///< the same with the plane-projection filter
-    double frontier_cpu_ms = 0.0;     ///< CPU time of frontier_ms, all threads (std::clock)
-    double plane_projection_cpu_ms = 0.0; ///< CPU time of plane_projection_ms, all threads
-    double octomap_insert_ms = 0.0;   ///< OctoMap ray casting
-    double voxel_frontier_ms = 0.0;   ///< voxel frontier update
+      std::size_t scan = 0;            ///< index, from 0
+      std::size_t beams = 0;           ///< beams cast
+      std::size_t scan_points = 0;     ///< beams that returned
+      std::size_t filtered_points = 0; ///< after pcl::VoxelGrid
+      std::size_t added_points = 0;    ///< added to the point-cloud map
+      std::size_t rescored_points = 0; ///< map points whose frontier test was redone
+      std::size_t map_points = 0;      ///< map size after the scan
+      std::size_t point_cloud_frontiers = 0;
+      std::size_t plane_projection_frontiers = 0;
+      std::size_t voxel_frontiers = 0;
+      double raycast_ms = 0.0;      ///< lidar simulation (not part of either method)
+      double ground_truth_ms = 0.0; ///< marking observed surface (not part of either method)
+      double voxel_filter_ms = 0.0; ///< pcl::VoxelGrid, shared by both methods
+      double mapper_ms = 0.0; ///< PointCloudMap::insert (and the kd-tree path's LNR cell index)
+      double frontier_ms =
+        0.0; ///< frontier update with the neighbour-count filter (search included)
+      double plane_projection_ms = 0.0;     ///< the same with the plane-projection filter
+      double frontier_cpu_ms = 0.0;         ///< CPU time of frontier_ms, all threads (std::clock)
+      double plane_projection_cpu_ms = 0.0; ///< CPU time of plane_projection_ms, all threads
+      double octomap_insert_ms = 0.0;       ///< OctoMap ray casting
+      double voxel_frontier_ms = 0.0;       ///< voxel frontier update
   };
 
   /** \brief ExplorationSimulation runs the chain of the method's chapter 4 on a World, one

@@ -24,52 +24,52 @@ namespace pcl_frontier
   /** \brief The ROC of one continuous score of the study. */
   struct OrganizedStudyScore
   {
-    /** \brief Name: plain, projected, confidence, confidence_rim, confidence_gap, the parts
+      /** \brief Name: plain, projected, confidence, confidence_rim, confidence_gap, the parts
       * (missing_area, anisotropy, angular_gap), pcl_boundary. */
-    std::string name;
-    /** \brief Its ROC against the voxels' ground truth, with the average precision
+      std::string name;
+      /** \brief Its ROC against the voxels' ground truth, with the average precision
       * (RocCurve::average_precision) beside the AUC. */
-    RocCurve roc;
+      RocCurve roc;
   };
 
   /** \brief One binary labelling of the study (a detector with a false-positive filter). */
   struct OrganizedStudyLabels
   {
-    /** \brief Name of the detector and filter. */
-    std::string name;
-    /** \brief True and false positive rates of its labels. */
-    double tpr = 0.0, fpr = 0.0;
-    /** \brief The AUC of a single operating point, (1 + tpr - fpr) / 2. */
-    double auc = 0.0;
-    /** \brief Precision TP / (TP + FP) of its labels (NaN when it labels nothing). */
-    double precision = 0.0;
-    /** \brief 1 where it says frontier, per voxel. */
-    std::vector<std::uint8_t> labels;
+      /** \brief Name of the detector and filter. */
+      std::string name;
+      /** \brief True and false positive rates of its labels. */
+      double tpr = 0.0, fpr = 0.0;
+      /** \brief The AUC of a single operating point, (1 + tpr - fpr) / 2. */
+      double auc = 0.0;
+      /** \brief Precision TP / (TP + FP) of its labels (NaN when it labels nothing). */
+      double precision = 0.0;
+      /** \brief 1 where it says frontier, per voxel. */
+      std::vector<std::uint8_t> labels;
   };
 
   /** \brief Everything OrganizedStudy::compute measured on one scan. */
   struct OrganizedStudyResult
   {
-    /** \brief Median pixel spacing of the scan, MPD and LNR used, in metres. */
-    double pixel_spacing = 0.0, min_point_distance = 0.0, radius = 0.0;
-    /** \brief The downsampled scan (pcl::VoxelGrid at MPD). */
-    pcl::PointCloud<pcl::PointXYZ>::Ptr voxels;
-    /** \brief Ground truth per voxel (1 = frontier). */
-    std::vector<std::uint8_t> truth;
-    /** \brief Width of the scan in pixels. */
-    std::uint32_t image_width = 0;
-    /** \brief Voxel of every pixel, -1 for no return. */
-    pcl::Indices voxel_of_pixel;
-    /** \brief The project's scores, per voxel. */
-    std::vector<NeighbourhoodScores> scores;
-    /** \brief ROC of every continuous score; the last is PCL's BoundaryEstimation, whose curve
+      /** \brief Median pixel spacing of the scan, MPD and LNR used, in metres. */
+      double pixel_spacing = 0.0, min_point_distance = 0.0, radius = 0.0;
+      /** \brief The downsampled scan (pcl::VoxelGrid at MPD). */
+      pcl::PointCloud<pcl::PointXYZ>::Ptr voxels;
+      /** \brief Ground truth per voxel (1 = frontier). */
+      std::vector<std::uint8_t> truth;
+      /** \brief Width of the scan in pixels. */
+      std::uint32_t image_width = 0;
+      /** \brief Voxel of every pixel, -1 for no return. */
+      pcl::Indices voxel_of_pixel;
+      /** \brief The project's scores, per voxel. */
+      std::vector<NeighbourhoodScores> scores;
+      /** \brief ROC of every continuous score; the last is PCL's BoundaryEstimation, whose curve
       * has one point per angle threshold of the sweep (the threshold in radians) and whose
       * average precision is the step sum over those points (averagePrecision). */
-    std::vector<OrganizedStudyScore> rocs;
-    /** \brief The final labels of the detector with each false-positive filter. */
-    std::vector<OrganizedStudyLabels> labels;
-    /** \brief Time of PCL's normals + boundary sweep and of the project's scores, in ms. */
-    double pcl_ms = 0.0, project_ms = 0.0;
+      std::vector<OrganizedStudyScore> rocs;
+      /** \brief The final labels of the detector with each false-positive filter. */
+      std::vector<OrganizedStudyLabels> labels;
+      /** \brief Time of PCL's normals + boundary sweep and of the project's scores, in ms. */
+      double pcl_ms = 0.0, project_ms = 0.0;
   };
 
   /** \brief OrganizedStudy measures the project on one organized depth scan (the real-data side
@@ -130,7 +130,8 @@ namespace pcl_frontier
       /** \brief Run the study on \a scan; false (and a PCL_ERROR) when the scan is not organized,
         * has no frontier or no interior voxel, or a parameter is invalid. */
       bool
-      compute (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& scan, OrganizedStudyResult& result) const;
+      compute (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& scan,
+               OrganizedStudyResult& result) const;
 
       /** \brief Classify the pixels for a picture: 0 no return, 1 true negative, 2 true
         * positive, 3 false positive, 4 false negative, from per-voxel \a predicted labels. */

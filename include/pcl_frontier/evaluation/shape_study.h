@@ -37,33 +37,33 @@ namespace pcl_frontier
   /** \brief The result for one shape, one ratio r and one score method. */
   struct ShapeStudyCell
   {
-    /** \brief The shape. */
-    Shape shape = Shape::Plane;
-    /** \brief r = LNR / MPD (dimensionless). */
-    double ratio = 0.0;
-    /** \brief The score evaluated. */
-    ScoreMethod method = ScoreMethod::Plain;
-    /** \brief The ROC of the score against LabelledCloud::frontier, over the points of every
+      /** \brief The shape. */
+      Shape shape = Shape::Plane;
+      /** \brief r = LNR / MPD (dimensionless). */
+      double ratio = 0.0;
+      /** \brief The score evaluated. */
+      ScoreMethod method = ScoreMethod::Plain;
+      /** \brief The ROC of the score against LabelledCloud::frontier, over the points of every
       * seed pooled together (one curve, not an average of curves). */
-    RocCurve roc;
-    /** \brief Number of points pooled (all seeds). */
-    std::size_t points = 0;
+      RocCurve roc;
+      /** \brief Number of points pooled (all seeds). */
+      std::size_t points = 0;
   };
 
   /** \brief Mean of the AUC, best threshold, TPR and FPR over the shapes of a study for one
     * ratio and method (the "mean" row of the method's table 3.2). */
   struct ShapeStudySummary
   {
-    /** \brief Mean area under the ROC curves. */
-    double auc = 0.0;
-    /** \brief Mean of the best thresholds by Youden's J. */
-    double best_threshold = 0.0;
-    /** \brief Mean TPR at the best thresholds. */
-    double tpr = 0.0;
-    /** \brief Mean FPR at the best thresholds. */
-    double fpr = 0.0;
-    /** \brief Number of shapes averaged (0 when none matched: all values are then NaN). */
-    std::size_t shapes = 0;
+      /** \brief Mean area under the ROC curves. */
+      double auc = 0.0;
+      /** \brief Mean of the best thresholds by Youden's J. */
+      double best_threshold = 0.0;
+      /** \brief Mean TPR at the best thresholds. */
+      double tpr = 0.0;
+      /** \brief Mean FPR at the best thresholds. */
+      double fpr = 0.0;
+      /** \brief Number of shapes averaged (0 when none matched: all values are then NaN). */
+      std::size_t shapes = 0;
   };
 
   /** \brief The frontier score of every point of \a shape, in point order, with the local
@@ -122,7 +122,7 @@ namespace pcl_frontier
       /** \brief Called after every scored (shape, seed, r, method): steps done, steps in
         * total, and what was just done in words. */
       using ProgressCallback =
-          std::function<void (std::size_t done, std::size_t total, const std::string& step)>;
+        std::function<void (std::size_t done, std::size_t total, const std::string& step)>;
 
       /** \brief The ratios of the method's tables 3.2 and 3.3: 1.5, 2.12, 2.75, 3.38, 4.0. */
       static std::vector<double>

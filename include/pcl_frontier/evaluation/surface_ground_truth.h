@@ -23,34 +23,34 @@ namespace pcl_frontier
   /** \brief How a method's frontier points compare with the ground truth. */
   struct FrontierEvaluation
   {
-    /** \brief Number of frontier points reported. */
-    std::size_t frontier_points = 0;
-    /** \brief Reported points within the match distance of a true frontier sample, / reported
+      /** \brief Number of frontier points reported. */
+      std::size_t frontier_points = 0;
+      /** \brief Reported points within the match distance of a true frontier sample, / reported
       * points (NaN when none is reported). */
-    double precision = 0.0;
-    /** \brief True frontier samples within the match distance of a reported point, / true
+      double precision = 0.0;
+      /** \brief True frontier samples within the match distance of a reported point, / true
       * frontier samples (NaN when there is no true frontier). */
-    double recall = 0.0;
-    /** \brief Number of true frontier samples. */
-    std::size_t true_frontier_samples = 0;
-    /** \brief Number of openings. */
-    std::size_t openings_total = 0;
-    /** \brief Openings with a reported point within the opening distance. */
-    std::size_t openings_found = 0;
-    /** \brief Per opening (in the order of getOpenings()): 1 when found. */
-    std::vector<std::uint8_t> opening_found;
+      double recall = 0.0;
+      /** \brief Number of true frontier samples. */
+      std::size_t true_frontier_samples = 0;
+      /** \brief Number of openings. */
+      std::size_t openings_total = 0;
+      /** \brief Openings with a reported point within the opening distance. */
+      std::size_t openings_found = 0;
+      /** \brief Per opening (in the order of getOpenings()): 1 when found. */
+      std::vector<std::uint8_t> opening_found;
   };
 
   /** \brief An opening: one connected patch of unobserved surface that borders observed surface
     * (a branch not yet driven into, a doorway, a hidden recess). */
   struct Opening
   {
-    /** \brief Indices of its surface samples. */
-    std::vector<int> samples;
-    /** \brief Its area, in square metres (samples x spacing^2). */
-    double area = 0.0;
-    /** \brief Mean of its samples that border observed surface, in metres. */
-    Eigen::Vector3f border_centroid = Eigen::Vector3f::Zero ();
+      /** \brief Indices of its surface samples. */
+      std::vector<int> samples;
+      /** \brief Its area, in square metres (samples x spacing^2). */
+      double area = 0.0;
+      /** \brief Mean of its samples that border observed surface, in metres. */
+      Eigen::Vector3f border_centroid = Eigen::Vector3f::Zero ();
   };
 
   /** \brief SurfaceGroundTruth samples a World's surface densely (random points, on average one
@@ -133,7 +133,8 @@ namespace pcl_frontier
 
       /** \brief The openings and true frontiers of what has been observed so far. */
       void
-      computeOpenings (std::vector<Opening>& openings, std::vector<std::uint8_t>& true_frontier) const;
+      computeOpenings (std::vector<Opening>& openings,
+                       std::vector<std::uint8_t>& true_frontier) const;
 
       /** \brief Score \a frontiers (world frame) against the current observation. */
       FrontierEvaluation
@@ -166,8 +167,8 @@ namespace pcl_frontier
       using CellKey = std::int64_t;
       struct Grid
       {
-        double cell = 1.0;
-        std::unordered_map<CellKey, std::vector<int> > cells;
+          double cell = 1.0;
+          std::unordered_map<CellKey, std::vector<int> > cells;
       };
 
       static CellKey
@@ -177,7 +178,8 @@ namespace pcl_frontier
       buildGrid (const pcl::PointCloud<pcl::PointXYZ>& points, const std::vector<int>& indices,
                  double cell, Grid& grid);
 
-      template <typename Visit> static void
+      template <typename Visit>
+      static void
       forNeighbours (const Grid& grid, const Eigen::Vector3f& p, Visit visit);
 
       double spacing_ = 0.05;

@@ -39,18 +39,18 @@ namespace pcl_frontier
     */
   struct FrontierConfidenceParts
   {
-    /** \brief Projected score / (4 / (3 pi)): the in-plane mean vector against a half disc's. */
-    double projected = 0.0;
-    /** \brief (1 - coverage) / (1 - coverage of a half disc), coverage = 4 sqrt(lambda_1
+      /** \brief Projected score / (4 / (3 pi)): the in-plane mean vector against a half disc's. */
+      double projected = 0.0;
+      /** \brief (1 - coverage) / (1 - coverage of a half disc), coverage = 4 sqrt(lambda_1
       * lambda_2) / R^2: the area the neighbours spread over (a uniform ellipse's area is
       * 4 pi sqrt(lambda_1 lambda_2)) against the full disc pi R^2. Equivalently, the neighbour
       * count N against the count N_full = pi R^2 rho that the neighbourhood's own density
       * rho = N / area predicts for a full disc; it does not depend on the sampling density, so
       * it stays right where a depth sensor's points thin out with range. */
-    double missing_area = 0.0;
-    /** \brief (1 - lambda_1 / lambda_2) / (1 - lambda_1 / lambda_2 of a half disc): how much
+      double missing_area = 0.0;
+      /** \brief (1 - lambda_1 / lambda_2) / (1 - lambda_1 / lambda_2 of a half disc): how much
       * narrower the spread is across the edge than along it. */
-    double anisotropy = 0.0;
+      double anisotropy = 0.0;
   };
 
   /** \brief The projected score of an ideal half disc, 4 / (3 pi). */
@@ -69,7 +69,7 @@ namespace pcl_frontier
     stats.fitPlane ();
     Eigen::Matrix3d vectors;
     Eigen::Vector3d values;
-    pcl::eigen33 (stats.covariance, vectors, values);  // ascending
+    pcl::eigen33 (stats.covariance, vectors, values); // ascending
     const double l1 = std::max (values[1], 0.0), l2 = std::max (values[2], 0.0);
     const double r2 = radius * radius;
     const double half_coverage = 4.0 * std::sqrt (0.25 * kHalfDiscAcrossVariance);
@@ -123,7 +123,8 @@ namespace pcl_frontier
     * \param[in] min_point_distance MPD, in metres
     * \return false when d is undefined (P_m - P_t has no in-plane part) or the plane is not
     * fitted */
-  template <typename PointT> inline bool
+  template <typename PointT>
+  inline bool
   openAhead (const pcl::PointCloud<PointT>& surface, const pcl::Indices& nn_indices,
              const PointT& query, const NeighbourhoodStatistics& stats, double min_point_distance)
   {
@@ -185,7 +186,8 @@ namespace pcl_frontier
     * \param[in] stats its NeighbourhoodStatistics, with the plane fitted (fitPlane())
     * \return kAngularGapNoDirections when fewer than 2 neighbours have a direction, or when the
     * plane is not fitted or its normal is undefined */
-  template <typename PointT> inline double
+  template <typename PointT>
+  inline double
   angularGap (const pcl::PointCloud<PointT>& surface, const pcl::Indices& nn_indices,
               const PointT& query, const NeighbourhoodStatistics& stats)
   {
@@ -237,35 +239,34 @@ namespace pcl_frontier
   gapConfidence (const FrontierConfidenceParts& parts, double angular_gap, bool open_ahead)
   {
     return (rimConfidence (
-        (parts.projected + parts.missing_area + parts.anisotropy + angular_gap) / 4.0,
-        open_ahead));
+      (parts.projected + parts.missing_area + parts.anisotropy + angular_gap) / 4.0, open_ahead));
   }
 
   /** \brief Every score of one point that its LNR neighbourhood gives (NaN scores and zero
     * neighbours for a non-finite point). */
   struct NeighbourhoodScores
   {
-    /** \brief The plain score ||P_t - P_m|| / LNR. */
-    float score = std::numeric_limits<float>::quiet_NaN ();
-    /** \brief The plane-projected score (NeighbourhoodStatistics::projectedScore). */
-    float projected_score = std::numeric_limits<float>::quiet_NaN ();
-    /** \brief frontierConfidence(). */
-    float confidence = std::numeric_limits<float>::quiet_NaN ();
-    /** \brief The confidence's parts. */
-    FrontierConfidenceParts parts;
-    /** \brief Neighbour count N (the point included). */
-    std::uint32_t neighbours = 0;
-    /** \brief openAhead(): no neighbour ahead along the in-plane outward direction (false when
+      /** \brief The plain score ||P_t - P_m|| / LNR. */
+      float score = std::numeric_limits<float>::quiet_NaN ();
+      /** \brief The plane-projected score (NeighbourhoodStatistics::projectedScore). */
+      float projected_score = std::numeric_limits<float>::quiet_NaN ();
+      /** \brief frontierConfidence(). */
+      float confidence = std::numeric_limits<float>::quiet_NaN ();
+      /** \brief The confidence's parts. */
+      FrontierConfidenceParts parts;
+      /** \brief Neighbour count N (the point included). */
+      std::uint32_t neighbours = 0;
+      /** \brief openAhead(): no neighbour ahead along the in-plane outward direction (false when
       * MPD was not given to computeNeighbourhoodScores). */
-    bool open_ahead = false;
-    /** \brief rimConfidence() (NaN when MPD was not given to computeNeighbourhoodScores). */
-    float confidence_rim = std::numeric_limits<float>::quiet_NaN ();
-    /** \brief angularGap(), in units of pi (NaN when MPD was not given to
+      bool open_ahead = false;
+      /** \brief rimConfidence() (NaN when MPD was not given to computeNeighbourhoodScores). */
+      float confidence_rim = std::numeric_limits<float>::quiet_NaN ();
+      /** \brief angularGap(), in units of pi (NaN when MPD was not given to
       * computeNeighbourhoodScores). */
-    double angular_gap = std::numeric_limits<double>::quiet_NaN ();
-    /** \brief gapConfidence() of #parts, #angular_gap and #open_ahead (NaN when MPD was not
+      double angular_gap = std::numeric_limits<double>::quiet_NaN ();
+      /** \brief gapConfidence() of #parts, #angular_gap and #open_ahead (NaN when MPD was not
       * given to computeNeighbourhoodScores). */
-    float confidence_gap = std::numeric_limits<float>::quiet_NaN ();
+      float confidence_gap = std::numeric_limits<float>::quiet_NaN ();
   };
 
   /** \brief The NeighbourhoodScores of every point of \a cloud within LNR \a radius (one
@@ -273,7 +274,8 @@ namespace pcl_frontier
     * neighbour_order.h, as FrontierFilter computes them), in cloud order; OpenMP over
     * \a threads (0: all cores), the same result for every thread count. Empty and a PCL_ERROR
     * when the radius is not positive. */
-  template <typename PointT> void
+  template <typename PointT>
+  void
   computeNeighbourhoodScores (const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
                               double radius, unsigned int threads,
                               std::vector<NeighbourhoodScores>& scores);
@@ -283,7 +285,8 @@ namespace pcl_frontier
     * NeighbourhoodScores::confidence_gap, from the same neighbourhoods (no second search).
     * Empty and a PCL_ERROR when the radius is not positive or MPD is not in (0, LNR).
     * \param[in] min_point_distance MPD, in metres */
-  template <typename PointT> void
+  template <typename PointT>
+  void
   computeNeighbourhoodScores (const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
                               double radius, double min_point_distance, unsigned int threads,
                               std::vector<NeighbourhoodScores>& scores);

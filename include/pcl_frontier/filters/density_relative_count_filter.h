@@ -33,7 +33,8 @@ namespace pcl_frontier
         * \param[in] extract_removed_indices whether the removed indices are kept (default false)
         */
       explicit DensityRelativeCountFilter (bool extract_removed_indices = false)
-        : FalsePositiveFilter<PointT, DensityRelativeCountTest> (extract_removed_indices, "DensityRelativeCountFilter")
+        : FalsePositiveFilter<PointT, DensityRelativeCountTest> (extract_removed_indices,
+                                                                 "DensityRelativeCountFilter")
       {
       }
 

@@ -256,7 +256,7 @@ namespace pcl_frontier
 
       /** \brief The input while none is set: an empty cloud, so that PCL's filter() reaches
         * applyFilter, which reports it. */
-      const typename PointCloud::ConstPtr no_input_ {new PointCloud};
+      const typename PointCloud::ConstPtr no_input_{new PointCloud};
       /** \brief MPD, LNR and T. */
       FrontierParameters params_;
       /** \brief Number of OpenMP threads. */

@@ -18,12 +18,12 @@ namespace pcl_frontier
   /** \brief The parameters of the mean-vector method that every frontier filter shares. */
   struct FrontierParameters
   {
-    /** \brief Minimal point distance MPD of the map, in metres (default 0.1). */
-    double min_point_distance = 0.1;
-    /** \brief Local neighbourhood radius LNR, in metres (default 0.35). */
-    double radius = 0.35;
-    /** \brief Threshold T on the score ||P_t - P_m|| / LNR, in (0, 1) (default 0.22). */
-    double threshold = 0.22;
+      /** \brief Minimal point distance MPD of the map, in metres (default 0.1). */
+      double min_point_distance = 0.1;
+      /** \brief Local neighbourhood radius LNR, in metres (default 0.35). */
+      double radius = 0.35;
+      /** \brief Threshold T on the score ||P_t - P_m|| / LNR, in (0, 1) (default 0.22). */
+      double threshold = 0.22;
   };
 
   /** \brief FrontierTest judges a frontier candidate (a point whose score already exceeds T) on

@@ -34,7 +34,8 @@ namespace pcl_frontier
         * \param[in] extract_removed_indices whether the removed indices are kept (default false)
         */
       explicit NeighbourCountFilter (bool extract_removed_indices = false)
-        : FalsePositiveFilter<PointT, NeighbourCountTest> (extract_removed_indices, "NeighbourCountFilter")
+        : FalsePositiveFilter<PointT, NeighbourCountTest> (extract_removed_indices,
+                                                           "NeighbourCountFilter")
       {
       }
 

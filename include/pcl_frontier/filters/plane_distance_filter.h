@@ -36,7 +36,8 @@ namespace pcl_frontier
         * \param[in] extract_removed_indices whether the removed indices are kept (default false)
         */
       explicit PlaneDistanceFilter (bool extract_removed_indices = false)
-        : FalsePositiveFilter<PointT, PlaneDistanceTest> (extract_removed_indices, "PlaneDistanceFilter")
+        : FalsePositiveFilter<PointT, PlaneDistanceTest> (extract_removed_indices,
+                                                          "PlaneDistanceFilter")
       {
       }
 

@@ -37,7 +37,8 @@ namespace pcl_frontier
         * \param[in] extract_removed_indices whether the removed indices are kept (default false)
         */
       explicit PlaneProjectionFilter (bool extract_removed_indices = false)
-        : FalsePositiveFilter<PointT, PlaneProjectionTest> (extract_removed_indices, "PlaneProjectionFilter")
+        : FalsePositiveFilter<PointT, PlaneProjectionTest> (extract_removed_indices,
+                                                            "PlaneProjectionFilter")
       {
       }
 

@@ -24,9 +24,9 @@
 
 namespace pcl_frontier
 {
-namespace io
-{
-  /** Read a PCD file (header of version 0.6 or 0.7; DATA ascii, binary or binary_compressed)
+  namespace io
+  {
+    /** Read a PCD file (header of version 0.6 or 0.7; DATA ascii, binary or binary_compressed)
     * into \a cloud, with its VIEWPOINT as \a origin (w = 0) and \a orientation.
     *
     * Stricter than pcl::PCDReader where PCL guesses: every header line must be a known keyword
@@ -41,8 +41,8 @@ namespace io
     *
     * \return an empty string on success; otherwise a short phrase saying what is wrong, fit to
     * follow "not a valid PCD file: " (cloud is then left empty). */
-  std::string
-  readPcdFile (const std::string& file, pcl::PCLPointCloud2& cloud, Eigen::Vector4f& origin,
-               Eigen::Quaternionf& orientation);
-} // namespace io
+    std::string
+    readPcdFile (const std::string& file, pcl::PCLPointCloud2& cloud, Eigen::Vector4f& origin,
+                 Eigen::Quaternionf& orientation);
+  } // namespace io
 } // namespace pcl_frontier

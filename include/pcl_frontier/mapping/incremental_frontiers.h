@@ -64,12 +64,12 @@ namespace pcl_frontier
       /** \brief What one update() changed. All lists are ascending point indices. */
       struct Changes
       {
-        /** \brief The points that were rescored (the new points and their LNR neighbours). */
-        pcl::Indices rescored;
-        /** \brief The points that are frontiers now and were not before (new points included). */
-        pcl::Indices became_frontier;
-        /** \brief The points that were frontiers and are not any more. */
-        pcl::Indices stopped_frontier;
+          /** \brief The points that were rescored (the new points and their LNR neighbours). */
+          pcl::Indices rescored;
+          /** \brief The points that are frontiers now and were not before (new points included). */
+          pcl::Indices became_frontier;
+          /** \brief The points that were frontiers and are not any more. */
+          pcl::Indices stopped_frontier;
       };
 
       /** \brief A default detector: MPD 0.1 m, LNR 0.35 m, T 0.22, no false-positive filter,

@@ -151,16 +151,16 @@ namespace pcl_frontier
           * input cloud; the visitor may reorder selected[0, count). */
         struct NeighbourList
         {
-          const float* x = nullptr;
-          const float* y = nullptr;
-          const float* z = nullptr;
-          const std::uint32_t* index = nullptr;
-          std::uint32_t* selected = nullptr;
-          std::size_t count = 0;
-          /** \brief The largest span of float exponents, over the three axes, among the
+            const float* x = nullptr;
+            const float* y = nullptr;
+            const float* z = nullptr;
+            const std::uint32_t* index = nullptr;
+            std::uint32_t* selected = nullptr;
+            std::size_t count = 0;
+            /** \brief The largest span of float exponents, over the three axes, among the
             * non-zero coordinates of all the candidates the list was selected from (a superset of
             * the neighbours); 255 when unknown. See ExactSumCheck. */
-          int exponent_span = 255;
+            int exponent_span = 255;
         };
 
         /** \brief For every query \a queries[i] of \a query_cloud, call
@@ -170,7 +170,8 @@ namespace pcl_frontier
           * visited once. Out of memory inside the parallel region (the visitor's or the block's
           * std::bad_alloc) ends the work and is thrown as std::bad_alloc after the region, where
           * FrontierFilter turns it into a PCL_ERROR and an empty result. */
-        template <typename Scratch, typename Visitor> void
+        template <typename Scratch, typename Visitor>
+        void
         forEachNeighbourList (const PointCloud& query_cloud, const pcl::Indices& queries,
                               double radius, unsigned int threads, Visitor&& visit) const;
 
@@ -182,7 +183,8 @@ namespace pcl_frontier
           * i is visited once, from one thread.
           * \param[in] visit callable as visit (std::ptrdiff_t, NeighbourhoodStatistics*); it must
           * be safe to call concurrently for different i */
-        template <typename Visitor> void
+        template <typename Visitor>
+        void
         forEachNeighbourhood (const PointCloud& query_cloud, const pcl::Indices& queries,
                               double radius, bool with_covariance, unsigned int threads,
                               Visitor&& visit) const;
@@ -197,7 +199,8 @@ namespace pcl_frontier
           * candidates of its block (null when the query is not finite); with \a with_doubles the
           * block carries its coordinates as doubles too. Same threading and out-of-memory
           * contract as forEachNeighbourList(). */
-        template <typename Scratch, typename Visitor> void
+        template <typename Scratch, typename Visitor>
+        void
         forEachQueryInBlocks (const PointCloud& query_cloud, const pcl::Indices& queries,
                               double radius, unsigned int threads, bool with_doubles,
                               Visitor&& visit) const;
@@ -213,8 +216,8 @@ namespace pcl_frontier
         /** \brief Inclusive range of cell coordinates. */
         struct CellRange
         {
-          CellCoordinates lo;
-          CellCoordinates hi;
+            CellCoordinates lo;
+            CellCoordinates hi;
         };
 
         /** \brief The cells that may hold points within \a radius of the box [lo, hi]; false when
@@ -226,39 +229,41 @@ namespace pcl_frontier
           * candidates, one per cell of this hash's grid. */
         struct QueryBlocks
         {
-          /** \brief Whether the queries are the whole indexed input in order: the cells are then
+            /** \brief Whether the queries are the whole indexed input in order: the cells are then
             * the blocks, and an entry's index is its query's slot. */
-          bool identity = false;
-          /** \brief Number of blocks. */
-          std::size_t count = 0;
-          /** \brief Without identity: count + 1 offsets into slots, and the query slots block by
+            bool identity = false;
+            /** \brief Number of blocks. */
+            std::size_t count = 0;
+            /** \brief Without identity: count + 1 offsets into slots, and the query slots block by
             * block. */
-          std::vector<std::uint32_t> begin;
-          std::vector<std::uint32_t> slots;
+            std::vector<std::uint32_t> begin;
+            std::vector<std::uint32_t> slots;
         };
 
         /** \brief What one thread of forEachQueryInBlocks() reuses from block to block. */
         struct BlockWorkspace
         {
-          /** \brief The block's query slots. */
-          std::vector<std::uint32_t> slots;
-          /** \brief The cells that the block's query balls touch. */
-          std::vector<const Cell*> cells;
-          /** \brief Their records, then those within reach of the block. */
-          std::vector<Entry> gathered;
-          /** \brief The block's candidate arrays. */
-          detail::CandidateBuffer candidates;
+            /** \brief The block's query slots. */
+            std::vector<std::uint32_t> slots;
+            /** \brief The cells that the block's query balls touch. */
+            std::vector<const Cell*> cells;
+            /** \brief Their records, then those within reach of the block. */
+            std::vector<Entry> gathered;
+            /** \brief The block's candidate arrays. */
+            detail::CandidateBuffer candidates;
         };
 
         /** \brief Group \a queries into \a blocks; the non-finite queries are visited here with
           * a null block, and those out of the 32-bit grid with a block of their own. */
-        template <typename Scratch, typename Visitor> void
+        template <typename Scratch, typename Visitor>
+        void
         groupQueries (const PointCloud& query_cloud, const pcl::Indices& queries, double radius,
                       bool with_doubles, Visitor& visit, QueryBlocks& blocks) const;
 
         /** \brief Whether \a queries are the whole indexed input cloud, in order. */
         bool
-        queriesAreTheIndexedInput (const PointCloud& query_cloud, const pcl::Indices& queries) const;
+        queriesAreTheIndexedInput (const PointCloud& query_cloud,
+                                   const pcl::Indices& queries) const;
 
         /** \brief The block of a query beyond the 32-bit grid: its radiusSearch neighbours,
           * written into \a buffer. */
@@ -296,7 +301,8 @@ namespace pcl_frontier
 
         /** \brief Call f (const Cell&) for every occupied cell of \a range (every cell when the
           * range is larger than the number of occupied cells). */
-        template <typename F> void
+        template <typename F>
+        void
         forEachCell (const CellRange& range, F&& f) const;
 
         /** \brief Index one point (no compaction). */

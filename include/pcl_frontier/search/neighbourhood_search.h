@@ -59,9 +59,8 @@ namespace pcl_frontier
                              const pcl::Indices& queries, double radius, bool with_covariance,
                              unsigned int threads, const NeighbourhoodVisitor& visit) const override
         {
-          static_cast<const SearchT&> (*this).forEachNeighbourhood (query_cloud, queries, radius,
-                                                                    with_covariance, threads,
-                                                                    visit);
+          static_cast<const SearchT&> (*this).forEachNeighbourhood (
+            query_cloud, queries, radius, with_covariance, threads, visit);
         }
     };
   } // namespace search

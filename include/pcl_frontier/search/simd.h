@@ -32,8 +32,8 @@ namespace pcl_frontier
     /** \brief A set of vector instructions for the block-wise distance loop. */
     enum class SimdLevel
     {
-      sse2,   ///< the baseline: SSE2's four float and two double lanes on x86-64, scalar elsewhere
-      avx2    ///< eight float lanes, four double lanes (AVX2 processors with OS support)
+      sse2, ///< the baseline: SSE2's four float and two double lanes on x86-64, scalar elsewhere
+      avx2  ///< eight float lanes, four double lanes (AVX2 processors with OS support)
     };
 
     /** \brief The widest level that this processor and operating system support (SimdLevel::sse2,

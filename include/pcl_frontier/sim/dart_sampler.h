@@ -26,7 +26,9 @@ namespace pcl_frontier
   {
     public:
       /** \param[in] min_point_distance MPD, m (positive): no two kept points are closer */
-      explicit DartSampler (double min_point_distance) : mpd_ (min_point_distance) {}
+      explicit DartSampler (double min_point_distance) : mpd_ (min_point_distance)
+      {
+      }
 
       /** \brief True when no kept point lies closer than MPD to \a p. */
       bool

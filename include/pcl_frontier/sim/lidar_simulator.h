@@ -25,37 +25,37 @@ namespace pcl_frontier
     * [min_elevation, max_elevation] times \a columns azimuths spread evenly over 360 degrees. */
   struct BeamPattern
   {
-    /** \brief Number of beams in elevation (default 64). */
-    int rings = 64;
-    /** \brief Number of azimuth steps per turn (default 1024). */
-    int columns = 1024;
-    /** \brief Lowest beam elevation, in degrees (default -22.5). */
-    double min_elevation_deg = -22.5;
-    /** \brief Highest beam elevation, in degrees (default 22.5). */
-    double max_elevation_deg = 22.5;
-    /** \brief Shortest range that returns, in metres (default 0.3). */
-    double min_range = 0.3;
-    /** \brief Longest range that returns, in metres (default 30). */
-    double max_range = 30.0;
+      /** \brief Number of beams in elevation (default 64). */
+      int rings = 64;
+      /** \brief Number of azimuth steps per turn (default 1024). */
+      int columns = 1024;
+      /** \brief Lowest beam elevation, in degrees (default -22.5). */
+      double min_elevation_deg = -22.5;
+      /** \brief Highest beam elevation, in degrees (default 22.5). */
+      double max_elevation_deg = 22.5;
+      /** \brief Shortest range that returns, in metres (default 0.3). */
+      double min_range = 0.3;
+      /** \brief Longest range that returns, in metres (default 30). */
+      double max_range = 30.0;
 
-    /** \brief An Ouster OS1-64 like pattern: 64 x 1024 beams over +-22.5 deg, 30 m (default). */
-    static BeamPattern
-    os1_64 ();
+      /** \brief An Ouster OS1-64 like pattern: 64 x 1024 beams over +-22.5 deg, 30 m (default). */
+      static BeamPattern
+      os1_64 ();
 
-    /** \brief A Velodyne VLP-16 like pattern: 16 x 1800 beams over +-15 deg, 100 m. */
-    static BeamPattern
-    vlp16 ();
+      /** \brief A Velodyne VLP-16 like pattern: 16 x 1800 beams over +-15 deg, 100 m. */
+      static BeamPattern
+      vlp16 ();
 
-    /** \brief Pattern by name: "os1-64" or "vlp-16"; false when the name is unknown. */
-    static bool
-    fromName (const std::string& name, BeamPattern& pattern);
+      /** \brief Pattern by name: "os1-64" or "vlp-16"; false when the name is unknown. */
+      static bool
+      fromName (const std::string& name, BeamPattern& pattern);
 
-    /** \brief Number of beams per scan, rings x columns. */
-    inline int
-    beams () const
-    {
-      return (rings * columns);
-    }
+      /** \brief Number of beams per scan, rings x columns. */
+      inline int
+      beams () const
+      {
+        return (rings * columns);
+      }
   };
 
   /** \brief LidarSimulator casts the beams of a BeamPattern from a sensor pose into a World and

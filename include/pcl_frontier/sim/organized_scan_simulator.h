@@ -21,10 +21,10 @@ namespace pcl_frontier
   /** \brief An axis-aligned box of the simulated scene, in the camera frame (metres). */
   struct SceneBox
   {
-    /** \brief Lowest corner. */
-    Eigen::Vector3f min_pt = Eigen::Vector3f::Zero ();
-    /** \brief Highest corner. */
-    Eigen::Vector3f max_pt = Eigen::Vector3f::Zero ();
+      /** \brief Lowest corner. */
+      Eigen::Vector3f min_pt = Eigen::Vector3f::Zero ();
+      /** \brief Highest corner. */
+      Eigen::Vector3f max_pt = Eigen::Vector3f::Zero ();
   };
 
   /** \brief OrganizedScanSimulator casts one ray per pixel of a pinhole camera at the origin

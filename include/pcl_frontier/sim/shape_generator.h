@@ -49,14 +49,14 @@ namespace pcl_frontier
   /** \brief A sampled shape with its ground truth, one entry per point. */
   struct LabelledCloud
   {
-    /** \brief The points. */
-    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
-    /** \brief 1 where the point is a true frontier: closer than MPD (measured along the surface,
+      /** \brief The points. */
+      pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
+      /** \brief 1 where the point is a true frontier: closer than MPD (measured along the surface,
       * before noise) to an open edge of the shape. */
-    std::vector<std::uint8_t> frontier;
-    /** \brief 1 where the point is closer than MPD to a geometric edge of the shape (an edge
+      std::vector<std::uint8_t> frontier;
+      /** \brief 1 where the point is closer than MPD to a geometric edge of the shape (an edge
       * of the object itself: not a frontier, but where the plain score fires). */
-    std::vector<std::uint8_t> geometric_edge;
+      std::vector<std::uint8_t> geometric_edge;
   };
 
   /** \brief ShapeGenerator samples an incomplete Shape with random points that respect a

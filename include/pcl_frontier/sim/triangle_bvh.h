@@ -37,8 +37,8 @@ namespace pcl_frontier
         * \param[out] triangle index of the triangle hit, when not null
         * \return false when the ray hits nothing within max_distance */
       bool
-      intersect (const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float max_distance,
-                 float& distance, std::uint32_t* triangle = nullptr) const;
+      intersect (const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
+                 float max_distance, float& distance, std::uint32_t* triangle = nullptr) const;
 
       /** \brief Number of triangles in the tree. */
       inline std::size_t
@@ -57,27 +57,27 @@ namespace pcl_frontier
     private:
       struct Node
       {
-        float min_pt[3];
-        /** Inner node: index of the second child (the first follows the node). Leaf: first
+          float min_pt[3];
+          /** Inner node: index of the second child (the first follows the node). Leaf: first
           * triangle in triangle_index_. */
-        std::uint32_t offset;
-        float max_pt[3];
-        /** 0 for an inner node (the split axis in the high bits), else the triangle count. */
-        std::uint32_t count_axis;
+          std::uint32_t offset;
+          float max_pt[3];
+          /** 0 for an inner node (the split axis in the high bits), else the triangle count. */
+          std::uint32_t count_axis;
       };
 
       struct Triangle
       {
-        Eigen::Vector3f v0, e1, e2;
+          Eigen::Vector3f v0, e1, e2;
       };
 
       std::uint32_t
       buildRecursive (std::uint32_t begin, std::uint32_t end,
-                      std::vector<Eigen::Vector3f>& centroids,
-                      std::vector<Eigen::Vector3f>& lower, std::vector<Eigen::Vector3f>& upper);
+                      std::vector<Eigen::Vector3f>& centroids, std::vector<Eigen::Vector3f>& lower,
+                      std::vector<Eigen::Vector3f>& upper);
 
       std::vector<Node> nodes_;
-      std::vector<Triangle> triangles_;       ///< in leaf order
+      std::vector<Triangle> triangles_;           ///< in leaf order
       std::vector<std::uint32_t> triangle_index_; ///< leaf order -> world triangle
   };
 } // namespace pcl_frontier

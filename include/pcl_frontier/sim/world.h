@@ -25,24 +25,24 @@ namespace pcl_frontier
     * none (give such a world a trajectory file). */
   struct CentreLine
   {
-    /** \brief One passage between two nodes. */
-    struct Edge
-    {
-      /** \brief Index of the first node. */
-      int from = 0;
-      /** \brief Index of the last node. */
-      int to = 0;
-      /** \brief The polyline from nodes[from] to nodes[to], both included, in metres. */
-      std::vector<Eigen::Vector3f> points;
-    };
+      /** \brief One passage between two nodes. */
+      struct Edge
+      {
+          /** \brief Index of the first node. */
+          int from = 0;
+          /** \brief Index of the last node. */
+          int to = 0;
+          /** \brief The polyline from nodes[from] to nodes[to], both included, in metres. */
+          std::vector<Eigen::Vector3f> points;
+      };
 
-    /** \brief Junctions, dead ends and the start (node 0), in metres. */
-    std::vector<Eigen::Vector3f> nodes;
-    /** \brief The passages; the graph is a tree for the procedural worlds. */
-    std::vector<Edge> edges;
-    /** \brief The main route, as node indices from node 0 along edges (the trunk of a tunnel
+      /** \brief Junctions, dead ends and the start (node 0), in metres. */
+      std::vector<Eigen::Vector3f> nodes;
+      /** \brief The passages; the graph is a tree for the procedural worlds. */
+      std::vector<Edge> edges;
+      /** \brief The main route, as node indices from node 0 along edges (the trunk of a tunnel
       * or cave, the corridors of the urban floor); empty: the longest path from node 0. */
-    std::vector<int> main_route;
+      std::vector<int> main_route;
   };
 
   /** \brief World is what the lidar simulator scans and what the ground truth is sampled on: a

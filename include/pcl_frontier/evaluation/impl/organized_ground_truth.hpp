@@ -16,7 +16,8 @@
 #include <limits>
 #include <unordered_map>
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::OrganizedGroundTruth<PointT>::checkInput (const char* method) const
 {
   if (!input_)
@@ -24,24 +25,26 @@ pcl_frontier::OrganizedGroundTruth<PointT>::checkInput (const char* method) cons
     PCL_ERROR ("[pcl_frontier::OrganizedGroundTruth::%s] No input cloud given.\n", method);
     return (false);
   }
-  if (input_->height <= 1 || static_cast<std::size_t> (input_->width) * input_->height !=
-                                 input_->size ())
+  if (input_->height <= 1 ||
+      static_cast<std::size_t> (input_->width) * input_->height != input_->size ())
   {
     PCL_ERROR ("[pcl_frontier::OrganizedGroundTruth::%s] The input cloud is not organized "
-               "(width %u, height %u, %zu points).\n", method, input_->width, input_->height,
-               input_->size ());
+               "(width %u, height %u, %zu points).\n",
+               method, input_->width, input_->height, input_->size ());
     return (false);
   }
   if (!(depth_jump_ratio_ > 0.0) || !std::isfinite (depth_jump_ratio_))
   {
     PCL_ERROR ("[pcl_frontier::OrganizedGroundTruth::%s] Invalid depth jump ratio %g: it must be "
-               "positive and finite.\n", method, depth_jump_ratio_);
+               "positive and finite.\n",
+               method, depth_jump_ratio_);
     return (false);
   }
   return (true);
 }
 
-template <typename PointT> double
+template <typename PointT>
+double
 pcl_frontier::OrganizedGroundTruth<PointT>::depth (const PointT& point) const
 {
   if (depth_measure_ == OrganizedDepth::Z)
@@ -49,7 +52,8 @@ pcl_frontier::OrganizedGroundTruth<PointT>::depth (const PointT& point) const
   return (point.getVector3fMap ().template cast<double> ().norm ());
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::OrganizedGroundTruth<PointT>::labelPixels (std::vector<std::uint8_t>& labels) const
 {
   labels.clear ();
@@ -88,7 +92,8 @@ pcl_frontier::OrganizedGroundTruth<PointT>::labelPixels (std::vector<std::uint8_
   return (true);
 }
 
-template <typename PointT> double
+template <typename PointT>
+double
 pcl_frontier::OrganizedGroundTruth<PointT>::medianPixelSpacing () const
 {
   if (!checkInput ("medianPixelSpacing"))
@@ -114,8 +119,8 @@ pcl_frontier::OrganizedGroundTruth<PointT>::medianPixelSpacing () const
         if (!pcl::isXYZFinite (neighbour) ||
             std::abs (depth (neighbour) - own) > depth_jump_ratio_ * std::abs (own))
           continue;
-        spacings.push_back ((point.getVector3fMap () - neighbour.getVector3fMap ())
-                                .template cast<double> ().norm ());
+        spacings.push_back (
+          (point.getVector3fMap () - neighbour.getVector3fMap ()).template cast<double> ().norm ());
       }
     }
   if (spacings.empty ())
@@ -129,7 +134,8 @@ pcl_frontier::OrganizedGroundTruth<PointT>::medianPixelSpacing () const
   return (*middle);
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::OrganizedGroundTruth<PointT>::downsample (double mpd, PointCloud& voxels,
                                                         std::vector<std::uint8_t>& voxel_labels,
                                                         pcl::Indices& voxel_of_pixel) const
@@ -142,7 +148,8 @@ pcl_frontier::OrganizedGroundTruth<PointT>::downsample (double mpd, PointCloud& 
   if (!(mpd > 0.0) || !std::isfinite (mpd))
   {
     PCL_ERROR ("[pcl_frontier::OrganizedGroundTruth::downsample] Invalid minimal point distance "
-               "MPD = %g m: it must be positive and finite.\n", mpd);
+               "MPD = %g m: it must be positive and finite.\n",
+               mpd);
     return (false);
   }
   std::vector<std::uint8_t> pixel_labels;
@@ -188,8 +195,8 @@ pcl_frontier::OrganizedGroundTruth<PointT>::downsample (double mpd, PointCloud& 
   for (std::size_t i = 0; i < valid->size (); ++i)
   {
     const PointT& point = (*valid)[i];
-    const auto found = voxel_of_key.find (key (grid.getGridCoordinates (point.x, point.y,
-                                                                         point.z)));
+    const auto found =
+      voxel_of_key.find (key (grid.getGridCoordinates (point.x, point.y, point.z)));
     pcl::index_t voxel;
     if (found != voxel_of_key.end ())
       voxel = found->second;

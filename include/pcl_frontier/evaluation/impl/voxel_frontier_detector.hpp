@@ -15,29 +15,30 @@
 
 namespace pcl_frontier
 {
-namespace voxel_detail
-{
-  /** The six face neighbours. */
-  static const int kFace[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-
-  inline octomap::OcTreeKey
-  offset (const octomap::OcTreeKey& key, int dx, int dy, int dz)
+  namespace voxel_detail
   {
-    return (octomap::OcTreeKey (static_cast<octomap::key_type> (key[0] + dx),
-                                static_cast<octomap::key_type> (key[1] + dy),
-                                static_cast<octomap::key_type> (key[2] + dz)));
-  }
+    /** The six face neighbours. */
+    static const int kFace[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                    {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
 
-  inline bool
-  keyLess (const octomap::OcTreeKey& a, const octomap::OcTreeKey& b)
-  {
-    if (a[2] != b[2])
-      return (a[2] < b[2]);
-    if (a[1] != b[1])
-      return (a[1] < b[1]);
-    return (a[0] < b[0]);
-  }
-} // namespace voxel_detail
+    inline octomap::OcTreeKey
+    offset (const octomap::OcTreeKey& key, int dx, int dy, int dz)
+    {
+      return (octomap::OcTreeKey (static_cast<octomap::key_type> (key[0] + dx),
+                                  static_cast<octomap::key_type> (key[1] + dy),
+                                  static_cast<octomap::key_type> (key[2] + dz)));
+    }
+
+    inline bool
+    keyLess (const octomap::OcTreeKey& a, const octomap::OcTreeKey& b)
+    {
+      if (a[2] != b[2])
+        return (a[2] < b[2]);
+      if (a[1] != b[1])
+        return (a[1] < b[1]);
+      return (a[0] < b[0]);
+    }
+  } // namespace voxel_detail
 } // namespace pcl_frontier
 
 template <typename PointT>
@@ -46,22 +47,26 @@ pcl_frontier::VoxelFrontierDetector<PointT>::VoxelFrontierDetector ()
   setResolution (0.1);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::VoxelFrontierDetector<PointT>::setResolution (double resolution)
 {
   resolution_ = resolution;
   frontiers_.clear ();
-  tree_.reset (new octomap::OcTree (resolution > 0.0 && std::isfinite (resolution) ? resolution : 0.1));
+  tree_.reset (
+    new octomap::OcTree (resolution > 0.0 && std::isfinite (resolution) ? resolution : 0.1));
   tree_->enableChangeDetection (true);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::VoxelFrontierDetector<PointT>::clear ()
 {
   setResolution (resolution_);
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::VoxelFrontierDetector<PointT>::insert (const PointCloud& scan,
                                                      const Eigen::Affine3f& sensor_pose)
 {
@@ -77,7 +82,8 @@ pcl_frontier::VoxelFrontierDetector<PointT>::insert (const PointCloud& scan,
   return (insert (world, Eigen::Vector3f (sensor_pose.translation ())));
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::VoxelFrontierDetector<PointT>::insert (const PointCloud& world_points,
                                                      const Eigen::Vector3f& sensor_origin)
 {
@@ -87,14 +93,16 @@ pcl_frontier::VoxelFrontierDetector<PointT>::insert (const PointCloud& world_poi
   return (true);
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::VoxelFrontierDetector<PointT>::insertScan (const PointCloud& world_points,
                                                          const Eigen::Vector3f& sensor_origin)
 {
   if (!(resolution_ > 0.0) || !std::isfinite (resolution_))
   {
     PCL_ERROR ("[pcl_frontier::VoxelFrontierDetector::insert] Invalid resolution %g m: it must be "
-               "positive.\n", resolution_);
+               "positive.\n",
+               resolution_);
     return (false);
   }
   octomap::Pointcloud cloud;
@@ -107,7 +115,8 @@ pcl_frontier::VoxelFrontierDetector<PointT>::insertScan (const PointCloud& world
   return (true);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::VoxelFrontierDetector<PointT>::updateFrontiers ()
 {
   // Re-judge the occupied voxels within 6-neighbour distance 2 of a voxel whose state changed.
@@ -132,7 +141,8 @@ pcl_frontier::VoxelFrontierDetector<PointT>::updateFrontiers ()
   }
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::VoxelFrontierDetector<PointT>::isFrontier (const octomap::OcTreeKey& key) const
 {
   const octomap::OcTreeNode* node = tree_->search (key);
@@ -151,7 +161,8 @@ pcl_frontier::VoxelFrontierDetector<PointT>::isFrontier (const octomap::OcTreeKe
   return (false);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::VoxelFrontierDetector<PointT>::allOccupiedKeys (KeySet& keys) const
 {
   keys.clear ();
@@ -170,7 +181,8 @@ pcl_frontier::VoxelFrontierDetector<PointT>::allOccupiedKeys (KeySet& keys) cons
   }
 }
 
-template <typename PointT> std::size_t
+template <typename PointT>
+std::size_t
 pcl_frontier::VoxelFrontierDetector<PointT>::occupiedCount () const
 {
   std::size_t count = 0;
@@ -184,7 +196,8 @@ pcl_frontier::VoxelFrontierDetector<PointT>::occupiedCount () const
   return (count);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::VoxelFrontierDetector<PointT>::recomputeFrontiers ()
 {
   KeySet occupied;
@@ -195,7 +208,8 @@ pcl_frontier::VoxelFrontierDetector<PointT>::recomputeFrontiers ()
       frontiers_.insert (key);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::VoxelFrontierDetector<PointT>::computeAllFrontiers (PointCloud& cloud) const
 {
   KeySet occupied, frontiers;
@@ -206,13 +220,15 @@ pcl_frontier::VoxelFrontierDetector<PointT>::computeAllFrontiers (PointCloud& cl
   toCloud (frontiers, cloud);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::VoxelFrontierDetector<PointT>::getFrontierCloud (PointCloud& cloud) const
 {
   toCloud (frontiers_, cloud);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::VoxelFrontierDetector<PointT>::toCloud (const KeySet& keys, PointCloud& cloud) const
 {
   std::vector<octomap::OcTreeKey> sorted (keys.begin (), keys.end ());

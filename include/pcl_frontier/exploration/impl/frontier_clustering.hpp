@@ -18,7 +18,8 @@
 #include <limits>
 #include <unordered_map>
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::FrontierClustering<PointT>::setScores (const FrontierFilter<PointT>& detector)
 {
   scores_.reset (new ScoreCloud (detector.getScores ()));
@@ -29,46 +30,52 @@ pcl_frontier::FrontierClustering<PointT>::setScores (const FrontierFilter<PointT
     scored_indices_.reset ();
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::FrontierClustering<PointT>::checkParameters () const
 {
   const char* name = getClassName ().c_str ();
   if (!(tolerance_ > 0.0) || !std::isfinite (tolerance_))
   {
     PCL_ERROR ("[pcl_frontier::%s::extract] Invalid cluster tolerance %g m: it must be positive "
-               "and finite.\n", name, tolerance_);
+               "and finite.\n",
+               name, tolerance_);
     return (false);
   }
   if (min_size_ < 1 || max_size_ < min_size_)
   {
     PCL_ERROR ("[pcl_frontier::%s::extract] Invalid cluster sizes: minimum %u, maximum %u "
-               "points (1 <= minimum <= maximum).\n", name, min_size_, max_size_);
+               "points (1 <= minimum <= maximum).\n",
+               name, min_size_, max_size_);
     return (false);
   }
   if (!(stand_off_ >= 0.0) || !std::isfinite (stand_off_))
   {
     PCL_ERROR ("[pcl_frontier::%s::extract] Invalid stand-off %g m: it must be >= 0 and "
-               "finite.\n", name, stand_off_);
+               "finite.\n",
+               name, stand_off_);
     return (false);
   }
   if (!(size_weight_ >= 0.0) || !std::isfinite (size_weight_) || !(distance_weight_ >= 0.0) ||
       !std::isfinite (distance_weight_))
   {
     PCL_ERROR ("[pcl_frontier::%s::extract] Invalid utility weights: size %g per point, distance "
-               "%g per metre (both must be >= 0 and finite).\n", name, size_weight_,
-               distance_weight_);
+               "%g per metre (both must be >= 0 and finite).\n",
+               name, size_weight_, distance_weight_);
     return (false);
   }
   if (!(min_coherence_ >= 0.0 && min_coherence_ < 1.0))
   {
     PCL_ERROR ("[pcl_frontier::%s::extract] Invalid minimum coherence %g: it must lie in "
-               "[0, 1).\n", name, min_coherence_);
+               "[0, 1).\n",
+               name, min_coherence_);
     return (false);
   }
   if (!robot_.allFinite ())
   {
     PCL_ERROR ("[pcl_frontier::%s::extract] Invalid robot position (%g, %g, %g): it must be "
-               "finite.\n", name, robot_.x (), robot_.y (), robot_.z ());
+               "finite.\n",
+               name, robot_.x (), robot_.y (), robot_.z ());
     return (false);
   }
   if (!scores_)
@@ -82,8 +89,8 @@ pcl_frontier::FrontierClustering<PointT>::checkParameters () const
     if (!scored_indices_ && scores_->size () != map_size)
     {
       PCL_ERROR ("[pcl_frontier::%s::extract] %zu scores for a map of %zu points: without scored "
-                 "indices there must be one score per map point.\n", name, scores_->size (),
-                 map_size);
+                 "indices there must be one score per map point.\n",
+                 name, scores_->size (), map_size);
       return (false);
     }
     if (scored_indices_)
@@ -91,14 +98,16 @@ pcl_frontier::FrontierClustering<PointT>::checkParameters () const
       if (scores_->size () != scored_indices_->size ())
       {
         PCL_ERROR ("[pcl_frontier::%s::extract] %zu scores for %zu scored indices: there must be "
-                   "one score per index.\n", name, scores_->size (), scored_indices_->size ());
+                   "one score per index.\n",
+                   name, scores_->size (), scored_indices_->size ());
         return (false);
       }
       for (const auto index : *scored_indices_)
         if (index < 0 || static_cast<std::size_t> (index) >= map_size)
         {
           PCL_ERROR ("[pcl_frontier::%s::extract] Scored index %d is out of range: the input "
-                     "cloud has %zu points.\n", name, static_cast<int> (index), map_size);
+                     "cloud has %zu points.\n",
+                     name, static_cast<int> (index), map_size);
           return (false);
         }
     }
@@ -107,17 +116,19 @@ pcl_frontier::FrontierClustering<PointT>::checkParameters () const
         if (index < 0 || static_cast<std::size_t> (index) >= map_size)
         {
           PCL_ERROR ("[pcl_frontier::%s::extract] Frontier index %d is out of range: the input "
-                     "cloud has %zu points.\n", name, static_cast<int> (index), map_size);
+                     "cloud has %zu points.\n",
+                     name, static_cast<int> (index), map_size);
           return (false);
         }
   }
   return (true);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::FrontierClustering<PointT>::describeCluster (
-    const pcl::Indices& frontier, const std::vector<Eigen::Vector3f>& directions,
-    FrontierCluster& cluster) const
+  const pcl::Indices& frontier, const std::vector<Eigen::Vector3f>& directions,
+  FrontierCluster& cluster) const
 {
   const PointCloud& cloud = *input_;
 
@@ -159,7 +170,8 @@ pcl_frontier::FrontierClustering<PointT>::describeCluster (
       nearest = sqr_distance;
       cluster.nearest_index = index;
     }
-    const auto slot = std::lower_bound (frontier.begin (), frontier.end (), index) - frontier.begin ();
+    const auto slot =
+      std::lower_bound (frontier.begin (), frontier.end (), index) - frontier.begin ();
     const Eigen::Vector3d d = directions[slot].template cast<double> ();
     if (d.squaredNorm () > 0.0)
     {
@@ -174,7 +186,7 @@ pcl_frontier::FrontierClustering<PointT>::describeCluster (
   cluster.box_center = (centroid + axes * (0.5 * (low + high))).cast<float> ();
 
   const double coherence =
-      with_direction > 0 ? direction_sum.norm () / static_cast<double> (with_direction) : 0.0;
+    with_direction > 0 ? direction_sum.norm () / static_cast<double> (with_direction) : 0.0;
   cluster.coherence = static_cast<float> (coherence);
   Eigen::Vector3d direction = Eigen::Vector3d::Zero ();
   if (with_direction > 0 && coherence >= min_coherence_ && direction_sum.norm () > 0.0)
@@ -183,15 +195,16 @@ pcl_frontier::FrontierClustering<PointT>::describeCluster (
   const Eigen::Vector3d goal = centroid + stand_off_ * direction;
   cluster.goal = goal.cast<float> ();
   cluster.heading = (direction.x () == 0.0 && direction.y () == 0.0)
-                        ? 0.0f
-                        : static_cast<float> (std::atan2 (direction.y (), direction.x ()));
+                      ? 0.0f
+                      : static_cast<float> (std::atan2 (direction.y (), direction.x ()));
   const double distance = (goal - robot_.cast<double> ()).norm ();
   cluster.distance = static_cast<float> (distance);
   cluster.utility = static_cast<float> (size_weight_ * static_cast<double> (cluster.size ()) -
                                         distance_weight_ * distance);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::FrontierClustering<PointT>::extract (std::vector<FrontierCluster>& clusters)
 {
   clusters.clear ();
@@ -227,11 +240,12 @@ pcl_frontier::FrontierClustering<PointT>::extract (std::vector<FrontierCluster>&
   // The unit direction of every frontier point, from its score.
   std::vector<Eigen::Vector3f> directions (frontier->size (), Eigen::Vector3f::Zero ());
   std::vector<std::uint8_t> has_score (frontier->size (), 0);
-  auto take = [&] (std::size_t slot, const FrontierScore& score) {
+  auto take = [&] (std::size_t slot, const FrontierScore& score)
+  {
     const Eigen::Vector3f d (score.direction_x, score.direction_y, score.direction_z);
     const float norm = d.norm ();
-    directions[slot] = (std::isfinite (norm) && norm > 0.0f) ? Eigen::Vector3f (d / norm)
-                                                             : Eigen::Vector3f::Zero ();
+    directions[slot] =
+      (std::isfinite (norm) && norm > 0.0f) ? Eigen::Vector3f (d / norm) : Eigen::Vector3f::Zero ();
     has_score[slot] = 1;
   };
   if (!scored_indices_)
@@ -256,8 +270,8 @@ pcl_frontier::FrontierClustering<PointT>::extract (std::vector<FrontierCluster>&
     if (!has_score[slot])
     {
       PCL_ERROR ("[pcl_frontier::%s::extract] Frontier index %d has no score: the scores belong "
-                 "to other indices than the frontier indices came from.\n", name,
-                 static_cast<int> ((*frontier)[slot]));
+                 "to other indices than the frontier indices came from.\n",
+                 name, static_cast<int> ((*frontier)[slot]));
       deinitCompute ();
       return;
     }
@@ -282,7 +296,8 @@ pcl_frontier::FrontierClustering<PointT>::extract (std::vector<FrontierCluster>&
     describeCluster (*frontier, directions, clusters[c]);
   }
   std::sort (clusters.begin (), clusters.end (),
-             [] (const FrontierCluster& a, const FrontierCluster& b) {
+             [] (const FrontierCluster& a, const FrontierCluster& b)
+             {
                if (a.utility != b.utility)
                  return (a.utility > b.utility);
                if (a.size () != b.size ())
@@ -292,4 +307,5 @@ pcl_frontier::FrontierClustering<PointT>::extract (std::vector<FrontierCluster>&
   deinitCompute ();
 }
 
-#define PCL_INSTANTIATE_FrontierClustering(T) template class PCL_EXPORTS pcl_frontier::FrontierClustering<T>;
+#define PCL_INSTANTIATE_FrontierClustering(T) \
+  template class PCL_EXPORTS pcl_frontier::FrontierClustering<T>;

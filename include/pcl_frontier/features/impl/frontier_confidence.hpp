@@ -21,7 +21,8 @@ namespace pcl_frontier
   {
     /** The body of both computeNeighbourhoodScores(): the rim and gap fields only when
       * \a with_rim. */
-    template <typename PointT> void
+    template <typename PointT>
+    void
     neighbourhoodScores (const typename pcl::PointCloud<PointT>::ConstPtr& cloud, double radius,
                          double min_point_distance, bool with_rim, unsigned int threads,
                          std::vector<NeighbourhoodScores>& scores)
@@ -32,7 +33,7 @@ namespace pcl_frontier
 #ifdef _OPENMP
       const int nr_threads = threads == 0 ? omp_get_num_procs () : static_cast<int> (threads);
 #else
-      (void) threads;
+      (void)threads;
 #endif
       pcl::search::KdTree<PointT> search (false);
       search.setInputCloud (cloud);
@@ -61,17 +62,18 @@ namespace pcl_frontier
           out.open_ahead = openAhead (*cloud, nn_indices, query, stats, min_point_distance);
           // From the stored float, so that confidence_rim is reproducible from the fields.
           out.confidence_rim = static_cast<float> (
-              rimConfidence (static_cast<double> (out.confidence), out.open_ahead));
+            rimConfidence (static_cast<double> (out.confidence), out.open_ahead));
           out.angular_gap = angularGap (*cloud, nn_indices, query, stats);
           out.confidence_gap =
-              static_cast<float> (gapConfidence (out.parts, out.angular_gap, out.open_ahead));
+            static_cast<float> (gapConfidence (out.parts, out.angular_gap, out.open_ahead));
         }
       }
     }
   } // namespace detail
 } // namespace pcl_frontier
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::computeNeighbourhoodScores (const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
                                           double radius, unsigned int threads,
                                           std::vector<NeighbourhoodScores>& scores)
@@ -80,13 +82,15 @@ pcl_frontier::computeNeighbourhoodScores (const typename pcl::PointCloud<PointT>
   if (!cloud || !(radius > 0.0) || !std::isfinite (radius))
   {
     PCL_ERROR ("[pcl_frontier::computeNeighbourhoodScores] Invalid input: %s, LNR = %g m (it "
-               "must be positive and finite).\n", cloud ? "a cloud" : "no cloud", radius);
+               "must be positive and finite).\n",
+               cloud ? "a cloud" : "no cloud", radius);
     return;
   }
   detail::neighbourhoodScores<PointT> (cloud, radius, 0.0, false, threads, scores);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::computeNeighbourhoodScores (const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
                                           double radius, double min_point_distance,
                                           unsigned int threads,
@@ -104,10 +108,10 @@ pcl_frontier::computeNeighbourhoodScores (const typename pcl::PointCloud<PointT>
   detail::neighbourhoodScores<PointT> (cloud, radius, min_point_distance, true, threads, scores);
 }
 
-#define PCL_INSTANTIATE_computeNeighbourhoodScores(T)                                          \
-  template PCL_EXPORTS void pcl_frontier::computeNeighbourhoodScores<T> (                     \
-      const pcl::PointCloud<T>::ConstPtr&, double, unsigned int,                              \
-      std::vector<pcl_frontier::NeighbourhoodScores>&);                                       \
-  template PCL_EXPORTS void pcl_frontier::computeNeighbourhoodScores<T> (                     \
-      const pcl::PointCloud<T>::ConstPtr&, double, double, unsigned int,                      \
-      std::vector<pcl_frontier::NeighbourhoodScores>&);
+#define PCL_INSTANTIATE_computeNeighbourhoodScores(T)                     \
+  template PCL_EXPORTS void pcl_frontier::computeNeighbourhoodScores<T> ( \
+    const pcl::PointCloud<T>::ConstPtr&, double, unsigned int,            \
+    std::vector<pcl_frontier::NeighbourhoodScores>&);                     \
+  template PCL_EXPORTS void pcl_frontier::computeNeighbourhoodScores<T> ( \
+    const pcl::PointCloud<T>::ConstPtr&, double, double, unsigned int,    \
+    std::vector<pcl_frontier::NeighbourhoodScores>&);

@@ -19,18 +19,22 @@
 #include <omp.h>
 #endif
 
-template <typename PointInT, typename PointOutT> void
-pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::setNumberOfThreads (unsigned int nr_threads)
+template <typename PointInT, typename PointOutT>
+void
+pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::setNumberOfThreads (
+  unsigned int nr_threads)
 {
   threads_ = threadCount (nr_threads);
 #ifndef _OPENMP
   if (nr_threads > 1)
     PCL_WARN ("[pcl_frontier::%s::setNumberOfThreads] Built without OpenMP: %u threads "
-              "requested, running on 1.\n", getClassName ().c_str (), nr_threads);
+              "requested, running on 1.\n",
+              getClassName ().c_str (), nr_threads);
 #endif
 }
 
-template <typename PointInT, typename PointOutT> bool
+template <typename PointInT, typename PointOutT>
+bool
 pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::initCompute ()
 {
   if (!input_)
@@ -42,14 +46,15 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::initCompute ()
   {
     PCL_ERROR ("[pcl_frontier::%s::compute] A k-nearest search (k = %d) is not supported: the "
                "mean-vector method is defined on a radius. Call setKSearch (0) and "
-               "setRadiusSearch (LNR).\n", getClassName ().c_str (), k_);
+               "setRadiusSearch (LNR).\n",
+               getClassName ().c_str (), k_);
     return (false);
   }
   if (!(search_radius_ > 0.0) || !std::isfinite (search_radius_))
   {
     PCL_ERROR ("[pcl_frontier::%s::compute] Invalid local neighbourhood radius LNR = %g m: it "
-               "must be positive and finite (setRadiusSearch).\n", getClassName ().c_str (),
-               search_radius_);
+               "must be positive and finite (setRadiusSearch).\n",
+               getClassName ().c_str (), search_radius_);
     return (false);
   }
   if (!tree_)
@@ -62,7 +67,8 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::initCompute ()
   catch (const std::bad_alloc&)
   {
     PCL_ERROR ("[pcl_frontier::%s::compute] Out of memory building the neighbour search of "
-               "%zu points.\n", getClassName ().c_str (), input_->size ());
+               "%zu points.\n",
+               getClassName ().c_str (), input_->size ());
     return (false);
   }
   for (const auto index : *indices_)
@@ -70,7 +76,8 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::initCompute ()
     if (index < 0 || static_cast<std::size_t> (index) >= input_->size ())
     {
       PCL_ERROR ("[pcl_frontier::%s::compute] Index %d is out of range: the input cloud has %zu "
-                 "points.\n", getClassName ().c_str (), static_cast<int> (index), input_->size ());
+                 "points.\n",
+                 getClassName ().c_str (), static_cast<int> (index), input_->size ());
       this->deinitCompute ();
       return (false);
     }
@@ -78,7 +85,8 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::initCompute ()
   return (true);
 }
 
-template <typename PointInT, typename PointOutT> void
+template <typename PointInT, typename PointOutT>
+void
 pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::computeFeature (PointCloudOut& output)
 {
   const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
@@ -125,7 +133,8 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::computeFeature (PointCl
   if (out_of_memory)
   {
     PCL_ERROR ("[pcl_frontier::%s::compute] Out of memory for %zu points (LNR = %g m): the "
-               "output is empty.\n", getClassName ().c_str (), indices_->size (), radius);
+               "output is empty.\n",
+               getClassName ().c_str (), indices_->size (), radius);
     output.clear ();
     output.width = output.height = 0;
     output.is_dense = true;
@@ -141,5 +150,5 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::computeFeature (PointCl
     }
 }
 
-#define PCL_INSTANTIATE_MeanVectorEstimation(T)                                                 \
+#define PCL_INSTANTIATE_MeanVectorEstimation(T) \
   template class PCL_EXPORTS pcl_frontier::MeanVectorEstimation<T, pcl_frontier::FrontierScore>;

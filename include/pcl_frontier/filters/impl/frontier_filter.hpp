@@ -30,7 +30,8 @@ pcl_frontier::FrontierFilter<PointT>::FrontierFilter (bool extract_removed_indic
   setNumberOfThreads (0);
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::FrontierFilter<PointT>::canFilter () const
 {
   if (input_ == no_input_)
@@ -41,13 +42,15 @@ pcl_frontier::FrontierFilter<PointT>::canFilter () const
   return (checkParameters ());
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::FrontierFilter<PointT>::setNumberOfThreads (unsigned int nr_threads)
 {
   threads_ = threadCount (nr_threads);
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::FrontierFilter<PointT>::needsCovariance () const
 {
   for (const auto& test : tests_)
@@ -56,7 +59,8 @@ pcl_frontier::FrontierFilter<PointT>::needsCovariance () const
   return (false);
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::FrontierFilter<PointT>::isFrontier (NeighbourhoodStatistics& stats,
                                                   const FrontierParameters& params) const
 {
@@ -66,7 +70,8 @@ pcl_frontier::FrontierFilter<PointT>::isFrontier (NeighbourhoodStatistics& stats
   return (true);
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::FrontierFilter<PointT>::checkOwnParameters (const FrontierParameters& params) const
 {
   for (const auto& test : tests_)
@@ -75,7 +80,8 @@ pcl_frontier::FrontierFilter<PointT>::checkOwnParameters (const FrontierParamete
   return (true);
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::FrontierFilter<PointT>::checkParameters () const
 {
   const char* name = getClassName ().c_str ();
@@ -85,20 +91,23 @@ pcl_frontier::FrontierFilter<PointT>::checkParameters () const
   if (!(mpd > 0.0) || !std::isfinite (mpd))
   {
     PCL_ERROR ("[pcl_frontier::%s::filter] Invalid minimal point distance MPD = %g m: it must be "
-               "positive and finite.\n", name, mpd);
+               "positive and finite.\n",
+               name, mpd);
     return (false);
   }
   if (!(lnr > 0.0) || !std::isfinite (lnr))
   {
     PCL_ERROR ("[pcl_frontier::%s::filter] Invalid local neighbourhood radius LNR = %g m: it must "
-               "be positive and finite.\n", name, lnr);
+               "be positive and finite.\n",
+               name, lnr);
     return (false);
   }
   if (!(lnr > mpd))
   {
     PCL_ERROR ("[pcl_frontier::%s::filter] Invalid local neighbourhood radius LNR = %g m: it must "
                "exceed the minimal point distance MPD = %g m (LNR / MPD = 3 to 4 is "
-               "recommended).\n", name, lnr, mpd);
+               "recommended).\n",
+               name, lnr, mpd);
     return (false);
   }
   if (!(t > 0.0 && t < 1.0))
@@ -112,7 +121,8 @@ pcl_frontier::FrontierFilter<PointT>::checkParameters () const
       if (index < 0 || static_cast<std::size_t> (index) >= input_->size ())
       {
         PCL_ERROR ("[pcl_frontier::%s::filter] Index %d is out of range: the input cloud has %zu "
-                   "points.\n", name, static_cast<int> (index), input_->size ());
+                   "points.\n",
+                   name, static_cast<int> (index), input_->size ());
         return (false);
       }
   if (decision_ == FrontierDecision::Confidence && !std::isfinite (confidence_threshold_))
@@ -124,14 +134,16 @@ pcl_frontier::FrontierFilter<PointT>::checkParameters () const
   return (checkOwnParameters (params_));
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::FrontierFilter<PointT>::clearOnOutOfMemory ()
 {
   pcl::Indices ().swap (*removed_indices_);
   ScoreCloud ().swap (scores_);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::FrontierFilter<PointT>::applyFilter (PointCloud& output)
 {
   if (!canFilter ())
@@ -154,7 +166,8 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (PointCloud& output)
   }
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
 {
   indices.clear ();
@@ -171,13 +184,15 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
   catch (const std::bad_alloc&)
   {
     PCL_ERROR ("[pcl_frontier::%s::filter] Out of memory for %zu points (LNR = %g m): the "
-               "result is empty.\n", getClassName ().c_str (), indices_->size (), params_.radius);
+               "result is empty.\n",
+               getClassName ().c_str (), indices_->size (), params_.radius);
     pcl::Indices ().swap (indices);
     clearOnOutOfMemory ();
   }
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
 {
   const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
@@ -192,7 +207,12 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     search_->setInputCloud (input_);
 
   // Per index: 0 not a frontier, 1 frontier, 2 not finite.
-  enum Label : std::uint8_t { kInterior = 0, kFrontier = 1, kInvalid = 2 };
+  enum Label : std::uint8_t
+  {
+    kInterior = 0,
+    kFrontier = 1,
+    kInvalid = 2
+  };
   std::vector<std::uint8_t> labels (indices_->size (), kInvalid);
   const FrontierParameters params = params_;
   const FrontierDecision decision = decision_;
@@ -215,8 +235,8 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     }
     setFrontierScore (scores_[i], stats->mean_offset, stats->neighbours, params.radius);
     const bool candidate = decision == FrontierDecision::Confidence
-                               ? frontierConfidence (*stats, params.radius) > confidence_threshold
-                               : static_cast<double> (scores_[i].score) > params.threshold;
+                             ? frontierConfidence (*stats, params.radius) > confidence_threshold
+                             : static_cast<double> (scores_[i].score) > params.threshold;
     const bool frontier = candidate && isFrontier (*stats, params);
     labels[i] = frontier ? kFrontier : kInterior;
   };
@@ -225,8 +245,8 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
   {
     // Block-wise: the same neighbour sets and statistics in the same canonical order
     // (neighbour_order.h), so the same result, without a virtual search call per query.
-    block_search_->visitNeighbourhoods (cloud, *indices_, params.radius, with_covariance,
-                                        threads_, decide);
+    block_search_->visitNeighbourhoods (cloud, *indices_, params.radius, with_covariance, threads_,
+                                        decide);
   }
   else
   {
@@ -273,4 +293,5 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
   }
 }
 
-#define PCL_INSTANTIATE_FrontierFilter(T) template class PCL_EXPORTS pcl_frontier::FrontierFilter<T>;
+#define PCL_INSTANTIATE_FrontierFilter(T) \
+  template class PCL_EXPORTS pcl_frontier::FrontierFilter<T>;

@@ -11,12 +11,12 @@
 #include <numeric>
 
 template <typename PointT>
-pcl_frontier::IncrementalFrontiers<PointT>::IncrementalFrontiers ()
-  : detector_ (new Detector)
+pcl_frontier::IncrementalFrontiers<PointT>::IncrementalFrontiers () : detector_ (new Detector)
 {
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::IncrementalFrontiers<PointT>::setDetector (const DetectorPtr& detector)
 {
   if (!detector)
@@ -26,10 +26,11 @@ pcl_frontier::IncrementalFrontiers<PointT>::setDetector (const DetectorPtr& dete
     return;
   }
   detector_ = detector;
-  search_.reset ();   // the next update() recomputes
+  search_.reset (); // the next update() recomputes
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::IncrementalFrontiers<PointT>::setInputCloud (const PointCloudConstPtr& cloud)
 {
   cloud_ = cloud;
@@ -38,7 +39,8 @@ pcl_frontier::IncrementalFrontiers<PointT>::setInputCloud (const PointCloudConst
   labels_.clear ();
 }
 
-template <typename PointT> pcl::Indices
+template <typename PointT>
+pcl::Indices
 pcl_frontier::IncrementalFrontiers<PointT>::getFrontiers () const
 {
   pcl::Indices frontiers;
@@ -48,15 +50,16 @@ pcl_frontier::IncrementalFrontiers<PointT>::getFrontiers () const
   return (frontiers);
 }
 
-template <typename PointT> std::size_t
+template <typename PointT>
+std::size_t
 pcl_frontier::IncrementalFrontiers<PointT>::memoryBytes () const
 {
-  return ((search_ ? search_->memoryBytes () : 0) +
-          scores_.memoryBytes () + labels_.capacity () +
+  return ((search_ ? search_->memoryBytes () : 0) + scores_.memoryBytes () + labels_.capacity () +
           marks_capacity_);
 }
 
-template <typename PointT> typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
+template <typename PointT>
+typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
 pcl_frontier::IncrementalFrontiers<PointT>::rescore (const pcl::IndicesPtr& indices)
 {
   Changes changes;
@@ -68,7 +71,7 @@ pcl_frontier::IncrementalFrontiers<PointT>::rescore (const pcl::IndicesPtr& indi
   detector_->filter (frontiers);
   const ScoreCloud& scores = detector_->getScores ();
   if (scores.size () != indices->size ())
-    return (changes);   // parameter error, reported by the detector
+    return (changes); // parameter error, reported by the detector
   std::size_t f = 0;
   for (std::size_t k = 0; k < indices->size (); ++k)
   {
@@ -91,7 +94,8 @@ pcl_frontier::IncrementalFrontiers<PointT>::rescore (const pcl::IndicesPtr& indi
   return (changes);
 }
 
-template <typename PointT> typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
+template <typename PointT>
+typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
 pcl_frontier::IncrementalFrontiers<PointT>::recompute ()
 {
   if (!cloud_)
@@ -113,7 +117,8 @@ pcl_frontier::IncrementalFrontiers<PointT>::recompute ()
   return (rescore (all));
 }
 
-template <typename PointT> typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
+template <typename PointT>
+typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
 pcl_frontier::IncrementalFrontiers<PointT>::update ()
 {
   if (!cloud_)
@@ -124,7 +129,8 @@ pcl_frontier::IncrementalFrontiers<PointT>::update ()
   if (cloud_->size () < scores_.size ())
   {
     PCL_ERROR ("[pcl_frontier::IncrementalFrontiers::update] The map shrank from %zu to %zu "
-               "points; scoring it again.\n", scores_.size (), cloud_->size ());
+               "points; scoring it again.\n",
+               scores_.size (), cloud_->size ());
     scores_.clear ();
     labels_.clear ();
     return (recompute ());
@@ -144,23 +150,25 @@ pcl_frontier::IncrementalFrontiers<PointT>::update ()
   if (marks_capacity_ < n)
   {
     marks_capacity_ = std::max (n, marks_capacity_ + marks_capacity_ / 4);
-    marks_.reset (new std::atomic<std::uint8_t>[marks_capacity_] ());
+    marks_.reset (new std::atomic<std::uint8_t>[marks_capacity_]());
   }
 
   // The points whose LNR neighbourhood gained a point: the LNR neighbours of the new points
   // (the distance test is symmetric, bit for bit), the new points included.
-  struct NoScratch {};
+  struct NoScratch
+  {
+  };
   std::atomic<std::uint8_t>* const marks = marks_.get ();
   using List = typename search::CellHash<PointT>::NeighbourList;
   search_->template forEachNeighbourList<NoScratch> (
-      *cloud_, appended, params.radius, detector_->getNumberOfThreads (),
-      [marks] (std::ptrdiff_t, List* list, NoScratch&)
-  {
-    if (!list)
-      return;
-    for (std::size_t k = 0; k < list->count; ++k)
-      marks[list->index[list->selected[k]]].store (1, std::memory_order_relaxed);
-  });
+    *cloud_, appended, params.radius, detector_->getNumberOfThreads (),
+    [marks] (std::ptrdiff_t, List* list, NoScratch&)
+    {
+      if (!list)
+        return;
+      for (std::size_t k = 0; k < list->count; ++k)
+        marks[list->index[list->selected[k]]].store (1, std::memory_order_relaxed);
+    });
   for (const auto index : appended)
     marks[index].store (1, std::memory_order_relaxed);
 

@@ -17,20 +17,20 @@
 #include <type_traits>
 
 template <typename PointT>
-pcl_frontier::PointCloudMap<PointT>::PointCloudMap ()
-  : cloud_ (new PointCloud)
+pcl_frontier::PointCloudMap<PointT>::PointCloudMap () : cloud_ (new PointCloud)
 {
   inverse_cell_size_ = 1.0 / (4.0 * min_point_distance_ * (1.0 + 1e-5));
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::PointCloudMap<PointT>::setMinPointDistance (double mpd)
 {
   if (!(mpd > 0.0) || !std::isfinite (mpd))
   {
     PCL_ERROR ("[pcl_frontier::PointCloudMap::setMinPointDistance] Invalid minimal point distance "
-               "MPD = %g m: it must be positive and finite; keeping %g m.\n", mpd,
-               min_point_distance_);
+               "MPD = %g m: it must be positive and finite; keeping %g m.\n",
+               mpd, min_point_distance_);
     return;
   }
   if (mpd == min_point_distance_)
@@ -40,7 +40,8 @@ pcl_frontier::PointCloudMap<PointT>::setMinPointDistance (double mpd)
   rebuildCells ();
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::PointCloudMap<PointT>::clear ()
 {
   cloud_->clear ();
@@ -48,13 +49,15 @@ pcl_frontier::PointCloudMap<PointT>::clear ()
   next_.clear ();
 }
 
-template <typename PointT> std::size_t
+template <typename PointT>
+std::size_t
 pcl_frontier::PointCloudMap<PointT>::overheadBytes () const
 {
   return (cells_.memoryBytes () + next_.memoryBytes ());
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::PointCloudMap<PointT>::rebuildCells ()
 {
   cells_ = CellTable ();
@@ -67,14 +70,15 @@ pcl_frontier::PointCloudMap<PointT>::rebuildCells ()
     const PointT& p = (*cloud_)[i];
     CellCoordinates cell;
     if (!CellTable::cellOf (p.x, p.y, p.z, inverse_cell_size_, cell))
-      continue;   // cannot happen for points that were inserted with a smaller cell
+      continue; // cannot happen for points that were inserted with a smaller cell
     std::uint32_t& head = cells_.insert (cell);
     next_[i] = head;
     head = static_cast<std::uint32_t> (i);
   }
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::PointCloudMap<PointT>::occupied (const CellCoordinates& cell, double x, double y,
                                                double z, std::uint32_t lowest) const
 {
@@ -109,19 +113,21 @@ pcl_frontier::PointCloudMap<PointT>::occupied (const CellCoordinates& cell, doub
   return (false);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::PointCloudMap<PointT>::setNumberOfThreads (unsigned int nr_threads)
 {
   threads_ = threadCount (nr_threads);
 }
 
-template <typename PointT> pcl::Indices
+template <typename PointT>
+pcl::Indices
 pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
 {
   pcl::Indices added;
   if (cloud_->size () + world_points.size () >= static_cast<std::size_t> (CellTable::kEmpty) ||
       cloud_->size () + world_points.size () >
-          static_cast<std::size_t> (std::numeric_limits<pcl::index_t>::max ()))
+        static_cast<std::size_t> (std::numeric_limits<pcl::index_t>::max ()))
   {
     PCL_ERROR ("[pcl_frontier::PointCloudMap::insert] The map would exceed %zu points; %zu points "
                "not inserted.\n",
@@ -138,7 +144,7 @@ pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
   if (threads_ > 1)
   {
 #pragma omp parallel for num_threads(threads_) schedule(static, 1024) default(none) \
-    shared(world_points, free_of_map, n)
+  shared(world_points, free_of_map, n)
     for (std::ptrdiff_t k = 0; k < n; ++k)
     {
       const PointT& p = world_points[k];
@@ -170,7 +176,8 @@ pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
   return (added);
 }
 
-template <typename PointT> pcl::Indices
+template <typename PointT>
+pcl::Indices
 pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& scan,
                                              const Eigen::Affine3f& sensor_pose)
 {

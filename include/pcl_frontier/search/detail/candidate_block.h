@@ -22,10 +22,10 @@ namespace pcl_frontier
         * 32-bit words, which the SSE2 transpose relies on). */
       struct CellEntry
       {
-        float x;
-        float y;
-        float z;
-        std::uint32_t index;
+          float x;
+          float y;
+          float z;
+          std::uint32_t index;
       };
       static_assert (sizeof (CellEntry) == 4 * sizeof (float), "CellEntry is four 32-bit words");
 
@@ -33,9 +33,9 @@ namespace pcl_frontier
         * with room for \a capacity before the next cell. */
       struct CellRecord
       {
-        std::uint32_t begin;
-        std::uint32_t count;
-        std::uint32_t capacity;
+          std::uint32_t begin;
+          std::uint32_t count;
+          std::uint32_t capacity;
       };
 
       /** \brief Where the padding candidates of a block lie: no finite query is within any radius
@@ -66,22 +66,22 @@ namespace pcl_frontier
         * are never added). */
       struct CandidateBlock
       {
-        const float* x = nullptr;
-        const float* y = nullptr;
-        const float* z = nullptr;
-        const std::uint32_t* index = nullptr;
-        /** \brief The coordinates as doubles, or null when the block was not asked for them. */
-        const double* x_double = nullptr;
-        const double* y_double = nullptr;
-        const double* z_double = nullptr;
-        /** \brief Room for \a padded candidate numbers, for selectWithinRadius(). */
-        std::uint32_t* selected = nullptr;
-        std::size_t count = 0;
-        std::size_t padded = 0;
-        /** \brief The largest span of float exponents, over the three axes, among the non-zero
+          const float* x = nullptr;
+          const float* y = nullptr;
+          const float* z = nullptr;
+          const std::uint32_t* index = nullptr;
+          /** \brief The coordinates as doubles, or null when the block was not asked for them. */
+          const double* x_double = nullptr;
+          const double* y_double = nullptr;
+          const double* z_double = nullptr;
+          /** \brief Room for \a padded candidate numbers, for selectWithinRadius(). */
+          std::uint32_t* selected = nullptr;
+          std::size_t count = 0;
+          std::size_t padded = 0;
+          /** \brief The largest span of float exponents, over the three axes, among the non-zero
           * coordinates of the candidates (ExactSumCheck); 255 when unknown. */
-        int exponent_span = 255;
+          int exponent_span = 255;
       };
     } // namespace detail
-  } // namespace search
+  }   // namespace search
 } // namespace pcl_frontier

@@ -65,8 +65,8 @@ namespace pcl_frontier
           const __m128 dx = _mm_sub_ps (qx4, _mm_loadu_ps (x + j));
           const __m128 dy = _mm_sub_ps (qy4, _mm_loadu_ps (y + j));
           const __m128 dz = _mm_sub_ps (qz4, _mm_loadu_ps (z + j));
-          const __m128 d = _mm_add_ps (_mm_add_ps (_mm_mul_ps (dx, dx), _mm_mul_ps (dy, dy)),
-                                       _mm_mul_ps (dz, dz));
+          const __m128 d =
+            _mm_add_ps (_mm_add_ps (_mm_mul_ps (dx, dx), _mm_mul_ps (dy, dy)), _mm_mul_ps (dz, dz));
           const unsigned mask = static_cast<unsigned> (_mm_movemask_ps (_mm_cmplt_ps (d, r4)));
           const auto base = static_cast<std::uint32_t> (j);
           selected[n] = base;
@@ -145,10 +145,10 @@ namespace pcl_frontier
           const __m128 dx = _mm_sub_ps (qx4, _mm_loadu_ps (x + j));
           const __m128 dy = _mm_sub_ps (qy4, _mm_loadu_ps (y + j));
           const __m128 dz = _mm_sub_ps (qz4, _mm_loadu_ps (z + j));
-          const __m128 d = _mm_add_ps (_mm_add_ps (_mm_mul_ps (dx, dx), _mm_mul_ps (dy, dy)),
-                                       _mm_mul_ps (dz, dz));
+          const __m128 d =
+            _mm_add_ps (_mm_add_ps (_mm_mul_ps (dx, dx), _mm_mul_ps (dy, dy)), _mm_mul_ps (dz, dz));
           const __m128 in = _mm_cmplt_ps (d, r4);
-          counts = _mm_sub_epi32 (counts, _mm_castps_si128 (in));   // -(-1) per lane inside
+          counts = _mm_sub_epi32 (counts, _mm_castps_si128 (in)); // -(-1) per lane inside
           const __m128d in01 = _mm_castps_pd (_mm_unpacklo_ps (in, in));
           const __m128d in23 = _mm_castps_pd (_mm_unpackhi_ps (in, in));
           sx01 = _mm_add_pd (sx01, _mm_and_pd (in01, _mm_loadu_pd (x_double + j)));
@@ -190,16 +190,15 @@ namespace pcl_frontier
         * bits of every order, when ExactSumCheck::exactForSpan (block.exponent_span, count)
         * holds; otherwise they are to be discarded. */
       inline std::size_t
-      sumWithinRadius (const CandidateBlock& block, float qx, float qy, float qz,
-                       float sqr_radius, bool avx2, double sums[3])
+      sumWithinRadius (const CandidateBlock& block, float qx, float qy, float qz, float sqr_radius,
+                       bool avx2, double sums[3])
       {
 #ifdef PCL_FRONTIER_AVX2_KERNEL
         if (avx2)
           return (sumWithinRadiusAvx2 (block.x, block.y, block.z, block.x_double, block.y_double,
-                                       block.z_double, block.padded, qx, qy, qz, sqr_radius,
-                                       sums));
+                                       block.z_double, block.padded, qx, qy, qz, sqr_radius, sums));
 #else
-        (void) avx2;
+        (void)avx2;
 #endif
 #if defined(__SSE2__)
         return (sumWithinRadiusSse2 (block.x, block.y, block.z, block.x_double, block.y_double,
@@ -210,5 +209,5 @@ namespace pcl_frontier
 #endif
       }
     } // namespace detail
-  } // namespace search
+  }   // namespace search
 } // namespace pcl_frontier

@@ -32,19 +32,19 @@ namespace pcl_frontier
         * |v|) of the non-zero values of a set; min_bits stays 0xffffffff while there is none. */
       struct MagnitudeRange
       {
-        std::uint32_t max_bits = 0;
-        std::uint32_t min_bits = 0xffffffffu;
+          std::uint32_t max_bits = 0;
+          std::uint32_t min_bits = 0xffffffffu;
 
-        /** \brief Biased exponent span E_max - E_min (subnormals as E = 1); 0 without a non-zero
+          /** \brief Biased exponent span E_max - E_min (subnormals as E = 1); 0 without a non-zero
           * value. */
-        inline int
-        span () const
-        {
-          if (max_bits == 0)
-            return (0);
-          return (static_cast<int> (std::max (max_bits >> 23, 1u)) -
-                  static_cast<int> (std::max (min_bits >> 23, 1u)));
-        }
+          inline int
+          span () const
+          {
+            if (max_bits == 0)
+              return (0);
+            return (static_cast<int> (std::max (max_bits >> 23, 1u)) -
+                    static_cast<int> (std::max (min_bits >> 23, 1u)));
+          }
       };
 
       /** \brief Scalar reference of magnitudeRange(): fold \a values [begin, count) into
@@ -80,8 +80,8 @@ namespace pcl_frontier
           // Zeros take part in the minimum as +inf.
           const __m128 zero = _mm_cmpeq_ps (v, _mm_setzero_ps ());
           largest = _mm_max_ps (largest, v);
-          smallest = _mm_min_ps (smallest, _mm_or_ps (_mm_andnot_ps (zero, v),
-                                                      _mm_and_ps (zero, infinity)));
+          smallest =
+            _mm_min_ps (smallest, _mm_or_ps (_mm_andnot_ps (zero, v), _mm_and_ps (zero, infinity)));
         }
         float lanes_max[4], lanes_min[4];
         _mm_storeu_ps (lanes_max, largest);
@@ -93,7 +93,8 @@ namespace pcl_frontier
           std::memcpy (&lo_bits, lanes_min + lane, sizeof (lo_bits));
           range.max_bits = std::max (range.max_bits, hi_bits);
           // +inf (0x7f800000) stands for "no non-zero value" in this lane.
-          range.min_bits = std::min (range.min_bits, lo_bits == 0x7f800000u ? 0xffffffffu : lo_bits);
+          range.min_bits =
+            std::min (range.min_bits, lo_bits == 0x7f800000u ? 0xffffffffu : lo_bits);
         }
         return (j);
       }
@@ -146,5 +147,5 @@ namespace pcl_frontier
         return (std::max (e_large + 126, 1) - std::max (e_small + 126, 1));
       }
     } // namespace detail
-  } // namespace search
+  }   // namespace search
 } // namespace pcl_frontier

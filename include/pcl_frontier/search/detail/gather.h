@@ -38,7 +38,8 @@ namespace pcl_frontier
         std::size_t total = 0;
         for (std::size_t c = 0; c < cell_count; ++c)
         {
-          std::memcpy (out + total, entries + cells[c]->begin, cells[c]->count * sizeof (CellEntry));
+          std::memcpy (out + total, entries + cells[c]->begin,
+                       cells[c]->count * sizeof (CellEntry));
           total += cells[c]->count;
         }
         return (total);
@@ -48,9 +49,9 @@ namespace pcl_frontier
         * of its queries, as keepReachable() tests them. */
       struct ReachBox
       {
-        float lo[3];
-        float hi[3];
-        float reach_sqr;
+          float lo[3];
+          float hi[3];
+          float reach_sqr;
       };
 
       /** \brief The ReachBox of the box [lo, hi] (bounds of float coordinates, so exact in
@@ -113,11 +114,14 @@ namespace pcl_frontier
           const __m128 e2 = _mm_loadu_ps (record + 8), e3 = _mm_loadu_ps (record + 12);
           __m128 px = e0, py = e1, pz = e2, pi = e3;
           _MM_TRANSPOSE4_PS (px, py, pz, pi);
-          const __m128 gx = _mm_max_ps (_mm_max_ps (_mm_sub_ps (lx, px), _mm_sub_ps (px, hx)), zero);
-          const __m128 gy = _mm_max_ps (_mm_max_ps (_mm_sub_ps (ly, py), _mm_sub_ps (py, hy)), zero);
-          const __m128 gz = _mm_max_ps (_mm_max_ps (_mm_sub_ps (lz, pz), _mm_sub_ps (pz, hz)), zero);
-          const __m128 d = _mm_add_ps (_mm_add_ps (_mm_mul_ps (gx, gx), _mm_mul_ps (gy, gy)),
-                                       _mm_mul_ps (gz, gz));
+          const __m128 gx =
+            _mm_max_ps (_mm_max_ps (_mm_sub_ps (lx, px), _mm_sub_ps (px, hx)), zero);
+          const __m128 gy =
+            _mm_max_ps (_mm_max_ps (_mm_sub_ps (ly, py), _mm_sub_ps (py, hy)), zero);
+          const __m128 gz =
+            _mm_max_ps (_mm_max_ps (_mm_sub_ps (lz, pz), _mm_sub_ps (pz, hz)), zero);
+          const __m128 d =
+            _mm_add_ps (_mm_add_ps (_mm_mul_ps (gx, gx), _mm_mul_ps (gy, gy)), _mm_mul_ps (gz, gz));
           const unsigned mask = static_cast<unsigned> (_mm_movemask_ps (_mm_cmple_ps (d, r4)));
           // Each record is stored at the kept position and kept by advancing past it.
           _mm_storeu_ps (out + 4 * kept, e0);
@@ -211,8 +215,8 @@ namespace pcl_frontier
       {
         std::size_t k = 0;
         for (; k + 2 <= count; k += 2)
-          _mm_storeu_pd (out + k, _mm_cvtps_pd (_mm_castsi128_ps (
-              _mm_loadl_epi64 (reinterpret_cast<const __m128i*> (values + k)))));
+          _mm_storeu_pd (out + k, _mm_cvtps_pd (_mm_castsi128_ps (_mm_loadl_epi64 (
+                                    reinterpret_cast<const __m128i*> (values + k)))));
         return (k);
       }
 #endif
@@ -309,5 +313,5 @@ namespace pcl_frontier
           std::vector<double> x_double, y_double, z_double;
       };
     } // namespace detail
-  } // namespace search
+  }   // namespace search
 } // namespace pcl_frontier

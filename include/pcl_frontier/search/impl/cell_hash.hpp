@@ -17,20 +17,21 @@
 
 template <typename PointT>
 pcl_frontier::search::CellHash<PointT>::CellHash (double cell_size, bool sorted_results)
-  : pcl::search::Search<PointT> ("CellHash", sorted_results)
-  , cell_size_ (0.35)
-  , inverse_cell_size_ (1.0 / 0.35)
+  : pcl::search::Search<PointT> ("CellHash", sorted_results), cell_size_ (0.35),
+    inverse_cell_size_ (1.0 / 0.35)
 {
   setCellSize (cell_size);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::search::CellHash<PointT>::setCellSize (double cell_size)
 {
   if (!(cell_size > 0.0) || !std::isfinite (cell_size))
   {
     PCL_ERROR ("[pcl_frontier::search::CellHash::setCellSize] Invalid cell size %g m: it must be "
-               "positive and finite; keeping %g m.\n", cell_size, cell_size_);
+               "positive and finite; keeping %g m.\n",
+               cell_size, cell_size_);
     return;
   }
   cell_size_ = cell_size;
@@ -39,7 +40,8 @@ pcl_frontier::search::CellHash<PointT>::setCellSize (double cell_size)
     setInputCloud (input_, indices_);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::search::CellHash<PointT>::reset ()
 {
   cells_ = CellTable ();
@@ -51,14 +53,16 @@ pcl_frontier::search::CellHash<PointT>::reset ()
   out_of_grid_ = 0;
 }
 
-template <typename PointT> std::size_t
+template <typename PointT>
+std::size_t
 pcl_frontier::search::CellHash<PointT>::memoryBytes () const
 {
   return (cells_.memoryBytes () + cell_records_.capacity () * sizeof (Cell) +
           entries_.memoryBytes ());
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::search::CellHash<PointT>::setInputCloud (const PointCloudConstPtr& cloud,
                                                        const IndicesConstPtr& indices)
 {
@@ -71,7 +75,8 @@ pcl_frontier::search::CellHash<PointT>::setInputCloud (const PointCloudConstPtr&
   if (cloud->size () >= static_cast<std::size_t> (CellTable::kEmpty))
   {
     PCL_ERROR ("[pcl_frontier::search::CellHash::setInputCloud] The cloud has %zu points; at most "
-               "%u can be indexed.\n", cloud->size (), CellTable::kEmpty - 1);
+               "%u can be indexed.\n",
+               cloud->size (), CellTable::kEmpty - 1);
     return;
   }
   // Counting sort by cell: cell number of every point, then the cell sizes, then the entries in
@@ -96,7 +101,7 @@ pcl_frontier::search::CellHash<PointT>::setInputCloud (const PointCloudConstPtr&
     if (id == CellTable::kEmpty)
     {
       id = static_cast<std::uint32_t> (cell_records_.size ());
-      cell_records_.push_back (Cell {0, 0, 0});
+      cell_records_.push_back (Cell{0, 0, 0});
     }
     cell_of[k] = id;
     ++cell_records_[id].count;
@@ -117,14 +122,15 @@ pcl_frontier::search::CellHash<PointT>::setInputCloud (const PointCloudConstPtr&
     const auto index = indices ? (*indices)[k] : static_cast<pcl::index_t> (k);
     const PointT& p = (*cloud)[index];
     Cell& cell = cell_records_[cell_of[k]];
-    entries_[cell.begin + cell.count++] = Entry {p.x, p.y, p.z, static_cast<std::uint32_t> (index)};
+    entries_[cell.begin + cell.count++] = Entry{p.x, p.y, p.z, static_cast<std::uint32_t> (index)};
   }
   cell_records_.shrink_to_fit ();
   indexed_ = begin;
   seen_ = indices ? 0 : cloud->size ();
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::search::CellHash<PointT>::addPoint (std::uint32_t index)
 {
   const PointT& p = (*input_)[index];
@@ -140,7 +146,7 @@ pcl_frontier::search::CellHash<PointT>::addPoint (std::uint32_t index)
   if (id == CellTable::kEmpty)
   {
     id = static_cast<std::uint32_t> (cell_records_.size ());
-    cell_records_.push_back (Cell {static_cast<std::uint32_t> (entries_.size ()), 0, 4});
+    cell_records_.push_back (Cell{static_cast<std::uint32_t> (entries_.size ()), 0, 4});
     growEntries (4);
   }
   Cell& cell = cell_records_[id];
@@ -156,11 +162,12 @@ pcl_frontier::search::CellHash<PointT>::addPoint (std::uint32_t index)
     cell.begin = begin;
     cell.capacity = capacity;
   }
-  entries_[cell.begin + cell.count++] = Entry {p.x, p.y, p.z, index};
+  entries_[cell.begin + cell.count++] = Entry{p.x, p.y, p.z, index};
   ++indexed_;
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::search::CellHash<PointT>::growEntries (std::size_t extra)
 {
   // The entries grow in place (GrowingArray): the capacity is address space, the entries
@@ -168,7 +175,8 @@ pcl_frontier::search::CellHash<PointT>::growEntries (std::size_t extra)
   entries_.resize (entries_.size () + extra);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::search::CellHash<PointT>::compact ()
 {
   // In place: the cells in the order of their places in entries_, each slid down to the end of
@@ -177,8 +185,11 @@ pcl_frontier::search::CellHash<PointT>::compact ()
   // most cells of a map never grow again, and one that does moves once, to the end.
   std::vector<std::uint32_t> order (cell_records_.size ());
   std::iota (order.begin (), order.end (), 0u);
-  std::sort (order.begin (), order.end (), [this] (std::uint32_t a, std::uint32_t b)
-             { return (cell_records_[a].begin < cell_records_[b].begin); });
+  std::sort (order.begin (), order.end (),
+             [this] (std::uint32_t a, std::uint32_t b)
+             {
+               return (cell_records_[a].begin < cell_records_[b].begin);
+             });
   std::uint32_t end = 0;
   for (const auto id : order)
   {
@@ -196,7 +207,8 @@ pcl_frontier::search::CellHash<PointT>::compact ()
   free_entries_ = 0;
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::search::CellHash<PointT>::addPoints (const pcl::Indices& indices)
 {
   if (!input_)
@@ -210,7 +222,8 @@ pcl_frontier::search::CellHash<PointT>::addPoints (const pcl::Indices& indices)
         static_cast<std::size_t> (index) >= static_cast<std::size_t> (CellTable::kEmpty))
     {
       PCL_ERROR ("[pcl_frontier::search::CellHash::addPoints] Index %d is out of range: the input "
-                 "cloud has %zu points.\n", static_cast<int> (index), input_->size ());
+                 "cloud has %zu points.\n",
+                 static_cast<int> (index), input_->size ());
       continue;
     }
     addPoint (static_cast<std::uint32_t> (index));
@@ -219,7 +232,8 @@ pcl_frontier::search::CellHash<PointT>::addPoints (const pcl::Indices& indices)
     compact ();
 }
 
-template <typename PointT> pcl::Indices
+template <typename PointT>
+pcl::Indices
 pcl_frontier::search::CellHash<PointT>::addAppendedPoints ()
 {
   pcl::Indices appended;
@@ -232,7 +246,8 @@ pcl_frontier::search::CellHash<PointT>::addAppendedPoints ()
   return (appended);
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 pcl_frontier::search::CellHash<PointT>::cellRange (const double lo[3], const double hi[3],
                                                    double radius, CellRange& range) const
 {
@@ -247,7 +262,8 @@ pcl_frontier::search::CellHash<PointT>::cellRange (const double lo[3], const dou
           CellTable::cellIndex (hi[2] + margin, inverse_cell_size_, range.hi.z));
 }
 
-template <typename PointT> int
+template <typename PointT>
+int
 pcl_frontier::search::CellHash<PointT>::radiusSearch (const PointT& point, double radius,
                                                       pcl::Indices& k_indices,
                                                       std::vector<float>& k_sqr_distances,
@@ -267,7 +283,7 @@ pcl_frontier::search::CellHash<PointT>::radiusSearch (const PointT& point, doubl
     {
       const Entry& e = entries_[k];
       const float dx = qx - e.x, dy = qy - e.y, dz = qz - e.z;
-      const float d = dx * dx + dy * dy + dz * dz;   // FLANN's L2_Simple, term by term
+      const float d = dx * dx + dy * dy + dz * dz; // FLANN's L2_Simple, term by term
       if (d < sqr_radius)
       {
         k_indices.push_back (static_cast<pcl::index_t> (e.index));
@@ -301,7 +317,8 @@ pcl_frontier::search::CellHash<PointT>::radiusSearch (const PointT& point, doubl
   return (static_cast<int> (k_indices.size ()));
 }
 
-template <typename PointT> int
+template <typename PointT>
+int
 pcl_frontier::search::CellHash<PointT>::nearestKSearch (const PointT& point, int k,
                                                         pcl::Indices& k_indices,
                                                         std::vector<float>& k_sqr_distances) const
@@ -358,9 +375,9 @@ pcl_frontier::search::CellHash<PointT>::nearestKSearch (const PointT& point, int
         {
           if (std::max ({std::abs (dx), std::abs (dy), std::abs (dz)}) != shell)
             continue;
-          const CellCoordinates c {static_cast<std::int32_t> (centre.x + dx),
-                                   static_cast<std::int32_t> (centre.y + dy),
-                                   static_cast<std::int32_t> (centre.z + dz)};
+          const CellCoordinates c{static_cast<std::int32_t> (centre.x + dx),
+                                  static_cast<std::int32_t> (centre.y + dy),
+                                  static_cast<std::int32_t> (centre.z + dz)};
           const std::uint32_t id = cells_.find (c);
           if (id != CellTable::kEmpty)
             scan (cell_records_[id]);

@@ -53,7 +53,9 @@
 #include <new>
 #include <numeric>
 
-template <typename PointT> template <typename F> void
+template <typename PointT>
+template <typename F>
+void
 pcl_frontier::search::CellHash<PointT>::forEachCell (const CellRange& range, F&& f) const
 {
   const std::int64_t nx = static_cast<std::int64_t> (range.hi.x) - range.lo.x + 1;
@@ -63,12 +65,13 @@ pcl_frontier::search::CellHash<PointT>::forEachCell (const CellRange& range, F&&
     return;
   if (nx * ny * nz > static_cast<std::int64_t> (cell_records_.size ()))
   {
-    cells_.forEach ([&] (const CellCoordinates& c, std::uint32_t id)
-    {
-      if (c.x >= range.lo.x && c.x <= range.hi.x && c.y >= range.lo.y && c.y <= range.hi.y &&
-          c.z >= range.lo.z && c.z <= range.hi.z)
-        f (cell_records_[id]);
-    });
+    cells_.forEach (
+      [&] (const CellCoordinates& c, std::uint32_t id)
+      {
+        if (c.x >= range.lo.x && c.x <= range.hi.x && c.y >= range.lo.y && c.y <= range.hi.y &&
+            c.z >= range.lo.z && c.z <= range.hi.z)
+          f (cell_records_[id]);
+      });
     return;
   }
   CellCoordinates c;
@@ -92,7 +95,9 @@ pcl_frontier::search::CellHash<PointT>::forEachCell (const CellRange& range, F&&
   }
 }
 
-template <typename PointT> template <typename Scratch, typename Visitor> void
+template <typename PointT>
+template <typename Scratch, typename Visitor>
+void
 pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& query_cloud,
                                                               const pcl::Indices& queries,
                                                               double radius, unsigned int threads,
@@ -151,7 +156,9 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
     throw std::bad_alloc ();
 }
 
-template <typename PointT> template <typename Scratch, typename Visitor> void
+template <typename PointT>
+template <typename Scratch, typename Visitor>
+void
 pcl_frontier::search::CellHash<PointT>::groupQueries (const PointCloud& query_cloud,
                                                       const pcl::Indices& queries, double radius,
                                                       bool with_doubles, Visitor& visit,
@@ -214,9 +221,10 @@ pcl_frontier::search::CellHash<PointT>::groupQueries (const PointCloud& query_cl
       blocks.slots[counts[block_id[i]]++] = static_cast<std::uint32_t> (i);
 }
 
-template <typename PointT> bool
-pcl_frontier::search::CellHash<PointT>::queriesAreTheIndexedInput (const PointCloud& query_cloud,
-                                                                   const pcl::Indices& queries) const
+template <typename PointT>
+bool
+pcl_frontier::search::CellHash<PointT>::queriesAreTheIndexedInput (
+  const PointCloud& query_cloud, const pcl::Indices& queries) const
 {
   const std::size_t n = queries.size ();
   bool identity = input_ && &query_cloud == input_.get () && !indices_ && seen_ == n &&
@@ -226,7 +234,8 @@ pcl_frontier::search::CellHash<PointT>::queriesAreTheIndexedInput (const PointCl
   return (identity);
 }
 
-template <typename PointT> typename pcl_frontier::search::CellHash<PointT>::CandidateBlock
+template <typename PointT>
+typename pcl_frontier::search::CellHash<PointT>::CandidateBlock
 pcl_frontier::search::CellHash<PointT>::outOfGridBlock (const PointT& query, double radius,
                                                         bool with_doubles,
                                                         detail::CandidateBuffer& buffer) const
@@ -249,11 +258,12 @@ pcl_frontier::search::CellHash<PointT>::outOfGridBlock (const PointT& query, dou
   return (buffer.view (nn.size (), with_doubles, 255));
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::search::CellHash<PointT>::prefetchBlock (const PointCloud& query_cloud,
                                                        const pcl::Indices& queries,
-                                                       const QueryBlocks& blocks,
-                                                       std::ptrdiff_t b, std::int32_t reach) const
+                                                       const QueryBlocks& blocks, std::ptrdiff_t b,
+                                                       std::int32_t reach) const
 {
   // The table slots of the cells around the block's first query, prefetched while the block
   // before it is processed, so that their cache misses on a large table overlap with that work.
@@ -282,16 +292,17 @@ pcl_frontier::search::CellHash<PointT>::prefetchBlock (const PointCloud& query_c
   // Wrapping offsets: a cell at the edge of the 32-bit grid prefetches a harmless slot.
   const auto offset = [] (std::int32_t v, std::int32_t d)
   {
-    return (static_cast<std::int32_t> (static_cast<std::uint32_t> (v) +
-                                       static_cast<std::uint32_t> (d)));
+    return (
+      static_cast<std::int32_t> (static_cast<std::uint32_t> (v) + static_cast<std::uint32_t> (d)));
   };
   for (std::int32_t dx = -reach; dx <= reach; ++dx)
     for (std::int32_t dy = -reach; dy <= reach; ++dy)
       for (std::int32_t dz = -reach; dz <= reach; ++dz)
-        cells_.prefetch (CellCoordinates {offset (c.x, dx), offset (c.y, dy), offset (c.z, dz)});
+        cells_.prefetch (CellCoordinates{offset (c.x, dx), offset (c.y, dy), offset (c.z, dz)});
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::search::CellHash<PointT>::blockQueries (const QueryBlocks& blocks, std::ptrdiff_t b,
                                                       std::vector<std::uint32_t>& slots) const
 {
@@ -307,7 +318,8 @@ pcl_frontier::search::CellHash<PointT>::blockQueries (const QueryBlocks& blocks,
                   blocks.slots.begin () + blocks.begin[b + 1]);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 pcl_frontier::search::CellHash<PointT>::queryBox (const PointCloud& query_cloud,
                                                   const pcl::Indices& queries,
                                                   const std::vector<std::uint32_t>& slots,
@@ -329,7 +341,8 @@ pcl_frontier::search::CellHash<PointT>::queryBox (const PointCloud& query_cloud,
   }
 }
 
-template <typename PointT> typename pcl_frontier::search::CellHash<PointT>::CandidateBlock
+template <typename PointT>
+typename pcl_frontier::search::CellHash<PointT>::CandidateBlock
 pcl_frontier::search::CellHash<PointT>::gatherCandidates (const double lo[3], const double hi[3],
                                                           double radius, bool with_doubles,
                                                           BlockWorkspace& workspace) const
@@ -342,7 +355,11 @@ pcl_frontier::search::CellHash<PointT>::gatherCandidates (const double lo[3], co
   CellRange range;
   const bool ranged = cellRange (lo, hi, radius, range);
   if (ranged)
-    forEachCell (range, [&cells] (const Cell& cell) { cells.push_back (&cell); });
+    forEachCell (range,
+                 [&cells] (const Cell& cell)
+                 {
+                   cells.push_back (&cell);
+                 });
   else
     for (const auto& cell : cell_records_)
       cells.push_back (&cell);
@@ -354,7 +371,8 @@ pcl_frontier::search::CellHash<PointT>::gatherCandidates (const double lo[3], co
   if (workspace.gathered.size () < in_cells)
     workspace.gathered.resize (detail::paddedCount (in_cells));
   Entry* const gathered = workspace.gathered.data ();
-  std::size_t count = detail::gatherCells (entries_.data (), cells.data (), cells.size (), gathered);
+  std::size_t count =
+    detail::gatherCells (entries_.data (), cells.data (), cells.size (), gathered);
   count = detail::keepReachable (detail::reachBox (lo, hi, radius), gathered, count);
   detail::transposeEntries (gathered, count, candidates.x.data (), candidates.y.data (),
                             candidates.z.data (), candidates.index.data ());
@@ -363,10 +381,10 @@ pcl_frontier::search::CellHash<PointT>::gatherCandidates (const double lo[3], co
                            blockExponentSpan (ranged ? &range : nullptr, candidates, count)));
 }
 
-template <typename PointT> int
-pcl_frontier::search::CellHash<PointT>::blockExponentSpan (const CellRange* range,
-                                                           const detail::CandidateBuffer& candidates,
-                                                           std::size_t count) const
+template <typename PointT>
+int
+pcl_frontier::search::CellHash<PointT>::blockExponentSpan (
+  const CellRange* range, const detail::CandidateBuffer& candidates, std::size_t count) const
 {
   // Per axis: the bound from the cells' extent when they keep away from 0 (no pass over the
   // candidates), else a scan of the candidates' exponents.
@@ -386,32 +404,37 @@ pcl_frontier::search::CellHash<PointT>::blockExponentSpan (const CellRange* rang
   return (span);
 }
 
-template <typename PointT> template <typename Scratch, typename Visitor> void
+template <typename PointT>
+template <typename Scratch, typename Visitor>
+void
 pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& query_cloud,
                                                               const pcl::Indices& queries,
                                                               double radius, unsigned int threads,
                                                               Visitor&& visit) const
 {
   const float sqr_radius = static_cast<float> (radius * radius);
-  forEachQueryInBlocks<Scratch> (query_cloud, queries, radius, threads, false,
-      [&] (std::ptrdiff_t i, const CandidateBlock* block, Scratch& scratch)
-  {
-    if (!block)
+  forEachQueryInBlocks<Scratch> (
+    query_cloud, queries, radius, threads, false,
+    [&] (std::ptrdiff_t i, const CandidateBlock* block, Scratch& scratch)
     {
-      visit (i, static_cast<NeighbourList*> (nullptr), scratch);
-      return;
-    }
-    const PointT& query = query_cloud[queries[i]];
-    const std::size_t count =
+      if (!block)
+      {
+        visit (i, static_cast<NeighbourList*> (nullptr), scratch);
+        return;
+      }
+      const PointT& query = query_cloud[queries[i]];
+      const std::size_t count =
         detail::selectWithinRadius (block->x, block->y, block->z, block->count, query.x, query.y,
                                     query.z, sqr_radius, block->selected);
-    NeighbourList list {block->x, block->y, block->z, block->index, block->selected, count,
-                        block->exponent_span};
-    visit (i, &list, scratch);
-  });
+      NeighbourList list{
+        block->x, block->y, block->z, block->index, block->selected, count, block->exponent_span};
+      visit (i, &list, scratch);
+    });
 }
 
-template <typename PointT> template <typename Visitor> void
+template <typename PointT>
+template <typename Visitor>
+void
 pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& query_cloud,
                                                               const pcl::Indices& queries,
                                                               double radius, bool with_covariance,
@@ -420,15 +443,15 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
 {
   struct Scratch
   {
-    pcl::PointCloud<PointT> neighbours;
-    pcl::Indices ordinal;
+      pcl::PointCloud<PointT> neighbours;
+      pcl::Indices ordinal;
   };
   const float sqr_radius = static_cast<float> (radius * radius);
   const bool avx2 = getSimdLevel () == SimdLevel::avx2;
   // The statistics of one query's neighbours block->selected[0, count), in the canonical order
   // (neighbour_order.h): by index unless the order provably does not matter.
-  const auto statistics = [&] (std::ptrdiff_t i, const CandidateBlock& block, std::size_t count,
-                               Scratch& scratch)
+  const auto statistics =
+    [&] (std::ptrdiff_t i, const CandidateBlock& block, std::size_t count, Scratch& scratch)
   {
     std::uint32_t* const ps = block.selected;
     bool sort = with_covariance;
@@ -443,7 +466,10 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
     {
       const std::uint32_t* const index = block.index;
       std::sort (ps, ps + count,
-                 [index] (std::uint32_t a, std::uint32_t b) { return (index[a] < index[b]); });
+                 [index] (std::uint32_t a, std::uint32_t b)
+                 {
+                   return (index[a] < index[b]);
+                 });
     }
     NeighbourhoodStatistics stats;
     if (!with_covariance)
@@ -475,46 +501,46 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
     visit (i, &stats);
   };
 
-  forEachQueryInBlocks<Scratch> (query_cloud, queries, radius, threads, !with_covariance,
-      [&] (std::ptrdiff_t i, const CandidateBlock* block, Scratch& scratch)
-  {
-    if (!block)
+  forEachQueryInBlocks<Scratch> (
+    query_cloud, queries, radius, threads, !with_covariance,
+    [&] (std::ptrdiff_t i, const CandidateBlock* block, Scratch& scratch)
     {
-      visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
-      return;
-    }
-    const PointT& query = query_cloud[queries[i]];
-    if (!with_covariance)
-    {
-      // The mean alone, fused into the distance loop: when the block's exponent span proves the
-      // sums exact for this count, they are the bits of the canonical order without selecting
-      // (or ordering) a single neighbour.
-      double sums[3];
-      const std::size_t count =
+      if (!block)
+      {
+        visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
+        return;
+      }
+      const PointT& query = query_cloud[queries[i]];
+      if (!with_covariance)
+      {
+        // The mean alone, fused into the distance loop: when the block's exponent span proves the
+        // sums exact for this count, they are the bits of the canonical order without selecting
+        // (or ordering) a single neighbour.
+        double sums[3];
+        const std::size_t count =
           detail::sumWithinRadius (*block, query.x, query.y, query.z, sqr_radius, avx2, sums);
+        if (count == 0)
+        {
+          visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
+          return;
+        }
+        if (ExactSumCheck::exactForSpan (block->exponent_span, count))
+        {
+          NeighbourhoodStatistics stats;
+          setNeighbourhoodMean (sums[0], sums[1], sums[2], static_cast<std::uint32_t> (count),
+                                query, stats);
+          visit (i, &stats);
+          return;
+        }
+      }
+      const std::size_t count =
+        detail::selectWithinRadius (block->x, block->y, block->z, block->count, query.x, query.y,
+                                    query.z, sqr_radius, block->selected);
       if (count == 0)
       {
         visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
         return;
       }
-      if (ExactSumCheck::exactForSpan (block->exponent_span, count))
-      {
-        NeighbourhoodStatistics stats;
-        setNeighbourhoodMean (sums[0], sums[1], sums[2], static_cast<std::uint32_t> (count),
-                              query, stats);
-        visit (i, &stats);
-        return;
-      }
-    }
-    const std::size_t count =
-        detail::selectWithinRadius (block->x, block->y, block->z, block->count, query.x, query.y,
-                                    query.z, sqr_radius, block->selected);
-    if (count == 0)
-    {
-      visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
-      return;
-    }
-    statistics (i, *block, count, scratch);
-  });
+      statistics (i, *block, count, scratch);
+    });
 }
-
