@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The form of the code and the docs, checked in CI: every C++ file as .clang-format lays it out
-# (clang-format 14), no function longer than the project allows (check_function_length.py) and
+# (clang-format 14), no function longer than the project allows (check_function_length.py),
 # modules that include each other one way only (check_module_imports.py) and no broken relative
 # link in README.md and doc/ (check_links.py).
 set -euo pipefail
