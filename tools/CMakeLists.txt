@@ -40,4 +40,6 @@ if(PCL_FRONTIER_BUILD_SIM)
 
   # The chapter 4 chain in a simulated underground, beside OctoMap (doc/underground.md).
   pcl_frontier_add_tool(pcl_frontier_explore_sim pcl_frontier_sim)
+
+  add_subdirectory(analysis)
 endif()

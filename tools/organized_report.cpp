@@ -4,6 +4,7 @@
  */
 #include "organized_report.h"
 
+#include <pcl_frontier/filters/frontier_decision.h>
 #include <pcl_frontier/evaluation/organized_ground_truth.h>
 #include <pcl_frontier/sim/organized_scan_simulator.h>
 #include <pcl_frontier/sim/shape_generator.h>

@@ -57,6 +57,7 @@
 #include <pcl_frontier/common/neighbourhood_statistics.h>
 #include <pcl_frontier/evaluation/organized_study.h>
 #include <pcl_frontier/features/frontier_confidence.h>
+#include <pcl_frontier/filters/frontier_decision.h>
 
 #include <pcl/search/kdtree.h>
 
