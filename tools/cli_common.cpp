@@ -117,6 +117,20 @@ namespace pcl_frontier_cli
   }
 
   void
+  printDetectionSettings (const DetectionOptions& options)
+  {
+    using namespace pcl::console;
+    print_info (" (filter: ");
+    print_value ("%s", options.filter_names.c_str ());
+    print_info (", LNR ");
+    print_value ("%g", options.parameters.radius);
+    print_info (" m, MPD ");
+    print_value ("%g", options.parameters.min_point_distance);
+    print_info (" m, T ");
+    print_value ("%g", options.parameters.threshold);
+  }
+
+  void
   printDetectionOptionsHelp (const char* default_filter)
   {
     using namespace pcl::console;

@@ -62,6 +62,10 @@ namespace pcl_frontier_cli
   void
   printDetectionOptionsHelp (const char* default_filter);
 
+  /** Print " (filter: F, LNR R m, MPD M m, T T" of \a options, for a tool's summary line. */
+  void
+  printDetectionSettings (const DetectionOptions& options);
+
   /** Set the parameters and the filter chain of \a detector; false on an unknown filter name. */
   bool
   configureDetector (const DetectionOptions& options,

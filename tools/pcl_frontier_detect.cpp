@@ -172,14 +172,7 @@ main (int argc, char** argv)
   print_value ("%zu", frontiers.size ());
   print_info (" frontier points of ");
   print_value ("%zu", input.xyz->size ());
-  print_info (" (filter: ");
-  print_value ("%s", options.filter_names.c_str ());
-  print_info (", LNR ");
-  print_value ("%g", options.parameters.radius);
-  print_info (" m, MPD ");
-  print_value ("%g", options.parameters.min_point_distance);
-  print_info (" m, T ");
-  print_value ("%g", options.parameters.threshold);
+  pcl_frontier_cli::printDetectionSettings (options);
   print_info (") in ");
   print_value ("%g", detect_ms);
   print_info (" ms: ");
