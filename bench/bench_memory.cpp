@@ -16,7 +16,7 @@
  *  LNR 0.35, T 0.22), no false-positive filter, extract_removed_indices off (as the CLI does
  *  not need it). Prints one line per stage and exits 1 when the peak exceeds 2 GiB.
  */
-#include <pcl_frontier/frontier_detection.h>
+#include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/search/cell_hash.h>
 
 #include <pcl/search/kdtree.h>
@@ -78,8 +78,9 @@ main (int argc, char** argv)
   }
   const double cloud_mib = points * sizeof (pcl::PointXYZ) / (1024.0 * 1024.0);
   std::printf ("map: %zu points (%zu rings of %zu, %.0f m of tunnel), %.1f MiB of points, "
-               "built in %.1f s; peak RSS %.1f MiB\n", points, (points + per_ring - 1) / per_ring,
-               per_ring, points / per_ring * mpd, cloud_mib, seconds (start), peakMiB ());
+               "built in %.1f s; peak RSS %.1f MiB\n",
+               points, (points + per_ring - 1) / per_ring, per_ring, points / per_ring * mpd,
+               cloud_mib, seconds (start), peakMiB ());
 
   pcl_frontier::FrontierDetection<pcl::PointXYZ> detector (false);
   detector.setInputCloud (cloud);
@@ -88,7 +89,7 @@ main (int argc, char** argv)
     detector.setSearchMethod (pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (false));
   else
     detector.setSearchMethod (
-        pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35));
+      pcl::make_shared<pcl_frontier::search::CellHash<pcl::PointXYZ> > (0.35));
   start = std::chrono::steady_clock::now ();
   pcl::Indices frontiers;
   detector.filter (frontiers);

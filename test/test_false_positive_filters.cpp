@@ -4,12 +4,14 @@
  */
 #include "test_helpers.h"
 
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/mean_vector_estimation.h>
-#include <pcl_frontier/neighbour_count_filter.h>
-#include <pcl_frontier/plane_distance_filter.h>
-#include <pcl_frontier/plane_projection_filter.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/features/mean_vector_estimation.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
+#include <pcl_frontier/filters/plane_distance_filter.h>
+#include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/filters/density_relative_count_filter.h>
+#include <pcl_frontier/search/cell_hash.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <gtest/gtest.h>
 
@@ -27,11 +29,11 @@ namespace
   /** What one detection run found, split by the ground truth of the shape. */
   struct Tally
   {
-    std::size_t frontier = 0;  ///< true frontiers detected
-    std::size_t edge = 0;      ///< detections on geometric edges that are not frontiers
-    std::size_t corner = 0;    ///< detections at the box's closed three-face corners
-    std::size_t crease_frontier = 0; ///< true frontiers within LNR of a crease of the box
-    std::set<int> indices;
+      std::size_t frontier = 0;        ///< true frontiers detected
+      std::size_t edge = 0;            ///< detections on geometric edges that are not frontiers
+      std::size_t corner = 0;          ///< detections at the box's closed three-face corners
+      std::size_t crease_frontier = 0; ///< true frontiers within LNR of a crease of the box
+      std::set<int> indices;
   };
 
   /** The two corners of the open box where three observed faces meet. */
@@ -58,9 +60,11 @@ namespace
   {
     using V = Eigen::Vector3f;
     const V q = p.getVector3fMap ();
-    const std::pair<V, V> creases[] = {
-        {V (0, 0, 0), V (2, 0, 0)}, {V (0, 2, 0), V (2, 2, 0)}, {V (0, 0, 0), V (0, 2, 0)},
-        {V (0, 0, 0), V (0, 0, 2)}, {V (0, 2, 0), V (0, 2, 2)}};
+    const std::pair<V, V> creases[] = {{V (0, 0, 0), V (2, 0, 0)},
+                                       {V (0, 2, 0), V (2, 2, 0)},
+                                       {V (0, 0, 0), V (0, 2, 0)},
+                                       {V (0, 0, 0), V (0, 0, 2)},
+                                       {V (0, 2, 0), V (0, 2, 2)}};
     for (const auto& c : creases)
       if (segmentDistance (q, c.first, c.second) < 0.35f)
         return (true);
@@ -97,9 +101,21 @@ namespace
     return (generator.generate (shape));
   }
 
-  FilterPtr count () { return (pcl::make_shared<NeighbourCountFilter<Point> > ()); }
-  FilterPtr distance () { return (pcl::make_shared<PlaneDistanceFilter<Point> > ()); }
-  FilterPtr projection () { return (pcl::make_shared<PlaneProjectionFilter<Point> > ()); }
+  FilterPtr
+  count ()
+  {
+    return (pcl::make_shared<NeighbourCountFilter<Point> > ());
+  }
+  FilterPtr
+  distance ()
+  {
+    return (pcl::make_shared<PlaneDistanceFilter<Point> > ());
+  }
+  FilterPtr
+  projection ()
+  {
+    return (pcl::make_shared<PlaneProjectionFilter<Point> > ());
+  }
 } // namespace
 
 TEST (FalsePositiveFilters, OpenBox)
@@ -119,7 +135,8 @@ TEST (FalsePositiveFilters, OpenBox)
   const Tally by_projection = detect (box, projection ());
   std::printf ("projection: %zu frontier, %zu edge, %zu corner\n", by_projection.frontier,
                by_projection.edge, by_projection.corner);
-  EXPECT_LE (by_projection.edge, plain.edge / 10) << "at least 90% of edge and corner detections go";
+  EXPECT_LE (by_projection.edge, plain.edge / 10)
+    << "at least 90% of edge and corner detections go";
   EXPECT_GE (by_projection.frontier, 0.9 * plain.frontier) << "at least 90% of true frontiers stay";
 
   const Tally by_distance = detect (box, distance ());
@@ -184,7 +201,7 @@ TEST (FalsePositiveFilters, IdenticalForOneAndFourThreads)
       pcl::Indices alone;
       filter->filter (alone);
       EXPECT_EQ (std::set<int> (alone.begin (), alone.end ()), one.indices)
-          << filter->getClassName () << " alone, " << threads << " threads";
+        << filter->getClassName () << " alone, " << threads << " threads";
     }
   }
 }
@@ -205,7 +222,7 @@ TEST (FalsePositiveFilters, StandAloneOnCandidatesEqualsTheChain)
     filter->filter (kept);
     const auto removed = filter->getRemovedIndices ();
     EXPECT_EQ (std::set<int> (kept.begin (), kept.end ()), detect (box, filter).indices)
-        << filter->getClassName ();
+      << filter->getClassName ();
     for (const auto i : kept)
       EXPECT_TRUE (std::binary_search (candidates->begin (), candidates->end (), i));
   }
@@ -219,6 +236,55 @@ TEST (FalsePositiveFilters, StandAloneOnCandidatesEqualsTheChain)
   for (const auto i : all_three)
     for (const auto& filter : {count (), distance (), projection ()})
       EXPECT_EQ (detect (box, filter).indices.count (i), 1u);
+}
+
+TEST (FalsePositiveFilters, SameIndicesThroughAFilterIndicesReference)
+{
+  const auto box = make (Shape::Cube, 2);
+  const FilterPtr filters[] = {count (), distance (), projection (),
+                               pcl::make_shared<DensityRelativeCountFilter<Point> > ()};
+  for (const FilterPtr& filter : filters)
+  {
+    filter->setInputCloud (box.cloud);
+    pcl::Indices direct, through_base;
+    filter->filter (direct);
+    pcl::FilterIndices<Point>& base = *filter;
+    base.filter (through_base);
+    EXPECT_FALSE (direct.empty ()) << filter->getClassName ();
+    EXPECT_EQ (through_base, direct) << filter->getClassName ();
+  }
+}
+
+TEST (FalsePositiveFilters, ATestAloneGivesTheLabelsOfItsFilter)
+{
+  const auto box = make (Shape::Cube, 3);
+  auto filter = pcl::make_shared<NeighbourCountFilter<Point> > ();
+  filter->setCountThreshold (15);
+  auto test = pcl::make_shared<NeighbourCountTest> ();
+  test->setCountThreshold (15);
+  FrontierDetection<Point> with_filter, with_test, plain;
+  with_filter.addFalsePositiveFilter (filter);
+  with_test.addFrontierTest (test);
+  pcl::Indices by_filter, by_test, by_plain;
+  for (auto* detector : {&with_filter, &with_test, &plain})
+    detector->setInputCloud (box.cloud);
+  with_filter.filter (by_filter);
+  with_test.filter (by_test);
+  plain.filter (by_plain);
+  EXPECT_EQ (by_test, by_filter);
+  EXPECT_LT (by_test.size (), by_plain.size ());
+
+  // The chain shares the filter's test: a later threshold is seen, the filter's LNR is not.
+  filter->setCountThreshold (1000);
+  filter->setRadiusSearch (0.6);
+  with_filter.filter (by_filter);
+  EXPECT_EQ (by_filter, by_plain);
+
+  // Block-wise (CellHash) and point by point give the same labels.
+  with_test.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<Point> > (0.7));
+  pcl::Indices block;
+  with_test.filter (block);
+  EXPECT_EQ (block, by_test);
 }
 
 TEST (FalsePositiveFilters, CountThresholdFollowsEquationThreePointTwo)
@@ -280,8 +346,8 @@ TEST (FalsePositiveFilters, OwnParameterErrorsGiveEmptyResults)
   bad_distance->setPlaneDistanceThreshold (0.0);
   auto bad_projection = pcl::make_shared<PlaneProjectionFilter<Point> > ();
   bad_projection->setProjectedThreshold (1.5);
-  for (const FilterPtr& filter : {FilterPtr (bad_count), FilterPtr (bad_distance),
-                                  FilterPtr (bad_projection)})
+  for (const FilterPtr& filter :
+       {FilterPtr (bad_count), FilterPtr (bad_distance), FilterPtr (bad_projection)})
   {
     // Alone ...
     filter->setInputCloud (plane.cloud);

@@ -4,8 +4,8 @@
  */
 #include "test_helpers.h"
 
-#include <pcl_frontier/mean_vector_estimation.h>
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/features/mean_vector_estimation.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/search/kdtree.h>
 
@@ -103,7 +103,7 @@ TEST (MeanVectorEstimation, IdenticalForEveryThreadCount)
         reference = scores;
       else
         EXPECT_TRUE (pcl_frontier_test::identical (scores, reference))
-            << threads << " threads, projection " << projection;
+          << threads << " threads, projection " << projection;
     }
   }
 }

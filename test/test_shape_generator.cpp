@@ -2,7 +2,7 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl_frontier/shape_generator.h>
+#include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/search/kdtree.h>
 
@@ -35,10 +35,14 @@ namespace
   {
     switch (shape)
     {
-      case Shape::Plane: return (9.0);
-      case Shape::Cube: return (4 * 4.0);
-      case Shape::Sphere: return (2 * M_PI * 1.5 * (1.5 + 0.75));
-      case Shape::Tunnel: return (4.0 * 3.0 + 4.0 * M_PI * 1.5);
+      case Shape::Plane:
+        return (9.0);
+      case Shape::Cube:
+        return (4 * 4.0);
+      case Shape::Sphere:
+        return (2 * M_PI * 1.5 * (1.5 + 0.75));
+      case Shape::Tunnel:
+        return (4.0 * 3.0 + 4.0 * M_PI * 1.5);
     }
     return (0.0);
   }

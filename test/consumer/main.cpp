@@ -1,6 +1,6 @@
 // Uses the installed pcl_frontier: PCL's headers and libraries come through its target.
-#include <pcl_frontier/frontier_detection.h>
-#include <pcl_frontier/neighbour_count_filter.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
 
 #include <pcl/point_types.h>
 
@@ -17,7 +17,7 @@ main ()
   pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
   detector.setInputCloud (map);
   detector.addFalsePositiveFilter (
-      pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> > ());
+    pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> > ());
   pcl::Indices frontiers;
   detector.filter (frontiers);
   bool centre = false;

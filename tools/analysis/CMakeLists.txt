@@ -1,0 +1,13 @@
+# The analysis programs behind doc/real_scans.md. They are built with the tools, so that they
+# keep compiling as the library changes, but no test runs them (minutes each). From the build:
+#   build/tools/analysis/organized_breakdown SCAN   (a PCD file or sim:SEED)
+#   build/tools/analysis/cap_variants 4 5 6 7 8     (shapes, then sim:SEEDs)
+#   build/tools/analysis/rim_suppression SCAN ...   (shapes, then each scan)
+#   build/tools/analysis/angular_gap DEV_SCAN ... --held-out SCAN ...
+foreach(program organized_breakdown cap_variants rim_suppression angular_gap)
+  add_executable(${program} ${program}.cpp)
+  target_link_libraries(${program} PRIVATE pcl_frontier_sim)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(${program} PRIVATE OpenMP::OpenMP_CXX)
+  endif()
+endforeach()
