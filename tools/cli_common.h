@@ -48,7 +48,7 @@ namespace pcl_frontier_cli
       double projected_threshold = 0.20;
       unsigned int threads = 0;
       /** Neighbour search: cell_hash (default, the fast path) or kdtree (PCL's KdTreeFLANN);
-      * the results are identical. */
+        * the results are identical. */
       std::string search = "cell_hash";
   };
 

@@ -37,7 +37,7 @@ namespace pcl_frontier
     }
 
     /** Process CPU time (all threads) since \a start, in ms; resets \a start. On a shared
-    * machine it follows the work, where the wall time follows the load. */
+      * machine it follows the work, where the wall time follows the load. */
     double
     cpuMillisecondsSince (std::clock_t& start)
     {

@@ -28,23 +28,23 @@ namespace pcl_frontier
   {
     namespace
     {
-      /** A printf-formatted message as a string. */
+      /** A printf-formatted message as a string, whatever its length. */
       std::string
       message (const char* format, ...)
       {
-        std::va_list args;
+        std::va_list args, copy;
         va_start (args, format);
-        char buffer[1024];
-        std::vsnprintf (buffer, sizeof (buffer), format, args);
+        va_copy (copy, args);
+        const int length = std::vsnprintf (nullptr, 0, format, copy);
+        va_end (copy);
+        std::string text (length > 0 ? static_cast<std::size_t> (length) : 0, '\0');
+        std::vsnprintf (&text[0], text.size () + 1, format, args);
         va_end (args);
-        return (buffer);
+        return (text);
       }
-    } // namespace
 
-    namespace
-    {
-      /** Silences PCL's own console messages for its lifetime: the CLI says what went wrong itself,
-    * in one line. */
+      /** Silences PCL's own console messages for its lifetime: the caller reports what went wrong,
+        * in one line. */
       class QuietPcl
       {
         public:

@@ -358,7 +358,7 @@ namespace pcl_frontier
         return ("");
       }
       /** Decompress a binary_compressed body into \a cloud's data (sized and laid out already);
-    * "" or the reason it failed. */
+        * "" or the reason it failed. */
       std::string
       readCompressedBody (std::istream& in, const Header& header, double body,
                           const std::string& announced, pcl::PCLPointCloud2& cloud)

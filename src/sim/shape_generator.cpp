@@ -51,7 +51,7 @@ namespace pcl_frontier
     };
 
     /** A rectangle [0, a] x [0, b] in arc-length coordinates, mapped isometrically into 3D (a
-    * flat rectangle or a developed cylinder piece), with each side open or geometric. */
+      * flat rectangle or a developed cylinder piece), with each side open or geometric. */
     struct RectanglePatch : Patch
     {
         double a, b;

@@ -48,7 +48,7 @@ namespace pcl_frontier
     };
 
     /** SplitMix64: a counter-based generator, for per-beam noise that does not depend on the
-    * order in which threads visit the beams. */
+      * order in which threads visit the beams. */
     inline std::uint64_t
     splitMix64 (std::uint64_t x)
     {

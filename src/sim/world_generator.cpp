@@ -101,7 +101,7 @@ namespace pcl_frontier
     }
 
     /** The implicit function: negative in free space, positive in rock, about metric near the
-    * surface. Segments are bucketed on a 2D grid for speed. */
+      * surface. Segments are bucketed on a 2D grid for speed. */
     class Field
     {
       public:
@@ -238,7 +238,7 @@ namespace pcl_frontier
     };
 
     /** Marching tetrahedra (six per cube, around the main diagonal, so that the face diagonals of
-    * neighbouring cubes agree and the mesh is closed) on the zero level of \a field. */
+      * neighbouring cubes agree and the mesh is closed) on the zero level of \a field. */
     void
     extractSurface (const Field& field, double cell, World& world)
     {
@@ -372,7 +372,7 @@ namespace pcl_frontier
         std::vector<Placed> placed;
 
         /** True when the polyline piece from \a root (the junction it grows from, exempt within
-      * \a exempt metres) to \a q keeps \a gap metres of rock to every placed piece. */
+          * \a exempt metres) to \a q keeps \a gap metres of rock to every placed piece. */
         bool
         clear (const Eigen::Vector3f& root, const Eigen::Vector3f& p, const Eigen::Vector3f& q,
                float width, float gap, float exempt) const

@@ -47,12 +47,12 @@ namespace pcl_frontier
       /** \brief P_m - P_t, in metres. */
       Eigen::Vector3d mean_offset = Eigen::Vector3d::Zero ();
       /** \brief Covariance of the neighbours (population, divided by N), in square metres; only
-      * filled when the statistics were computed with covariance. */
+        * filled when the statistics were computed with covariance. */
       Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero ();
       /** \brief Unit normal of the fitted plane; valid after fitPlane(). */
       Eigen::Vector3d normal = Eigen::Vector3d::Zero ();
       /** \brief Smallest eigenvalue of the covariance (the variance along the normal), after
-      * fitPlane(). */
+        * fitPlane(). */
       double normal_variance = 0.0;
       /** \brief Whether fitPlane() has run. */
       bool plane_fitted = false;
@@ -65,7 +65,7 @@ namespace pcl_frontier
       }
 
       /** \brief Fit the plane (once): the normal is the eigenvector of the covariance's smallest
-      * eigenvalue (pcl::eigen33). Needs the covariance. */
+        * eigenvalue (pcl::eigen33). Needs the covariance. */
       inline void
       fitPlane ()
       {

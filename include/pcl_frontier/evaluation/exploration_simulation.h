@@ -54,7 +54,7 @@ namespace pcl_frontier
       /** \brief OctoMap resolution of the voxel baseline, in metres (default 0.1). */
       double octomap_resolution = 0.1;
       /** \brief Also run the chain with the PlaneProjectionFilter instead of the
-      * NeighbourCountFilter (default false). */
+        * NeighbourCountFilter (default false). */
       bool plane_projection = false;
       /** \brief T_p of the PlaneProjectionFilter (default 0.20). */
       double projected_threshold = 0.20;

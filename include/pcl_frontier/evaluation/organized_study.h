@@ -25,10 +25,10 @@ namespace pcl_frontier
   struct OrganizedStudyScore
   {
       /** \brief Name: plain, projected, confidence, confidence_rim, confidence_gap, the parts
-      * (missing_area, anisotropy, angular_gap), pcl_boundary. */
+        * (missing_area, anisotropy, angular_gap), pcl_boundary. */
       std::string name;
       /** \brief Its ROC against the voxels' ground truth, with the average precision
-      * (RocCurve::average_precision) beside the AUC. */
+        * (RocCurve::average_precision) beside the AUC. */
       RocCurve roc;
   };
 
@@ -63,8 +63,8 @@ namespace pcl_frontier
       /** \brief The project's scores, per voxel. */
       std::vector<NeighbourhoodScores> scores;
       /** \brief ROC of every continuous score; the last is PCL's BoundaryEstimation, whose curve
-      * has one point per angle threshold of the sweep (the threshold in radians) and whose
-      * average precision is the step sum over those points (averagePrecision). */
+        * has one point per angle threshold of the sweep (the threshold in radians) and whose
+        * average precision is the step sum over those points (averagePrecision). */
       std::vector<OrganizedStudyScore> rocs;
       /** \brief The final labels of the detector with each false-positive filter. */
       std::vector<OrganizedStudyLabels> labels;

@@ -30,22 +30,22 @@ namespace pcl_frontier
   struct RocCurve
   {
       /** \brief Operating points from (0, 0) (threshold above every score) to (1, 1), with fpr
-      * and tpr non-decreasing and the threshold decreasing; one per distinct score. */
+        * and tpr non-decreasing and the threshold decreasing; one per distinct score. */
       std::vector<RocPoint> points;
       /** \brief Area under the curve (trapezoidal rule); 0.5 for a score without information. */
       double auc = 0.0;
       /** \brief The point that maximises Youden's J = tpr - fpr (the highest threshold on ties);
-      * its threshold lies midway between two adjacent distinct scores. */
+        * its threshold lies midway between two adjacent distinct scores. */
       RocPoint best;
       /** \brief Number of positive and negative samples. */
       std::size_t positives = 0, negatives = 0;
       /** \brief Average precision, the area under the precision-recall curve as the step sum
-      * AP = sum_k (R_k - R_{k-1}) P_k over the distinct thresholds k in decreasing order (R_0 = 0;
-      * R_k recall TP / P and P_k precision TP / (TP + FP) of "score >= s_k"; tied scores are
-      * one threshold, so a tie group counts at the precision of the whole group). The NaN tail
-      * enters only at the curve's closing point, where everything is positive, as in the ROC.
-      * 1 for a perfect ranking; about the positive fraction P / (P + N) for a random one; NaN
-      * when the curve is empty. Not interpolated: no precision is taken from a lower threshold. */
+        * AP = sum_k (R_k - R_{k-1}) P_k over the distinct thresholds k in decreasing order (R_0 = 0;
+        * R_k recall TP / P and P_k precision TP / (TP + FP) of "score >= s_k"; tied scores are
+        * one threshold, so a tie group counts at the precision of the whole group). The NaN tail
+        * enters only at the curve's closing point, where everything is positive, as in the ROC.
+        * 1 for a perfect ranking; about the positive fraction P / (P + N) for a random one; NaN
+        * when the curve is empty. Not interpolated: no precision is taken from a lower threshold. */
       double average_precision = 0.0;
   };
 

@@ -44,7 +44,7 @@ namespace pcl_frontier
       /** \brief The score evaluated. */
       ScoreMethod method = ScoreMethod::Plain;
       /** \brief The ROC of the score against LabelledCloud::frontier, over the points of every
-      * seed pooled together (one curve, not an average of curves). */
+        * seed pooled together (one curve, not an average of curves). */
       RocCurve roc;
       /** \brief Number of points pooled (all seeds). */
       std::size_t points = 0;

@@ -26,10 +26,10 @@ namespace pcl_frontier
       /** \brief Number of frontier points reported. */
       std::size_t frontier_points = 0;
       /** \brief Reported points within the match distance of a true frontier sample, / reported
-      * points (NaN when none is reported). */
+        * points (NaN when none is reported). */
       double precision = 0.0;
       /** \brief True frontier samples within the match distance of a reported point, / true
-      * frontier samples (NaN when there is no true frontier). */
+        * frontier samples (NaN when there is no true frontier). */
       double recall = 0.0;
       /** \brief Number of true frontier samples. */
       std::size_t true_frontier_samples = 0;

@@ -42,14 +42,14 @@ namespace pcl_frontier
       /** \brief Projected score / (4 / (3 pi)): the in-plane mean vector against a half disc's. */
       double projected = 0.0;
       /** \brief (1 - coverage) / (1 - coverage of a half disc), coverage = 4 sqrt(lambda_1
-      * lambda_2) / R^2: the area the neighbours spread over (a uniform ellipse's area is
-      * 4 pi sqrt(lambda_1 lambda_2)) against the full disc pi R^2. Equivalently, the neighbour
-      * count N against the count N_full = pi R^2 rho that the neighbourhood's own density
-      * rho = N / area predicts for a full disc; it does not depend on the sampling density, so
-      * it stays right where a depth sensor's points thin out with range. */
+        * lambda_2) / R^2: the area the neighbours spread over (a uniform ellipse's area is
+        * 4 pi sqrt(lambda_1 lambda_2)) against the full disc pi R^2. Equivalently, the neighbour
+        * count N against the count N_full = pi R^2 rho that the neighbourhood's own density
+        * rho = N / area predicts for a full disc; it does not depend on the sampling density, so
+        * it stays right where a depth sensor's points thin out with range. */
       double missing_area = 0.0;
       /** \brief (1 - lambda_1 / lambda_2) / (1 - lambda_1 / lambda_2 of a half disc): how much
-      * narrower the spread is across the edge than along it. */
+        * narrower the spread is across the edge than along it. */
       double anisotropy = 0.0;
   };
 
@@ -257,15 +257,15 @@ namespace pcl_frontier
       /** \brief Neighbour count N (the point included). */
       std::uint32_t neighbours = 0;
       /** \brief openAhead(): no neighbour ahead along the in-plane outward direction (false when
-      * MPD was not given to computeNeighbourhoodScores). */
+        * MPD was not given to computeNeighbourhoodScores). */
       bool open_ahead = false;
       /** \brief rimConfidence() (NaN when MPD was not given to computeNeighbourhoodScores). */
       float confidence_rim = std::numeric_limits<float>::quiet_NaN ();
       /** \brief angularGap(), in units of pi (NaN when MPD was not given to
-      * computeNeighbourhoodScores). */
+        * computeNeighbourhoodScores). */
       double angular_gap = std::numeric_limits<double>::quiet_NaN ();
       /** \brief gapConfidence() of #parts, #angular_gap and #open_ahead (NaN when MPD was not
-      * given to computeNeighbourhoodScores). */
+        * given to computeNeighbourhoodScores). */
       float confidence_gap = std::numeric_limits<float>::quiet_NaN ();
   };
 

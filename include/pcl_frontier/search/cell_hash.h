@@ -158,8 +158,8 @@ namespace pcl_frontier
             std::uint32_t* selected = nullptr;
             std::size_t count = 0;
             /** \brief The largest span of float exponents, over the three axes, among the
-            * non-zero coordinates of all the candidates the list was selected from (a superset of
-            * the neighbours); 255 when unknown. See ExactSumCheck. */
+              * non-zero coordinates of all the candidates the list was selected from (a superset of
+              * the neighbours); 255 when unknown. See ExactSumCheck. */
             int exponent_span = 255;
         };
 
@@ -230,12 +230,12 @@ namespace pcl_frontier
         struct QueryBlocks
         {
             /** \brief Whether the queries are the whole indexed input in order: the cells are then
-            * the blocks, and an entry's index is its query's slot. */
+              * the blocks, and an entry's index is its query's slot. */
             bool identity = false;
             /** \brief Number of blocks. */
             std::size_t count = 0;
             /** \brief Without identity: count + 1 offsets into slots, and the query slots block by
-            * block. */
+              * block. */
             std::vector<std::uint32_t> begin;
             std::vector<std::uint32_t> slots;
         };

@@ -52,10 +52,10 @@ namespace pcl_frontier
       /** \brief The points. */
       pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
       /** \brief 1 where the point is a true frontier: closer than MPD (measured along the surface,
-      * before noise) to an open edge of the shape. */
+        * before noise) to an open edge of the shape. */
       std::vector<std::uint8_t> frontier;
       /** \brief 1 where the point is closer than MPD to a geometric edge of the shape (an edge
-      * of the object itself: not a frontier, but where the plain score fires). */
+        * of the object itself: not a frontier, but where the plain score fires). */
       std::vector<std::uint8_t> geometric_edge;
   };
 

@@ -59,7 +59,7 @@ namespace pcl_frontier
       {
           float min_pt[3];
           /** Inner node: index of the second child (the first follows the node). Leaf: first
-          * triangle in triangle_index_. */
+            * triangle in triangle_index_. */
           std::uint32_t offset;
           float max_pt[3];
           /** 0 for an inner node (the split axis in the high bits), else the triangle count. */

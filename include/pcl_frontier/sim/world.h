@@ -41,7 +41,7 @@ namespace pcl_frontier
       /** \brief The passages; the graph is a tree for the procedural worlds. */
       std::vector<Edge> edges;
       /** \brief The main route, as node indices from node 0 along edges (the trunk of a tunnel
-      * or cave, the corridors of the urban floor); empty: the longest path from node 0. */
+        * or cave, the corridors of the urban floor); empty: the longest path from node 0. */
       std::vector<int> main_route;
   };
 

@@ -79,7 +79,7 @@ namespace pcl_frontier
           std::size_t count = 0;
           std::size_t padded = 0;
           /** \brief The largest span of float exponents, over the three axes, among the non-zero
-          * coordinates of the candidates (ExactSumCheck); 255 when unknown. */
+            * coordinates of the candidates (ExactSumCheck); 255 when unknown. */
           int exponent_span = 255;
       };
     } // namespace detail

@@ -36,7 +36,7 @@ namespace pcl_frontier
           std::uint32_t min_bits = 0xffffffffu;
 
           /** \brief Biased exponent span E_max - E_min (subnormals as E = 1); 0 without a non-zero
-          * value. */
+            * value. */
           inline int
           span () const
           {
