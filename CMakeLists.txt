@@ -60,6 +60,8 @@ add_library(pcl_frontier
   src/mapping/point_cloud_map.cpp
   src/mapping/incremental_frontiers.cpp
   src/exploration/frontier_clustering.cpp
+  src/exploration/goal_blacklist.cpp
+  src/exploration/frontier_explorer.cpp
   src/io/pcd_reader.cpp
   src/io/cloud_io.cpp
 )

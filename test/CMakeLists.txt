@@ -29,6 +29,8 @@ pcl_frontier_add_test(test_false_positive_filters ${shapes})
 pcl_frontier_add_test(test_point_cloud_map)
 pcl_frontier_add_test(test_incremental_frontiers)
 pcl_frontier_add_test(test_frontier_clustering ${shapes})
+pcl_frontier_add_test(test_goal_blacklist)
+pcl_frontier_add_test(test_frontier_explorer ${shapes})
 
 # Reliability: bad input, far coordinates, out of memory (a PCL_ERROR and an empty result).
 pcl_frontier_add_test(test_bad_input ${shapes})
