@@ -147,6 +147,16 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfig.cmake
   DESTINATION ${PCL_FRONTIER_CMAKE_DIR})
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/pcl_frontier)
 
+# ROS 1 front end (ros/: node, nodelet, launch file) and pcl_frontier_explore_sim --bag: built
+# when Debian's ROS 1 packages are found (doc/ros.md).
+include(ros/cmake/ros1.cmake)
+option(PCL_FRONTIER_BUILD_ROS "Build the ROS 1 node and nodelet (needs Debian's ROS 1)"
+  ${PCL_FRONTIER_ROS_FOUND})
+if(PCL_FRONTIER_BUILD_ROS AND NOT PCL_FRONTIER_ROS_FOUND)
+  message(FATAL_ERROR "PCL_FRONTIER_BUILD_ROS is ON but ROS 1 was not found (scripts/install_deps.sh "
+    "lists its packages); configure with -DPCL_FRONTIER_BUILD_ROS=OFF to build without it.")
+endif()
+
 option(PCL_FRONTIER_BUILD_TOOLS "Build the command-line tools" ON)
 if(PCL_FRONTIER_BUILD_TOOLS)
   add_subdirectory(tools)
@@ -157,6 +167,9 @@ endif()
 if(PCL_FRONTIER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+if(PCL_FRONTIER_BUILD_ROS)
+  add_subdirectory(ros)
 endif()
 if(PCL_FRONTIER_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
