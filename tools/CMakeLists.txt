@@ -40,6 +40,12 @@ if(PCL_FRONTIER_BUILD_SIM)
 
   # The chapter 4 chain in a simulated underground, beside OctoMap (doc/underground.md).
   pcl_frontier_add_tool(pcl_frontier_explore_sim pcl_frontier_sim)
+  # --bag FILE: the scans as a ROS 1 bag, with rosbag's C++ API when ROS is built.
+  if(PCL_FRONTIER_BUILD_ROS)
+    target_sources(pcl_frontier_explore_sim PRIVATE scan_bag_writer.cpp)
+    target_link_libraries(pcl_frontier_explore_sim PRIVATE pcl_frontier_ros::rosbag)
+    target_compile_definitions(pcl_frontier_explore_sim PRIVATE PCL_FRONTIER_HAVE_ROSBAG)
+  endif()
 
   add_subdirectory(analysis)
 endif()

@@ -7,6 +7,9 @@
  *  world, beside the OctoMap voxel-frontier baseline, scored against the world's ground truth.
  */
 #include "cli_common.h"
+#ifdef PCL_FRONTIER_HAVE_ROSBAG
+#include "scan_bag_writer.h"
+#endif
 
 #include <pcl_frontier/evaluation/exploration_simulation.h>
 #include <pcl_frontier/sim/trajectory.h>
@@ -22,6 +25,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -29,6 +33,12 @@
 
 namespace
 {
+#ifdef PCL_FRONTIER_HAVE_ROSBAG
+  constexpr const char* kBagNote = "";
+#else
+  constexpr const char* kBagNote = "\n                      (not in this build: it has no rosbag)";
+#endif
+
   using pcl_frontier_cli::fail;
 
   void
@@ -66,9 +76,11 @@ namespace
       "each\n"
       "                      scan over the map near the added points); the same frontiers\n"
       "  --save-world FILE   also write the world mesh (PLY, OBJ or STL by extension)\n"
+      "  --bag FILE          also write each scan into a ROS 1 bag: /scan (PointCloud2, frame\n"
+      "                      os_sensor) and /tf (map -> base_link -> os_sensor), 10 Hz%s\n"
       "  --out DIR           output folder: summary.csv, timings.csv, openings.csv, map.pcd,\n"
       "                      frontiers_point_cloud.pcd, frontiers_voxel.pcd, top_view.png\n",
-      program);
+      program, kBagNote);
   }
 
   /** --name value options; false after one error line on a malformed command line. */
@@ -95,6 +107,7 @@ namespace
                                              "--threads",
                                              "--search",
                                              "--save-world",
+                                             "--bag",
                                              "--out"};
     for (int i = 1; i < argc; ++i)
     {
@@ -383,7 +396,8 @@ namespace
   /** Every scan in turn, one progress line each; timings.csv's text in \a timings. */
   bool
   runScans (pcl_frontier::ExplorationSimulation& simulation, const pcl_frontier::PoseVector& poses,
-            std::ostringstream& timings, MethodTimes& times)
+            std::ostringstream& timings, MethodTimes& times,
+            const std::function<bool (std::size_t, const Eigen::Affine3f&)>& each_scan)
   {
     timings
       << "scan,beams,scan_points,filtered_points,added_points,rescored_points,map_points,"
@@ -398,6 +412,8 @@ namespace
         fail ("scan %zu failed.", i);
         return (false);
       }
+      if (each_scan && !each_scan (i, poses[i]))
+        return (false);
       times.point_cloud += r.mapper_ms + r.frontier_ms;
       times.projection += r.mapper_ms + r.plane_projection_ms;
       times.voxel += r.octomap_insert_ms + r.voxel_frontier_ms;
@@ -513,6 +529,14 @@ main (int argc, char** argv)
     fail ("--out DIR is required.");
     return (1);
   }
+#ifndef PCL_FRONTIER_HAVE_ROSBAG
+  if (has ("--bag"))
+  {
+    fail (
+      "--bag: this build has no rosbag (it needs Debian's ROS 1 and PCL_FRONTIER_BUILD_ROS=ON).");
+    return (1);
+  }
+#endif
   if (has ("--world") && !has ("--trajectory"))
   {
     fail ("a mesh world from --world has no centre line: give --trajectory FILE.");
@@ -572,10 +596,30 @@ main (int argc, char** argv)
                simulation.getGroundTruth ().getSamples ().size (), poses.size (), pattern.rings,
                pattern.columns, pattern.max_range);
 
+  std::function<bool (std::size_t, const Eigen::Affine3f&)> each_scan;
+#ifdef PCL_FRONTIER_HAVE_ROSBAG
+  // A second lidar with the same seed casts the same scans (noise depends on seed, scan, beam).
+  pcl_frontier::LidarSimulator bag_lidar = simulation.getLidar ();
+  pcl_frontier_cli::ScanBagWriter bag;
+  if (has ("--bag"))
+  {
+    if (!bag.open (options["--bag"]))
+      return (1);
+    each_scan = [&bag_lidar, &bag] (std::size_t i, const Eigen::Affine3f& pose)
+    {
+      pcl::PointCloud<pcl::PointXYZ> scan;
+      return (bag_lidar.scan (pose, scan) && bag.write (i, scan, pose));
+    };
+  }
+#endif
   std::ostringstream timings;
   MethodTimes times;
-  if (!runScans (simulation, poses, timings, times))
+  if (!runScans (simulation, poses, timings, times, each_scan))
     return (1);
+#ifdef PCL_FRONTIER_HAVE_ROSBAG
+  if (has ("--bag") && !bag.close ())
+    return (1);
+#endif
   Cloud::Ptr point_cloud (new Cloud), voxel_cloud (new Cloud);
   simulation.getMapPoints (simulation.getFrontierIndices (), *point_cloud);
   simulation.getVoxelDetector ().getFrontierCloud (*voxel_cloud);
