@@ -32,3 +32,26 @@ install(TARGETS pcl_frontier_node RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/pc
 install(TARGETS pcl_frontier_nodelet LIBRARY DESTINATION lib)
 install(FILES package.xml nodelet_plugins.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
 install(DIRECTORY launch rviz DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
+
+# The node and the nodelet against a real roscore on the simulator's bag (test/test_ros_node.py,
+# Debian's /usr/bin/python3 with rospy and numpy).
+if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
+  find_program(PCL_FRONTIER_ROSCORE roscore)
+  find_program(PCL_FRONTIER_NODELET_MANAGER nodelet PATHS /usr/lib/nodelet NO_DEFAULT_PATH)
+  set(PCL_FRONTIER_ROS_PYTHON /usr/bin/python3)
+  execute_process(COMMAND ${PCL_FRONTIER_ROS_PYTHON} -c
+    "import rospy, rosbag, rosgraph, numpy, std_srvs.srv, sensor_msgs.msg, geometry_msgs.msg, visualization_msgs.msg, tf2_msgs.msg"
+    RESULT_VARIABLE python_missing OUTPUT_QUIET ERROR_QUIET)
+  if(PCL_FRONTIER_ROSCORE AND PCL_FRONTIER_NODELET_MANAGER AND python_missing EQUAL 0)
+    add_test(NAME ros_node_against_roscore
+      COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_ros_node.py
+        --node $<TARGET_FILE:pcl_frontier_node> --nodelet ${PCL_FRONTIER_NODELET_MANAGER}
+        --sim $<TARGET_FILE:pcl_frontier_explore_sim> --share ${CMAKE_CURRENT_BINARY_DIR}/share
+        --prefix ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(ros_node_against_roscore PROPERTIES TIMEOUT 240)
+  else()
+    message(WARNING "The ROS tests need roscore (python3-roslaunch), /usr/lib/nodelet/nodelet "
+      "(libnodeletlib-tools) and /usr/bin/python3 with rospy, rosbag, numpy and the message "
+      "modules (scripts/install_deps.sh): not added.")
+  endif()
+endif()

@@ -11,6 +11,12 @@ packages=(
   gnuplot-nox python3-matplotlib
   # Sanitizer runs: clang with LLVM's libomp (TSan-aware, Archer) and libFuzzer.
   clang libomp-14-dev libclang-rt-14-dev
+  # The ROS 1 node, nodelet and --bag (ros/, doc/ros.md) and their tests against a roscore.
+  libroscpp-dev libtf2-ros-dev librosbag-dev libnodeletlib-dev libnodeletlib-tools
+  libpcl-conversions-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
+  libstd-msgs-dev libstd-srvs-dev libtf2-msgs-dev
+  python3-roslaunch python3-rospy python3-rosbag python3-numpy python3-sensor-msgs
+  python3-geometry-msgs python3-visualization-msgs python3-std-srvs python3-tf2-msgs
   # The style check (scripts/check_style.sh).
   clang-format-14 git
 )
