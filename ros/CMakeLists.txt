@@ -10,9 +10,12 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_frontier_ros_node PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
+# roslaunch finds a package's programs in lib/<package> under a prefix of CMAKE_PREFIX_PATH.
 add_executable(pcl_frontier_node src/pcl_frontier_node.cpp)
 target_link_libraries(pcl_frontier_node PRIVATE pcl_frontier_ros_node)
 target_compile_options(pcl_frontier_node PRIVATE -Wall -Wextra)
+set_target_properties(pcl_frontier_node PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier)
 
 add_library(pcl_frontier_nodelet MODULE src/pcl_frontier_nodelet.cpp)
 target_link_libraries(pcl_frontier_nodelet PRIVATE pcl_frontier_ros_node pcl_frontier_ros::nodelet)
@@ -27,11 +30,17 @@ set_target_properties(pcl_frontier_nodelet PROPERTIES
 set(PCL_FRONTIER_ROS_SHARE ${CMAKE_CURRENT_BINARY_DIR}/share/pcl_frontier)
 configure_file(package.xml ${PCL_FRONTIER_ROS_SHARE}/package.xml COPYONLY)
 configure_file(nodelet_plugins.xml ${PCL_FRONTIER_ROS_SHARE}/nodelet_plugins.xml COPYONLY)
+# roslaunch (catkin_find) looks in lib/<package> only under prefixes that hold a .catkin marker,
+# as catkin's install spaces do.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/.catkin "")
+configure_file(launch/exploration.launch ${PCL_FRONTIER_ROS_SHARE}/launch/exploration.launch COPYONLY)
+configure_file(rviz/exploration.rviz ${PCL_FRONTIER_ROS_SHARE}/rviz/exploration.rviz COPYONLY)
 
-install(TARGETS pcl_frontier_node RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/pcl_frontier)
+install(TARGETS pcl_frontier_node RUNTIME DESTINATION lib/pcl_frontier)
 install(TARGETS pcl_frontier_nodelet LIBRARY DESTINATION lib)
 install(FILES package.xml nodelet_plugins.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
 install(DIRECTORY launch rviz DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/.catkin DESTINATION .)
 
 # The node and the nodelet against a real roscore on the simulator's bag (test/test_ros_node.py,
 # Debian's /usr/bin/python3 with rospy and numpy).
@@ -49,6 +58,9 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
         --sim $<TARGET_FILE:pcl_frontier_explore_sim> --share ${CMAKE_CURRENT_BINARY_DIR}/share
         --prefix ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(ros_node_against_roscore PROPERTIES TIMEOUT 240)
+    add_test(NAME ros_launch_file
+      COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_launch_file.py
+        $<TARGET_FILE:pcl_frontier_node> ${CMAKE_CURRENT_BINARY_DIR})
   else()
     message(WARNING "The ROS tests need roscore (python3-roslaunch), /usr/lib/nodelet/nodelet "
       "(libnodeletlib-tools) and /usr/bin/python3 with rospy, rosbag, numpy and the message "

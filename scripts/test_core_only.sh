@@ -6,6 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
 cmake -S . -B build-core -DCMAKE_BUILD_TYPE=Release -DPCL_FRONTIER_BUILD_SIM=OFF \
-  -DCMAKE_DISABLE_FIND_PACKAGE_octomap=ON -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF
+  -DCMAKE_DISABLE_FIND_PACKAGE_octomap=ON -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF \
+  -DPCL_FRONTIER_BUILD_ROS=OFF
 cmake --build build-core -j"$(nproc)"
 ctest --test-dir build-core --output-on-failure -j"$(nproc)"

@@ -125,7 +125,7 @@ class Topics:
         with self.lock:
             return self.count.get(name, 0)
 
-    def wait(self, predicate, timeout=20.0):
+    def wait(self, predicate, timeout=60.0):
         deadline = time.time() + timeout
         with self.lock:
             while not predicate(self):

@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+# pcl_frontier: exploration frontiers on sparse point-cloud maps.
+# SPDX-License-Identifier: BSD-3-Clause
+"""exploration.launch in the build tree's ROS package layout, without a master: roslaunch finds
+the built node (and the nodelet manager with manager:=), and sets every parameter the node reads
+under the node's private name, in the namespace given by ns:=."""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+# The parameters pcl_frontier_node reads (doc/ros.md's table).
+PARAMETERS = {"input", "map_cloud_mode", "map_frame", "robot_frame", "mpd", "radius", "threshold",
+              "filter", "min_cluster_size", "standoff", "blacklist_radius", "map_publish_period",
+              "threads"}
+
+
+def roslaunch(env, *args):
+    result = subprocess.run(["roslaunch"] + list(args), env=env, capture_output=True, text=True,
+                            timeout=60)
+    return result.returncode, result.stdout + result.stderr
+
+
+def main():
+    node, prefix = sys.argv[1], sys.argv[2]
+    home = tempfile.mkdtemp(prefix="pcl_frontier_launch_test_")
+    env = dict(os.environ, ROS_PACKAGE_PATH=os.path.join(prefix, "share"), CMAKE_PREFIX_PATH=prefix,
+               ROS_HOME=home, ROS_LOG_DIR=os.path.join(home, "log"))
+    try:
+        return check(env, node)
+    finally:
+        shutil.rmtree(home, ignore_errors=True)
+
+
+def check(env, node):
+    failures = 0
+    code, out = roslaunch(env, "--args", "/robot1/pcl_frontier", "pcl_frontier",
+                          "exploration.launch", "ns:=robot1", "scan:=/os_cloud_node/points")
+    ok = code == 0 and os.path.realpath(out.split()[-4]) == os.path.realpath(node) and \
+        "scan:=/os_cloud_node/points" in out
+    print(("ok    " if ok else "FAIL  ") + "roslaunch runs %s with the scan remapped" % node)
+    failures += not ok
+    code, out = roslaunch(env, "--args", "/pcl_frontier", "pcl_frontier", "exploration.launch",
+                          "manager:=/lidar_manager")
+    ok = code == 0 and "load pcl_frontier/FrontierNodelet /lidar_manager" in out
+    print(("ok    " if ok else "FAIL  ") + "manager:= loads the nodelet into that manager")
+    failures += not ok
+    code, out = roslaunch(env, "--dump-params", "pcl_frontier", "exploration.launch", "ns:=robot1")
+    names = {line.split(":")[0][len("/robot1/pcl_frontier/"):] for line in out.splitlines()
+             if line.startswith("/robot1/pcl_frontier/")}
+    ok = code == 0 and names == PARAMETERS
+    print(("ok    " if ok else "FAIL  ") + "parameters under /robot1/pcl_frontier: " +
+          ", ".join(sorted(names)))
+    failures += not ok
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
