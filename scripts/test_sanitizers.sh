@@ -8,6 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 bash scripts/install_deps.sh
+# ROS off: Debian's ROS libraries are not instrumented.
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DPCL_FRONTIER_SANITIZE=address,undefined -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF \
