@@ -17,6 +17,16 @@ target_compile_options(pcl_frontier_node PRIVATE -Wall -Wextra)
 set_target_properties(pcl_frontier_node PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier)
 
+# The OctoMap voxel-frontier baseline on the same topics (needs the sim library).
+if(TARGET pcl_frontier_sim)
+  add_executable(pcl_frontier_voxel_node src/pcl_frontier_voxel_node.cpp)
+  target_link_libraries(pcl_frontier_voxel_node PRIVATE pcl_frontier_sim pcl_frontier_ros::roscpp)
+  target_compile_options(pcl_frontier_voxel_node PRIVATE -Wall -Wextra)
+  set_target_properties(pcl_frontier_voxel_node PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier)
+  install(TARGETS pcl_frontier_voxel_node RUNTIME DESTINATION lib/pcl_frontier)
+endif()
+
 add_library(pcl_frontier_nodelet MODULE src/pcl_frontier_nodelet.cpp)
 target_link_libraries(pcl_frontier_nodelet PRIVATE pcl_frontier_ros_node pcl_frontier_ros::nodelet)
 target_compile_options(pcl_frontier_nodelet PRIVATE -Wall -Wextra)
@@ -55,6 +65,7 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
     add_test(NAME ros_node_against_roscore
       COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_ros_node.py
         --node $<TARGET_FILE:pcl_frontier_node> --nodelet ${PCL_FRONTIER_NODELET_MANAGER}
+        --voxel-node $<TARGET_FILE:pcl_frontier_voxel_node>
         --sim $<TARGET_FILE:pcl_frontier_explore_sim> --share ${CMAKE_CURRENT_BINARY_DIR}/share
         --prefix ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(ros_node_against_roscore PROPERTIES TIMEOUT 240)

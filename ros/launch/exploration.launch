@@ -21,6 +21,7 @@
   <arg name="map_publish_period" default="1.0" doc="s"/>
   <arg name="threads" default="0" doc="0: all cores"/>
   <arg name="rviz" default="true"/>
+  <arg name="voxel_baseline" default="false" doc="also run the OctoMap voxel-frontier baseline, in namespace voxel"/>
 
   <arg name="manager" default="" doc="a nodelet manager to load the nodelet into (empty: run pcl_frontier_node)"/>
 
@@ -50,6 +51,11 @@
           args="load pcl_frontier/FrontierNodelet $(arg manager)" output="screen">
       <remap from="scan" to="$(arg scan)"/>
       <remap from="map_cloud_in" to="$(arg map_cloud_in)"/>
+    </node>
+    <node if="$(arg voxel_baseline)" ns="voxel" pkg="pcl_frontier" type="pcl_frontier_voxel_node"
+          name="pcl_frontier_voxel" output="screen">
+      <remap from="scan" to="$(arg scan)"/>
+      <param name="map_frame" value="$(arg map_frame)"/>
     </node>
   </group>
 

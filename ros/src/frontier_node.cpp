@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include "frontier_node.h"
+#include "ros_helpers.h"
 
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -15,59 +16,11 @@
 
 #include <cmath>
 #include <cstring>
-#include <sstream>
 
 namespace pcl_frontier_ros
 {
   namespace
   {
-    std::string
-    text (XmlRpc::XmlRpcValue& value)
-    {
-      std::ostringstream out;
-      value.write (out);
-      return (out.str ());
-    }
-
-    /** Read the number ~name into \a value (left alone when unset); false after a ROS_ERROR when
-      * it is set to something else than a number. */
-    template <typename Number>
-    bool
-    readNumber (const ros::NodeHandle& node, const std::string& name, Number& value)
-    {
-      XmlRpc::XmlRpcValue v;
-      if (!node.getParam (name, v))
-        return (true);
-      if (v.getType () == XmlRpc::XmlRpcValue::TypeInt)
-        value = static_cast<Number> (static_cast<int> (v));
-      else if (v.getType () == XmlRpc::XmlRpcValue::TypeDouble && std::is_floating_point_v<Number>)
-        value = static_cast<Number> (static_cast<double> (v));
-      else
-      {
-        ROS_ERROR ("pcl_frontier: parameter %s = %s: expected %s.",
-                   node.resolveName (name).c_str (), text (v).c_str (),
-                   std::is_floating_point_v<Number> ? "a number" : "an integer");
-        return (false);
-      }
-      return (true);
-    }
-
-    bool
-    readString (const ros::NodeHandle& node, const std::string& name, std::string& value)
-    {
-      XmlRpc::XmlRpcValue v;
-      if (!node.getParam (name, v))
-        return (true);
-      if (v.getType () != XmlRpc::XmlRpcValue::TypeString)
-      {
-        ROS_ERROR ("pcl_frontier: parameter %s = %s: expected a string.",
-                   node.resolveName (name).c_str (), text (v).c_str ());
-        return (false);
-      }
-      value = static_cast<std::string> (v);
-      return (true);
-    }
-
     geometry_msgs::Quaternion
     yawQuaternion (float yaw)
     {
@@ -190,30 +143,8 @@ namespace pcl_frontier_ros
   FrontierNode::lookUp (const std::string& frame, const ros::Time& stamp, Eigen::Affine3f& pose,
                         const char* what)
   {
-    if (frame == parameters_.map_frame)
-    {
-      pose = Eigen::Affine3f::Identity ();
-      return (true);
-    }
-    try
-    {
-      const geometry_msgs::TransformStamped t = tf_buffer_->lookupTransform (
-        parameters_.map_frame, frame, stamp, ros::Duration (parameters_.tf_timeout));
-      const auto& r = t.transform.rotation;
-      const auto& p = t.transform.translation;
-      pose = Eigen::Translation3f (p.x, p.y, p.z) *
-             Eigen::Quaternionf (static_cast<float> (r.w), static_cast<float> (r.x),
-                                 static_cast<float> (r.y), static_cast<float> (r.z))
-               .normalized ();
-      return (true);
-    }
-    catch (const tf2::TransformException& e)
-    {
-      ROS_WARN_THROTTLE (5.0, "pcl_frontier: no transform %s -> %s for the %s at %.3f: %s",
-                         parameters_.map_frame.c_str (), frame.c_str (), what, stamp.toSec (),
-                         e.what ());
-      return (false);
-    }
+    return (lookUpPose (*tf_buffer_, parameters_.map_frame, frame, stamp, parameters_.tf_timeout,
+                        pose, what));
   }
 
   void

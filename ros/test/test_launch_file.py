@@ -2,7 +2,7 @@
 # pcl_frontier: exploration frontiers on sparse point-cloud maps.
 # SPDX-License-Identifier: BSD-3-Clause
 """exploration.launch in the build tree's ROS package layout, without a master: roslaunch finds
-the built node (and the nodelet manager with manager:=), and sets every parameter the node reads
+the built node (the nodelet with manager:=, the voxel baseline with voxel_baseline:=), and sets every parameter the node reads
 under the node's private name, in the namespace given by ns:=."""
 import os
 import shutil
@@ -45,6 +45,11 @@ def check(env, node):
                           "manager:=/lidar_manager")
     ok = code == 0 and "load pcl_frontier/FrontierNodelet /lidar_manager" in out
     print(("ok    " if ok else "FAIL  ") + "manager:= loads the nodelet into that manager")
+    failures += not ok
+    code, out = roslaunch(env, "--args", "/voxel/pcl_frontier_voxel", "pcl_frontier",
+                          "exploration.launch", "voxel_baseline:=true")
+    ok = code == 0 and "pcl_frontier_voxel_node" in out
+    print(("ok    " if ok else "FAIL  ") + "voxel_baseline:=true runs pcl_frontier_voxel_node")
     failures += not ok
     code, out = roslaunch(env, "--dump-params", "pcl_frontier", "exploration.launch", "ns:=robot1")
     names = {line.split(":")[0][len("/robot1/pcl_frontier/"):] for line in out.splitlines()

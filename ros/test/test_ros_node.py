@@ -4,8 +4,9 @@
 """pcl_frontier_node and its nodelet against a real roscore, on scans the simulator wrote.
 
 Starts roscore on a free loopback port (ROS_MASTER_URI, ROS_HOME and ROS_LOG_DIR set for this
-test only, in a temporary folder), pcl_frontier_node in namespace a and the nodelet in namespace
-b, replays the bag of pcl_frontier_explore_sim --bag scan by scan, and checks:
+test only, in a temporary folder), pcl_frontier_node in namespace a, the nodelet in namespace
+b and the voxel baseline in v, replays the bag of pcl_frontier_explore_sim --bag scan by scan, and checks:
+- pcl_frontier_voxel_node (namespace v) publishes exactly the simulator's OctoMap frontier voxels;
 - the published frontiers are the simulator's (the same chain: VoxelGrid, PointCloudMap,
   IncrementalFrontiers with the count filter; the points one to one, to float rounding of the
   pose through tf), and the nodelet's are the node's, bit for bit;
@@ -147,6 +148,10 @@ def frontier_rows(msg):
     return np.frombuffer(bytes(msg.data), dtype=np.float32).reshape(-1, 7)
 
 
+def as_set(xyz):
+    return {tuple(row) for row in np.asarray(xyz, dtype=np.float32).tolist()}
+
+
 def nearest(points, reference):
     """For each point, the distance to its nearest reference point and that point's index."""
     gaps, partners = np.empty(len(points)), np.empty(len(points), dtype=int)
@@ -175,6 +180,7 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--node", required=True)
     parser.add_argument("--nodelet", required=True, help="/usr/lib/nodelet/nodelet")
+    parser.add_argument("--voxel-node", required=True, help="pcl_frontier_voxel_node")
     parser.add_argument("--sim", required=True, help="pcl_frontier_explore_sim")
     parser.add_argument("--share", required=True, help="folder holding share/pcl_frontier")
     parser.add_argument("--prefix", required=True, help="folder holding lib/ of the nodelet")
@@ -209,8 +215,9 @@ def simulate(args, work, env):
     if not Check.that(result.returncode == 0 and os.path.exists(bag),
                       "pcl_frontier_explore_sim --bag wrote %s" % bag):
         print(result.stdout, result.stderr)
-        return None, None
-    return bag, read_pcd_xyz(os.path.join(out, "frontiers_point_cloud.pcd"))
+        return None, None, None
+    return (bag, read_pcd_xyz(os.path.join(out, "frontiers_point_cloud.pcd")),
+            read_pcd_xyz(os.path.join(out, "frontiers_voxel.pcd")))
 
 
 def start_master_and_nodes(args, work, env):
@@ -226,13 +233,14 @@ def start_master_and_nodes(args, work, env):
         except Exception:
             time.sleep(0.2)
     common = ["_filter:=count", "_map_publish_period:=0"]
-    logs = {ns: os.path.join(work, "%s.log" % ns) for ns in ("a", "b", "box", "bad")}
+    logs = {ns: os.path.join(work, "%s.log" % ns) for ns in ("a", "b", "box", "bad", "v")}
     nodes = {
         "a": start([args.node, "__ns:=a"] + common, env, logs["a"]),
         "b": start([args.nodelet, "standalone", "pcl_frontier/FrontierNodelet",
                     "__name:=pcl_frontier", "__ns:=b"] + common, env, logs["b"]),
         "box": start([args.node, "__ns:=box", "_filter:=plane_projection"], env, logs["box"]),
         "bad": start([args.node, "__ns:=bad", "_mpd:=-0.5"], env, logs["bad"]),
+        "v": start([args.voxel_node, "__ns:=v"], env, logs["v"]),
     }
     return nodes, logs
 
@@ -390,7 +398,7 @@ def check_box(topics, publishers):
 
 
 def run(args, work, env):
-    bag, sim_frontiers = simulate(args, work, env)
+    bag, sim_frontiers, sim_voxels = simulate(args, work, env)
     if bag is None:
         return
     nodes, logs = start_master_and_nodes(args, work, env)
@@ -399,22 +407,28 @@ def run(args, work, env):
     from sensor_msgs.msg import PointCloud2
     from tf2_msgs.msg import TFMessage
     rospy.init_node("pcl_frontier_test", disable_signals=True)
-    names = ("a", "b", "box")
+    names = ("a", "b", "box", "v")
     topics = {ns: Topics(ns) for ns in names}
     publishers = {ns: rospy.Publisher("/%s/scan" % ns, PointCloud2, queue_size=10)
                   for ns in names}
     publishers["tf"] = rospy.Publisher("/tf", TFMessage, queue_size=100)
     blacklist = rospy.Publisher("/a/blacklist_point", PointStamped, queue_size=1)
     Check.that(wait_for_connections([(publishers[ns], 1) for ns in names] +
-                                    [(publishers["tf"], 3), (blacklist, 1)], 30.0),
-               "nodes a, b (nodelet) and box subscribed scan, tf and blacklist_point")
+                                    [(publishers["tf"], 4), (blacklist, 1)], 30.0),
+               "nodes a, b (nodelet), box and v (voxel) subscribed scan, tf and blacklist_point")
 
     Check.that(nodes["bad"].wait(timeout=20) == 1, "bad parameter: the node exits with 1")
     with open(logs["bad"]) as f:
         Check.that("/bad/pcl_frontier/mpd = -0.5" in f.read(),
                    "bad parameter: the error names /bad/pcl_frontier/mpd and its value -0.5")
 
-    tf, scan = replay(bag, publishers, topics, ("a", "b"))
+    tf, scan = replay(bag, publishers, topics, ("a", "b", "v"))
+    voxels = np.frombuffer(bytes(topics["v"].get("frontiers").data), dtype=np.float32)
+    voxels = voxels.reshape(-1, topics["v"].get("frontiers").point_step // 4)[:, :3]
+    common = len(as_set(voxels) & as_set(sim_voxels))
+    Check.that(len(sim_voxels) > 100 and common == len(sim_voxels) == len(voxels),
+               "/v/frontiers (voxel node): the simulator's %d OctoMap frontier voxels (node: %d, "
+               "%d in common)" % (len(sim_voxels), len(voxels), common))
     rows = {ns: frontier_rows(topics[ns].get("frontiers")) for ns in ("a", "b")}
     # The node's sensor pose went through tf's quaternion (double) and back to float, the
     # simulator's did not: map points agree to float rounding, one to one.
@@ -436,7 +450,7 @@ def run(args, work, env):
     check_stop_start(topics, publishers, tf, scan)
     check_missing_tf(topics, publishers, scan, logs["a"])
     check_box(topics, publishers)
-    Check.that(all(nodes[ns].poll() is None for ns in names), "nodes a, b and box still running")
+    Check.that(all(nodes[ns].poll() is None for ns in names), "nodes a, b, box and v still running")
     rospy.signal_shutdown("done")
 
 
