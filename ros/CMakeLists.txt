@@ -15,7 +15,8 @@ add_executable(pcl_frontier_node src/pcl_frontier_node.cpp)
 target_link_libraries(pcl_frontier_node PRIVATE pcl_frontier_ros_node)
 target_compile_options(pcl_frontier_node PRIVATE -Wall -Wextra)
 set_target_properties(pcl_frontier_node PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier)
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier
+  INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
 
 # The OctoMap voxel-frontier baseline on the same topics (needs the sim library).
 if(TARGET pcl_frontier_sim)
@@ -23,7 +24,8 @@ if(TARGET pcl_frontier_sim)
   target_link_libraries(pcl_frontier_voxel_node PRIVATE pcl_frontier_sim pcl_frontier_ros::roscpp)
   target_compile_options(pcl_frontier_voxel_node PRIVATE -Wall -Wextra)
   set_target_properties(pcl_frontier_voxel_node PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier)
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier
+    INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS pcl_frontier_voxel_node RUNTIME DESTINATION lib/pcl_frontier)
 endif()
 

@@ -16,7 +16,8 @@ b and the voxel baseline in v, replays the bag of pcl_frontier_explore_sim --bag
 - ~stop halts publishing (b still publishes), ~start resumes it;
 - a scan without tf is skipped with a warning, and the node lives on;
 - a closed box ends with exploration_done true, the open tunnel with false;
-- a bad parameter ends the node with exit code 1 and an error naming it and its value.
+- a bad parameter ends the node with exit code 1 and an error naming it and its value;
+- --bag into a folder that does not exist fails with one error line.
 Every process it started is stopped at the end, also on failure.
 """
 import argparse
@@ -216,6 +217,13 @@ def simulate(args, work, env):
                       "pcl_frontier_explore_sim --bag wrote %s" % bag):
         print(result.stdout, result.stderr)
         return None, None, None
+    unwritable = os.path.join(work, "no_such_folder", "x.bag")
+    result = subprocess.run([args.sim, "--scenario", "tunnel", "--lidar", "vlp-16", "--max-scans",
+                             "1", "--out", os.path.join(work, "sim_bad"), "--bag", unwritable],
+                            env=env, capture_output=True, text=True, timeout=120)
+    Check.that(result.returncode == 1 and result.stderr.count("\n") == 1 and
+               "--bag" in result.stderr and not os.path.exists(os.path.dirname(unwritable)),
+               "--bag into a missing folder: exit 1, one error line (%s)" % result.stderr.strip())
     return (bag, read_pcd_xyz(os.path.join(out, "frontiers_point_cloud.pcd")),
             read_pcd_xyz(os.path.join(out, "frontiers_voxel.pcd")))
 
