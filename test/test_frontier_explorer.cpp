@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using pcl_frontier::ExplorerParameters;
 using pcl_frontier::FrontierCluster;
@@ -316,4 +317,44 @@ TEST (FrontierExplorer, NewParametersRescoreTheMap)
   for (int k = 0; k < 2; ++k)
     reference.insertScan (s.scan[k], s.pose[k]);
   EXPECT_EQ (explorer.getFrontiers (), reference.getFrontiers ());
+}
+
+TEST (FrontierExplorer, SameResultOnEveryThreadCount)
+{
+  const TwoScans s = tunnelScans ();
+  std::vector<pcl::Indices> frontiers;
+  std::vector<std::vector<FrontierCluster> > goals;
+  for (const int threads : {1, 2, 3})
+  {
+    ExplorerParameters p = withFilter ("plane_projection");
+    p.threads = threads;
+    FrontierExplorer explorer;
+    ASSERT_TRUE (explorer.setParameters (p));
+    for (int k = 0; k < 2; ++k)
+      explorer.insertScan (s.scan[k], s.pose[k]);
+    frontiers.push_back (explorer.getFrontiers ());
+    goals.push_back (explorer.computeGoals ());
+  }
+  for (std::size_t t = 1; t < frontiers.size (); ++t)
+  {
+    EXPECT_EQ (frontiers[t], frontiers[0]);
+    ASSERT_EQ (goals[t].size (), goals[0].size ());
+    for (std::size_t i = 0; i < goals[0].size (); ++i)
+      EXPECT_EQ (goals[t][i].goal, goals[0][i].goal);
+  }
+}
+
+TEST (FrontierExplorer, NonFiniteReturnsAreSkipped)
+{
+  const TwoScans s = tunnelScans ();
+  Cloud with_nan = s.scan[0];
+  const float nan = std::numeric_limits<float>::quiet_NaN ();
+  for (std::size_t i = 0; i < with_nan.size (); i += 7)
+    with_nan.insert (with_nan.begin () + static_cast<long> (i), pcl::PointXYZ (nan, 0.0f, nan));
+  with_nan.is_dense = true; // a driver that says so wrongly
+  FrontierExplorer clean, noisy;
+  clean.insertScan (s.scan[0], s.pose[0]);
+  noisy.insertScan (with_nan, s.pose[0]);
+  EXPECT_TRUE (samePoints (*noisy.getMap (), *clean.getMap ()));
+  EXPECT_EQ (noisy.getFrontiers (), clean.getFrontiers ());
 }

@@ -1,0 +1,41 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file explorer_parameters.h
+ *  \brief ExplorerParameters: the settings of a FrontierExplorer, named as the ROS node's
+ *  parameters.
+ */
+#pragma once
+
+#include <string>
+
+namespace pcl_frontier
+{
+  /** \brief The settings of a FrontierExplorer. Field names are those of the ROS node's private
+    * parameters (~mpd, ~radius, ...), so one check serves every front end. */
+  struct ExplorerParameters
+  {
+      /** \brief Minimal point distance MPD of the map, in metres (default 0.1; > 0); also the
+        * pcl::VoxelGrid leaf size of the scans. */
+      double mpd = 0.1;
+      /** \brief Local neighbourhood radius LNR, in metres (default 0.35; > mpd). */
+      double radius = 0.35;
+      /** \brief Threshold T on ||P_t - P_m|| / LNR (default 0.22; in (0, 1)). */
+      double threshold = 0.22;
+      /** \brief The false-positive filters: none, count, plane_distance, plane_projection, or a
+        * comma-separated chain of them (default none), each with its default threshold. */
+      std::string filter = "none";
+      /** \brief Minimum number of frontier points of a goal's cluster (default 10; >= 1). */
+      int min_cluster_size = 10;
+      /** \brief Cluster tolerance, in metres (default 0.4; > 0): frontier points closer than this
+        * join one cluster. */
+      double cluster_tolerance = 0.4;
+      /** \brief Stand-off of a goal beyond its cluster's centroid, in metres (default 1; >= 0). */
+      double standoff = 1.0;
+      /** \brief Radius of a blacklisted place, in metres (default 1; >= 0). */
+      double blacklist_radius = 1.0;
+      /** \brief OpenMP threads (default 0: all cores; >= 0). Results do not depend on it. */
+      int threads = 0;
+  };
+} // namespace pcl_frontier
