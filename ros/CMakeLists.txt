@@ -1,0 +1,82 @@
+# The ROS 1 front end: pcl_frontier_node, the nodelet pcl_frontier/FrontierNodelet, the launch
+# file and the tests against a real roscore. Plain CMake on Debian's ROS (no catkin workspace).
+
+# The ROS layer, shared by the node and the nodelet: messages, tf and parameters only.
+add_library(pcl_frontier_ros_node STATIC src/frontier_node.cpp)
+target_link_libraries(pcl_frontier_ros_node PUBLIC pcl_frontier pcl_frontier_ros::roscpp)
+set_target_properties(pcl_frontier_ros_node PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(pcl_frontier_ros_node PRIVATE -Wall -Wextra)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(pcl_frontier_ros_node PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
+# roslaunch finds a package's programs in lib/<package> under a prefix of CMAKE_PREFIX_PATH.
+add_executable(pcl_frontier_node src/pcl_frontier_node.cpp)
+target_link_libraries(pcl_frontier_node PRIVATE pcl_frontier_ros_node)
+target_compile_options(pcl_frontier_node PRIVATE -Wall -Wextra)
+set_target_properties(pcl_frontier_node PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier
+  INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
+
+# The OctoMap voxel-frontier baseline on the same topics (needs the sim library).
+if(TARGET pcl_frontier_sim)
+  add_executable(pcl_frontier_voxel_node src/pcl_frontier_voxel_node.cpp)
+  target_link_libraries(pcl_frontier_voxel_node PRIVATE pcl_frontier_sim pcl_frontier_ros::roscpp)
+  target_compile_options(pcl_frontier_voxel_node PRIVATE -Wall -Wextra)
+  set_target_properties(pcl_frontier_voxel_node PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier
+    INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
+  install(TARGETS pcl_frontier_voxel_node RUNTIME DESTINATION lib/pcl_frontier)
+endif()
+
+add_library(pcl_frontier_nodelet MODULE src/pcl_frontier_nodelet.cpp)
+target_link_libraries(pcl_frontier_nodelet PRIVATE pcl_frontier_ros_node pcl_frontier_ros::nodelet)
+target_compile_options(pcl_frontier_nodelet PRIVATE -Wall -Wextra)
+# pluginlib finds lib/libpcl_frontier_nodelet.so (nodelet_plugins.xml) under a prefix of
+# CMAKE_PREFIX_PATH: build/ros in the build tree, the install prefix once installed.
+set_target_properties(pcl_frontier_nodelet PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib)
+
+# The ROS package folder: package.xml, the plugin description, launch and RViz files, laid out
+# in the build tree as in an install (share/pcl_frontier), so the tests run the build.
+set(PCL_FRONTIER_ROS_SHARE ${CMAKE_CURRENT_BINARY_DIR}/share/pcl_frontier)
+configure_file(package.xml ${PCL_FRONTIER_ROS_SHARE}/package.xml COPYONLY)
+configure_file(nodelet_plugins.xml ${PCL_FRONTIER_ROS_SHARE}/nodelet_plugins.xml COPYONLY)
+# roslaunch (catkin_find) looks in lib/<package> only under prefixes that hold a .catkin marker,
+# as catkin's install spaces do.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/.catkin "")
+configure_file(launch/exploration.launch ${PCL_FRONTIER_ROS_SHARE}/launch/exploration.launch COPYONLY)
+configure_file(rviz/exploration.rviz ${PCL_FRONTIER_ROS_SHARE}/rviz/exploration.rviz COPYONLY)
+
+install(TARGETS pcl_frontier_node RUNTIME DESTINATION lib/pcl_frontier)
+install(TARGETS pcl_frontier_nodelet LIBRARY DESTINATION lib)
+install(FILES package.xml nodelet_plugins.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
+install(DIRECTORY launch rviz DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/.catkin DESTINATION .)
+
+# The node and the nodelet against a real roscore on the simulator's bag (test/test_ros_node.py,
+# Debian's /usr/bin/python3 with rospy and numpy).
+if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
+  find_program(PCL_FRONTIER_ROSCORE roscore)
+  find_program(PCL_FRONTIER_NODELET_MANAGER nodelet PATHS /usr/lib/nodelet NO_DEFAULT_PATH)
+  set(PCL_FRONTIER_ROS_PYTHON /usr/bin/python3)
+  execute_process(COMMAND ${PCL_FRONTIER_ROS_PYTHON} -c
+    "import rospy, rosbag, rosgraph, numpy, std_srvs.srv, sensor_msgs.msg, geometry_msgs.msg, visualization_msgs.msg, tf2_msgs.msg"
+    RESULT_VARIABLE python_missing OUTPUT_QUIET ERROR_QUIET)
+  if(PCL_FRONTIER_ROSCORE AND PCL_FRONTIER_NODELET_MANAGER AND python_missing EQUAL 0)
+    add_test(NAME ros_node_against_roscore
+      COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_ros_node.py
+        --node $<TARGET_FILE:pcl_frontier_node> --nodelet ${PCL_FRONTIER_NODELET_MANAGER}
+        --voxel-node $<TARGET_FILE:pcl_frontier_voxel_node>
+        --sim $<TARGET_FILE:pcl_frontier_explore_sim> --share ${CMAKE_CURRENT_BINARY_DIR}/share
+        --prefix ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(ros_node_against_roscore PROPERTIES TIMEOUT 240)
+    add_test(NAME ros_launch_file
+      COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_launch_file.py
+        $<TARGET_FILE:pcl_frontier_node> ${CMAKE_CURRENT_BINARY_DIR})
+  else()
+    message(WARNING "The ROS tests need roscore (python3-roslaunch), /usr/lib/nodelet/nodelet "
+      "(libnodeletlib-tools) and /usr/bin/python3 with rospy, rosbag, numpy and the message "
+      "modules (scripts/install_deps.sh): not added.")
+  endif()
+endif()
