@@ -3,12 +3,14 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include "cli_test_helpers.h"
+#include "dense_tunnel.h"
 
 #include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/features/mean_vector_estimation.h>
 #include <pcl_frontier/filters/plane_projection_filter.h>
 #include <pcl_frontier/sim/shape_generator.h>
 
+#include <pcl/filters/voxel_grid.h>
 #include <pcl/io/pcd_io.h>
 
 #include <gtest/gtest.h>
@@ -214,6 +216,8 @@ TEST (CliDetect, BadInputExitsNonZeroWithOneLineAndNoFile)
     kExe + " " + good + " " + out + " -filter magic",
     kExe + " " + good + " " + out + " -filter count -count_thresh -2",
     kExe + " " + good + " " + out + " -threads 1.5",
+    kExe + " " + good + " " + out + " -voxel 0",
+    kExe + " " + good + " " + out + " -voxel 1e-9",
     kExe + " " + good + " " + (dir / "no/such/folder/out.pcd"),
     kExe + " " + good,
   };
@@ -346,4 +350,94 @@ TEST (CliDetect, DoubleCoordinatesAtUtmScaleRoundTrip)
   ASSERT_EQ (pcl::io::loadPCDFile (dir / "scores.pcd", scores), 0);
   EXPECT_EQ (scores.fields[pcl::getFieldIndex (scores, "x")].datatype, pcl::PCLPointField::FLOAT64);
   EXPECT_EQ (scores.width, blob.width);
+}
+
+TEST (CliDetect, DenseScanWarnsWithItsSpacingAndTheFixes)
+{
+  // A tunnel wall sampled every 5 mm, as a raw scan is, against the default MPD of 0.1 m.
+  ScratchFolder dir;
+  const auto tunnel = pcl_frontier_test::denseTunnel (0.005);
+  pcl::io::savePCDFileBinary (dir / "tunnel.pcd", *tunnel);
+  const auto result = run (kExe + " " + (dir / "tunnel.pcd") + " " + (dir / "out.pcd"));
+  ASSERT_EQ (result.exit_code, 0) << result.output;
+  for (const char* part : {"Warning: ", "median point spacing is 0.005 m", "-voxel at 0.1 m",
+                           "-mpd 0.005", "-radius 0.0175"})
+    EXPECT_NE (result.output.find (part), std::string::npos) << part << " in:\n" << result.output;
+  EXPECT_EQ (result.output.find ("[pcl_frontier::"), std::string::npos)
+    << "the library's own warning is not repeated:\n"
+    << result.output;
+
+  // The warning changes nothing: the output is the library's result on the same cloud.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr loaded (new pcl::PointCloud<pcl::PointXYZ>);
+  ASSERT_EQ (pcl::io::loadPCDFile (dir / "tunnel.pcd", *loaded), 0);
+  pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
+  detector.setInputCloud (loaded);
+  detector.setWarnOnUnfitData (false);
+  pcl::Indices expected;
+  detector.filter (expected);
+  pcl::PointCloud<pcl::PointXYZ> frontiers;
+  ASSERT_EQ (pcl::io::loadPCDFile (dir / "out.pcd", frontiers), 0);
+  ASSERT_EQ (frontiers.size (), expected.size ());
+  for (std::size_t k = 0; k < expected.size (); ++k)
+    EXPECT_EQ (frontiers[k].getVector3fMap (), (*loaded)[expected[k]].getVector3fMap ());
+}
+
+TEST (CliDetect, VoxelOptionEqualsVoxelGridThenDetection)
+{
+  ScratchFolder dir;
+  const auto tunnel = pcl_frontier_test::denseTunnel (0.005, 0.6, 0.6);
+  pcl::io::savePCDFileBinary (dir / "tunnel.pcd", *tunnel);
+  const auto result = run (kExe + " " + (dir / "tunnel.pcd") + " " + (dir / "out.pcd") +
+                           " -voxel 0.1 -scores " + (dir / "scores.pcd"));
+  ASSERT_EQ (result.exit_code, 0) << result.output;
+  EXPECT_EQ (result.output.find ("Warning"), std::string::npos) << "thinned to MPD, the data fit:\n"
+                                                                << result.output;
+  EXPECT_NE (result.output.find ("voxelised at 0.1 m"), std::string::npos) << result.output;
+
+  pcl::PointCloud<pcl::PointXYZ>::Ptr loaded (new pcl::PointCloud<pcl::PointXYZ>);
+  ASSERT_EQ (pcl::io::loadPCDFile (dir / "tunnel.pcd", *loaded), 0);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr thinned (new pcl::PointCloud<pcl::PointXYZ>);
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  grid.setLeafSize (0.1f, 0.1f, 0.1f);
+  grid.setInputCloud (loaded);
+  grid.filter (*thinned);
+  ASSERT_LT (thinned->size (), loaded->size () / 100);
+  pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
+  detector.setInputCloud (thinned);
+  pcl::Indices expected;
+  detector.filter (expected);
+  ASSERT_FALSE (expected.empty ()) << "the tunnel's two rims are frontiers";
+
+  // The outputs hold the voxelised cloud's points: the frontiers among them, and every one of
+  // them in the scores.
+  pcl::PCLPointCloud2 out;
+  ASSERT_EQ (pcl::io::loadPCDFile (dir / "out.pcd", out), 0);
+  EXPECT_EQ (out.fields.size (), 3u) << "x y z of the voxel centroids";
+  pcl::PointCloud<pcl::PointXYZ> frontiers;
+  pcl::fromPCLPointCloud2 (out, frontiers);
+  ASSERT_EQ (frontiers.size (), expected.size ());
+  for (std::size_t k = 0; k < expected.size (); ++k)
+    EXPECT_EQ (frontiers[k].getVector3fMap (), (*thinned)[expected[k]].getVector3fMap ());
+  pcl::PointCloud<pcl_frontier::FrontierScore> scores;
+  ASSERT_EQ (pcl::io::loadPCDFile (dir / "scores.pcd", scores), 0);
+  ASSERT_EQ (scores.size (), thinned->size ());
+  for (std::size_t i = 0; i < scores.size (); ++i)
+    EXPECT_EQ (scores[i].score, detector.getScores ()[i].score);
+}
+
+TEST (CliDetect, RadiusFarOutsideTheMethodsRangeWarns)
+{
+  ScratchFolder dir;
+  const auto shape = box ();
+  pcl::io::savePCDFileBinary (dir / "box.pcd", *shape.cloud);
+  const auto warned =
+    run (kExe + " " + (dir / "box.pcd") + " " + (dir / "out.pcd") + " -radius 5 -threads 2");
+  ASSERT_EQ (warned.exit_code, 0) << warned.output;
+  EXPECT_NE (warned.output.find ("Warning: LNR / MPD = 50 (LNR 5 m, MPD 0.1 m)"), std::string::npos)
+    << warned.output;
+  EXPECT_NE (warned.output.find ("-radius between 0.15 and 0.4 m"), std::string::npos)
+    << warned.output;
+  const auto fits = run (kExe + " " + (dir / "box.pcd") + " " + (dir / "out.pcd"));
+  ASSERT_EQ (fits.exit_code, 0) << fits.output;
+  EXPECT_EQ (fits.output.find ("Warning"), std::string::npos) << fits.output;
 }

@@ -10,14 +10,20 @@
 #include <pcl_frontier/filters/plane_projection_filter.h>
 #include <pcl_frontier/search/cell_hash.h>
 
+#include <pcl_frontier/common/point_spacing.h>
+
+#include <pcl/common/common.h>
 #include <pcl/conversions.h>
 #include <pcl/console/parse.h>
+#include <pcl/filters/voxel_grid.h>
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
+#include <cstdint>
 #include <cerrno>
 #include <cstdarg>
 #include <cstdio>
@@ -98,8 +104,15 @@ namespace pcl_frontier_cli
         !parseNumber (argc, argv, "-count_thresh", options.count_threshold) ||
         !parseNumber (argc, argv, "-plane_dist", options.plane_distance_threshold) ||
         !parseNumber (argc, argv, "-projected_thresh", options.projected_threshold) ||
-        !parseNumber (argc, argv, "-threads", threads))
+        !parseNumber (argc, argv, "-threads", threads) ||
+        !parseNumber (argc, argv, "-voxel", options.voxel_leaf))
       return (false);
+    if (pcl::console::find_argument (argc, argv, "-voxel") >= 0 &&
+        !(options.voxel_leaf > 0.0 && std::isfinite (options.voxel_leaf)))
+    {
+      fail ("option -voxel: leaf size %g m must be positive and finite.", options.voxel_leaf);
+      return (false);
+    }
     if (!(threads >= 0.0 && threads <= 1024.0) || threads != static_cast<unsigned int> (threads))
     {
       fail ("option -threads: %g is not a thread count (0 = all cores).", threads);
@@ -128,6 +141,12 @@ namespace pcl_frontier_cli
     print_value ("%g", options.parameters.min_point_distance);
     print_info (" m, T ");
     print_value ("%g", options.parameters.threshold);
+    if (options.voxel_leaf > 0.0)
+    {
+      print_info (", voxelised at ");
+      print_value ("%g", options.voxel_leaf);
+      print_info (" m");
+    }
   }
 
   void
@@ -170,6 +189,10 @@ namespace pcl_frontier_cli
       "identical results (default: ");
     print_value ("cell_hash");
     print_info (")\n");
+    print_info ("     -voxel LEAF         = thin the input with pcl::VoxelGrid at LEAF metres "
+                "before detection (e.g. the MPD, for a scan denser than the map the method "
+                "expects); the outputs then hold the voxel centroids' x y z, not the input's "
+                "points (default: off)\n");
   }
 
   bool
@@ -246,13 +269,136 @@ namespace pcl_frontier_cli
   }
 
   bool
+  voxelise (double leaf, LoadedCloud& cloud)
+  {
+    pcl::PointXYZ lo, hi;
+    pcl::getMinMax3D (*cloud.xyz, lo, hi);
+    // pcl::VoxelGrid returns its input unchanged (with a warning) above 2^31 voxels.
+    double voxels = 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+      voxels *= std::floor ((static_cast<double> (hi.data[axis]) - lo.data[axis]) / leaf) + 1.0;
+    if (lo.x <= hi.x && !(voxels < static_cast<double> (std::numeric_limits<std::int32_t>::max ())))
+    {
+      fail ("option -voxel: leaf size %g m is too small for the cloud's extent (%g x %g x %g m, "
+            "%.3g voxels; pcl::VoxelGrid takes at most 2^31).",
+            leaf, hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, voxels);
+      return (false);
+    }
+    pcl::PointCloud<pcl::PointXYZ>::Ptr thinned (new pcl::PointCloud<pcl::PointXYZ>);
+    pcl::VoxelGrid<pcl::PointXYZ> grid;
+    const auto f = static_cast<float> (leaf);
+    grid.setLeafSize (f, f, f);
+    grid.setInputCloud (cloud.xyz);
+    grid.filter (*thinned);
+    // x y z in the file's own type: float, or double shifted back by the local origin.
+    const bool doubles = cloud.blob.fields[pcl::getFieldIndex (cloud.blob, "x")].datatype ==
+                         pcl::PCLPointField::FLOAT64;
+    const std::uint32_t size = doubles ? 8 : 4;
+    pcl::PCLPointCloud2 blob;
+    blob.header = cloud.blob.header;
+    blob.width = static_cast<std::uint32_t> (thinned->size ());
+    blob.height = 1;
+    blob.is_dense = true;
+    const char* names[3] = {"x", "y", "z"};
+    for (std::uint32_t axis = 0; axis < 3; ++axis)
+    {
+      pcl::PCLPointField field;
+      field.name = names[axis];
+      field.offset = axis * size;
+      field.datatype = doubles ? pcl::PCLPointField::FLOAT64 : pcl::PCLPointField::FLOAT32;
+      field.count = 1;
+      blob.fields.push_back (field);
+    }
+    blob.point_step = 3 * size;
+    blob.row_step = blob.point_step * blob.width;
+    blob.data.resize (static_cast<std::size_t> (blob.row_step));
+    for (std::size_t i = 0; i < thinned->size (); ++i)
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        std::uint8_t* at = &blob.data[i * blob.point_step + static_cast<std::size_t> (axis) * size];
+        const float value = (*thinned)[i].data[axis];
+        if (doubles)
+        {
+          const double shifted = static_cast<double> (value) + cloud.local_origin[axis];
+          std::memcpy (at, &shifted, sizeof (shifted));
+        }
+        else
+          std::memcpy (at, &value, sizeof (value));
+      }
+    cloud.blob = std::move (blob);
+    cloud.xyz = thinned;
+    return (true);
+  }
+
+  void
+  warnIfUnfitData (const DetectionOptions& options,
+                   pcl_frontier::FrontierDetection<pcl::PointXYZ>& detector)
+  {
+    detector.setWarnOnUnfitData (false);
+    const auto search = detector.getSearchMethod ();
+    const auto cloud = detector.getInputCloud ();
+    if (!search || !cloud)
+      return;
+    if (search->getInputCloud () != cloud)
+      search->setInputCloud (cloud);
+    const pcl_frontier::PointSpacing spacing =
+      pcl_frontier::estimatePointSpacing (*cloud, *search, options.parameters.radius);
+    pcl_frontier::DataFitFixes fixes;
+    fixes.voxel = "-voxel";
+    fixes.voxel_note = " (the outputs then hold the voxel centroids, not the input's points)";
+    fixes.mpd = "-mpd";
+    fixes.radius = "-radius";
+    const std::string warning = pcl_frontier::describeDataFit (
+      spacing, options.parameters.min_point_distance, options.parameters.radius, fixes);
+    if (!warning.empty ())
+      std::fprintf (stderr, "Warning: %s\n", warning.c_str ());
+  }
+
+  bool
   prepareDetection (const std::string& file, const DetectionOptions& options, LoadedCloud& input,
                     pcl_frontier::FrontierDetection<pcl::PointXYZ>& detector)
   {
-    if (!pcl_frontier_cli::loadCloud (file, input) || !configureDetector (options, detector))
+    if (!pcl_frontier_cli::loadCloud (file, input) ||
+        (options.voxel_leaf > 0.0 && !voxelise (options.voxel_leaf, input)) ||
+        !configureDetector (options, detector))
       return (false);
     detector.setInputCloud (input.xyz);
-    return (detector.checkParameters ());
+    if (!detector.checkParameters ())
+      return (false);
+    warnIfUnfitData (options, detector);
+    return (true);
+  }
+
+  Progress::Progress (std::string what)
+  {
+    thread_ = std::thread (
+      [this, what]
+      {
+        const auto start = std::chrono::steady_clock::now ();
+        std::unique_lock<std::mutex> lock (mutex_);
+        auto next = start + std::chrono::seconds (3);
+        while (!done_signal_.wait_until (lock, next,
+                                         [this]
+                                         {
+                                           return (done_);
+                                         }))
+        {
+          const double seconds =
+            std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+          std::fprintf (stderr, "... %s: %.0f s so far\n", what.c_str (), seconds);
+          next += std::chrono::seconds (next == start + std::chrono::seconds (3) ? 7 : 10);
+        }
+      });
+  }
+
+  Progress::~Progress ()
+  {
+    {
+      std::lock_guard<std::mutex> lock (mutex_);
+      done_ = true;
+    }
+    done_signal_.notify_one ();
+    thread_.join ();
   }
 
   bool

@@ -18,7 +18,10 @@
 
 #include <Eigen/Geometry>
 
+#include <condition_variable>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace pcl_frontier_cli
@@ -50,10 +53,13 @@ namespace pcl_frontier_cli
       /** Neighbour search: cell_hash (default, the fast path) or kdtree (PCL's KdTreeFLANN);
         * the results are identical. */
       std::string search = "cell_hash";
+      /** -voxel: the leaf size of a pcl::VoxelGrid applied to the input before detection, in
+        * metres; 0 (the default) detects on the input's own points. */
+      double voxel_leaf = 0.0;
   };
 
   /** Read -radius -mpd -thresh -filter -count_thresh -plane_dist -projected_thresh -threads
-    * -search. */
+    * -search -voxel. */
   bool
   parseDetectionOptions (int argc, char** argv, DetectionOptions& options);
 
@@ -81,11 +87,44 @@ namespace pcl_frontier_cli
   bool
   saveCloud (const std::string& file, const pcl::PCLPointCloud2& blob, const LoadedCloud& frame);
 
-  /** Load \a file into \a input, configure \a detector with \a options and give it the
-    * cloud; false after one error line at the first step that fails. */
+  /** Replace \a cloud by pcl::VoxelGrid at \a leaf metres of its points: xyz becomes the voxel
+    * centroids, blob their x y z alone in the file's type and frame (the other fields are
+    * dropped). False after one error line when the leaf is too small for the cloud's extent. */
+  bool
+  voxelise (double leaf, LoadedCloud& cloud);
+
+  /** Measure the spacing of \a detector's input on a sample (its own search, which the detection
+    * then reuses) and print a warning on stderr when the data or the parameters do not fit the
+    * method, naming the measured values and the options that fix it; the detector's own
+    * PCL_WARN is turned off. Changes no result. */
+  void
+  warnIfUnfitData (const DetectionOptions& options,
+                   pcl_frontier::FrontierDetection<pcl::PointXYZ>& detector);
+
+  /** Load \a file into \a input (voxelised with -voxel), configure \a detector with \a options,
+    * give it the cloud and warn when the data do not fit; false after one error line at the
+    * first step that fails. */
   bool
   prepareDetection (const std::string& file, const DetectionOptions& options, LoadedCloud& input,
                     pcl_frontier::FrontierDetection<pcl::PointXYZ>& detector);
+
+  /** While alive, says on stderr every 10 s (the first time after 3 s) how long \a what has run,
+    * so that a long run is never silent; a short one prints nothing. */
+  class Progress
+  {
+    public:
+      explicit Progress (std::string what);
+      ~Progress ();
+      Progress (const Progress&) = delete;
+      Progress&
+      operator= (const Progress&) = delete;
+
+    private:
+      std::mutex mutex_;
+      std::condition_variable done_signal_;
+      bool done_ = false;
+      std::thread thread_;
+  };
 
   using pcl_frontier::io::xyzFields;
 

@@ -70,8 +70,8 @@ namespace
     print_info ("     -scores FILE        = also write every input point, in input order, with x y "
                 "z, score, neighbours, direction_x/y/z, projected_score, confidence, "
                 "confidence_rim, confidence_gap (frontier_confidence.h) and frontier (0/1)\n");
-    print_info (
-      "  output.pcd holds the frontier points with all the input's fields (binary PCD).\n");
+    print_info ("  output.pcd holds the frontier points with all the input's fields (binary "
+                "PCD); with -voxel, the frontier voxel centroids' x y z.\n");
   }
 } // namespace
 
@@ -115,7 +115,11 @@ main (int argc, char** argv)
   TicToc tt;
   tt.tic ();
   pcl::Indices frontiers;
-  detector.filter (frontiers);
+  {
+    const pcl_frontier_cli::Progress progress ("detecting frontiers in " +
+                                               std::to_string (input.xyz->size ()) + " points");
+    detector.filter (frontiers);
+  }
   const double detect_ms = tt.toc ();
 
   pcl::PCLPointCloud2 output;
@@ -125,6 +129,7 @@ main (int argc, char** argv)
 
   if (!scores_file.empty ())
   {
+    const pcl_frontier_cli::Progress progress ("computing the scores of " + scores_file);
     pcl_frontier::MeanVectorEstimation<pcl::PointXYZ> projected (options.threads);
     projected.setInputCloud (input.xyz);
     projected.setRadiusSearch (options.parameters.radius);

@@ -255,7 +255,11 @@ main (int argc, char** argv)
   TicToc tt;
   tt.tic ();
   pcl::IndicesPtr frontiers (new pcl::Indices);
-  detector.filter (*frontiers);
+  {
+    const pcl_frontier_cli::Progress progress ("detecting frontiers in " +
+                                               std::to_string (input.xyz->size ()) + " points");
+    detector.filter (*frontiers);
+  }
   const double detect_ms = tt.toc ();
 
   tt.tic ();

@@ -15,6 +15,10 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
 #include <unordered_set>
 
 #ifdef _OPENMP
@@ -99,7 +103,72 @@ namespace pcl_frontier
     }
   } // namespace
 
-  ExplorationSimulation::ExplorationSimulation () = default;
+  /** A thread that runs one job at a time for the caller, which waits for it. */
+  struct ExplorationSimulation::BaselineThread
+  {
+      BaselineThread ()
+        : thread_ (
+            [this]
+            {
+              loop ();
+            })
+      {
+      }
+
+      ~BaselineThread ()
+      {
+        {
+          std::lock_guard<std::mutex> lock (mutex_);
+          stop_ = true;
+        }
+        signal_.notify_all ();
+        thread_.join ();
+      }
+
+      /** Run \a job on the thread and return when it is done. */
+      void
+      run (const std::function<void ()>& job)
+      {
+        std::unique_lock<std::mutex> lock (mutex_);
+        job_ = &job;
+        signal_.notify_all ();
+        signal_.wait (lock,
+                      [this]
+                      {
+                        return (job_ == nullptr);
+                      });
+      }
+
+    private:
+      void
+      loop ()
+      {
+        std::unique_lock<std::mutex> lock (mutex_);
+        while (true)
+        {
+          signal_.wait (lock,
+                        [this]
+                        {
+                          return (stop_ || job_ != nullptr);
+                        });
+          if (stop_)
+            return;
+          (*job_) ();
+          job_ = nullptr;
+          signal_.notify_all ();
+        }
+      }
+
+      std::mutex mutex_;
+      std::condition_variable signal_;
+      const std::function<void ()>* job_ = nullptr;
+      bool stop_ = false;
+      std::thread thread_;
+  };
+
+  ExplorationSimulation::ExplorationSimulation () : baseline_thread_ (new BaselineThread)
+  {
+  }
 
   ExplorationSimulation::CellKey
   ExplorationSimulation::cellKey (const pcl::PointXYZ& p) const
@@ -251,16 +320,22 @@ namespace pcl_frontier
       static_cast<std::size_t> (std::count (frontier_.begin (), frontier_.end (), 1));
     record.plane_projection_frontiers = static_cast<std::size_t> (
       std::count (plane_projection_frontier_.begin (), plane_projection_frontier_.end (), 1));
-    clock = Clock::now ();
 
-    // The voxel baseline on the same filtered scan.
-    Cloud filtered_world;
-    pcl::transformPointCloud (*filtered, filtered_world, sensor_pose);
-    voxels_.insertScan (filtered_world, Eigen::Vector3f (sensor_pose.translation ()));
-    record.octomap_insert_ms = millisecondsSince (clock);
-    voxels_.updateFrontiers ();
-    record.voxel_frontier_ms = millisecondsSince (clock);
-    record.voxel_frontiers = voxels_.size ();
+    // The voxel baseline on the same filtered scan, on a thread of its own that this one waits
+    // for: glibc gives that thread its own malloc arena, so the many small nodes OctoMap frees are
+    // tidied by OctoMap's own later allocations, never by the point-cloud chain's.
+    baseline_thread_->run (
+      [&]
+      {
+        Cloud filtered_world;
+        pcl::transformPointCloud (*filtered, filtered_world, sensor_pose);
+        Clock::time_point start = Clock::now ();
+        voxels_.insertScan (filtered_world, Eigen::Vector3f (sensor_pose.translation ()));
+        record.octomap_insert_ms = millisecondsSince (start);
+        voxels_.updateFrontiers ();
+        record.voxel_frontier_ms = millisecondsSince (start);
+        record.voxel_frontiers = voxels_.size ();
+      });
     return (true);
   }
 

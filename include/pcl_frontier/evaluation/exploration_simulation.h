@@ -23,6 +23,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -156,7 +157,9 @@ namespace pcl_frontier
       setWorld (const World& world);
 
       /** \brief Scan from \a sensor_pose and update both methods; \a record says what it cost.
-        * False when no world is set. */
+        * False when no world is set. The voxel baseline runs on a thread of its own (this one
+        * waits for it), whose malloc arena keeps OctoMap's freed nodes apart from the point-cloud
+        * chain's allocations: each method's time counts its own allocator work only. */
       bool
       step (const Eigen::Affine3f& sensor_pose, ScanRecord& record);
 
@@ -229,5 +232,8 @@ namespace pcl_frontier
       std::unordered_map<CellKey, std::vector<int> > cells_;
       std::vector<std::uint8_t> frontier_;
       std::vector<std::uint8_t> plane_projection_frontier_;
+      /** The thread that runs the voxel baseline (its own malloc arena), shared by copies. */
+      struct BaselineThread;
+      std::shared_ptr<BaselineThread> baseline_thread_;
   };
 } // namespace pcl_frontier

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <pcl_frontier/common/neighbourhood_statistics.h>
+#include <pcl_frontier/common/point_spacing.h>
 #include <pcl_frontier/common/point_types.h>
 #include <pcl_frontier/filters/frontier_decision.h>
 #include <pcl_frontier/filters/frontier_test.h>
@@ -169,6 +170,17 @@ namespace pcl_frontier
         return (search_);
       }
 
+      /** \brief Whether filter() warns (PCL_WARN, once per input cloud, MPD and LNR) when the
+        * data or the parameters do not fit the method: LNR / MPD outside about 1.5 to 4, or, from
+        * 256 of the indices (estimatePointSpacing), a median point spacing closer than MPD / 2
+        * or a median neighbour count far above what MPD predicts (describeDataFit). The check
+        * changes no result. Default true. */
+      inline void
+      setWarnOnUnfitData (bool warn)
+      {
+        warn_on_unfit_data_ = warn;
+      }
+
       /** \brief The plain scores of the last filter() call: one FrontierScore per index, in
         * index order (NaN score for a non-finite point). Empty after a parameter error. */
       inline const ScoreCloud&
@@ -249,6 +261,11 @@ namespace pcl_frontier
       bool
       canFilter () const;
 
+      /** \brief The PCL_WARN of setWarnOnUnfitData(), when it applies; search_ searches the
+        * input. */
+      void
+      warnIfUnfitData ();
+
       /** \brief Empty the removed indices and the scores after running out of memory, freeing
         * their storage. */
       void
@@ -273,6 +290,11 @@ namespace pcl_frontier
       FrontierDecision decision_ = FrontierDecision::PlainScore;
       /** \brief Threshold of the confidence decision (default 0.5). */
       double confidence_threshold_ = kDefaultConfidenceThreshold;
+      /** \brief Whether filter() checks that the data fit (default true). */
+      bool warn_on_unfit_data_ = true;
+      /** \brief The input, MPD and LNR last checked (the check runs once for them). */
+      const PointCloud* fit_checked_input_ = nullptr;
+      FrontierParameters fit_checked_params_;
   };
 
   /** \brief FalsePositiveFilter is the base of a false-positive filter: a FrontierFilter that

@@ -28,8 +28,8 @@ namespace pcl_frontier
     * in double precision, strictly less than MPD rejects), including the points added earlier from
     * the same scan, in scan order. The test is exact: the map keeps a hash of cube cells of
     * 4 MPD (CellTable), so that the MPD ball of a point reaches at most two cells along each axis
-    * (the point's own and the one on the side of the half it lies in): 8 cells are looked at,
-    * and no kd-tree is rebuilt per scan. Non-finite points are skipped. Points are only ever
+    * (the point's own, and the next one only when the point lies in the quarter of its cell
+    * beside it): 1 to 8 cells, 3.4 on average, are looked at, and no kd-tree is rebuilt per scan. Non-finite points are skipped. Points are only ever
     * appended, so an index into getCloud() stays valid until clear(). On several threads
     * (setNumberOfThreads) the scan's points are first tested against the map as it was, in
     * parallel, then in scan order against the points the same insert added before them: the
@@ -136,9 +136,10 @@ namespace pcl_frontier
       /** \brief OpenMP threads of insert(). */
       unsigned int threads_ = 1;
       /** \brief 1 / cell size; the cell is 4 MPD (enlarged by 1e-5 relative), so the MPD ball is
-        * a quarter cell: a point closer than MPD to a point in the lower (upper) half of a cell
-        * along an axis lies in that cell or the one below (above), with a quarter cell to spare,
-        * far beyond the rounding of the products (an ulp of 2^31 cells is 5e-7 cells). */
+        * a quarter cell: a point closer than MPD to a point in the lowest (highest) quarter of a
+        * cell along an axis lies in that cell or the one below (above), and to a point in the
+        * middle half in that cell alone, with 1e-4 cell to spare, far beyond the rounding of the
+        * products (an ulp of 2^31 cells is 5e-7 cells). */
       double inverse_cell_size_ = 0.0;
       /** \brief The map. */
       PointCloudPtr cloud_;

@@ -205,6 +205,8 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     search_.reset (new pcl::search::KdTree<PointT> (false));
   if (search_->getInputCloud () != input_)
     search_->setInputCloud (input_);
+  if (warn_on_unfit_data_)
+    warnIfUnfitData ();
 
   // Per index: 0 not a frontier, 1 frontier, 2 not finite.
   enum Label : std::uint8_t
@@ -291,6 +293,26 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     else if (extract_removed_indices_)
       removed_indices_->push_back ((*indices_)[i]);
   }
+}
+
+template <typename PointT>
+void
+pcl_frontier::FrontierFilter<PointT>::warnIfUnfitData ()
+{
+  if (fit_checked_input_ == input_.get () &&
+      fit_checked_params_.min_point_distance == params_.min_point_distance &&
+      fit_checked_params_.radius == params_.radius)
+    return;
+  fit_checked_input_ = input_.get ();
+  fit_checked_params_ = params_;
+  const PointSpacing spacing =
+    estimatePointSpacing (*input_, *search_, params_.radius, indices_.get ());
+  DataFitFixes fixes;
+  fixes.voxel = "pcl::VoxelGrid (leaf size)";
+  const std::string warning =
+    describeDataFit (spacing, params_.min_point_distance, params_.radius, fixes);
+  if (!warning.empty ())
+    PCL_WARN ("[pcl_frontier::%s::filter] %s\n", getClassName ().c_str (), warning.c_str ());
 }
 
 #define PCL_INSTANTIATE_FrontierFilter(T) \

@@ -83,18 +83,23 @@ pcl_frontier::PointCloudMap<PointT>::occupied (const CellCoordinates& cell, doub
                                                double z, std::uint32_t lowest) const
 {
   const double sqr_mpd = min_point_distance_ * min_point_distance_;
-  // Along each axis the MPD ball (half a cell) reaches the cell below when the point lies in the
-  // lower half of its cell, the cell above otherwise, never both. (x * inverse_cell_size_ is the
-  // product CellTable::cellOf floors, so the half is that of the point's own cell.) The point's
-  // own cell, which holds most of the ball, is searched first.
+  // The MPD ball is a quarter cell: along each axis it reaches the cell below only when the
+  // point lies in the lowest quarter of its cell, the cell above only in the highest quarter
+  // (1e-4 cell to spare, far beyond the rounding of the product, which is the one
+  // CellTable::cellOf floors). So 1 to 8 cells, 3.4 on average, are looked at; the point's own
+  // cell, which holds most of the ball, first.
   const auto side = [this] (double v, std::int32_t c)
   {
-    return (v * inverse_cell_size_ - static_cast<double> (c) < 0.5 ? -1 : 1);
+    const double f = v * inverse_cell_size_ - static_cast<double> (c);
+    return (f < 0.2501 ? -1 : (f > 0.7499 ? 1 : 0));
   };
   const int sx = side (x, cell.x), sy = side (y, cell.y), sz = side (z, cell.z);
+  const int reach = (sx != 0 ? 1 : 0) | (sy != 0 ? 2 : 0) | (sz != 0 ? 4 : 0);
   CellCoordinates c;
   for (int k = 0; k < 8; ++k)
   {
+    if ((k & reach) != k)
+      continue;
     // Cells at the int32 limits wrap around: they are then only looked at needlessly.
     c.x = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.x) + ((k & 1) ? sx : 0));
     c.y = static_cast<std::int32_t> (static_cast<std::uint32_t> (cell.y) + ((k & 2) ? sy : 0));
