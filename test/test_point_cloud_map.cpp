@@ -2,6 +2,7 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
+#include <pcl_frontier/common/thread_count.h>
 #include <pcl_frontier/mapping/point_cloud_map.h>
 
 #include <pcl/common/transforms.h>
@@ -123,12 +124,34 @@ TEST (PointCloudMap, KeepsMinimalPointDistanceAndMatchesGreedyReference)
   }
 }
 
+TEST (PointCloudMap, LargeScansOnSeveralThreadsGiveTheOneThreadMap)
+{
+  // A scan runs on one thread per kMinPointsPerThread points: small ones on one, these on
+  // several, and the map is the one-thread map (which the test above checks against the greedy
+  // reference).
+  EXPECT_EQ (pcl_frontier::threadCountForWork (2, 20000), 1u);
+  EXPECT_EQ (pcl_frontier::threadCountForWork (2, 2 * pcl_frontier::kMinPointsPerThread), 2u);
+  EXPECT_EQ (pcl_frontier::threadCountForWork (8, 3 * pcl_frontier::kMinPointsPerThread), 3u);
+  EXPECT_EQ (pcl_frontier::threadCountForWork (0, 1u << 20), 1u);
+  pcl_frontier::PointCloudMap<pcl::PointXYZ> one, four;
+  one.setNumberOfThreads (1);
+  four.setNumberOfThreads (4);
+  for (unsigned scan = 0; scan < 3; ++scan)
+  {
+    const Cloud input = randomCloud (5 * pcl_frontier::kMinPointsPerThread, 4.0f + scan, 40 + scan);
+    EXPECT_EQ (one.insert (input), four.insert (input)) << scan;
+  }
+  ASSERT_GT (one.size (), 10000u);
+  for (std::size_t i = 0; i < one.size (); ++i)
+    ASSERT_EQ ((*one.getCloud ())[i].getVector3fMap (), (*four.getCloud ())[i].getVector3fMap ());
+}
+
 TEST (PointCloudMap, PairsJustInsideAndOutsideMpdAcrossCellBoundaries)
 {
-  // The map looks at 2 x 2 x 2 cells of 4 MPD, chosen by the half of its cell a point lies in.
-  // Pairs whose first point lies just beside a plane of the grid of 2 MPD (1 + 1e-5) or of its
-  // mid-planes (so beside every face and mid-plane of the map's cells, and of cells of 2 MPD
-  // too), on each axis and on both sides, and whose second point is 0.999 MPD (rejected) or 1.001 MPD (kept) away in a
+  // The map looks at 1 to 2 x 2 x 2 cells of 4 MPD: along an axis the next cell only when the
+  // point lies in the quarter of its cell beside it. Pairs whose first point lies just beside a
+  // plane of the grid of 2 MPD (1 + 1e-5) or of its mid-planes (so beside every face, quarter
+  // plane and mid-plane of the map's cells), on each axis and on both sides, and whose second point is 0.999 MPD (rejected) or 1.001 MPD (kept) away in a
   // random direction, far from every other pair; also 1 km from the origin, where float spacing
   // is 6e-5 m (the margins below are 10 times that).
   const double mpd = 0.1;

@@ -3,9 +3,13 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 /** \file thread_count.h
- *  \brief threadCount(): the OpenMP thread count that the classes' setNumberOfThreads() sets.
+ *  \brief threadCount(): the OpenMP thread count that the classes' setNumberOfThreads() sets;
+ *  threadCountForWork(): the share of them a small per-scan step uses.
  */
 #pragma once
+
+#include <algorithm>
+#include <cstddef>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -24,5 +28,19 @@ namespace pcl_frontier
     (void)requested;
     return (1);
 #endif
+  }
+
+  /** \brief The fewest points a thread of a per-scan step (PointCloudMap::insert,
+    * IncrementalFrontiers::update) is given: below it, starting and joining threads costs more
+    * than they save. */
+  constexpr std::size_t kMinPointsPerThread = 32768;
+
+  /** \brief The threads for \a points points of work: \a threads, but at most one per
+    * kMinPointsPerThread points, and at least one. */
+  inline unsigned int
+  threadCountForWork (unsigned int threads, std::size_t points)
+  {
+    const std::size_t wanted = std::max<std::size_t> (1, points / kMinPointsPerThread);
+    return (static_cast<unsigned int> (std::min<std::size_t> (std::max (threads, 1u), wanted)));
   }
 } // namespace pcl_frontier

@@ -95,7 +95,8 @@ namespace pcl_frontier
       setInputCloud (const PointCloudConstPtr& cloud);
 
       /** \brief Index and score the points appended since the last call, and rescore the map
-        * points within LNR of them. Empty changes (and a PCL_ERROR) on a parameter error or when
+        * points within LNR of them, on at most one of the detector's threads per
+        * kMinPointsPerThread (32768) points (threadCountForWork; the same result for any count). Empty changes (and a PCL_ERROR) on a parameter error or when
         * no cloud is set. */
       Changes
       update ();

@@ -73,7 +73,8 @@ namespace pcl_frontier
       }
 
       /** \brief Set the number of OpenMP threads of insert(); 0 (the default) uses all cores.
-        * (1 without OpenMP.) The map is the same for every thread count: the points are tested against the map as
+        * (1 without OpenMP.) An insert uses at most one thread per kMinPointsPerThread (32768)
+        * scan points (threadCountForWork): a lidar scan after a VoxelGrid runs on one. The map is the same for every thread count: the points are tested against the map as
         * it was in parallel, then against the points added before them in scan order. */
       void
       setNumberOfThreads (unsigned int nr_threads = 0);

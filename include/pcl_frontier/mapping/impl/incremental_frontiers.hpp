@@ -6,6 +6,7 @@
 
 #include <pcl_frontier/filters/impl/frontier_detection.hpp>
 #include <pcl_frontier/mapping/incremental_frontiers.h>
+#include <pcl_frontier/common/thread_count.h>
 #include <pcl_frontier/search/cell_hash.h>
 
 #include <numeric>
@@ -161,7 +162,8 @@ pcl_frontier::IncrementalFrontiers<PointT>::update ()
   std::atomic<std::uint8_t>* const marks = marks_.get ();
   using List = typename search::CellHash<PointT>::NeighbourList;
   search_->template forEachNeighbourList<NoScratch> (
-    *cloud_, appended, params.radius, detector_->getNumberOfThreads (),
+    *cloud_, appended, params.radius,
+    threadCountForWork (detector_->getNumberOfThreads (), appended.size ()),
     [marks] (std::ptrdiff_t, List* list, NoScratch&)
     {
       if (!list)
@@ -185,7 +187,13 @@ pcl_frontier::IncrementalFrontiers<PointT>::update ()
     labels_.reserve (std::max (n, labels_.capacity () + labels_.capacity () / 4));
   scores_.resize (n);
   labels_.resize (n, 0);
-  return (rescore (affected));
+  // A scan's few thousand points run on one thread per kMinPointsPerThread of them (the same
+  // scores for any count); the detector keeps its own setting.
+  const unsigned int threads = detector_->getNumberOfThreads ();
+  detector_->setNumberOfThreads (threadCountForWork (threads, affected->size ()));
+  Changes changes = rescore (affected);
+  detector_->setNumberOfThreads (threads);
+  return (changes);
 }
 
 #define PCL_INSTANTIATE_IncrementalFrontiers(T) \

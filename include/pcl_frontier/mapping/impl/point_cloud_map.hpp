@@ -145,10 +145,11 @@ pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
   // those are free of the points this insert adds before them (the newest links of their cells'
   // chains, so this pass is short where the scan overlaps the map). One thread makes one pass.
   const auto n = static_cast<std::ptrdiff_t> (world_points.size ());
+  const unsigned int threads = threadCountForWork (threads_, world_points.size ());
   std::vector<std::uint8_t> free_of_map (world_points.size (), 1);
-  if (threads_ > 1)
+  if (threads > 1)
   {
-#pragma omp parallel for num_threads(threads_) schedule(static, 1024) default(none) \
+#pragma omp parallel for num_threads(threads) schedule(static, 1024) default(none) \
   shared(world_points, free_of_map, n)
     for (std::ptrdiff_t k = 0; k < n; ++k)
     {
@@ -159,7 +160,7 @@ pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
                        !occupied (cell, p.x, p.y, p.z, 0);
     }
   }
-  const auto lowest = static_cast<std::uint32_t> (threads_ > 1 ? cloud_->size () : 0);
+  const auto lowest = static_cast<std::uint32_t> (threads > 1 ? cloud_->size () : 0);
   for (std::ptrdiff_t k = 0; k < n; ++k)
   {
     const PointT& p = world_points[k];
