@@ -274,6 +274,94 @@ namespace
     pcl_frontier::search::setSimdLevel (level);
   }
 
+  /** Wall milliseconds of an OpenMP loop of KdTreeFLANN radius searches (LNR) over every point
+    * of \a cloud on \a threads threads, the tree built beforehand (not timed): the reference of
+    * the default-construction rows, run in the same process as they are. */
+  double
+  kdtreeLoopMs (const Cloud::Ptr& cloud, int threads)
+  {
+    pcl::search::KdTree<Point> tree (false);
+    tree.setInputCloud (cloud);
+    const auto size = static_cast<std::ptrdiff_t> (cloud->size ());
+    pcl::Indices nn;
+    std::vector<float> d;
+    std::size_t found = 0;
+    const auto start = std::chrono::steady_clock::now ();
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 256) firstprivate(nn, d) \
+  reduction(+ : found)
+    for (std::ptrdiff_t i = 0; i < size; ++i)
+      found += static_cast<std::size_t> (tree.radiusSearch ((*cloud)[i], kLnr, nn, d));
+    benchmark::DoNotOptimize (found);
+    return (std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start)
+              .count ());
+  }
+
+  /** What a user meets: a fresh FrontierDetection with the neighbour-count filter, constructed
+    * as in the README (no search set), its first filter() call (the CellHash built inside it)
+    * and a repeated call, wall clock; or (mean_vector) a fresh MeanVectorEstimation's first and
+    * repeated compute(). Each iteration is a fresh object; the iteration time is the first call.
+    * Beside them, the KdTreeFLANN loop of kdtreeLoopMs() in the same run, and the ratios. */
+  void
+  BM_DefaultConstruction (benchmark::State& state, bool mean_vector)
+  {
+    const auto cloud = cloudOfSize (static_cast<std::size_t> (state.range (0)));
+    const auto threads = static_cast<unsigned> (state.range (1));
+    double first_ms = 0.0, repeat_ms = 0.0, loop_ms = 0.0;
+    const auto ms = [] (std::chrono::steady_clock::time_point since)
+    {
+      return (std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - since)
+                .count ());
+    };
+    std::size_t result = 0;
+    for (auto _ : state)
+    {
+      loop_ms += kdtreeLoopMs (cloud, static_cast<int> (threads));
+      double first = 0.0;
+      if (mean_vector)
+      {
+        pcl_frontier::MeanVectorEstimation<Point> mve (threads);
+        mve.setInputCloud (cloud);
+        mve.setRadiusSearch (kLnr);
+        pcl::PointCloud<pcl_frontier::FrontierScore> scores;
+        auto start = std::chrono::steady_clock::now ();
+        mve.compute (scores);
+        first = ms (start);
+        start = std::chrono::steady_clock::now ();
+        mve.compute (scores);
+        repeat_ms += ms (start);
+        result = scores.size ();
+      }
+      else
+      {
+        pcl_frontier::FrontierDetection<Point> fd;
+        fd.setInputCloud (cloud);
+        fd.setMinPointDistance (kMpd);
+        fd.setRadiusSearch (kLnr);
+        fd.setThreshold (0.22);
+        fd.setNumberOfThreads (threads);
+        fd.addFalsePositiveFilter (makeFilter (Filter::NeighbourCount));
+        pcl::Indices frontiers;
+        auto start = std::chrono::steady_clock::now ();
+        fd.filter (frontiers);
+        first = ms (start);
+        start = std::chrono::steady_clock::now ();
+        fd.filter (frontiers);
+        repeat_ms += ms (start);
+        result = frontiers.size ();
+      }
+      first_ms += first;
+      state.SetIterationTime (first / 1000.0);
+    }
+    const auto iterations = static_cast<double> (state.iterations ());
+    state.counters["first_call_ms"] = first_ms / iterations;
+    state.counters["repeat_call_ms"] = repeat_ms / iterations;
+    state.counters["kdtree_loop_ms"] = loop_ms / iterations;
+    state.counters["first_call_x_loop"] = loop_ms / first_ms;
+    state.counters["repeat_call_x_loop"] = loop_ms / repeat_ms;
+    state.counters[mean_vector ? "scores" : "frontiers"] = static_cast<double> (result);
+    setRate (state, cloud->size ());
+  }
+
   /** PCL's boundary pipeline on the same cloud: NormalEstimationOMP then BoundaryEstimation,
     * radius LNR, with a prebuilt KdTreeFLANN (BoundaryEstimation has no OpenMP). */
   void
@@ -627,6 +715,20 @@ main (int argc, char** argv)
         },
         true);
   }
+  for (const bool mean_vector : {false, true})
+    for (const auto n : sizes)
+      if (static_cast<std::size_t> (n) <= std::min (max_fast, max_slow * 2))
+        benchmark::RegisterBenchmark (mean_vector ? "Default/MeanVectorEstimation"
+                                                  : "Default/FrontierDetection/neighbour_count",
+                                      [mean_vector] (benchmark::State& s)
+                                      {
+                                        BM_DefaultConstruction (s, mean_vector);
+                                      })
+          ->Args ({n, 2})
+          ->ArgNames ({"points", "threads"})
+          ->UseManualTime ()
+          ->Unit (benchmark::kMillisecond)
+          ->Iterations (n >= 1000000 ? 3 : 10);
   add (
     "PclBoundary/normal_estimation_omp+boundary_estimation", max_slow,
     [] (benchmark::State& s)

@@ -22,6 +22,7 @@ endif()
 # common, search, features, filters, mapping, exploration
 pcl_frontier_add_test(test_growing_array)
 pcl_frontier_add_test(test_cell_hash ${shapes})
+pcl_frontier_add_test(test_default_search ${shapes})
 pcl_frontier_add_test(test_simd ${shapes})
 pcl_frontier_add_test(test_mean_vector_estimation ${shapes})
 pcl_frontier_add_test(test_frontier_detection ${shapes})

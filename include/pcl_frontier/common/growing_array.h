@@ -202,6 +202,17 @@ namespace pcl_frontier
         written_ = std::max (written_, size_);
       }
 
+      /** \brief Set the number of records to \a n without writing the new ones, for a caller
+        * that writes every record of [size(), n) itself before reading it (no zero-fill first,
+        * so each new page is written once). */
+      void
+      resizeForOverwrite (std::size_t n)
+      {
+        reserve (n);
+        size_ = n;
+        written_ = std::max (written_, size_);
+      }
+
       /** \brief Append one record. */
       inline void
       push_back (const T& value)

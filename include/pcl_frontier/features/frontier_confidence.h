@@ -270,7 +270,8 @@ namespace pcl_frontier
   };
 
   /** \brief The NeighbourhoodScores of every point of \a cloud within LNR \a radius (one
-    * pcl::search::KdTree radius search per point, neighbours in the canonical order of
+    * radius search per point over a search::CellHash of one-LNR cells, the neighbour set of
+    * pcl::search::KdTree, neighbours in the canonical order of
     * neighbour_order.h, as FrontierFilter computes them), in cloud order; OpenMP over
     * \a threads (0: all cores), the same result for every thread count. Empty and a PCL_ERROR
     * when the radius is not positive. */

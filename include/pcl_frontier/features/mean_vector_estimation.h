@@ -22,7 +22,10 @@ namespace pcl_frontier
     * The neighbourhood is a radius, set with setRadiusSearch (LNR, in metres); a k-nearest
     * search is refused, since the method is defined on a radius. setSearchSurface scores the
     * (indexed) input points against another cloud, typically the whole map. The default search
-    * is pcl::search::KdTree (PCL's KdTreeFLANN, unsorted); any pcl::search::Search may be set.
+    * is a search::CellHash sized for the radius, built on the first compute() over this
+    * estimator's threads and kept while the surface stays the same; its block-wise path scores
+    * the points cell by cell. Any pcl::search::Search may be set (setSearchMethod); a
+    * pcl::search::KdTree gives the same output bit for bit, point by point.
     *
     * The output holds one pcl_frontier::FrontierScore per input index, in index order. A
     * non-finite input point, or one with no neighbour in the surface, gets a NaN score, zero
@@ -105,7 +108,7 @@ namespace pcl_frontier
       using pcl::Feature<PointInT, PointOutT>::search_parameter_;
 
       /** \brief Validate the parameters (a positive radius, no k-search, indices within the
-        * input) and set up the default KdTree, then PCL's own checks. */
+        * input) and set up the default search::CellHash, then PCL's own checks. */
       bool
       initCompute () override;
 

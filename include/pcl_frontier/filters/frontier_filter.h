@@ -12,6 +12,7 @@
 #include <pcl_frontier/common/point_types.h>
 #include <pcl_frontier/filters/frontier_decision.h>
 #include <pcl_frontier/filters/frontier_test.h>
+#include <pcl_frontier/search/cell_hash.h>
 #include <pcl_frontier/search/neighbourhood_search.h>
 
 #include <pcl/filters/filter_indices.h>
@@ -28,6 +29,11 @@ namespace pcl_frontier
     * once (NeighbourhoodStatistics), and keeps the point as a frontier when its score
     * ||P_t - P_m|| / LNR exceeds T and every FrontierTest it holds (getFrontierTests()) accepts
     * it, with this filter's MPD, LNR and T.
+    *
+    * The search, unless setSearchMethod() sets another, is a search::CellHash sized for LNR,
+    * built on the first filter() call over the filter's threads and kept while the input cloud
+    * stays the same, so a repeated call reuses it; its block-wise path gives the statistics of
+    * pcl::search::KdTree bit for bit.
     * setNegative (true) returns the points that are not frontiers instead. Non-finite points are
     * never returned, in either mode; they are reported as removed. setKeepOrganized and the
     * removed indices behave as in PCL's own FilterIndices classes.
@@ -151,15 +157,18 @@ namespace pcl_frontier
         return (threads_);
       }
 
-      /** \brief Set the neighbour search over the input cloud (default: a pcl::search::KdTree
-        * built on each call). A search whose input cloud is already the input is reused as is;
-        * one that also implements search::NeighbourhoodSearch (search::CellHash does) computes
-        * the statistics block-wise, with the same result. */
+      /** \brief Set the neighbour search over the input cloud (default: a search::CellHash
+        * sized for LNR, built on the first call). A search whose input cloud is already the input
+        * is reused as is; one that also implements search::NeighbourhoodSearch (search::CellHash
+        * does) computes the statistics block-wise, and any other (pcl::search::KdTree, ...) one
+        * radiusSearch() per point, with the same result. */
       inline void
       setSearchMethod (const SearchPtr& search)
       {
         search_ = search;
         block_search_ = dynamic_cast<const search::NeighbourhoodSearch<PointT>*> (search.get ());
+        cell_hash_ = dynamic_cast<const search::CellHash<PointT>*> (search.get ());
+        own_search_.reset ();
       }
 
       /** \brief Get the neighbour search (null until one is set or a filter() call built it). */
@@ -265,6 +274,11 @@ namespace pcl_frontier
       SearchPtr search_;
       /** \brief search_ as a block-wise search, or null when it is not one. */
       const search::NeighbourhoodSearch<PointT>* block_search_ = nullptr;
+      /** \brief search_ as a CellHash (its block path called without a virtual call per
+        * query), or null. */
+      const search::CellHash<PointT>* cell_hash_ = nullptr;
+      /** \brief The default search, when the filter made search_ itself. */
+      typename search::CellHash<PointT>::Ptr own_search_;
       /** \brief The tests a candidate must pass. */
       std::vector<FrontierTest::ConstPtr> tests_;
       /** \brief Plain scores of the last call, one per index. */

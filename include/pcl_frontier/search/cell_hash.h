@@ -20,8 +20,11 @@
 #include <pcl/search/search.h>
 #include <pcl/types.h>
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace pcl_frontier
@@ -35,10 +38,29 @@ namespace pcl_frontier
       * IncrementalFrontiers and the CLI use it. */
     constexpr double kBlockCellSizeInRadii = 2.0;
 
-    /** \brief CellHash indexes a cloud in a hash of cube cells of a fixed size (setCellSize; one
-      * search radius for point-by-point radiusSearch(), kBlockCellSizeInRadii radii for the
-      * block-wise path of FrontierDetection) and answers radius and k-nearest queries by scanning
-      * the cells that the query ball touches. It is a pcl::search::Search, so setSearchMethod() of our
+    /** \brief The cell sizes, in search radii, that the block-wise path uses as they are:
+      * [1.5, 3]. Outside them it blocks the queries on a grid of its own, of
+      * kBlockCellSizeInRadii radii (see CellHash). */
+    constexpr double kBlockCellSizeMinInRadii = 1.5;
+    constexpr double kBlockCellSizeMaxInRadii = 3.0;
+
+    /** \brief The cell size a CellHash built without one takes when its first query has no
+      * radius (nearestKSearch, addPoints): 0.35 m, the default LNR. */
+    constexpr double kDefaultCellSize = 0.35;
+
+    /** \brief CellHash indexes a cloud in a hash of cube cells of a fixed size and answers
+      * radius and k-nearest queries by scanning the cells that the query ball touches.
+      *
+      * The cell size: built without one (the default), a CellHash waits for its first query and
+      * sizes its cells from that query's radius: one radius for radiusSearch(),
+      * kBlockCellSizeInRadii radii for the block-wise path, kDefaultCellSize without a radius.
+      * Given one (the constructor or setCellSize), radiusSearch() scans cells of that size, and
+      * the block-wise path uses them when they are kBlockCellSizeMinInRadii to
+      * kBlockCellSizeMaxInRadii radii wide; otherwise it builds, on its first call for that
+      * radius, a second index of cells of kBlockCellSizeInRadii radii (16 more bytes per point,
+      * dropped by setInputCloud, setCellSize and addPoints), so that its speed does not depend on
+      * the cell size. The index is built on setNumberOfThreads() OpenMP threads; it is the same
+      * for every thread count. It is a pcl::search::Search, so setSearchMethod() of our
       * classes and of PCL's features (pcl::NormalEstimation, ...) take it.
       *
       * radiusSearch() returns exactly the neighbour set of pcl::search::KdTree (KdTreeFLANN): a
@@ -81,28 +103,43 @@ namespace pcl_frontier
         using Entry = detail::CellEntry;
 
         /** \brief Constructor.
-          * \param[in] cell_size edge of the cube cells, in metres (default 0.35, the default LNR)
+          * \param[in] cell_size edge of the cube cells, in metres; 0 (the default): sized from
+          * the radius of the first query (see the class comment)
           * \param[in] sorted_results whether radiusSearch sorts by distance (default false)
           */
-        explicit CellHash (double cell_size = 0.35, bool sorted_results = false);
+        explicit CellHash (double cell_size = 0.0, bool sorted_results = false);
 
         ~CellHash () override = default;
 
-        /** \brief Set the edge of the cube cells, in metres (default 0.35); positive and finite,
-          * otherwise a PCL_ERROR and the size is unchanged. A radius search scans the cells within
-          * the radius, so a cell of about the search radius (the LNR) scans 27 cells. Rebuilds the
-          * index when a cloud is set. */
+        /** \brief Set the edge of the cube cells, in metres (default: sized from the first
+          * query's radius); positive and finite, otherwise a PCL_ERROR and the size is unchanged.
+          * A radius search scans the cells within the radius, so a cell of about the search
+          * radius (the LNR) scans 27 cells. Rebuilds the index when a cloud is set. */
         void
         setCellSize (double cell_size);
 
-        /** \brief Get the edge of the cube cells, in metres. */
+        /** \brief Get the edge of the cube cells, in metres; 0 while a CellHash built without a
+          * cell size waits for its first query. */
         inline double
         getCellSize () const
         {
           return (cell_size_);
         }
 
-        /** \brief Index \a cloud (or the points \a indices of it). */
+        /** \brief Set the number of OpenMP threads that build the index.
+          * \param[in] nr_threads number of threads; 0 (the default) uses all cores */
+        void
+        setNumberOfThreads (unsigned int nr_threads = 0);
+
+        /** \brief Get the number of OpenMP threads that build the index. */
+        inline unsigned int
+        getNumberOfThreads () const
+        {
+          return (threads_);
+        }
+
+        /** \brief Index \a cloud (or the points \a indices of it): at once when the cell size
+          * is known, else on the first query (the points the cloud has now). */
         void
         setInputCloud (const PointCloudConstPtr& cloud,
                        const IndicesConstPtr& indices = IndicesConstPtr ()) override;
@@ -128,21 +165,22 @@ namespace pcl_frontier
         radiusSearch (const PointT& point, double radius, pcl::Indices& k_indices,
                       std::vector<float>& k_sqr_distances, unsigned int max_nn = 0) const override;
 
-        /** \brief Number of indexed points. */
+        /** \brief Number of indexed points (0 while the index waits for its first query). */
         inline std::size_t
         size () const
         {
           return (indexed_);
         }
 
-        /** \brief Number of occupied cells. */
+        /** \brief Number of occupied cells (0 while the index waits for its first query). */
         inline std::size_t
         cellCount () const
         {
           return (cells_.size ());
         }
 
-        /** \brief Bytes held by the index (entries, cell records and cell table). */
+        /** \brief Bytes held by the index (entries, cell records and cell table, and those of the
+          * block-wise path's own grid when it has one). */
         std::size_t
         memoryBytes () const;
 
@@ -321,6 +359,21 @@ namespace pcl_frontier
         void
         reset ();
 
+        /** \brief Build the index of the input (indices_, or its first input_count_ points),
+          * now that the cell size is known. */
+        void
+        buildIndex ();
+
+        /** \brief Build the index if it waits for its first query, with cells of \a cell_size
+          * when none was given; safe to call from concurrent queries. */
+        void
+        ensureIndex (double cell_size) const;
+
+        /** \brief The index that the block-wise path uses for \a radius: this one, or the grid of
+          * kBlockCellSizeInRadii radii built for it (kept until the index changes). */
+        const CellHash&
+        blockingIndex (double radius) const;
+
         /** \brief Edge of the cells, in metres. */
         double cell_size_;
         /** \brief 1 / cell_size_. */
@@ -340,6 +393,18 @@ namespace pcl_frontier
         /** \brief Finite points not indexed because their cell does not fit into 32-bit cell
           * coordinates (beyond 2^31 cells from the origin). */
         std::size_t out_of_grid_ = 0;
+        /** \brief Points of the input cloud when it was set: what a deferred build indexes. */
+        std::size_t input_count_ = 0;
+        /** \brief Whether addPoints() indexed points since the input was set. */
+        bool grown_ = false;
+        /** \brief OpenMP threads of the build. */
+        unsigned int threads_ = 1;
+        /** \brief False while the index waits for its first query to know its cell size. */
+        mutable std::atomic<bool> built_{true};
+        /** \brief Serialises the deferred build and that of blocking_. */
+        mutable std::mutex build_mutex_;
+        /** \brief The block-wise path's own grid, when the cell size does not suit it. */
+        mutable std::shared_ptr<const CellHash> blocking_;
     };
   } // namespace search
 } // namespace pcl_frontier

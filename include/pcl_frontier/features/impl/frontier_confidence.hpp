@@ -6,10 +6,10 @@
 
 #include <pcl_frontier/features/frontier_confidence.h>
 #include <pcl_frontier/common/neighbour_order.h>
+#include <pcl_frontier/search/cell_hash.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>
-#include <pcl/search/kdtree.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -35,7 +35,8 @@ namespace pcl_frontier
 #else
       (void)threads;
 #endif
-      pcl::search::KdTree<PointT> search (false);
+      search::CellHash<PointT> search (radius);
+      search.setNumberOfThreads (threads);
       search.setInputCloud (cloud);
       pcl::Indices nn_indices;
       std::vector<float> nn_sqr_distances;

@@ -8,9 +8,9 @@
 #include <pcl_frontier/common/neighbourhood_statistics.h>
 #include <pcl_frontier/common/neighbour_order.h>
 #include <pcl_frontier/common/thread_count.h>
+#include <pcl_frontier/search/cell_hash.h>
 
 #include <pcl/common/point_tests.h>
-#include <pcl/search/kdtree.h>
 
 #include <cmath>
 #include <new>
@@ -58,7 +58,11 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::initCompute ()
     return (false);
   }
   if (!tree_)
-    tree_.reset (new pcl::search::KdTree<PointInT> (false));
+  {
+    const auto hash = pcl::make_shared<search::CellHash<PointInT> > ();
+    hash->setNumberOfThreads (threads_);
+    tree_ = hash;
+  }
   try // builds the search tree
   {
     if (!pcl::Feature<PointInT, PointOutT>::initCompute ())
@@ -91,42 +95,70 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::computeFeature (PointCl
 {
   const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
   const double radius = search_parameter_;
-  pcl::Indices nn_indices;
-  std::vector<float> nn_sqr_distances;
   // Out of memory in a neighbour search: recorded here (no exception crosses the OpenMP
   // region), then a PCL_ERROR and an empty output.
   bool out_of_memory = false;
-
-#pragma omp parallel for num_threads(threads_) schedule(dynamic, 256) \
-  firstprivate(nn_indices, nn_sqr_distances)
-  for (std::ptrdiff_t i = 0; i < size; ++i)
+  // The score of slot i from its neighbourhood's statistics (null: not finite or no neighbour).
+  const auto score = [&] (std::ptrdiff_t i, NeighbourhoodStatistics* stats)
   {
+    if (!stats)
+      setInvalidFrontierScore (output[i]);
+    else if (plane_projection_)
+    {
+      stats->fitPlane ();
+      setFrontierScore (output[i], stats->tangentialOffset (), stats->neighbours, radius);
+    }
+    else
+      setFrontierScore (output[i], stats->mean_offset, stats->neighbours, radius);
+  };
+
+  const auto* hash = dynamic_cast<const search::CellHash<PointInT>*> (tree_.get ());
+  const auto* block = dynamic_cast<const search::NeighbourhoodSearch<PointInT>*> (tree_.get ());
+  if (hash || block)
+  {
+    // Block-wise over the surface: the statistics of the loop below, bit for bit (the same
+    // neighbour sets, accumulated in the canonical order).
     try
     {
-      const auto index = (*indices_)[i];
-      const PointInT& query = (*input_)[index];
-      if (!pcl::isXYZFinite (query) ||
-          this->searchForNeighbors (index, radius, nn_indices, nn_sqr_distances) <= 0)
-      {
-        setInvalidFrontierScore (output[i]);
-        continue;
-      }
-      // Canonical accumulation order, so that every search gives the same bits.
-      orderNeighbours (*surface_, nn_indices, plane_projection_);
-      NeighbourhoodStatistics stats;
-      computeNeighbourhoodStatistics (*surface_, nn_indices, query, plane_projection_, stats);
-      if (plane_projection_)
-      {
-        stats.fitPlane ();
-        setFrontierScore (output[i], stats.tangentialOffset (), stats.neighbours, radius);
-      }
+      if (hash)
+        hash->forEachNeighbourhood (*input_, *indices_, radius, plane_projection_, threads_, score);
       else
-        setFrontierScore (output[i], stats.mean_offset, stats.neighbours, radius);
+        block->visitNeighbourhoods (*input_, *indices_, radius, plane_projection_, threads_, score);
     }
     catch (const std::bad_alloc&)
     {
-#pragma omp atomic write
       out_of_memory = true;
+    }
+  }
+  else
+  {
+    pcl::Indices nn_indices;
+    std::vector<float> nn_sqr_distances;
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 256) \
+  firstprivate(nn_indices, nn_sqr_distances)
+    for (std::ptrdiff_t i = 0; i < size; ++i)
+    {
+      try
+      {
+        const auto index = (*indices_)[i];
+        const PointInT& query = (*input_)[index];
+        if (!pcl::isXYZFinite (query) ||
+            this->searchForNeighbors (index, radius, nn_indices, nn_sqr_distances) <= 0)
+        {
+          score (i, nullptr);
+          continue;
+        }
+        // Canonical accumulation order, so that every search gives the same bits.
+        orderNeighbours (*surface_, nn_indices, plane_projection_);
+        NeighbourhoodStatistics stats;
+        computeNeighbourhoodStatistics (*surface_, nn_indices, query, plane_projection_, stats);
+        score (i, &stats);
+      }
+      catch (const std::bad_alloc&)
+      {
+#pragma omp atomic write
+        out_of_memory = true;
+      }
     }
   }
 

@@ -10,10 +10,10 @@
 #include <pcl_frontier/features/frontier_confidence.h>
 
 #include <pcl/common/point_tests.h>
-#include <pcl/search/kdtree.h>
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <new>
 
 #ifdef _OPENMP
@@ -202,7 +202,13 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     return;
 
   if (!search_)
-    search_.reset (new pcl::search::KdTree<PointT> (false));
+  {
+    const auto hash = pcl::make_shared<search::CellHash<PointT> > ();
+    setSearchMethod (hash);
+    own_search_ = hash;
+  }
+  if (own_search_)
+    own_search_->setNumberOfThreads (threads_);
   if (search_->getInputCloud () != input_)
     search_->setInputCloud (input_);
 
@@ -213,7 +219,8 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     kFrontier = 1,
     kInvalid = 2
   };
-  std::vector<std::uint8_t> labels (indices_->size (), kInvalid);
+  // Written once per slot by decide().
+  const std::unique_ptr<std::uint8_t[]> labels (new std::uint8_t[indices_->size ()]);
   const FrontierParameters params = params_;
   const FrontierDecision decision = decision_;
   const double confidence_threshold = confidence_threshold_;
@@ -231,6 +238,7 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     if (!stats)
     {
       setInvalidFrontierScore (scores_[i]);
+      labels[i] = kInvalid;
       return;
     }
     setFrontierScore (scores_[i], stats->mean_offset, stats->neighbours, params.radius);
@@ -241,7 +249,10 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     labels[i] = frontier ? kFrontier : kInterior;
   };
 
-  if (block_search_)
+  if (cell_hash_)
+    cell_hash_->forEachNeighbourhood (cloud, *indices_, params.radius, with_covariance, threads_,
+                                      decide);
+  else if (block_search_)
   {
     // Block-wise: the same neighbour sets and statistics in the same canonical order
     // (neighbour_order.h), so the same result, without a virtual search call per query.

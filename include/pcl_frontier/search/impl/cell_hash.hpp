@@ -5,11 +5,13 @@
 #pragma once
 
 #include <pcl_frontier/search/cell_hash.h>
+#include <pcl_frontier/common/thread_count.h>
 
 #include <pcl/common/point_tests.h>
 
 #include <algorithm>
 #include <cstring>
+#include <new>
 #include <numeric>
 #include <cmath>
 #include <queue>
@@ -17,10 +19,19 @@
 
 template <typename PointT>
 pcl_frontier::search::CellHash<PointT>::CellHash (double cell_size, bool sorted_results)
-  : pcl::search::Search<PointT> ("CellHash", sorted_results), cell_size_ (0.35),
-    inverse_cell_size_ (1.0 / 0.35)
+  : pcl::search::Search<PointT> ("CellHash", sorted_results), cell_size_ (0.0),
+    inverse_cell_size_ (0.0)
 {
-  setCellSize (cell_size);
+  setNumberOfThreads (0);
+  if (cell_size != 0.0)
+    setCellSize (cell_size);
+}
+
+template <typename PointT>
+void
+pcl_frontier::search::CellHash<PointT>::setNumberOfThreads (unsigned int nr_threads)
+{
+  threads_ = threadCount (nr_threads);
 }
 
 template <typename PointT>
@@ -30,7 +41,7 @@ pcl_frontier::search::CellHash<PointT>::setCellSize (double cell_size)
   if (!(cell_size > 0.0) || !std::isfinite (cell_size))
   {
     PCL_ERROR ("[pcl_frontier::search::CellHash::setCellSize] Invalid cell size %g m: it must be "
-               "positive and finite; keeping %g m.\n",
+               "positive and finite; keeping %g m (0: sized from the first query's radius).\n",
                cell_size, cell_size_);
     return;
   }
@@ -51,14 +62,17 @@ pcl_frontier::search::CellHash<PointT>::reset ()
   free_entries_ = 0;
   seen_ = 0;
   out_of_grid_ = 0;
+  grown_ = false;
+  blocking_.reset ();
 }
 
 template <typename PointT>
 std::size_t
 pcl_frontier::search::CellHash<PointT>::memoryBytes () const
 {
+  std::lock_guard<std::mutex> lock (build_mutex_);
   return (cells_.memoryBytes () + cell_records_.capacity () * sizeof (Cell) +
-          entries_.memoryBytes ());
+          entries_.memoryBytes () + (blocking_ ? blocking_->memoryBytes () : 0));
 }
 
 template <typename PointT>
@@ -66,12 +80,13 @@ void
 pcl_frontier::search::CellHash<PointT>::setInputCloud (const PointCloudConstPtr& cloud,
                                                        const IndicesConstPtr& indices)
 {
+  std::lock_guard<std::mutex> lock (build_mutex_);
   input_ = cloud;
   indices_ = indices;
   reset ();
+  built_.store (true);
   if (!cloud)
     return;
-  const std::size_t n = indices ? indices->size () : cloud->size ();
   if (cloud->size () >= static_cast<std::size_t> (CellTable::kEmpty))
   {
     PCL_ERROR ("[pcl_frontier::search::CellHash::setInputCloud] The cloud has %zu points; at most "
@@ -79,32 +94,122 @@ pcl_frontier::search::CellHash<PointT>::setInputCloud (const PointCloudConstPtr&
                cloud->size (), CellTable::kEmpty - 1);
     return;
   }
-  // Counting sort by cell: cell number of every point, then the cell sizes, then the entries in
-  // index order within each cell.
-  std::vector<std::uint32_t> cell_of (n, CellTable::kEmpty);
-  cells_.reserve (n / 4 + 16);
-  for (std::size_t k = 0; k < n; ++k)
+  input_count_ = cloud->size ();
+  if (cell_size_ > 0.0)
+    buildIndex ();
+  else
+    built_.store (false);
+}
+
+template <typename PointT>
+void
+pcl_frontier::search::CellHash<PointT>::ensureIndex (double cell_size) const
+{
+  if (built_.load (std::memory_order_acquire))
+    return;
+  std::lock_guard<std::mutex> lock (build_mutex_);
+  if (built_.load (std::memory_order_relaxed))
+    return;
+  // The index is logically part of the input given to setInputCloud; building it late changes
+  // no answer, so a const query may do it.
+  auto& self = const_cast<CellHash&> (*this);
+  if (!(cell_size_ > 0.0))
   {
-    const auto index = indices ? (*indices)[k] : static_cast<pcl::index_t> (k);
-    if (index < 0 || static_cast<std::size_t> (index) >= cloud->size ())
-      continue;
-    const PointT& p = (*cloud)[index];
-    CellCoordinates c;
-    if (!pcl::isXYZFinite (p))
-      continue;
-    if (!CellTable::cellOf (p.x, p.y, p.z, inverse_cell_size_, c))
+    self.cell_size_ = cell_size > 0.0 && std::isfinite (cell_size) ? cell_size : kDefaultCellSize;
+    self.inverse_cell_size_ = 1.0 / self.cell_size_;
+  }
+  self.buildIndex ();
+  built_.store (true, std::memory_order_release);
+}
+
+template <typename PointT>
+void
+pcl_frontier::search::CellHash<PointT>::buildIndex ()
+{
+  // A counting sort by cell, in chunks of consecutive points, one chunk per thread: each chunk
+  // numbers its cells in a table of its own; the chunks' cells, merged in chunk order, get
+  // their numbers by first appearance in the whole input, and each chunk writes its entries
+  // after those of the chunks before it. So the index is the one a single pass builds, with
+  // the entries of a cell in index order, for every thread count.
+  const PointCloud& cloud = *input_;
+  const std::size_t n = indices_ ? indices_->size () : input_count_;
+  const std::size_t chunks = std::max<std::size_t> (1, std::min<std::size_t> (threads_, n / 16384));
+  struct Chunk
+  {
+      CellTable table;
+      std::vector<CellCoordinates> cells;
+      std::vector<std::uint32_t> counts;
+      std::vector<std::uint32_t> next; // per local cell: where its next entry goes
+      std::size_t out_of_grid = 0;
+  };
+  std::vector<Chunk> parts (chunks);
+  std::unique_ptr<std::uint32_t[]> local (new std::uint32_t[std::max<std::size_t> (n, 1)]);
+  const auto pointIndex = [this] (std::size_t k)
+  {
+    return (indices_ ? (*indices_)[k] : static_cast<pcl::index_t> (k));
+  };
+  bool out_of_memory = false;
+#pragma omp parallel for num_threads(threads_) schedule(static, 1)
+  for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (chunks); ++t)
+  {
+    try
     {
-      ++out_of_grid_;
-      continue;
+      Chunk& part = parts[t];
+      for (std::size_t k = n * t / chunks, end = n * (t + 1) / chunks; k < end; ++k)
+      {
+        local[k] = CellTable::kEmpty;
+        const auto index = pointIndex (k);
+        if (index < 0 || static_cast<std::size_t> (index) >= cloud.size ())
+          continue;
+        const PointT& p = cloud[index];
+        CellCoordinates c;
+        if (!pcl::isXYZFinite (p))
+          continue;
+        if (!CellTable::cellOf (p.x, p.y, p.z, inverse_cell_size_, c))
+        {
+          ++part.out_of_grid;
+          continue;
+        }
+        std::uint32_t& id = part.table.insert (c);
+        if (id == CellTable::kEmpty)
+        {
+          id = static_cast<std::uint32_t> (part.cells.size ());
+          part.cells.push_back (c);
+          part.counts.push_back (0);
+        }
+        local[k] = id;
+        ++part.counts[id];
+      }
+      part.table = CellTable ();
     }
-    std::uint32_t& id = cells_.insert (c);
-    if (id == CellTable::kEmpty)
+    catch (const std::bad_alloc&)
     {
-      id = static_cast<std::uint32_t> (cell_records_.size ());
-      cell_records_.push_back (Cell{0, 0, 0});
+#pragma omp atomic write
+      out_of_memory = true;
     }
-    cell_of[k] = id;
-    ++cell_records_[id].count;
+  }
+  if (out_of_memory)
+    throw std::bad_alloc ();
+
+  // Merge: global cell numbers by first appearance, then each chunk's place in each cell.
+  std::vector<std::vector<std::uint32_t> > global (chunks);
+  for (std::size_t t = 0; t < chunks; ++t)
+  {
+    Chunk& part = parts[t];
+    out_of_grid_ += part.out_of_grid;
+    global[t].resize (part.cells.size ());
+    for (std::size_t c = 0; c < part.cells.size (); ++c)
+    {
+      std::uint32_t& id = cells_.insert (part.cells[c]);
+      if (id == CellTable::kEmpty)
+      {
+        id = static_cast<std::uint32_t> (cell_records_.size ());
+        cell_records_.push_back (Cell{0, 0, 0});
+      }
+      global[t][c] = id;
+      cell_records_[id].count += part.counts[c];
+    }
+    std::vector<CellCoordinates> ().swap (part.cells);
   }
   std::uint32_t begin = 0;
   for (auto& cell : cell_records_)
@@ -114,19 +219,73 @@ pcl_frontier::search::CellHash<PointT>::setInputCloud (const PointCloudConstPtr&
     begin += cell.count;
     cell.count = 0;
   }
-  entries_.resize (begin);
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t t = 0; t < chunks; ++t)
   {
-    if (cell_of[k] == CellTable::kEmpty)
-      continue;
-    const auto index = indices ? (*indices)[k] : static_cast<pcl::index_t> (k);
-    const PointT& p = (*cloud)[index];
-    Cell& cell = cell_records_[cell_of[k]];
-    entries_[cell.begin + cell.count++] = Entry{p.x, p.y, p.z, static_cast<std::uint32_t> (index)};
+    Chunk& part = parts[t];
+    part.next.resize (global[t].size ());
+    for (std::size_t c = 0; c < global[t].size (); ++c)
+    {
+      Cell& cell = cell_records_[global[t][c]];
+      part.next[c] = cell.begin + cell.count;
+      cell.count += part.counts[c];
+    }
+  }
+  entries_.resizeForOverwrite (begin);
+#pragma omp parallel for num_threads(threads_) schedule(static, 1)
+  for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (chunks); ++t)
+  {
+    std::vector<std::uint32_t>& next = parts[t].next;
+    for (std::size_t k = n * t / chunks, end = n * (t + 1) / chunks; k < end; ++k)
+    {
+      if (local[k] == CellTable::kEmpty)
+        continue;
+      const auto index = pointIndex (k);
+      const PointT& p = cloud[index];
+      entries_[next[local[k]]++] = Entry{p.x, p.y, p.z, static_cast<std::uint32_t> (index)};
+    }
   }
   cell_records_.shrink_to_fit ();
   indexed_ = begin;
-  seen_ = indices ? 0 : cloud->size ();
+  seen_ = indices_ ? 0 : input_count_;
+}
+
+template <typename PointT>
+const pcl_frontier::search::CellHash<PointT>&
+pcl_frontier::search::CellHash<PointT>::blockingIndex (double radius) const
+{
+  ensureIndex (kBlockCellSizeInRadii * radius);
+  if (cell_size_ >= kBlockCellSizeMinInRadii * radius &&
+      cell_size_ <= kBlockCellSizeMaxInRadii * radius)
+    return (*this);
+  std::lock_guard<std::mutex> lock (build_mutex_);
+  const double cell = kBlockCellSizeInRadii * radius;
+  if (blocking_ && blocking_->cell_size_ == cell)
+    return (*blocking_);
+  // The same points as this index: those of the input, or, once addPoints() has grown it, the
+  // indexed ones by ascending index.
+  auto grid = std::make_shared<CellHash> (cell);
+  grid->setNumberOfThreads (threads_);
+  if (!grown_)
+  {
+    grid->input_ = input_;
+    grid->indices_ = indices_;
+    grid->input_count_ = input_count_;
+  }
+  else
+  {
+    auto indexed = pcl::make_shared<pcl::Indices> ();
+    indexed->reserve (indexed_);
+    for (const auto& record : cell_records_)
+      for (std::uint32_t k = record.begin; k < record.begin + record.count; ++k)
+        indexed->push_back (static_cast<pcl::index_t> (entries_[k].index));
+    std::sort (indexed->begin (), indexed->end ());
+    grid->input_ = input_;
+    grid->indices_ = indexed;
+    grid->input_count_ = input_->size ();
+  }
+  grid->buildIndex ();
+  blocking_ = grid;
+  return (*blocking_);
 }
 
 template <typename PointT>
@@ -216,6 +375,10 @@ pcl_frontier::search::CellHash<PointT>::addPoints (const pcl::Indices& indices)
     PCL_ERROR ("[pcl_frontier::search::CellHash::addPoints] No input cloud given.\n");
     return;
   }
+  ensureIndex (kDefaultCellSize);
+  std::lock_guard<std::mutex> lock (build_mutex_);
+  blocking_.reset ();
+  grown_ = true;
   for (const auto index : indices)
   {
     if (index < 0 || static_cast<std::size_t> (index) >= input_->size () ||
@@ -239,6 +402,7 @@ pcl_frontier::search::CellHash<PointT>::addAppendedPoints ()
   pcl::Indices appended;
   if (!input_)
     return (appended);
+  ensureIndex (kDefaultCellSize);
   for (std::size_t i = seen_; i < input_->size (); ++i)
     appended.push_back (static_cast<pcl::index_t> (i));
   seen_ = input_->size ();
@@ -271,6 +435,7 @@ pcl_frontier::search::CellHash<PointT>::radiusSearch (const PointT& point, doubl
 {
   k_indices.clear ();
   k_sqr_distances.clear ();
+  ensureIndex (radius);
   if (!pcl::isXYZFinite (point) || indexed_ == 0 || !(radius >= 0.0))
     return (0);
   const double p[3] = {point.x, point.y, point.z};
@@ -325,6 +490,7 @@ pcl_frontier::search::CellHash<PointT>::nearestKSearch (const PointT& point, int
 {
   k_indices.clear ();
   k_sqr_distances.clear ();
+  ensureIndex (kDefaultCellSize);
   if (k <= 0 || indexed_ == 0 || !pcl::isXYZFinite (point))
     return (0);
   const std::size_t wanted = std::min<std::size_t> (static_cast<std::size_t> (k), indexed_);

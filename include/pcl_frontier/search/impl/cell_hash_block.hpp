@@ -52,6 +52,7 @@
 #include <limits>
 #include <new>
 #include <numeric>
+#include <utility>
 
 template <typename PointT>
 template <typename F>
@@ -107,6 +108,18 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
   const std::size_t n = queries.size ();
   if (n == 0)
     return;
+  // The blocks are the cells of an index of about kBlockCellSizeInRadii radii: this one when
+  // its cells are near that size, else its grid for this radius.
+  const bool usable = radius > 0.0 && std::isfinite (radius);
+  if (!usable)
+    ensureIndex (kDefaultCellSize);
+  const CellHash& index = usable ? blockingIndex (radius) : *this;
+  if (&index != this)
+  {
+    index.template forEachQueryInBlocks<Scratch> (query_cloud, queries, radius, threads,
+                                                  with_doubles, std::forward<Visitor> (visit));
+    return;
+  }
   if (indexed_ == 0 || !(radius >= 0.0))
   {
     Scratch scratch;
