@@ -33,7 +33,7 @@ namespace
   using Scores = pcl::PointCloud<pcl_frontier::FrontierScore>;
 
   /** The clouds the comparisons run on: three shapes with noise (one far from the origin, one
-    * with a non-finite point) and a random scatter near the origin. */
+    * with a non-finite point) and a jittered grid around the origin. */
   std::vector<Cloud::Ptr>
   clouds ()
   {
@@ -47,11 +47,13 @@ namespace
       p.x += 1000.0f;
     (*result[1])[5].z = std::numeric_limits<float>::quiet_NaN ();
     result[1]->is_dense = false;
+    // A jittered 0.1 m grid on a bumpy square around the origin (coordinates crossing 0).
     Cloud::Ptr scatter (new Cloud);
     std::mt19937 rng (7);
-    std::uniform_real_distribution<float> u (-1.5f, 1.5f);
-    for (int i = 0; i < 4000; ++i)
-      scatter->push_back (Point (u (rng), u (rng), 0.1f * u (rng)));
+    std::uniform_real_distribution<float> u (-0.03f, 0.03f);
+    for (int i = -15; i < 15; ++i)
+      for (int j = -15; j < 15; ++j)
+        scatter->push_back (Point (0.1f * i + u (rng), 0.1f * j + u (rng), u (rng)));
     result.push_back (scatter);
     return (result);
   }
@@ -214,7 +216,7 @@ TEST (DefaultSearch, TheIndexIsTheSameForEveryThreadCount)
   pcl_frontier::ShapeGenerator generator;
   generator.setNoiseStdDev (0.002);
   Cloud::Ptr cloud (new Cloud);
-  for (int copy = 0; copy < 12; ++copy)
+  for (int copy = 0; copy < 30; ++copy)
     for (const auto& p : *generator.generate (pcl_frontier::Shape::Tunnel).cloud)
       cloud->push_back (Point (p.x + 4.0f * copy, p.y, p.z));
   ASSERT_GT (cloud->size (), 3u * 16384u);
