@@ -74,6 +74,40 @@ def write_repeat(w, path):
     w("")
 
 
+def write_default(w, runs, when=None):
+    """The Default/* rows: what a user meets, a fresh object constructed as in the README (no
+    search set), its first call and a repeated call by the wall clock, beside the OpenMP loop of
+    KdTreeFLANN radius searches in the same run. Returns whether there were any."""
+    rows = sorted((k for k in runs if k[0].startswith("Default/") and k[1]),
+                  key=lambda k: (k[0], k[1], k[2]))
+    if not rows:
+        return False
+    w("## What a user meets: the default construction, wall clock")
+    w("")
+    if when:
+        w(when)
+        w("")
+    w("A fresh FrontierDetection with the neighbour-count filter, constructed as in the README with")
+    w("no search set (it builds its CellHash inside the first `filter()` call), and a fresh")
+    w("MeanVectorEstimation (no search set, `compute()`), each timed by the wall clock on its first")
+    w("call and on a second call on the same map. Beside them, in the same run and on the same")
+    w("cloud, an OpenMP loop of KdTreeFLANN radius searches (LNR) over every point, the tree built")
+    w("beforehand and not timed. Means over the iterations; each iteration a fresh object.")
+    w("This is the figure a user meets: the first call on a new map, then the repeated call when")
+    w("the same map is searched again. The CPU-time rates of the other tables are the steady")
+    w("state with the cores to itself.")
+    w("")
+    w("| benchmark | points | threads | first call, ms | repeated call, ms | KdTreeFLANN loop, ms | loop / first call | loop / repeated call |")
+    w("|---|---|---|---|---|---|---|---|")
+    for k in rows:
+        b = runs[k]
+        w("| %s | %s | %d | %.1f | %.1f | %.0f | %.1f | %.1f |" % (
+            k[0], size_label(k[1]), k[2], b["first_call_ms"], b["repeat_call_ms"],
+            b["kdtree_loop_ms"], b["first_call_x_loop"], b["repeat_call_x_loop"]))
+    w("")
+    return True
+
+
 def mps(value):
     return "%.3g" % (value / 1e6)
 
@@ -100,14 +134,24 @@ def main():
     ap.add_argument("--rates", choices=["cpu", "wall"], default="cpu")
     ap.add_argument("--repeat", help="JSON of the repeated run of the issue's target rows "
                                      "(--benchmark_repetitions)")
+    ap.add_argument("--default-only", action="store_true",
+                    help="write only the default-construction section (from --json) to --out")
+    ap.add_argument("--default-when", help="a line saying when and at what load the "
+                                           "default-construction rows were measured")
     a = ap.parse_args()
     context, runs = parse(a.json)
+    if a.default_only:
+        section = []
+        write_default(section.append, runs, a.default_when)
+        with open(a.out, "w") as f:
+            f.write("\n".join(section) + "\n")
+        return
 
     sizes = sorted({k[1] for k in runs if k[1] and not k[0].startswith(("Incremental", "Memory"))})
     threads = sorted({k[2] for k in runs if not k[0].startswith(("ReadBandwidth",))})
     families = []
     for k in runs:
-        if k[0] not in families and "points_per_s" in runs[k]:
+        if k[0] not in families and "points_per_s" in runs[k] and not k[0].startswith("Default/"):
             families.append(k[0])
 
     def wall_rate(family, n, t):
@@ -154,6 +198,7 @@ def main():
     else:
         w("Rates are points per wall-clock second.")
     w("")
+    write_default(w, runs)
     w("## Throughput, million points per second")
     w("")
     header = "| benchmark | " + " | ".join("%s t=%d" % (size_label(n), t) for n in sizes for t in threads) + " |"

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -22,6 +23,26 @@
 
 namespace pcl_frontier
 {
+  /** \brief Ask Linux to back the whole 2 MiB pages inside [data, data + bytes) with
+    * transparent huge pages, so that a first write faults in 2 MiB at once instead of 4 KiB (a
+    * fault costs microseconds, more on a busy virtual machine). A hint that changes no content;
+    * nothing elsewhere. Call it before the range is first written. */
+  inline void
+  adviseHugePages (void* data, std::size_t bytes)
+  {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::uintptr_t huge = std::uintptr_t (2) << 20;
+    const std::uintptr_t first = reinterpret_cast<std::uintptr_t> (data);
+    const std::uintptr_t begin = (first + huge - 1) & ~(huge - 1);
+    const std::uintptr_t end = (first + bytes) & ~(huge - 1);
+    if (end > begin)
+      ::madvise (reinterpret_cast<void*> (begin), end - begin, MADV_HUGEPAGE);
+#else
+    (void)data;
+    (void)bytes;
+#endif
+  }
+
   /** \brief A contiguous array of trivially copyable records, for the per-point arrays of a map
     * that only grows (IncrementalFrontiers' scores, CellHash's entries, PointCloudMap's chain
     * links).
@@ -188,6 +209,7 @@ namespace pcl_frontier
 #endif
         data_ = static_cast<T*> (grown);
         mapped_bytes_ = bytes;
+        adviseHugePages (data_, bytes);
         capacity_ = bytes / sizeof (T);
       }
 

@@ -42,8 +42,10 @@ namespace pcl_frontier
     * pcl::Indices frontiers;
     * fd.filter (frontiers);
     * \endcode
-    * See FrontierFilter for setNegative, setKeepOrganized, removed indices, threads, errors and
-    * getScores().
+    * With no setSearchMethod(), as here, it searches a search::CellHash that it builds on the
+    * first filter() call and keeps for the next ones on the same cloud.
+    * See FrontierFilter for the search, setNegative, setKeepOrganized, removed indices, threads,
+    * errors and getScores().
     * \ingroup filters
     */
   template <typename PointT>

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_frontier/filters/frontier_filter.h>
+#include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/common/neighbour_order.h>
 #include <pcl_frontier/common/thread_count.h>
 #include <pcl_frontier/features/frontier_confidence.h>
@@ -196,6 +197,13 @@ void
 pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
 {
   const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
+  if (scores_.points.capacity () < indices_->size ())
+  {
+    // Fresh memory for the scores, in huge pages where the system gives them.
+    ScoreCloud ().swap (scores_);
+    scores_.reserve (indices_->size ());
+    adviseHugePages (scores_.data (), indices_->size () * sizeof (FrontierScore));
+  }
   scores_.resize (indices_->size ());
   scores_.header = input_->header;
   if (size == 0)

@@ -143,7 +143,8 @@ pcl_frontier::search::CellHash<PointT>::buildIndex ()
       std::size_t out_of_grid = 0;
   };
   std::vector<Chunk> parts (chunks);
-  std::unique_ptr<std::uint32_t[]> local (new std::uint32_t[std::max<std::size_t> (n, 1)]);
+  GrowingArray<std::uint32_t> local; // per point: its cell's number in its chunk
+  local.resizeForOverwrite (n);
   const auto pointIndex = [this] (std::size_t k)
   {
     return (indices_ ? (*indices_)[k] : static_cast<pcl::index_t> (k));
