@@ -602,6 +602,44 @@ namespace
     blockStatistics (kBlockCell, "");
   }
 
+  /** The peak of the block path's distance kernel (the mean's fused test and sums, AVX2 where
+    * the processor has it): one block of 152 candidates in the cache, a 1.4 m cube of the
+    * tunnel's density, scanned for 36 queries inside it again and again, one thread. The rate
+    * is candidate tests per second. */
+  void
+  BM_KernelPeak (benchmark::State& state)
+  {
+    std::mt19937 rng (5);
+    std::uniform_real_distribution<float> u (0.0f, 1.4f);
+    constexpr std::size_t kCandidates = 152, kQueries = 36;
+    pcl_frontier::search::detail::CandidateBuffer buffer;
+    buffer.reserve (kCandidates);
+    for (std::size_t k = 0; k < kCandidates; ++k)
+    {
+      buffer.x[k] = 1000.0f + u (rng);
+      buffer.y[k] = u (rng);
+      buffer.z[k] = u (rng);
+      buffer.index[k] = static_cast<std::uint32_t> (k);
+    }
+    buffer.finish (kCandidates, true);
+    const auto block = buffer.view (kCandidates, true, 255);
+    const bool avx2 =
+      pcl_frontier::search::getSimdLevel () == pcl_frontier::search::SimdLevel::avx2;
+    const float sqr_radius = static_cast<float> (kLnr * kLnr);
+    std::size_t found = 0;
+    for (auto _ : state)
+      for (std::size_t q = 0; q < kQueries; ++q)
+      {
+        double sums[3];
+        found += pcl_frontier::search::detail::sumWithinRadius (block, block.x[q], block.y[q],
+                                                                block.z[q], sqr_radius, avx2, sums);
+        benchmark::DoNotOptimize (sums);
+      }
+    benchmark::DoNotOptimize (found);
+    state.counters["tests_per_s"] = benchmark::Counter (
+      static_cast<double> (block.padded * kQueries), benchmark::Counter::kIsIterationInvariantRate);
+  }
+
   /** Read bandwidth of main memory: a sum over 256 MiB on the given threads. */
   void
   BM_ReadBandwidth (benchmark::State& state)
@@ -762,6 +800,9 @@ main (int argc, char** argv)
     ->UseRealTime ()
     ->Unit (benchmark::kMillisecond)
     ->Iterations (10);
+  benchmark::RegisterBenchmark ("KernelPeak/sum_within_radius_152_candidates", BM_KernelPeak)
+    ->UseRealTime ()
+    ->Unit (benchmark::kMicrosecond);
   for (const auto t : threads)
     benchmark::RegisterBenchmark ("ReadBandwidth/sum_256MiB", BM_ReadBandwidth)
       ->Args ({t})
