@@ -752,6 +752,19 @@ main (int argc, char** argv)
           BM_Detection (s, true, filter, kLnr);
         },
         true);
+    // The ends of the range of cell sizes a user may pick, MPD and 4 LNR: the block path then
+    // uses its own grid of 2 LNR (built in the first call, first_call_ms).
+    if (filter == Filter::NeighbourCount)
+      for (const double cell : {kMpd, 4.0 * kLnr})
+        add (
+          "FrontierDetection/cell_hash_cells_" + std::to_string (cell).substr (0, 3) + "m/" +
+            suffix,
+          max_fast,
+          [filter, cell] (benchmark::State& s)
+          {
+            BM_Detection (s, true, filter, cell);
+          },
+          true);
   }
   for (const bool mean_vector : {false, true})
     for (const auto n : sizes)
