@@ -23,20 +23,24 @@
 
 namespace pcl_frontier
 {
-  /** \brief Ask Linux to back the whole 2 MiB pages inside [data, data + bytes) with
-    * transparent huge pages, so that a first write faults in 2 MiB at once instead of 4 KiB (a
-    * fault costs microseconds, more on a busy virtual machine). A hint that changes no content;
-    * nothing elsewhere. Call it before the range is first written. */
+  /** \brief Ask Linux to back the memory pages that hold [data, data + bytes) with transparent
+    * huge pages, so that a first write faults in 2 MiB at once instead of 4 KiB (a fault costs
+    * microseconds, more on a busy virtual machine). For ranges of 2 MiB or more; a hint that
+    * changes no content, nothing elsewhere. Call it before the range is first written. The
+    * advice covers whole pages, so a mapping advised whole stays one mapping (mremap needs
+    * that). */
   inline void
   adviseHugePages (void* data, std::size_t bytes)
   {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::uintptr_t huge = std::uintptr_t (2) << 20;
+    constexpr std::size_t huge = std::size_t (2) << 20;
+    if (!data || bytes < huge)
+      return;
+    static const std::uintptr_t page = static_cast<std::uintptr_t> (::sysconf (_SC_PAGESIZE));
     const std::uintptr_t first = reinterpret_cast<std::uintptr_t> (data);
-    const std::uintptr_t begin = (first + huge - 1) & ~(huge - 1);
-    const std::uintptr_t end = (first + bytes) & ~(huge - 1);
-    if (end > begin)
-      ::madvise (reinterpret_cast<void*> (begin), end - begin, MADV_HUGEPAGE);
+    const std::uintptr_t begin = first & ~(page - 1);
+    const std::uintptr_t end = (first + bytes + page - 1) & ~(page - 1);
+    ::madvise (reinterpret_cast<void*> (begin), end - begin, MADV_HUGEPAGE);
 #else
     (void)data;
     (void)bytes;
