@@ -20,7 +20,7 @@ def iterations(path):
         if b.get("run_type", "iteration") != "iteration":
             continue
         parts = b["run_name"].split("/")
-        family = "/".join(p for p in parts if ":" not in p and p not in ("process_time", "real_time"))
+        family = "/".join(p for p in parts if ":" not in p and p not in ("process_time", "real_time", "manual_time"))
         args = {}
         for p in parts:
             m = re.match(r"^([a-z_]+):(\d+(?:\.\d+)?)$", p)
