@@ -9,7 +9,8 @@
 #   PCL_FRONTIER_BENCH_FILTER           a --benchmark_filter regex (default: everything)
 #   PCL_FRONTIER_BENCH_REPETITIONS      repetitions of the 2 M point target rows (default 5; 0: none;
 #                                       skipped with a filter)
-# The default run takes about 6 to 10 minutes on 2 cores.
+# The default run takes about 7 to 12 minutes on 2 cores (the Default/* rows run a KdTreeFLANN loop
+# beside every iteration).
 set -euo pipefail
 
 root="$(cd "$(dirname "$0")/.." && pwd)"
