@@ -274,6 +274,94 @@ namespace
     pcl_frontier::search::setSimdLevel (level);
   }
 
+  /** Wall milliseconds of an OpenMP loop of KdTreeFLANN radius searches (LNR) over every point
+    * of \a cloud on \a threads threads, the tree built beforehand (not timed): the reference of
+    * the default-construction rows, run in the same process as they are. */
+  double
+  kdtreeLoopMs (const Cloud::Ptr& cloud, int threads)
+  {
+    pcl::search::KdTree<Point> tree (false);
+    tree.setInputCloud (cloud);
+    const auto size = static_cast<std::ptrdiff_t> (cloud->size ());
+    pcl::Indices nn;
+    std::vector<float> d;
+    std::size_t found = 0;
+    const auto start = std::chrono::steady_clock::now ();
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 256) firstprivate(nn, d) \
+  reduction(+ : found)
+    for (std::ptrdiff_t i = 0; i < size; ++i)
+      found += static_cast<std::size_t> (tree.radiusSearch ((*cloud)[i], kLnr, nn, d));
+    benchmark::DoNotOptimize (found);
+    return (std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start)
+              .count ());
+  }
+
+  /** What a user meets: a fresh FrontierDetection with the neighbour-count filter, constructed
+    * as in the README (no search set), its first filter() call (the CellHash built inside it)
+    * and a repeated call, wall clock; or (mean_vector) a fresh MeanVectorEstimation's first and
+    * repeated compute(). Each iteration is a fresh object; the iteration time is the first call.
+    * Beside them, the KdTreeFLANN loop of kdtreeLoopMs() in the same run, and the ratios. */
+  void
+  BM_DefaultConstruction (benchmark::State& state, bool mean_vector)
+  {
+    const auto cloud = cloudOfSize (static_cast<std::size_t> (state.range (0)));
+    const auto threads = static_cast<unsigned> (state.range (1));
+    double first_ms = 0.0, repeat_ms = 0.0, loop_ms = 0.0;
+    const auto ms = [] (std::chrono::steady_clock::time_point since)
+    {
+      return (std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - since)
+                .count ());
+    };
+    std::size_t result = 0;
+    for (auto _ : state)
+    {
+      loop_ms += kdtreeLoopMs (cloud, static_cast<int> (threads));
+      double first = 0.0;
+      if (mean_vector)
+      {
+        pcl_frontier::MeanVectorEstimation<Point> mve (threads);
+        mve.setInputCloud (cloud);
+        mve.setRadiusSearch (kLnr);
+        pcl::PointCloud<pcl_frontier::FrontierScore> scores;
+        auto start = std::chrono::steady_clock::now ();
+        mve.compute (scores);
+        first = ms (start);
+        start = std::chrono::steady_clock::now ();
+        mve.compute (scores);
+        repeat_ms += ms (start);
+        result = scores.size ();
+      }
+      else
+      {
+        pcl_frontier::FrontierDetection<Point> fd;
+        fd.setInputCloud (cloud);
+        fd.setMinPointDistance (kMpd);
+        fd.setRadiusSearch (kLnr);
+        fd.setThreshold (0.22);
+        fd.setNumberOfThreads (threads);
+        fd.addFalsePositiveFilter (makeFilter (Filter::NeighbourCount));
+        pcl::Indices frontiers;
+        auto start = std::chrono::steady_clock::now ();
+        fd.filter (frontiers);
+        first = ms (start);
+        start = std::chrono::steady_clock::now ();
+        fd.filter (frontiers);
+        repeat_ms += ms (start);
+        result = frontiers.size ();
+      }
+      first_ms += first;
+      state.SetIterationTime (first / 1000.0);
+    }
+    const auto iterations = static_cast<double> (state.iterations ());
+    state.counters["first_call_ms"] = first_ms / iterations;
+    state.counters["repeat_call_ms"] = repeat_ms / iterations;
+    state.counters["kdtree_loop_ms"] = loop_ms / iterations;
+    state.counters["first_call_x_loop"] = loop_ms / first_ms;
+    state.counters["repeat_call_x_loop"] = loop_ms / repeat_ms;
+    state.counters[mean_vector ? "scores" : "frontiers"] = static_cast<double> (result);
+    setRate (state, cloud->size ());
+  }
+
   /** PCL's boundary pipeline on the same cloud: NormalEstimationOMP then BoundaryEstimation,
     * radius LNR, with a prebuilt KdTreeFLANN (BoundaryEstimation has no OpenMP). */
   void
@@ -514,6 +602,44 @@ namespace
     blockStatistics (kBlockCell, "");
   }
 
+  /** The peak of the block path's distance kernel (the mean's fused test and sums, AVX2 where
+    * the processor has it): one block of 152 candidates in the cache, a 1.4 m cube of the
+    * tunnel's density, scanned for 36 queries inside it again and again, one thread. The rate
+    * is candidate tests per second. */
+  void
+  BM_KernelPeak (benchmark::State& state)
+  {
+    std::mt19937 rng (5);
+    std::uniform_real_distribution<float> u (0.0f, 1.4f);
+    constexpr std::size_t kCandidates = 152, kQueries = 36;
+    pcl_frontier::search::detail::CandidateBuffer buffer;
+    buffer.reserve (kCandidates);
+    for (std::size_t k = 0; k < kCandidates; ++k)
+    {
+      buffer.x[k] = 1000.0f + u (rng);
+      buffer.y[k] = u (rng);
+      buffer.z[k] = u (rng);
+      buffer.index[k] = static_cast<std::uint32_t> (k);
+    }
+    buffer.finish (kCandidates, true);
+    const auto block = buffer.view (kCandidates, true, 255);
+    const bool avx2 =
+      pcl_frontier::search::getSimdLevel () == pcl_frontier::search::SimdLevel::avx2;
+    const float sqr_radius = static_cast<float> (kLnr * kLnr);
+    std::size_t found = 0;
+    for (auto _ : state)
+      for (std::size_t q = 0; q < kQueries; ++q)
+      {
+        double sums[3];
+        found += pcl_frontier::search::detail::sumWithinRadius (block, block.x[q], block.y[q],
+                                                                block.z[q], sqr_radius, avx2, sums);
+        benchmark::DoNotOptimize (sums);
+      }
+    benchmark::DoNotOptimize (found);
+    state.counters["tests_per_s"] = benchmark::Counter (
+      static_cast<double> (block.padded * kQueries), benchmark::Counter::kIsIterationInvariantRate);
+  }
+
   /** Read bandwidth of main memory: a sum over 256 MiB on the given threads. */
   void
   BM_ReadBandwidth (benchmark::State& state)
@@ -626,7 +752,34 @@ main (int argc, char** argv)
           BM_Detection (s, true, filter, kLnr);
         },
         true);
+    // The ends of the range of cell sizes a user may pick, MPD and 4 LNR: the block path then
+    // uses its own grid of 2 LNR (built in the first call, first_call_ms).
+    if (filter == Filter::NeighbourCount)
+      for (const double cell : {kMpd, 4.0 * kLnr})
+        add (
+          "FrontierDetection/cell_hash_cells_" + std::to_string (cell).substr (0, 3) + "m/" +
+            suffix,
+          max_fast,
+          [filter, cell] (benchmark::State& s)
+          {
+            BM_Detection (s, true, filter, cell);
+          },
+          true);
   }
+  for (const bool mean_vector : {false, true})
+    for (const auto n : sizes)
+      if (static_cast<std::size_t> (n) <= std::min (max_fast, max_slow * 2))
+        benchmark::RegisterBenchmark (mean_vector ? "Default/MeanVectorEstimation"
+                                                  : "Default/FrontierDetection/neighbour_count",
+                                      [mean_vector] (benchmark::State& s)
+                                      {
+                                        BM_DefaultConstruction (s, mean_vector);
+                                      })
+          ->Args ({n, 2})
+          ->ArgNames ({"points", "threads"})
+          ->UseManualTime ()
+          ->Unit (benchmark::kMillisecond)
+          ->Iterations (n >= 1000000 ? 3 : 10);
   add (
     "PclBoundary/normal_estimation_omp+boundary_estimation", max_slow,
     [] (benchmark::State& s)
@@ -660,6 +813,9 @@ main (int argc, char** argv)
     ->UseRealTime ()
     ->Unit (benchmark::kMillisecond)
     ->Iterations (10);
+  benchmark::RegisterBenchmark ("KernelPeak/sum_within_radius_152_candidates", BM_KernelPeak)
+    ->UseRealTime ()
+    ->Unit (benchmark::kMicrosecond);
   for (const auto t : threads)
     benchmark::RegisterBenchmark ("ReadBandwidth/sum_256MiB", BM_ReadBandwidth)
       ->Args ({t})

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -22,6 +23,30 @@
 
 namespace pcl_frontier
 {
+  /** \brief Ask Linux to back the memory pages that hold [data, data + bytes) with transparent
+    * huge pages, so that a first write faults in 2 MiB at once instead of 4 KiB (a fault costs
+    * microseconds, more on a busy virtual machine). For ranges of 2 MiB or more; a hint that
+    * changes no content, nothing elsewhere. Call it before the range is first written. The
+    * advice covers whole pages, so a mapping advised whole stays one mapping (mremap needs
+    * that). */
+  inline void
+  adviseHugePages (void* data, std::size_t bytes)
+  {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::size_t huge = std::size_t (2) << 20;
+    if (!data || bytes < huge)
+      return;
+    static const std::uintptr_t page = static_cast<std::uintptr_t> (::sysconf (_SC_PAGESIZE));
+    const std::uintptr_t first = reinterpret_cast<std::uintptr_t> (data);
+    const std::uintptr_t begin = first & ~(page - 1);
+    const std::uintptr_t end = (first + bytes + page - 1) & ~(page - 1);
+    ::madvise (reinterpret_cast<void*> (begin), end - begin, MADV_HUGEPAGE);
+#else
+    (void)data;
+    (void)bytes;
+#endif
+  }
+
   /** \brief A contiguous array of trivially copyable records, for the per-point arrays of a map
     * that only grows (IncrementalFrontiers' scores, CellHash's entries, PointCloudMap's chain
     * links).
@@ -188,6 +213,7 @@ namespace pcl_frontier
 #endif
         data_ = static_cast<T*> (grown);
         mapped_bytes_ = bytes;
+        adviseHugePages (data_, bytes);
         capacity_ = bytes / sizeof (T);
       }
 
@@ -198,6 +224,17 @@ namespace pcl_frontier
         reserve (n);
         if (n > size_)
           std::memset (static_cast<void*> (data_ + size_), 0, (n - size_) * sizeof (T));
+        size_ = n;
+        written_ = std::max (written_, size_);
+      }
+
+      /** \brief Set the number of records to \a n without writing the new ones, for a caller
+        * that writes every record of [size(), n) itself before reading it (no zero-fill first,
+        * so each new page is written once). */
+      void
+      resizeForOverwrite (std::size_t n)
+      {
+        reserve (n);
         size_ = n;
         written_ = std::max (written_, size_);
       }

@@ -5,15 +5,16 @@
 #pragma once
 
 #include <pcl_frontier/filters/frontier_filter.h>
+#include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/common/neighbour_order.h>
 #include <pcl_frontier/common/thread_count.h>
 #include <pcl_frontier/features/frontier_confidence.h>
 
 #include <pcl/common/point_tests.h>
-#include <pcl/search/kdtree.h>
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <new>
 
 #ifdef _OPENMP
@@ -196,13 +197,26 @@ void
 pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
 {
   const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
+  if (scores_.points.capacity () < indices_->size ())
+  {
+    // Fresh memory for the scores, in huge pages where the system gives them.
+    ScoreCloud ().swap (scores_);
+    scores_.reserve (indices_->size ());
+    adviseHugePages (scores_.data (), indices_->size () * sizeof (FrontierScore));
+  }
   scores_.resize (indices_->size ());
   scores_.header = input_->header;
   if (size == 0)
     return;
 
   if (!search_)
-    search_.reset (new pcl::search::KdTree<PointT> (false));
+  {
+    const auto hash = pcl::make_shared<search::CellHash<PointT> > ();
+    setSearchMethod (hash);
+    own_search_ = hash;
+  }
+  if (own_search_)
+    own_search_->setNumberOfThreads (threads_);
   if (search_->getInputCloud () != input_)
     search_->setInputCloud (input_);
   if (warn_on_unfit_data_)
@@ -215,7 +229,8 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     kFrontier = 1,
     kInvalid = 2
   };
-  std::vector<std::uint8_t> labels (indices_->size (), kInvalid);
+  // Written once per slot by decide().
+  const std::unique_ptr<std::uint8_t[]> labels (new std::uint8_t[indices_->size ()]);
   const FrontierParameters params = params_;
   const FrontierDecision decision = decision_;
   const double confidence_threshold = confidence_threshold_;
@@ -233,6 +248,7 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     if (!stats)
     {
       setInvalidFrontierScore (scores_[i]);
+      labels[i] = kInvalid;
       return;
     }
     setFrontierScore (scores_[i], stats->mean_offset, stats->neighbours, params.radius);
@@ -243,7 +259,10 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     labels[i] = frontier ? kFrontier : kInterior;
   };
 
-  if (block_search_)
+  if (cell_hash_)
+    cell_hash_->forEachNeighbourhood (cloud, *indices_, params.radius, with_covariance, threads_,
+                                      decide);
+  else if (block_search_)
   {
     // Block-wise: the same neighbour sets and statistics in the same canonical order
     // (neighbour_order.h), so the same result, without a virtual search call per query.
