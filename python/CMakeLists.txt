@@ -41,3 +41,28 @@ if(PCL_FRONTIER_BUILD_BENCHMARKS)
     target_link_libraries(bench_python_detect PRIVATE OpenMP::OpenMP_CXX)
   endif()
 endif()
+
+# The pytest tests (test/python), one ctest each, on the module of the build tree; the CLI
+# agreement tests run the built pcl_frontier_detect, the install test installs into a scratch
+# prefix and imports the module from there.
+if(PCL_FRONTIER_BUILD_TESTS)
+  set(python_tests detect goals frontier_map sim examples install)
+  set(python_environment
+    PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}
+    PYTHONDONTWRITEBYTECODE=1
+    MPLBACKEND=Agg
+    PCL_FRONTIER_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    PCL_FRONTIER_BUILD_DIR=${PROJECT_BINARY_DIR}
+    PCL_FRONTIER_PYTHON_INSTALL_DIR=${PCL_FRONTIER_PYTHON_INSTALL_DIR}
+    CMAKE_COMMAND=${CMAKE_COMMAND})
+  if(TARGET pcl_frontier_detect)
+    list(APPEND python_environment PCL_FRONTIER_DETECT=$<TARGET_FILE:pcl_frontier_detect>)
+  endif()
+  foreach(name ${python_tests})
+    add_test(NAME python_${name}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+              ${PROJECT_SOURCE_DIR}/test/python/test_${name}.py
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_environment}" TIMEOUT 600)
+  endforeach()
+endif()
