@@ -13,6 +13,8 @@ packages=(
   clang libomp-14-dev libclang-rt-14-dev
   # The style check (scripts/check_style.sh).
   clang-format-14 git
+  # The Python module (python/) and its tests; Open3D for examples/python (about 140 MB).
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-open3d
 )
 
 missing=()

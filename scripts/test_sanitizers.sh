@@ -10,7 +10,8 @@ root=$PWD
 bash scripts/install_deps.sh
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DPCL_FRONTIER_SANITIZE=address,undefined -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF
+  -DPCL_FRONTIER_SANITIZE=address,undefined -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF \
+  -DPCL_FRONTIER_BUILD_PYTHON=OFF
 # Before the build: gtest_discover_tests runs each test program once at build time.
 # alloc_dealloc_mismatch=0: Debian's PCL is built as C++14, where PointCloud has Eigen's class
 # operator new (malloc); in our C++17 code Eigen 3.4 leaves it to the global, over-aligned

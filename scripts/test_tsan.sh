@@ -19,7 +19,8 @@ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
-  -DPCL_FRONTIER_SANITIZE=thread -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF
+  -DPCL_FRONTIER_SANITIZE=thread -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF \
+  -DPCL_FRONTIER_BUILD_PYTHON=OFF
 # Before the build: gtest_discover_tests runs each test program once at build time.
 archer=$(clang++ -print-file-name=libarcher.so)
 if [[ ! -f $archer ]]; then archer=/usr/lib/llvm-14/lib/libarcher.so; fi

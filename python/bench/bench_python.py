@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""pcl_frontier.detect against the same library calls from C++ (bench_python_detect) on one
+cloud of about 1 M points, by the wall clock: the first call and the median of the runs.
+
+    PYTHONPATH=build/python /usr/bin/python3 python/bench/bench_python.py build [points] [runs]
+
+The cloud: a plane 100 m x 100 m sampled every 0.1 m, jittered by up to 2 cm, with square holes
+(open edges), written to a binary PCD in a temporary folder. The C++ program loads it and times
+FrontierDetection (count filter, CellHash) + computeNeighbourhoodScores; Python times detect()
+on the (N, 3) float64 array a user holds (Open3D's layout) and on float32, conversion included.
+"""
+
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+import pcl_frontier as pf
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "test", "python"))
+import pcd  # noqa: E402
+
+
+def cloud(points):
+    side = int(round(np.sqrt(points)))
+    rng = np.random.default_rng(7)
+    i, j = np.meshgrid(np.arange(side), np.arange(side))
+    xy = 0.1 * np.c_[i.ravel(), j.ravel()].astype(np.float64)
+    holes = ((i.ravel() % 100) > 40) & ((i.ravel() % 100) < 60) & ((j.ravel() % 100) > 40) & (
+        (j.ravel() % 100) < 60)
+    xy = xy[~holes] + rng.uniform(-0.02, 0.02, size=(np.count_nonzero(~holes), 2))
+    return np.c_[xy, rng.normal(0.0, 0.005, size=len(xy))]
+
+
+def summary(name, times):
+    return "%-34s first %8.1f ms   median %8.1f ms   (%d runs)" % (
+        name, times[0], statistics.median(times), len(times))
+
+
+def main():
+    build = sys.argv[1] if len(sys.argv) > 1 else "build"
+    points = int(sys.argv[2]) if len(sys.argv) > 2 else 1040000
+    runs = int(sys.argv[3]) if len(sys.argv) > 3 else 5
+    data = cloud(points)
+    f32 = data.astype(np.float32)
+    print("cloud: %d points; load average before: %s" % (len(data), os.getloadavg()))
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "map.pcd")
+        pcd.write_xyz(path, f32)
+        out = subprocess.run([os.path.join(build, "python", "bench_python_detect"), path,
+                              str(runs)], check=True, capture_output=True, text=True).stdout
+    cpp = [float(line.split()[2]) for line in out.splitlines()]
+    python64, python32 = [], []
+    for _ in range(runs):
+        for array, times in [(data, python64), (f32, python32)]:
+            start = time.perf_counter()
+            indices, _ = pf.detect(array)
+            times.append(1000.0 * (time.perf_counter() - start))
+    print(summary("C++ (bench_python_detect)", cpp))
+    print(summary("pcl_frontier.detect, float64", python64))
+    print(summary("pcl_frontier.detect, float32", python32))
+    print("median ratio Python / C++: float64 %.3f, float32 %.3f" % (
+        statistics.median(python64) / statistics.median(cpp),
+        statistics.median(python32) / statistics.median(cpp)))
+    print("frontiers: %d (C++: %s); load average after: %s" % (
+        len(indices), out.splitlines()[0].split(", ")[1].split()[0], os.getloadavg()))
+
+
+if __name__ == "__main__":
+    main()
