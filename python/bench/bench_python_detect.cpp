@@ -4,8 +4,9 @@
  */
 /** \file bench_python_detect.cpp
  *  \brief The C++ side of python/bench/bench_python.py: the library calls of
- *  pcl_frontier.detect (FrontierDetection with the count filter over a CellHash, then
- *  computeNeighbourhoodScores), timed by the wall clock on a PCD file, one line per run.
+ *  pcl_frontier.detect (FrontierDetection with the count filter over a CellHash, then, in the
+ *  mode "full", computeNeighbourhoodScores), timed by the wall clock on a PCD file, one line per
+ *  run. detectOnce is the unit that callgrind's --toggle-collect counts.
  */
 #include <pcl_frontier/features/frontier_confidence.h>
 #include <pcl_frontier/filters/frontier_detection.h>
@@ -19,15 +20,39 @@
 #include <string>
 #include <vector>
 
+using Point = pcl::PointXYZ;
+
+/** What pcl_frontier.detect (points) does after converting the array (confidence: the
+  * projected score and the confidence too); the number of frontier points. */
+__attribute__ ((noinline)) std::size_t
+detectOnce (const pcl::PointCloud<Point>::ConstPtr& cloud, bool confidence)
+{
+  pcl_frontier::FrontierDetection<Point> detector;
+  detector.setInputCloud (cloud);
+  detector.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<Point> > (
+    pcl_frontier::search::kBlockCellSizeInRadii * detector.getRadiusSearch ()));
+  detector.addFalsePositiveFilter (pcl::make_shared<pcl_frontier::NeighbourCountFilter<Point> > ());
+  pcl::Indices frontiers;
+  detector.filter (frontiers);
+  if (confidence)
+  {
+    std::vector<pcl_frontier::NeighbourhoodScores> scores;
+    pcl_frontier::computeNeighbourhoodScores<Point> (cloud, detector.getRadiusSearch (), 0, scores);
+  }
+  return (frontiers.size ());
+}
+
 int
 main (int argc, char** argv)
 {
   if (argc < 2)
   {
-    std::fprintf (stderr, "Usage: %s map.pcd [runs (default 5)]\n", argv[0]);
+    std::fprintf (stderr, "Usage: %s map.pcd [runs (default 5)] [full (default) | plain]\n",
+                  argv[0]);
     return (1);
   }
   const int runs = argc > 2 ? std::atoi (argv[2]) : 5;
+  const bool confidence = argc <= 3 || std::string (argv[3]) != "plain";
   pcl_frontier::io::LoadedCloud input;
   const std::string error = pcl_frontier::io::loadCloud (argv[1], input);
   if (!error.empty ())
@@ -35,25 +60,14 @@ main (int argc, char** argv)
     std::fprintf (stderr, "%s\n", error.c_str ());
     return (1);
   }
-  using Point = pcl::PointXYZ;
   for (int run = 0; run < runs; ++run)
   {
     const auto start = std::chrono::steady_clock::now ();
-    pcl_frontier::FrontierDetection<Point> detector;
-    detector.setInputCloud (input.xyz);
-    detector.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<Point> > (
-      pcl_frontier::search::kBlockCellSizeInRadii * detector.getRadiusSearch ()));
-    detector.addFalsePositiveFilter (
-      pcl::make_shared<pcl_frontier::NeighbourCountFilter<Point> > ());
-    pcl::Indices frontiers;
-    detector.filter (frontiers);
-    std::vector<pcl_frontier::NeighbourhoodScores> scores;
-    pcl_frontier::computeNeighbourhoodScores<Point> (input.xyz, detector.getRadiusSearch (), 0,
-                                                     scores);
+    const std::size_t frontiers = detectOnce (input.xyz, confidence);
     const std::chrono::duration<double, std::milli> elapsed =
       std::chrono::steady_clock::now () - start;
-    std::printf ("run %d: %.1f ms, %zu frontiers of %zu points\n", run, elapsed.count (),
-                 frontiers.size (), input.xyz->size ());
+    std::printf ("run %d: %.1f ms, %zu frontiers of %zu points\n", run, elapsed.count (), frontiers,
+                 input.xyz->size ());
   }
   return (0);
 }

@@ -43,6 +43,15 @@ namespace pcl_frontier_python
       float confidence;
   };
 
+  /** \brief The structured record of detect (..., confidence=False)'s scores: the plain
+    * FrontierScore (numpy dtype [score f4, neighbours u4, direction (3,) f4]). */
+  struct PlainScoreRecord
+  {
+      float score;
+      std::uint32_t neighbours;
+      float direction[3];
+  };
+
   /** \brief An (N, 3) float32 or float64 array, C- or Fortran-ordered, as a cloud of N points
     * (NaN rows kept, is_dense false then). ValueError naming \a what and the shape or dtype of
     * anything else. */

@@ -12,11 +12,14 @@
 #include <pcl_frontier/exploration/frontier_clustering.h>
 #include <pcl_frontier/features/frontier_confidence.h>
 #include <pcl_frontier/features/mean_vector_estimation.h>
+#include <pcl_frontier/search/cell_hash.h>
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <new>
+#include <type_traits>
 
 namespace pcl_frontier_python
 {
@@ -46,10 +49,36 @@ namespace pcl_frontier_python
         float coherence;
     };
 
+    /** One record per point of detect()'s result: the plain score, and with \a neighbourhoods
+      * also the projected score and the confidence. */
+    template <typename Record>
+    std::vector<Record>
+    toRecords (const pcl::PointCloud<pcl_frontier::FrontierScore>& scores,
+               const std::vector<pcl_frontier::NeighbourhoodScores>& neighbourhoods)
+    {
+      std::vector<Record> records (scores.size ());
+      for (std::size_t i = 0; i < records.size (); ++i)
+      {
+        const pcl_frontier::FrontierScore& s = scores[i];
+        Record& r = records[i];
+        r.score = s.score;
+        r.neighbours = s.neighbours;
+        r.direction[0] = s.direction_x;
+        r.direction[1] = s.direction_y;
+        r.direction[2] = s.direction_z;
+        if constexpr (std::is_same_v<Record, ScoreRecord>)
+        {
+          r.projected_score = neighbourhoods[i].projected_score;
+          r.confidence = neighbourhoods[i].confidence;
+        }
+      }
+      return (records);
+    }
+
     py::tuple
     detect (const py::handle& points, double mpd, double radius, double threshold,
             const py::handle& filters, int threads, double count_threshold, double plane_distance,
-            double projected_threshold)
+            double projected_threshold, bool confidence)
     {
       const FilterOptions options{toFilterNames (filters), count_threshold, plane_distance,
                                   projected_threshold};
@@ -60,31 +89,29 @@ namespace pcl_frontier_python
       configureDetector (detector, mpd, radius, threshold, options, nr_threads);
       pcl::Indices frontiers;
       std::vector<pcl_frontier::NeighbourhoodScores> neighbourhoods;
-      std::vector<ScoreRecord> records (cloud->size ());
+      std::vector<ScoreRecord> records;
+      std::vector<PlainScoreRecord> plain_records;
       {
         py::gil_scoped_release release;
         if (!cloud->empty ())
         {
           detector.filter (frontiers);
-          pcl_frontier::computeNeighbourhoodScores<Point> (cloud, radius, nr_threads,
-                                                           neighbourhoods);
+          if (confidence)
+            pcl_frontier::computeNeighbourhoodScores<Point> (cloud, radius, nr_threads,
+                                                             neighbourhoods);
+          // After a successful check the library fails only when memory runs out.
+          if (detector.getScores ().size () != cloud->size () ||
+              (confidence && neighbourhoods.size () != cloud->size ()))
+            throw std::bad_alloc ();
         }
-        const auto& scores = detector.getScores ();
-        // After a successful check the library fails only when memory runs out.
-        if (!cloud->empty () &&
-            (scores.size () != cloud->size () || neighbourhoods.size () != cloud->size ()))
-          throw std::bad_alloc ();
-        for (std::size_t i = 0; i < records.size (); ++i)
-        {
-          const pcl_frontier::FrontierScore& s = scores[i];
-          records[i] = {s.score,
-                        s.neighbours,
-                        {s.direction_x, s.direction_y, s.direction_z},
-                        neighbourhoods[i].projected_score,
-                        neighbourhoods[i].confidence};
-        }
+        if (confidence)
+          records = toRecords<ScoreRecord> (detector.getScores (), neighbourhoods);
+        else
+          plain_records = toRecords<PlainScoreRecord> (detector.getScores (), neighbourhoods);
       }
-      return (py::make_tuple (toIndexArray (frontiers), toArray (std::move (records))));
+      if (confidence)
+        return (py::make_tuple (toIndexArray (frontiers), toArray (std::move (records))));
+      return (py::make_tuple (toIndexArray (frontiers), toArray (std::move (plain_records))));
     }
 
     py::tuple
@@ -94,6 +121,9 @@ namespace pcl_frontier_python
       const auto cloud = toCloud (points, "points");
       pcl_frontier::MeanVectorEstimation<Point> estimation (nr_threads);
       estimation.setRadiusSearch (radius);
+      if (std::isfinite (radius) && radius > 0.0) // the CLIs' search; the same scores as a KdTree
+        estimation.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<Point> > (
+          pcl_frontier::search::kBlockCellSizeInRadii * radius));
       // The library's own check, on one point: its PCL_ERROR becomes the ValueError.
       checkOrRaise (
         [&]
@@ -134,21 +164,28 @@ namespace pcl_frontier_python
     toScoreCloud (const py::handle& scores, std::size_t points)
     {
       const py::array array = py::module_::import ("numpy").attr ("asarray") (scores);
-      if (!py::isinstance<py::array_t<ScoreRecord> > (array) || array.ndim () != 1)
+      const bool plain = py::isinstance<py::array_t<PlainScoreRecord> > (array);
+      if ((!plain && !py::isinstance<py::array_t<ScoreRecord> > (array)) || array.ndim () != 1)
         throw py::value_error ("scores: expected the structured score array of detect(), got "
                                "dtype " +
                                py::str (array.dtype ()).cast<std::string> ());
       if (static_cast<std::size_t> (array.shape (0)) != points)
         throw py::value_error ("scores: expected one score per point (" + std::to_string (points) +
                                "), got " + std::to_string (array.shape (0)));
-      const auto view = array.cast<py::array_t<ScoreRecord> > ().unchecked<1> ();
       auto cloud = pcl::make_shared<pcl::PointCloud<pcl_frontier::FrontierScore> > ();
       cloud->resize (points);
-      for (std::size_t i = 0; i < points; ++i)
+      const auto copy = [&] (auto view)
       {
-        const ScoreRecord& r = view (i);
-        (*cloud)[i] = {r.score, r.neighbours, r.direction[0], r.direction[1], r.direction[2]};
-      }
+        for (std::size_t i = 0; i < points; ++i)
+        {
+          const auto& r = view (i);
+          (*cloud)[i] = {r.score, r.neighbours, r.direction[0], r.direction[1], r.direction[2]};
+        }
+      };
+      if (plain)
+        copy (array.cast<py::array_t<PlainScoreRecord> > ().unchecked<1> ());
+      else
+        copy (array.cast<py::array_t<ScoreRecord> > ().unchecked<1> ());
       return (cloud);
     }
 
@@ -215,6 +252,7 @@ namespace pcl_frontier_python
   {
     using namespace pybind11::literals;
     PYBIND11_NUMPY_DTYPE (ScoreRecord, score, neighbours, direction, projected_score, confidence);
+    PYBIND11_NUMPY_DTYPE (PlainScoreRecord, score, neighbours, direction);
     PYBIND11_NUMPY_DTYPE (GoalRecord, rank, size, nearest_index, goal, direction, centroid, heading,
                           utility, distance, coherence);
     py::class_<Goal> (m, "Goal",
@@ -306,10 +344,12 @@ namespace pcl_frontier_python
            "points: (N, 3) float32 or float64 array (NaN rows are kept, never frontiers).\n"
            "Returns (indices, scores): the int64 rows of the frontier points, ascending, and one "
            "structured record per row (score, neighbours, direction (3,), projected_score, "
-           "confidence).",
+           "confidence; without the last two when confidence=False, which skips their "
+           "second pass over the map).",
            "points"_a, "mpd"_a = 0.1, "radius"_a = 0.35, "threshold"_a = 0.22,
            "filters"_a = py::make_tuple ("count"), "threads"_a = 0, py::kw_only (),
-           "count_threshold"_a = 0.0, "plane_distance"_a = 0.05, "projected_threshold"_a = 0.20);
+           "count_threshold"_a = 0.0, "plane_distance"_a = 0.05, "projected_threshold"_a = 0.20,
+           "confidence"_a = true);
     m.def ("mean_vector", &meanVector,
            "The mean-vector score ||P_t - P_m|| / LNR of every row (MeanVectorEstimation).\n\n"
            "Returns (scores, directions): float32 (N,) and float32 (N, 3), NaN and zero for a "
@@ -324,6 +364,7 @@ namespace pcl_frontier_python
            "min_size"_a = 10, "standoff"_a = 1.0, py::kw_only (), "tolerance"_a = 0.4,
            "size_weight"_a = 1.0, "distance_weight"_a = 1.0, "as_array"_a = false);
     m.attr ("SCORE_DTYPE") = py::dtype::of<ScoreRecord> ();
+    m.attr ("PLAIN_SCORE_DTYPE") = py::dtype::of<PlainScoreRecord> ();
     m.attr ("GOAL_DTYPE") = py::dtype::of<GoalRecord> ();
   }
 } // namespace pcl_frontier_python

@@ -192,3 +192,13 @@ def test_the_gil_is_released_during_the_work():
         sys.setswitchinterval(interval)
         observer.join()
     assert counted > 0
+
+
+def test_without_confidence_the_plain_scores_are_the_same(cloud):
+    indices, scores = pf.detect(cloud)
+    plain_indices, plain = pf.detect(cloud, confidence=False)
+    assert plain.dtype == pf.PLAIN_SCORE_DTYPE
+    assert plain.dtype.names == ("score", "neighbours", "direction")
+    np.testing.assert_array_equal(plain_indices, indices)
+    for field in plain.dtype.names:
+        np.testing.assert_array_equal(plain[field], scores[field])

@@ -106,3 +106,10 @@ def test_scores_must_cover_every_point(detected):
     points, indices, scores = detected
     with pytest.raises(ValueError, match=r"one score per point \(%d\), got 5" % len(points)):
         pf.goals(points, indices, scores[:5])
+
+
+def test_plain_scores_give_the_same_goals(detected):
+    points, indices, scores = detected
+    _, plain = pf.detect(points, filters="none", confidence=False)
+    expected = pf.goals(points, indices, scores, as_array=True)
+    np.testing.assert_array_equal(pf.goals(points, indices, plain, as_array=True), expected)
