@@ -4,10 +4,13 @@ cloud of about 1 M points, by the wall clock: the first call and the median of t
 
     PYTHONPATH=build/python /usr/bin/python3 python/bench/bench_python.py build [points] [runs]
 
+BENCH_MODES=plain (or full) runs one mode only.
+
 The cloud: a plane 100 m x 100 m sampled every 0.1 m, jittered by up to 2 cm, with square holes
 (open edges), written to a binary PCD in a temporary folder. The C++ program loads it and times
-FrontierDetection (count filter, CellHash) + computeNeighbourhoodScores; Python times detect()
-on the (N, 3) float64 array a user holds (Open3D's layout) and on float32, conversion included.
+FrontierDetection (count filter, CellHash), then computeNeighbourhoodScores in the mode "full";
+Python times detect (confidence=False) and detect () on the (N, 3) float64 array a user holds
+(Open3D's layout) and on float32, conversion and records included.
 """
 
 import os
@@ -41,33 +44,55 @@ def summary(name, times):
         name, times[0], statistics.median(times), len(times))
 
 
+def modes():
+    """The modes to run, from the environment (BENCH_MODES=plain,full by default)."""
+    return [m for m in os.environ.get("BENCH_MODES", "plain,full").split(",") if m]
+
+
+def cpp_times(build, path, runs, mode):
+    out = subprocess.run([os.path.join(build, "python", "bench_python_detect"), path, str(runs),
+                          mode], check=True, capture_output=True, text=True).stdout
+    return [float(line.split()[2]) for line in out.splitlines()], out.splitlines()[0]
+
+
+def python_times(array, runs, confidence):
+    times = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        indices, _ = pf.detect(array, confidence=confidence)
+        times.append(1000.0 * (time.perf_counter() - start))
+    return times, len(indices)
+
+
 def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
     points = int(sys.argv[2]) if len(sys.argv) > 2 else 1040000
     runs = int(sys.argv[3]) if len(sys.argv) > 3 else 5
     data = cloud(points)
     f32 = data.astype(np.float32)
-    print("cloud: %d points; load average before: %s" % (len(data), os.getloadavg()))
+    print("cloud: %d points; load average before: %.2f %.2f %.2f" % (len(data), *os.getloadavg()))
     with tempfile.TemporaryDirectory() as folder:
         path = os.path.join(folder, "map.pcd")
         pcd.write_xyz(path, f32)
-        out = subprocess.run([os.path.join(build, "python", "bench_python_detect"), path,
-                              str(runs)], check=True, capture_output=True, text=True).stdout
-    cpp = [float(line.split()[2]) for line in out.splitlines()]
-    python64, python32 = [], []
-    for _ in range(runs):
-        for array, times in [(data, python64), (f32, python32)]:
-            start = time.perf_counter()
-            indices, _ = pf.detect(array)
-            times.append(1000.0 * (time.perf_counter() - start))
-    print(summary("C++ (bench_python_detect)", cpp))
-    print(summary("pcl_frontier.detect, float64", python64))
-    print(summary("pcl_frontier.detect, float32", python32))
-    print("median ratio Python / C++: float64 %.3f, float32 %.3f" % (
-        statistics.median(python64) / statistics.median(cpp),
-        statistics.median(python32) / statistics.median(cpp)))
-    print("frontiers: %d (C++: %s); load average after: %s" % (
-        len(indices), out.splitlines()[0].split(", ")[1].split()[0], os.getloadavg()))
+        for mode in modes():
+            confidence = mode == "full"
+            # Interleaved, so that a change of the machine's load hits both sides alike.
+            cpp, python64, python32 = [], [], []
+            for _ in range(runs):
+                times, line = cpp_times(build, path, 1, mode)
+                cpp += times
+                times, count = python_times(data, 1, confidence)
+                python64 += times
+                python32 += python_times(f32, 1, confidence)[0]
+            print("confidence=%s (C++ mode %s): %d frontiers (C++: %s)" % (
+                confidence, mode, count, line.split(", ")[1].split()[0]))
+            print("  " + summary("C++ (bench_python_detect)", cpp))
+            print("  " + summary("pcl_frontier.detect, float64", python64))
+            print("  " + summary("pcl_frontier.detect, float32", python32))
+            print("  median ratio Python / C++: float64 %.3f, float32 %.3f" % (
+                statistics.median(python64) / statistics.median(cpp),
+                statistics.median(python32) / statistics.median(cpp)))
+    print("load average after: %.2f %.2f %.2f" % os.getloadavg())
 
 
 if __name__ == "__main__":

@@ -22,13 +22,14 @@
 
 using Point = pcl::PointXYZ;
 
-/** What pcl_frontier.detect (points) does after converting the array (confidence: the
-  * projected score and the confidence too); the number of frontier points. */
+/** What pcl_frontier.detect (points, threads=threads) does after converting the array
+  * (confidence: the projected score and the confidence too); the number of frontier points. */
 __attribute__ ((noinline)) std::size_t
-detectOnce (const pcl::PointCloud<Point>::ConstPtr& cloud, bool confidence)
+detectOnce (const pcl::PointCloud<Point>::ConstPtr& cloud, bool confidence, unsigned int threads)
 {
   pcl_frontier::FrontierDetection<Point> detector;
   detector.setInputCloud (cloud);
+  detector.setNumberOfThreads (threads);
   detector.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<Point> > (
     pcl_frontier::search::kBlockCellSizeInRadii * detector.getRadiusSearch ()));
   detector.addFalsePositiveFilter (pcl::make_shared<pcl_frontier::NeighbourCountFilter<Point> > ());
@@ -47,12 +48,15 @@ main (int argc, char** argv)
 {
   if (argc < 2)
   {
-    std::fprintf (stderr, "Usage: %s map.pcd [runs (default 5)] [full (default) | plain]\n",
+    std::fprintf (stderr,
+                  "Usage: %s map.pcd [runs (default 5)] [full (default) | plain] [threads "
+                  "(default 0: all cores, as pcl_frontier.detect)]\n",
                   argv[0]);
     return (1);
   }
   const int runs = argc > 2 ? std::atoi (argv[2]) : 5;
   const bool confidence = argc <= 3 || std::string (argv[3]) != "plain";
+  const unsigned int threads = argc > 4 ? static_cast<unsigned int> (std::atoi (argv[4])) : 0;
   pcl_frontier::io::LoadedCloud input;
   const std::string error = pcl_frontier::io::loadCloud (argv[1], input);
   if (!error.empty ())
@@ -63,7 +67,7 @@ main (int argc, char** argv)
   for (int run = 0; run < runs; ++run)
   {
     const auto start = std::chrono::steady_clock::now ();
-    const std::size_t frontiers = detectOnce (input.xyz, confidence);
+    const std::size_t frontiers = detectOnce (input.xyz, confidence, threads);
     const std::chrono::duration<double, std::milli> elapsed =
       std::chrono::steady_clock::now () - start;
     std::printf ("run %d: %.1f ms, %zu frontiers of %zu points\n", run, elapsed.count (), frontiers,
