@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The core alone, as on a machine without liboctomap-dev: PCL_FRONTIER_BUILD_SIM=OFF, with
 # find_package(octomap) disabled so that any use of it fails, then the core's tests, the detect
-# and goals tools' tests and the installed-package check (build-core).
+# and goals tools' tests, the installed-package check and the Python module's tests (the module
+# needs the core only; without the sim library it has no pcl_frontier.sim) (build-core).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh

@@ -40,7 +40,7 @@ def cloud(points):
 
 
 def summary(name, times):
-    return "%-34s first %8.1f ms   median %8.1f ms   (%d runs)" % (
+    return "%-40s first %8.1f ms   median %8.1f ms   (%d runs)" % (
         name, times[0], statistics.median(times), len(times))
 
 
@@ -52,16 +52,17 @@ def modes():
 def cpp_times(build, path, runs, mode):
     out = subprocess.run([os.path.join(build, "python", "bench_python_detect"), path, str(runs),
                           mode], check=True, capture_output=True, text=True).stdout
-    return [float(line.split()[2]) for line in out.splitlines()], out.splitlines()[0]
+    lines = out.splitlines()
+    return ([float(line.split()[2]) for line in lines],
+            [float(line.split()[-3]) for line in lines], lines[0])
 
 
-def python_times(array, runs, confidence):
-    times = []
-    for _ in range(runs):
-        start = time.perf_counter()
-        indices, _ = pf.detect(array, confidence=confidence)
-        times.append(1000.0 * (time.perf_counter() - start))
-    return times, len(indices)
+def python_times(array, confidence):
+    """Wall clock and CPU time (every thread of the process) of one detect(), ms."""
+    start, cpu_start = time.perf_counter(), time.process_time()
+    indices, _ = pf.detect(array, confidence=confidence)
+    cpu = 1000.0 * (time.process_time() - cpu_start)
+    return 1000.0 * (time.perf_counter() - start), cpu, len(indices)
 
 
 def main():
@@ -77,21 +78,27 @@ def main():
         for mode in modes():
             confidence = mode == "full"
             # Interleaved, so that a change of the machine's load hits both sides alike.
-            cpp, python64, python32 = [], [], []
+            rows = {name: ([], []) for name in ["C++", "float64", "float32"]}
             for _ in range(runs):
-                times, line = cpp_times(build, path, 1, mode)
-                cpp += times
-                times, count = python_times(data, 1, confidence)
-                python64 += times
-                python32 += python_times(f32, 1, confidence)[0]
+                wall, cpu, line = cpp_times(build, path, 1, mode)
+                rows["C++"][0].extend(wall)
+                rows["C++"][1].extend(cpu)
+                for name, array in [("float64", data), ("float32", f32)]:
+                    wall, cpu, count = python_times(array, confidence)
+                    rows[name][0].append(wall)
+                    rows[name][1].append(cpu)
             print("confidence=%s (C++ mode %s): %d frontiers (C++: %s)" % (
                 confidence, mode, count, line.split(", ")[1].split()[0]))
-            print("  " + summary("C++ (bench_python_detect)", cpp))
-            print("  " + summary("pcl_frontier.detect, float64", python64))
-            print("  " + summary("pcl_frontier.detect, float32", python32))
-            print("  median ratio Python / C++: float64 %.3f, float32 %.3f" % (
-                statistics.median(python64) / statistics.median(cpp),
-                statistics.median(python32) / statistics.median(cpp)))
+            for name, label in [("C++", "C++ (bench_python_detect)"),
+                                ("float64", "pcl_frontier.detect, float64"),
+                                ("float32", "pcl_frontier.detect, float32")]:
+                print("  " + summary(label + ", wall", rows[name][0]))
+                print("  " + summary(label + ", CPU", rows[name][1]))
+            for index, kind in [(0, "wall"), (1, "CPU")]:
+                cpp = statistics.median(rows["C++"][index])
+                print("  median %s ratio Python / C++: float64 %.3f, float32 %.3f" % (
+                    kind, statistics.median(rows["float64"][index]) / cpp,
+                    statistics.median(rows["float32"][index]) / cpp))
     print("load average after: %.2f %.2f %.2f" % os.getloadavg())
 
 

@@ -6,7 +6,8 @@
  *  \brief The C++ side of python/bench/bench_python.py: the library calls of
  *  pcl_frontier.detect (FrontierDetection with the count filter over a CellHash, then, in the
  *  mode "full", computeNeighbourhoodScores), timed by the wall clock on a PCD file, one line per
- *  run. detectOnce is the unit that callgrind's --toggle-collect counts.
+ *  run (wall clock and CPU time of the process). detectOnce is the unit the callgrind counts
+ *  of callgrind_python.sh cover.
  */
 #include <pcl_frontier/features/frontier_confidence.h>
 #include <pcl_frontier/filters/frontier_detection.h>
@@ -15,6 +16,7 @@
 #include <pcl_frontier/search/cell_hash.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -67,11 +69,13 @@ main (int argc, char** argv)
   for (int run = 0; run < runs; ++run)
   {
     const auto start = std::chrono::steady_clock::now ();
+    const std::clock_t cpu_start = std::clock ();
     const std::size_t frontiers = detectOnce (input.xyz, confidence, threads);
+    const double cpu_ms = 1000.0 * static_cast<double> (std::clock () - cpu_start) / CLOCKS_PER_SEC;
     const std::chrono::duration<double, std::milli> elapsed =
       std::chrono::steady_clock::now () - start;
-    std::printf ("run %d: %.1f ms, %zu frontiers of %zu points\n", run, elapsed.count (), frontiers,
-                 input.xyz->size ());
+    std::printf ("run %d: %.1f ms, %zu frontiers of %zu points, %.1f ms CPU\n", run,
+                 elapsed.count (), frontiers, input.xyz->size (), cpu_ms);
   }
   return (0);
 }
