@@ -18,8 +18,8 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <cstddef>
 #include <new>
-#include <type_traits>
 
 namespace pcl_frontier_python
 {
@@ -49,30 +49,60 @@ namespace pcl_frontier_python
         float coherence;
     };
 
-    /** One record per point of detect()'s result: the plain score, and with \a neighbourhoods
-      * also the projected score and the confidence. */
-    template <typename Record>
-    std::vector<Record>
+    /** One record per point of detect()'s result: the plain score, the projected score and
+      * the confidence. */
+    std::vector<ScoreRecord>
     toRecords (const pcl::PointCloud<pcl_frontier::FrontierScore>& scores,
                const std::vector<pcl_frontier::NeighbourhoodScores>& neighbourhoods)
     {
-      std::vector<Record> records (scores.size ());
+      std::vector<ScoreRecord> records (scores.size ());
       for (std::size_t i = 0; i < records.size (); ++i)
       {
         const pcl_frontier::FrontierScore& s = scores[i];
-        Record& r = records[i];
-        r.score = s.score;
-        r.neighbours = s.neighbours;
-        r.direction[0] = s.direction_x;
-        r.direction[1] = s.direction_y;
-        r.direction[2] = s.direction_z;
-        if constexpr (std::is_same_v<Record, ScoreRecord>)
-        {
-          r.projected_score = neighbourhoods[i].projected_score;
-          r.confidence = neighbourhoods[i].confidence;
-        }
+        records[i] = {s.score,
+                      s.neighbours,
+                      {s.direction_x, s.direction_y, s.direction_z},
+                      neighbourhoods[i].projected_score,
+                      neighbourhoods[i].confidence};
       }
       return (records);
+    }
+
+    /** FrontierDetection whose scores can be taken over without a copy (they are a
+      * FrontierFilter member). */
+    class Detector : public pcl_frontier::FrontierDetection<Point>
+    {
+      public:
+        /** The scores of the last filter () call, moved out (the detector's are empty then). */
+        pcl::PointCloud<pcl_frontier::FrontierScore>
+        takeScores ()
+        {
+          return (std::move (scores_));
+        }
+    };
+
+    // PlainScoreRecord is FrontierScore's layout, so that numpy can view the library's scores.
+    static_assert (sizeof (PlainScoreRecord) == sizeof (pcl_frontier::FrontierScore) &&
+                     offsetof (PlainScoreRecord, neighbours) ==
+                       offsetof (pcl_frontier::FrontierScore, neighbours) &&
+                     offsetof (PlainScoreRecord, direction) ==
+                       offsetof (pcl_frontier::FrontierScore, direction_x),
+                   "PlainScoreRecord must match pcl_frontier::FrontierScore");
+
+    /** The detector's scores as a PLAIN_SCORE_DTYPE array that owns them (no copy). */
+    py::array
+    toPlainArray (Detector& detector)
+    {
+      auto* scores = new pcl::PointCloud<pcl_frontier::FrontierScore> (detector.takeScores ());
+      py::capsule owner (scores,
+                         [] (void* p)
+                         {
+                           delete static_cast<pcl::PointCloud<pcl_frontier::FrontierScore>*> (p);
+                         });
+      static const pcl_frontier::FrontierScore empty{};
+      const void* data = scores->empty () ? &empty : scores->data ();
+      return (py::array_t<PlainScoreRecord> (scores->size (),
+                                             static_cast<const PlainScoreRecord*> (data), owner));
     }
 
     py::tuple
@@ -84,13 +114,12 @@ namespace pcl_frontier_python
                                   projected_threshold};
       const unsigned int nr_threads = toThreads (threads);
       const auto cloud = toCloud (points, "points");
-      pcl_frontier::FrontierDetection<Point> detector;
+      Detector detector;
       detector.setInputCloud (cloud);
       configureDetector (detector, mpd, radius, threshold, options, nr_threads);
       pcl::Indices frontiers;
       std::vector<pcl_frontier::NeighbourhoodScores> neighbourhoods;
       std::vector<ScoreRecord> records;
-      std::vector<PlainScoreRecord> plain_records;
       {
         py::gil_scoped_release release;
         if (!cloud->empty ())
@@ -105,13 +134,11 @@ namespace pcl_frontier_python
             throw std::bad_alloc ();
         }
         if (confidence)
-          records = toRecords<ScoreRecord> (detector.getScores (), neighbourhoods);
-        else
-          plain_records = toRecords<PlainScoreRecord> (detector.getScores (), neighbourhoods);
+          records = toRecords (detector.getScores (), neighbourhoods);
       }
       if (confidence)
         return (py::make_tuple (toIndexArray (frontiers), toArray (std::move (records))));
-      return (py::make_tuple (toIndexArray (frontiers), toArray (std::move (plain_records))));
+      return (py::make_tuple (toIndexArray (frontiers), toPlainArray (detector)));
     }
 
     py::tuple
