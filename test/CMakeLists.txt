@@ -92,7 +92,7 @@ add_test(NAME installed_package_consumer
     -DC_COMPILER=${CMAKE_C_COMPILER} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DSANITIZE=${PCL_FRONTIER_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_consumer.cmake)
-set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 900)
+set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 900 RESOURCE_LOCK build_tree_install)
 
 # The examples, run on the demo's tunnel.
 if(TARGET pcl_frontier_demo)
