@@ -5,9 +5,7 @@
 #include "cli_common.h"
 #include <pcl_frontier/io/pcd_reader.h>
 
-#include <pcl_frontier/filters/neighbour_count_filter.h>
-#include <pcl_frontier/filters/plane_distance_filter.h>
-#include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/filters/filter_chain.h>
 #include <pcl_frontier/search/cell_hash.h>
 
 #include <pcl_frontier/common/point_spacing.h>
@@ -209,39 +207,19 @@ namespace pcl_frontier_cli
     else
       detector.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<Point> > (
         pcl_frontier::search::kBlockCellSizeInRadii * options.parameters.radius));
-    detector.setFalsePositiveFilters ({});
-    std::stringstream names (options.filter_names);
-    std::string name;
-    while (std::getline (names, name, ','))
+    pcl_frontier::FilterChainThresholds thresholds;
+    thresholds.count_threshold = options.count_threshold;
+    thresholds.plane_distance_threshold = options.plane_distance_threshold;
+    thresholds.projected_threshold = options.projected_threshold;
+    std::vector<pcl_frontier::FrontierFilter<Point>::Ptr> filters;
+    const std::string error = pcl_frontier::makeFalsePositiveFilters<Point> (
+      pcl_frontier::splitFilterChain (options.filter_names), filters, thresholds);
+    if (!error.empty ())
     {
-      if (name == "none")
-        continue;
-      if (name == "count")
-      {
-        auto filter = pcl::make_shared<pcl_frontier::NeighbourCountFilter<Point> > ();
-        filter->setCountThreshold (options.count_threshold);
-        detector.addFalsePositiveFilter (filter);
-      }
-      else if (name == "plane_distance")
-      {
-        auto filter = pcl::make_shared<pcl_frontier::PlaneDistanceFilter<Point> > ();
-        filter->setPlaneDistanceThreshold (options.plane_distance_threshold);
-        detector.addFalsePositiveFilter (filter);
-      }
-      else if (name == "plane_projection")
-      {
-        auto filter = pcl::make_shared<pcl_frontier::PlaneProjectionFilter<Point> > ();
-        filter->setProjectedThreshold (options.projected_threshold);
-        detector.addFalsePositiveFilter (filter);
-      }
-      else
-      {
-        fail (
-          "option -filter: unknown filter '%s' (none, count, plane_distance, plane_projection).",
-          name.c_str ());
-        return (false);
-      }
+      fail ("option -filter: %s.", error.c_str ());
+      return (false);
     }
+    detector.setFalsePositiveFilters (filters);
     return (true);
   }
 

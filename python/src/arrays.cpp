@@ -7,9 +7,7 @@
  */
 #include "arrays.h"
 
-#include <pcl_frontier/filters/neighbour_count_filter.h>
-#include <pcl_frontier/filters/plane_distance_filter.h>
-#include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/filters/filter_chain.h>
 #include <pcl_frontier/search/cell_hash.h>
 
 #include <cmath>
@@ -210,9 +208,7 @@ namespace pcl_frontier_python
       return (names);
     if (py::isinstance<py::str> (filters))
     {
-      std::stringstream list (filters.cast<std::string> ());
-      for (std::string name; std::getline (list, name, ',');)
-        names.push_back (name);
+      names = pcl_frontier::splitFilterChain (filters.cast<std::string> ());
     }
     else
     {
@@ -224,11 +220,11 @@ namespace pcl_frontier_python
         names.push_back (item.cast<std::string> ());
       }
     }
-    for (const auto& name : names)
-      if (name != "none" && name != "count" && name != "plane_distance" &&
-          name != "plane_projection")
-        throw py::value_error ("filters: unknown filter '" + name +
-                               "' (none, count, plane_distance, plane_projection)");
+    std::vector<pcl_frontier::FrontierFilter<pcl::PointXYZ>::Ptr> checked;
+    const std::string error =
+      pcl_frontier::makeFalsePositiveFilters<pcl::PointXYZ> (names, checked);
+    if (!error.empty ())
+      throw py::value_error ("filters: " + error);
     return (names);
   }
 
@@ -254,28 +250,16 @@ namespace pcl_frontier_python
     if (std::isfinite (radius) && radius > 0.0)
       detector.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<Point> > (
         pcl_frontier::search::kBlockCellSizeInRadii * radius));
-    detector.setFalsePositiveFilters ({});
-    for (const auto& name : filters.names)
-    {
-      if (name == "count")
-      {
-        auto filter = pcl::make_shared<pcl_frontier::NeighbourCountFilter<Point> > ();
-        filter->setCountThreshold (filters.count_threshold);
-        detector.addFalsePositiveFilter (filter);
-      }
-      else if (name == "plane_distance")
-      {
-        auto filter = pcl::make_shared<pcl_frontier::PlaneDistanceFilter<Point> > ();
-        filter->setPlaneDistanceThreshold (filters.plane_distance);
-        detector.addFalsePositiveFilter (filter);
-      }
-      else if (name == "plane_projection")
-      {
-        auto filter = pcl::make_shared<pcl_frontier::PlaneProjectionFilter<Point> > ();
-        filter->setProjectedThreshold (filters.projected_threshold);
-        detector.addFalsePositiveFilter (filter);
-      }
-    }
+    pcl_frontier::FilterChainThresholds thresholds;
+    thresholds.count_threshold = filters.count_threshold;
+    thresholds.plane_distance_threshold = filters.plane_distance;
+    thresholds.projected_threshold = filters.projected_threshold;
+    std::vector<pcl_frontier::FrontierFilter<Point>::Ptr> chain;
+    const std::string error =
+      pcl_frontier::makeFalsePositiveFilters<Point> (filters.names, chain, thresholds);
+    if (!error.empty ())
+      throw py::value_error ("filters: " + error);
+    detector.setFalsePositiveFilters (chain);
     checkOrRaise (
       [&]
       {

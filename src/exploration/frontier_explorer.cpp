@@ -4,9 +4,7 @@
  */
 #include <pcl_frontier/exploration/frontier_explorer.h>
 #include <pcl_frontier/exploration/frontier_clustering.h>
-#include <pcl_frontier/filters/neighbour_count_filter.h>
-#include <pcl_frontier/filters/plane_distance_filter.h>
-#include <pcl_frontier/filters/plane_projection_filter.h>
+#include <pcl_frontier/filters/filter_chain.h>
 
 #include <pcl/console/print.h>
 #include <pcl/filters/voxel_grid.h>
@@ -19,32 +17,6 @@ namespace pcl_frontier
   namespace
   {
     using Point = pcl::PointXYZ;
-
-    /** The filter named \a name with its default threshold; null for an unknown name. */
-    FrontierFilter<Point>::Ptr
-    makeFilter (const std::string& name)
-    {
-      if (name == "count")
-        return (pcl::make_shared<NeighbourCountFilter<Point> > ());
-      if (name == "plane_distance")
-        return (pcl::make_shared<PlaneDistanceFilter<Point> > ());
-      if (name == "plane_projection")
-        return (pcl::make_shared<PlaneProjectionFilter<Point> > ());
-      return (nullptr);
-    }
-
-    /** The names of a comma-separated chain, "none" left out. */
-    std::vector<std::string>
-    filterNames (const std::string& chain)
-    {
-      std::vector<std::string> names;
-      std::stringstream stream (chain);
-      std::string name;
-      while (std::getline (stream, name, ','))
-        if (name != "none")
-          names.push_back (name);
-      return (names);
-    }
 
     std::string
     describe (const char* field, double value, const char* rule)
@@ -69,10 +41,11 @@ namespace pcl_frontier
       return (describe ("radius", p.radius, "must be a finite distance > mpd"));
     if (!(p.threshold > 0.0 && p.threshold < 1.0))
       return (describe ("threshold", p.threshold, "must lie in (0, 1)"));
-    for (const std::string& name : filterNames (p.filter))
-      if (!makeFilter (name))
-        return ("filter = '" + p.filter + "': unknown filter '" + name +
-                "' (none, count, plane_distance, plane_projection, or a comma-separated chain)");
+    std::vector<FrontierFilter<Point>::Ptr> filters;
+    const std::string chain_error =
+      makeFalsePositiveFilters<Point> (splitFilterChain (p.filter), filters);
+    if (!chain_error.empty ())
+      return ("filter = '" + p.filter + "': " + chain_error);
     if (p.min_cluster_size < 1)
       return (describe ("min_cluster_size", p.min_cluster_size, "must be >= 1 point"));
     if (!(p.cluster_tolerance > 0.0) || !std::isfinite (p.cluster_tolerance))
@@ -113,8 +86,9 @@ namespace pcl_frontier
     detector->setRadiusSearch (parameters_.radius);
     detector->setThreshold (parameters_.threshold);
     detector->setNumberOfThreads (static_cast<unsigned int> (parameters_.threads));
-    for (const std::string& name : filterNames (parameters_.filter))
-      detector->addFalsePositiveFilter (makeFilter (name));
+    std::vector<FrontierFilter<Point>::Ptr> filters;
+    makeFalsePositiveFilters<Point> (splitFilterChain (parameters_.filter), filters);
+    detector->setFalsePositiveFilters (filters);
     return (detector);
   }
 
