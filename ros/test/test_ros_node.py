@@ -396,7 +396,9 @@ def check_box(topics, publishers):
     publishers["tf"].publish(TFMessage([t]))
     time.sleep(0.1)
     publishers["box"].publish(scan)
-    ok = topics["box"].wait(lambda t: t.get("exploration_done") is not None)
+    # goals and exploration_done travel on separate connections: wait for both.
+    ok = topics["box"].wait(
+        lambda t: t.get("exploration_done") is not None and t.get("goals") is not None)
     Check.that(ok and topics["box"].get("exploration_done").data and
                len(topics["box"].get("goals").poses) == 0,
                "closed box: exploration_done true, no goal")

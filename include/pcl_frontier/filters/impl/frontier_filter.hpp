@@ -211,7 +211,9 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
 
   if (!search_)
   {
-    const auto hash = pcl::make_shared<search::CellHash<PointT> > ();
+    // Sized for the block path now: the data-fit check's radius searches come first.
+    const auto hash =
+      pcl::make_shared<search::CellHash<PointT> > (search::kBlockCellSizeInRadii * params_.radius);
     setSearchMethod (hash);
     own_search_ = hash;
   }
