@@ -46,7 +46,10 @@ endif()
 # agreement tests run the built pcl_frontier_detect, the install test installs into a scratch
 # prefix and imports the module from there.
 if(PCL_FRONTIER_BUILD_TESTS)
-  set(python_tests detect goals frontier_map sim examples install)
+  set(python_tests detect goals frontier_map examples install)
+  if(PCL_FRONTIER_BUILD_SIM)
+    list(APPEND python_tests sim) # pcl_frontier.sim exists only with the sim library
+  endif()
   set(python_environment
     PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}
     PYTHONDONTWRITEBYTECODE=1
