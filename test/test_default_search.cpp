@@ -216,8 +216,10 @@ TEST (DefaultSearch, TheIndexIsTheSameForEveryThreadCount)
   pcl_frontier::ShapeGenerator generator;
   generator.setNoiseStdDev (0.002);
   Cloud::Ptr cloud (new Cloud);
+  // The generated shape is held here: a range-for over a temporary's member would outlive it.
+  const pcl_frontier::LabelledCloud tunnel = generator.generate (pcl_frontier::Shape::Tunnel);
   for (int copy = 0; copy < 30; ++copy)
-    for (const auto& p : *generator.generate (pcl_frontier::Shape::Tunnel).cloud)
+    for (const auto& p : *tunnel.cloud)
       cloud->push_back (Point (p.x + 4.0f * copy, p.y, p.z));
   ASSERT_GT (cloud->size (), 3u * 16384u);
   pcl::IndicesPtr subset (new pcl::Indices);
