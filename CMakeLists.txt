@@ -62,6 +62,9 @@ add_library(pcl_frontier
   src/exploration/frontier_clustering.cpp
   src/exploration/goal_blacklist.cpp
   src/exploration/frontier_explorer.cpp
+  src/exploration/traversability_grid.cpp
+  src/exploration/grid_planner.cpp
+  src/exploration/goal_pose_finder.cpp
   src/io/pcd_reader.cpp
   src/io/cloud_io.cpp
 )

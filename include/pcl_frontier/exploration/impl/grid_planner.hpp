@@ -1,0 +1,206 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl_frontier/exploration/grid_planner.h>
+
+#include <pcl/console/print.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <unordered_set>
+#include <utility>
+
+template <typename PointT>
+void
+pcl_frontier::GridPlanner<PointT>::setGrid (const Grid& grid)
+{
+  grid_ = &grid;
+  nodes_.clear ();
+}
+
+template <typename PointT>
+bool
+pcl_frontier::GridPlanner<PointT>::snap (const Eigen::Vector3f& p, CellIndex& cell) const
+{
+  if (!grid_ || !p.allFinite ())
+    return (false);
+  const CellIndex own = grid_->cellOf (p);
+  if (grid_->isTraversable (own))
+  {
+    cell = own;
+    return (true);
+  }
+  const float size = grid_->getCellSize ();
+  const float reach = grid_->getRobot ().radius + size;
+  const int n = static_cast<int> (std::ceil (reach / size));
+  float best = std::numeric_limits<float>::infinity ();
+  for (int dx = -n; dx <= n; ++dx)
+    for (int dy = -n; dy <= n; ++dy)
+    {
+      const CellIndex c (own.x () + dx, own.y () + dy);
+      if (!grid_->isTraversable (c))
+        continue;
+      const Eigen::Vector3f centre = grid_->cellCentre (c);
+      const float d = std::hypot (centre.x () - p.x (), centre.y () - p.y ());
+      if (d <= reach && d < best) // the scan runs by ascending (ix, iy): ties keep the lower
+      {
+        best = d;
+        cell = c;
+      }
+    }
+  return (std::isfinite (best));
+}
+
+template <typename PointT>
+float
+pcl_frontier::GridPlanner<PointT>::search (const CellIndex& start, const CellIndex* goal,
+                                           std::unordered_map<Key, Node>& nodes) const
+{
+  using Entry = std::pair<float, Key>; // (priority, cell): equal priorities by lower key
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  const float size = grid_->getCellSize ();
+  const float max_step = grid_->getRobot ().max_step;
+  const Eigen::Vector3f goal_centre = goal ? grid_->cellCentre (*goal) : Eigen::Vector3f::Zero ();
+  const auto heuristic = [&] (const Eigen::Vector3f& centre)
+  {
+    return (goal ? (centre - goal_centre).norm () : 0.f);
+  };
+  std::unordered_set<Key> closed;
+  nodes.clear ();
+  nodes[keyOf (start)] = Node{0.f, keyOf (start)};
+  open.emplace (heuristic (grid_->cellCentre (start)), keyOf (start));
+  while (!open.empty ())
+  {
+    const Key key = open.top ().second;
+    open.pop ();
+    const CellIndex cell = cellOfKey (key);
+    const float cost = nodes[key].cost;
+    if (goal && cell == *goal)
+      return (cost);
+    // A cell can be queued more than once; only its first (cheapest) entry is expanded.
+    if (!closed.insert (key).second)
+      continue;
+    const Eigen::Vector3f centre = grid_->cellCentre (cell);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+      {
+        const CellIndex next (cell.x () + dx, cell.y () + dy);
+        if ((!dx && !dy) || !grid_->isTraversable (next))
+          continue;
+        if (dx && dy &&
+            (!grid_->isTraversable (CellIndex (cell.x () + dx, cell.y ())) ||
+             !grid_->isTraversable (CellIndex (cell.x (), cell.y () + dy))))
+          continue;
+        const Eigen::Vector3f next_centre = grid_->cellCentre (next);
+        const float dz = next_centre.z () - centre.z ();
+        if (std::abs (dz) > max_step)
+          continue;
+        const float step =
+          std::sqrt (static_cast<float> (dx * dx + dy * dy) * size * size + dz * dz);
+        const float next_cost = cost + step;
+        const Key next_key = keyOf (next);
+        const auto it = nodes.find (next_key);
+        if (closed.count (next_key) || (it != nodes.end () && !(next_cost < it->second.cost)))
+          continue;
+        nodes[next_key] = Node{next_cost, key};
+        open.emplace (next_cost + heuristic (next_centre), next_key);
+      }
+  }
+  return (goal ? std::numeric_limits<float>::infinity () : 0.f);
+}
+
+template <typename PointT>
+bool
+pcl_frontier::GridPlanner<PointT>::computeCosts (const Eigen::Vector3f& start)
+{
+  nodes_.clear ();
+  if (!grid_)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::computeCosts] No grid (setGrid).\n", name_.c_str ());
+    return (false);
+  }
+  if (!snap (start, start_cell_))
+    return (false);
+  search (start_cell_, nullptr, nodes_);
+  return (true);
+}
+
+template <typename PointT>
+float
+pcl_frontier::GridPlanner<PointT>::costTo (const CellIndex& cell) const
+{
+  const auto it = nodes_.find (keyOf (cell));
+  return (it == nodes_.end () ? std::numeric_limits<float>::infinity () : it->second.cost);
+}
+
+template <typename PointT>
+float
+pcl_frontier::GridPlanner<PointT>::costTo (const Eigen::Vector3f& p) const
+{
+  if (!grid_ || !p.allFinite ())
+    return (std::numeric_limits<float>::infinity ());
+  return (costTo (grid_->cellOf (p)));
+}
+
+template <typename PointT>
+void
+pcl_frontier::GridPlanner<PointT>::trace (const std::unordered_map<Key, Node>& nodes,
+                                          const CellIndex& goal,
+                                          std::vector<Eigen::Vector3f>& waypoints) const
+{
+  waypoints.clear ();
+  Key key = keyOf (goal);
+  while (true)
+  {
+    waypoints.push_back (grid_->cellCentre (cellOfKey (key)));
+    const Key parent = nodes.at (key).parent;
+    if (parent == key)
+      break;
+    key = parent;
+  }
+  std::reverse (waypoints.begin (), waypoints.end ());
+}
+
+template <typename PointT>
+bool
+pcl_frontier::GridPlanner<PointT>::getPath (const Eigen::Vector3f& goal,
+                                            std::vector<Eigen::Vector3f>& waypoints) const
+{
+  waypoints.clear ();
+  if (!grid_ || !std::isfinite (costTo (goal)))
+    return (false);
+  trace (nodes_, grid_->cellOf (goal), waypoints);
+  return (true);
+}
+
+template <typename PointT>
+bool
+pcl_frontier::GridPlanner<PointT>::planPath (const Eigen::Vector3f& start,
+                                             const Eigen::Vector3f& goal,
+                                             std::vector<Eigen::Vector3f>& waypoints)
+{
+  waypoints.clear ();
+  planned_cost_ = std::numeric_limits<float>::infinity ();
+  if (!grid_)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::planPath] No grid (setGrid).\n", name_.c_str ());
+    return (false);
+  }
+  CellIndex from, to;
+  if (!snap (start, from) || !snap (goal, to))
+    return (false);
+  std::unordered_map<Key, Node> nodes;
+  planned_cost_ = search (from, &to, nodes);
+  if (!std::isfinite (planned_cost_))
+    return (false);
+  trace (nodes, to, waypoints);
+  return (true);
+}
+
+#define PCL_INSTANTIATE_GridPlanner(T) template class PCL_EXPORTS pcl_frontier::GridPlanner<T>;

@@ -1,0 +1,273 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file traversability_grid.h
+ *  \brief TraversabilityGrid: a 2.5D grid of the floor a ground robot can stand on, built from
+ *  the points of a map and kept up to date as the map grows.
+ */
+#pragma once
+
+#include <pcl_frontier/exploration/ground_robot.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/types.h>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace pcl_frontier
+{
+  /** \brief TraversabilityGrid divides the map's x-y plane into square cells and finds, per cell,
+    * the floor a ground robot (GroundRobot) stands on and whether the robot fits there.
+    *
+    * Per cell (column of map points):
+    * - floor: the lowest z whose band [z, z + floor band] holds at least the minimum number of
+    *   floor points of the column; the floor height is the median of those points. Lower lone
+    *   points (noise) are skipped. A column without such a band is unknown.
+    * - blocked: a point of the column lies in (floor + max_step, floor + height]: a wall, a beam
+    *   or a rock at body height. Points above floor + height (a tunnel's ceiling) do not block.
+    * - rough: a known 8-neighbour's floor differs by more than max_step (a step, the foot of a
+    *   wall seen from above), or the floor's gradient (central differences over the known
+    *   4-neighbours) is steeper than max_slope_deg.
+    *
+    * A cell is traversable when every cell whose centre lies within GroundRobot::radius of its
+    * centre is known, not blocked and not rough. Unknown cells are never traversable, so a path
+    * over traversable cells never crosses unmapped space.
+    *
+    * update (added) takes the indices of the points appended to the map since the last call
+    * (PointCloudMap::insert's result) and re-evaluates only the cells near them (within radius +
+    * 2 cells); the grid is then identical to compute () on the whole map, whatever the order in
+    * which the points arrived, because each cell is a function of the sorted heights of its
+    * column and of its neighbours.
+    * \code
+    * pcl_frontier::TraversabilityGrid<pcl::PointXYZ> grid;
+    * grid.setInputCloud (map.getCloud ());
+    * grid.compute ();
+    * const pcl::Indices added = map.insert (*scan, sensor_pose);
+    * grid.update (added);
+    * \endcode
+    * Bad parameters (cell size <= 0, a negative or non-finite robot dimension, no input) print a
+    * PCL_ERROR naming the class and the value, and compute () / update () return false with an
+    * empty grid.
+    */
+  template <typename PointT>
+  class TraversabilityGrid
+  {
+    public:
+      using Cloud = pcl::PointCloud<PointT>;
+      using CloudConstPtr = typename Cloud::ConstPtr;
+      /** \brief A cell: (ix, iy) = (floor (x / cell size), floor (y / cell size)). */
+      using CellIndex = Eigen::Vector2i;
+
+      /** \brief An empty grid: cell 0.2 m, the default GroundRobot, 2 floor points in a 0.1 m
+        * band. */
+      TraversabilityGrid () = default;
+
+      /** \brief Set the cell size, in metres (default 0.2; > 0). */
+      inline void
+      setCellSize (float metres)
+      {
+        cell_ = metres;
+        valid_ = false;
+      }
+
+      /** \brief Get the cell size, in metres. */
+      inline float
+      getCellSize () const
+      {
+        return (cell_);
+      }
+
+      /** \brief Set the robot (default GroundRobot ()). */
+      inline void
+      setRobot (const GroundRobot& robot)
+      {
+        robot_ = robot;
+        valid_ = false;
+      }
+
+      /** \brief Get the robot. */
+      inline const GroundRobot&
+      getRobot () const
+      {
+        return (robot_);
+      }
+
+      /** \brief Set the minimum number of points in a column's floor band (default 2; >= 1):
+        * fewer leave the cell unknown. */
+      inline void
+      setMinFloorPoints (unsigned int points)
+      {
+        min_floor_points_ = points;
+        valid_ = false;
+      }
+
+      /** \brief Get the minimum number of floor points of a cell. */
+      inline unsigned int
+      getMinFloorPoints () const
+      {
+        return (min_floor_points_);
+      }
+
+      /** \brief Set the floor band, in metres (default 0.1; > 0 and <= max_step): the height
+        * range above a column's lowest candidate point that its floor points lie in. */
+      inline void
+      setFloorBand (float metres)
+      {
+        floor_band_ = metres;
+        valid_ = false;
+      }
+
+      /** \brief Get the floor band, in metres. */
+      inline float
+      getFloorBand () const
+      {
+        return (floor_band_);
+      }
+
+      /** \brief Set the map (e.g. PointCloudMap::getCloud ()); compute () reads all of it,
+        * update () the given indices. */
+      inline void
+      setInputCloud (const CloudConstPtr& map)
+      {
+        input_ = map;
+        valid_ = false;
+      }
+
+      /** \brief Get the map. */
+      inline CloudConstPtr
+      getInputCloud () const
+      {
+        return (input_);
+      }
+
+      /** \brief Check the parameters: a PCL_ERROR naming the class and the value, and false. */
+      bool
+      checkParameters () const;
+
+      /** \brief Build the grid from every finite point of the map.
+        * \return false (and an empty grid) on bad parameters */
+      bool
+      compute ();
+
+      /** \brief Add the map points \a added (indices into the input cloud, each given once, over
+        * all calls) and re-evaluate the cells near them; runs compute () when the parameters or
+        * the input changed since the last compute ().
+        * \return false (and an empty grid) on bad parameters or an index out of range */
+      bool
+      update (const pcl::Indices& added);
+
+      /** \brief Whether the cell has a mapped floor. */
+      bool
+      isKnown (const CellIndex& cell) const;
+
+      /** \brief Whether the robot can stand on the cell (known floor, footprint clear). */
+      bool
+      isTraversable (const CellIndex& cell) const;
+
+      /** \brief The cell's floor height, in metres; NaN when unknown. */
+      float
+      floorHeight (const CellIndex& cell) const;
+
+      /** \brief The cell that holds \a p (x and y only). */
+      CellIndex
+      cellOf (const Eigen::Vector3f& p) const;
+
+      /** \brief The cell's centre: x, y of the centre, z its floor height (NaN when unknown). */
+      Eigen::Vector3f
+      cellCentre (const CellIndex& cell) const;
+
+      /** \brief The number of traversable cells. */
+      inline std::size_t
+      traversableCount () const
+      {
+        return (traversable_count_);
+      }
+
+      /** \brief The number of known cells. */
+      std::size_t
+      knownCount () const;
+
+      /** \brief The traversable cells, sorted by (ix, iy). */
+      std::vector<CellIndex>
+      getTraversableCells () const;
+
+    protected:
+      /** \brief A column of map points and what the grid derived from it. */
+      struct Column
+      {
+          /** \brief The heights of the column's points, ascending. */
+          std::vector<float> z;
+          /** \brief The floor height; NaN when unknown. */
+          float floor = 0.f;
+          /** \brief A point at body height above the floor. */
+          bool blocked = false;
+          /** \brief A step or slope to a neighbour beyond the robot's limits. */
+          bool rough = false;
+          /** \brief The robot can stand here. */
+          bool traversable = false;
+      };
+      using Key = std::int64_t;
+
+      /** \brief The hash key of a cell. */
+      static inline Key
+      keyOf (int ix, int iy)
+      {
+        return (static_cast<Key> (ix) * (Key (1) << 32) + static_cast<std::uint32_t> (iy));
+      }
+
+      /** \brief The column of a cell, or null. */
+      const Column*
+      find (int ix, int iy) const;
+
+      /** \brief Add map point \a index to its column; false when not finite. */
+      bool
+      addPoint (pcl::index_t index, std::vector<Key>& touched);
+
+      /** \brief Floor and blocked from the column's heights. */
+      void
+      evaluateColumn (Column& column) const;
+
+      /** \brief The rough flag of a cell from its neighbours' floors. */
+      bool
+      isRough (int ix, int iy) const;
+
+      /** \brief The traversable flag of a cell from its footprint. */
+      bool
+      fitsFootprint (int ix, int iy) const;
+
+      /** \brief Re-evaluate the cells that the columns \a touched influence. */
+      void
+      refresh (std::vector<Key> touched);
+
+      /** \brief The class name, for messages. */
+      std::string name_ = "TraversabilityGrid";
+      /** \brief Cell size, metres. */
+      float cell_ = 0.2f;
+      /** \brief The robot. */
+      GroundRobot robot_;
+      /** \brief Minimum points of a floor band. */
+      unsigned int min_floor_points_ = 2;
+      /** \brief Floor band height, metres. */
+      float floor_band_ = 0.1f;
+      /** \brief The map. */
+      CloudConstPtr input_;
+      /** \brief The columns by key. */
+      std::unordered_map<Key, Column> columns_;
+      /** \brief Cell offsets (dx, dy) of the footprint. */
+      std::vector<Eigen::Vector2i> footprint_;
+      /** \brief Number of traversable cells. */
+      std::size_t traversable_count_ = 0;
+      /** \brief compute () ran with the current parameters and input. */
+      bool valid_ = false;
+  };
+} // namespace pcl_frontier
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl_frontier/exploration/impl/traversability_grid.hpp>
+#endif

@@ -1,0 +1,12 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl_frontier/exploration/impl/traversability_grid.hpp>
+
+#include <pcl/impl/instantiate.hpp>
+#include <pcl/point_types.h>
+
+#ifndef PCL_NO_PRECOMPILE
+PCL_INSTANTIATE (TraversabilityGrid, (pcl::PointXYZ))
+#endif
