@@ -34,6 +34,9 @@ pcl_frontier_add_test(test_incremental_frontiers)
 pcl_frontier_add_test(test_frontier_clustering ${shapes})
 pcl_frontier_add_test(test_goal_blacklist)
 pcl_frontier_add_test(test_frontier_explorer ${shapes})
+pcl_frontier_add_test(test_traversability_grid)
+pcl_frontier_add_test(test_grid_planner)
+pcl_frontier_add_test(test_goal_pose_finder)
 
 # Reliability: bad input, far coordinates, out of memory (a PCL_ERROR and an empty result).
 pcl_frontier_add_test(test_bad_input ${shapes})

@@ -1,0 +1,164 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "floor_worlds.h"
+
+#include <pcl_frontier/exploration/goal_pose_finder.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using pcl_frontier::FrontierCluster;
+using pcl_frontier::GoalPose;
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+using Grid = pcl_frontier::TraversabilityGrid<pcl::PointXYZ>;
+using Planner = pcl_frontier::GridPlanner<pcl::PointXYZ>;
+using Finder = pcl_frontier::GoalPoseFinder<pcl::PointXYZ>;
+using pcl_frontier_test::addBox;
+using pcl_frontier_test::addFlat;
+
+namespace
+{
+  FrontierCluster
+  cluster (const Eigen::Vector3f& centroid, const Eigen::Vector3f& goal, std::size_t size)
+  {
+    FrontierCluster c;
+    c.centroid = centroid;
+    c.goal = goal;
+    c.indices.assign (size, 0);
+    return (c);
+  }
+
+  // A floor of 6 x 3 m with a wall across it at x = 3 m (a door 1.4 m wide at its north end),
+  // and an island of floor beyond a 2 m gap, which no path reaches.
+  struct Room
+  {
+      Cloud::Ptr cloud{new Cloud};
+      Grid grid;
+      Planner planner;
+      // The robot stands east of the wall.
+      Eigen::Vector3f robot{3.9f, 0.5f, 0.f};
+
+      Room ()
+      {
+        addFlat (*cloud, 0.f, 6.f, 0.f, 3.f, 0.f);
+        addBox (*cloud, 3.f, 3.2f, 0.f, 1.6f, 0.f, 1.f);
+        addFlat (*cloud, 8.f, 10.f, 0.f, 3.f, 0.f);
+        grid.setInputCloud (cloud);
+        grid.compute ();
+        planner.setGrid (grid);
+        planner.computeCosts (robot);
+      }
+  };
+
+  void
+  expectStandingPose (const GoalPose& pose, const FrontierCluster& c, const Room& room)
+  {
+    const auto cell = room.grid.cellOf (pose.position);
+    EXPECT_TRUE (room.grid.isTraversable (cell));
+    EXPECT_EQ (pose.position.z (), room.grid.floorHeight (cell));
+    EXPECT_TRUE ((pose.position - room.grid.cellCentre (cell)).norm () < 1e-6f);
+    EXPECT_FLOAT_EQ (pose.path_cost, room.planner.costTo (cell));
+    EXPECT_NEAR (
+      pose.yaw,
+      std::atan2 (c.centroid.y () - pose.position.y (), c.centroid.x () - pose.position.x ()),
+      1e-5f);
+    EXPECT_FLOAT_EQ (pose.utility, static_cast<float> (c.size ()) - pose.path_cost);
+  }
+} // namespace
+
+TEST (GoalPoseFinder, PosesStandOnReachableFloorFacingTheirClusters)
+{
+  const Room room;
+  ASSERT_GT (room.grid.traversableCount (), 0u);
+  std::vector<FrontierCluster> clusters;
+  // The east end of the floor: a goal 1 m beyond it and 0.17 m below the floor.
+  clusters.push_back (cluster ({6.3f, 1.5f, 0.5f}, {7.3f, 1.5f, -0.17f}, 30));
+  // The island: mapped and traversable, but unreachable.
+  clusters.push_back (cluster ({9.f, 1.5f, 0.3f}, {9.f, 1.5f, 0.5f}, 100));
+  // Behind the wall (1.4 m in a straight line, the path goes round through the door), in the air.
+  clusters.push_back (cluster ({2.5f, 0.3f, 1.f}, {2.5f, 0.5f, 2.5f}, 20));
+  // East, 2 m in a straight line and along the path.
+  clusters.push_back (cluster ({6.3f, 0.5f, 0.4f}, {5.9f, 0.5f, 0.5f}, 20));
+  Finder finder;
+  std::vector<GoalPose> poses;
+  ASSERT_TRUE (finder.compute (clusters, room.grid, room.planner, poses));
+  ASSERT_EQ (poses.size (), 3u);
+  for (std::size_t k = 0; k < poses.size (); ++k)
+  {
+    EXPECT_NE (poses[k].cluster, 1u); // the island is left out
+    expectStandingPose (poses[k], clusters[poses[k].cluster], room);
+    if (k > 0)
+      EXPECT_GE (poses[k - 1].utility, poses[k].utility);
+  }
+  // The east end: the traversable cell nearest to the goal is the last column (centre x =
+  // 5.5 m, two cells inside the floor's edge at 6 m), on the goal's row, on the floor.
+  EXPECT_EQ (poses[0].cluster, 0u);
+  EXPECT_NEAR (poses[0].position.x (), 5.5f, 1e-5f);
+  EXPECT_NEAR (poses[0].position.y (), 1.5f, 1e-5f);
+  EXPECT_EQ (poses[0].position.z (), 0.f);
+  EXPECT_NEAR (poses[0].yaw, 0.f, 1e-6f);
+  // Ranked by path cost: cluster 2 is nearer in a straight line, but cluster 3 nearer by path.
+  const GoalPose& west = poses[1].cluster == 2 ? poses[1] : poses[2];
+  const GoalPose& east = poses[1].cluster == 3 ? poses[1] : poses[2];
+  ASSERT_EQ (west.cluster, 2u);
+  ASSERT_EQ (east.cluster, 3u);
+  EXPECT_LT ((clusters[2].goal - room.robot).head<2> ().norm (),
+             (clusters[3].goal - room.robot).head<2> ().norm ());
+  EXPECT_GT (west.path_cost, east.path_cost);
+  EXPECT_EQ (poses[1].cluster, 3u);
+}
+
+TEST (GoalPoseFinder, SearchRadiusLimitsHowFarAPoseMayLie)
+{
+  const Room room;
+  // 1.8 m from the nearest traversable cell: kept with the default 2 m, left out with 1.5 m.
+  const std::vector<FrontierCluster> clusters{
+    cluster ({6.3f, 1.5f, 0.5f}, {7.3f, 1.5f, -0.17f}, 30)};
+  Finder finder;
+  std::vector<GoalPose> poses;
+  ASSERT_TRUE (finder.compute (clusters, room.grid, room.planner, poses));
+  EXPECT_EQ (poses.size (), 1u);
+  finder.setSearchRadius (1.5f);
+  ASSERT_TRUE (finder.compute (clusters, room.grid, room.planner, poses));
+  EXPECT_TRUE (poses.empty ());
+  // Weights: size only ranks the bigger cluster first whatever its distance.
+  finder.setSearchRadius (2.f);
+  finder.setWeights (1.f, 0.f);
+  ASSERT_TRUE (finder.compute (clusters, room.grid, room.planner, poses));
+  ASSERT_EQ (poses.size (), 1u);
+  EXPECT_FLOAT_EQ (poses[0].utility, 30.f);
+}
+
+TEST (GoalPoseFinder, BadParametersGiveFalseAndNoPoses)
+{
+  const Room room;
+  const std::vector<FrontierCluster> clusters{
+    cluster ({6.3f, 1.5f, 0.5f}, {7.3f, 1.5f, -0.17f}, 30)};
+  const float nan = std::numeric_limits<float>::quiet_NaN ();
+  std::vector<GoalPose> poses (2);
+  for (const float radius : {0.f, -1.f, nan})
+  {
+    Finder finder;
+    finder.setSearchRadius (radius);
+    EXPECT_FALSE (finder.compute (clusters, room.grid, room.planner, poses));
+    EXPECT_TRUE (poses.empty ());
+  }
+  for (const float weight : {-1.f, nan})
+  {
+    Finder finder;
+    finder.setWeights (weight, 1.f);
+    EXPECT_FALSE (finder.compute (clusters, room.grid, room.planner, poses));
+    finder.setWeights (1.f, weight);
+    EXPECT_FALSE (finder.compute (clusters, room.grid, room.planner, poses));
+  }
+  // A planner that has no costs reaches nothing: no poses, but no error either.
+  Planner idle;
+  idle.setGrid (room.grid);
+  Finder finder;
+  EXPECT_TRUE (finder.compute (clusters, room.grid, idle, poses));
+  EXPECT_TRUE (poses.empty ());
+}
