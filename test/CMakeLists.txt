@@ -37,6 +37,11 @@ pcl_frontier_add_test(test_frontier_explorer ${shapes})
 pcl_frontier_add_test(test_traversability_grid)
 pcl_frontier_add_test(test_grid_planner)
 pcl_frontier_add_test(test_goal_pose_finder)
+# Its tunnel check scans a generated world when the sim library is built.
+if(TARGET pcl_frontier_sim)
+  target_link_libraries(test_goal_pose_finder PRIVATE pcl_frontier_sim)
+  target_compile_definitions(test_goal_pose_finder PRIVATE PCL_FRONTIER_TEST_WITH_SIM)
+endif()
 
 # Reliability: bad input, far coordinates, out of memory (a PCL_ERROR and an empty result).
 pcl_frontier_add_test(test_bad_input ${shapes})

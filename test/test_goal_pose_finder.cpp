@@ -162,3 +162,94 @@ TEST (GoalPoseFinder, BadParametersGiveFalseAndNoPoses)
   EXPECT_TRUE (finder.compute (clusters, room.grid, idle, poses));
   EXPECT_TRUE (poses.empty ());
 }
+
+#ifdef PCL_FRONTIER_TEST_WITH_SIM
+#include <pcl_frontier/evaluation/exploration_simulation.h>
+#include <pcl_frontier/exploration/frontier_clustering.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/sim/world_generator.h>
+
+#include <iostream>
+#include <pcl/io/pcd_io.h>
+
+TEST (GoalPoseFinder, TunnelGoalsBecomePosesOnTheFloor)
+{
+  // A 3 m tunnel along x with a branch at x = 10 (floor at z = 0, sensor 1 m above it), scanned
+  // along the trunk up to x = 6.
+  pcl_frontier::CentreLine line;
+  line.nodes = {Eigen::Vector3f (0, 0, 1), Eigen::Vector3f (10, 0, 1), Eigen::Vector3f (18, 0, 1),
+                Eigen::Vector3f (10, 9, 1)};
+  line.edges = {{0, 1, {line.nodes[0], line.nodes[1]}},
+                {1, 2, {line.nodes[1], line.nodes[2]}},
+                {1, 3, {line.nodes[1], line.nodes[3]}}};
+  pcl_frontier::WorldGenerator generator;
+  generator.setSeed (2);
+  const pcl_frontier::World world = generator.generateTunnels (line, {3.0f, 3.0f, 3.0f});
+  pcl_frontier::ExplorationSimulation simulation;
+  pcl_frontier::BeamPattern pattern;   // OS1 field of view, a quarter of the beams
+  pattern.rings = 32;
+  pattern.columns = 512;
+  simulation.getLidar ().setBeamPattern (pattern);
+  ASSERT_TRUE (simulation.setWorld (world));
+  for (int i = 0; i <= 6; ++i)
+  {
+    Eigen::Affine3f pose = Eigen::Affine3f::Identity ();
+    pose.translation () = Eigen::Vector3f (static_cast<float> (i), 0.0f, 1.0f);
+    pcl_frontier::ScanRecord record;
+    simulation.step (pose, record);
+  }
+  const auto map = simulation.getMap ().getCloud ();
+
+  pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
+  detector.setInputCloud (map);
+  pcl::IndicesPtr frontiers (new pcl::Indices);
+  detector.filter (*frontiers);
+  pcl_frontier::FrontierClustering<pcl::PointXYZ> clustering;
+  clustering.setInputCloud (map);
+  clustering.setIndices (frontiers);
+  clustering.setScores (detector);
+  const Eigen::Vector3f robot (6.f, 0.f, 0.f);
+  clustering.setRobotPosition (robot + Eigen::Vector3f (0.f, 0.f, 1.f));
+  std::vector<FrontierCluster> clusters;
+  clustering.extract (clusters);
+  ASSERT_FALSE (clusters.empty ());
+
+  Grid grid;
+  grid.setInputCloud (map);
+  ASSERT_TRUE (grid.compute ());
+  Planner planner;
+  planner.setGrid (grid);
+  std::cout << grid.knownCount () << " known " << grid.traversableCount () << " trav\n";
+  {
+    pcl::io::savePCDFileBinary ("/tmp/planner_tunnel_map.pcd", *map);
+  }
+  for (int iy = 10; iy >= -10; --iy)
+  {
+    for (int ix = -5; ix < 80; ++ix)
+    {
+      const Grid::CellIndex c (ix, iy);
+      std::cout << (grid.isTraversable (c) ? 'T' : grid.isKnown (c) ? (std::abs (grid.floorHeight (c)) < 0.1f ? 'k' : 'h') : '.');
+    }
+    std::cout << "\n";
+  }
+  ASSERT_TRUE (planner.computeCosts (robot));
+  Finder finder;
+  std::vector<GoalPose> poses;
+  ASSERT_TRUE (finder.compute (clusters, grid, planner, poses));
+  float lowest_goal = 0.f;
+  for (const auto& c : clusters)
+    lowest_goal = std::min (lowest_goal, c.goal.z ());
+  std::cout << map->size () << " points, " << clusters.size () << " clusters (lowest goal z " << lowest_goal
+            << "), " << grid.knownCount () << " known / " << grid.traversableCount () << " traversable cells, "
+            << planner.reachedCount () << " reached, " << poses.size () << " poses\n";
+  for (const auto& p : poses)
+    std::cout << "  pose " << p.position.transpose () << " yaw " << p.yaw << " cost " << p.path_cost << " cluster "
+              << p.cluster << " goal " << clusters[p.cluster].goal.transpose () << "\n";
+  ASSERT_FALSE (poses.empty ());
+  for (const auto& p : poses)
+  {
+    EXPECT_TRUE (grid.isTraversable (grid.cellOf (p.position)));
+    EXPECT_LT (std::abs (p.position.z ()), 0.1f);   // on the floor at z = 0, not below it
+  }
+}
+#endif

@@ -75,19 +75,20 @@ TEST (GridPlanner, StraightCorridorCostIsItsLength)
 
 TEST (GridPlanner, RampCostIncludesTheClimb)
 {
-  // A ramp of gradient 0.2 along x: each 0.2 m cell step climbs 0.04 m.
+  // A ramp of gradient 0.15 along x: each 0.2 m cell step climbs 0.03 m (no sample lies on the
+  // edge of a floor band, so every cell's floor sits at the same offset on the ramp).
   Cloud::Ptr cloud (new Cloud);
   addFloor (*cloud, 0.f, 6.f, 0.f, 1.6f,
             [] (float x, float)
             {
-              return (0.2f * x);
+              return (0.15f * x);
             });
   Grid grid;
   build (grid, cloud);
   Planner planner;
   planner.setGrid (grid);
   ASSERT_TRUE (planner.computeCosts (Eigen::Vector3f (0.5f, 0.7f, 0.f)));
-  EXPECT_NEAR (planner.costTo (Eigen::Vector3f (5.5f, 0.7f, 0.f)), 5.0f * std::sqrt (1.f + 0.04f),
+  EXPECT_NEAR (planner.costTo (Eigen::Vector3f (5.5f, 0.7f, 0.f)), 5.0f * std::sqrt (1.f + 0.15f * 0.15f),
                1e-4f);
 }
 

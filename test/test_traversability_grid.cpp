@@ -144,20 +144,27 @@ TEST (TraversabilityGrid, SlopeLimit)
   }
 }
 
-TEST (TraversabilityGrid, UnknownCellsAreNeverTraversable)
+TEST (TraversabilityGrid, UnmappedFloorIsUnknownAndNeverTraversable)
 {
+  // A floor with a hole of 4 x 4 cells (ix, iy = 9..12) and one missing row of cells (iy = 16).
   Cloud::Ptr cloud (new Cloud);
   addFlat (*cloud, 0.f, 4.f, 0.f, 1.8f, 0.f);
-  addFlat (*cloud, 0.f, 4.f, 2.2f, 4.f, 0.f); // a gap of two cell rows (iy = 9, 10)
-  addFlat (*cloud, 0.f, 1.8f, 1.8f, 2.2f, 0.f);
-  addFlat (*cloud, 2.2f, 4.f, 1.8f, 2.2f, 0.f); // leaves a 2 x 2 cell hole at (9..10, 9..10)
+  addFlat (*cloud, 0.f, 1.8f, 1.8f, 2.6f, 0.f);
+  addFlat (*cloud, 2.6f, 4.f, 1.8f, 2.6f, 0.f);
+  addFlat (*cloud, 0.f, 4.f, 2.6f, 3.2f, 0.f);
+  addFlat (*cloud, 0.f, 4.f, 3.4f, 4.f, 0.f);
   const Grid grid = gridOf (cloud);
   for (int ix = 0; ix < 20; ++ix)
     for (int iy = 0; iy < 20; ++iy)
     {
       const Cell c (ix, iy);
-      const bool hole = ix >= 9 && ix <= 10 && iy >= 9 && iy <= 10;
-      EXPECT_EQ (grid.isKnown (c), !hole);
+      const bool hole = ix >= 9 && ix <= 12 && iy >= 9 && iy <= 12;
+      // Filled: the missing row (between its two neighbours) and the hole's corners (between
+      // the two floor cells on their outer diagonal); the rest of the hole stays unknown.
+      const bool corner = hole && (ix == 9 || ix == 12) && (iy == 9 || iy == 12);
+      EXPECT_EQ (grid.isKnown (c), !hole || corner) << ix << " " << iy;
+      if (iy == 16)
+        EXPECT_FLOAT_EQ (grid.floorHeight (c), 0.f);
       if (!grid.isTraversable (c))
         continue;
       // Every traversable cell's footprint is known floor.
@@ -167,8 +174,12 @@ TEST (TraversabilityGrid, UnknownCellsAreNeverTraversable)
             EXPECT_TRUE (grid.isKnown (Cell (ix + dx, iy + dy)));
     }
   EXPECT_FALSE (grid.isTraversable (Cell (9, 9)));
-  EXPECT_FALSE (grid.isTraversable (Cell (8, 10))); // beside the hole
+  EXPECT_FALSE (grid.isTraversable (Cell (8, 10)));   // beside the hole
   EXPECT_TRUE (grid.isTraversable (Cell (5, 10)));
+  EXPECT_TRUE (grid.isTraversable (Cell (5, 16)));   // on the filled row
+  // Beyond the floor's edge nothing is filled: only interpolated, never extrapolated.
+  EXPECT_FALSE (grid.isKnown (Cell (20, 5)));
+  EXPECT_FALSE (grid.isKnown (Cell (-1, 5)));
 }
 
 namespace

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -26,9 +27,14 @@ namespace pcl_frontier
     * the floor a ground robot (GroundRobot) stands on and whether the robot fits there.
     *
     * Per cell (column of map points):
-    * - floor: the lowest z whose band [z, z + floor band] holds at least the minimum number of
-    *   floor points of the column; the floor height is the median of those points. Lower lone
-    *   points (noise) are skipped. A column without such a band is unknown.
+    * - floor: the lowest point of the column that is supported, i.e. whose band [z - floor band
+    *   / 2, z + floor band / 2] holds at least the minimum number of points of the cell and its
+    *   8 neighbours (a lidar map samples its floor in rings, 1 to 4 points per 0.2 m cell); the
+    *   floor height is the median of those points. Lone lower points (noise) are skipped. A cell
+    *   without a supported floor of its own is filled when two opposite neighbours (along x, y or a
+    *   diagonal) have floors within max_step of each other: the mean of the first such pair (a gap
+    *   of one cell between two lidar rings), so the floor is interpolated, never extrapolated
+    *   beyond the mapped floor. Any other cell is unknown.
     * - blocked: a point of the column lies in (floor + max_step, floor + height]: a wall, a beam
     *   or a rock at body height. Points above floor + height (a tunnel's ceiling) do not block.
     * - rough: a known 8-neighbour's floor differs by more than max_step (a step, the foot of a
@@ -41,7 +47,7 @@ namespace pcl_frontier
     *
     * update (added) takes the indices of the points appended to the map since the last call
     * (PointCloudMap::insert's result) and re-evaluates only the cells near them (within radius +
-    * 2 cells); the grid is then identical to compute () on the whole map, whatever the order in
+    * 3 cells: support, filling and roughness each look one cell further); the grid is then identical to compute () on the whole map, whatever the order in
     * which the points arrived, because each cell is a function of the sorted heights of its
     * column and of its neighbours.
     * \code
@@ -64,7 +70,7 @@ namespace pcl_frontier
       /** \brief A cell: (ix, iy) = (floor (x / cell size), floor (y / cell size)). */
       using CellIndex = Eigen::Vector2i;
 
-      /** \brief An empty grid: cell 0.2 m, the default GroundRobot, 2 floor points in a 0.1 m
+      /** \brief An empty grid: cell 0.2 m, the default GroundRobot, 3 floor points in a 0.1 m
         * band. */
       TraversabilityGrid () = default;
 
@@ -98,8 +104,8 @@ namespace pcl_frontier
         return (robot_);
       }
 
-      /** \brief Set the minimum number of points in a column's floor band (default 2; >= 1):
-        * fewer leave the cell unknown. */
+      /** \brief Set the minimum number of points, in a cell and its 8 neighbours, that support
+        * a floor point (default 3; >= 1): fewer leave the cell unknown. */
       inline void
       setMinFloorPoints (unsigned int points)
       {
@@ -115,7 +121,7 @@ namespace pcl_frontier
       }
 
       /** \brief Set the floor band, in metres (default 0.1; > 0 and <= max_step): the height
-        * range above a column's lowest candidate point that its floor points lie in. */
+        * range, centred on a candidate floor point, of the points that support it. */
       inline void
       setFloorBand (float metres)
       {
@@ -203,8 +209,10 @@ namespace pcl_frontier
       {
           /** \brief The heights of the column's points, ascending. */
           std::vector<float> z;
-          /** \brief The floor height; NaN when unknown. */
-          float floor = 0.f;
+          /** \brief The floor from the column's own supported points; NaN when none. */
+          float own_floor = std::numeric_limits<float>::quiet_NaN ();
+          /** \brief The floor height (own or filled); NaN when unknown. */
+          float floor = std::numeric_limits<float>::quiet_NaN ();
           /** \brief A point at body height above the floor. */
           bool blocked = false;
           /** \brief A step or slope to a neighbour beyond the robot's limits. */
@@ -229,9 +237,18 @@ namespace pcl_frontier
       bool
       addPoint (pcl::index_t index, std::vector<Key>& touched);
 
-      /** \brief Floor and blocked from the column's heights. */
-      void
-      evaluateColumn (Column& column) const;
+      /** \brief The supported floor of a cell's own points (NaN when none). */
+      float
+      ownFloor (int ix, int iy) const;
+
+      /** \brief The floor filled between two opposite neighbours (NaN when none). */
+      float
+      filledFloor (int ix, int iy) const;
+
+      /** \brief The existing cells within \a reach cells (Chebyshev) of \a keys, sorted; with
+        * \a create, also the missing ones. */
+      std::vector<Key>
+      dilate (const std::vector<Key>& keys, int reach, bool create) const;
 
       /** \brief The rough flag of a cell from its neighbours' floors. */
       bool
@@ -252,7 +269,7 @@ namespace pcl_frontier
       /** \brief The robot. */
       GroundRobot robot_;
       /** \brief Minimum points of a floor band. */
-      unsigned int min_floor_points_ = 2;
+      unsigned int min_floor_points_ = 3;
       /** \brief Floor band height, metres. */
       float floor_band_ = 0.1f;
       /** \brief The map. */

@@ -112,36 +112,69 @@ pcl_frontier::TraversabilityGrid<PointT>::addPoint (pcl::index_t index, std::vec
     return (false);
   const CellIndex c = cellOf (p.getVector3fMap ());
   const Key key = keyOf (c.x (), c.y ());
-  Column& column = columns_[key];
-  if (column.z.empty ())
-    column.floor = std::numeric_limits<float>::quiet_NaN ();
-  column.z.push_back (p.z);
+  columns_[key].z.push_back (p.z);
   touched.push_back (key);
   return (true);
 }
 
 template <typename PointT>
-void
-pcl_frontier::TraversabilityGrid<PointT>::evaluateColumn (Column& column) const
+float
+pcl_frontier::TraversabilityGrid<PointT>::ownFloor (int ix, int iy) const
 {
-  std::sort (column.z.begin (), column.z.end ());
-  const std::vector<float>& z = column.z;
-  column.floor = std::numeric_limits<float>::quiet_NaN ();
-  column.blocked = false;
-  for (std::size_t i = 0; i < z.size (); ++i)
+  const Column* self = find (ix, iy);
+  if (!self || self->z.empty ())
+    return (std::numeric_limits<float>::quiet_NaN ());
+  std::vector<float> around;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      if (const Column* c = find (ix + dx, iy + dy))
+        around.insert (around.end (), c->z.begin (), c->z.end ());
+  std::sort (around.begin (), around.end ());
+  const float half = 0.5f * floor_band_;
+  for (const float z : self->z)
   {
-    const auto end = std::upper_bound (z.begin () + i, z.end (), z[i] + floor_band_);
-    const std::size_t n = static_cast<std::size_t> (end - (z.begin () + i));
+    const auto lo = std::lower_bound (around.begin (), around.end (), z - half);
+    const auto hi = std::upper_bound (around.begin (), around.end (), z + half);
+    const auto n = static_cast<std::size_t> (hi - lo);
     if (n >= min_floor_points_)
-    {
-      column.floor = z[i + n / 2];
-      break;
-    }
+      return (*(lo + n / 2));
   }
-  if (std::isnan (column.floor))
-    return;
-  const auto low = std::upper_bound (z.begin (), z.end (), column.floor + robot_.max_step);
-  column.blocked = low != z.end () && *low <= column.floor + robot_.height;
+  return (std::numeric_limits<float>::quiet_NaN ());
+}
+
+template <typename PointT>
+float
+pcl_frontier::TraversabilityGrid<PointT>::filledFloor (int ix, int iy) const
+{
+  const int pairs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  for (const auto& d : pairs)
+  {
+    const Column* a = find (ix + d[0], iy + d[1]);
+    const Column* b = find (ix - d[0], iy - d[1]);
+    if (a && b && !std::isnan (a->own_floor) && !std::isnan (b->own_floor) &&
+        std::abs (a->own_floor - b->own_floor) <= robot_.max_step)
+      return (0.5f * (a->own_floor + b->own_floor));
+  }
+  return (std::numeric_limits<float>::quiet_NaN ());
+}
+
+template <typename PointT>
+std::vector<typename pcl_frontier::TraversabilityGrid<PointT>::Key>
+pcl_frontier::TraversabilityGrid<PointT>::dilate (const std::vector<Key>& keys, int reach, bool create) const
+{
+  std::vector<Key> out;
+  out.reserve (keys.size () * static_cast<std::size_t> ((2 * reach + 1) * (2 * reach + 1)));
+  for (const Key key : keys)
+  {
+    const int ix = static_cast<int> (key >> 32), iy = static_cast<int> (static_cast<std::uint32_t> (key));
+    for (int dx = -reach; dx <= reach; ++dx)
+      for (int dy = -reach; dy <= reach; ++dy)
+        if (create || find (ix + dx, iy + dy))
+          out.push_back (keyOf (ix + dx, iy + dy));
+  }
+  std::sort (out.begin (), out.end ());
+  out.erase (std::unique (out.begin (), out.end ()), out.end ());
+  return (out);
 }
 
 template <typename PointT>
@@ -204,46 +237,43 @@ pcl_frontier::TraversabilityGrid<PointT>::refresh (std::vector<Key> touched)
   std::sort (touched.begin (), touched.end ());
   touched.erase (std::unique (touched.begin (), touched.end ()), touched.end ());
   for (const Key key : touched)
-    evaluateColumn (columns_[key]);
-  // Rough depends on the 8-neighbours' floors; traversable on the footprint's flags.
-  std::vector<Key> rough_cells;
-  for (const Key key : touched)
   {
-    const int ix = static_cast<int> (key >> 32),
-              iy = static_cast<int> (static_cast<std::uint32_t> (key));
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        if (find (ix + dx, iy + dy))
-          rough_cells.push_back (keyOf (ix + dx, iy + dy));
+    std::vector<float>& z = columns_[key].z;
+    std::sort (z.begin (), z.end ());
   }
-  std::sort (rough_cells.begin (), rough_cells.end ());
-  rough_cells.erase (std::unique (rough_cells.begin (), rough_cells.end ()), rough_cells.end ());
-  std::vector<Key> centres;
-  for (const Key key : rough_cells)
+  // Each stage looks one cell further than the one before: own floors (support), floors and
+  // blocked (filling), rough, then the footprint.
+  const std::vector<Key> supported = dilate (touched, 1, false);
+  for (const Key key : supported)
+    columns_[key].own_floor = ownFloor (static_cast<int> (key >> 32), static_cast<int> (static_cast<std::uint32_t> (key)));
+  const std::vector<Key> floors = dilate (supported, 1, true);
+  for (const Key key : floors)
+  {
+    const int ix = static_cast<int> (key >> 32), iy = static_cast<int> (static_cast<std::uint32_t> (key));
+    const float filled = filledFloor (ix, iy);
+    Column& column = columns_[key];
+    column.floor = std::isnan (column.own_floor) ? filled : column.own_floor;
+    column.blocked = false;
+    if (std::isnan (column.floor))
+      continue;
+    const auto low = std::upper_bound (column.z.begin (), column.z.end (), column.floor + robot_.max_step);
+    column.blocked = low != column.z.end () && *low <= column.floor + robot_.height;
+  }
+  const std::vector<Key> rough = dilate (floors, 1, false);
+  for (const Key key : rough)
   {
     Column& column = columns_[key];
-    const int ix = static_cast<int> (key >> 32),
-              iy = static_cast<int> (static_cast<std::uint32_t> (key));
-    column.rough = !std::isnan (column.floor) && isRough (ix, iy);
-    for (const auto& offset : footprint_)
-      if (find (ix - offset.x (), iy - offset.y ()))
-        centres.push_back (keyOf (ix - offset.x (), iy - offset.y ()));
+    column.rough = !std::isnan (column.floor) &&
+                   isRough (static_cast<int> (key >> 32), static_cast<int> (static_cast<std::uint32_t> (key)));
   }
-  std::sort (centres.begin (), centres.end ());
-  centres.erase (std::unique (centres.begin (), centres.end ()), centres.end ());
-  for (const Key key : centres)
+  const int reach = static_cast<int> (std::ceil (robot_.radius / cell_));
+  for (const Key key : dilate (rough, reach, false))
   {
     Column& column = columns_[key];
-    const int ix = static_cast<int> (key >> 32),
-              iy = static_cast<int> (static_cast<std::uint32_t> (key));
-    const bool traversable = fitsFootprint (ix, iy);
+    const bool traversable =
+      fitsFootprint (static_cast<int> (key >> 32), static_cast<int> (static_cast<std::uint32_t> (key)));
     if (traversable != column.traversable)
-    {
-      if (traversable)
-        ++traversable_count_;
-      else
-        --traversable_count_;
-    }
+      traversable_count_ = traversable ? traversable_count_ + 1 : traversable_count_ - 1;
     column.traversable = traversable;
   }
 }
