@@ -169,13 +169,10 @@ TEST (GoalPoseFinder, BadParametersGiveFalseAndNoPoses)
 #include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/sim/world_generator.h>
 
-#include <iostream>
-#include <pcl/io/pcd_io.h>
-
 TEST (GoalPoseFinder, TunnelGoalsBecomePosesOnTheFloor)
 {
-  // A 3 m tunnel along x with a branch at x = 10 (floor at z = 0, sensor 1 m above it), scanned
-  // along the trunk up to x = 6.
+  // A 3 m tunnel along x with a branch at x = 10 (its floor undulates about z = 0, the sensor
+  // 1 m above it), scanned every 2 m along the trunk up to x = 6.
   pcl_frontier::CentreLine line;
   line.nodes = {Eigen::Vector3f (0, 0, 1), Eigen::Vector3f (10, 0, 1), Eigen::Vector3f (18, 0, 1),
                 Eigen::Vector3f (10, 9, 1)};
@@ -186,12 +183,12 @@ TEST (GoalPoseFinder, TunnelGoalsBecomePosesOnTheFloor)
   generator.setSeed (2);
   const pcl_frontier::World world = generator.generateTunnels (line, {3.0f, 3.0f, 3.0f});
   pcl_frontier::ExplorationSimulation simulation;
-  pcl_frontier::BeamPattern pattern;   // OS1 field of view, a quarter of the beams
+  pcl_frontier::BeamPattern pattern; // OS1 field of view, a quarter of the beams
   pattern.rings = 32;
   pattern.columns = 512;
   simulation.getLidar ().setBeamPattern (pattern);
   ASSERT_TRUE (simulation.setWorld (world));
-  for (int i = 0; i <= 6; ++i)
+  for (int i = 0; i <= 6; i += 2)
   {
     Eigen::Affine3f pose = Eigen::Affine3f::Identity ();
     pose.translation () = Eigen::Vector3f (static_cast<float> (i), 0.0f, 1.0f);
@@ -219,37 +216,30 @@ TEST (GoalPoseFinder, TunnelGoalsBecomePosesOnTheFloor)
   ASSERT_TRUE (grid.compute ());
   Planner planner;
   planner.setGrid (grid);
-  std::cout << grid.knownCount () << " known " << grid.traversableCount () << " trav\n";
-  {
-    pcl::io::savePCDFileBinary ("/tmp/planner_tunnel_map.pcd", *map);
-  }
-  for (int iy = 10; iy >= -10; --iy)
-  {
-    for (int ix = -5; ix < 80; ++ix)
-    {
-      const Grid::CellIndex c (ix, iy);
-      std::cout << (grid.isTraversable (c) ? 'T' : grid.isKnown (c) ? (std::abs (grid.floorHeight (c)) < 0.1f ? 'k' : 'h') : '.');
-    }
-    std::cout << "\n";
-  }
   ASSERT_TRUE (planner.computeCosts (robot));
   Finder finder;
   std::vector<GoalPose> poses;
   ASSERT_TRUE (finder.compute (clusters, grid, planner, poses));
-  float lowest_goal = 0.f;
+  ASSERT_GE (poses.size (), 3u);
+  // The world's floor under a point: a ray cast down onto the mesh from sensor height.
+  const auto floor_under = [&] (const Eigen::Vector3f& p)
+  {
+    float distance = 0.f;
+    const bool hit = simulation.getLidar ().getBvh ().intersect (
+      Eigen::Vector3f (p.x (), p.y (), 1.f), Eigen::Vector3f (0.f, 0.f, -1.f), 3.f, distance);
+    return (hit ? 1.f - distance : std::numeric_limits<float>::quiet_NaN ());
+  };
+  float worst_goal = 0.f;
   for (const auto& c : clusters)
-    lowest_goal = std::min (lowest_goal, c.goal.z ());
-  std::cout << map->size () << " points, " << clusters.size () << " clusters (lowest goal z " << lowest_goal
-            << "), " << grid.knownCount () << " known / " << grid.traversableCount () << " traversable cells, "
-            << planner.reachedCount () << " reached, " << poses.size () << " poses\n";
-  for (const auto& p : poses)
-    std::cout << "  pose " << p.position.transpose () << " yaw " << p.yaw << " cost " << p.path_cost << " cluster "
-              << p.cluster << " goal " << clusters[p.cluster].goal.transpose () << "\n";
-  ASSERT_FALSE (poses.empty ());
+    worst_goal = std::max (worst_goal, std::abs (c.goal.z () - floor_under (c.goal)));
+  EXPECT_GT (worst_goal,
+             0.5f); // the stand-off goals lie far off the floor: the problem solved here
   for (const auto& p : poses)
   {
     EXPECT_TRUE (grid.isTraversable (grid.cellOf (p.position)));
-    EXPECT_LT (std::abs (p.position.z ()), 0.1f);   // on the floor at z = 0, not below it
+    EXPECT_TRUE (std::isfinite (p.path_cost));
+    // On the floor within the lidar's range noise and the floor band, neither below nor above.
+    EXPECT_NEAR (p.position.z (), floor_under (p.position), 0.05f) << p.position.transpose ();
   }
 }
 #endif

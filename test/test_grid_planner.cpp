@@ -88,8 +88,8 @@ TEST (GridPlanner, RampCostIncludesTheClimb)
   Planner planner;
   planner.setGrid (grid);
   ASSERT_TRUE (planner.computeCosts (Eigen::Vector3f (0.5f, 0.7f, 0.f)));
-  EXPECT_NEAR (planner.costTo (Eigen::Vector3f (5.5f, 0.7f, 0.f)), 5.0f * std::sqrt (1.f + 0.15f * 0.15f),
-               1e-4f);
+  EXPECT_NEAR (planner.costTo (Eigen::Vector3f (5.5f, 0.7f, 0.f)),
+               5.0f * std::sqrt (1.f + 0.15f * 0.15f), 1e-4f);
 }
 
 TEST (GridPlanner, LShapedCorridorCostLiesBetweenItsBoundsAndAStarAgrees)

@@ -109,11 +109,15 @@ TEST (TraversabilityGrid, StepAboveMaxStepSplitsTheFloorAndASmallerOneDoesNot)
     addFlat (*cloud, 2.f, 4.f, 0.f, 4.f, step);
     const Grid grid = gridOf (cloud);
     EXPECT_FLOAT_EQ (grid.floorHeight (Cell (12, 5)), step);
+    EXPECT_FLOAT_EQ (grid.floorHeight (Cell (9, 5)), 0.f);
+    EXPECT_EQ (grid.isKnown (Cell (10, 5)), step <= grid.getRobot ().max_step);
     const bool splits = step > grid.getRobot ().max_step;
     for (int ix = 0; ix < 20; ++ix)
     {
-      // Both sides of the step are rough; the footprint keeps kReach cells away from them.
-      const bool near_step = ix >= 9 - kReach && ix <= 10 + kReach;
+      // The upper edge's column (ix = 10) lies more than max_step above the lowest floor beside
+      // it: no floor of its own, and none filled across the step. The footprint keeps kReach
+      // cells away from it.
+      const bool near_step = std::abs (ix - 10) <= kReach;
       EXPECT_EQ (grid.isTraversable (Cell (ix, 10)),
                  ix >= kReach && ix < 20 - kReach && !(splits && near_step))
         << "step " << step << " ix " << ix;
@@ -174,9 +178,9 @@ TEST (TraversabilityGrid, UnmappedFloorIsUnknownAndNeverTraversable)
             EXPECT_TRUE (grid.isKnown (Cell (ix + dx, iy + dy)));
     }
   EXPECT_FALSE (grid.isTraversable (Cell (9, 9)));
-  EXPECT_FALSE (grid.isTraversable (Cell (8, 10)));   // beside the hole
+  EXPECT_FALSE (grid.isTraversable (Cell (8, 10))); // beside the hole
   EXPECT_TRUE (grid.isTraversable (Cell (5, 10)));
-  EXPECT_TRUE (grid.isTraversable (Cell (5, 16)));   // on the filled row
+  EXPECT_TRUE (grid.isTraversable (Cell (5, 16))); // on the filled row
   // Beyond the floor's edge nothing is filled: only interpolated, never extrapolated.
   EXPECT_FALSE (grid.isKnown (Cell (20, 5)));
   EXPECT_FALSE (grid.isKnown (Cell (-1, 5)));

@@ -29,8 +29,10 @@ namespace pcl_frontier
     * Per cell (column of map points):
     * - floor: the lowest point of the column that is supported, i.e. whose band [z - floor band
     *   / 2, z + floor band / 2] holds at least the minimum number of points of the cell and its
-    *   8 neighbours (a lidar map samples its floor in rings, 1 to 4 points per 0.2 m cell); the
-    *   floor height is the median of those points. Lone lower points (noise) are skipped. A cell
+    *   8 neighbours (a lidar map samples its floor in rings, 1 to 4 points per 0.2 m cell), and
+    *   that lies at most max_step above the lowest supported point of those 9 cells (a column
+    *   holding only a tunnel's ceiling or a ledge has no floor of its own); the floor height is
+    *   the median of the supporting points. Lone lower points (noise) are skipped. A cell
     *   without a supported floor of its own is filled when two opposite neighbours (along x, y or a
     *   diagonal) have floors within max_step of each other: the mean of the first such pair (a gap
     *   of one cell between two lidar rings), so the floor is interpolated, never extrapolated

@@ -131,8 +131,21 @@ pcl_frontier::TraversabilityGrid<PointT>::ownFloor (int ix, int iy) const
         around.insert (around.end (), c->z.begin (), c->z.end ());
   std::sort (around.begin (), around.end ());
   const float half = 0.5f * floor_band_;
+  const auto supported = [&] (float z)
+  {
+    return (static_cast<std::size_t> (
+              std::upper_bound (around.begin (), around.end (), z + half) -
+              std::lower_bound (around.begin (), around.end (), z - half)) >= min_floor_points_);
+  };
+  // The lowest supported surface around the cell: a column whose own points all lie higher up
+  // (only a tunnel's ceiling, or a ledge) has no floor of its own.
+  const auto lowest = std::find_if (around.begin (), around.end (), supported);
+  if (lowest == around.end ())
+    return (std::numeric_limits<float>::quiet_NaN ());
   for (const float z : self->z)
   {
+    if (z > *lowest + robot_.max_step)
+      break;
     const auto lo = std::lower_bound (around.begin (), around.end (), z - half);
     const auto hi = std::upper_bound (around.begin (), around.end (), z + half);
     const auto n = static_cast<std::size_t> (hi - lo);
@@ -160,13 +173,15 @@ pcl_frontier::TraversabilityGrid<PointT>::filledFloor (int ix, int iy) const
 
 template <typename PointT>
 std::vector<typename pcl_frontier::TraversabilityGrid<PointT>::Key>
-pcl_frontier::TraversabilityGrid<PointT>::dilate (const std::vector<Key>& keys, int reach, bool create) const
+pcl_frontier::TraversabilityGrid<PointT>::dilate (const std::vector<Key>& keys, int reach,
+                                                  bool create) const
 {
   std::vector<Key> out;
   out.reserve (keys.size () * static_cast<std::size_t> ((2 * reach + 1) * (2 * reach + 1)));
   for (const Key key : keys)
   {
-    const int ix = static_cast<int> (key >> 32), iy = static_cast<int> (static_cast<std::uint32_t> (key));
+    const int ix = static_cast<int> (key >> 32),
+              iy = static_cast<int> (static_cast<std::uint32_t> (key));
     for (int dx = -reach; dx <= reach; ++dx)
       for (int dy = -reach; dy <= reach; ++dy)
         if (create || find (ix + dx, iy + dy))
@@ -245,33 +260,37 @@ pcl_frontier::TraversabilityGrid<PointT>::refresh (std::vector<Key> touched)
   // blocked (filling), rough, then the footprint.
   const std::vector<Key> supported = dilate (touched, 1, false);
   for (const Key key : supported)
-    columns_[key].own_floor = ownFloor (static_cast<int> (key >> 32), static_cast<int> (static_cast<std::uint32_t> (key)));
+    columns_[key].own_floor =
+      ownFloor (static_cast<int> (key >> 32), static_cast<int> (static_cast<std::uint32_t> (key)));
   const std::vector<Key> floors = dilate (supported, 1, true);
   for (const Key key : floors)
   {
-    const int ix = static_cast<int> (key >> 32), iy = static_cast<int> (static_cast<std::uint32_t> (key));
+    const int ix = static_cast<int> (key >> 32),
+              iy = static_cast<int> (static_cast<std::uint32_t> (key));
     const float filled = filledFloor (ix, iy);
     Column& column = columns_[key];
     column.floor = std::isnan (column.own_floor) ? filled : column.own_floor;
     column.blocked = false;
     if (std::isnan (column.floor))
       continue;
-    const auto low = std::upper_bound (column.z.begin (), column.z.end (), column.floor + robot_.max_step);
+    const auto low =
+      std::upper_bound (column.z.begin (), column.z.end (), column.floor + robot_.max_step);
     column.blocked = low != column.z.end () && *low <= column.floor + robot_.height;
   }
   const std::vector<Key> rough = dilate (floors, 1, false);
   for (const Key key : rough)
   {
     Column& column = columns_[key];
-    column.rough = !std::isnan (column.floor) &&
-                   isRough (static_cast<int> (key >> 32), static_cast<int> (static_cast<std::uint32_t> (key)));
+    column.rough =
+      !std::isnan (column.floor) &&
+      isRough (static_cast<int> (key >> 32), static_cast<int> (static_cast<std::uint32_t> (key)));
   }
   const int reach = static_cast<int> (std::ceil (robot_.radius / cell_));
   for (const Key key : dilate (rough, reach, false))
   {
     Column& column = columns_[key];
-    const bool traversable =
-      fitsFootprint (static_cast<int> (key >> 32), static_cast<int> (static_cast<std::uint32_t> (key)));
+    const bool traversable = fitsFootprint (static_cast<int> (key >> 32),
+                                            static_cast<int> (static_cast<std::uint32_t> (key)));
     if (traversable != column.traversable)
       traversable_count_ = traversable ? traversable_count_ + 1 : traversable_count_ - 1;
     column.traversable = traversable;
