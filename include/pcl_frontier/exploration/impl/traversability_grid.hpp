@@ -325,8 +325,14 @@ template <typename PointT>
 typename pcl_frontier::TraversabilityGrid<PointT>::CellIndex
 pcl_frontier::TraversabilityGrid<PointT>::cellOf (const Eigen::Vector3f& p) const
 {
-  return (CellIndex (static_cast<int> (std::floor (p.x () / cell_)),
-                     static_cast<int> (std::floor (p.y () / cell_))));
+  // Clamped so that a far or non-finite point cannot overflow the integer cell index.
+  const auto index = [this] (float v)
+  {
+    const float i = std::floor (v / cell_);
+    return (static_cast<int> (
+      std::isnan (i) ? 0.f : std::max (-1073741824.f, std::min (1073741824.f, i))));
+  };
+  return (CellIndex (index (p.x ()), index (p.y ())));
 }
 
 template <typename PointT>
