@@ -92,6 +92,8 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/sim/trajectory.cpp
     src/sim/shape_generator.cpp
     src/sim/organized_scan_simulator.cpp
+    src/sim/depth_sensor_model.cpp
+    src/sim/scene_generator.cpp
     src/evaluation/roc.cpp
     src/evaluation/shape_study.cpp
     src/evaluation/organized_ground_truth.cpp

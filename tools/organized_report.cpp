@@ -6,7 +6,7 @@
 
 #include <pcl_frontier/filters/frontier_decision.h>
 #include <pcl_frontier/evaluation/organized_ground_truth.h>
-#include <pcl_frontier/sim/organized_scan_simulator.h>
+#include <pcl_frontier/sim/scene_generator.h>
 #include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/console/print.h>
@@ -403,22 +403,18 @@ namespace pcl_frontier
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (new pcl::PointCloud<pcl::PointXYZ>);
     if (scan.rfind ("sim:", 0) == 0)
     {
-      char* end = nullptr;
-      const unsigned long seed = std::strtoul (scan.c_str () + 4, &end, 10);
-      if (end == scan.c_str () + 4 || *end != '\0')
+      pcl::console::VERBOSITY_LEVEL level = pcl::console::getVerbosityLevel ();
+      pcl::console::setVerbosityLevel (pcl::console::L_ALWAYS);
+      const bool simulated = simulateScanSpec (scan, *cloud);
+      pcl::console::setVerbosityLevel (level);
+      if (!simulated)
       {
         std::fprintf (stderr,
-                      "pcl_frontier_eval: error: invalid simulated scan '%s' (use "
-                      "sim:SEED).\n",
+                      "pcl_frontier_eval: error: invalid simulated scan '%s' (use sim:SEED or "
+                      "sim:FAMILY:SEED[:SENSOR]).\n",
                       scan.c_str ());
         return (1);
       }
-      OrganizedScanSimulator simulator;
-      simulator.setImageSize (640, 480);
-      simulator.setFocalLength (525.0);
-      simulator.setSeed (static_cast<std::uint32_t> (seed));
-      simulator.setScene (OrganizedScanSimulator::tableScene (static_cast<std::uint32_t> (seed)));
-      simulator.scan (*cloud);
     }
     else
     {

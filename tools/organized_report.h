@@ -35,8 +35,8 @@ namespace pcl_frontier
   shapeConfidenceTable (double ratio, unsigned int seeds, double noise, unsigned int threads);
 
   /** \brief pcl_frontier_eval --organized SCAN [--mpd M] [--r R] [--threads N] --out DIR: SCAN
-    * is a PCD file, "sim:SEED" for OrganizedScanSimulator's table scene of that seed, or
-    * "shapes" for shapeConfidenceTable. Returns the exit status; errors are one line on
+    * is a PCD file, "sim:SEED" or "sim:FAMILY:SEED[:SENSOR]" for a simulated scan
+    * (simulateScanSpec), or "shapes" for shapeConfidenceTable. Returns the exit status; errors are one line on
     * stderr. */
   int
   runOrganizedEvaluation (int argc, char** argv);

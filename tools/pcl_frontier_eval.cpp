@@ -549,7 +549,7 @@ namespace
 int
 main (int argc, char** argv)
 {
-  // Organized depth scans (doc/real_scans.md): --organized SCAN.pcd|sim:SEED|shapes --out DIR.
+  // Organized depth scans (doc/real_scans.md): --organized SCAN.pcd|sim:...|shapes --out DIR.
   for (int i = 1; i < argc; ++i)
     if (std::string (argv[i]) == "--organized")
       return (pcl_frontier::runOrganizedEvaluation (argc, argv));

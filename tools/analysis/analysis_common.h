@@ -11,7 +11,7 @@
 
 #include <pcl_frontier/evaluation/organized_study.h>
 #include <pcl_frontier/evaluation/roc.h>
-#include <pcl_frontier/sim/organized_scan_simulator.h>
+#include <pcl_frontier/sim/scene_generator.h>
 #include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/io/pcd_io.h>
@@ -29,21 +29,14 @@ namespace analysis
   /** MPD and LNR of the shape sets, m. */
   constexpr double kShapeMpd = 0.1, kShapeLnr = 0.35;
 
-  /** The scan \a name: "sim:SEED" (the simulated table scene of
-    * `pcl_frontier_eval --organized sim:SEED`) or a PCD file; false when the file cannot be read. */
+  /** The scan \a name: "sim:SEED" or "sim:FAMILY:SEED[:SENSOR]" (pcl_frontier::simulateScanSpec,
+    * as `pcl_frontier_eval --organized`) or a PCD file; false when it cannot be read. */
   inline bool
   loadScan (const std::string& name, Cloud& scan)
   {
     if (name.rfind ("sim:", 0) != 0)
       return (pcl::io::loadPCDFile (name, scan) >= 0);
-    const auto seed = static_cast<std::uint32_t> (std::stoul (name.substr (4)));
-    pcl_frontier::OrganizedScanSimulator simulator;
-    simulator.setImageSize (640, 480);
-    simulator.setFocalLength (525.0);
-    simulator.setSeed (seed);
-    simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
-    simulator.scan (scan);
-    return (true);
+    return (pcl_frontier::simulateScanSpec (name, scan));
   }
 
   /** OrganizedStudy's result on the scan \a name (see loadScan), into \a scan and \a result;
