@@ -16,7 +16,7 @@ namespace pcl_frontier
     model.max_incidence_deg = 80.0;
     model.min_albedo = 0.08;
     model.dropout_probability = 0.0001;
-    model.flying_probability = 0.3;
+    model.flying_probability = 0.0;
     model.projector_shadow = true;
     model.depth_resolution = 0.001;
     model.margin_left = 0.014;

@@ -70,7 +70,7 @@ namespace pcl_frontier
           scene_.cylinders.push_back (c);
         }
 
-        /** Floor at y = floor_y, walls at x = +-width / 2 and z = depth, ceiling 2.4 to 2.8 m up. */
+        /** Floor at y = floor_y, walls at x = +-width / 2 and z = depth, ceiling 2.4-2.8 m up. */
         void
         room (double width, double depth, double floor_y)
         {

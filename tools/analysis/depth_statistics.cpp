@@ -5,7 +5,7 @@
 /** \file depth_statistics.cpp
  *  \brief The depth statistics of organized scans behind doc/real_scans.md's "Simulated against
  *  real" table: valid-pixel share, plane-fit residual and distinct-depth step per depth band,
- *  and the share of true frontier pixels and voxels.
+ *  the share of true frontier pixels and voxels, and of flying pixels at depth jumps.
  *
  *  depth_statistics SCAN ...   (a PCD file, sim:SEED or sim:FAMILY:SEED[:SENSOR])
  */
@@ -109,6 +109,30 @@ namespace
     return (steps);
   }
 
+  /** Of the pixel triples (left, centre, right, or above, centre, below) whose outer two differ by
+    * more than 10 % in depth, the share whose centre lies in the middle half between them: the
+    * flying pixels a sensor leaves at depth jumps. Returns the share; \a triples their count. */
+  double
+  flyingShare (const analysis::Cloud& scan, std::size_t& triples)
+  {
+    std::size_t between = 0;
+    triples = 0;
+    const int w = static_cast<int> (scan.width), h = static_cast<int> (scan.height);
+    for (int v = 1; v + 1 < h; ++v)
+      for (int u = 1; u + 1 < w; ++u)
+        for (const auto& [du, dv] : {std::pair (1, 0), std::pair (0, 1)})
+        {
+          const float a = scan (u - du, v - dv).z, c = scan (u, v).z, b = scan (u + du, v + dv).z;
+          if (!std::isfinite (a) || !std::isfinite (b) || !std::isfinite (c) ||
+              std::abs (a - b) <= 0.1f * std::min (a, b))
+            continue;
+          ++triples;
+          const float low = std::min (a, b), high = std::max (a, b), quarter = 0.25f * (high - low);
+          between += c > low + quarter && c < high - quarter;
+        }
+    return (triples == 0 ? 0.0 : static_cast<double> (between) / triples);
+  }
+
   void
   report (const std::string& name)
   {
@@ -143,10 +167,12 @@ namespace
     };
     const double frontier_pixels = share (pixels, pcl_frontier::kPixelFrontier) * scan->size () /
                                    std::max<std::size_t> (valid, 1);
+    std::size_t triples = 0;
+    const double flying = flyingShare (*scan, triples);
     std::printf ("\n## %s\n\nvalid pixels %.3f, frontier pixels %.3f of the valid, MPD %.4f m, "
-                 "frontier voxels %.3f of %zu\n\n",
+                 "frontier voxels %.3f of %zu, flying pixels %.3f of %zu jump triples\n\n",
                  analysis::shortName (name).c_str (), static_cast<double> (valid) / scan->size (),
-                 frontier_pixels, mpd, share (voxel_labels, 1), voxels.size ());
+                 frontier_pixels, mpd, share (voxel_labels, 1), voxels.size (), flying, triples);
     const auto residuals = planeResiduals (*scan);
     const auto steps = depthSteps (*scan);
     std::printf (
