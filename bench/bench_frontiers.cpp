@@ -623,16 +623,15 @@ namespace
     }
     buffer.finish (kCandidates, true);
     const auto block = buffer.view (kCandidates, true, 255);
-    const bool avx2 =
-      pcl_frontier::search::getSimdLevel () == pcl_frontier::search::SimdLevel::avx2;
+    const auto level = pcl_frontier::search::getSimdLevel ();
     const float sqr_radius = static_cast<float> (kLnr * kLnr);
     std::size_t found = 0;
     for (auto _ : state)
       for (std::size_t q = 0; q < kQueries; ++q)
       {
         double sums[3];
-        found += pcl_frontier::search::detail::sumWithinRadius (block, block.x[q], block.y[q],
-                                                                block.z[q], sqr_radius, avx2, sums);
+        found += pcl_frontier::search::detail::sumWithinRadius (
+          block, block.x[q], block.y[q], block.z[q], sqr_radius, level, sums);
         benchmark::DoNotOptimize (sums);
       }
     benchmark::DoNotOptimize (found);

@@ -138,34 +138,56 @@ TEST (Simd, LevelIsTheSupportedOneUntilLoweredAndNeverAboveIt)
     EXPECT_EQ (pcl_frontier::search::getSimdLevel (), SimdLevel::sse2);
   }
   EXPECT_EQ (pcl_frontier::search::getSimdLevel (), supported);
-  if (supported == SimdLevel::sse2)
-  {
-    EXPECT_FALSE (pcl_frontier::search::setSimdLevel (SimdLevel::avx2));
-    EXPECT_EQ (pcl_frontier::search::getSimdLevel (), SimdLevel::sse2);
-  }
+  for (const SimdLevel above : {SimdLevel::avx2, SimdLevel::avx512})
+    if (static_cast<int> (supported) < static_cast<int> (above))
+    {
+      EXPECT_FALSE (pcl_frontier::search::setSimdLevel (above));
+      EXPECT_EQ (pcl_frontier::search::getSimdLevel (), supported);
+    }
 }
 
 #ifdef PCL_FRONTIER_AVX2_KERNEL
+namespace
+{
+  /** The wide kernel \a kernel (sumWithinRadiusAvx2 or sumWithinRadiusAvx512) against the scalar
+    * reference on 2000 trials: the same count, and on these exact sums the same bits. */
+  template <typename Kernel>
+  void
+  expectKernelMatchesTheScalarTest (Kernel kernel)
+  {
+    std::mt19937 rng (7);
+    std::size_t inside = 0;
+    for (int trial = 0; trial < 2000; ++trial)
+    {
+      const DistanceTrial t (rng, trial);
+      double expected[3], sums[3];
+      const std::size_t expected_count = t.sumScalar (expected);
+      const std::size_t actual =
+        kernel (t.x.data (), t.y.data (), t.z.data (), t.xd.data (), t.yd.data (), t.zd.data (),
+                t.x.size (), t.qx, t.qy, t.qz, t.sqr_radius, sums);
+      ASSERT_EQ (actual, expected_count) << "trial " << trial;
+      for (int axis = 0; axis < 3; ++axis)
+        ASSERT_EQ (sums[axis], expected[axis]) << "trial " << trial << " axis " << axis;
+      inside += actual;
+    }
+    EXPECT_GT (inside, 10000u); // many inside: the comparison of the sums is not vacuous
+  }
+} // namespace
+
 TEST (Simd, Avx2KernelCountsAndSumsTheCandidatesOfTheScalarTest)
 {
-  if (pcl_frontier::search::supportedSimdLevel () != SimdLevel::avx2)
+  if (static_cast<int> (pcl_frontier::search::supportedSimdLevel ()) <
+      static_cast<int> (SimdLevel::avx2))
     GTEST_SKIP () << "this processor has no AVX2";
-  std::mt19937 rng (7);
-  std::size_t inside = 0;
-  for (int trial = 0; trial < 2000; ++trial)
-  {
-    const DistanceTrial t (rng, trial);
-    double expected[3], sums[3];
-    const std::size_t expected_count = t.sumScalar (expected);
-    const std::size_t actual = pcl_frontier::search::detail::sumWithinRadiusAvx2 (
-      t.x.data (), t.y.data (), t.z.data (), t.xd.data (), t.yd.data (), t.zd.data (), t.x.size (),
-      t.qx, t.qy, t.qz, t.sqr_radius, sums);
-    ASSERT_EQ (actual, expected_count) << "trial " << trial;
-    for (int axis = 0; axis < 3; ++axis)
-      ASSERT_EQ (sums[axis], expected[axis]) << "trial " << trial << " axis " << axis;
-    inside += actual;
-  }
-  EXPECT_GT (inside, 10000u); // many inside: the comparison of the sums is not vacuous
+  expectKernelMatchesTheScalarTest (pcl_frontier::search::detail::sumWithinRadiusAvx2);
+}
+
+TEST (Simd, Avx512KernelCountsAndSumsTheCandidatesOfTheScalarTest)
+{
+  // Blocks of 8, 16, 24, ... candidates: the last eight of an odd multiple under the load mask.
+  if (pcl_frontier::search::supportedSimdLevel () != SimdLevel::avx512)
+    GTEST_SKIP () << "this processor has no AVX-512F";
+  expectKernelMatchesTheScalarTest (pcl_frontier::search::detail::sumWithinRadiusAvx512);
 }
 #endif
 
@@ -201,8 +223,9 @@ TEST (Simd, SelectAndSumKernelsMatchTheScalarReference)
     block.z_double = t.zd.data ();
     block.count = t.count;
     block.padded = t.x.size ();
-    ASSERT_EQ (detail::sumWithinRadius (block, t.qx, t.qy, t.qz, t.sqr_radius, false, sums),
-               expected_count)
+    ASSERT_EQ (
+      detail::sumWithinRadius (block, t.qx, t.qy, t.qz, t.sqr_radius, SimdLevel::sse2, sums),
+      expected_count)
       << "trial " << trial;
     for (int axis = 0; axis < 3; ++axis)
       ASSERT_EQ (sums[axis], expected[axis]) << "trial " << trial << " axis " << axis;
@@ -423,7 +446,11 @@ TEST (Simd, BlockWisePathIdenticalAtEveryLevel)
           detect (cloud, pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ> > (), neighbour_count,
                   indices);
         ASSERT_GT (reference.first.size (), 10u);
-        for (const SimdLevel level : {SimdLevel::sse2, pcl_frontier::search::supportedSimdLevel ()})
+        for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512})
+        {
+          if (static_cast<int> (level) >
+              static_cast<int> (pcl_frontier::search::supportedSimdLevel ()))
+            continue;
           for (const double cell : {0.35, pcl_frontier::search::kBlockCellSizeInRadii * 0.35})
           {
             ScopedSimdLevel scoped (level);
@@ -436,6 +463,7 @@ TEST (Simd, BlockWisePathIdenticalAtEveryLevel)
             EXPECT_EQ (hashed.first, reference.first) << where;
             EXPECT_TRUE (pcl_frontier_test::identical (hashed.second, reference.second)) << where;
           }
+        }
       }
   }
 }

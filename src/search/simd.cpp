@@ -2,7 +2,7 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  *
- * The AVX2 kernel lives in this file alone, compiled for AVX2 through a function attribute (no
+ * The AVX2 and AVX-512F kernels live in this file alone, compiled through function attributes (no
  * -m flag for the file or the library): nothing here includes Eigen or a PCL type whose layout
  * could depend on the instruction set, and only plain arrays cross the call.
  */
@@ -32,9 +32,10 @@ pcl_frontier::search::SimdLevel
 pcl_frontier::search::supportedSimdLevel ()
 {
 #ifdef PCL_FRONTIER_AVX2_KERNEL
-  // libgcc's check covers the operating system too (XGETBV: the YMM state is saved).
+  // libgcc's check covers the operating system too (XGETBV: the YMM and ZMM states are saved).
+  static const bool avx512 = __builtin_cpu_supports ("avx512f");
   static const bool avx2 = __builtin_cpu_supports ("avx2");
-  return (avx2 ? SimdLevel::avx2 : SimdLevel::sse2);
+  return (avx512 ? SimdLevel::avx512 : avx2 ? SimdLevel::avx2 : SimdLevel::sse2);
 #else
   return (SimdLevel::sse2);
 #endif
@@ -51,8 +52,10 @@ pcl_frontier::search::setSimdLevel (SimdLevel level)
 {
   if (static_cast<int> (level) > static_cast<int> (supportedSimdLevel ()))
   {
-    PCL_ERROR ("[pcl_frontier::search::setSimdLevel] AVX2 is not supported by this processor "
-               "(or its operating system, or this build); the level stays the baseline.\n");
+    PCL_ERROR ("[pcl_frontier::search::setSimdLevel] Level %d is not supported by this processor "
+               "(or its operating system, or this build), whose widest is %d; the level is "
+               "unchanged.\n",
+               static_cast<int> (level), static_cast<int> (supportedSimdLevel ()));
     return (false);
   }
   chosenLevel ().store (static_cast<int> (level), std::memory_order_relaxed);
@@ -110,4 +113,66 @@ pcl_frontier::search::detail::sumWithinRadiusAvx2 (const float* x, const float* 
     count += c;
   return (count);
 }
+#endif
+
+#ifdef PCL_FRONTIER_AVX2_KERNEL
+// AVX-512F without FMA contraction (AVX-512F brings FMA with it; the pragma keeps the products and
+// sums of the distance separate IEEE operations, as FLANN's). Sixteen candidates per step, the
+// last eight under a load mask; masked-out lanes neither count nor add.
+#pragma GCC push_options
+#pragma GCC optimize("fp-contract=off")
+__attribute__ ((target ("avx512f"))) std::size_t
+pcl_frontier::search::detail::sumWithinRadiusAvx512 (const float* x, const float* y, const float* z,
+                                                     const double* x_double, const double* y_double,
+                                                     const double* z_double, std::size_t padded,
+                                                     float qx, float qy, float qz, float sqr_radius,
+                                                     double sums[3])
+{
+  const __m512 qx16 = _mm512_set1_ps (qx), qy16 = _mm512_set1_ps (qy);
+  const __m512 qz16 = _mm512_set1_ps (qz), r16 = _mm512_set1_ps (sqr_radius);
+  __m512d sx0 = _mm512_setzero_pd (), sx1 = _mm512_setzero_pd ();
+  __m512d sy0 = _mm512_setzero_pd (), sy1 = _mm512_setzero_pd ();
+  __m512d sz0 = _mm512_setzero_pd (), sz1 = _mm512_setzero_pd ();
+  __m512i counts = _mm512_setzero_si512 ();
+  const __m512i ones = _mm512_set1_epi32 (1);
+  for (std::size_t j = 0; j < padded; j += 16)
+  {
+    const __mmask16 lanes =
+      padded - j >= 16 ? static_cast<__mmask16> (0xffff) : static_cast<__mmask16> (0x00ff);
+    const __m512 dx = _mm512_sub_ps (qx16, _mm512_maskz_loadu_ps (lanes, x + j));
+    const __m512 dy = _mm512_sub_ps (qy16, _mm512_maskz_loadu_ps (lanes, y + j));
+    const __m512 dz = _mm512_sub_ps (qz16, _mm512_maskz_loadu_ps (lanes, z + j));
+    const __m512 d = _mm512_add_ps (_mm512_add_ps (_mm512_mul_ps (dx, dx), _mm512_mul_ps (dy, dy)),
+                                    _mm512_mul_ps (dz, dz));
+    // Ordered, signalling "less than", SSE2's cmplt exactly; only the loaded lanes.
+    const __mmask16 in = _mm512_mask_cmp_ps_mask (lanes, d, r16, _CMP_LT_OS);
+    counts = _mm512_mask_add_epi32 (counts, in, counts, ones);
+    const auto in0 = static_cast<__mmask8> (in & 0xff);
+    const auto in1 = static_cast<__mmask8> (in >> 8);
+    sx0 = _mm512_add_pd (sx0, _mm512_maskz_loadu_pd (in0, x_double + j));
+    sx1 = _mm512_add_pd (sx1, _mm512_maskz_loadu_pd (in1, x_double + j + 8));
+    sy0 = _mm512_add_pd (sy0, _mm512_maskz_loadu_pd (in0, y_double + j));
+    sy1 = _mm512_add_pd (sy1, _mm512_maskz_loadu_pd (in1, y_double + j + 8));
+    sz0 = _mm512_add_pd (sz0, _mm512_maskz_loadu_pd (in0, z_double + j));
+    sz1 = _mm512_add_pd (sz1, _mm512_maskz_loadu_pd (in1, z_double + j + 8));
+  }
+  alignas (64) double lanes[3][8];
+  _mm512_store_pd (lanes[0], _mm512_add_pd (sx0, sx1));
+  _mm512_store_pd (lanes[1], _mm512_add_pd (sy0, sy1));
+  _mm512_store_pd (lanes[2], _mm512_add_pd (sz0, sz1));
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    double sum = 0.0;
+    for (const double lane : lanes[axis])
+      sum += lane;
+    sums[axis] = sum;
+  }
+  alignas (64) std::uint32_t lane_counts[16];
+  _mm512_store_si512 (lane_counts, counts);
+  std::size_t count = 0;
+  for (const std::uint32_t c : lane_counts)
+    count += c;
+  return (count);
+}
+#pragma GCC pop_options
 #endif

@@ -182,23 +182,35 @@ namespace pcl_frontier
       sumWithinRadiusAvx2 (const float* x, const float* y, const float* z, const double* x_double,
                            const double* y_double, const double* z_double, std::size_t padded,
                            float qx, float qy, float qz, float sqr_radius, double sums[3]);
+
+      /** \brief The AVX-512F form, sixteen lanes, with the same arguments and results as
+        * sumWithinRadiusAvx2() (\a padded a multiple of 8: the last eight under a load mask).
+        * Only to be called when supportedSimdLevel() is SimdLevel::avx512. */
+      std::size_t
+      sumWithinRadiusAvx512 (const float* x, const float* y, const float* z, const double* x_double,
+                             const double* y_double, const double* z_double, std::size_t padded,
+                             float qx, float qy, float qz, float sqr_radius, double sums[3]);
 #endif
 
       /** \brief The count of the candidates of \a block (which must carry its doubles) within the
-        * radius of the query and their coordinate sums, with the AVX2 kernel when \a avx2 (the
-        * level chosen, getSimdLevel ()), else SSE2 (else scalar). The sums are exact, hence the
+        * radius of the query and their coordinate sums, with the kernel of \a level (the level
+        * chosen, getSimdLevel ()): AVX-512F, AVX2, else SSE2 (else scalar). The sums are exact, hence the
         * bits of every order, when ExactSumCheck::exactForSpan (block.exponent_span, count)
         * holds; otherwise they are to be discarded. */
       inline std::size_t
       sumWithinRadius (const CandidateBlock& block, float qx, float qy, float qz, float sqr_radius,
-                       bool avx2, double sums[3])
+                       SimdLevel level, double sums[3])
       {
 #ifdef PCL_FRONTIER_AVX2_KERNEL
-        if (avx2)
+        if (level == SimdLevel::avx512)
+          return (sumWithinRadiusAvx512 (block.x, block.y, block.z, block.x_double, block.y_double,
+                                         block.z_double, block.padded, qx, qy, qz, sqr_radius,
+                                         sums));
+        if (level == SimdLevel::avx2)
           return (sumWithinRadiusAvx2 (block.x, block.y, block.z, block.x_double, block.y_double,
                                        block.z_double, block.padded, qx, qy, qz, sqr_radius, sums));
 #else
-        (void)avx2;
+        (void)level;
 #endif
 #if defined(__SSE2__)
         return (sumWithinRadiusSse2 (block.x, block.y, block.z, block.x_double, block.y_double,

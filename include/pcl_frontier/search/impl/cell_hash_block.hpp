@@ -460,7 +460,7 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
       pcl::Indices ordinal;
   };
   const float sqr_radius = static_cast<float> (radius * radius);
-  const bool avx2 = getSimdLevel () == SimdLevel::avx2;
+  const SimdLevel level = getSimdLevel ();
   // The statistics of one query's neighbours block->selected[0, count), in the canonical order
   // (neighbour_order.h): by index unless the order provably does not matter.
   const auto statistics =
@@ -531,7 +531,7 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
         // (or ordering) a single neighbour.
         double sums[3];
         const std::size_t count =
-          detail::sumWithinRadius (*block, query.x, query.y, query.z, sqr_radius, avx2, sums);
+          detail::sumWithinRadius (*block, query.x, query.y, query.z, sqr_radius, level, sums);
         if (count == 0)
         {
           visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
