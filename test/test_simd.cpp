@@ -258,12 +258,18 @@ TEST (Simd, BoxTestMatchesTheScalarReference)
     std::vector<detail::CellEntry> expected = entries;
     const std::size_t expected_kept =
       detail::keepReachableScalar (box, expected.data (), 0, expected.size ());
-    const std::size_t kept = detail::keepReachable (box, entries.data (), entries.size ());
-    ASSERT_EQ (kept, expected_kept) << "trial " << trial;
-    for (std::size_t k = 0; k < kept; ++k)
-      ASSERT_EQ (entries[k].index, expected[k].index) << "trial " << trial << " entry " << k;
-    kept_total += kept;
-    dropped_total += entries.size () - kept;
+    for (const SimdLevel level : {SimdLevel::sse2, SimdLevel::avx2, SimdLevel::avx512})
+    {
+      if (static_cast<int> (level) > static_cast<int> (pcl_frontier::search::supportedSimdLevel ()))
+        continue;
+      std::vector<detail::CellEntry> tested = entries;
+      const std::size_t kept = detail::keepReachable (box, tested.data (), tested.size (), level);
+      ASSERT_EQ (kept, expected_kept) << "trial " << trial << " level " << static_cast<int> (level);
+      for (std::size_t k = 0; k < kept; ++k)
+        ASSERT_EQ (tested[k].index, expected[k].index) << "trial " << trial << " entry " << k;
+      kept_total += kept;
+      dropped_total += entries.size () - kept;
+    }
   }
   EXPECT_GT (kept_total, 1000u); // both outcomes happen often
   EXPECT_GT (dropped_total, 1000u);
@@ -303,8 +309,9 @@ TEST (Simd, BoxTestKeepsEveryNeighbourOfTheBox)
                                            q[2] + d[2] * scale, static_cast<std::uint32_t> (k)});
     }
     std::vector<detail::CellEntry> kept_entries = entries;
-    const std::size_t kept = detail::keepReachable (detail::reachBox (lo, hi, radius),
-                                                    kept_entries.data (), kept_entries.size ());
+    const std::size_t kept =
+      detail::keepReachable (detail::reachBox (lo, hi, radius), kept_entries.data (),
+                             kept_entries.size (), pcl_frontier::search::getSimdLevel ());
     std::vector<bool> is_kept (entries.size (), false);
     for (std::size_t k = 0; k < kept; ++k)
       is_kept[kept_entries[k].index] = true;

@@ -7,6 +7,7 @@
  * could depend on the instruction set, and only plain arrays cross the call.
  */
 #include <pcl_frontier/search/detail/distance_test.h>
+#include <pcl_frontier/search/detail/gather.h>
 #include <pcl_frontier/search/simd.h>
 
 #include <pcl/console/print.h>
@@ -121,6 +122,10 @@ pcl_frontier::search::detail::sumWithinRadiusAvx2 (const float* x, const float* 
 // last eight under a load mask; masked-out lanes neither count nor add.
 #pragma GCC push_options
 #pragma GCC optimize("fp-contract=off")
+// GCC 12's AVX-512 intrinsics start from _mm512_undefined_ps (), which -Wuninitialized reports.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 __attribute__ ((target ("avx512f"))) std::size_t
 pcl_frontier::search::detail::sumWithinRadiusAvx512 (const float* x, const float* y, const float* z,
                                                      const double* x_double, const double* y_double,
@@ -174,5 +179,41 @@ pcl_frontier::search::detail::sumWithinRadiusAvx512 (const float* x, const float
     count += c;
   return (count);
 }
+
+// The box test on the records as they lie (x, y, z, index in each 128-bit lane): the gaps of the
+// three coordinates, (gx^2 + gy^2) + gz^2 summed into each record's x lane, and the kept records
+// compressed to the front of the vector and stored at the kept position. The store writes four
+// records' worth at a position at or before the ones just loaded, never past them.
+__attribute__ ((target ("avx512f"))) std::size_t
+pcl_frontier::search::detail::keepReachableAvx512 (const ReachBox& box, CellEntry* entries,
+                                                   std::size_t count)
+{
+  const __m512 lo = _mm512_broadcast_f32x4 (_mm_setr_ps (box.lo[0], box.lo[1], box.lo[2], 0.0f));
+  const __m512 hi = _mm512_broadcast_f32x4 (_mm_setr_ps (box.hi[0], box.hi[1], box.hi[2], 0.0f));
+  const __m512 zero = _mm512_setzero_ps (), reach = _mm512_set1_ps (box.reach_sqr);
+  const auto xyz = static_cast<__mmask16> (0x7777);   // the index lanes take no part
+  const auto first = static_cast<__mmask16> (0x1111); // each record's x lane
+  float* const out = reinterpret_cast<float*> (entries);
+  std::size_t kept = 0;
+  for (std::size_t j = 0; j + 4 <= count; j += 4)
+  {
+    const __m512 e = _mm512_loadu_ps (reinterpret_cast<const float*> (entries + j));
+    const __m512 below = _mm512_maskz_sub_ps (xyz, lo, e);
+    const __m512 above = _mm512_maskz_sub_ps (xyz, e, hi);
+    const __m512 gap = _mm512_max_ps (_mm512_max_ps (below, above), zero);
+    const __m512 sq = _mm512_mul_ps (gap, gap);
+    const __m512 d =
+      _mm512_add_ps (_mm512_add_ps (sq, _mm512_permute_ps (sq, _MM_SHUFFLE (1, 1, 1, 1))),
+                     _mm512_permute_ps (sq, _MM_SHUFFLE (2, 2, 2, 2)));
+    const unsigned in =
+      static_cast<unsigned> (_mm512_mask_cmp_ps_mask (first, d, reach, _CMP_LE_OS));
+    // Bits 0, 4, 8, 12: times 0xf selects the four lanes of each kept record.
+    const auto records = static_cast<__mmask16> (in * 0xfu);
+    _mm512_storeu_ps (out + 4 * kept, _mm512_maskz_compress_ps (records, e));
+    kept += (in & 1u) + ((in >> 4) & 1u) + ((in >> 8) & 1u) + ((in >> 12) & 1u);
+  }
+  return (kept);
+}
+#pragma GCC diagnostic pop
 #pragma GCC pop_options
 #endif

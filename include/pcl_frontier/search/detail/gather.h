@@ -12,6 +12,7 @@
 #pragma once
 
 #include <pcl_frontier/search/detail/candidate_block.h>
+#include <pcl_frontier/search/simd.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -137,11 +138,29 @@ namespace pcl_frontier
       }
 #endif
 
+#ifdef PCL_FRONTIER_AVX2_KERNEL
+      /** \brief AVX-512F form of keepReachableSse2() (src/search/simd.cpp): four records per
+        * vector, tested in place (no transpose) and compacted by a register compress; the same
+        * float operations per coordinate, so the same decisions. Only to be called when
+        * supportedSimdLevel() is SimdLevel::avx512. */
+      std::size_t
+      keepReachableAvx512 (const ReachBox& box, CellEntry* entries, std::size_t count);
+#endif
+
       /** \brief Compact \a entries [0, count) in place, in their order, to those that may lie
-        * within reach of a query of \a box (the box test); returns how many remain. */
+        * within reach of a query of \a box (the box test), with the kernel of \a level (the
+        * level chosen, getSimdLevel ()); returns how many remain. */
       inline std::size_t
-      keepReachable (const ReachBox& box, CellEntry* entries, std::size_t count)
+      keepReachable (const ReachBox& box, CellEntry* entries, std::size_t count, SimdLevel level)
       {
+#ifdef PCL_FRONTIER_AVX2_KERNEL
+        if (level == SimdLevel::avx512)
+        {
+          const std::size_t kept = keepReachableAvx512 (box, entries, count);
+          return (keepReachableScalar (box, entries, count / 4 * 4, count, kept));
+        }
+#endif
+        (void)level;
 #if defined(__SSE2__)
         const std::size_t kept = keepReachableSse2 (box, entries, count);
         return (keepReachableScalar (box, entries, count / 4 * 4, count, kept));

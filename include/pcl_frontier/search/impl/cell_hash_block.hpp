@@ -386,7 +386,8 @@ pcl_frontier::search::CellHash<PointT>::gatherCandidates (const double lo[3], co
   Entry* const gathered = workspace.gathered.data ();
   std::size_t count =
     detail::gatherCells (entries_.data (), cells.data (), cells.size (), gathered);
-  count = detail::keepReachable (detail::reachBox (lo, hi, radius), gathered, count);
+  count =
+    detail::keepReachable (detail::reachBox (lo, hi, radius), gathered, count, getSimdLevel ());
   detail::transposeEntries (gathered, count, candidates.x.data (), candidates.y.data (),
                             candidates.z.data (), candidates.index.data ());
   candidates.finish (count, with_doubles);
