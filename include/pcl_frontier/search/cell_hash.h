@@ -80,8 +80,8 @@ namespace pcl_frontier
       *
       * forEachNeighbourhood() is the block-wise path used by FrontierDetection: the queries of
       * one cell share the candidates of the surrounding cells that lie within reach of the
-      * block, and their distances are computed four (SSE2) or eight (AVX2, search/simd.h) at a
-      * time; the statistics are those of computeNeighbourhoodStatistics() in the canonical
+      * block, and their distances are computed four (SSE2), eight (AVX2) or sixteen (AVX-512F,
+      * search/simd.h) at a time; the statistics are those of computeNeighbourhoodStatistics() in the canonical
       * order of neighbour_order.h, so the results are identical. The invariants that make them
       * so are listed at the top of impl/cell_hash_block.hpp.
       * \ingroup search

@@ -9,8 +9,8 @@
  *  The block path gives every query the neighbour set of KdTreeFLANN and, through the canonical
  *  order, the same bits; these invariants make it so (and the tests that guard each):
  *  1. The distance test is FLANN's L2_Simple in float, (dx^2 + dy^2) + dz^2 < (float) r^2,
- *     strict, with the same IEEE operations in every SSE2/AVX2 lane as in the scalar reference
- *     (detail/distance_test.h; no FMA contraction in the AVX2 kernel).
+ *     strict, with the same IEEE operations in every SSE2/AVX2/AVX-512F lane as in the scalar
+ *     reference (detail/distance_test.h; no FMA contraction in the AVX2 and AVX-512F kernels).
  *     Simd.SelectAndSumKernelsMatchTheScalarReference, Simd.Avx2KernelCountsAndSumsTheCandidatesOfTheScalarTest,
  *     CellHash.RadiusSearchMatchesKdTreeOnRandomClouds.
  *  2. No neighbour is dropped before the test: the cell range (cellRange) and the box test
