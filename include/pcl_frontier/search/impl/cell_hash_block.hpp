@@ -9,8 +9,8 @@
  *  The block path gives every query the neighbour set of KdTreeFLANN and, through the canonical
  *  order, the same bits; these invariants make it so (and the tests that guard each):
  *  1. The distance test is FLANN's L2_Simple in float, (dx^2 + dy^2) + dz^2 < (float) r^2,
- *     strict, with the same IEEE operations in every SSE2/AVX2 lane as in the scalar reference
- *     (detail/distance_test.h; no FMA contraction in the AVX2 kernel).
+ *     strict, with the same IEEE operations in every SSE2/AVX2/AVX-512F lane as in the scalar
+ *     reference (detail/distance_test.h; no FMA contraction in the AVX2 and AVX-512F kernels).
  *     Simd.SelectAndSumKernelsMatchTheScalarReference, Simd.Avx2KernelCountsAndSumsTheCandidatesOfTheScalarTest,
  *     CellHash.RadiusSearchMatchesKdTreeOnRandomClouds.
  *  2. No neighbour is dropped before the test: the cell range (cellRange) and the box test
@@ -386,7 +386,8 @@ pcl_frontier::search::CellHash<PointT>::gatherCandidates (const double lo[3], co
   Entry* const gathered = workspace.gathered.data ();
   std::size_t count =
     detail::gatherCells (entries_.data (), cells.data (), cells.size (), gathered);
-  count = detail::keepReachable (detail::reachBox (lo, hi, radius), gathered, count);
+  count =
+    detail::keepReachable (detail::reachBox (lo, hi, radius), gathered, count, getSimdLevel ());
   detail::transposeEntries (gathered, count, candidates.x.data (), candidates.y.data (),
                             candidates.z.data (), candidates.index.data ());
   candidates.finish (count, with_doubles);
@@ -460,7 +461,7 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
       pcl::Indices ordinal;
   };
   const float sqr_radius = static_cast<float> (radius * radius);
-  const bool avx2 = getSimdLevel () == SimdLevel::avx2;
+  const SimdLevel level = getSimdLevel ();
   // The statistics of one query's neighbours block->selected[0, count), in the canonical order
   // (neighbour_order.h): by index unless the order provably does not matter.
   const auto statistics =
@@ -531,7 +532,7 @@ pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& 
         // (or ordering) a single neighbour.
         double sums[3];
         const std::size_t count =
-          detail::sumWithinRadius (*block, query.x, query.y, query.z, sqr_radius, avx2, sums);
+          detail::sumWithinRadius (*block, query.x, query.y, query.z, sqr_radius, level, sums);
         if (count == 0)
         {
           visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
