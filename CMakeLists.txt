@@ -96,6 +96,7 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/evaluation/shape_study.cpp
     src/evaluation/organized_ground_truth.cpp
     src/evaluation/organized_study.cpp
+    src/evaluation/frontier_score_trainer.cpp
     src/evaluation/surface_ground_truth.cpp
     src/evaluation/voxel_frontier_detector.cpp
     src/evaluation/exploration_simulation.cpp

@@ -4,7 +4,9 @@
 #   build/tools/analysis/cap_variants 4 5 6 7 8     (shapes, then sim:SEEDs)
 #   build/tools/analysis/rim_suppression SCAN ...   (shapes, then each scan)
 #   build/tools/analysis/angular_gap DEV_SCAN ... --held-out SCAN ...
-foreach(program organized_breakdown cap_variants rim_suppression angular_gap)
+#   build/tools/analysis/train_frontier_score [--write-weights FILE] SIM_SCENE ... --dev FRAME ...
+foreach(program organized_breakdown cap_variants rim_suppression angular_gap
+    train_frontier_score)
   add_executable(${program} ${program}.cpp)
   target_link_libraries(${program} PRIVATE pcl_frontier_sim)
   if(OpenMP_CXX_FOUND)
