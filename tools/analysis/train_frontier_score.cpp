@@ -9,8 +9,9 @@
 // the model and of every field of OrganizedStudy, then the rule's outcome, and with
 // --write-weights the weights header of the model trained on all simulated scenes.
 //
-// Usage: train_frontier_score [--write-weights FILE] SIM_SCENE ... --dev FRAME ...
-//   (a scene: sim:SEED or a PCD file; FILE is written as FILE.partial, then renamed)
+// Usage: train_frontier_score [--write-weights FILE] [--cache DIR] SIM_SCENE ... --dev FRAME ...
+//   (a scene: sim:SEED or a PCD file; FILE is written as FILE.partial, then renamed; with
+//   --cache each scene's study is kept in DIR and read back on the next run, for one scene set)
 #include "analysis_common.h"
 
 #include <pcl_frontier/evaluation/frontier_score_trainer.h>
@@ -37,14 +38,83 @@ namespace
   };
 
   bool
-  loadScene (const std::string& name, bool simulated, Scene& scene)
+  studyScene (const std::string& name, Scene& scene);
+
+  /** The file of \a scene's study in the cache \a dir ("/" and ":" replaced). */
+  std::string
+  cacheFile (const std::string& dir, const std::string& name)
+  {
+    std::string file = name;
+    for (char& c : file)
+      if (c == '/' || c == ':')
+        c = '_';
+    return (dir + "/" + file + ".bin");
+  }
+
+  template <typename T>
+  void
+  raw (std::fstream& io, bool write, T& value)
+  {
+    if (write)
+      io.write (reinterpret_cast<const char*> (&value), sizeof (T));
+    else
+      io.read (reinterpret_cast<char*> (&value), sizeof (T));
+  }
+
+  /** Write (or read back) the rows, truth and fields' AUC and AP of \a scene. */
+  bool
+  cacheScene (const std::string& file, bool write, Scene& scene)
+  {
+    std::fstream io (file, write ? std::ios::out | std::ios::binary : std::ios::in | std::ios::binary);
+    if (!io)
+      return (false);
+    std::uint64_t rows = scene.rows.size (), fields = scene.fields.size ();
+    raw (io, write, rows);
+    raw (io, write, fields);
+    scene.rows.resize (rows);
+    scene.truth.resize (rows);
+    scene.fields.resize (fields);
+    for (std::uint64_t i = 0; i < rows && io; ++i)
+    {
+      raw (io, write, scene.rows[i]);
+      raw (io, write, scene.truth[i]);
+    }
+    for (auto& field : scene.fields)
+    {
+      std::uint64_t length = field.name.size ();
+      raw (io, write, length);
+      field.name.resize (length);
+      if (write)
+        io.write (field.name.data (), static_cast<std::streamsize> (length));
+      else
+        io.read (&field.name[0], static_cast<std::streamsize> (length));
+      raw (io, write, field.roc.auc);
+      raw (io, write, field.roc.average_precision);
+    }
+    return (static_cast<bool> (io));
+  }
+
+  bool
+  loadScene (const std::string& name, bool simulated, const std::string& cache, Scene& scene)
+  {
+    scene.name = analysis::shortName (name);
+    scene.simulated = simulated;
+    if (!cache.empty () && cacheScene (cacheFile (cache, name), false, scene))
+      return (true);
+    if (!studyScene (name, scene))
+      return (false);
+    return (cache.empty () || cacheScene (cacheFile (cache, name), true, scene));
+  }
+
+  /** OrganizedStudy on the scene \a name: its rows, truth and fields. */
+  bool
+  studyScene (const std::string& name, Scene& scene)
   {
     analysis::Cloud::Ptr scan;
     pcl_frontier::OrganizedStudyResult result;
+    scene.rows.clear ();
     if (!analysis::studyScan (name, scan, result))
       return (false);
-    scene.name = analysis::shortName (name);
-    scene.simulated = simulated;
     scene.truth = result.truth;
     scene.fields = result.rocs;
     for (const pcl_frontier::NeighbourhoodScores& s : result.scores)
@@ -162,7 +232,7 @@ int
 main (int argc, char** argv)
 {
   std::vector<Scene> scenes;
-  std::string weights_path;
+  std::string weights_path, cache;
   bool simulated = true;
   for (int a = 1; a < argc; ++a)
   {
@@ -171,10 +241,12 @@ main (int argc, char** argv)
       simulated = false;
     else if (arg == "--write-weights" && a + 1 < argc)
       weights_path = argv[++a];
+    else if (arg == "--cache" && a + 1 < argc)
+      cache = argv[++a];
     else
     {
       scenes.emplace_back ();
-      if (!loadScene (arg, simulated, scenes.back ()))
+      if (!loadScene (arg, simulated, cache, scenes.back ()))
       {
         std::fprintf (stderr, "train_frontier_score: cannot study %s\n", arg.c_str ());
         return (1);

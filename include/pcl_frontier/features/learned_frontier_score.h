@@ -44,6 +44,30 @@ namespace pcl_frontier
             std::log (static_cast<double> (s.neighbours))};
   }
 
+  /** \brief The same features computed from one neighbourhood, as computeNeighbourhoodScores()
+    * (with MPD) computes them: the plain score rounded to float as NeighbourhoodScores stores it.
+    * Fits the plane in place.
+    * \param[in] surface the cloud the neighbours index
+    * \param[in] nn_indices the LNR neighbours of \a query
+    * \param[in] query the test point P_t
+    * \param[in,out] stats its NeighbourhoodStatistics, computed with the covariance
+    * \param[in] radius LNR, in metres
+    * \param[in] min_point_distance MPD, in metres */
+  template <typename PointT>
+  inline LearnedScoreFeatures
+  learnedScoreFeatures (const pcl::PointCloud<PointT>& surface, const pcl::Indices& nn_indices,
+                        const PointT& query, NeighbourhoodStatistics& stats, double radius,
+                        double min_point_distance)
+  {
+    NeighbourhoodScores s;
+    s.neighbours = stats.neighbours;
+    s.score = static_cast<float> (stats.score (radius));
+    s.parts = frontierConfidenceParts (stats, radius);
+    s.open_ahead = openAhead (surface, nn_indices, query, stats, min_point_distance);
+    s.angular_gap = angularGap (surface, nn_indices, query, stats);
+    return (learnedScoreFeatures (s));
+  }
+
   /** \brief LearnedFrontierScore is a logistic model of learnedScoreFeatures(): probability
     * 1 / (1 + exp (-(bias + w . x))) that a point is a frontier. The default-constructed model
     * holds the weights of learned_frontier_score_weights.h, trained on simulated organized scans

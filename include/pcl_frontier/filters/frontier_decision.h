@@ -16,7 +16,11 @@ namespace pcl_frontier
     PlainScore,
     /** frontierConfidence() (features/frontier_confidence.h) against the confidence threshold
       * (default kDefaultConfidenceThreshold). */
-    Confidence
+    Confidence,
+    /** LearnedFrontierScore's probability (features/learned_frontier_score.h) against the
+      * decision threshold (default kDefaultLearnedThreshold = 0.5). It needs the neighbours
+      * themselves (angular gap, openAhead()), so FrontierFilter searches point by point. */
+    Learned
   };
 
   /** \brief The default threshold of the confidence: 0.5, halfway between the confidence of an

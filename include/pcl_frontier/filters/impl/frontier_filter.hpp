@@ -9,6 +9,7 @@
 #include <pcl_frontier/common/neighbour_order.h>
 #include <pcl_frontier/common/thread_count.h>
 #include <pcl_frontier/features/frontier_confidence.h>
+#include <pcl_frontier/features/learned_frontier_score.h>
 
 #include <pcl/common/point_tests.h>
 
@@ -126,7 +127,7 @@ pcl_frontier::FrontierFilter<PointT>::checkParameters () const
                    name, static_cast<int> (index), input_->size ());
         return (false);
       }
-  if (decision_ == FrontierDecision::Confidence && !std::isfinite (confidence_threshold_))
+  if (decision_ != FrontierDecision::PlainScore && !std::isfinite (confidence_threshold_))
   {
     PCL_ERROR ("[pcl_frontier::%s::filter] Invalid confidence threshold %g: it must be finite.\n",
                name, confidence_threshold_);
@@ -236,7 +237,10 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
   const FrontierParameters params = params_;
   const FrontierDecision decision = decision_;
   const double confidence_threshold = confidence_threshold_;
-  const bool with_covariance = needsCovariance () || decision == FrontierDecision::Confidence;
+  const bool learned = decision == FrontierDecision::Learned;
+  const bool with_covariance =
+    needsCovariance () || decision == FrontierDecision::Confidence || learned;
+  const LearnedFrontierScore model;
   const Search& search = *search_;
   const PointCloud& cloud = *input_;
   pcl::Indices nn_indices;
@@ -260,11 +264,21 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     const bool frontier = candidate && isFrontier (*stats, params);
     labels[i] = frontier ? kFrontier : kInterior;
   };
+  // The learned decision for slot i: it needs the neighbours themselves, not only their moments.
+  auto decide_learned = [&] (std::ptrdiff_t i, NeighbourhoodStatistics& stats, const PointT& query,
+                             const pcl::Indices& neighbours)
+  {
+    setFrontierScore (scores_[i], stats.mean_offset, stats.neighbours, params.radius);
+    const LearnedScoreFeatures x = learnedScoreFeatures (
+      cloud, neighbours, query, stats, params.radius, params.min_point_distance);
+    const bool candidate = model.probability (x) > confidence_threshold;
+    labels[i] = candidate && isFrontier (stats, params) ? kFrontier : kInterior;
+  };
 
-  if (cell_hash_)
+  if (cell_hash_ && !learned)
     cell_hash_->forEachNeighbourhood (cloud, *indices_, params.radius, with_covariance, threads_,
                                       decide);
-  else if (block_search_)
+  else if (block_search_ && !learned)
   {
     // Block-wise: the same neighbour sets and statistics in the same canonical order
     // (neighbour_order.h), so the same result, without a virtual search call per query.
@@ -289,7 +303,10 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
         orderNeighbours (cloud, nn_indices, with_covariance);
         NeighbourhoodStatistics stats;
         computeNeighbourhoodStatistics (cloud, nn_indices, query, with_covariance, stats);
-        decide (i, &stats);
+        if (learned)
+          decide_learned (i, stats, query, nn_indices);
+        else
+          decide (i, &stats);
       }
       catch (const std::bad_alloc&)
       {

@@ -1,0 +1,137 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+// LearnedFrontierScore: its features from one neighbourhood are those of
+// computeNeighbourhoodScores(), FrontierDetection's learned decision keeps exactly the points
+// whose probability exceeds the threshold, and the compiled-in model ranks frontiers at least
+// as well as the plain score on a simulated scan it was not trained on.
+#include <pcl_frontier/evaluation/organized_ground_truth.h>
+#include <pcl_frontier/evaluation/roc.h>
+#include <pcl_frontier/features/learned_frontier_score.h>
+#include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/sim/organized_scan_simulator.h>
+
+#include <gtest/gtest.h>
+
+#include "test_helpers.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+namespace
+{
+  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+  /** A small simulated organized scan of the table scene \a seed, downsampled at twice its
+    * median pixel spacing: \a voxels, their frontier \a labels and \a mpd. */
+  bool
+  tableVoxels (std::uint32_t seed, unsigned int width, Cloud& voxels,
+               std::vector<std::uint8_t>& labels, double& mpd)
+  {
+    pcl_frontier::OrganizedScanSimulator simulator;
+    simulator.setImageSize (width, width * 3 / 4);
+    simulator.setFocalLength (525.0 * width / 640.0);
+    simulator.setSeed (seed);
+    simulator.setScene (pcl_frontier::OrganizedScanSimulator::tableScene (seed));
+    Cloud::Ptr scan (new Cloud);
+    simulator.scan (*scan);
+    pcl_frontier::OrganizedGroundTruth<pcl::PointXYZ> truth;
+    truth.setInputCloud (scan);
+    mpd = 2.0 * truth.medianPixelSpacing ();
+    pcl::Indices voxel_of_pixel;
+    return (truth.downsample (mpd, voxels, labels, voxel_of_pixel));
+  }
+} // namespace
+
+// FrontierDetection with the learned decision keeps exactly the points whose probability from
+// computeNeighbourhoodScores()'s features exceeds the threshold (no filter), for 1 and 2
+// threads; a non-finite threshold is refused.
+TEST (LearnedFrontierScore, DecisionOfFrontierDetection)
+{
+  Cloud::Ptr voxels (new Cloud);
+  std::vector<std::uint8_t> labels;
+  double mpd = 0.0;
+  ASSERT_TRUE (tableVoxels (4, 160, *voxels, labels, mpd));
+  const double lnr = 3.5 * mpd;
+  std::vector<pcl_frontier::NeighbourhoodScores> scores;
+  pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, mpd, 1, scores);
+  const pcl_frontier::LearnedFrontierScore model;
+  for (const double threshold : {pcl_frontier::kDefaultLearnedThreshold, 0.9})
+  {
+    pcl::Indices expected;
+    for (std::size_t i = 0; i < scores.size (); ++i)
+      if (model.probability (pcl_frontier::learnedScoreFeatures (scores[i])) > threshold)
+        expected.push_back (static_cast<pcl::index_t> (i));
+    ASSERT_FALSE (expected.empty ());
+    ASSERT_LT (expected.size (), voxels->size ());
+    for (const unsigned int threads : {1u, 2u})
+    {
+      pcl_frontier::FrontierDetection<pcl::PointXYZ> detection;
+      detection.setInputCloud (voxels);
+      detection.setMinPointDistance (mpd);
+      detection.setRadiusSearch (lnr);
+      detection.setNumberOfThreads (threads);
+      detection.setDecision (pcl_frontier::FrontierDecision::Learned, threshold);
+      pcl::Indices frontiers;
+      detection.filter (frontiers);
+      EXPECT_EQ (frontiers, expected) << "threshold " << threshold << ", threads " << threads;
+    }
+  }
+  pcl_frontier::FrontierDetection<pcl::PointXYZ> bad;
+  bad.setInputCloud (voxels);
+  bad.setMinPointDistance (mpd);
+  bad.setRadiusSearch (lnr);
+  bad.setDecision (pcl_frontier::FrontierDecision::Learned,
+                   std::numeric_limits<double>::quiet_NaN ());
+  pcl::Indices frontiers{1};
+  bad.filter (frontiers);
+  EXPECT_TRUE (frontiers.empty ());
+}
+
+// On a half plane sampled at MPD the compiled-in model calls the open row a frontier and the
+// interior not (its default threshold lies between them).
+TEST (LearnedFrontierScore, HalfPlaneEdgeAndInterior)
+{
+  const double h = 0.1, lnr = 3.5 * h;
+  const Cloud::Ptr grid = pcl_frontier_test::cellCentredGrid (-1.0, 1.0, -1.5, 0.0, h);
+  std::vector<pcl_frontier::NeighbourhoodScores> scores;
+  pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (grid, lnr, h, 1, scores);
+  const pcl_frontier::LearnedFrontierScore model;
+  for (std::size_t i = 0; i < grid->size (); ++i)
+  {
+    const auto& p = (*grid)[i];
+    if (std::abs (p.x) > 1.0 - lnr || p.y < -1.5 + lnr)
+      continue;
+    const double probability = model.probability (pcl_frontier::learnedScoreFeatures (scores[i]));
+    if (p.y > -h)
+      EXPECT_GT (probability, pcl_frontier::kDefaultLearnedThreshold) << p.x;
+    else if (p.y < -lnr)
+      EXPECT_LT (probability, pcl_frontier::kDefaultLearnedThreshold) << p.x << " " << p.y;
+  }
+}
+
+// The property on a scan the model never saw (the weights come from table scenes 1 to
+// 11): AUC and AP at least the plain score's.
+TEST (LearnedFrontierScore, AtLeastPlainOnAnUnseenSimulatedScan)
+{
+  Cloud::Ptr voxels (new Cloud);
+  std::vector<std::uint8_t> labels;
+  double mpd = 0.0;
+  ASSERT_TRUE (tableVoxels (12, 320, *voxels, labels, mpd));
+  std::vector<pcl_frontier::NeighbourhoodScores> scores;
+  pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, 3.5 * mpd, mpd, 0, scores);
+  const pcl_frontier::LearnedFrontierScore model;
+  std::vector<float> plain, learned;
+  for (const auto& s : scores)
+  {
+    plain.push_back (s.score);
+    learned.push_back (static_cast<float> (model.logit (pcl_frontier::learnedScoreFeatures (s))));
+  }
+  const pcl_frontier::RocCurve a = pcl_frontier::computeRoc (learned, labels);
+  const pcl_frontier::RocCurve b = pcl_frontier::computeRoc (plain, labels);
+  EXPECT_GE (a.auc, b.auc);
+  EXPECT_GE (a.average_precision, b.average_precision);
+}
