@@ -4,7 +4,7 @@
  */
 // Trains LearnedFrontierScore and runs the selection rule of doc/real_scans.md ("A learned
 // score"): leave one scene out over the simulated scenes (each held out in turn, the model
-// trained on the others) and the development frames (each held out, the model trained on every
+// trained on the scenes of the other families) and the development frames (each held out, the model trained on every
 // simulated scene; the frames never train). For every held-out scene it prints the AUC / AP of
 // the model and of every field of OrganizedStudy, then the rule's outcome, and with
 // --write-weights the weights header of the model trained on all simulated scenes.
@@ -30,6 +30,8 @@ namespace
   struct Scene
   {
       std::string name;
+      /** The scene family: the FAMILY of sim:FAMILY:SEED, "table" for sim:SEED. */
+      std::string family;
       bool simulated = true;
       std::vector<pcl_frontier::LearnedScoreFeatures> rows;
       std::vector<std::uint8_t> truth;
@@ -99,6 +101,8 @@ namespace
   {
     scene.name = analysis::shortName (name);
     scene.simulated = simulated;
+    const std::size_t colon = name.find (':', 4);
+    scene.family = colon == std::string::npos ? "table" : name.substr (4, colon - 4);
     if (!cache.empty () && cacheScene (cacheFile (cache, name), false, scene))
       return (true);
     if (!studyScene (name, scene))
@@ -123,7 +127,8 @@ namespace
     return (true);
   }
 
-  /** The model trained on every simulated scene except \a held_out (-1: none). */
+  /** The model trained on every simulated scene except those of \a held_out's family (-1:
+    * on all). */
   bool
   trainWithout (const std::vector<Scene>& scenes, int held_out,
                 pcl_frontier::FrontierScoreTraining& training)
@@ -131,7 +136,8 @@ namespace
     std::vector<pcl_frontier::LearnedScoreFeatures> rows;
     std::vector<std::uint8_t> labels;
     for (std::size_t j = 0; j < scenes.size (); ++j)
-      if (scenes[j].simulated && static_cast<int> (j) != held_out)
+      if (scenes[j].simulated &&
+          (held_out < 0 || scenes[j].family != scenes[static_cast<std::size_t> (held_out)].family))
       {
         rows.insert (rows.end (), scenes[j].rows.begin (), scenes[j].rows.end ());
         labels.insert (labels.end (), scenes[j].truth.begin (), scenes[j].truth.end ());
