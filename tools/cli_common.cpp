@@ -103,7 +103,8 @@ namespace pcl_frontier_cli
         !parseNumber (argc, argv, "-plane_dist", options.plane_distance_threshold) ||
         !parseNumber (argc, argv, "-projected_thresh", options.projected_threshold) ||
         !parseNumber (argc, argv, "-threads", threads) ||
-        !parseNumber (argc, argv, "-voxel", options.voxel_leaf))
+        !parseNumber (argc, argv, "-voxel", options.voxel_leaf) ||
+        !parseNumber (argc, argv, "-score_thresh", options.score_threshold))
       return (false);
     if (pcl::console::find_argument (argc, argv, "-voxel") >= 0 &&
         !(options.voxel_leaf > 0.0 && std::isfinite (options.voxel_leaf)))
@@ -124,6 +125,13 @@ namespace pcl_frontier_cli
       fail ("option -search: '%s' is not a search (cell_hash or kdtree).", options.search.c_str ());
       return (false);
     }
+    pcl::console::parse_argument (argc, argv, "-score", options.score);
+    if (options.score != "plain" && options.score != "confidence" && options.score != "learned")
+    {
+      fail ("option -score: '%s' is not a score (plain, confidence or learned).",
+            options.score.c_str ());
+      return (false);
+    }
     return (true);
   }
 
@@ -139,6 +147,11 @@ namespace pcl_frontier_cli
     print_value ("%g", options.parameters.min_point_distance);
     print_info (" m, T ");
     print_value ("%g", options.parameters.threshold);
+    if (options.score != "plain")
+    {
+      print_info (", score ");
+      print_value ("%s > %g", options.score.c_str (), options.score_threshold);
+    }
     if (options.voxel_leaf > 0.0)
     {
       print_info (", voxelised at ");
@@ -161,6 +174,15 @@ namespace pcl_frontier_cli
     print_info (")\n");
     print_info ("     -thresh X           = score threshold T in (0, 1) (default: ");
     print_value ("%g", defaults.threshold);
+    print_info (")\n");
+    print_info ("     -score NAME         = the deciding score: plain (||P_t - P_m|| / LNR > T, the "
+                "method's original), confidence or learned (a probability > -score_thresh; "
+                "doc/real_scans.md) (default: ");
+    print_value ("%s", DetectionOptions ().score.c_str ());
+    print_info (")\n");
+    print_info ("     -score_thresh X     = threshold of the confidence or learned score "
+                "(default: ");
+    print_value ("%g", DetectionOptions ().score_threshold);
     print_info (")\n");
     print_info ("     -filter NAME        = false-positive filter: none, count, plane_distance or "
                 "plane_projection; a comma-separated list chains them (default: ");
@@ -202,6 +224,12 @@ namespace pcl_frontier_cli
     detector.setRadiusSearch (options.parameters.radius);
     detector.setThreshold (options.parameters.threshold);
     detector.setNumberOfThreads (options.threads);
+    if (options.score == "plain")
+      detector.setDecision (pcl_frontier::FrontierDecision::PlainScore);
+    else
+      detector.setDecision (options.score == "learned" ? pcl_frontier::FrontierDecision::Learned
+                                                       : pcl_frontier::FrontierDecision::Confidence,
+                            options.score_threshold);
     if (options.search == "kdtree")
       detector.setSearchMethod (pcl::make_shared<pcl::search::KdTree<Point> > (false));
     else

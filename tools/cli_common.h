@@ -56,10 +56,15 @@ namespace pcl_frontier_cli
       /** -voxel: the leaf size of a pcl::VoxelGrid applied to the input before detection, in
         * metres; 0 (the default) detects on the input's own points. */
       double voxel_leaf = 0.0;
+      /** -score: the deciding score, plain (the method's ||P_t - P_m|| / LNR against T),
+        * confidence or learned (FrontierDecision). */
+      std::string score = "plain";
+      /** -score_thresh: the threshold of the confidence or learned decision (default 0.5). */
+      double score_threshold = 0.5;
   };
 
   /** Read -radius -mpd -thresh -filter -count_thresh -plane_dist -projected_thresh -threads
-    * -search -voxel. */
+    * -search -voxel -score -score_thresh. */
   bool
   parseDetectionOptions (int argc, char** argv, DetectionOptions& options);
 
