@@ -51,6 +51,46 @@ namespace
   }
 } // namespace
 
+// -score selects the library's decision: the CLI keeps exactly the points FrontierDetection
+// keeps with that decision and threshold; without it, the plain score decides.
+TEST (CliDetect, ScoreOptionSelectsTheDecision)
+{
+  ScratchFolder dir;
+  const auto shape = box ();
+  const std::string in = dir / "box.pcd";
+  pcl::io::savePCDFileBinary (in, *shape.cloud);
+  struct Case
+  {
+      std::string option;
+      pcl_frontier::FrontierDecision decision;
+      double threshold;
+  };
+  const Case cases[] = {{"", pcl_frontier::FrontierDecision::PlainScore, 0.5},
+                        {"-score plain", pcl_frontier::FrontierDecision::PlainScore, 0.5},
+                        {"-score confidence", pcl_frontier::FrontierDecision::Confidence, 0.5},
+                        {"-score learned", pcl_frontier::FrontierDecision::Learned, 0.5},
+                        {"-score learned -score_thresh 0.8", pcl_frontier::FrontierDecision::Learned,
+                         0.8}};
+  for (const Case& c : cases)
+  {
+    const std::string out = dir / "frontiers.pcd";
+    const auto result = run (kExe + " " + in + " " + out + " " + c.option);
+    ASSERT_EQ (result.exit_code, 0) << c.option << "\n" << result.output;
+    pcl::PointCloud<pcl::PointXYZ> frontiers;
+    ASSERT_EQ (pcl::io::loadPCDFile (out, frontiers), 0);
+    pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
+    detector.setInputCloud (shape.cloud);
+    detector.setDecision (c.decision, c.threshold);
+    pcl::Indices expected;
+    detector.filter (expected);
+    ASSERT_FALSE (expected.empty ()) << c.option;
+    ASSERT_EQ (frontiers.size (), expected.size ()) << c.option;
+    for (std::size_t k = 0; k < expected.size (); ++k)
+      EXPECT_EQ (frontiers[k].getVector3fMap (), (*shape.cloud)[expected[k]].getVector3fMap ())
+        << c.option;
+  }
+}
+
 TEST (CliDetect, RoundTripAgreesWithTheLibrary)
 {
   ScratchFolder dir;
@@ -214,6 +254,8 @@ TEST (CliDetect, BadInputExitsNonZeroWithOneLineAndNoFile)
     kExe + " " + good + " " + out + " -radius 0.05",
     kExe + " " + good + " " + out + " -mpd -1",
     kExe + " " + good + " " + out + " -filter magic",
+    kExe + " " + good + " " + out + " -score magic",
+    kExe + " " + good + " " + out + " -score learned -score_thresh abc",
     kExe + " " + good + " " + out + " -filter count -count_thresh -2",
     kExe + " " + good + " " + out + " -threads 1.5",
     kExe + " " + good + " " + out + " -voxel 0",
