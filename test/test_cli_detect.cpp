@@ -65,12 +65,12 @@ TEST (CliDetect, ScoreOptionSelectsTheDecision)
       pcl_frontier::FrontierDecision decision;
       double threshold;
   };
-  const Case cases[] = {{"", pcl_frontier::FrontierDecision::PlainScore, 0.5},
-                        {"-score plain", pcl_frontier::FrontierDecision::PlainScore, 0.5},
-                        {"-score confidence", pcl_frontier::FrontierDecision::Confidence, 0.5},
-                        {"-score learned", pcl_frontier::FrontierDecision::Learned, 0.5},
-                        {"-score learned -score_thresh 0.8", pcl_frontier::FrontierDecision::Learned,
-                         0.8}};
+  const Case cases[] = {
+    {"", pcl_frontier::FrontierDecision::PlainScore, 0.5},
+    {"-score plain", pcl_frontier::FrontierDecision::PlainScore, 0.5},
+    {"-score confidence", pcl_frontier::FrontierDecision::Confidence, 0.5},
+    {"-score learned", pcl_frontier::FrontierDecision::Learned, 0.5},
+    {"-score learned -score_thresh 0.8", pcl_frontier::FrontierDecision::Learned, 0.8}};
   for (const Case& c : cases)
   {
     const std::string out = dir / "frontiers.pcd";

@@ -45,7 +45,8 @@ namespace
   }
 
   bool
-  sameBits (const pcl_frontier::LearnedFrontierScore& a, const pcl_frontier::LearnedFrontierScore& b)
+  sameBits (const pcl_frontier::LearnedFrontierScore& a,
+            const pcl_frontier::LearnedFrontierScore& b)
   {
     const double ab = a.getBias (), bb = b.getBias ();
     return (std::memcmp (&ab, &bb, sizeof (double)) == 0 &&

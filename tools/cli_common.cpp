@@ -175,9 +175,10 @@ namespace pcl_frontier_cli
     print_info ("     -thresh X           = score threshold T in (0, 1) (default: ");
     print_value ("%g", defaults.threshold);
     print_info (")\n");
-    print_info ("     -score NAME         = the deciding score: plain (||P_t - P_m|| / LNR > T, the "
-                "method's original), confidence or learned (a probability > -score_thresh; "
-                "doc/real_scans.md) (default: ");
+    print_info (
+      "     -score NAME         = the deciding score: plain (||P_t - P_m|| / LNR > T, the "
+      "method's original), confidence or learned (a probability > -score_thresh; "
+      "doc/real_scans.md) (default: ");
     print_value ("%s", DetectionOptions ().score.c_str ());
     print_info (")\n");
     print_info ("     -score_thresh X     = threshold of the confidence or learned score "

@@ -128,7 +128,8 @@ pcl_frontier::FrontierScoreTrainer::train (const std::vector<LearnedScoreFeature
       hessian += (d.w[i] * p * (1.0 - p)) * (d.x[i] * d.x[i].transpose ());
     }
     gradient.tail<kDims> () += penalty_ * beta.tail<kDims> ();
-    hessian.bottomRightCorner<kDims, kDims> () += penalty_ * Matrix::Identity ().bottomRightCorner<kDims, kDims> ();
+    hessian.bottomRightCorner<kDims, kDims> () +=
+      penalty_ * Matrix::Identity ().bottomRightCorner<kDims, kDims> ();
     Vector step = hessian.ldlt ().solve (gradient);
     double next = loss (d, beta - step, penalty_);
     for (int halving = 0; halving < 30 && !(next <= current); ++halving)
@@ -166,7 +167,8 @@ pcl_frontier::FrontierScoreTrainer::formatWeights (const LearnedFrontierScore& m
          " *  \\brief The weights of LearnedFrontierScore, written by "
          "tools/analysis/train_frontier_score\n"
          " *  (doc/real_scans.md, \"A learned score\"); do not edit by hand.\n */\n"
-         "#pragma once\n\n// clang-format off\nnamespace pcl_frontier\n{\n  namespace learned_score_weights\n  {\n"
+         "#pragma once\n\n// clang-format off\nnamespace pcl_frontier\n{\n  namespace "
+         "learned_score_weights\n  {\n"
          "    /** \\brief Bias of the logit. */\n";
   std::snprintf (number, sizeof (number), "%.17g", model.getBias ());
   out << "    constexpr double kBias = " << number << ";\n"
@@ -177,7 +179,8 @@ pcl_frontier::FrontierScoreTrainer::formatWeights (const LearnedFrontierScore& m
     std::snprintf (number, sizeof (number), "%.17g", model.getWeights ()[k]);
     out << (k ? ", " : "") << number;
   }
-  out << "};\n  } // namespace learned_score_weights\n} // namespace pcl_frontier\n// clang-format on\n";
+  out << "};\n  } // namespace learned_score_weights\n} // namespace pcl_frontier\n// clang-format "
+         "on\n";
   return (out.str ());
 }
 

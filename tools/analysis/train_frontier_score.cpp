@@ -67,7 +67,8 @@ namespace
   bool
   cacheScene (const std::string& file, bool write, Scene& scene)
   {
-    std::fstream io (file, write ? std::ios::out | std::ios::binary : std::ios::in | std::ios::binary);
+    std::fstream io (file,
+                     write ? std::ios::out | std::ios::binary : std::ios::in | std::ios::binary);
     if (!io)
       return (false);
     std::uint64_t rows = scene.rows.size (), fields = scene.fields.size ();
@@ -185,8 +186,8 @@ namespace
     for (const Scene& s : scenes)
     {
       const auto& plain = s.fields.front ().roc;
-      const bool ok = s.learned.auc >= plain.auc && s.learned.average_precision >=
-                                                      plain.average_precision;
+      const bool ok =
+        s.learned.auc >= plain.auc && s.learned.average_precision >= plain.average_precision;
       if (!ok)
         std::printf ("- below plain on %s\n", s.name.c_str ());
       never_below = never_below && ok;

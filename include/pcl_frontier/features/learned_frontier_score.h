@@ -76,8 +76,7 @@ namespace pcl_frontier
   {
     public:
       /** \brief The compiled-in model. */
-      LearnedFrontierScore ()
-        : bias_ (learned_score_weights::kBias)
+      LearnedFrontierScore () : bias_ (learned_score_weights::kBias)
       {
         for (std::size_t k = 0; k < kLearnedScoreFeatures; ++k)
           weights_[k] = learned_score_weights::kWeights[k];
@@ -85,9 +84,9 @@ namespace pcl_frontier
 
       /** \brief A model with \a weights (one per feature, on the raw features) and \a bias. */
       LearnedFrontierScore (const LearnedScoreFeatures& weights, double bias)
-        : weights_ (weights)
-        , bias_ (bias)
-      {}
+        : weights_ (weights), bias_ (bias)
+      {
+      }
 
       /** \brief The logit bias + w . x (NaN when a feature is not finite). */
       inline double

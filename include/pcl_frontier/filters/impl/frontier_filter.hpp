@@ -269,8 +269,8 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
                              const pcl::Indices& neighbours)
   {
     setFrontierScore (scores_[i], stats.mean_offset, stats.neighbours, params.radius);
-    const LearnedScoreFeatures x = learnedScoreFeatures (
-      cloud, neighbours, query, stats, params.radius, params.min_point_distance);
+    const LearnedScoreFeatures x = learnedScoreFeatures (cloud, neighbours, query, stats,
+                                                         params.radius, params.min_point_distance);
     const bool candidate = model.probability (x) > confidence_threshold;
     labels[i] = candidate && isFrontier (stats, params) ? kFrontier : kInterior;
   };
