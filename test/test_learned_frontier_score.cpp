@@ -114,7 +114,7 @@ TEST (LearnedFrontierScore, HalfPlaneEdgeAndInterior)
 }
 
 // The property on a scan the model never saw (the weights come from table scenes 1 to
-// 11): AUC and AP at least the plain score's.
+// 11 and the depthsim families' seeds 1 and 2): AUC and AP at least the plain score's.
 TEST (LearnedFrontierScore, AtLeastPlainOnAnUnseenSimulatedScan)
 {
   Cloud::Ptr voxels (new Cloud);

@@ -14,9 +14,9 @@ namespace pcl_frontier
   namespace learned_score_weights
   {
     /** \brief Bias of the logit. */
-    constexpr double kBias = -5.958489327534318;
+    constexpr double kBias = -4.7944966030102769;
     /** \brief Weight of each feature of learnedScoreFeatures(), in its order. */
-    constexpr double kWeights[7] = {8.9269834641864243, 2.6722005918333562, -0.90066733595327086, 2.1143389092902054, 9.628973267493766, -0.018176016255272112, -0.55995994561799323};
+    constexpr double kWeights[7] = {7.0091084591497923, 2.7229912034055008, -0.24980823941296218, 1.929824848385929, 3.5210934781696213, -0.94349769015315244, 0.093485340951067822};
   } // namespace learned_score_weights
 } // namespace pcl_frontier
 // clang-format on
