@@ -40,6 +40,7 @@ if(PCL_FRONTIER_BUILD_SIM)
 
   # The chapter 4 chain in a simulated underground, beside OctoMap (doc/underground.md).
   pcl_frontier_add_tool(pcl_frontier_explore_sim pcl_frontier_sim)
+  target_sources(pcl_frontier_explore_sim PRIVATE explore_sim_autonomous.cpp)
   # --bag FILE: the scans as a ROS 1 bag, with rosbag's C++ API when ROS is built.
   if(PCL_FRONTIER_BUILD_ROS)
     target_sources(pcl_frontier_explore_sim PRIVATE scan_bag_writer.cpp)

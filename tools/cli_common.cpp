@@ -29,6 +29,7 @@
 #include <cstring>
 #include <cmath>
 #include <limits>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
@@ -383,5 +384,78 @@ namespace pcl_frontier_cli
   saveText (const std::string& file, const std::string& text)
   {
     return (succeeded (pcl_frontier::io::saveText (file, text)));
+  }
+
+  std::string
+  formatNumber (double value)
+  {
+    if (std::isnan (value))
+      return ("nan");
+    char text[64];
+    std::snprintf (text, sizeof (text), "%.6g", value);
+    return (text);
+  }
+
+  bool
+  gnuplotPng (const std::string& dir, const std::string& target, const std::string& size,
+              const std::string& data, const std::string& plot)
+  {
+    const std::string name = std::filesystem::path (target).filename ().string ();
+    const std::string data_file = dir + "/." + name + ".dat", script = dir + "/." + name + ".gp";
+    const std::string temporary = dir + "/." + name + ".tmp";
+    {
+      std::ofstream out (data_file);
+      out << data;
+      std::ofstream gp (script);
+      gp << "set terminal pngcairo size " << size << " font ',14'\n"
+         << "set output '" << temporary << "'\n"
+         << "DATA = '" << data_file << "'\n"
+         << plot;
+      if (!out || !gp)
+        return (false);
+    }
+    const std::string command = "gnuplot '" + script + "' > /dev/null 2>&1";
+    const bool ok = std::system (command.c_str ()) == 0 && std::filesystem::exists (temporary);
+    std::error_code error;
+    if (ok)
+      std::filesystem::rename (temporary, target, error);
+    std::filesystem::remove (temporary, error);
+    std::filesystem::remove (data_file, error);
+    std::filesystem::remove (script, error);
+    return (ok && std::filesystem::exists (target));
+  }
+
+  bool
+  number (const OptionMap& options, const std::string& name, double& value)
+  {
+    const auto it = options.find (name);
+    if (it == options.end ())
+      return (true);
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod (it->second.c_str (), &end);
+    if (end == it->second.c_str () || *end != '\0' || errno == ERANGE || !std::isfinite (v))
+    {
+      fail ("option %s needs a number, got '%s'.", name.c_str (), it->second.c_str ());
+      return (false);
+    }
+    value = v;
+    return (true);
+  }
+
+  bool
+  integer (const OptionMap& options, const std::string& name, double low,
+           double high, double& value)
+  {
+    if (!options.count (name))
+      return (true);
+    if (!number (options, name, value))
+      return (false);
+    if (value != std::floor (value) || value < low || value > high)
+    {
+      fail ("option %s needs a whole number in [%g, %g], got %g.", name.c_str (), low, high, value);
+      return (false);
+    }
+    return (true);
   }
 } // namespace pcl_frontier_cli

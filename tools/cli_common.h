@@ -19,6 +19,7 @@
 #include <Eigen/Geometry>
 
 #include <condition_variable>
+#include <map>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -131,4 +132,28 @@ namespace pcl_frontier_cli
   /** Write \a text with pcl_frontier::io::saveText; false after its error line. */
   bool
   saveText (const std::string& file, const std::string& text);
+
+  /** Options of the form --name value, by name. */
+  using OptionMap = std::map<std::string, std::string>;
+
+  /** Read option \a name of \a options as a finite number into \a value (unchanged when
+    * absent); false after one error line naming the option and the text. */
+  bool
+  number (const OptionMap& options, const std::string& name, double& value);
+
+  /** The same for a whole number in [\a low, \a high]. */
+  bool
+  integer (const OptionMap& options, const std::string& name, double low, double high,
+           double& value);
+
+  /** \a value with 6 significant digits ("nan" for NaN), for CSV files. */
+  std::string
+  formatNumber (double value);
+
+  /** Draw \a target (a PNG) with gnuplot: \a data goes to a hidden file in \a dir that
+    * \a plot (the script after the terminal and output lines) reads as DATA. False, with
+    * nothing written, when gnuplot fails; the temporary files are removed either way. */
+  bool
+  gnuplotPng (const std::string& dir, const std::string& target, const std::string& size,
+              const std::string& data, const std::string& plot);
 } // namespace pcl_frontier_cli

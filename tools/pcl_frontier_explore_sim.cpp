@@ -7,6 +7,7 @@
  *  world, beside the OctoMap voxel-frontier baseline, scored against the world's ground truth.
  */
 #include "cli_common.h"
+#include "explore_sim_autonomous.h"
 #ifdef PCL_FRONTIER_HAVE_ROSBAG
 #include "scan_bag_writer.h"
 #endif
@@ -40,12 +41,16 @@ namespace
 #endif
 
   using pcl_frontier_cli::fail;
+  using pcl_frontier_cli::formatNumber;
+  using pcl_frontier_cli::integer;
+  using pcl_frontier_cli::number;
 
   void
   printHelp (const char* program)
   {
     std::printf (
-      "Usage: %s (--world FILE | --scenario tunnel|cave|urban) --out DIR [options]\n"
+      "Usage: %s (--world FILE | --scenario tunnel|cave|urban) [--autonomous --start x,y,z] "
+      "--out DIR [options]\n"
       "  Drives a simulated lidar through a world, maps each scan with the method's chapter 4 "
       "chain\n  (pcl::VoxelGrid, PointCloudMap with MPD, FrontierDetection with the neighbour-"
       "count filter)\n  and with the OctoMap voxel-frontier baseline, and scores both against the "
@@ -81,13 +86,14 @@ namespace
       "  --out DIR           output folder: summary.csv, timings.csv, openings.csv, map.pcd,\n"
       "                      frontiers_point_cloud.pcd, frontiers_voxel.pcd, top_view.png\n",
       program, kBagNote);
+    pcl_frontier_cli::printAutonomousHelp ();
   }
 
   /** --name value options; false after one error line on a malformed command line. */
   bool
   parseOptions (int argc, char** argv, std::map<std::string, std::string>& options)
   {
-    static const std::set<std::string> known{"--world",
+    static std::set<std::string> known{"--world",
                                              "--scenario",
                                              "--trajectory",
                                              "--seed",
@@ -109,9 +115,16 @@ namespace
                                              "--save-world",
                                              "--bag",
                                              "--out"};
+    known.insert (std::begin (pcl_frontier_cli::kAutonomousOptions),
+                  std::end (pcl_frontier_cli::kAutonomousOptions));
     for (int i = 1; i < argc; ++i)
     {
       const std::string name = argv[i];
+      if (name == "--autonomous")
+      {
+        options[name] = "1";
+        continue;
+      }
       if (!known.count (name))
       {
         fail ("unknown argument '%s' (see --help).", name.c_str ());
@@ -128,50 +141,6 @@ namespace
   }
 
   bool
-  number (const std::map<std::string, std::string>& options, const std::string& name, double& value)
-  {
-    const auto it = options.find (name);
-    if (it == options.end ())
-      return (true);
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod (it->second.c_str (), &end);
-    if (end == it->second.c_str () || *end != '\0' || errno == ERANGE || !std::isfinite (v))
-    {
-      fail ("option %s needs a number, got '%s'.", name.c_str (), it->second.c_str ());
-      return (false);
-    }
-    value = v;
-    return (true);
-  }
-
-  bool
-  integer (const std::map<std::string, std::string>& options, const std::string& name, double low,
-           double high, double& value)
-  {
-    if (!options.count (name))
-      return (true);
-    if (!number (options, name, value))
-      return (false);
-    if (value != std::floor (value) || value < low || value > high)
-    {
-      fail ("option %s needs a whole number in [%g, %g], got %g.", name.c_str (), low, high, value);
-      return (false);
-    }
-    return (true);
-  }
-
-  std::string
-  formatNumber (double value)
-  {
-    if (std::isnan (value))
-      return ("nan");
-    char text[64];
-    std::snprintf (text, sizeof (text), "%.6g", value);
-    return (text);
-  }
-
-  bool
   writeCloud (const std::string& file, const pcl::PointCloud<pcl::PointXYZ>& cloud)
   {
     pcl::PCLPointCloud2 blob;
@@ -185,39 +154,22 @@ namespace
                const pcl::PointCloud<pcl::PointXYZ>& point_cloud,
                const pcl::PointCloud<pcl::PointXYZ>& voxel, const std::string& title)
   {
-    const std::string data = dir + "/.top_view.dat", script = dir + "/.top_view.gp";
-    const std::string temporary = dir + "/.top_view.png.tmp", target = dir + "/top_view.png";
+    std::ostringstream data, gp;
+    for (const auto* cloud : {&map, &point_cloud, &voxel})
     {
-      std::ofstream out (data);
-      for (const auto* cloud : {&map, &point_cloud, &voxel})
-      {
-        for (const auto& p : *cloud)
-          out << p.x << " " << p.y << "\n";
-        out << "\n\n";
-      }
-      std::ofstream gp (script);
-      gp << "set terminal pngcairo size 1600,1200 font ',14'\n"
-         << "set output '" << temporary << "'\n"
-         << "set size ratio -1\nset key top left opaque\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-         << "set title '" << title << "' noenhanced\n"
-         << "plot '" << data
-         << "' index 0 using 1:2 with dots lc rgb '#a8a8a8' title 'map (top view)', "
-         << "'' index 2 using 1:2 with points pt 7 ps 0.35 lc rgb '#1f4fd0' title 'voxel frontiers "
-            "(OctoMap)', "
-         << "'' index 1 using 1:2 with points pt 7 ps 0.35 lc rgb '#10a020' title 'point-cloud "
-            "frontiers (mean vector)'\n";
-      if (!out || !gp)
-        return (false);
+      for (const auto& p : *cloud)
+        data << p.x << " " << p.y << "\n";
+      data << "\n\n";
     }
-    const std::string command = "gnuplot '" + script + "' > /dev/null 2>&1";
-    const bool ok = std::system (command.c_str ()) == 0 && std::filesystem::exists (temporary);
-    std::error_code error;
-    if (ok)
-      std::filesystem::rename (temporary, target, error);
-    std::filesystem::remove (temporary, error);
-    std::filesystem::remove (data, error);
-    std::filesystem::remove (script, error);
-    return (ok && std::filesystem::exists (target));
+    gp << "set size ratio -1\nset key top left opaque\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+       << "set title '" << title << "' noenhanced\n"
+       << "plot DATA index 0 using 1:2 with dots lc rgb '#a8a8a8' title 'map (top view)', "
+       << "'' index 2 using 1:2 with points pt 7 ps 0.35 lc rgb '#1f4fd0' title 'voxel frontiers "
+          "(OctoMap)', "
+       << "'' index 1 using 1:2 with points pt 7 ps 0.35 lc rgb '#10a020' title 'point-cloud "
+          "frontiers (mean vector)'\n";
+    return (pcl_frontier_cli::gnuplotPng (dir, dir + "/top_view.png", "1600,1200", data.str (),
+                                          gp.str ()));
   }
 
   using Options = std::map<std::string, std::string>;
@@ -537,7 +489,20 @@ main (int argc, char** argv)
     return (1);
   }
 #endif
-  if (has ("--world") && !has ("--trajectory"))
+  const bool autonomous = has ("--autonomous");
+  for (const char* name : {"--trajectory", "--route", "--max-scans", "--search", "--step"})
+    if (autonomous && has (name))
+    {
+      fail ("option %s does not apply to --autonomous.", name);
+      return (1);
+    }
+  for (const char* name : pcl_frontier_cli::kAutonomousOptions)
+    if (!autonomous && has (name))
+    {
+      fail ("option %s needs --autonomous.", name);
+      return (1);
+    }
+  if (has ("--world") && !has ("--trajectory") && !autonomous)
   {
     fail ("a mesh world from --world has no centre line: give --trajectory FILE.");
     return (1);
@@ -550,8 +515,19 @@ main (int argc, char** argv)
   pcl_frontier::World world;
   std::string world_name;
   pcl_frontier::PoseVector poses;
-  if (!makeWorld (options, settings, world, world_name) ||
-      !makePoses (options, settings, world, poses))
+  if (!makeWorld (options, settings, world, world_name))
+    return (1);
+  if (autonomous)
+  {
+    pcl_frontier_cli::AutonomousInputs inputs;
+    inputs.parameters = settings.parameters;
+    inputs.pattern = pattern;
+    inputs.noise = settings.noise;
+    inputs.seed = static_cast<std::uint32_t> (settings.seed);
+    inputs.world_name = world_name;
+    return (pcl_frontier_cli::runAutonomous (options, world, inputs));
+  }
+  if (!makePoses (options, settings, world, poses))
     return (1);
 
   pcl_frontier::ExplorationSimulation simulation;

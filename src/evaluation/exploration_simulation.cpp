@@ -246,6 +246,8 @@ namespace pcl_frontier
     }
     frontier_.clear ();
     plane_projection_frontier_.clear ();
+    last_scan_.reset ();
+    last_added_.clear ();
     scans_ = 0;
     has_world_ = true;
     return (true);
@@ -253,6 +255,13 @@ namespace pcl_frontier
 
   bool
   ExplorationSimulation::step (const Eigen::Affine3f& sensor_pose, ScanRecord& record)
+  {
+    return (step (sensor_pose, sensor_pose, record));
+  }
+
+  bool
+  ExplorationSimulation::step (const Eigen::Affine3f& sensor_pose,
+                               const Eigen::Affine3f& mapper_pose, ScanRecord& record)
   {
     record = ScanRecord ();
     if (!has_world_)
@@ -270,6 +279,7 @@ namespace pcl_frontier
       return (false);
     record.scan_points = raw->size ();
     record.raycast_ms = millisecondsSince (clock);
+    last_scan_ = raw;
 
     Cloud raw_world;
     pcl::transformPointCloud (*raw, raw_world, sensor_pose);
@@ -286,7 +296,9 @@ namespace pcl_frontier
     record.voxel_filter_ms = millisecondsSince (clock);
 
     // The point-cloud chain: map insert, then the local frontier update.
-    const pcl::Indices added = map_.insert (*filtered, sensor_pose);
+    std::clock_t cpu = std::clock ();
+    last_added_ = map_.insert (*filtered, mapper_pose);
+    const pcl::Indices& added = last_added_;
     const Cloud& map = *map_.getCloud ();
     std::vector<CellKey> touched;
     if (p.search == ExplorationSearch::KdTree)
@@ -307,8 +319,9 @@ namespace pcl_frontier
     record.added_points = added.size ();
     record.map_points = map.size ();
     record.mapper_ms = millisecondsSince (clock);
+    record.mapper_cpu_ms = cpuMillisecondsSince (cpu);
 
-    if (!added.empty ())
+    if (!added.empty () && p.point_cloud_frontiers)
     {
       if (p.search == ExplorationSearch::KdTree)
         updateWithKdTree (added, touched, record);
@@ -324,16 +337,21 @@ namespace pcl_frontier
     // The voxel baseline on the same filtered scan, on a thread of its own that this one waits
     // for: glibc gives that thread its own malloc arena, so the many small nodes OctoMap frees are
     // tidied by OctoMap's own later allocations, never by the point-cloud chain's.
+    // The caller waits, so the process CPU time over the job is the job's own.
+    if (!p.voxel_baseline)
+      return (true);
     baseline_thread_->run (
       [&]
       {
         Cloud filtered_world;
-        pcl::transformPointCloud (*filtered, filtered_world, sensor_pose);
+        pcl::transformPointCloud (*filtered, filtered_world, mapper_pose);
         Clock::time_point start = Clock::now ();
-        voxels_.insertScan (filtered_world, Eigen::Vector3f (sensor_pose.translation ()));
+        std::clock_t voxel_cpu = std::clock ();
+        voxels_.insertScan (filtered_world, Eigen::Vector3f (mapper_pose.translation ()));
         record.octomap_insert_ms = millisecondsSince (start);
         voxels_.updateFrontiers ();
         record.voxel_frontier_ms = millisecondsSince (start);
+        record.voxel_cpu_ms = cpuMillisecondsSince (voxel_cpu);
         record.voxel_frontiers = voxels_.size ();
       });
     return (true);

@@ -53,6 +53,7 @@ namespace pcl_frontier
   {
     bvh_.build (world);
     has_world_ = true;
+    scan_count_ = 0;
   }
 
   bool

@@ -63,6 +63,11 @@ namespace pcl_frontier
       unsigned int threads = 0;
       /** \brief The neighbour search of the frontier update (default ExplorationSearch::CellHash). */
       ExplorationSearch search = ExplorationSearch::CellHash;
+      /** \brief Run the point-cloud chain's frontier update (default true); false keeps only
+        * the map, e.g. for a voxel-frontier run that plans on the point-cloud map. */
+      bool point_cloud_frontiers = true;
+      /** \brief Run the OctoMap voxel baseline (default true). */
+      bool voxel_baseline = true;
   };
 
   /** \brief What one scan did and cost; times in milliseconds. */
@@ -89,6 +94,8 @@ namespace pcl_frontier
       double plane_projection_cpu_ms = 0.0; ///< CPU time of plane_projection_ms, all threads
       double octomap_insert_ms = 0.0;       ///< OctoMap ray casting
       double voxel_frontier_ms = 0.0;       ///< voxel frontier update
+      double mapper_cpu_ms = 0.0; ///< CPU time of mapper_ms, all threads (std::clock)
+      double voxel_cpu_ms = 0.0;  ///< CPU time of OctoMap insert + voxel frontier update
   };
 
   /** \brief ExplorationSimulation runs the chain of the method's chapter 4 on a World, one
@@ -163,6 +170,42 @@ namespace pcl_frontier
       bool
       step (const Eigen::Affine3f& sensor_pose, ScanRecord& record);
 
+      /** \brief As step (sensor_pose, record), but both maps take the scan at \a mapper_pose,
+        * the pose the mapper believes (e.g. with odometry drift), while the lidar scans and the
+        * ground truth observes from the true \a sensor_pose. */
+      bool
+      step (const Eigen::Affine3f& sensor_pose, const Eigen::Affine3f& mapper_pose,
+            ScanRecord& record);
+
+      /** \brief The raw scan of the last step(), in the sensor frame (null before one). */
+      inline Cloud::ConstPtr
+      getLastScan () const
+      {
+        return (last_scan_);
+      }
+
+      /** \brief The map indices the last step() added, ascending. */
+      inline const pcl::Indices&
+      getLastAdded () const
+      {
+        return (last_added_);
+      }
+
+      /** \brief The neighbour-count chain's IncrementalFrontiers (its scores and labels);
+        * maintained with ExplorationSearch::CellHash and point_cloud_frontiers only. */
+      inline const IncrementalFrontiers<pcl::PointXYZ>&
+      getIncrementalFrontiers () const
+      {
+        return (count_frontiers_);
+      }
+
+      /** \brief The plane-projection chain's IncrementalFrontiers (when enabled). */
+      inline const IncrementalFrontiers<pcl::PointXYZ>&
+      getPlaneProjectionIncrementalFrontiers () const
+      {
+        return (plane_projection_frontiers_);
+      }
+
       /** \brief The point-cloud map. */
       inline const PointCloudMap<pcl::PointXYZ>&
       getMap () const
@@ -224,6 +267,8 @@ namespace pcl_frontier
       VoxelFrontierDetector<pcl::PointXYZ> voxels_;
       bool has_world_ = false;
       std::size_t scans_ = 0;
+      Cloud::ConstPtr last_scan_;
+      pcl::Indices last_added_;
       /** IncrementalFrontiers of the neighbour-count chain and of the plane-projection chain
         * (ExplorationSearch::CellHash). */
       IncrementalFrontiers<pcl::PointXYZ> count_frontiers_;

@@ -74,7 +74,8 @@ namespace pcl_frontier
   class LidarSimulator
   {
     public:
-      /** \brief Set the world to scan and build its BVH. */
+      /** \brief Set the world to scan, build its BVH and restart the noise streams (the next
+        * scan uses stream 0). */
       void
       setWorld (const World& world);
 

@@ -1,0 +1,530 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl_frontier/evaluation/autonomous_exploration.h>
+#include <pcl_frontier/exploration/frontier_clustering.h>
+#include <pcl_frontier/exploration/goal_pose_finder.h>
+#include <pcl_frontier/exploration/grid_planner.h>
+
+#include "../sim/sim_random.h"
+
+#include <pcl/console/print.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <limits>
+#include <memory>
+
+namespace pcl_frontier
+{
+  namespace
+  {
+    /** Process CPU milliseconds since \a start (all threads). */
+    double
+    cpuMilliseconds (std::clock_t start)
+    {
+      return (1000.0 * static_cast<double> (std::clock () - start) / CLOCKS_PER_SEC);
+    }
+
+    /** A sensor pose at \a position looking along \a yaw, level (x forward, z up). */
+    Eigen::Affine3f
+    levelPose (const Eigen::Vector3f& position, float yaw)
+    {
+      Eigen::Affine3f pose = Eigen::Affine3f::Identity ();
+      pose.translate (position);
+      pose.rotate (Eigen::AngleAxisf (yaw, Eigen::Vector3f::UnitZ ()));
+      return (pose);
+    }
+
+    /** The odometry error: true pose = error * believed pose, a random walk in the distance
+      * driven (a translation of sigma_t per sqrt metre on each axis, a yaw of sigma_r about the
+      * robot's true position). */
+    class Drift
+    {
+      public:
+        Drift (std::uint32_t seed, double sigma_t, double sigma_r_deg)
+          : random_ (seed), sigma_t_ (sigma_t), sigma_r_ (sigma_r_deg * M_PI / 180.0)
+        {
+        }
+
+        void
+        advance (double metres, const Eigen::Vector3f& true_position)
+        {
+          if ((sigma_t_ <= 0.0 && sigma_r_ <= 0.0) || !(metres > 0.0))
+            return;
+          const double s = std::sqrt (metres);
+          Eigen::Vector3f t;
+          for (int k = 0; k < 3; ++k)
+            t[k] = static_cast<float> (sigma_t_ * s * random_.normal ());
+          const auto yaw = static_cast<float> (sigma_r_ * s * random_.normal ());
+          Eigen::Affine3f step = Eigen::Affine3f::Identity ();
+          step.translate (true_position + t);
+          step.rotate (Eigen::AngleAxisf (yaw, Eigen::Vector3f::UnitZ ()));
+          step.translate (-true_position);
+          error_ = step * error_;
+        }
+
+        const Eigen::Affine3f&
+        error () const
+        {
+          return (error_);
+        }
+
+      private:
+        sim_detail::Random random_;
+        double sigma_t_, sigma_r_;
+        Eigen::Affine3f error_ = Eigen::Affine3f::Identity ();
+    };
+
+    /** Per frontier voxel: the unit mean of the offsets from it to the unknown voxels beside its
+      * free neighbours (the way into unknown space, as a mean vector points), or zero. */
+    void
+    voxelDirections (const octomap::OcTree& tree, const pcl::PointCloud<pcl::PointXYZ>& voxels,
+                     pcl::PointCloud<FrontierScore>& scores)
+    {
+      const double r = tree.getResolution ();
+      const int offsets[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+      scores.resize (voxels.size ());
+      for (std::size_t i = 0; i < voxels.size (); ++i)
+      {
+        const octomap::point3d c (voxels[i].x, voxels[i].y, voxels[i].z);
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero ();
+        for (const auto& a : offsets)
+        {
+          const octomap::point3d f = c + octomap::point3d (a[0] * r, a[1] * r, a[2] * r);
+          const octomap::OcTreeNode* free_node = tree.search (f);
+          if (free_node == nullptr || tree.isNodeOccupied (free_node))
+            continue;
+          for (const auto& b : offsets)
+          {
+            const octomap::point3d u = f + octomap::point3d (b[0] * r, b[1] * r, b[2] * r);
+            if (tree.search (u) == nullptr)
+              sum += Eigen::Vector3d (a[0] + b[0], a[1] + b[1], a[2] + b[2]);
+          }
+        }
+        const double norm = sum.norm ();
+        FrontierScore& s = scores[i];
+        s.score = 1.0f;
+        s.neighbours = 0;
+        const Eigen::Vector3d d = norm > 0.0 ? Eigen::Vector3d (sum / norm) : sum;
+        s.direction_x = static_cast<float> (d.x ());
+        s.direction_y = static_cast<float> (d.y ());
+        s.direction_z = static_cast<float> (d.z ());
+      }
+    }
+
+    /** A place the robot has reached as a goal, and how often. */
+    struct Visit
+    {
+        Eigen::Vector3f position;
+        unsigned int count = 0;
+    };
+  } // namespace
+
+  const char*
+  methodName (ExplorationMethod method)
+  {
+    switch (method)
+    {
+      case ExplorationMethod::Voxel:
+        return ("voxel");
+      case ExplorationMethod::VoxelNearest:
+        return ("voxel_nearest");
+      default:
+        return ("point_cloud");
+    }
+  }
+
+  bool
+  parseExplorationMethod (const std::string& name, ExplorationMethod& method)
+  {
+    for (const auto m :
+         {ExplorationMethod::PointCloud, ExplorationMethod::Voxel, ExplorationMethod::VoxelNearest})
+      if (name == methodName (m))
+      {
+        method = m;
+        return (true);
+      }
+    return (false);
+  }
+
+  bool
+  AutonomousExploration::checkParameters () const
+  {
+    const AutonomousParameters& p = parameters_;
+    const std::pair<const char*, double> positive[] = {{"cell size", p.cell_size},
+                                                       {"scan spacing", p.scan_spacing},
+                                                       {"cluster tolerance", p.cluster_tolerance},
+                                                       {"goal search radius", p.goal_search_radius}};
+    for (const auto& value : positive)
+      if (!(value.second > 0.0) || !std::isfinite (value.second))
+      {
+        PCL_ERROR ("[pcl_frontier::AutonomousExploration] Invalid %s %g m: it must be positive.\n",
+                   value.first, value.second);
+        return (false);
+      }
+    const std::pair<const char*, double> non_negative[] = {
+      {"path budget (m)", p.max_path},
+      {"blacklist radius (m)", p.blacklist_radius},
+      {"stand-off (m)", p.standoff},
+      {"size weight", p.size_weight},
+      {"distance weight", p.distance_weight},
+      {"translation drift (m per metre)", p.drift_translation},
+      {"rotation drift (deg per metre)", p.drift_rotation_deg}};
+    for (const auto& value : non_negative)
+      if (!(value.second >= 0.0) || !std::isfinite (value.second))
+      {
+        PCL_ERROR ("[pcl_frontier::AutonomousExploration] Invalid %s %g: it must be >= 0.\n",
+                   value.first, value.second);
+        return (false);
+      }
+    if (p.max_visits < 1 || p.min_cluster_size < 1)
+    {
+      PCL_ERROR ("[pcl_frontier::AutonomousExploration] Invalid max visits %u or minimum cluster "
+                 "size %u: both must be >= 1.\n",
+                 p.max_visits, p.min_cluster_size);
+      return (false);
+    }
+    return (true);
+  }
+
+  /** One run's state: the robot, its planner and the bookkeeping of goals. */
+  struct AutonomousExploration::Run
+  {
+      using Cloud = AutonomousExploration::Cloud;
+
+      Run (AutonomousExploration& owner)
+        : self (owner), p (owner.parameters_), sim (owner.simulation_),
+          drift (p.seed, p.drift_translation, p.drift_rotation_deg)
+      {
+        grid.setCellSize (static_cast<float> (p.cell_size));
+        grid.setRobot (p.robot);
+        grid.setInputCloud (sim.getMap ().getCloud ());
+        planner.setGrid (grid);
+        finder.setSearchRadius (static_cast<float> (p.goal_search_radius));
+        finder.setWeights (static_cast<float> (p.size_weight),
+                           static_cast<float> (p.distance_weight));
+      }
+
+      /** Scan at the believed pose \a believed (the truth moved by the drift). */
+      bool
+      scan (const Eigen::Affine3f& believed)
+      {
+        const Eigen::Affine3f truth = drift.error () * believed;
+        ScanRecord record;
+        if (!sim.step (truth, believed, record))
+          return (false);
+        self.true_poses_.push_back (truth);
+        self.mapper_poses_.push_back (believed);
+        const pcl::Indices& added = sim.getLastAdded ();
+        pending.insert (pending.end (), added.begin (), added.end ());
+        if (p.method == ExplorationMethod::PointCloud)
+          cycle_cpu_ms += record.mapper_cpu_ms + (sim.getParameters ().plane_projection
+                                                    ? record.plane_projection_cpu_ms
+                                                    : record.frontier_cpu_ms);
+        else
+          cycle_cpu_ms += record.voxel_cpu_ms;
+        ++cycle_scans;
+        const std::size_t index = self.true_poses_.size () - 1;
+        return (!self.scan_callback_ || self.scan_callback_ (index, *sim.getLastScan (), truth));
+      }
+
+      /** The method's frontier points and their scores, into \a cloud and \a scores (one per
+        * point), for FrontierClustering. */
+      void
+      frontiers (Cloud::Ptr& cloud, pcl::IndicesPtr& indices,
+                 pcl::PointCloud<FrontierScore>::Ptr& scores) const
+      {
+        scores.reset (new pcl::PointCloud<FrontierScore>);
+        if (p.method == ExplorationMethod::PointCloud)
+        {
+          const bool projected = sim.getParameters ().plane_projection;
+          const auto& chain = projected ? sim.getPlaneProjectionIncrementalFrontiers ()
+                                        : sim.getIncrementalFrontiers ();
+          cloud.reset (new Cloud (*sim.getMap ().getCloud ()));
+          indices.reset (new pcl::Indices (projected ? sim.getPlaneProjectionFrontierIndices ()
+                                                     : sim.getFrontierIndices ()));
+          const auto& all = chain.getScores ();
+          scores->assign (all.begin (), all.end (), static_cast<pcl::index_t> (all.size ()));
+          return;
+        }
+        cloud.reset (new Cloud);
+        sim.getVoxelDetector ().getFrontierCloud (*cloud);
+        indices.reset (new pcl::Indices (cloud->size ()));
+        for (std::size_t i = 0; i < cloud->size (); ++i)
+          (*indices)[i] = static_cast<pcl::index_t> (i);
+        voxelDirections (sim.getVoxelDetector ().getOctree (), *cloud, *scores);
+      }
+
+      /** The reachable, not blacklisted goal poses from \a robot, best first. */
+      bool
+      goals (const Eigen::Vector3f& robot, std::vector<GoalPose>& poses, std::size_t& frontier_count)
+      {
+        poses.clear ();
+        Cloud::Ptr cloud;
+        pcl::IndicesPtr indices;
+        pcl::PointCloud<FrontierScore>::Ptr scores;
+        frontiers (cloud, indices, scores);
+        frontier_count = indices->size ();
+        const Eigen::Vector3f floor = robot - Eigen::Vector3f (0.f, 0.f, p.robot.sensor_height);
+        if (!planner.computeCosts (floor))
+          return (false);
+        if (indices->empty ())
+          return (true);
+        FrontierClustering<pcl::PointXYZ> clustering;
+        clustering.setInputCloud (cloud);
+        clustering.setIndices (indices);
+        clustering.setScores (scores);
+        clustering.setRobotPosition (robot);
+        clustering.setMinClusterSize (p.min_cluster_size);
+        clustering.setClusterTolerance (p.cluster_tolerance);
+        clustering.setStandOff (p.standoff);
+        clustering.setSizeWeight (p.size_weight);
+        clustering.setDistanceWeight (p.distance_weight);
+        std::vector<FrontierCluster> clusters;
+        clustering.extract (clusters);
+        finder.compute (clusters, grid, planner, poses);
+        poses.erase (std::remove_if (poses.begin (), poses.end (),
+                                     [this] (const GoalPose& g)
+                                     {
+                                       return (self.blacklist_.contains (g.position));
+                                     }),
+                     poses.end ());
+        if (p.method == ExplorationMethod::VoxelNearest)
+          std::stable_sort (poses.begin (), poses.end (),
+                            [] (const GoalPose& a, const GoalPose& b)
+                            {
+                              return (a.path_cost < b.path_cost);
+                            });
+        return (true);
+      }
+
+      /** The visit record of the place at \a position (a new one when none is near). */
+      Visit&
+      visitAt (const Eigen::Vector3f& position)
+      {
+        for (auto& v : visits)
+          if ((v.position - position).norm () <= static_cast<float> (p.blacklist_radius))
+            return (v);
+        visits.push_back (Visit{position, 0});
+        return (visits.back ());
+      }
+
+      /** The best goal of \a poses that is neither retired nor unplannable, with its path;
+        * retires and blacklists on the way. Null when none is left. */
+      const GoalPose*
+      choose (const std::vector<GoalPose>& poses, std::vector<Eigen::Vector3f>& path)
+      {
+        const auto radius = static_cast<float> (p.blacklist_radius);
+        for (const auto& goal : poses)
+        {
+          if (self.blacklist_.contains (goal.position))
+            continue;
+          if (visitAt (goal.position).count >= p.max_visits ||
+              !planner.getPath (goal.position, path) || path.empty ())
+          {
+            self.blacklist_.add (goal.position, radius);
+            continue;
+          }
+          return (&goal);
+        }
+        path.clear ();
+        return (nullptr);
+      }
+
+      /** Drive along \a path (floor points) from the believed sensor position, scanning every
+        * scan_spacing metres and at the end; stops at the path budget. */
+      bool
+      drive (const std::vector<Eigen::Vector3f>& path, float goal_yaw)
+      {
+        const Eigen::Vector3f lift (0.f, 0.f, p.robot.sensor_height);
+        double since_scan = 0.0;
+        bool moved = false;
+        for (std::size_t k = 1; k <= path.size (); ++k)
+        {
+          const Eigen::Vector3f target = k < path.size () ? path[k] + lift : path.back () + lift;
+          if (k == path.size () && (target - position).norm () < 1e-6f)
+            break;
+          Eigen::Vector3f direction = target - position;
+          const float length = direction.norm ();
+          if (!(length > 0.f))
+            continue;
+          direction /= length;
+          yaw = std::atan2 (direction.y (), direction.x ());
+          float travelled = 0.f;
+          while (travelled < length)
+          {
+            const double to_scan = p.scan_spacing - since_scan;
+            const double to_budget = p.max_path > 0.0 ? p.max_path - path_length : 1e30;
+            const float step = static_cast<float> (
+              std::min ({static_cast<double> (length - travelled), to_scan, to_budget}));
+            const Eigen::Vector3f before = drift.error () * position;
+            position += step * direction;
+            travelled += step;
+            path_length += step;
+            since_scan += step;
+            moved = true;
+            drift.advance (step, before);
+            const bool budget = p.max_path > 0.0 && path_length >= p.max_path - 1e-9;
+            if (since_scan >= p.scan_spacing - 1e-6 || budget)
+            {
+              if (!scan (levelPose (position, yaw)))
+                return (false);
+              since_scan = 0.0;
+              moved = false;
+            }
+            if (budget)
+              return (true);
+            if (!(step > 0.f))
+              break;
+          }
+        }
+        if (moved || cycle_scans == 0)
+          return (scan (levelPose (position, moved ? yaw : goal_yaw)));
+        return (true);
+      }
+
+      AutonomousExploration& self;
+      const AutonomousParameters& p;
+      ExplorationSimulation& sim;
+      Drift drift;
+      TraversabilityGrid<pcl::PointXYZ> grid;
+      GridPlanner<pcl::PointXYZ> planner;
+      GoalPoseFinder<pcl::PointXYZ> finder;
+      std::vector<Visit> visits;
+      pcl::Indices pending;
+      Eigen::Vector3f position = Eigen::Vector3f::Zero (); ///< believed sensor position
+      float yaw = 0.f;
+      double path_length = 0.0;
+      double cycle_cpu_ms = 0.0;
+      std::size_t cycle_scans = 0;
+  };
+
+  bool
+  AutonomousExploration::run (const World& world, const Eigen::Vector3f& start,
+                              std::vector<CycleRecord>& cycles, ExplorationSummary& summary)
+  {
+    cycles.clear ();
+    summary = ExplorationSummary ();
+    true_poses_.clear ();
+    mapper_poses_.clear ();
+    blacklist_.clear ();
+    if (!checkParameters ())
+      return (false);
+    if (!start.allFinite ())
+    {
+      PCL_ERROR ("[pcl_frontier::AutonomousExploration::run] The start position is not finite.\n");
+      return (false);
+    }
+    // Each method runs only its own frontiers; the point-cloud map is always kept for planning.
+    ExplorationParameters chain = simulation_.getParameters ();
+    chain.search = ExplorationSearch::CellHash;
+    chain.point_cloud_frontiers = parameters_.method == ExplorationMethod::PointCloud;
+    chain.voxel_baseline = !chain.point_cloud_frontiers;
+    simulation_.setParameters (chain);
+    if (!simulation_.setWorld (world))
+      return (false);
+
+    Run run (*this);
+    run.position = start;
+    if (!run.scan (levelPose (start, 0.f)))
+      return (false);
+    bool finished = false;
+    for (std::size_t cycle = 0;; ++cycle)
+    {
+      if ((parameters_.max_cycles > 0 && cycle >= parameters_.max_cycles) ||
+          (parameters_.max_path > 0.0 && run.path_length >= parameters_.max_path - 1e-9))
+        break;
+      const std::clock_t cpu = std::clock ();
+      if (!run.grid.update (run.pending))
+        return (false);
+      run.pending.clear ();
+      CycleRecord record;
+      record.cycle = cycle;
+      std::vector<GoalPose> poses;
+      // Lost: the believed position has no traversable floor under it (drift can do that).
+      const bool lost = !run.goals (run.position, poses, record.frontiers);
+      if (lost && cycle == 0)
+      {
+        PCL_ERROR ("[pcl_frontier::AutonomousExploration::run] No mapped traversable floor "
+                   "under the start (%g, %g, %g).\n",
+                   start.x (), start.y (), start.z ());
+        return (false);
+      }
+      if (lost)
+        poses.clear ();
+      std::vector<Eigen::Vector3f> path;
+      const GoalPose* goal = run.choose (poses, path);
+      record.goals_left = static_cast<std::size_t> (
+        std::count_if (poses.begin (), poses.end (),
+                       [this] (const GoalPose& g)
+                       {
+                         return (!blacklist_.contains (g.position));
+                       }));
+      run.cycle_cpu_ms += cpuMilliseconds (cpu);
+      if (cycle_callback_)
+      {
+        CycleState state;
+        state.cycle = cycle;
+        state.grid = &run.grid;
+        state.goals = &poses;
+        state.blacklist = &blacklist_;
+        state.goal = goal;
+        state.path = &path;
+        state.simulation = &simulation_;
+        cycle_callback_ (state);
+      }
+      if (goal != nullptr)
+      {
+        record.goal = goal->position;
+        const GoalPose chosen_goal = *goal;
+        if (!run.drive (path, chosen_goal.yaw))
+          return (false);
+        ++run.visitAt (chosen_goal.position).count;
+      }
+      record.path_length = run.path_length;
+      record.observed_fraction = simulation_.getGroundTruth ().observedFraction ();
+      record.cpu_ms = run.cycle_cpu_ms;
+      record.scans = run.cycle_scans;
+      record.blacklisted = blacklist_.size ();
+      cycles.push_back (record);
+      if (record_callback_)
+        record_callback_ (record);
+      run.cycle_cpu_ms = 0.0;
+      run.cycle_scans = 0;
+      if (goal == nullptr)
+      {
+        finished = !lost;
+        break;
+      }
+    }
+    summary.cycles = cycles.size ();
+    summary.scans = true_poses_.size ();
+    summary.path_length = run.path_length;
+    summary.observed_fraction = simulation_.getGroundTruth ().observedFraction ();
+    summary.finished = finished;
+    for (const auto& c : cycles)
+      summary.cpu_s += c.cpu_ms / 1000.0;
+    Cloud::Ptr frontier (new Cloud);
+    getFrontierCloud (*frontier);
+    const FrontierEvaluation evaluation = simulation_.getGroundTruth ().evaluate (*frontier);
+    summary.frontier_points = evaluation.frontier_points;
+    summary.precision = evaluation.precision;
+    return (true);
+  }
+
+  void
+  AutonomousExploration::getFrontierCloud (Cloud& cloud) const
+  {
+    cloud.clear ();
+    if (parameters_.method == ExplorationMethod::PointCloud)
+      simulation_.getMapPoints (simulation_.getParameters ().plane_projection
+                                  ? simulation_.getPlaneProjectionFrontierIndices ()
+                                  : simulation_.getFrontierIndices (),
+                                cloud);
+    else
+      simulation_.getVoxelDetector ().getFrontierCloud (cloud);
+  }
+} // namespace pcl_frontier
