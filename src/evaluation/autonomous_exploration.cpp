@@ -157,7 +157,8 @@ namespace pcl_frontier
     const std::pair<const char*, double> positive[] = {{"cell size", p.cell_size},
                                                        {"scan spacing", p.scan_spacing},
                                                        {"cluster tolerance", p.cluster_tolerance},
-                                                       {"goal search radius", p.goal_search_radius}};
+                                                       {"goal search radius", p.goal_search_radius},
+                                                       {"blind radius", p.blind_radius}};
     for (const auto& value : positive)
       if (!(value.second > 0.0) || !std::isfinite (value.second))
       {
@@ -180,11 +181,11 @@ namespace pcl_frontier
                    value.first, value.second);
         return (false);
       }
-    if (p.max_visits < 1 || p.min_cluster_size < 1)
+    if (p.max_visits < 1 || p.min_cluster_size < 1 || p.min_floor_points < 1)
     {
-      PCL_ERROR ("[pcl_frontier::AutonomousExploration] Invalid max visits %u or minimum cluster "
-                 "size %u: both must be >= 1.\n",
-                 p.max_visits, p.min_cluster_size);
+      PCL_ERROR ("[pcl_frontier::AutonomousExploration] Invalid max visits %u, minimum cluster "
+                 "size %u or minimum floor points %u: each must be >= 1.\n",
+                 p.max_visits, p.min_cluster_size, p.min_floor_points);
       return (false);
     }
     return (true);
@@ -200,6 +201,7 @@ namespace pcl_frontier
           drift (p.seed, p.drift_translation, p.drift_rotation_deg)
       {
         grid.setCellSize (static_cast<float> (p.cell_size));
+        grid.setMinFloorPoints (p.min_floor_points);
         grid.setRobot (p.robot);
         grid.setInputCloud (sim.getMap ().getCloud ());
         planner.setGrid (grid);
@@ -258,6 +260,29 @@ namespace pcl_frontier
         voxelDirections (sim.getVoxelDetector ().getOctree (), *cloud, *scores);
       }
 
+      /** Dijkstra from the floor under \a robot (sensor position) or, when that floor lies in
+        * the lidar's blind zone (the start), from the nearest traversable cell within
+        * blind_radius; false when there is none. */
+      bool
+      computeCosts (const Eigen::Vector3f& robot)
+      {
+        if (planner.computeCosts (robot - Eigen::Vector3f (0.f, 0.f, p.robot.sensor_height)))
+          return (true);
+        float best = std::numeric_limits<float>::infinity ();
+        Eigen::Vector3f from = robot;
+        for (const auto& cell : grid.getTraversableCells ())
+        {
+          const Eigen::Vector3f c = grid.cellCentre (cell);
+          const float d = (c.head<2> () - robot.head<2> ()).norm ();
+          if (d < best)
+          {
+            best = d;
+            from = c;
+          }
+        }
+        return (best <= static_cast<float> (p.blind_radius) && planner.computeCosts (from));
+      }
+
       /** The reachable, not blacklisted goal poses from \a robot, best first. */
       bool
       goals (const Eigen::Vector3f& robot, std::vector<GoalPose>& poses, std::size_t& frontier_count)
@@ -268,8 +293,7 @@ namespace pcl_frontier
         pcl::PointCloud<FrontierScore>::Ptr scores;
         frontiers (cloud, indices, scores);
         frontier_count = indices->size ();
-        const Eigen::Vector3f floor = robot - Eigen::Vector3f (0.f, 0.f, p.robot.sensor_height);
-        if (!planner.computeCosts (floor))
+        if (!computeCosts (robot))
           return (false);
         if (indices->empty ())
           return (true);
@@ -342,7 +366,7 @@ namespace pcl_frontier
         const Eigen::Vector3f lift (0.f, 0.f, p.robot.sensor_height);
         double since_scan = 0.0;
         bool moved = false;
-        for (std::size_t k = 1; k <= path.size (); ++k)
+        for (std::size_t k = 0; k <= path.size (); ++k)
         {
           const Eigen::Vector3f target = k < path.size () ? path[k] + lift : path.back () + lift;
           if (k == path.size () && (target - position).norm () < 1e-6f)

@@ -59,8 +59,12 @@ namespace pcl_frontier
       ExplorationMethod method = ExplorationMethod::PointCloud;
       /** \brief The ground robot: footprint, clearance, sensor height (default GroundRobot). */
       GroundRobot robot;
-      /** \brief Traversability grid cell, in metres (default 0.2). */
-      double cell_size = 0.2;
+      /** \brief Traversability grid cell, in metres (default 0.3: a lidar's floor rings lie
+        * up to a few decimetres apart a few metres out, and a robot needs mapped floor under its
+        * whole footprint). */
+      double cell_size = 0.3;
+      /** \brief Floor points a grid cell needs to be known (default 1; >= 1). */
+      unsigned int min_floor_points = 1;
       /** \brief Distance driven between two scans, in metres (default 2; > 0). */
       double scan_spacing = 2.0;
       /** \brief Path budget, in metres driven (default 0: no limit). */
@@ -74,6 +78,10 @@ namespace pcl_frontier
       double blacklist_radius = 1.0;
       /** \brief How far from a cluster's goal the robot may stand, in metres (default 2). */
       double goal_search_radius = 2.0;
+      /** \brief When the floor under the robot is unmapped (the lidar's blind zone around the
+        * start: an OS1-64 at 1 m sees the floor from 2.4 m on), the robot plans from the nearest
+        * traversable cell within this horizontal distance, in metres (default 4). */
+      double blind_radius = 4.0;
       /** \brief FrontierClustering's minimum cluster size, in points or voxels (default 10). */
       unsigned int min_cluster_size = 10;
       /** \brief FrontierClustering's cluster tolerance, in metres (default 0.4). */
