@@ -79,6 +79,11 @@ if(TARGET pcl_frontier_sim)
   add_dependencies(test_explore_sim pcl_frontier_explore_sim)
   target_compile_definitions(test_explore_sim PRIVATE
     PCL_FRONTIER_EXPLORE_SIM_EXE="$<TARGET_FILE:pcl_frontier_explore_sim>")
+  pcl_frontier_add_test(test_autonomous_exploration pcl_frontier_sim)
+  pcl_frontier_add_test(test_cli_autonomous pcl_frontier_sim)
+  add_dependencies(test_cli_autonomous pcl_frontier_explore_sim)
+  target_compile_definitions(test_cli_autonomous PRIVATE
+    PCL_FRONTIER_EXPLORE_SIM_EXE="$<TARGET_FILE:pcl_frontier_explore_sim>")
 endif()
 
 # An outside project configured and built against the installed package.

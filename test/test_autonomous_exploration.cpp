@@ -1,0 +1,291 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** Tests of AutonomousExploration on a small U-shaped pair of tunnels: the loop's invariants
+ *  (paths only over mapped traversable floor, blacklisted places never chosen, the point-cloud
+ *  frontiers equal to a whole-map detection at every cycle, goals ranked by path cost),
+ *  determinism (the same seed, 1 or 2 threads) and bad parameters. */
+#include <pcl_frontier/evaluation/autonomous_exploration.h>
+#include <pcl_frontier/sim/world_generator.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace
+{
+  using pcl_frontier::AutonomousExploration;
+  using pcl_frontier::AutonomousParameters;
+  using pcl_frontier::CycleRecord;
+  using pcl_frontier::CycleState;
+  using pcl_frontier::ExplorationMethod;
+  using pcl_frontier::ExplorationSummary;
+
+  /** Two parallel 3 m tunnels 7 m apart (rock between them), joined at x = 10: from the start
+    * at the origin the far tunnel is near in a straight line but far along the floor. */
+  const pcl_frontier::World&
+  uWorld ()
+  {
+    static const pcl_frontier::World world = []
+    {
+      pcl_frontier::CentreLine line;
+      line.nodes = {Eigen::Vector3f (0, 0, 1), Eigen::Vector3f (10, 0, 1),
+                    Eigen::Vector3f (10, 7, 1), Eigen::Vector3f (0, 7, 1)};
+      line.edges = {{0, 1, {line.nodes[0], line.nodes[1]}},
+                    {1, 2, {line.nodes[1], line.nodes[2]}},
+                    {2, 3, {line.nodes[2], line.nodes[3]}}};
+      pcl_frontier::WorldGenerator generator;
+      generator.setSeed (3);
+      generator.setCellSize (0.3);
+      return (generator.generateTunnels (line, {3.0f, 3.0f, 3.0f}));
+    }();
+    return (world);
+  }
+
+  /** A loop with a light lidar (the OS1's 64 rings, 512 columns) and few cycles. */
+  void
+  configure (AutonomousExploration& exploration, ExplorationMethod method, unsigned int threads = 2,
+             std::size_t cycles = 6)
+  {
+    AutonomousParameters p;
+    p.method = method;
+    p.max_cycles = cycles;
+    p.max_path = 60.0;
+    exploration.setParameters (p);
+    pcl_frontier::ExplorationParameters chain;
+    chain.threads = threads;
+    exploration.getSimulation ().setParameters (chain);
+    pcl_frontier::BeamPattern pattern;
+    pattern.columns = 512;
+    exploration.getSimulation ().getLidar ().setBeamPattern (pattern);
+  }
+
+  const Eigen::Vector3f kStart (0.5f, 0.0f, 1.0f);
+
+  /** The records without their times. */
+  void
+  expectSameRun (const std::vector<CycleRecord>& a, const std::vector<CycleRecord>& b)
+  {
+    ASSERT_EQ (a.size (), b.size ());
+    for (std::size_t i = 0; i < a.size (); ++i)
+    {
+      EXPECT_EQ (a[i].path_length, b[i].path_length) << "cycle " << i;
+      EXPECT_EQ (a[i].observed_fraction, b[i].observed_fraction) << "cycle " << i;
+      EXPECT_EQ (a[i].goals_left, b[i].goals_left) << "cycle " << i;
+      EXPECT_EQ (a[i].scans, b[i].scans) << "cycle " << i;
+      EXPECT_EQ (a[i].frontiers, b[i].frontiers) << "cycle " << i;
+      EXPECT_EQ (a[i].blacklisted, b[i].blacklisted) << "cycle " << i;
+      EXPECT_TRUE (a[i].goal.cwiseEqual (b[i].goal).all () ||
+                   (a[i].goal.hasNaN () && b[i].goal.hasNaN ()))
+        << "cycle " << i;
+    }
+  }
+
+  float
+  polylineLength (const std::vector<Eigen::Vector3f>& path)
+  {
+    float length = 0.f;
+    for (std::size_t k = 1; k < path.size (); ++k)
+      length += (path[k] - path[k - 1]).norm ();
+    return (length);
+  }
+} // namespace
+
+TEST (AutonomousExploration, PathsCrossOnlyMappedTraversableFloorAndFrontiersStayExact)
+{
+  AutonomousExploration exploration;
+  configure (exploration, ExplorationMethod::PointCloud);
+  std::size_t planned = 0, checked_waypoints = 0;
+  exploration.setCycleCallback (
+    [&] (const CycleState& state)
+    {
+      // The local frontier update equals FrontierDetection on the whole map, every cycle.
+      EXPECT_EQ (state.simulation->getFrontierIndices (), state.simulation->detectOnWholeMap ())
+        << "cycle " << state.cycle;
+      if (state.goal == nullptr)
+        return;
+      ++planned;
+      for (const auto& w : *state.path)
+      {
+        const auto cell = state.grid->cellOf (w);
+        EXPECT_TRUE (state.grid->isKnown (cell)) << "cycle " << state.cycle;
+        EXPECT_TRUE (state.grid->isTraversable (cell)) << "cycle " << state.cycle;
+        ++checked_waypoints;
+      }
+      // Goals are ranked by utility, highest first, with the planner's path cost in it.
+      for (std::size_t k = 1; k < state.goals->size (); ++k)
+        EXPECT_GE ((*state.goals)[k - 1].utility, (*state.goals)[k].utility);
+      EXPECT_NEAR (state.goal->path_cost, polylineLength (*state.path),
+                   1e-3f * (1.f + state.goal->path_cost));
+    });
+  std::vector<CycleRecord> cycles;
+  ExplorationSummary summary;
+  ASSERT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
+  EXPECT_GT (planned, 2u);
+  EXPECT_GT (checked_waypoints, planned);
+  EXPECT_GT (summary.path_length, 5.0);
+  // The path budget and the records agree; coverage never falls.
+  for (std::size_t i = 1; i < cycles.size (); ++i)
+  {
+    EXPECT_GE (cycles[i].path_length, cycles[i - 1].path_length);
+    EXPECT_GE (cycles[i].observed_fraction, cycles[i - 1].observed_fraction);
+  }
+  EXPECT_EQ (summary.path_length, cycles.back ().path_length);
+}
+
+TEST (AutonomousExploration, NearestFrontierIsNearestByPathNotStraightLine)
+{
+  AutonomousExploration exploration;
+  configure (exploration, ExplorationMethod::VoxelNearest, 2, 8);
+  std::size_t choices = 0, inversions = 0;
+  exploration.setCycleCallback (
+    [&] (const CycleState& state)
+    {
+      if (state.goal == nullptr)
+        return;
+      ++choices;
+      const Eigen::Vector3f robot = exploration.getMapperPoses ().back ().translation ();
+      std::vector<const pcl_frontier::GoalPose*> open;
+      for (const auto& g : *state.goals)
+        if (!state.blacklist->contains (g.position)) // not retired while choosing
+          open.push_back (&g);
+      for (const auto* g : open)
+      {
+        EXPECT_GE (g->path_cost, state.goal->path_cost) << "cycle " << state.cycle;
+        // A path is never shorter than the straight line (after the start, which plans from
+        // the nearest mapped floor).
+        if (state.cycle > 0)
+          EXPECT_GE (g->path_cost + 0.5f, (g->position - robot).head<2> ().norm ());
+        for (const auto* h : open)
+          inversions += (g->position - robot).head<2> ().norm () <
+                          (h->position - robot).head<2> ().norm () &&
+                        g->path_cost > h->path_cost;
+      }
+    });
+  std::vector<CycleRecord> cycles;
+  ExplorationSummary summary;
+  ASSERT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
+  EXPECT_GT (choices, 2u);
+  std::printf ("goal pairs the straight line ranks the other way round: %zu\n", inversions);
+}
+
+TEST (AutonomousExploration, BlacklistedPlacesAreNeverChosenAgain)
+{
+  AutonomousExploration exploration;
+  configure (exploration, ExplorationMethod::PointCloud, 2, 8);
+  AutonomousParameters p = exploration.getParameters ();
+  p.max_visits = 1; // every goal reached is retired at its next choice
+  exploration.setParameters (p);
+  std::vector<Eigen::Vector3f> chosen;
+  exploration.setCycleCallback (
+    [&] (const CycleState& state)
+    {
+      if (state.goal == nullptr)
+        return;
+      EXPECT_FALSE (state.blacklist->contains (state.goal->position)) << "cycle " << state.cycle;
+      for (const auto& entry : state.blacklist->getEntries ())
+        EXPECT_GT ((state.goal->position - entry.centre).norm (), entry.radius);
+      chosen.push_back (state.goal->position);
+    });
+  std::vector<CycleRecord> cycles;
+  ExplorationSummary summary;
+  ASSERT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
+  EXPECT_GT (chosen.size (), 2u);
+  EXPECT_GT (exploration.getBlacklist ().size (), 0u);
+}
+
+TEST (AutonomousExploration, SameSeedSameRunWhateverTheThreads)
+{
+  for (const auto method : {ExplorationMethod::PointCloud, ExplorationMethod::Voxel})
+  {
+    // The voxel runs cost more: 2 threads against 1 is also the same seed twice.
+    const bool voxel = method == ExplorationMethod::Voxel;
+    std::vector<CycleRecord> runs[3];
+    pcl_frontier::PoseVector poses[3];
+    const unsigned int threads[3] = {1, 2, 2};
+    for (int k = 0; k < (voxel ? 2 : 3); ++k)
+    {
+      AutonomousExploration exploration;
+      configure (exploration, method, threads[k], voxel ? 3 : 4);
+      AutonomousParameters p = exploration.getParameters ();
+      p.drift_translation = 0.02;
+      p.drift_rotation_deg = 0.5;
+      p.seed = 5;
+      exploration.setParameters (p);
+      ExplorationSummary summary;
+      ASSERT_TRUE (exploration.run (uWorld (), kStart, runs[k], summary));
+      poses[k] = exploration.getTruePoses ();
+    }
+    expectSameRun (runs[0], runs[1]);
+    if (!voxel)
+      expectSameRun (runs[1], runs[2]);
+    ASSERT_EQ (poses[0].size (), poses[1].size ());
+    for (std::size_t i = 0; i < poses[0].size (); ++i)
+      EXPECT_TRUE (poses[0][i].matrix ().cwiseEqual (poses[1][i].matrix ()).all ());
+  }
+}
+
+TEST (AutonomousExploration, DriftMovesTheMapperPosesOnly)
+{
+  AutonomousExploration exploration;
+  configure (exploration, ExplorationMethod::PointCloud, 2, 3);
+  AutonomousParameters p = exploration.getParameters ();
+  p.drift_translation = 0.05;
+  p.drift_rotation_deg = 1.0;
+  exploration.setParameters (p);
+  std::vector<CycleRecord> cycles;
+  ExplorationSummary summary;
+  ASSERT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
+  const auto& truth = exploration.getTruePoses ();
+  const auto& mapper = exploration.getMapperPoses ();
+  ASSERT_EQ (truth.size (), mapper.size ());
+  ASSERT_GT (truth.size (), 2u);
+  // The first scan is taken before any metre is driven: no error yet; later ones drift.
+  EXPECT_TRUE (truth[0].matrix ().isApprox (mapper[0].matrix ()));
+  EXPECT_GT ((truth.back ().translation () - mapper.back ().translation ()).norm (), 0.f);
+}
+
+TEST (AutonomousExploration, BadParametersFail)
+{
+  std::vector<CycleRecord> cycles;
+  ExplorationSummary summary;
+  const auto bad = [&] (const std::function<void (AutonomousParameters&)>& change)
+  {
+    AutonomousExploration exploration;
+    configure (exploration, ExplorationMethod::PointCloud);
+    AutonomousParameters p = exploration.getParameters ();
+    change (p);
+    exploration.setParameters (p);
+    return (!exploration.run (uWorld (), kStart, cycles, summary) && cycles.empty ());
+  };
+  EXPECT_TRUE (bad ([] (AutonomousParameters& p) { p.scan_spacing = 0.0; }));
+  EXPECT_TRUE (bad ([] (AutonomousParameters& p) { p.cell_size = -1.0; }));
+  EXPECT_TRUE (bad ([] (AutonomousParameters& p) { p.max_visits = 0; }));
+  EXPECT_TRUE (bad ([] (AutonomousParameters& p) { p.drift_translation = -0.1; }));
+  EXPECT_TRUE (bad ([] (AutonomousParameters& p)
+                    { p.max_path = std::numeric_limits<double>::quiet_NaN (); }));
+  AutonomousExploration exploration;
+  configure (exploration, ExplorationMethod::PointCloud);
+  EXPECT_FALSE (exploration.run (uWorld (), Eigen::Vector3f (0.f, 0.f, NAN), cycles, summary));
+  EXPECT_FALSE (exploration.run (pcl_frontier::World (), kStart, cycles, summary));
+  // A start far outside the world sees nothing: no floor to stand on.
+  EXPECT_FALSE (exploration.run (uWorld (), Eigen::Vector3f (100.f, 100.f, 1.f), cycles, summary));
+}
+
+TEST (AutonomousExploration, MethodNames)
+{
+  for (const auto m :
+       {ExplorationMethod::PointCloud, ExplorationMethod::Voxel, ExplorationMethod::VoxelNearest})
+  {
+    ExplorationMethod parsed = ExplorationMethod::PointCloud;
+    ASSERT_TRUE (pcl_frontier::parseExplorationMethod (pcl_frontier::methodName (m), parsed));
+    EXPECT_EQ (parsed, m);
+  }
+  ExplorationMethod parsed;
+  EXPECT_FALSE (pcl_frontier::parseExplorationMethod ("octomap", parsed));
+}
