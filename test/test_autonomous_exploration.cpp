@@ -162,9 +162,9 @@ TEST (AutonomousExploration, NearestFrontierIsNearestByPathNotStraightLine)
         if (state.cycle > 0)
           EXPECT_GE (g->path_cost + 0.5f, (g->position - robot).head<2> ().norm ());
         for (const auto* h : open)
-          inversions += (g->position - robot).head<2> ().norm () <
-                          (h->position - robot).head<2> ().norm () &&
-                        g->path_cost > h->path_cost;
+          inversions +=
+            (g->position - robot).head<2> ().norm () < (h->position - robot).head<2> ().norm () &&
+            g->path_cost > h->path_cost;
       }
     });
   std::vector<CycleRecord> cycles;
@@ -263,12 +263,31 @@ TEST (AutonomousExploration, BadParametersFail)
     exploration.setParameters (p);
     return (!exploration.run (uWorld (), kStart, cycles, summary) && cycles.empty ());
   };
-  EXPECT_TRUE (bad ([] (AutonomousParameters& p) { p.scan_spacing = 0.0; }));
-  EXPECT_TRUE (bad ([] (AutonomousParameters& p) { p.cell_size = -1.0; }));
-  EXPECT_TRUE (bad ([] (AutonomousParameters& p) { p.max_visits = 0; }));
-  EXPECT_TRUE (bad ([] (AutonomousParameters& p) { p.drift_translation = -0.1; }));
-  EXPECT_TRUE (bad ([] (AutonomousParameters& p)
-                    { p.max_path = std::numeric_limits<double>::quiet_NaN (); }));
+  EXPECT_TRUE (bad (
+    [] (AutonomousParameters& p)
+    {
+      p.scan_spacing = 0.0;
+    }));
+  EXPECT_TRUE (bad (
+    [] (AutonomousParameters& p)
+    {
+      p.cell_size = -1.0;
+    }));
+  EXPECT_TRUE (bad (
+    [] (AutonomousParameters& p)
+    {
+      p.max_visits = 0;
+    }));
+  EXPECT_TRUE (bad (
+    [] (AutonomousParameters& p)
+    {
+      p.drift_translation = -0.1;
+    }));
+  EXPECT_TRUE (bad (
+    [] (AutonomousParameters& p)
+    {
+      p.max_path = std::numeric_limits<double>::quiet_NaN ();
+    }));
   AutonomousExploration exploration;
   configure (exploration, ExplorationMethod::PointCloud);
   EXPECT_FALSE (exploration.run (uWorld (), Eigen::Vector3f (0.f, 0.f, NAN), cycles, summary));

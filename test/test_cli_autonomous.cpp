@@ -26,8 +26,8 @@ namespace
   writeWorld (const pcl_frontier_test::ScratchFolder& folder)
   {
     pcl_frontier::CentreLine line;
-    line.nodes = {Eigen::Vector3f (0, 0, 1), Eigen::Vector3f (6, 0, 1),
-                  Eigen::Vector3f (12, 0, 1), Eigen::Vector3f (6, 6, 1)};
+    line.nodes = {Eigen::Vector3f (0, 0, 1), Eigen::Vector3f (6, 0, 1), Eigen::Vector3f (12, 0, 1),
+                  Eigen::Vector3f (6, 6, 1)};
     line.edges = {{0, 1, {line.nodes[0], line.nodes[1]}},
                   {1, 2, {line.nodes[1], line.nodes[2]}},
                   {1, 3, {line.nodes[1], line.nodes[3]}}};
@@ -57,9 +57,9 @@ TEST (ExploreSimAutonomous, WritesTheTablesAndPlots)
   pcl_frontier_test::ScratchFolder folder;
   const std::string world = writeWorld (folder);
   const std::string out = folder / "out";
-  const auto result = run (kExe + " --world " + world + " --autonomous --start 0.5,0,1" +
-                           " --max-path 25 --max-cycles 3 --methods point_cloud,voxel" + kLight +
-                           " --out " + out);
+  const auto result =
+    run (kExe + " --world " + world + " --autonomous --start 0.5,0,1" +
+         " --max-path 25 --max-cycles 3 --methods point_cloud,voxel" + kLight + " --out " + out);
   ASSERT_EQ (result.exit_code, 0) << result.output;
   EXPECT_NE (result.output.find ("point_cloud drift 0: cycle 0:"), std::string::npos);
   EXPECT_NE (result.output.find ("voxel drift 0: cycle 0:"), std::string::npos);
@@ -108,7 +108,8 @@ TEST (ExploreSimAutonomous, BadOptionsGiveOneLineAndNoFiles)
     EXPECT_EQ (pcl_frontier_test::lineCount (result.output),
                c.second == "start" ? 2u : 1u) // the budget line, then the error
       << c.first << ": " << result.output;
-    EXPECT_NE (result.output.find (c.second), std::string::npos) << c.first << ": " << result.output;
+    EXPECT_NE (result.output.find (c.second), std::string::npos)
+      << c.first << ": " << result.output;
     EXPECT_FALSE (std::filesystem::exists (out + "/exploration.csv")) << c.first;
     std::error_code ignored;
     std::filesystem::remove_all (out, ignored);

@@ -444,8 +444,8 @@ namespace pcl_frontier_cli
   }
 
   bool
-  integer (const OptionMap& options, const std::string& name, double low,
-           double high, double& value)
+  integer (const OptionMap& options, const std::string& name, double low, double high,
+           double& value)
   {
     if (!options.count (name))
       return (true);

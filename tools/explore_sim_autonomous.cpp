@@ -207,8 +207,8 @@ namespace pcl_frontier_cli
 
     /** coverage.png and paths_top_view.png; false when gnuplot fails. */
     bool
-    plot (const std::string& dir, const std::string& world_name,
-          const std::vector<RunResult>& runs, const pcl::PointCloud<pcl::PointXYZ>& map)
+    plot (const std::string& dir, const std::string& world_name, const std::vector<RunResult>& runs,
+          const pcl::PointCloud<pcl::PointXYZ>& map)
     {
       const bool with_drift = runs.size () > 1 && runs.front ().drift != runs.back ().drift;
       std::ostringstream data, gp;
@@ -294,8 +294,8 @@ namespace pcl_frontier_cli
     std::vector<RunResult> runs;
     pcl::PointCloud<pcl::PointXYZ> first_map;
     std::fprintf (stderr, "%s: path budget %.0f m, %s\n", inputs.world_name.c_str (),
-                  settings.loop.max_path, options.count ("--max-path") ? "from --max-path"
-                                                                       : "3 x the passages");
+                  settings.loop.max_path,
+                  options.count ("--max-path") ? "from --max-path" : "3 x the passages");
     for (const double drift : settings.drifts)
       for (const auto method : settings.methods)
       {
@@ -363,8 +363,9 @@ namespace pcl_frontier_cli
     if (!writeTables (dir, runs))
       return (1);
     if (!plot (dir, inputs.world_name, runs, first_map))
-      std::fprintf (stderr, "warning: gnuplot could not draw the plots in %s; the numbers are "
-                            "written.\n",
+      std::fprintf (stderr,
+                    "warning: gnuplot could not draw the plots in %s; the numbers are "
+                    "written.\n",
                     dir.c_str ());
     return (0);
   }

@@ -29,8 +29,8 @@ namespace pcl_frontier_cli
   };
 
   /** \brief The option names --autonomous adds to the tool's. */
-  const char* const kAutonomousOptions[] = {"--start",      "--max-path",   "--max-cycles",
-                                            "--methods",    "--pose-drift", "--max-visits",
+  const char* const kAutonomousOptions[] = {"--start",       "--max-path",   "--max-cycles",
+                                            "--methods",     "--pose-drift", "--max-visits",
                                             "--scan-spacing"};
 
   /** \brief Print the --autonomous part of --help. */

@@ -85,7 +85,8 @@ namespace pcl_frontier
                      pcl::PointCloud<FrontierScore>& scores)
     {
       const double r = tree.getResolution ();
-      const int offsets[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+      const int offsets[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                 {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
       scores.resize (voxels.size ());
       for (std::size_t i = 0; i < voxels.size (); ++i)
       {
@@ -285,7 +286,8 @@ namespace pcl_frontier
 
       /** The reachable, not blacklisted goal poses from \a robot, best first. */
       bool
-      goals (const Eigen::Vector3f& robot, std::vector<GoalPose>& poses, std::size_t& frontier_count)
+      goals (const Eigen::Vector3f& robot, std::vector<GoalPose>& poses,
+             std::size_t& frontier_count)
       {
         poses.clear ();
         Cloud::Ptr cloud;
@@ -481,12 +483,12 @@ namespace pcl_frontier
         poses.clear ();
       std::vector<Eigen::Vector3f> path;
       const GoalPose* goal = run.choose (poses, path);
-      record.goals_left = static_cast<std::size_t> (
-        std::count_if (poses.begin (), poses.end (),
-                       [this] (const GoalPose& g)
-                       {
-                         return (!blacklist_.contains (g.position));
-                       }));
+      record.goals_left =
+        static_cast<std::size_t> (std::count_if (poses.begin (), poses.end (),
+                                                 [this] (const GoalPose& g)
+                                                 {
+                                                   return (!blacklist_.contains (g.position));
+                                                 }));
       run.cycle_cpu_ms += cpuMilliseconds (cpu);
       if (cycle_callback_)
       {

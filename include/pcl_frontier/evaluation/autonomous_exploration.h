@@ -108,10 +108,10 @@ namespace pcl_frontier
       double path_length = 0.0;       ///< metres driven since the start, after this cycle
       double observed_fraction = 0.0; ///< SurfaceGroundTruth::observedFraction after it
       std::size_t goals_left = 0;     ///< reachable goals when the goal was chosen
-      double cpu_ms = 0.0; ///< CPU time: map + frontiers (or OctoMap) of its scans, goals, plan
-      std::size_t scans = 0;        ///< scans taken in this cycle
-      std::size_t frontiers = 0;    ///< frontier points (or voxels) when the goal was chosen
-      std::size_t blacklisted = 0;  ///< blacklist entries after the cycle
+      double cpu_ms = 0.0;   ///< CPU time: map + frontiers (or OctoMap) of its scans, goals, plan
+      std::size_t scans = 0; ///< scans taken in this cycle
+      std::size_t frontiers = 0;   ///< frontier points (or voxels) when the goal was chosen
+      std::size_t blacklisted = 0; ///< blacklist entries after the cycle
       /** \brief The chosen goal (floor point, map frame); NaN when none was left. */
       Eigen::Vector3f goal = Eigen::Vector3f::Constant (std::numeric_limits<float>::quiet_NaN ());
   };
@@ -119,12 +119,12 @@ namespace pcl_frontier
   /** \brief The outcome of a run. */
   struct ExplorationSummary
   {
-      std::size_t cycles = 0;          ///< cycles run
-      std::size_t scans = 0;           ///< scans taken
-      double path_length = 0.0;        ///< metres driven
-      double observed_fraction = 0.0;  ///< share of the surface samples observed
+      std::size_t cycles = 0;         ///< cycles run
+      std::size_t scans = 0;          ///< scans taken
+      double path_length = 0.0;       ///< metres driven
+      double observed_fraction = 0.0; ///< share of the surface samples observed
       bool finished = false; ///< true: no reachable goal left; false: a budget stopped it (or lost)
-      double cpu_s = 0.0;              ///< the cycles' cpu_ms summed, in seconds
+      double cpu_s = 0.0;    ///< the cycles' cpu_ms summed, in seconds
       std::size_t frontier_points = 0; ///< the method's frontiers at the end
       double precision = 0.0; ///< their SurfaceGroundTruth precision (NaN when none are left)
   };
