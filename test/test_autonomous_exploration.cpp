@@ -7,12 +7,13 @@
  *  frontiers equal to a whole-map detection at every cycle, goals ranked by path cost),
  *  determinism (the same seed, 1 or 2 threads) and bad parameters. */
 #include <pcl_frontier/evaluation/autonomous_exploration.h>
+#include <pcl_frontier/exploration/goal_pose_finder.h>
+#include <pcl_frontier/exploration/grid_planner.h>
 #include <pcl_frontier/sim/world_generator.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -138,11 +139,11 @@ TEST (AutonomousExploration, PathsCrossOnlyMappedTraversableFloorAndFrontiersSta
   EXPECT_EQ (summary.path_length, cycles.back ().path_length);
 }
 
-TEST (AutonomousExploration, NearestFrontierIsNearestByPathNotStraightLine)
+TEST (AutonomousExploration, NearestFrontierRunChoosesTheLeastPathCost)
 {
   AutonomousExploration exploration;
   configure (exploration, ExplorationMethod::VoxelNearest, 2, 8);
-  std::size_t choices = 0, inversions = 0;
+  std::size_t choices = 0;
   exploration.setCycleCallback (
     [&] (const CycleState& state)
     {
@@ -161,17 +162,12 @@ TEST (AutonomousExploration, NearestFrontierIsNearestByPathNotStraightLine)
         // the nearest mapped floor).
         if (state.cycle > 0)
           EXPECT_GE (g->path_cost + 0.5f, (g->position - robot).head<2> ().norm ());
-        for (const auto* h : open)
-          inversions +=
-            (g->position - robot).head<2> ().norm () < (h->position - robot).head<2> ().norm () &&
-            g->path_cost > h->path_cost;
       }
     });
   std::vector<CycleRecord> cycles;
   ExplorationSummary summary;
   ASSERT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
   EXPECT_GT (choices, 2u);
-  std::printf ("goal pairs the straight line ranks the other way round: %zu\n", inversions);
 }
 
 TEST (AutonomousExploration, BlacklistedPlacesAreNeverChosenAgain)
@@ -307,4 +303,42 @@ TEST (AutonomousExploration, MethodNames)
   }
   ExplorationMethod parsed;
   EXPECT_FALSE (pcl_frontier::parseExplorationMethod ("octomap", parsed));
+}
+
+TEST (AutonomousExploration, GoalsAreRankedByPathCostNotStraightLine)
+{
+  // Mapped floor in a U: two strips 5 m apart, joined at x = 9..10; unmapped rock between.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr map (new pcl::PointCloud<pcl::PointXYZ>);
+  for (int i = 0; i <= 100; ++i)
+    for (int j = -10; j <= 80; ++j)
+    {
+      const float x = 0.1f * static_cast<float> (i), y = 0.1f * static_cast<float> (j);
+      if (y <= 1.f || y >= 6.f || x >= 9.f)
+        map->push_back (pcl::PointXYZ (x, y, 0.f));
+    }
+  pcl_frontier::TraversabilityGrid<pcl::PointXYZ> grid;
+  grid.setCellSize (0.3f);
+  grid.setMinFloorPoints (1);
+  grid.setInputCloud (map);
+  ASSERT_TRUE (grid.compute ());
+  pcl_frontier::GridPlanner<pcl::PointXYZ> planner;
+  planner.setGrid (grid);
+  const Eigen::Vector3f robot (1.f, 0.f, 0.f);
+  ASSERT_TRUE (planner.computeCosts (robot));
+  // Goal a: across the rock, 7 m in a straight line; goal b: along the strip, 7.5 m.
+  std::vector<pcl_frontier::FrontierCluster> clusters (2);
+  clusters[0].goal = clusters[0].centroid = Eigen::Vector3f (1.f, 7.f, 0.5f);
+  clusters[1].goal = clusters[1].centroid = Eigen::Vector3f (8.5f, 0.f, 0.5f);
+  for (auto& c : clusters)
+    c.indices = pcl::Indices (20, 0);
+  EXPECT_LT ((clusters[0].goal - robot).head<2> ().norm (),
+             (clusters[1].goal - robot).head<2> ().norm ());
+  pcl_frontier::GoalPoseFinder<pcl::PointXYZ> finder;
+  std::vector<pcl_frontier::GoalPose> poses;
+  ASSERT_TRUE (finder.compute (clusters, grid, planner, poses));
+  ASSERT_EQ (poses.size (), 2u);
+  // Ranked by the path (about 7.5 m against 8 + 7 + 8 m), so b comes first.
+  EXPECT_EQ (poses[0].cluster, 1u);
+  EXPECT_GT (poses[1].path_cost, 20.f);
+  EXPECT_LT (poses[0].path_cost, 8.5f);
 }

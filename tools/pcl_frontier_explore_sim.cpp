@@ -522,6 +522,10 @@ main (int argc, char** argv)
     pcl_frontier_cli::AutonomousInputs inputs;
     inputs.parameters = settings.parameters;
     inputs.pattern = pattern;
+    // The OS1-64's 512-column mode unless the lidar is chosen: it halves the ray casting and
+    // the OctoMap inserts, and a floor cell needs the rings, not the columns.
+    if (!has ("--lidar") && !has ("--columns"))
+      inputs.pattern.columns = 512;
     inputs.noise = settings.noise;
     inputs.seed = static_cast<std::uint32_t> (settings.seed);
     inputs.world_name = world_name;
