@@ -69,6 +69,8 @@ namespace
       "  --max-scans N       stop after N scans (default 0: the whole trajectory)\n"
       "  --plane-projection B  1: also run the chain with the plane-projection filter "
       "(default 0)\n"
+      "  --hole B            1: append the hole filter (HoleFilter, R 3 LNR, 30 deg, 2 points) "
+      "to\n                      each chain; its rows are named *_hole (default 0)\n"
       "  --threads N         OpenMP threads (default 0: all cores)\n"
       "  --search NAME       neighbour search of the frontier update: cell_hash "
       "(IncrementalFrontiers\n"
@@ -104,6 +106,7 @@ namespace
                                              "--route",
                                              "--max-scans",
                                              "--plane-projection",
+                                             "--hole",
                                              "--threads",
                                              "--search",
                                              "--save-world",
@@ -240,7 +243,7 @@ namespace
       return (options.count (name) > 0);
     };
     pcl_frontier::ExplorationParameters& parameters = settings.parameters;
-    double voxel = 0.1, plane_projection = 0.0, threads = 0.0, rings = 0.0, columns = 0.0,
+    double voxel = 0.1, plane_projection = 0.0, hole = 0.0, threads = 0.0, rings = 0.0, columns = 0.0,
            range = 0.0;
     if (!integer (options, "--seed", 0, 4294967295.0, settings.seed) ||
         !number (options, "--mpd", parameters.min_point_distance) ||
@@ -252,6 +255,7 @@ namespace
         !integer (options, "--columns", 1, 65536, columns) ||
         !integer (options, "--max-scans", 0, 1e9, settings.max_scans) ||
         !integer (options, "--plane-projection", 0, 1, plane_projection) ||
+        !integer (options, "--hole", 0, 1, hole) ||
         !integer (options, "--threads", 0, 1024, threads))
       return (false);
     const std::pair<const char*, double> positive[] = {{"--mpd", parameters.min_point_distance},
@@ -288,9 +292,15 @@ namespace
     parameters.voxel_leaf = voxel;
     parameters.octomap_resolution = voxel;
     parameters.plane_projection = plane_projection > 0.0;
+    parameters.hole_filter = hole > 0.0;
     parameters.threads = static_cast<unsigned int> (threads);
     if (has ("--search"))
     {
+      if (options.at ("--search") == "kdtree" && parameters.hole_filter)
+      {
+        fail ("--hole 1 needs --search cell_hash (the kd-tree update looks within LNR only).");
+        return (false);
+      }
       if (options.at ("--search") == "kdtree")
         parameters.search = pcl_frontier::ExplorationSearch::KdTree;
       else if (options.at ("--search") != "cell_hash")
@@ -467,11 +477,13 @@ namespace
               << e.openings_total << "," << e.openings_found << "," << formatNumber (ms / scans)
               << "\n";
     };
-    row ("point_cloud", simulation.getMap ().size (), scores[0], times.point_cloud);
+    const bool hole = simulation.getParameters ().hole_filter;
+    row (hole ? "point_cloud_hole" : "point_cloud", simulation.getMap ().size (), scores[0],
+         times.point_cloud);
     row ("voxel", simulation.getVoxelDetector ().occupiedCount (), scores[1], times.voxel);
     if (plane_projection)
-      row ("point_cloud_plane_projection", simulation.getMap ().size (), scores[2],
-           times.projection);
+      row (hole ? "point_cloud_plane_projection_hole" : "point_cloud_plane_projection",
+           simulation.getMap ().size (), scores[2], times.projection);
     std::ostringstream opening_rows;
     opening_rows << "opening,area_m2,border_x,border_y,border_z,found_point_cloud,found_voxel"
                  << (plane_projection ? ",found_plane_projection" : "") << "\n";

@@ -4,6 +4,7 @@
  */
 #include <pcl_frontier/evaluation/exploration_simulation.h>
 #include <pcl_frontier/filters/neighbour_count_filter.h>
+#include <pcl_frontier/filters/hole_filter.h>
 #include <pcl_frontier/filters/plane_projection_filter.h>
 
 #include <pcl/common/transforms.h>
@@ -100,6 +101,14 @@ namespace pcl_frontier
       detector.setThreshold (p.threshold);
       detector.setNumberOfThreads (p.threads);
       detector.setFalsePositiveFilters ({filter});
+      if (p.hole_filter)
+      {
+        auto hole = pcl::make_shared<HoleFilter<pcl::PointXYZ> > ();
+        hole->setReach (p.hole_reach);
+        hole->setConeAngle (p.hole_cone_angle);
+        hole->setMinHolePoints (p.hole_min_points);
+        detector.addFalsePositiveFilter (hole);
+      }
     }
   } // namespace
 
@@ -211,6 +220,12 @@ namespace pcl_frontier
         "[pcl_frontier::ExplorationSimulation::setWorld] Invalid threshold T = %g or T_p = "
         "%g: both must lie in (0, 1).\n",
         p.threshold, p.projected_threshold);
+      return (false);
+    }
+    if (p.hole_filter && p.search != ExplorationSearch::CellHash)
+    {
+      PCL_ERROR ("[pcl_frontier::ExplorationSimulation::setWorld] The hole filter needs the "
+                 "cell_hash search: the kd-tree update rescores within LNR only.\n");
       return (false);
     }
     if (world.empty ())

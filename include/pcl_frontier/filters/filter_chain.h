@@ -9,6 +9,7 @@
 #pragma once
 
 #include <pcl_frontier/filters/frontier_filter.h>
+#include <pcl_frontier/filters/hole_filter.h>
 #include <pcl_frontier/filters/neighbour_count_filter.h>
 #include <pcl_frontier/filters/plane_distance_filter.h>
 #include <pcl_frontier/filters/plane_projection_filter.h>
@@ -29,10 +30,16 @@ namespace pcl_frontier
       double plane_distance_threshold = 0.05;
       /** \brief PlaneProjectionFilter's projected-score threshold (default 0.20). */
       double projected_threshold = 0.20;
+      /** \brief HoleFilter's reach, in LNR (default 3). */
+      double hole_reach = 3.0;
+      /** \brief HoleFilter's cone half-angle, in degrees (default 30). */
+      double hole_cone_angle = 30.0;
+      /** \brief HoleFilter's number of points in the cone that makes a hole (default 2). */
+      unsigned int hole_min_points = 2;
   };
 
   /** \brief The names a filter chain may hold, as listed in error messages. */
-  constexpr const char* kFilterChainNames = "none, count, plane_distance, plane_projection";
+  constexpr const char* kFilterChainNames = "none, count, plane_distance, plane_projection, hole";
 
   /** \brief The names of a comma-separated chain, in order ("count,plane_distance" gives two;
     * an empty chain none). Names are not checked here; "none" is kept. */
@@ -49,7 +56,7 @@ namespace pcl_frontier
 
   /** \brief The false-positive filters named by \a names, in order, each with its threshold
     * from \a thresholds; "none" adds nothing.
-    * \param[in] names count, plane_distance, plane_projection or none
+    * \param[in] names count, plane_distance, plane_projection, hole or none
     * \param[out] filters the filters; empty when a name is unknown
     * \param[in] thresholds the filters' thresholds (default: each filter's default)
     * \return "" or, for an unknown name, "unknown filter 'NAME' (none, count, ...)" */
@@ -80,6 +87,14 @@ namespace pcl_frontier
       {
         auto filter = pcl::make_shared<PlaneProjectionFilter<PointT> > ();
         filter->setProjectedThreshold (thresholds.projected_threshold);
+        filters.push_back (filter);
+      }
+      else if (name == "hole")
+      {
+        auto filter = pcl::make_shared<HoleFilter<PointT> > ();
+        filter->setReach (thresholds.hole_reach);
+        filter->setConeAngle (thresholds.hole_cone_angle);
+        filter->setMinHolePoints (thresholds.hole_min_points);
         filters.push_back (filter);
       }
       else

@@ -13,6 +13,7 @@
 #include <pcl_frontier/common/point_types.h>
 #include <pcl_frontier/filters/frontier_decision.h>
 #include <pcl_frontier/filters/frontier_test.h>
+#include <pcl_frontier/filters/map_frontier_test.h>
 #include <pcl_frontier/search/cell_hash.h>
 #include <pcl_frontier/search/neighbourhood_search.h>
 
@@ -29,7 +30,8 @@ namespace pcl_frontier
     * points by default) it searches the map within LNR, computes the neighbourhood's moments
     * once (NeighbourhoodStatistics), and keeps the point as a frontier when its score
     * ||P_t - P_m|| / LNR exceeds T and every FrontierTest it holds (getFrontierTests()) accepts
-    * it, with this filter's MPD, LNR and T.
+    * it, with this filter's MPD, LNR and T. A MapFrontierTest (HoleTest) of the same point type
+    * then judges the candidate on the map around it, through the same search.
     *
     * The search, unless setSearchMethod() sets another, is a search::CellHash sized for LNR,
     * built on the first filter() call over the filter's threads and kept while the input cloud
@@ -217,6 +219,11 @@ namespace pcl_frontier
       /** \brief Whether a test reads the covariance. */
       bool
       needsCovariance () const;
+
+      /** \brief How far from a point its decision reads the map, in metres: LNR, or the largest
+        * FrontierTest::reach of the tests (a MapFrontierTest's, such as HoleTest's). */
+      double
+      getReach () const;
 
       /** \brief Whether every test keeps a candidate whose plain score exceeds T.
         * \param[in,out] stats the moments of its neighbourhood (with the covariance when

@@ -58,6 +58,17 @@ namespace pcl_frontier
         * \a class_name (the filter that runs it) and false when it is invalid. */
       virtual bool
       checkParameters (const FrontierParameters& params, const char* class_name) const = 0;
+
+      /** \brief How far from the candidate the test reads the map, in metres: LNR (the
+        * default) for a test of the neighbourhood's statistics. A test that reads farther
+        * (MapFrontierTest) must only reject more when points are added beyond LNR of the
+        * candidate, so that IncrementalFrontiers stays exact by retesting the frontiers within
+        * this reach of the added points. */
+      virtual double
+      reach (const FrontierParameters& params) const
+      {
+        return (params.radius);
+      }
   };
 
   /** \brief The method's "number of points in LNR" rule (section 3.3.2): a frontier point has

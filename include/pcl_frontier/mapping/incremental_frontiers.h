@@ -31,7 +31,9 @@ namespace pcl_frontier
     * update() indexes the points appended since the last call in a search::CellHash (cells of
     * search::kBlockCellSizeInRadii LNR), collects the map points within LNR of them (the new
     * points included) and rescores just
-    * those with the detector (same MPD, LNR, T and false-positive filters). Scores and labels are
+    * those with the detector (same MPD, LNR, T and false-positive filters); when a test reads
+    * the map farther than LNR (HoleFilter), the frontiers within its reach of the new points are
+    * rescored too (FrontierTest::reach). Scores and labels are
     * identical, bit for bit, to a full recompute with any search (see neighbour_order.h).
     *
     * \code
@@ -138,6 +140,11 @@ namespace pcl_frontier
       memoryBytes () const;
 
     private:
+      /** \brief Mark the frontiers within the detector's reach of \a appended, when a
+        * MapFrontierTest reads the map beyond LNR. */
+      void
+      markFrontiersWithinReach (const pcl::Indices& appended);
+
       /** \brief Score \a indices (ascending) and record the changes. */
       Changes
       rescore (const pcl::IndicesPtr& indices);

@@ -12,6 +12,7 @@
 
 #include <pcl/common/point_tests.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -58,6 +59,16 @@ pcl_frontier::FrontierFilter<PointT>::needsCovariance () const
     if (test->needsCovariance ())
       return (true);
   return (false);
+}
+
+template <typename PointT>
+double
+pcl_frontier::FrontierFilter<PointT>::getReach () const
+{
+  double reach = params_.radius;
+  for (const auto& test : tests_)
+    reach = std::max (reach, test->reach (params_));
+  return (reach);
 }
 
 template <typename PointT>
@@ -242,6 +253,18 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
   pcl::Indices nn_indices;
   std::vector<float> nn_sqr_distances;
   bool out_of_memory = false;
+  // The tests that read the map beyond the neighbourhood; they run last, on the survivors.
+  std::vector<const MapFrontierTest<PointT>*> map_tests;
+  for (const auto& test : tests_)
+    if (const auto* map_test = dynamic_cast<const MapFrontierTest<PointT>*> (test.get ()))
+      map_tests.push_back (map_test);
+  auto acceptedOnMap = [&] (std::ptrdiff_t i, const NeighbourhoodStatistics& stats)
+  {
+    for (const auto* map_test : map_tests)
+      if (!map_test->acceptOnMap (cloud, search, (*indices_)[i], stats, params))
+        return (false);
+    return (true);
+  };
 
   // The decision for slot i from its neighbourhood's statistics (null: not finite or no
   // neighbour); called once per slot, from either path below.
@@ -257,7 +280,7 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     const bool candidate = decision == FrontierDecision::Confidence
                              ? frontierConfidence (*stats, params.radius) > confidence_threshold
                              : static_cast<double> (scores_[i].score) > params.threshold;
-    const bool frontier = candidate && isFrontier (*stats, params);
+    const bool frontier = candidate && isFrontier (*stats, params) && acceptedOnMap (i, *stats);
     labels[i] = frontier ? kFrontier : kInterior;
   };
 

@@ -96,6 +96,25 @@ pcl_frontier::IncrementalFrontiers<PointT>::rescore (const pcl::IndicesPtr& indi
 }
 
 template <typename PointT>
+void
+pcl_frontier::IncrementalFrontiers<PointT>::markFrontiersWithinReach (const pcl::Indices& appended)
+{
+  const double reach = detector_->getReach ();
+  if (!(reach > detector_->getParameters ().radius) || appended.empty ())
+    return;
+  // Beyond LNR an added point changes no statistics and can only make a frontier fail a
+  // MapFrontierTest (FrontierTest::reach), so the frontiers within reach are all to retest.
+  search::CellHash<PointT> added (reach);
+  added.setNumberOfThreads (1);
+  added.setInputCloud (cloud_, pcl::make_shared<const pcl::Indices> (appended));
+  pcl::Indices found;
+  std::vector<float> sqr_distances;
+  for (std::size_t i = 0; i < labels_.size (); ++i)
+    if (labels_[i] && added.radiusSearch ((*cloud_)[i], reach, found, sqr_distances, 1) > 0)
+      marks_[i].store (1, std::memory_order_relaxed);
+}
+
+template <typename PointT>
 typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
 pcl_frontier::IncrementalFrontiers<PointT>::recompute ()
 {
@@ -173,6 +192,7 @@ pcl_frontier::IncrementalFrontiers<PointT>::update ()
     });
   for (const auto index : appended)
     marks[index].store (1, std::memory_order_relaxed);
+  markFrontiersWithinReach (appended);
 
   pcl::IndicesPtr affected (new pcl::Indices);
   for (std::size_t i = 0; i < n; ++i)
