@@ -211,6 +211,7 @@ TEST (HoleFilter, BadParametersGiveAnEmptyResult)
   FilterChainThresholds thresholds;
   thresholds.hole_reach = 2.5;
   thresholds.hole_cone_angle = 40.0;
+  thresholds.hole_elevation = 15.0;
   thresholds.hole_min_points = 3;
   std::vector<FrontierFilter<Point>::Ptr> filters;
   ASSERT_EQ (makeFalsePositiveFilters<Point> ({"count", "hole"}, filters, thresholds), "");
@@ -219,6 +220,7 @@ TEST (HoleFilter, BadParametersGiveAnEmptyResult)
   ASSERT_TRUE (hole);
   EXPECT_EQ (hole->getReach (), 2.5);
   EXPECT_EQ (hole->getConeAngle (), 40.0);
+  EXPECT_EQ (hole->getElevationLimit (), 15.0);
   EXPECT_EQ (hole->getMinHolePoints (), 3u);
   EXPECT_DOUBLE_EQ (filters[1]->getReach (), 2.5 * filters[1]->getRadiusSearch ());
 }

@@ -102,13 +102,7 @@ namespace pcl_frontier
       detector.setNumberOfThreads (p.threads);
       detector.setFalsePositiveFilters ({filter});
       if (p.hole_filter)
-      {
-        auto hole = pcl::make_shared<HoleFilter<pcl::PointXYZ> > ();
-        hole->setReach (p.hole_reach);
-        hole->setConeAngle (p.hole_cone_angle);
-        hole->setMinHolePoints (p.hole_min_points);
-        detector.addFalsePositiveFilter (hole);
-      }
+        detector.addFalsePositiveFilter (pcl::make_shared<HoleFilter<pcl::PointXYZ> > ());
     }
   } // namespace
 

@@ -59,15 +59,9 @@ namespace pcl_frontier
       bool plane_projection = false;
       /** \brief T_p of the PlaneProjectionFilter (default 0.20). */
       double projected_threshold = 0.20;
-      /** \brief Append the HoleFilter to each chain (default false); needs
+      /** \brief Append the HoleFilter, with its defaults, to each chain (default false); needs
         * ExplorationSearch::CellHash. */
       bool hole_filter = false;
-      /** \brief The HoleFilter's reach, in LNR (default 3). */
-      double hole_reach = 3.0;
-      /** \brief The HoleFilter's cone half-angle, in degrees (default 30). */
-      double hole_cone_angle = 30.0;
-      /** \brief The HoleFilter's number of points in the cone that makes a hole (default 2). */
-      unsigned int hole_min_points = 2;
       /** \brief OpenMP threads for ray casting and frontier detection; 0 (default) all cores. */
       unsigned int threads = 0;
       /** \brief The neighbour search of the frontier update (default ExplorationSearch::CellHash). */

@@ -30,12 +30,14 @@ namespace pcl_frontier
       double plane_distance_threshold = 0.05;
       /** \brief PlaneProjectionFilter's projected-score threshold (default 0.20). */
       double projected_threshold = 0.20;
-      /** \brief HoleFilter's reach, in LNR (default 3). */
-      double hole_reach = 3.0;
+      /** \brief HoleFilter's reach, in LNR (default 2.5). */
+      double hole_reach = 2.5;
       /** \brief HoleFilter's cone half-angle, in degrees (default 30). */
       double hole_cone_angle = 30.0;
-      /** \brief HoleFilter's number of points in the cone that makes a hole (default 2). */
-      unsigned int hole_min_points = 2;
+      /** \brief HoleFilter's elevation limit, in degrees (default 10). */
+      double hole_elevation = 10.0;
+      /** \brief HoleFilter's number of points in the cone that makes a hole (default 5). */
+      unsigned int hole_min_points = 5;
   };
 
   /** \brief The names a filter chain may hold, as listed in error messages. */
@@ -94,6 +96,7 @@ namespace pcl_frontier
         auto filter = pcl::make_shared<HoleFilter<PointT> > ();
         filter->setReach (thresholds.hole_reach);
         filter->setConeAngle (thresholds.hole_cone_angle);
+        filter->setElevationLimit (thresholds.hole_elevation);
         filter->setMinHolePoints (thresholds.hole_min_points);
         filters.push_back (filter);
       }

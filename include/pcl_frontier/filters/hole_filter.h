@@ -18,8 +18,8 @@ namespace pcl_frontier
     * side within reach), as a pcl::FilterIndices (the rule is HoleTest).
     *
     * A candidate P_t is removed when at least N_h map points lie between LNR and R = reach LNR
-    * from it, within alpha of its outward direction P_t - P_m. Defaults R = 3 LNR, alpha = 30
-    * degrees, N_h = 2. It searches the map within R (the filter's search, a search::CellHash by
+    * from it, within alpha of its outward direction P_t - P_m. Defaults R = 2.5 LNR, alpha = 30
+    * degrees, a wedge of beta = 10 degrees about the fitted plane, N_h = 5. It searches the map within R (the filter's search, a search::CellHash by
     * default), so it costs one radius search of R per candidate that the other tests kept; in
     * IncrementalFrontiers the frontiers within R of the added points are retested as well.
     * \ingroup filters
@@ -39,7 +39,7 @@ namespace pcl_frontier
       {
       }
 
-      /** \brief Set the reach R, in LNR (dimensionless, > 1; default 3). */
+      /** \brief Set the reach R, in LNR (dimensionless, > 1; default 2.5). */
       inline void
       setReach (double reach_in_radii)
       {
@@ -67,8 +67,8 @@ namespace pcl_frontier
         return (test_->getConeAngle ());
       }
 
-      /** \brief Set the elevation limit beta, in degrees, in (0, 90] (default 90: a plain
-        * cone; below, a wedge about the fitted plane, see HoleTest). */
+      /** \brief Set the elevation limit beta, in degrees, in (0, 90] (default 10; 90: a
+        * plain cone; below, a wedge about the fitted plane, see HoleTest). */
       inline void
       setElevationLimit (double degrees)
       {
@@ -82,7 +82,7 @@ namespace pcl_frontier
         return (test_->getElevationLimit ());
       }
 
-      /** \brief Set N_h, the map points in the cone that make a hole, at least 1 (default 2). */
+      /** \brief Set N_h, the map points in the cone that make a hole, at least 1 (default 5). */
       inline void
       setMinHolePoints (unsigned int points)
       {

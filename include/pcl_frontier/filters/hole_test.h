@@ -23,10 +23,13 @@ namespace pcl_frontier
     * there. Adding map points beyond LNR only adds to the count, so the rule only rejects more
     * as the map grows (the condition of FrontierTest::reach).
     *
-    * Defaults: R = 3 LNR, alpha = 30 degrees, N_h = 2 (doc/underground.md gives the worlds
-    * they were chosen on). A hole wider than R stays a frontier, as does an opening narrower
-    * than R seen across at an angle within alpha of u only when fewer than N_h points lie there.
-    * Needs no covariance. See HoleFilter.
+    * With an elevation limit beta below 90 degrees the cone becomes a wedge about the plane
+    * fitted to the neighbourhood (it then needs the covariance).
+    *
+    * Defaults: R = 2.5 LNR, alpha = 30 degrees, beta = 10 degrees, N_h = 5, chosen on two
+    * simulated worlds by the rule in doc/underground.md. A hole wider than R stays a frontier;
+    * an opening narrower than R across the outward direction (a doorway seen from its jamb)
+    * loses that rim. See HoleFilter.
     */
   template <typename PointT>
   class HoleTest : public MapFrontierTest<PointT>
@@ -38,7 +41,7 @@ namespace pcl_frontier
       using typename MapFrontierTest<PointT>::Search;
 
       /** \brief Set the reach R of the look across the gap, in LNR (dimensionless, > 1;
-        * default 3). */
+        * default 2.5). */
       inline void
       setReach (double reach_in_radii)
       {
@@ -67,7 +70,7 @@ namespace pcl_frontier
         return (cone_angle_);
       }
 
-      /** \brief Set the elevation limit beta, in degrees, in (0, 90] (default 90: none): below
+      /** \brief Set the elevation limit beta, in degrees, in (0, 90] (default 10): below
         * 90 the cone becomes a wedge about the plane fitted to the neighbourhood, its axis the
         * outward direction within the plane, and a point counts only within beta of the plane
         * (so that a floor or a wall across a crease does not close the gap). */
@@ -85,7 +88,7 @@ namespace pcl_frontier
       }
 
       /** \brief Set N_h, the number of map points in the cone that makes a hole, at least 1
-        * (default 2). */
+        * (default 5). */
       inline void
       setMinHolePoints (unsigned int points)
       {
@@ -119,14 +122,14 @@ namespace pcl_frontier
       checkParameters (const FrontierParameters& params, const char* class_name) const override;
 
     private:
-      /** \brief R, in LNR (default 3). */
-      double reach_in_radii_ = 3.0;
+      /** \brief R, in LNR (default 2.5). */
+      double reach_in_radii_ = 2.5;
       /** \brief alpha, in degrees (default 30). */
       double cone_angle_ = 30.0;
-      /** \brief beta, in degrees (default 90: a plain cone). */
-      double elevation_ = 90.0;
-      /** \brief N_h (default 2). */
-      unsigned int min_points_ = 2;
+      /** \brief beta, in degrees (default 10; 90: a plain cone). */
+      double elevation_ = 10.0;
+      /** \brief N_h (default 5). */
+      unsigned int min_points_ = 5;
   };
 } // namespace pcl_frontier
 
