@@ -362,7 +362,7 @@ TEST (WorldGenerator, SeededAndReproducible)
   pcl_frontier::WorldType type;
   EXPECT_TRUE (pcl_frontier::parseWorldType ("cave", type));
   EXPECT_EQ (type, pcl_frontier::WorldType::Cave);
-  EXPECT_FALSE (pcl_frontier::parseWorldType ("mine", type));
+  EXPECT_FALSE (pcl_frontier::parseWorldType ("quarry", type));
   generator.setCellSize (-1.0);
   EXPECT_TRUE (generator.generate (pcl_frontier::WorldType::Tunnel).empty ());
 }

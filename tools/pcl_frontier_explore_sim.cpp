@@ -45,13 +45,13 @@ namespace
   printHelp (const char* program)
   {
     std::printf (
-      "Usage: %s (--world FILE | --scenario tunnel|cave|urban) --out DIR [options]\n"
+      "Usage: %s (--world FILE | --scenario tunnel|cave|urban|mine|labyrinth) --out DIR [options]\n"
       "  Drives a simulated lidar through a world, maps each scan with the method's chapter 4 "
       "chain\n  (pcl::VoxelGrid, PointCloudMap with MPD, FrontierDetection with the neighbour-"
       "count filter)\n  and with the OctoMap voxel-frontier baseline, and scores both against the "
       "world's ground truth.\n"
       "  --world FILE        a triangle mesh (PLY, OBJ, STL); needs --trajectory\n"
-      "  --scenario NAME     a procedural world: tunnel, cave or urban\n"
+      "  --scenario NAME     a procedural world: tunnel, cave, urban, mine or labyrinth\n"
       "  --trajectory FILE   sensor poses, x,y,z,qw,qx,qy,qz per line (default: along the "
       "scenario's centre line)\n"
       "  --seed N            world, noise and sampling seed (default 1)\n"
@@ -346,7 +346,8 @@ namespace
     pcl_frontier::WorldType type;
     if (!pcl_frontier::parseWorldType (scenario, type))
     {
-      fail ("unknown --scenario '%s': use tunnel, cave or urban.", scenario.c_str ());
+      fail ("unknown --scenario '%s': use tunnel, cave, urban, mine or labyrinth.",
+            scenario.c_str ());
       return (false);
     }
     pcl_frontier::WorldGenerator generator;
@@ -521,7 +522,7 @@ main (int argc, char** argv)
   };
   if (has ("--world") == has ("--scenario"))
   {
-    fail ("give exactly one of --world FILE and --scenario tunnel|cave|urban.");
+    fail ("give exactly one of --world FILE and --scenario tunnel|cave|urban|mine|labyrinth.");
     return (1);
   }
   if (!has ("--out"))

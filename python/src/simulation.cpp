@@ -35,7 +35,7 @@ namespace pcl_frontier_python
           pcl_frontier::WorldType type;
           if (!pcl_frontier::parseWorldType (scenario, type))
             throw py::value_error ("scenario: unknown world '" + scenario +
-                                   "' (tunnel, cave, urban)");
+                                   "' (tunnel, cave, urban, mine, labyrinth)");
           pcl_frontier::BeamPattern pattern;
           if (!pcl_frontier::BeamPattern::fromName (lidar_name, pattern))
             throw py::value_error ("lidar: unknown lidar '" + lidar_name + "' (os1-64, vlp-16)");
@@ -109,9 +109,10 @@ namespace pcl_frontier_python
     using namespace pybind11::literals;
     py::module_ sim = m.def_submodule (
       "sim", "The simulator of pcl_frontier_sim: procedural worlds and a simulated lidar.");
-    py::class_<Simulator> (sim, "Simulator",
-                           "A procedural world (tunnel, cave, urban), poses every step metres "
-                           "along its centre line and a simulated lidar (os1-64 or vlp-16).")
+    py::class_<Simulator> (
+      sim, "Simulator",
+      "A procedural world (tunnel, cave, urban, mine, labyrinth), poses every step metres "
+      "along its centre line and a simulated lidar (os1-64 or vlp-16).")
       .def (py::init<const std::string&, std::uint32_t, const std::string&, double, double, int> (),
             "scenario"_a = "tunnel", "seed"_a = 1, "lidar"_a = "os1-64", "noise"_a = 0.02,
             "step"_a = 1.5, "threads"_a = 0)

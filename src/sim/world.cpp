@@ -17,6 +17,24 @@
 
 namespace pcl_frontier
 {
+  float
+  passageLength (const CentreLine::Edge& edge)
+  {
+    double length = 0.0;
+    for (std::size_t i = 1; i < edge.points.size (); ++i)
+      length += static_cast<double> ((edge.points[i] - edge.points[i - 1]).norm ());
+    return (static_cast<float> (length));
+  }
+
+  float
+  passageLength (const CentreLine& centre_line)
+  {
+    double length = 0.0;
+    for (const auto& edge : centre_line.edges)
+      length += static_cast<double> (passageLength (edge));
+    return (static_cast<float> (length));
+  }
+
   double
   World::area () const
   {

@@ -350,6 +350,32 @@ namespace pcl_frontier
           }
     }
 
+    /** Union-find over graph nodes, to keep a lattice connected while edges are dropped. */
+    struct DisjointNodes
+    {
+        std::vector<int> parent;
+
+        explicit DisjointNodes (std::size_t n) : parent (n)
+        {
+          for (std::size_t i = 0; i < n; ++i)
+            parent[i] = static_cast<int> (i);
+        }
+
+        int
+        find (int x)
+        {
+          while (parent[x] != x)
+            x = parent[x] = parent[parent[x]];
+          return (x);
+        }
+
+        void
+        unite (int a, int b)
+        {
+          parent[find (a)] = find (b);
+        }
+    };
+
     /** Shortest distance in the xy plane between point p and segment ab. */
     float
     planarDistance (const Eigen::Vector3f& p, const Eigen::Vector3f& a, const Eigen::Vector3f& b)
@@ -754,6 +780,288 @@ namespace pcl_frontier
       spec.fine_amplitude = 0.0f;
     }
 
+    /** The lattice worlds' graph: nodes, candidate edges (node pairs) and what to keep. */
+    struct LatticeGraph
+    {
+        std::vector<Eigen::Vector3f> nodes;
+        std::vector<std::pair<int, int> > edges;
+    };
+
+    /** True when the edges \a keep of \a graph (1 = kept) connect all of its nodes. */
+    bool
+    connected (const LatticeGraph& graph, const std::vector<std::uint8_t>& keep)
+    {
+      DisjointNodes sets (graph.nodes.size ());
+      for (std::size_t e = 0; e < graph.edges.size (); ++e)
+        if (keep[e])
+          sets.unite (graph.edges[e].first, graph.edges[e].second);
+      for (std::size_t i = 1; i < graph.nodes.size (); ++i)
+        if (sets.find (static_cast<int> (i)) != sets.find (0))
+          return (false);
+      return (true);
+    }
+
+    /** Drop \a count random edges of \a graph, never a protected one, keeping it connected. */
+    std::vector<std::uint8_t>
+    dropEdges (Random& random, const LatticeGraph& graph,
+               const std::vector<std::uint8_t>& protected_edge, int count)
+    {
+      std::vector<std::uint8_t> keep (graph.edges.size (), 1);
+      for (int dropped = 0, attempt = 0; dropped < count && attempt < 100; ++attempt)
+      {
+        const auto e = std::min (
+          graph.edges.size () - 1,
+          static_cast<std::size_t> (random.uniform () * static_cast<double> (graph.edges.size ())));
+        if (!keep[e] || protected_edge[e])
+          continue;
+        keep[e] = 0;
+        if (connected (graph, keep))
+          ++dropped;
+        else
+          keep[e] = 1;
+      }
+      return (keep);
+    }
+
+    /** The main route: the shortest path (by length) from node 0 to the node farthest from it. */
+    std::vector<int>
+    farthestRoute (const CentreLine& line)
+    {
+      const int n = static_cast<int> (line.nodes.size ());
+      std::vector<double> distance (n, std::numeric_limits<double>::infinity ());
+      std::vector<int> parent (n, -1);
+      std::vector<std::uint8_t> done (n, 0);
+      distance[0] = 0.0;
+      for (int round = 0; round < n; ++round)
+      {
+        int best = -1;
+        for (int i = 0; i < n; ++i)
+          if (!done[i] && std::isfinite (distance[i]) && (best < 0 || distance[i] < distance[best]))
+            best = i;
+        if (best < 0)
+          break;
+        done[best] = 1;
+        for (const auto& edge : line.edges)
+          if (edge.from == best || edge.to == best)
+          {
+            const int next = edge.from == best ? edge.to : edge.from;
+            const double d = distance[best] + static_cast<double> (passageLength (edge));
+            if (d < distance[next])
+            {
+              distance[next] = d;
+              parent[next] = best;
+            }
+          }
+      }
+      int far = 0;
+      for (int i = 0; i < n; ++i)
+        if (std::isfinite (distance[i]) && distance[i] > distance[far])
+          far = i;
+      std::vector<int> route;
+      for (int node = far; node >= 0; node = parent[node])
+        route.insert (route.begin (), node);
+      return (route);
+    }
+
+    /** Add an edge of \a line and its passage (constant width and height) to \a spec. */
+    void
+    addStraightPassage (int from, int to, float width, float height, FieldSpec& spec,
+                        CentreLine& line)
+    {
+      const std::vector<Eigen::Vector3f> points{line.nodes[from], line.nodes[to]};
+      line.edges.push_back (CentreLine::Edge{from, to, points});
+      spec.passages.push_back (Passage{points, {width, width}, {height, height}});
+    }
+
+    void
+    buildMine (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
+    {
+      const int columns = 3, rows = 3;
+      const float pitch_x = static_cast<float> (random.uniform (14.0, 16.0));
+      const float pitch_y = static_cast<float> (random.uniform (12.0, 14.0));
+      const float grade = static_cast<float> (random.uniform (-0.03, 0.03));
+      LatticeGraph graph;
+      graph.nodes.push_back (Eigen::Vector3f (-10.0f, 0.0f, sensor_height - 10.0f * grade));
+      auto lattice = [columns] (int r, int c)
+      {
+        return (1 + r * columns + c);
+      };
+      for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < columns; ++c)
+        {
+          const float x = pitch_x * static_cast<float> (c) +
+                          (c > 0 ? static_cast<float> (random.uniform (-0.6, 0.6)) : 0.0f);
+          const float y = pitch_y * static_cast<float> (r) +
+                          (r > 0 ? static_cast<float> (random.uniform (-0.6, 0.6)) : 0.0f);
+          graph.nodes.push_back (Eigen::Vector3f (x, y, sensor_height + grade * x));
+        }
+      // The portal drift, the rows, the columns; the portal, row 0 and the last column stay whole
+      // (an outer ring the far corner is always reachable along).
+      std::vector<std::uint8_t> protected_edge;
+      graph.edges.emplace_back (0, lattice (0, 0));
+      protected_edge.push_back (1);
+      for (int r = 0; r < rows; ++r)
+        for (int c = 0; c + 1 < columns; ++c)
+        {
+          graph.edges.emplace_back (lattice (r, c), lattice (r, c + 1));
+          protected_edge.push_back (r == 0 ? 1 : 0);
+        }
+      for (int c = 0; c < columns; ++c)
+        for (int r = 0; r + 1 < rows; ++r)
+        {
+          graph.edges.emplace_back (lattice (r, c), lattice (r + 1, c));
+          protected_edge.push_back (c == columns - 1 ? 1 : 0);
+        }
+      // Two drifts go: the first is missing (solid rock), the second collapsed in its middle.
+      const std::vector<std::uint8_t> keep = dropEdges (random, graph, protected_edge, 2);
+      line.nodes = graph.nodes;
+      int dropped = 0;
+      for (std::size_t e = 0; e < graph.edges.size (); ++e)
+      {
+        const float width = static_cast<float> (random.uniform (4.0, 5.0));
+        const float height = static_cast<float> (random.uniform (3.4, 3.8));
+        const auto [a, b] = graph.edges[e];
+        if (keep[e])
+        {
+          addStraightPassage (a, b, width, height, spec, line);
+          continue;
+        }
+        if (dropped++ == 0)
+          continue;
+        // Short enough that the two stubs' round ends keep rock between them.
+        const float reach = static_cast<float> (random.uniform (0.18, 0.22));
+        for (const auto& [from, to] : {std::make_pair (a, b), std::make_pair (b, a)})
+        {
+          line.nodes.push_back (line.nodes[from] + reach * (line.nodes[to] - line.nodes[from]));
+          addStraightPassage (from, static_cast<int> (line.nodes.size () - 1), width, height, spec,
+                              line);
+        }
+      }
+      // Three dead-end stubs leave outer drifts: from the top row (+y), the first column's
+      // far rows (-x) and the bottom row's inner nodes (-y).
+      const std::pair<int, Eigen::Vector2f> candidates[] = {
+        {lattice (rows - 1, 1), Eigen::Vector2f (0.0f, 1.0f)},
+        {lattice (rows - 1, 2), Eigen::Vector2f (0.0f, 1.0f)},
+        {lattice (1, 0), Eigen::Vector2f (-1.0f, 0.0f)},
+        {lattice (rows - 1, 0), Eigen::Vector2f (-1.0f, 0.0f)},
+        {lattice (0, 1), Eigen::Vector2f (0.0f, -1.0f)},
+        {lattice (0, 2), Eigen::Vector2f (0.0f, -1.0f)}};
+      for (int pair = 0; pair < 3; ++pair)
+      {
+        const auto& pick = candidates[2 * pair + (random.uniform () < 0.5 ? 0 : 1)];
+        const float length = static_cast<float> (random.uniform (6.0, 9.0));
+        const Eigen::Vector3f from = line.nodes[pick.first];
+        line.nodes.push_back (
+          from + Eigen::Vector3f (length * pick.second.x (), length * pick.second.y (), 0.0f));
+        addStraightPassage (pick.first, static_cast<int> (line.nodes.size () - 1),
+                            static_cast<float> (random.uniform (3.6, 4.2)),
+                            static_cast<float> (random.uniform (3.3, 3.6)), spec, line);
+      }
+      line.main_route = farthestRoute (line);
+      spec.exponent = 6.0f;
+      spec.centre_fraction = 0.4f;
+      spec.coarse_amplitude = 0.08f;
+      spec.coarse_wavelength = 1.5f;
+      spec.fine_amplitude = 0.03f;
+      spec.fine_wavelength = 0.4f;
+    }
+
+    /** A curved tunnel from \a a to \a b, a point a metre: sideways swings of up to about
+      * 3 m, width and height varying along it. */
+    Passage
+    curvedPassage (Random& random, const Eigen::Vector3f& a, const Eigen::Vector3f& b)
+    {
+      const float swing1 = static_cast<float> (random.uniform (-3.0, 3.0));
+      const float swing2 = static_cast<float> (random.uniform (-1.5, 1.5));
+      const float phase_w1 = static_cast<float> (random.uniform (0.0, 2.0 * M_PI));
+      const float phase_w2 = static_cast<float> (random.uniform (0.0, 2.0 * M_PI));
+      const float phase_h = static_cast<float> (random.uniform (0.0, 2.0 * M_PI));
+      const float mean_width = static_cast<float> (random.uniform (4.3, 5.5));
+      const Eigen::Vector3f d = b - a;
+      const Eigen::Vector3f side = Eigen::Vector3f (-d.y (), d.x (), 0.0f).normalized ();
+      const int steps = std::max (2, static_cast<int> (std::ceil (d.head<2> ().norm ())));
+      const float pi = static_cast<float> (M_PI);
+      Passage passage;
+      for (int s = 0; s <= steps; ++s)
+      {
+        const float t = static_cast<float> (s) / static_cast<float> (steps);
+        const float arc = t * d.head<2> ().norm ();
+        const float offset = swing1 * std::sin (pi * t) + swing2 * std::sin (2.0f * pi * t);
+        passage.points.push_back (a + t * d + offset * side);
+        passage.width.push_back (
+          std::clamp (mean_width + 1.2f * std::sin (2.0f * pi * arc / 17.0f + phase_w1) +
+                        0.6f * std::sin (2.0f * pi * arc / 7.0f + phase_w2),
+                      3.8f, 7.0f));
+        passage.height.push_back (
+          std::clamp (4.1f + 0.7f * std::sin (2.0f * pi * arc / 13.0f + phase_h), 3.4f, 5.0f));
+      }
+      return (passage);
+    }
+
+    void
+    buildLabyrinth (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
+    {
+      const int side = 3;
+      const float pitch = static_cast<float> (random.uniform (15.0, 17.0));
+      LatticeGraph graph;
+      for (int r = 0; r < side; ++r)
+        for (int c = 0; c < side; ++c)
+        {
+          const bool start = r == 0 && c == 0;
+          const float jx = start ? 0.0f : static_cast<float> (random.uniform (-3.0, 3.0));
+          const float jy = start ? 0.0f : static_cast<float> (random.uniform (-3.0, 3.0));
+          const float jz = start ? 0.0f : static_cast<float> (random.uniform (-0.6, 0.6));
+          graph.nodes.push_back (Eigen::Vector3f (pitch * static_cast<float> (c) + jx,
+                                                  pitch * static_cast<float> (r) + jy,
+                                                  sensor_height + jz));
+        }
+      for (int r = 0; r < side; ++r)
+        for (int c = 0; c < side; ++c)
+        {
+          if (c + 1 < side)
+            graph.edges.emplace_back (r * side + c, r * side + c + 1);
+          if (r + 1 < side)
+            graph.edges.emplace_back (r * side + c, (r + 1) * side + c);
+        }
+      // Twelve lattice edges on nine nodes: dropping two leaves two independent loops.
+      const std::vector<std::uint8_t> keep =
+        dropEdges (random, graph, std::vector<std::uint8_t> (graph.edges.size (), 0), 2);
+      line.nodes = graph.nodes;
+      auto add = [&] (int from, int to)
+      {
+        Passage passage = curvedPassage (random, line.nodes[from], line.nodes[to]);
+        line.edges.push_back (CentreLine::Edge{from, to, passage.points});
+        spec.passages.push_back (std::move (passage));
+      };
+      for (std::size_t e = 0; e < graph.edges.size (); ++e)
+        if (keep[e])
+          add (graph.edges[e].first, graph.edges[e].second);
+      // Three curved dead ends leave the outer nodes away from the lattice's centre, from
+      // different nodes (never the start).
+      const Eigen::Vector3f centre = graph.nodes[side * side / 2];
+      const int outer[] = {1, 2, 5, 8, 7, 6, 3};
+      const int first = static_cast<int> (random.uniform () * 3.0);
+      for (int k = 0; k < 3; ++k)
+      {
+        const int node = outer[std::min (6, first + 2 * k)];
+        const Eigen::Vector3f p = line.nodes[node];
+        const float heading = std::atan2 (p.y () - centre.y (), p.x () - centre.x ()) +
+                              static_cast<float> (random.uniform (-0.35, 0.35));
+        const float length = static_cast<float> (random.uniform (10.0, 14.0));
+        line.nodes.push_back (
+          p + Eigen::Vector3f (length * std::cos (heading), length * std::sin (heading),
+                               static_cast<float> (random.uniform (-0.5, 0.5))));
+        add (node, static_cast<int> (line.nodes.size () - 1));
+      }
+      line.main_route = farthestRoute (line);
+      spec.exponent = 3.0f;
+      spec.centre_fraction = 0.35f;
+      spec.coarse_amplitude = 0.3f;
+      spec.coarse_wavelength = 3.0f;
+      spec.fine_amplitude = 0.08f;
+      spec.fine_wavelength = 0.9f;
+    }
+
     World
     makeWorld (FieldSpec& spec, CentreLine line, double cell, const std::string& name)
     {
@@ -779,6 +1087,10 @@ namespace pcl_frontier
         return ("cave");
       case WorldType::Urban:
         return ("urban");
+      case WorldType::Mine:
+        return ("mine");
+      case WorldType::Labyrinth:
+        return ("labyrinth");
     }
     return ("unknown");
   }
@@ -786,7 +1098,8 @@ namespace pcl_frontier
   bool
   parseWorldType (const std::string& name, WorldType& type)
   {
-    for (const WorldType t : {WorldType::Tunnel, WorldType::Cave, WorldType::Urban})
+    for (const WorldType t : {WorldType::Tunnel, WorldType::Cave, WorldType::Urban, WorldType::Mine,
+                              WorldType::Labyrinth})
       if (worldTypeName (t) == name)
       {
         type = t;
@@ -832,6 +1145,14 @@ namespace pcl_frontier
       case WorldType::Urban:
         buildUrban (random, spec.sensor_height, spec, line);
         cell = cell > 0.0 ? cell : 0.15;
+        break;
+      case WorldType::Mine:
+        buildMine (random, spec.sensor_height, spec, line);
+        cell = cell > 0.0 ? cell : 0.25;
+        break;
+      case WorldType::Labyrinth:
+        buildLabyrinth (random, spec.sensor_height, spec, line);
+        cell = cell > 0.0 ? cell : 0.25;
         break;
     }
     return (makeWorld (spec, line, cell, worldTypeName (type)));

@@ -38,12 +38,22 @@ namespace pcl_frontier
 
       /** \brief Junctions, dead ends and the start (node 0), in metres. */
       std::vector<Eigen::Vector3f> nodes;
-      /** \brief The passages; the graph is a tree for the procedural worlds. */
+      /** \brief The passages. The graph is a tree for the tunnel, cave and urban worlds and has
+        * cycles (loops) for the mine and the labyrinth. */
       std::vector<Edge> edges;
       /** \brief The main route, as node indices from node 0 along edges (the trunk of a tunnel
         * or cave, the corridors of the urban floor); empty: the longest path from node 0. */
       std::vector<int> main_route;
   };
+
+  /** \brief Length of one passage: the sum of its polyline's segment lengths, in metres. */
+  float
+  passageLength (const CentreLine::Edge& edge);
+
+  /** \brief Total length of all passages (every edge once), in metres: e.g. the scale of an
+    * exploration budget. Zero for a centre line without edges (a loaded mesh). */
+  float
+  passageLength (const CentreLine& centre_line);
 
   /** \brief World is what the lidar simulator scans and what the ground truth is sampled on: a
     * triangle mesh (metres, world frame, z up) and, for the procedural worlds, the centre line

@@ -27,10 +27,19 @@ namespace pcl_frontier
     Cave,
     /** An urban-like floor: two corridors with rooms on both sides, joined to them through
       * doorways (and some rooms to their neighbour); flat walls 0.4 m thick. */
-    Urban
+    Urban,
+    /** A room-and-pillar mine: a 3 x 3 grid of straight drifts 4 to 5 m wide and 3.4 to 3.8 m
+      * high on a gentle grade, entered by a portal drift; one drift is missing and one has
+      * collapsed in its middle (two dead ends), and short dead-end stubs leave the outer drifts.
+      * The grid's loops and the dead ends are what an exploration loop must cope with. */
+    Mine,
+    /** A labyrinth of irregular cave-like tunnels (3.8 to 7 m wide, 3.4 to 5 m high, rough walls)
+      * between the jittered nodes of a 3 x 3 lattice: some lattice edges are missing, the others
+      * form loops, and curved dead-end tunnels leave the outer nodes. */
+    Labyrinth
   };
 
-  /** \brief Lower-case name: tunnel, cave, urban. */
+  /** \brief Lower-case name: tunnel, cave, urban, mine, labyrinth. */
   std::string
   worldTypeName (WorldType type);
 
@@ -65,7 +74,7 @@ namespace pcl_frontier
       }
 
       /** \brief Set the cell size of the surface-extraction grid, in metres; 0 (the default)
-        * uses 0.25 m for tunnels and caves, 0.15 m for the urban floor. */
+        * uses 0.25 m for tunnels, caves, the mine and the labyrinth, 0.15 m for the urban floor. */
       inline void
       setCellSize (double cell_size)
       {
