@@ -9,7 +9,9 @@
 #include <pcl/console/print.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -47,6 +49,37 @@ namespace pcl_frontier
             parent[std::max (a, b)] = std::min (a, b);
         }
     };
+
+    /** Sort \a corner lexicographically and hash its coordinates' bits with \a seed: the same
+      * key for the same triangle whatever its vertex order. */
+    std::uint64_t
+    triangleKey (std::array<Eigen::Vector3f, 3>& corner, std::uint32_t seed)
+    {
+      std::sort (corner.begin (), corner.end (),
+                 [] (const Eigen::Vector3f& a, const Eigen::Vector3f& b)
+                 {
+                   return (std::lexicographical_compare (a.data (), a.data () + 3, b.data (),
+                                                         b.data () + 3));
+                 });
+      std::uint64_t h = sim_detail::splitMix64 (seed);
+      for (const auto& c : corner)
+        for (int d = 0; d < 3; ++d)
+        {
+          const float value = c[d] + 0.0f; // -0 and +0 alike
+          std::uint32_t bits;
+          std::memcpy (&bits, &value, sizeof (bits));
+          h = sim_detail::splitMix64 (h ^ bits);
+        }
+      return (h);
+    }
+
+    /** The \a k-th uniform variate in (0, 1) of the stream \a key. */
+    double
+    uniformAt (std::uint64_t key, std::uint64_t k)
+    {
+      const std::uint64_t x = sim_detail::splitMix64 (key + k * 0xD1B54A32D192ED03ull);
+      return ((static_cast<double> (x >> 11) + 0.5) / 9007199254740992.0);
+    }
 
     inline int
     cellOf (float v, double cell)
@@ -127,18 +160,25 @@ namespace pcl_frontier
       PCL_ERROR ("[pcl_frontier::SurfaceGroundTruth::setWorld] The world has no triangle.\n");
       return (false);
     }
-    sim_detail::Random random (seed_);
+    // Each triangle draws its samples from a stream keyed by its corners and the seed, not from
+    // one stream through the triangle list: the samples depend on the surface alone, not on the
+    // triangles' order, their vertex order or zero-area slivers.
     const double per_area = 1.0 / (spacing_ * spacing_);
     for (const auto& t : world.triangles)
     {
-      const Eigen::Vector3f a = world.vertices[t[0]];
-      const Eigen::Vector3f e1 = world.vertices[t[1]] - a, e2 = world.vertices[t[2]] - a;
+      std::array<Eigen::Vector3f, 3> corner{world.vertices[t[0]], world.vertices[t[1]],
+                                            world.vertices[t[2]]};
+      const std::uint64_t key = triangleKey (corner, seed_);
+      const Eigen::Vector3f a = corner[0];
+      const Eigen::Vector3f e1 = corner[1] - a, e2 = corner[2] - a;
       const double expected = 0.5 * static_cast<double> (e1.cross (e2).norm ()) * per_area;
       const double whole = std::floor (expected);
-      const int count = static_cast<int> (whole) + (random.uniform () < expected - whole ? 1 : 0);
+      std::uint64_t draw = 0;
+      const int count =
+        static_cast<int> (whole) + (uniformAt (key, draw++) < expected - whole ? 1 : 0);
       for (int k = 0; k < count; ++k)
       {
-        const double r1 = std::sqrt (random.uniform ()), r2 = random.uniform ();
+        const double r1 = std::sqrt (uniformAt (key, draw++)), r2 = uniformAt (key, draw++);
         const float u = static_cast<float> (r1 * (1.0 - r2)), v = static_cast<float> (r1 * r2);
         pcl::PointXYZ p;
         p.getVector3fMap () = a + u * e1 + v * e2;

@@ -54,7 +54,9 @@ namespace pcl_frontier
   };
 
   /** \brief SurfaceGroundTruth samples a World's surface densely (random points, on average one
-    * per spacing^2, seeded) and judges both frontier methods by the same rules:
+    * per spacing^2, drawn per triangle from a stream keyed by the seed and the triangle's
+    * corners, so that they depend on the surface alone, not on the order or the vertex order of
+    * the triangles nor on zero-area slivers) and judges both frontier methods by the same rules:
     *
     * - a sample is observed once a scan point landed within the observation radius of it
     *   (observe(), with the raw world-frame scan);
