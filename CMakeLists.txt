@@ -63,6 +63,9 @@ add_library(pcl_frontier
   src/exploration/frontier_clustering.cpp
   src/exploration/goal_blacklist.cpp
   src/exploration/frontier_explorer.cpp
+  src/exploration/traversability_grid.cpp
+  src/exploration/grid_planner.cpp
+  src/exploration/goal_pose_finder.cpp
   src/io/pcd_reader.cpp
   src/io/cloud_io.cpp
 )
@@ -100,6 +103,7 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/evaluation/surface_ground_truth.cpp
     src/evaluation/voxel_frontier_detector.cpp
     src/evaluation/exploration_simulation.cpp
+    src/evaluation/autonomous_exploration.cpp
   )
   add_library(pcl_frontier::sim ALIAS pcl_frontier_sim)
   set_target_properties(pcl_frontier_sim PROPERTIES EXPORT_NAME sim
