@@ -96,28 +96,28 @@ namespace
   parseOptions (int argc, char** argv, std::map<std::string, std::string>& options)
   {
     static std::set<std::string> known{"--world",
-                                             "--scenario",
-                                             "--trajectory",
-                                             "--seed",
-                                             "--mpd",
-                                             "--radius",
-                                             "--threshold",
-                                             "--voxel",
-                                             "--lidar",
-                                             "--rings",
-                                             "--columns",
-                                             "--range",
-                                             "--noise",
-                                             "--step",
-                                             "--route",
-                                             "--max-scans",
-                                             "--plane-projection",
-                                             "--hole",
-                                             "--threads",
-                                             "--search",
-                                             "--save-world",
-                                             "--bag",
-                                             "--out"};
+                                       "--scenario",
+                                       "--trajectory",
+                                       "--seed",
+                                       "--mpd",
+                                       "--radius",
+                                       "--threshold",
+                                       "--voxel",
+                                       "--lidar",
+                                       "--rings",
+                                       "--columns",
+                                       "--range",
+                                       "--noise",
+                                       "--step",
+                                       "--route",
+                                       "--max-scans",
+                                       "--plane-projection",
+                                       "--hole",
+                                       "--threads",
+                                       "--search",
+                                       "--save-world",
+                                       "--bag",
+                                       "--out"};
     known.insert (std::begin (pcl_frontier_cli::kAutonomousOptions),
                   std::end (pcl_frontier_cli::kAutonomousOptions));
     for (int i = 1; i < argc; ++i)
@@ -195,8 +195,8 @@ namespace
       return (options.count (name) > 0);
     };
     pcl_frontier::ExplorationParameters& parameters = settings.parameters;
-    double voxel = 0.1, plane_projection = 0.0, hole = 0.0, threads = 0.0, rings = 0.0, columns = 0.0,
-           range = 0.0;
+    double voxel = 0.1, plane_projection = 0.0, hole = 0.0, threads = 0.0, rings = 0.0,
+           columns = 0.0, range = 0.0;
     if (!integer (options, "--seed", 0, 4294967295.0, settings.seed) ||
         !number (options, "--mpd", parameters.min_point_distance) ||
         !number (options, "--radius", parameters.radius) ||

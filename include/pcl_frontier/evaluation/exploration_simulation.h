@@ -97,8 +97,8 @@ namespace pcl_frontier
       double plane_projection_cpu_ms = 0.0; ///< CPU time of plane_projection_ms, all threads
       double octomap_insert_ms = 0.0;       ///< OctoMap ray casting
       double voxel_frontier_ms = 0.0;       ///< voxel frontier update
-      double mapper_cpu_ms = 0.0; ///< CPU time of mapper_ms, all threads (std::clock)
-      double voxel_cpu_ms = 0.0;  ///< CPU time of OctoMap insert + voxel frontier update
+      double mapper_cpu_ms = 0.0;           ///< CPU time of mapper_ms, all threads (std::clock)
+      double voxel_cpu_ms = 0.0;            ///< CPU time of OctoMap insert + voxel frontier update
   };
 
   /** \brief ExplorationSimulation runs the chain of the method's chapter 4 on a World, one
