@@ -9,6 +9,7 @@
 #include "cli_test_helpers.h"
 
 #include <pcl_frontier/evaluation/exploration_simulation.h>
+#include <pcl_frontier/filters/neighbour_count_filter.h>
 #include <pcl_frontier/sim/trajectory.h>
 #include <pcl_frontier/sim/world_generator.h>
 
@@ -16,6 +17,8 @@
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <cmath>
 #include <fstream>
@@ -184,6 +187,37 @@ TEST (ExplorationSimulation, PlaneProjectionChainEqualsDetectionOnTheWholeMap)
   }
 }
 
+// With the hole filter appended (it reads the map up to 2.5 LNR), both chains' local updates
+// still equal detection on the whole map; the filter only removes frontiers of the same map,
+// and it refuses the kd-tree update, which looks within LNR only.
+TEST (ExplorationSimulation, HoleFilterChainsEqualDetectionOnTheWholeMap)
+{
+  pcl_frontier::ExplorationParameters parameters;
+  parameters.plane_projection = true;
+  parameters.hole_filter = true;
+  const ChainRun with_hole (parameters);
+  const pcl::Indices count = with_hole.simulation.getFrontierIndices ();
+  const pcl::Indices projected = with_hole.simulation.getPlaneProjectionFrontierIndices ();
+  ASSERT_GT (count.size (), 0u);
+  ASSERT_GT (projected.size (), 0u);
+  EXPECT_EQ (count, with_hole.simulation.detectOnWholeMap ());
+  EXPECT_EQ (projected, with_hole.simulation.detectOnWholeMapWithPlaneProjection ());
+  pcl_frontier::FrontierDetection<pcl::PointXYZ> count_only;
+  count_only.setNumberOfThreads (2);
+  count_only.addFalsePositiveFilter (
+    pcl::make_shared<pcl_frontier::NeighbourCountFilter<pcl::PointXYZ> > ());
+  count_only.setInputCloud (with_hole.simulation.getMap ().getCloud ());
+  pcl::Indices all;
+  count_only.filter (all);
+  EXPECT_TRUE (std::includes (all.begin (), all.end (), count.begin (), count.end ()));
+  EXPECT_LT (count.size (), all.size ());
+
+  parameters.search = pcl_frontier::ExplorationSearch::KdTree;
+  pcl_frontier::ExplorationSimulation refused;
+  refused.setParameters (parameters);
+  EXPECT_FALSE (refused.setWorld (with_hole.world));
+}
+
 TEST (ExplorationSimulation, KdTreeAndCellHashSearchesGiveTheSameFrontiers)
 {
   const ChainRun& cell_hash = runBothChains (pcl_frontier::ExplorationSearch::CellHash);
@@ -290,7 +324,7 @@ TEST (ExploreSimCli, BadInputGivesOneLineAndNoFiles)
   const std::string exe = PCL_FRONTIER_EXPLORE_SIM_EXE;
   const std::string out = folder / "out";
   for (const std::string& arguments :
-       {std::string ("--scenario tunnel"), "--scenario mine --out " + out,
+       {std::string ("--scenario tunnel"), "--scenario quarry --out " + out,
         "--world " + (folder / "missing.ply") + " --trajectory x.csv --out " + out,
         "--scenario tunnel --world a.ply --out " + out, "--scenario cave --mpd 0.5 --out " + out,
         "--scenario cave --seed -1 --out " + out, "--scenario urban --frobnicate 1 --out " + out,
