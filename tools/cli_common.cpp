@@ -163,8 +163,8 @@ namespace pcl_frontier_cli
     print_info ("     -thresh X           = score threshold T in (0, 1) (default: ");
     print_value ("%g", defaults.threshold);
     print_info (")\n");
-    print_info ("     -filter NAME        = false-positive filter: none, count, plane_distance or "
-                "plane_projection; a comma-separated list chains them (default: ");
+    print_info ("     -filter NAME        = false-positive filter: none, count, plane_distance, "
+                "plane_projection or hole; a comma-separated list chains them (default: ");
     print_value ("%s", default_filter);
     print_info (")\n");
     print_info ("     -count_thresh N     = count filter: largest neighbour count of a frontier "
