@@ -186,8 +186,8 @@ namespace pcl_frontier_cli
                 "(default: ");
     print_value ("%g", DetectionOptions ().score_threshold);
     print_info (")\n");
-    print_info ("     -filter NAME        = false-positive filter: none, count, plane_distance or "
-                "plane_projection; a comma-separated list chains them (default: ");
+    print_info ("     -filter NAME        = false-positive filter: none, count, plane_distance, "
+                "plane_projection or hole; a comma-separated list chains them (default: ");
     print_value ("%s", default_filter);
     print_info (")\n");
     print_info ("     -count_thresh N     = count filter: largest neighbour count of a frontier "

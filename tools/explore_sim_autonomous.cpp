@@ -56,17 +56,6 @@ namespace pcl_frontier_cli
       return (!values.empty () && text.back () != ',');
     }
 
-    /** The total length of the world's passages, in metres. */
-    double
-    passageLength (const pcl_frontier::CentreLine& line)
-    {
-      double length = 0.0;
-      for (const auto& edge : line.edges)
-        for (std::size_t k = 1; k < edge.points.size (); ++k)
-          length += (edge.points[k] - edge.points[k - 1]).norm ();
-      return (length);
-    }
-
     /** Read and check the --autonomous options; false after one error line. */
     bool
     parseLoop (const OptionMap& options, const pcl_frontier::World& world, LoopSettings& s)
@@ -98,7 +87,7 @@ namespace pcl_frontier_cli
         fail ("option --scan-spacing must be positive, got %g.", spacing);
         return (false);
       }
-      const double passages = passageLength (world.centre_line);
+      const double passages = pcl_frontier::passageLength (world.centre_line);
       if (!options.count ("--max-path"))
       {
         if (!(passages > 0.0))

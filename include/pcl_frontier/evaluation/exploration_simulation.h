@@ -59,6 +59,9 @@ namespace pcl_frontier
       bool plane_projection = false;
       /** \brief T_p of the PlaneProjectionFilter (default 0.20). */
       double projected_threshold = 0.20;
+      /** \brief Append the HoleFilter, with its defaults, to each chain (default false); needs
+        * ExplorationSearch::CellHash. */
+      bool hole_filter = false;
       /** \brief OpenMP threads for ray casting and frontier detection; 0 (default) all cores. */
       unsigned int threads = 0;
       /** \brief The neighbour search of the frontier update (default ExplorationSearch::CellHash). */
