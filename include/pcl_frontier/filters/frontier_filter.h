@@ -274,6 +274,11 @@ namespace pcl_frontier
       void
       applyFilterIndices (pcl::Indices& indices);
 
+      /** \brief Size the scores for the indices and point search_ at the input (a CellHash sized
+        * for the block path when none is set). */
+      void
+      prepareScoresAndSearch ();
+
       /** \brief Whether there is an input cloud and the parameters are valid (a PCL_ERROR and
         * false otherwise). */
       bool

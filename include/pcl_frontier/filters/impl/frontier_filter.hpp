@@ -206,9 +206,8 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
 
 template <typename PointT>
 void
-pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
+pcl_frontier::FrontierFilter<PointT>::prepareScoresAndSearch ()
 {
-  const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
   if (scores_.points.capacity () < indices_->size ())
   {
     // Fresh memory for the scores, in huge pages where the system gives them.
@@ -218,9 +217,8 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
   }
   scores_.resize (indices_->size ());
   scores_.header = input_->header;
-  if (size == 0)
+  if (indices_->empty ())
     return;
-
   if (!search_)
   {
     // Sized for the block path now: the data-fit check's radius searches come first.
@@ -235,6 +233,16 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     search_->setInputCloud (input_);
   if (warn_on_unfit_data_)
     warnIfUnfitData ();
+}
+
+template <typename PointT>
+void
+pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
+{
+  const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
+  prepareScoresAndSearch ();
+  if (size == 0)
+    return;
 
   // Per index: 0 not a frontier, 1 frontier, 2 not finite.
   enum Label : std::uint8_t
@@ -295,7 +303,8 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     const LearnedScoreFeatures x = learnedScoreFeatures (cloud, neighbours, query, stats,
                                                          params.radius, params.min_point_distance);
     const bool candidate = model.probability (x) > confidence_threshold;
-    labels[i] = candidate && isFrontier (stats, params) ? kFrontier : kInterior;
+    const bool frontier = candidate && isFrontier (stats, params) && acceptedOnMap (i, stats);
+    labels[i] = frontier ? kFrontier : kInterior;
   };
 
   if (cell_hash_ && !learned)
