@@ -7,16 +7,16 @@
 #
 #   scripts/run_exploration_experiments.sh            # everything, 1 run at a time
 #   JOBS=2 WORLDS="mine labyrinth" METHODS="point_cloud voxel" scripts/run_exploration_experiments.sh
-#   DRIFTS="" ...                                     # no drift runs
+#   DRIFTS="" ...                                     # no drift runs (an empty list: none)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 EXE=${EXE:-build/tools/pcl_frontier_explore_sim}
 OUT=${OUT:-out/exploration}
-WORLDS=${WORLDS:-"tunnel cave urban mine labyrinth"}
-METHODS=${METHODS:-"point_cloud voxel voxel_nearest"}
-DRIFT_WORLDS=${DRIFT_WORLDS:-"mine"}
-DRIFT_METHODS=${DRIFT_METHODS:-"point_cloud voxel"}
+WORLDS=${WORLDS-"tunnel cave urban mine labyrinth"}
+METHODS=${METHODS-"point_cloud voxel voxel_nearest"}
+DRIFT_WORLDS=${DRIFT_WORLDS-"mine"}
+DRIFT_METHODS=${DRIFT_METHODS-"point_cloud voxel"}
 DRIFTS=${DRIFTS-"0.01 0.03"}
 THREADS=${THREADS:-2}
 JOBS=${JOBS:-1}

@@ -13,6 +13,7 @@ FIGURE_DIR/<world>_cycles.csv (every run's rows, with a run column), and FIGURE_
 import csv
 import math
 import os
+import re
 import sys
 
 import matplotlib
@@ -28,6 +29,34 @@ WORLDS = ["tunnel", "cave", "urban", "mine", "labyrinth"]
 def read(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+CYCLE = re.compile(r"^(\w+) drift ([0-9.e+-]+): cycle (\d+): path ([0-9.]+) m, observed ([0-9.]+) %, "
+                   r"(\d+) goals left, (\d+) scans, ([0-9.]+) ms")
+
+
+def partial_run(path):
+    """The progress lines of a run stopped before it wrote its CSVs (stderr.txt): the cycle
+    rows and a summary marked finished = "stopped" (no precision, no paths)."""
+    cycles = []
+    with open(path) as f:
+        for line in f:
+            m = CYCLE.match(line)
+            if m:
+                cycles.append(dict(method=m.group(1), cycle=m.group(3), path_length=m.group(4),
+                                   observed_fraction=str(float(m.group(5)) / 100.0),
+                                   goals_left=m.group(6), cpu_ms=m.group(8),
+                                   pose_drift=m.group(2), scans=m.group(7)))
+    if not cycles:
+        return None
+    last = cycles[-1]
+    summary = dict(method=last["method"], cycles=str(len(cycles)),
+                   path_length=last["path_length"], observed_fraction=last["observed_fraction"],
+                   finished="stopped",
+                   cpu_s=str(sum(float(c["cpu_ms"]) for c in cycles) / 1000.0),
+                   pose_drift=last["pose_drift"], precision="nan", frontier_points="",
+                   scans=str(sum(int(c["scans"]) for c in cycles)))
+    return [summary], cycles
 
 
 def revisit_distance(paths, cell=1.0, gap=6.0, step=0.25):
@@ -75,6 +104,18 @@ def waste(cycles, summary):
     return unreachable, idle, idle_m, total - (tail_from if tail_from is not None else total)
 
 
+def pc_observed_at(world_runs, distance):
+    """The point_cloud run's observed fraction after `distance` metres (its last cycle within)."""
+    for name, method, drift, row, cyc, pth in world_runs:
+        if method == "point_cloud" and drift == 0:
+            best = 0.0
+            for c in cyc:
+                if float(c["path_length"]) <= distance + 1e-9:
+                    best = float(c["observed_fraction"])
+            return best
+    return float("nan")
+
+
 def fmt(x, digits=1):
     return "n/a" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{digits}f}"
 
@@ -96,7 +137,12 @@ def main():
                 c = read(os.path.join(d, "exploration.csv"))
                 p = read(os.path.join(d, "paths.csv"))
             except OSError:
-                continue
+                partial = None
+                if os.path.exists(os.path.join(d, "stderr.txt")):
+                    partial = partial_run(os.path.join(d, "stderr.txt"))
+                if partial is None:
+                    continue
+                (s, c), p = partial, []
             for row in s:
                 drift = float(row.get("pose_drift", 0) or 0)
                 cyc = [r for r in c if r["method"] == row["method"] and
@@ -133,7 +179,7 @@ def main():
             for name, method, drift, row, cyc, pth in runs[world]:
                 for r in cyc:
                     if w is None:
-                        w = csv.DictWriter(f, ["run"] + list(r.keys()))
+                        w = csv.DictWriter(f, ["run"] + list(r.keys()), extrasaction="ignore")
                         w.writeheader()
                     w.writerow(dict(run=name, **r))
         plt.figure(figsize=(5.5, 3.6), dpi=80)
@@ -148,13 +194,14 @@ def main():
                                    f"{100 * obs:.1f} % | {row['finished']} | "
                                    f"{fmt(float(row['precision']), 2)} | {cycles} |")
                 continue
-            by_method[method] = (path, obs, per_cycle, row["finished"] == "1")
+            by_method[method] = (path, obs, per_cycle, row["finished"] == "1", row["finished"])
             lines.append(f"| {world} | {method} | {cycles} | {scans} | {path:.0f} | "
                          f"{path / passages:.2f} | {100 * obs:.1f} % | {row['finished']} | "
                          f"{fmt(float(row['precision']), 2)} | {per_cycle:.0f} | {cpu:.1f} |")
             unreachable, idle, idle_m, tail = waste(cyc, row)
+            revisits = f"{revisit_distance(pth):.0f}" if pth else "n/a"
             waste_lines.append(f"| {world} | {method} | {path:.0f} | "
-                               f"{revisit_distance(pth):.0f} | {unreachable} | "
+                               f"{revisits} | {unreachable} | "
                                f"{idle} ({idle_m:.0f}) | {tail:.0f} |")
             xs = [0.0] + [float(r["path_length"]) for r in cyc]
             ys = [0.0] + [100 * float(r["observed_fraction"]) for r in cyc]
@@ -175,15 +222,26 @@ def main():
         if pc:
             fin = ("met" if pc[3] and pc[0] <= 3 * passages else "not met") + \
                   f" ({'finished' if pc[3] else 'budget spent'}, {pc[0]:.0f} of " \
-                  f"{3 * passages:.0f} m)"
+                  f"{3 * passages:.0f} m, {100 * pc[1]:.1f} % observed)"
         if pc and vx:
-            ratio_obs = pc[1] / vx[1] if vx[1] > 0 else float("nan")
-            ratio_path = pc[0] / vx[0] if vx[0] > 0 else float("nan")
+            stopped = vx[4] == "stopped"
             ratio_cpu = vx[2] / pc[2] if pc[2] > 0 else float("nan")
-            target_lines.append(
-                f"| {world} | {fin} | {ratio_obs:.3f} ({'met' if ratio_obs >= 0.95 else 'not met'})"
-                f" | {ratio_path:.2f} ({'met' if ratio_path <= 1.0 else 'not met'}) | "
-                f"{ratio_cpu:.1f} x ({'met' if ratio_cpu >= 10 else 'not met'}) |")
+            cpu = f"{ratio_cpu:.1f} x ({'met' if ratio_cpu >= 10 else 'not met'})"
+            if stopped:
+                # The voxel run was stopped before its end: compare at the distance it reached.
+                at = pc_observed_at(runs[world], vx[0])
+                obs = (f"at {vx[0]:.0f} m: {100 * at:.1f} % / {100 * vx[1]:.1f} % = "
+                       f"{at / vx[1]:.2f} (voxel run stopped)")
+                path = "n/a (voxel run stopped)"
+            else:
+                ratio_obs = pc[1] / vx[1] if vx[1] > 0 else float("nan")
+                obs = f"{ratio_obs:.3f} ({'met' if ratio_obs >= 0.95 else 'not met'})"
+                if vx[0] > 0:
+                    ratio_path = pc[0] / vx[0]
+                    path = f"{ratio_path:.2f} ({'met' if ratio_path <= 1.0 else 'not met'})"
+                else:
+                    path = "voxel drove 0 m"
+            target_lines.append(f"| {world} | {fin} | {obs} | {path} | {cpu} |")
         else:
             target_lines.append(f"| {world} | {fin} | n/a | n/a | n/a |")
     with open(os.path.join(fig, "tables.md"), "w") as f:
