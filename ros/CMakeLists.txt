@@ -54,8 +54,9 @@ install(FILES package.xml nodelet_plugins.xml DESTINATION ${CMAKE_INSTALL_DATADI
 install(DIRECTORY launch rviz DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/.catkin DESTINATION .)
 
-# The node and the nodelet against a real roscore on the simulator's bag (test/test_ros_node.py,
-# Debian's /usr/bin/python3 with rospy and numpy).
+# The node and the nodelet against a real roscore on the simulator's bag (test/test_ros_node.py),
+# and an autonomous run's bag read back (test/test_autonomous_bag.py); Debian's /usr/bin/python3
+# with rospy, rosbag and numpy.
 if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
   find_program(PCL_FRONTIER_ROSCORE roscore)
   find_program(PCL_FRONTIER_NODELET_MANAGER nodelet PATHS /usr/lib/nodelet NO_DEFAULT_PATH)
@@ -71,6 +72,10 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
         --sim $<TARGET_FILE:pcl_frontier_explore_sim> --share ${CMAKE_CURRENT_BINARY_DIR}/share
         --prefix ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(ros_node_against_roscore PROPERTIES TIMEOUT 240)
+    add_test(NAME ros_autonomous_bag
+      COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_autonomous_bag.py
+        --sim $<TARGET_FILE:pcl_frontier_explore_sim>)
+    set_tests_properties(ros_autonomous_bag PROPERTIES TIMEOUT 300)
     add_test(NAME ros_launch_file
       COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_launch_file.py
         $<TARGET_FILE:pcl_frontier_node> ${CMAKE_CURRENT_BINARY_DIR})
