@@ -6,7 +6,7 @@
 #   build/tools/analysis/angular_gap DEV_SCAN ... --held-out SCAN ...
 #   build/tools/analysis/depth_statistics SCAN ...  (PCD files or sim specs)
 #   build/tools/analysis/train_frontier_score [--write-weights FILE] SIM_SCENE ... --dev FRAME ...
-foreach(program organized_breakdown cap_variants rim_suppression angular_gap depth_statistics
+foreach(program organized_breakdown cap_variants rim_suppression angular_gap depth_statistics hole_study
     train_frontier_score)
   add_executable(${program} ${program}.cpp)
   target_link_libraries(${program} PRIVATE pcl_frontier_sim)

@@ -26,8 +26,12 @@ namespace pcl_frontier
     * With an elevation limit beta below 90 degrees the cone becomes a wedge about the plane
     * fitted to the neighbourhood (it then needs the covariance).
     *
-    * Defaults: R = 2.5 LNR, alpha = 30 degrees, beta = 10 degrees, N_h = 5, chosen on two
-    * simulated worlds by the rule in doc/underground.md. A hole wider than R stays a frontier;
+    * It also rejects a candidate with more than phi pi LNR^2 / (2 MPD^2) neighbours (phi times
+    * the half disc the method expects of a frontier): a rim inside densely sampled surface,
+    * where a gap is a hole the next scans close. More points only reject more here too.
+    *
+    * Defaults: R = 2 LNR, alpha = 45 degrees, beta = 20 degrees, N_h = 8, phi = 0.72, chosen on
+    * two simulated worlds by the rule in doc/underground.md. A hole wider than R stays a frontier;
     * an opening narrower than R across the outward direction (a doorway seen from its jamb)
     * loses that rim. See HoleFilter.
     */
@@ -41,7 +45,7 @@ namespace pcl_frontier
       using typename MapFrontierTest<PointT>::Search;
 
       /** \brief Set the reach R of the look across the gap, in LNR (dimensionless, > 1;
-        * default 2.5). */
+        * default 2). */
       inline void
       setReach (double reach_in_radii)
       {
@@ -56,7 +60,7 @@ namespace pcl_frontier
       }
 
       /** \brief Set the cone's half-angle alpha around the outward direction, in degrees, in
-        * (0, 90) (default 30). */
+        * (0, 90) (default 45). */
       inline void
       setConeAngle (double degrees)
       {
@@ -70,7 +74,7 @@ namespace pcl_frontier
         return (cone_angle_);
       }
 
-      /** \brief Set the elevation limit beta, in degrees, in (0, 90] (default 10): below
+      /** \brief Set the elevation limit beta, in degrees, in (0, 90] (default 20): below
         * 90 the cone becomes a wedge about the plane fitted to the neighbourhood, its axis the
         * outward direction within the plane, and a point counts only within beta of the plane
         * (so that a floor or a wall across a crease does not close the gap). */
@@ -88,7 +92,7 @@ namespace pcl_frontier
       }
 
       /** \brief Set N_h, the number of map points in the cone that makes a hole, at least 1
-        * (default 5). */
+        * (default 8). */
       inline void
       setMinHolePoints (unsigned int points)
       {
@@ -102,6 +106,22 @@ namespace pcl_frontier
         return (min_points_);
       }
 
+      /** \brief Set phi, the neighbour count above which a candidate is a hole rim, as a
+        * fraction of the half disc pi LNR^2 / (2 MPD^2) (dimensionless, > 0; default 0.72;
+        * 1 or more leaves the decision to the cone when the neighbour-count filter runs). */
+      inline void
+      setNeighbourFraction (double fraction)
+      {
+        neighbour_fraction_ = fraction;
+      }
+
+      /** \brief Get phi. */
+      inline double
+      getNeighbourFraction () const
+      {
+        return (neighbour_fraction_);
+      }
+
       /** \brief Whether the wedge's plane is needed (an elevation limit below 90 degrees). */
       bool
       needsCovariance () const override;
@@ -110,26 +130,30 @@ namespace pcl_frontier
       double
       reach (const FrontierParameters& params) const override;
 
-      /** \brief Keep the candidate when fewer than N_h map points lie in its outward cone
-        * between LNR and R (a candidate with P_t = P_m is kept). */
+      /** \brief Keep the candidate when it has at most phi pi LNR^2 / (2 MPD^2) neighbours and
+        * fewer than N_h map points lie in its outward cone between LNR and R (a candidate with
+        * P_t = P_m passes the cone). */
       bool
       acceptOnMap (const PointCloud& cloud, const Search& search, pcl::index_t index,
                    const NeighbourhoodStatistics& stats,
                    const FrontierParameters& params) const override;
 
-      /** \brief R must exceed 1 and be finite, alpha lie in (0, 90) degrees, N_h be at least 1. */
+      /** \brief R must exceed 1 and be finite, alpha lie in (0, 90) degrees, beta in (0, 90],
+        * N_h be at least 1, phi be positive and finite. */
       bool
       checkParameters (const FrontierParameters& params, const char* class_name) const override;
 
     private:
-      /** \brief R, in LNR (default 2.5). */
-      double reach_in_radii_ = 2.5;
-      /** \brief alpha, in degrees (default 30). */
-      double cone_angle_ = 30.0;
-      /** \brief beta, in degrees (default 10; 90: a plain cone). */
-      double elevation_ = 10.0;
-      /** \brief N_h (default 5). */
-      unsigned int min_points_ = 5;
+      /** \brief R, in LNR (default 2). */
+      double reach_in_radii_ = 2.0;
+      /** \brief alpha, in degrees (default 45). */
+      double cone_angle_ = 45.0;
+      /** \brief beta, in degrees (default 20; 90: a plain cone). */
+      double elevation_ = 20.0;
+      /** \brief N_h (default 8). */
+      unsigned int min_points_ = 8;
+      /** \brief phi (default 0.72). */
+      double neighbour_fraction_ = 0.72;
   };
 } // namespace pcl_frontier
 

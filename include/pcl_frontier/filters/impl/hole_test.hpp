@@ -32,6 +32,10 @@ pcl_frontier::HoleTest<PointT>::acceptOnMap (const PointCloud& cloud, const Sear
                                              const NeighbourhoodStatistics& stats,
                                              const FrontierParameters& params) const
 {
+  const double half_disc = M_PI * params.radius * params.radius /
+                           (2.0 * params.min_point_distance * params.min_point_distance);
+  if (stats.neighbours > neighbour_fraction_ * half_disc)
+    return (false);
   const double offset = stats.mean_offset.norm ();
   if (!(offset > 0.0))
     return (true);
@@ -112,6 +116,13 @@ pcl_frontier::HoleTest<PointT>::checkParameters (const FrontierParameters&,
     PCL_ERROR ("[pcl_frontier::%s::filter] Invalid hole point count N_h = %u: it must be at "
                "least 1.\n",
                class_name, min_points_);
+    return (false);
+  }
+  if (!(neighbour_fraction_ > 0.0) || !std::isfinite (neighbour_fraction_))
+  {
+    PCL_ERROR ("[pcl_frontier::%s::filter] Invalid hole neighbour fraction phi = %g: it must be "
+               "positive and finite.\n",
+               class_name, neighbour_fraction_);
     return (false);
   }
   return (true);
