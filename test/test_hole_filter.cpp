@@ -61,7 +61,8 @@ namespace
   }
 
   /** The rule under test: R = 3 LNR, alpha = 30 degrees, a wedge of beta = 20 degrees about the
-    * plane, N_h = 2 (the analytic cases below hold for any beta and N_h; 1.05 m reach). */
+    * plane, N_h = 2 (the analytic cases below hold for any beta and N_h; 1.05 m reach), and no
+    * neighbour limit (phi = 10), which NeighbourFractionRejectsExactlyTheDenseCandidates tests. */
   HoleFilter<Point>::Ptr
   makeHole ()
   {
@@ -70,6 +71,7 @@ namespace
     hole->setConeAngle (30.0);
     hole->setElevationLimit (20.0);
     hole->setMinHolePoints (2);
+    hole->setNeighbourFraction (10.0);
     hole->setWarnOnUnfitData (false);
     return (hole);
   }
@@ -179,15 +181,58 @@ TEST (HoleFilter, SameResultForEveryThreadCount)
   }
 }
 
+// On the tube the cone never fires (its mouths look into empty space), so the hole filter
+// removes exactly the candidates with more than phi pi LNR^2 / (2 MPD^2) neighbours, counted
+// here by brute force; some phi must keep mouth points and some reject them for the test to
+// mean anything.
+TEST (HoleFilter, NeighbourFractionRejectsExactlyTheDenseCandidates)
+{
+  const Cloud::ConstPtr cloud = tube ();
+  const pcl::Indices plain = detect (cloud, false);
+  ASSERT_GT (plain.size (), 0u);
+  const double half_disc = M_PI * kLnr * kLnr / (2.0 * kMpd * kMpd);
+  bool kept = false, rejected = false;
+  for (const double fraction : {0.4, 0.6, 0.72, 1.0})
+  {
+    pcl::Indices expected;
+    for (const auto i : plain)
+    {
+      std::size_t neighbours = 0;
+      for (const auto& q : *cloud)
+        neighbours += ((*cloud)[i].getVector3fMap () - q.getVector3fMap ()).squaredNorm () <=
+                      static_cast<float> (kLnr * kLnr);
+      if (neighbours <= fraction * half_disc)
+        expected.push_back (i);
+    }
+    kept |= !expected.empty ();
+    rejected |= expected.size () < plain.size ();
+    FrontierDetection<Point> detector;
+    detector.setMinPointDistance (kMpd);
+    detector.setRadiusSearch (kLnr);
+    detector.setWarnOnUnfitData (false);
+    detector.addFalsePositiveFilter (pcl::make_shared<NeighbourCountFilter<Point> > ());
+    auto hole = makeHole ();
+    hole->setNeighbourFraction (fraction);
+    detector.addFalsePositiveFilter (hole);
+    detector.setInputCloud (cloud);
+    pcl::Indices found;
+    detector.filter (found);
+    EXPECT_EQ (found, expected) << "phi " << fraction;
+  }
+  EXPECT_TRUE (kept && rejected) << "phi keeps or rejects every mouth point";
+}
+
 // Each invalid parameter gives an empty result (and a PCL_ERROR); the chain name "hole" builds
 // the filter with the thresholds given.
 TEST (HoleFilter, BadParametersGiveAnEmptyResult)
 {
   const Cloud::ConstPtr cloud = wallWithHole (0.3);
-  auto run = [&] (double reach, double angle, unsigned int points, double elevation = 90.0)
+  auto run = [&] (double reach, double angle, unsigned int points, double elevation = 90.0,
+                  double fraction = 10.0)
   {
     HoleFilter<Point> filter;
     filter.setWarnOnUnfitData (false);
+    filter.setNeighbourFraction (fraction);
     filter.setReach (reach);
     filter.setConeAngle (angle);
     filter.setElevationLimit (elevation);
@@ -207,12 +252,16 @@ TEST (HoleFilter, BadParametersGiveAnEmptyResult)
   EXPECT_EQ (run (3.0, 30.0, 2, 0.0), 0u);
   EXPECT_EQ (run (3.0, 30.0, 2, 91.0), 0u);
   EXPECT_GT (run (3.0, 30.0, 2, 20.0), 0u);
+  EXPECT_EQ (run (3.0, 30.0, 2, 90.0, 0.0), 0u);
+  EXPECT_EQ (run (3.0, 30.0, 2, 90.0, std::nan ("")), 0u);
+  EXPECT_EQ (run (3.0, 30.0, 2, 90.0, INFINITY), 0u);
 
   FilterChainThresholds thresholds;
   thresholds.hole_reach = 2.5;
   thresholds.hole_cone_angle = 40.0;
   thresholds.hole_elevation = 15.0;
   thresholds.hole_min_points = 3;
+  thresholds.hole_neighbour_fraction = 0.5;
   std::vector<FrontierFilter<Point>::Ptr> filters;
   ASSERT_EQ (makeFalsePositiveFilters<Point> ({"count", "hole"}, filters, thresholds), "");
   ASSERT_EQ (filters.size (), 2u);
@@ -222,6 +271,7 @@ TEST (HoleFilter, BadParametersGiveAnEmptyResult)
   EXPECT_EQ (hole->getConeAngle (), 40.0);
   EXPECT_EQ (hole->getElevationLimit (), 15.0);
   EXPECT_EQ (hole->getMinHolePoints (), 3u);
+  EXPECT_EQ (hole->getNeighbourFraction (), 0.5);
   EXPECT_DOUBLE_EQ (filters[1]->getReach (), 2.5 * filters[1]->getRadiusSearch ());
 }
 
