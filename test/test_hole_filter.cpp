@@ -62,7 +62,7 @@ namespace
 
   /** The rule under test: R = 3 LNR, alpha = 30 degrees, a wedge of beta = 20 degrees about the
     * plane, N_h = 2 (the analytic cases below hold for any beta and N_h; 1.05 m reach), and no
-    * neighbour limit (phi = 10), which NeighbourFractionRejectsExactlyTheDenseCandidates tests. */
+    * neighbour limit (phi = 0), which NeighbourFractionRejectsExactlyTheDenseCandidates tests. */
   HoleFilter<Point>::Ptr
   makeHole ()
   {
@@ -71,7 +71,7 @@ namespace
     hole->setConeAngle (30.0);
     hole->setElevationLimit (20.0);
     hole->setMinHolePoints (2);
-    hole->setNeighbourFraction (10.0);
+    hole->setNeighbourFraction (0.0);
     hole->setWarnOnUnfitData (false);
     return (hole);
   }
@@ -228,7 +228,7 @@ TEST (HoleFilter, BadParametersGiveAnEmptyResult)
 {
   const Cloud::ConstPtr cloud = wallWithHole (0.3);
   auto run = [&] (double reach, double angle, unsigned int points, double elevation = 90.0,
-                  double fraction = 10.0)
+                  double fraction = 0.0)
   {
     HoleFilter<Point> filter;
     filter.setWarnOnUnfitData (false);
@@ -252,7 +252,7 @@ TEST (HoleFilter, BadParametersGiveAnEmptyResult)
   EXPECT_EQ (run (3.0, 30.0, 2, 0.0), 0u);
   EXPECT_EQ (run (3.0, 30.0, 2, 91.0), 0u);
   EXPECT_GT (run (3.0, 30.0, 2, 20.0), 0u);
-  EXPECT_EQ (run (3.0, 30.0, 2, 90.0, 0.0), 0u);
+  EXPECT_EQ (run (3.0, 30.0, 2, 90.0, -0.5), 0u);
   EXPECT_EQ (run (3.0, 30.0, 2, 90.0, std::nan ("")), 0u);
   EXPECT_EQ (run (3.0, 30.0, 2, 90.0, INFINITY), 0u);
 

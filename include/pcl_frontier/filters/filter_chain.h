@@ -30,16 +30,16 @@ namespace pcl_frontier
       double plane_distance_threshold = 0.05;
       /** \brief PlaneProjectionFilter's projected-score threshold (default 0.20). */
       double projected_threshold = 0.20;
-      /** \brief HoleFilter's reach, in LNR (default 2). */
-      double hole_reach = 2.0;
-      /** \brief HoleFilter's cone half-angle, in degrees (default 45). */
-      double hole_cone_angle = 45.0;
-      /** \brief HoleFilter's elevation limit, in degrees (default 20). */
-      double hole_elevation = 20.0;
-      /** \brief HoleFilter's number of points in the cone that makes a hole (default 8). */
-      unsigned int hole_min_points = 8;
-      /** \brief HoleFilter's neighbour fraction phi (default 0.72). */
-      double hole_neighbour_fraction = 0.72;
+      /** \brief HoleFilter's reach, in LNR (default 2.5). */
+      double hole_reach = 2.5;
+      /** \brief HoleFilter's cone half-angle, in degrees (default 30). */
+      double hole_cone_angle = 30.0;
+      /** \brief HoleFilter's elevation limit, in degrees (default 10). */
+      double hole_elevation = 10.0;
+      /** \brief HoleFilter's number of points in the cone that makes a hole (default 5). */
+      unsigned int hole_min_points = 5;
+      /** \brief HoleFilter's neighbour fraction phi (default 0: no limit). */
+      double hole_neighbour_fraction = 0.0;
   };
 
   /** \brief The names a filter chain may hold, as listed in error messages. */

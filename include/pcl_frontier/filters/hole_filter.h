@@ -18,9 +18,9 @@ namespace pcl_frontier
     * side within reach), as a pcl::FilterIndices (the rule is HoleTest).
     *
     * A candidate P_t is removed when at least N_h map points lie between LNR and R = reach LNR
-    * from it, within alpha of its outward direction P_t - P_m, or when it has more than phi
-    * times the half disc's pi LNR^2 / (2 MPD^2) neighbours. Defaults R = 2 LNR, alpha = 45
-    * degrees, a wedge of beta = 20 degrees about the fitted plane, N_h = 8, phi = 0.72. It
+    * from it, within alpha of its outward direction P_t - P_m, or (phi > 0) when it has more
+    * than phi times the half disc's pi LNR^2 / (2 MPD^2) neighbours. Defaults R = 2.5 LNR,
+    * alpha = 30 degrees, a wedge of beta = 10 degrees about the fitted plane, N_h = 5, phi = 0. It
     * searches the map within R (the filter's search, a search::CellHash by default), so it costs one radius search of R per candidate that the other tests kept; in
     * IncrementalFrontiers the frontiers within R of the added points are retested as well.
     * \ingroup filters
@@ -40,7 +40,7 @@ namespace pcl_frontier
       {
       }
 
-      /** \brief Set the reach R, in LNR (dimensionless, > 1; default 2). */
+      /** \brief Set the reach R, in LNR (dimensionless, > 1; default 2.5). */
       inline void
       setReach (double reach_in_radii)
       {
@@ -54,7 +54,7 @@ namespace pcl_frontier
         return (test_->getReach ());
       }
 
-      /** \brief Set the cone's half-angle alpha, in degrees, in (0, 90) (default 45). */
+      /** \brief Set the cone's half-angle alpha, in degrees, in (0, 90) (default 30). */
       inline void
       setConeAngle (double degrees)
       {
@@ -68,7 +68,7 @@ namespace pcl_frontier
         return (test_->getConeAngle ());
       }
 
-      /** \brief Set the elevation limit beta, in degrees, in (0, 90] (default 20; 90: a
+      /** \brief Set the elevation limit beta, in degrees, in (0, 90] (default 10; 90: a
         * plain cone; below, a wedge about the fitted plane, see HoleTest). */
       inline void
       setElevationLimit (double degrees)
@@ -83,7 +83,7 @@ namespace pcl_frontier
         return (test_->getElevationLimit ());
       }
 
-      /** \brief Set N_h, the map points in the cone that make a hole, at least 1 (default 8). */
+      /** \brief Set N_h, the map points in the cone that make a hole, at least 1 (default 5). */
       inline void
       setMinHolePoints (unsigned int points)
       {
@@ -98,7 +98,7 @@ namespace pcl_frontier
       }
 
       /** \brief Set phi, the neighbour count above which a candidate is a hole rim, as a
-        * fraction of pi LNR^2 / (2 MPD^2) (dimensionless, > 0; default 0.72). */
+        * fraction of pi LNR^2 / (2 MPD^2) (dimensionless, >= 0; default 0: no limit). */
       inline void
       setNeighbourFraction (double fraction)
       {

@@ -26,12 +26,12 @@ namespace pcl_frontier
     * With an elevation limit beta below 90 degrees the cone becomes a wedge about the plane
     * fitted to the neighbourhood (it then needs the covariance).
     *
-    * It also rejects a candidate with more than phi pi LNR^2 / (2 MPD^2) neighbours (phi times
-    * the half disc the method expects of a frontier): a rim inside densely sampled surface,
-    * where a gap is a hole the next scans close. More points only reject more here too.
+    * With a neighbour fraction phi > 0 it also rejects a candidate with more than
+    * phi pi LNR^2 / (2 MPD^2) neighbours (phi times the half disc the method expects of a
+    * frontier): a rim inside densely sampled surface. More points only reject more here too.
     *
-    * Defaults: R = 2 LNR, alpha = 45 degrees, beta = 20 degrees, N_h = 8, phi = 0.72, chosen on
-    * two simulated worlds by the rule in doc/underground.md. A hole wider than R stays a frontier;
+    * Defaults: R = 2.5 LNR, alpha = 30 degrees, beta = 10 degrees, N_h = 5, phi = 0 (off), chosen
+    * on two simulated worlds by the rules in doc/underground.md. A hole wider than R stays a frontier;
     * an opening narrower than R across the outward direction (a doorway seen from its jamb)
     * loses that rim. See HoleFilter.
     */
@@ -45,7 +45,7 @@ namespace pcl_frontier
       using typename MapFrontierTest<PointT>::Search;
 
       /** \brief Set the reach R of the look across the gap, in LNR (dimensionless, > 1;
-        * default 2). */
+        * default 2.5). */
       inline void
       setReach (double reach_in_radii)
       {
@@ -60,7 +60,7 @@ namespace pcl_frontier
       }
 
       /** \brief Set the cone's half-angle alpha around the outward direction, in degrees, in
-        * (0, 90) (default 45). */
+        * (0, 90) (default 30). */
       inline void
       setConeAngle (double degrees)
       {
@@ -74,7 +74,7 @@ namespace pcl_frontier
         return (cone_angle_);
       }
 
-      /** \brief Set the elevation limit beta, in degrees, in (0, 90] (default 20): below
+      /** \brief Set the elevation limit beta, in degrees, in (0, 90] (default 10): below
         * 90 the cone becomes a wedge about the plane fitted to the neighbourhood, its axis the
         * outward direction within the plane, and a point counts only within beta of the plane
         * (so that a floor or a wall across a crease does not close the gap). */
@@ -92,7 +92,7 @@ namespace pcl_frontier
       }
 
       /** \brief Set N_h, the number of map points in the cone that makes a hole, at least 1
-        * (default 8). */
+        * (default 5). */
       inline void
       setMinHolePoints (unsigned int points)
       {
@@ -107,8 +107,8 @@ namespace pcl_frontier
       }
 
       /** \brief Set phi, the neighbour count above which a candidate is a hole rim, as a
-        * fraction of the half disc pi LNR^2 / (2 MPD^2) (dimensionless, > 0; default 0.72;
-        * 1 or more leaves the decision to the cone when the neighbour-count filter runs). */
+        * fraction of the half disc pi LNR^2 / (2 MPD^2) (dimensionless, >= 0; default 0: no
+        * limit). */
       inline void
       setNeighbourFraction (double fraction)
       {
@@ -130,7 +130,8 @@ namespace pcl_frontier
       double
       reach (const FrontierParameters& params) const override;
 
-      /** \brief Keep the candidate when it has at most phi pi LNR^2 / (2 MPD^2) neighbours and
+      /** \brief Keep the candidate when it has at most phi pi LNR^2 / (2 MPD^2) neighbours (or
+        * phi = 0) and
         * fewer than N_h map points lie in its outward cone between LNR and R (a candidate with
         * P_t = P_m passes the cone). */
       bool
@@ -139,21 +140,21 @@ namespace pcl_frontier
                    const FrontierParameters& params) const override;
 
       /** \brief R must exceed 1 and be finite, alpha lie in (0, 90) degrees, beta in (0, 90],
-        * N_h be at least 1, phi be positive and finite. */
+        * N_h be at least 1, phi be finite and >= 0. */
       bool
       checkParameters (const FrontierParameters& params, const char* class_name) const override;
 
     private:
-      /** \brief R, in LNR (default 2). */
-      double reach_in_radii_ = 2.0;
-      /** \brief alpha, in degrees (default 45). */
-      double cone_angle_ = 45.0;
-      /** \brief beta, in degrees (default 20; 90: a plain cone). */
-      double elevation_ = 20.0;
-      /** \brief N_h (default 8). */
-      unsigned int min_points_ = 8;
-      /** \brief phi (default 0.72). */
-      double neighbour_fraction_ = 0.72;
+      /** \brief R, in LNR (default 2.5). */
+      double reach_in_radii_ = 2.5;
+      /** \brief alpha, in degrees (default 30). */
+      double cone_angle_ = 30.0;
+      /** \brief beta, in degrees (default 10; 90: a plain cone). */
+      double elevation_ = 10.0;
+      /** \brief N_h (default 5). */
+      unsigned int min_points_ = 5;
+      /** \brief phi (default 0: no neighbour limit). */
+      double neighbour_fraction_ = 0.0;
   };
 } // namespace pcl_frontier
 

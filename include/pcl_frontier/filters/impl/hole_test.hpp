@@ -34,7 +34,7 @@ pcl_frontier::HoleTest<PointT>::acceptOnMap (const PointCloud& cloud, const Sear
 {
   const double half_disc = M_PI * params.radius * params.radius /
                            (2.0 * params.min_point_distance * params.min_point_distance);
-  if (stats.neighbours > neighbour_fraction_ * half_disc)
+  if (neighbour_fraction_ > 0.0 && stats.neighbours > neighbour_fraction_ * half_disc)
     return (false);
   const double offset = stats.mean_offset.norm ();
   if (!(offset > 0.0))
@@ -118,10 +118,10 @@ pcl_frontier::HoleTest<PointT>::checkParameters (const FrontierParameters&,
                class_name, min_points_);
     return (false);
   }
-  if (!(neighbour_fraction_ > 0.0) || !std::isfinite (neighbour_fraction_))
+  if (!(neighbour_fraction_ >= 0.0) || !std::isfinite (neighbour_fraction_))
   {
     PCL_ERROR ("[pcl_frontier::%s::filter] Invalid hole neighbour fraction phi = %g: it must be "
-               "positive and finite.\n",
+               "finite and >= 0 (0: no limit).\n",
                class_name, neighbour_fraction_);
     return (false);
   }
