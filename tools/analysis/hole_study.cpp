@@ -29,13 +29,15 @@ namespace
 {
   using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
-  /** Indices of the final map's frontiers for the filter chain \a names (plain score: "none"). */
+  /** Per map point, 1 when the filter chain \a names (plain score: "none") with \a thresholds
+    * keeps it as a frontier of the final map. */
   std::vector<std::uint8_t>
-  chainLabels (const Cloud::ConstPtr& map, const std::string& names)
+  chainLabels (const Cloud::ConstPtr& map, const std::string& names,
+               const pcl_frontier::FilterChainThresholds& thresholds = {})
   {
     std::vector<pcl_frontier::FrontierFilter<pcl::PointXYZ>::Ptr> filters;
     pcl_frontier::makeFalsePositiveFilters<pcl::PointXYZ> (pcl_frontier::splitFilterChain (names),
-                                                          filters);
+                                                           filters, thresholds);
     pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
     detector.setMinPointDistance (0.1);
     detector.setRadiusSearch (0.35);
@@ -129,9 +131,9 @@ namespace
       }
     }
     char buffer[512];
-    int written = std::snprintf (buffer, sizeof (buffer), "%d,%.4f,%.4f,%.4f,%.4f,%d,%.4f,%.4f,%.4f",
-                                 index, p.x (), p.y (), p.z (), score, n, std::sqrt (best),
-                                 std::abs (ray.dot (normal)), radial);
+    int written = std::snprintf (
+      buffer, sizeof (buffer), "%d,%.4f,%.4f,%.4f,%.4f,%d,%.4f,%.4f,%.4f", index, p.x (), p.y (),
+      p.z (), score, n, std::sqrt (best), std::abs (ray.dot (normal)), radial);
     std::string row (buffer, written);
     for (int c = 0; c < kConeCount; ++c)
     {
@@ -182,8 +184,26 @@ main (int argc, char** argv)
   const auto plain = chainLabels (map, "none");
   const auto count = chainLabels (map, "count");
   const auto projection = chainLabels (map, "plane_projection");
-  const auto count_hole = chainLabels (map, "count,hole");
-  const auto projection_hole = chainLabels (map, "plane_projection,hole");
+  // The hole rule with its defaults, and the two settings of doc/underground.md's second study.
+  pcl_frontier::FilterChainThresholds rule, precision;
+  rule.hole_reach = 2.0;
+  rule.hole_cone_angle = 45.0;
+  rule.hole_elevation = 20.0;
+  rule.hole_min_points = 8;
+  rule.hole_neighbour_fraction = 0.72;
+  precision = rule;
+  precision.hole_reach = 3.0;
+  precision.hole_min_points = 12;
+  precision.hole_neighbour_fraction = 0.6;
+  const std::vector<std::pair<std::string, std::vector<std::uint8_t> > > chains{
+    {"count", count},
+    {"projection", projection},
+    {"count_hole", chainLabels (map, "count,hole")},
+    {"projection_hole", chainLabels (map, "plane_projection,hole")},
+    {"count_rule", chainLabels (map, "count,hole", rule)},
+    {"projection_rule", chainLabels (map, "plane_projection,hole", rule)},
+    {"count_precision", chainLabels (map, "count,hole", precision)},
+    {"projection_precision", chainLabels (map, "plane_projection,hole", precision)}};
   pcl::search::KdTree<pcl::PointXYZ> tree;
   tree.setInputCloud (map);
   std::vector<int> candidates;
@@ -195,9 +215,9 @@ main (int argc, char** argv)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t> (candidates.size ()); ++k)
   {
     const int i = candidates[k];
-    rows[k] = features (*map, tree, i, origins) + "," + std::to_string (count[i]) + "," +
-              std::to_string (projection[i]) + "," + std::to_string (count_hole[i]) + "," +
-              std::to_string (projection_hole[i]);
+    rows[k] = features (*map, tree, i, origins);
+    for (const auto& chain : chains)
+      rows[k] += chain.second[i] ? ",1" : ",0";
   }
   const std::string prefix = argv[3];
   std::ofstream out (prefix + "_candidates.csv");
@@ -208,7 +228,9 @@ main (int argc, char** argv)
       out << ",c" << c << "b" << b;
     out << ",c" << c << "near";
   }
-  out << ",count,projection,count_hole,projection_hole\n";
+  for (const auto& chain : chains)
+    out << "," << chain.first;
+  out << "\n";
   for (const auto& row : rows)
     out << row << "\n";
   std::vector<pcl_frontier::Opening> openings;
