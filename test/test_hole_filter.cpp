@@ -64,21 +64,22 @@ namespace
     * plane, N_h = 2 (the analytic cases below hold for any beta and N_h; 1.05 m reach), and no
     * neighbour limit (phi = 0), which NeighbourFractionRejectsExactlyTheDenseCandidates tests. */
   HoleFilter<Point>::Ptr
-  makeHole ()
+  makeHole (double fraction = 0.0)
   {
     auto hole = pcl::make_shared<HoleFilter<Point> > ();
     hole->setReach (3.0);
     hole->setConeAngle (30.0);
     hole->setElevationLimit (20.0);
     hole->setMinHolePoints (2);
-    hole->setNeighbourFraction (0.0);
+    hole->setNeighbourFraction (fraction);
     hole->setWarnOnUnfitData (false);
     return (hole);
   }
 
-  /** Frontiers of \a cloud with the neighbour-count filter, and the hole filter when \a hole. */
+  /** Frontiers of \a cloud with the neighbour-count filter, and the hole filter (neighbour
+    * fraction \a fraction) when \a hole. */
   pcl::Indices
-  detect (const Cloud::ConstPtr& cloud, bool hole, unsigned int threads = 1)
+  detect (const Cloud::ConstPtr& cloud, bool hole, unsigned int threads = 1, double fraction = 0.0)
   {
     FrontierDetection<Point> detector;
     detector.setMinPointDistance (kMpd);
@@ -87,7 +88,7 @@ namespace
     detector.setWarnOnUnfitData (false);
     detector.addFalsePositiveFilter (pcl::make_shared<NeighbourCountFilter<Point> > ());
     if (hole)
-      detector.addFalsePositiveFilter (makeHole ());
+      detector.addFalsePositiveFilter (makeHole (fraction));
     detector.setInputCloud (cloud);
     pcl::Indices frontiers;
     detector.filter (frontiers);
@@ -164,8 +165,12 @@ TEST (HoleFilter, SameResultForEveryThreadCount)
 {
   const Cloud::ConstPtr cloud = wallWithHole (0.3);
   const pcl::Indices one = detect (cloud, true, 1);
+  const pcl::Indices limited = detect (cloud, true, 1, 0.72);
   for (unsigned int threads : {2u, 3u, 4u})
+  {
     EXPECT_EQ (detect (cloud, true, threads), one) << threads << " threads";
+    EXPECT_EQ (detect (cloud, true, threads, 0.72), limited) << threads << " threads, phi 0.72";
+  }
   const HoleFilter<Point>::Ptr alone = makeHole ();
   alone->setInputCloud (cloud);
   pcl::Indices kept;
@@ -277,39 +282,44 @@ TEST (HoleFilter, BadParametersGiveAnEmptyResult)
 
 // A wall mapped stripe by stripe: the second stripe lands beyond LNR of the first one's rim but
 // within R, so that rim stops being a frontier only through the reach; after every update the
-// incremental labels equal detection on the whole map.
+// incremental labels equal detection on the whole map, without and with the neighbour limit.
 TEST (HoleFilter, IncrementalUpdateEqualsWholeMapDetection)
 {
   const Cloud::ConstPtr full = wallWithHole (0.0);
-  Cloud::Ptr map (new Cloud);
-  IncrementalFrontiers<Point> incremental;
-  incremental.getDetector ()->setWarnOnUnfitData (false);
-  incremental.getDetector ()->setNumberOfThreads (2);
-  incremental.getDetector ()->addFalsePositiveFilter (
-    pcl::make_shared<NeighbourCountFilter<Point> > ());
-  incremental.getDetector ()->addFalsePositiveFilter (makeHole ());
-  incremental.setInputCloud (map);
-  // Stripes y in [-2, -1], [-0.375, 0.375] (0.625 m gap: beyond LNR, within R), then the rest.
-  const std::vector<std::pair<double, double> > stripes{
-    {-2.0, -1.0}, {-0.375, 0.375}, {-0.875, -0.5}, {0.5, 2.0}};
-  bool stopped_through_reach = false;
-  for (const auto& stripe : stripes)
+  for (const double fraction : {0.0, 0.72})
   {
-    const std::size_t before = map->size ();
-    for (const auto& p : *full)
-      if (p.y >= stripe.first - 0.05f && p.y <= stripe.second + 0.05f)
-        map->push_back (p);
-    map->width = static_cast<std::uint32_t> (map->size ());
-    map->height = 1;
-    const auto changes = incremental.update ();
-    for (const auto i : changes.stopped_frontier)
+    Cloud::Ptr map (new Cloud);
+    IncrementalFrontiers<Point> incremental;
+    incremental.getDetector ()->setWarnOnUnfitData (false);
+    incremental.getDetector ()->setNumberOfThreads (2);
+    incremental.getDetector ()->addFalsePositiveFilter (
+      pcl::make_shared<NeighbourCountFilter<Point> > ());
+    incremental.getDetector ()->addFalsePositiveFilter (makeHole (fraction));
+    incremental.setInputCloud (map);
+    // Stripes y in [-2, -1], [-0.375, 0.375] (0.625 m gap: beyond LNR, within R), then the rest.
+    const std::vector<std::pair<double, double> > stripes{
+      {-2.0, -1.0}, {-0.375, 0.375}, {-0.875, -0.5}, {0.5, 2.0}};
+    bool stopped_through_reach = false;
+    for (const auto& stripe : stripes)
     {
-      bool within_lnr = false;
-      for (std::size_t k = before; k < map->size (); ++k)
-        within_lnr |= ((*map)[k].getVector3fMap () - (*map)[i].getVector3fMap ()).norm () < kLnr;
-      stopped_through_reach |= !within_lnr;
+      const std::size_t before = map->size ();
+      for (const auto& p : *full)
+        if (p.y >= stripe.first - 0.05f && p.y <= stripe.second + 0.05f)
+          map->push_back (p);
+      map->width = static_cast<std::uint32_t> (map->size ());
+      map->height = 1;
+      const auto changes = incremental.update ();
+      for (const auto i : changes.stopped_frontier)
+      {
+        bool within_lnr = false;
+        for (std::size_t k = before; k < map->size (); ++k)
+          within_lnr |= ((*map)[k].getVector3fMap () - (*map)[i].getVector3fMap ()).norm () < kLnr;
+        stopped_through_reach |= !within_lnr;
+      }
+      EXPECT_EQ (incremental.getFrontiers (), detect (map, true, 2, fraction))
+        << map->size () << " points, phi " << fraction;
     }
-    EXPECT_EQ (incremental.getFrontiers (), detect (map, true, 2)) << map->size () << " points";
+    EXPECT_TRUE (stopped_through_reach)
+      << "no frontier was rejected from beyond LNR, phi " << fraction;
   }
-  EXPECT_TRUE (stopped_through_reach) << "no frontier was rejected from beyond LNR";
 }
