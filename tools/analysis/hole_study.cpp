@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <chrono>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -46,7 +47,14 @@ namespace
     detector.setFalsePositiveFilters (filters);
     detector.setInputCloud (map);
     pcl::Indices found;
+    const auto start = std::chrono::steady_clock::now ();
     detector.filter (found);
+    const double ms =
+      std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start)
+        .count ();
+    std::printf ("%s (R %g LNR, N_h %u, phi %g): %zu frontiers, %.0f ms on the whole map\n",
+                 names.c_str (), thresholds.hole_reach, thresholds.hole_min_points,
+                 thresholds.hole_neighbour_fraction, found.size (), ms);
     std::vector<std::uint8_t> label (map->size (), 0);
     for (const auto i : found)
       label[i] = 1;
