@@ -6,7 +6,8 @@
 #   build/tools/analysis/angular_gap DEV_SCAN ... --held-out SCAN ...
 #   build/tools/analysis/depth_statistics SCAN ...  (PCD files or sim specs)
 #   build/tools/analysis/train_frontier_score [--write-weights FILE] SIM_SCENE ... --dev FRAME ...
-#   build/tools/analysis/hole_study WORLD SEED PREFIX  (doc/underground.md's hole study)
+#   build/tools/analysis/hole_study WORLD SEED PREFIX  (doc/underground.md's hole study;
+#     tools/analysis/hole_study_score.py PREFIX scores its files)
 foreach(program organized_breakdown cap_variants rim_suppression angular_gap depth_statistics hole_study
     train_frontier_score)
   add_executable(${program} ${program}.cpp)
