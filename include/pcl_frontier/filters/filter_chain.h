@@ -38,6 +38,8 @@ namespace pcl_frontier
       double hole_elevation = 10.0;
       /** \brief HoleFilter's number of points in the cone that makes a hole (default 5). */
       unsigned int hole_min_points = 5;
+      /** \brief HoleFilter's neighbour fraction phi (default 0: no limit). */
+      double hole_neighbour_fraction = 0.0;
   };
 
   /** \brief The names a filter chain may hold, as listed in error messages. */
@@ -98,6 +100,7 @@ namespace pcl_frontier
         filter->setConeAngle (thresholds.hole_cone_angle);
         filter->setElevationLimit (thresholds.hole_elevation);
         filter->setMinHolePoints (thresholds.hole_min_points);
+        filter->setNeighbourFraction (thresholds.hole_neighbour_fraction);
         filters.push_back (filter);
       }
       else

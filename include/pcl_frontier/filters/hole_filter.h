@@ -18,9 +18,10 @@ namespace pcl_frontier
     * side within reach), as a pcl::FilterIndices (the rule is HoleTest).
     *
     * A candidate P_t is removed when at least N_h map points lie between LNR and R = reach LNR
-    * from it, within alpha of its outward direction P_t - P_m. Defaults R = 2.5 LNR, alpha = 30
-    * degrees, a wedge of beta = 10 degrees about the fitted plane, N_h = 5. It searches the map within R (the filter's search, a search::CellHash by
-    * default), so it costs one radius search of R per candidate that the other tests kept; in
+    * from it, within alpha of its outward direction P_t - P_m, or (phi > 0) when it has more
+    * than phi times the half disc's pi LNR^2 / (2 MPD^2) neighbours. Defaults R = 2.5 LNR,
+    * alpha = 30 degrees, a wedge of beta = 10 degrees about the fitted plane, N_h = 5, phi = 0. It
+    * searches the map within R (the filter's search, a search::CellHash by default), so it costs one radius search of R per candidate that the other tests kept; in
     * IncrementalFrontiers the frontiers within R of the added points are retested as well.
     * \ingroup filters
     */
@@ -94,6 +95,21 @@ namespace pcl_frontier
       getMinHolePoints () const
       {
         return (test_->getMinHolePoints ());
+      }
+
+      /** \brief Set phi, the neighbour count above which a candidate is a hole rim, as a
+        * fraction of pi LNR^2 / (2 MPD^2) (dimensionless, >= 0; default 0: no limit). */
+      inline void
+      setNeighbourFraction (double fraction)
+      {
+        test_->setNeighbourFraction (fraction);
+      }
+
+      /** \brief Get phi. */
+      inline double
+      getNeighbourFraction () const
+      {
+        return (test_->getNeighbourFraction ());
       }
 
     protected:

@@ -26,8 +26,12 @@ namespace pcl_frontier
     * With an elevation limit beta below 90 degrees the cone becomes a wedge about the plane
     * fitted to the neighbourhood (it then needs the covariance).
     *
-    * Defaults: R = 2.5 LNR, alpha = 30 degrees, beta = 10 degrees, N_h = 5, chosen on two
-    * simulated worlds by the rule in doc/underground.md. A hole wider than R stays a frontier;
+    * With a neighbour fraction phi > 0 it also rejects a candidate with more than
+    * phi pi LNR^2 / (2 MPD^2) neighbours (phi times the half disc the method expects of a
+    * frontier): a rim inside densely sampled surface. More points only reject more here too.
+    *
+    * Defaults: R = 2.5 LNR, alpha = 30 degrees, beta = 10 degrees, N_h = 5, phi = 0 (off), chosen
+    * on two simulated worlds by the rules in doc/underground.md. A hole wider than R stays a frontier;
     * an opening narrower than R across the outward direction (a doorway seen from its jamb)
     * loses that rim. See HoleFilter.
     */
@@ -102,6 +106,22 @@ namespace pcl_frontier
         return (min_points_);
       }
 
+      /** \brief Set phi, the neighbour count above which a candidate is a hole rim, as a
+        * fraction of the half disc pi LNR^2 / (2 MPD^2) (dimensionless, >= 0; default 0: no
+        * limit). */
+      inline void
+      setNeighbourFraction (double fraction)
+      {
+        neighbour_fraction_ = fraction;
+      }
+
+      /** \brief Get phi. */
+      inline double
+      getNeighbourFraction () const
+      {
+        return (neighbour_fraction_);
+      }
+
       /** \brief Whether the wedge's plane is needed (an elevation limit below 90 degrees). */
       bool
       needsCovariance () const override;
@@ -110,14 +130,17 @@ namespace pcl_frontier
       double
       reach (const FrontierParameters& params) const override;
 
-      /** \brief Keep the candidate when fewer than N_h map points lie in its outward cone
-        * between LNR and R (a candidate with P_t = P_m is kept). */
+      /** \brief Keep the candidate when it has at most phi pi LNR^2 / (2 MPD^2) neighbours (or
+        * phi = 0) and
+        * fewer than N_h map points lie in its outward cone between LNR and R (a candidate with
+        * P_t = P_m passes the cone). */
       bool
       acceptOnMap (const PointCloud& cloud, const Search& search, pcl::index_t index,
                    const NeighbourhoodStatistics& stats,
                    const FrontierParameters& params) const override;
 
-      /** \brief R must exceed 1 and be finite, alpha lie in (0, 90) degrees, N_h be at least 1. */
+      /** \brief R must exceed 1 and be finite, alpha lie in (0, 90) degrees, beta in (0, 90],
+        * N_h be at least 1, phi be finite and >= 0. */
       bool
       checkParameters (const FrontierParameters& params, const char* class_name) const override;
 
@@ -130,6 +153,8 @@ namespace pcl_frontier
       double elevation_ = 10.0;
       /** \brief N_h (default 5). */
       unsigned int min_points_ = 5;
+      /** \brief phi (default 0: no neighbour limit). */
+      double neighbour_fraction_ = 0.0;
   };
 } // namespace pcl_frontier
 
