@@ -83,6 +83,7 @@ namespace
     model.dropout_probability = 0.0;
     model.disparity_step = 0.0;
     model.disparity_noise = 0.0;
+    model.noise_floor = 0.0;
     model.depth_resolution = 0.0;
     model.flying_probability = 0.0;
     model.projector_shadow = false;
@@ -202,6 +203,58 @@ TEST (OrganizedScanSimulator, StructuredLightNoiseGrowsWithDepthSquared)
     den += (log_z[i] - mz) * (log_z[i] - mz);
   }
   EXPECT_NEAR (num / den, 2.0, 0.1); // the exponent of sigma ~ z^p
+}
+
+TEST (OrganizedScanSimulator, NoiseFloorAddsInQuadrature)
+{
+  DepthSensorModel model = bareStructuredLight ();
+  model.disparity_noise = 0.1;
+  model.noise_floor = 0.002;
+  const double fb = model.disparity_focal * model.baseline;
+  for (const float z : {0.5f, 1.0f, 2.0f})
+  {
+    const Cloud scan = scanOf (wall (z), model, 100, 100, 80.0, 4);
+    double sum = 0.0, sum2 = 0.0;
+    for (const auto& p : scan)
+    {
+      sum += p.z - z;
+      sum2 += (p.z - z) * (p.z - z);
+    }
+    const double n = static_cast<double> (scan.size ());
+    const double sigma = std::sqrt (sum2 / n - (sum / n) * (sum / n));
+    const double disparity_part = z * z * model.disparity_noise / fb;
+    // 10^4 samples estimate a standard deviation within 0.7 % (one sigma); 3 % is > 4 sigma.
+    EXPECT_NEAR (sigma,
+                 std::sqrt (model.noise_floor * model.noise_floor +
+                            disparity_part * disparity_part),
+                 0.03 * sigma)
+      << "at " << z << " m";
+  }
+}
+
+TEST (OrganizedScanSimulator, NoiseFloorLeavesTheOtherDrawsAlone)
+{
+  // Without disparity noise and rounding the floor is the only difference, pixel by pixel.
+  DepthSensorModel model = bareStructuredLight ();
+  model.disparity_noise = 0.05;
+  model.dropout_probability = 0.2;
+  const Cloud without = scanOf (wall (1.5f), model, 40, 30, 32.0, 5);
+  model.noise_floor = 0.001;
+  const Cloud with = scanOf (wall (1.5f), model, 40, 30, 32.0, 5);
+  ASSERT_EQ (with.size (), without.size ());
+  double sum2 = 0.0;
+  std::size_t valid = 0;
+  for (std::size_t i = 0; i < with.size (); ++i)
+  {
+    ASSERT_EQ (std::isfinite (with[i].z), std::isfinite (without[i].z)) << "pixel " << i;
+    if (!std::isfinite (with[i].z))
+      continue;
+    sum2 += (with[i].z - without[i].z) * (with[i].z - without[i].z);
+    ++valid;
+  }
+  ASSERT_GT (valid, 800u); // 1200 pixels, 20 % dropout
+  // The differences are the floor's draws alone: RMS 1 mm, within 15 % over > 800 pixels.
+  EXPECT_NEAR (std::sqrt (sum2 / valid), model.noise_floor, 0.15 * model.noise_floor);
 }
 
 TEST (OrganizedScanSimulator, TimeOfFlightNoiseIsConstantPlusLinear)
@@ -364,5 +417,12 @@ TEST (OrganizedScanSimulator, InvalidModelGivesEmptyScan)
   EXPECT_TRUE (scanOf (wall (2.0f), model, 16, 12, 13.0).empty ());
   model = DepthSensorModel::kinect ();
   model.flying_probability = 1.5;
+  EXPECT_TRUE (scanOf (wall (2.0f), model, 16, 12, 13.0).empty ());
+  model = DepthSensorModel::kinect ();
+  model.noise_floor = -0.001;
+  EXPECT_FALSE (model.valid ());
+  EXPECT_TRUE (scanOf (wall (2.0f), model, 16, 12, 13.0).empty ());
+  model.noise_floor = std::numeric_limits<double>::quiet_NaN ();
+  EXPECT_FALSE (model.valid ());
   EXPECT_TRUE (scanOf (wall (2.0f), model, 16, 12, 13.0).empty ());
 }

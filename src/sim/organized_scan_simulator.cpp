@@ -147,6 +147,9 @@ namespace pcl_frontier
       kNoise = 3
     };
 
+    /** Mixed into the noise key for the noise floor's own stream. */
+    constexpr std::uint64_t kFloorSalt = 0x6A09E667F3BCC909ull;
+
     std::uint64_t
     streamKey (std::uint32_t seed, std::uint64_t pixel, Stream stream)
     {
@@ -224,11 +227,12 @@ namespace pcl_frontier
     {
       PCL_ERROR ("[pcl_frontier::OrganizedScanSimulator::scan] Invalid parameters: image %u x %u, "
                  "focal length %g px, noise coefficient %g, sensor model '%s' (%s: depths %g to "
-                 "%g m, incidence %g deg, dropout %g, flying %g, margins %g %g %g %g).\n",
+                 "%g m, incidence %g deg, dropout %g, flying %g, noise floor %g m, margins %g %g %g %g).\n",
                  width_, height_, focal_, noise_coefficient_,
                  depthSensorName (model_.type).c_str (), model_.valid () ? "valid" : "invalid",
                  model_.min_depth, model_.max_depth, model_.max_incidence_deg,
-                 model_.dropout_probability, model_.flying_probability, model_.margin_left,
+                 model_.dropout_probability, model_.flying_probability, model_.noise_floor,
+                 model_.margin_left,
                  model_.margin_right, model_.margin_top, model_.margin_bottom);
       return;
     }
@@ -283,6 +287,10 @@ namespace pcl_frontier
       if (!(disparity > 0.0))
         return (std::numeric_limits<float>::quiet_NaN ());
       measured = fb / disparity;
+      // Its own stream, so that the other effects' draws stay those of a model without it.
+      if (model_.noise_floor > 0.0)
+        measured += model_.noise_floor * sim_detail::hashedNormal (sim_detail::splitMix64 (
+                                           streamKey (seed_, pixel, kNoise) ^ kFloorSalt));
     }
     else
       measured = z + (model_.noise_constant + model_.noise_linear * z) * noise;

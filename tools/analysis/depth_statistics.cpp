@@ -47,12 +47,61 @@ namespace
     return (values[values.size () / 2]);
   }
 
+  /** The plane residuals of one depth band: each patch's RMS distance to its plane, split by
+    * the angle between the plane's normal and the viewing ray, and the correlation of
+    * neighbouring pixels' signed distances. */
+  struct BandResiduals
+  {
+      std::vector<double> all, facing, oblique;
+      /** Per patch: the depth noise left when the analytic quantisation is taken out. */
+      std::vector<double> floor;
+      /** Sums over horizontally adjacent pixel pairs of r_i r_j and over pixels of r_i^2. */
+      double lag_sum = 0.0, square_sum = 0.0;
+  };
+
+  /** The Kinect's disparity step in depth at \a z, m (1/8 px, 575 px, 7.5 cm). */
+  double
+  kinectStep (double z)
+  {
+    return (z * z * 0.125 / (575.0 * 0.075));
+  }
+
+  /** Variance of the depth rounding at \a z, m^2: uniform errors of the disparity step and of
+    * the driver's millimetres, independent when the plane crosses many of both. */
+  double
+  quantisationVariance (double z)
+  {
+    const double step = kinectStep (z);
+    return ((step * step + 1e-6) / 12.0);
+  }
+
+  /** Signed distances to the plane (\a mean, \a normal) of the kPatch x kPatch patch at
+    * (u0, v0): their lag-1 products along rows and their squares, added to \a band. */
+  void
+  addCorrelation (const analysis::Cloud& scan, std::uint32_t u0, std::uint32_t v0,
+                  const Eigen::Vector3d& mean, const Eigen::Vector3d& normal, BandResiduals& band)
+  {
+    const auto distance = [&] (int du, int dv)
+    {
+      return (normal.dot (scan (u0 + du, v0 + dv).getVector3fMap ().cast<double> () - mean));
+    };
+    for (int dv = 0; dv < kPatch; ++dv)
+      for (int du = 0; du < kPatch; ++du)
+      {
+        const double r = distance (du, dv);
+        band.square_sum += r * r;
+        if (du + 1 < kPatch)
+          band.lag_sum += r * distance (du + 1, dv);
+      }
+  }
+
   /** RMS distance to the least-squares plane of each full, jump-free kPatch x kPatch patch, per
-    * band of the patch's mean depth. */
-  std::vector<std::vector<double>>
+    * band of the patch's mean depth. Facing: the normal within 25 degrees of the ray; oblique:
+    * beyond 45 (depth noise shows most on facing patches, lateral jitter on oblique ones). */
+  std::vector<BandResiduals>
   planeResiduals (const analysis::Cloud& scan)
   {
-    std::vector<std::vector<double>> residuals (kBandCount);
+    std::vector<BandResiduals> residuals (kBandCount);
     for (std::uint32_t v0 = 0; v0 + kPatch <= scan.height; v0 += kPatch)
       for (std::uint32_t u0 = 0; u0 + kPatch <= scan.width; u0 += kPatch)
       {
@@ -83,8 +132,21 @@ namespace
         const Eigen::Matrix3d covariance = second / n - mean * mean.transpose ();
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver (covariance);
         const int band = bandOf (mean.z ());
-        if (band >= 0)
-          residuals[band].push_back (std::sqrt (std::max (0.0, solver.eigenvalues ()[0])));
+        if (band < 0)
+          continue;
+        const double rms = std::sqrt (std::max (0.0, solver.eigenvalues ()[0]));
+        const Eigen::Vector3d normal = solver.eigenvectors ().col (0);
+        const double cos_view = std::abs (normal.dot (mean.normalized ()));
+        residuals[band].all.push_back (rms);
+        if (cos_view > std::cos (25.0 * M_PI / 180.0))
+          residuals[band].facing.push_back (rms);
+        else if (cos_view < std::cos (45.0 * M_PI / 180.0))
+          residuals[band].oblique.push_back (rms);
+        addCorrelation (scan, u0, v0, mean, normal, residuals[band]);
+        // A depth error dz moves a point along its ray, dz c from the plane.
+        const double c = std::abs (normal.dot (mean)) / mean.z ();
+        const double q2 = quantisationVariance (mean.z ());
+        residuals[band].floor.push_back (std::sqrt (std::max (0.0, rms * rms - c * c * q2)) / c);
       }
     return (residuals);
   }
@@ -178,15 +240,21 @@ namespace
     const auto residuals = planeResiduals (*scan);
     const auto steps = depthSteps (*scan);
     std::printf (
-      "| depth band, m | share of valid | patches | plane residual, mm | depth step, mm | "
-      "Kinect step, mm |\n|---|---:|---:|---:|---:|---:|\n");
+      "| depth band, m | share of valid | patches | plane residual, mm | facing / oblique "
+      "(patches), mm | neighbour correlation | depth noise without quantisation, mm | depth step, "
+      "mm | Kinect step, mm |\n|---|---:|---:|---:|---|---:|---:|---:|---:|\n");
     for (int b = 0; b < kBandCount; ++b)
     {
       const double z = 0.5 * (kBands[b] + kBands[b + 1]);
-      std::printf ("| %.1f-%.1f | %.3f | %zu | %.2f | %.2f | %.2f |\n", kBands[b], kBands[b + 1],
+      const BandResiduals& r = residuals[b];
+      std::printf ("| %.1f-%.1f | %.3f | %zu | %.2f | %.2f (%zu) / %.2f (%zu) | %.2f | %.2f | %.2f | "
+                   "%.2f |\n",
+                   kBands[b], kBands[b + 1],
                    static_cast<double> (band_pixels[b]) / std::max<std::size_t> (valid, 1),
-                   residuals[b].size (), 1e3 * median (residuals[b]), 1e3 * steps[b],
-                   1e3 * z * z * 0.125 / (575.0 * 0.075));
+                   r.all.size (), 1e3 * median (r.all), 1e3 * median (r.facing), r.facing.size (),
+                   1e3 * median (r.oblique), r.oblique.size (),
+                   r.square_sum > 0.0 ? r.lag_sum / r.square_sum : std::nan (""),
+                   1e3 * median (r.floor), 1e3 * steps[b], 1e3 * kinectStep (z));
     }
   }
 } // namespace

@@ -64,6 +64,11 @@ namespace pcl_frontier
       /** \brief Standard deviation of the Gaussian disparity noise, in pixels (default 0.015;
         * StructuredLight): depth noise z^2 sigma / (disparity_focal baseline). */
       double disparity_noise = 0.015;
+      /** \brief Standard deviation of a Gaussian depth noise independent of depth, in metres,
+        * added to the depth from the disparity before the millimetre rounding, so in quadrature
+        * with the disparity noise: sigma_z = sqrt (noise_floor^2 + (z^2 disparity_noise /
+        * (disparity_focal baseline))^2) (default 0: none; StructuredLight). */
+      double noise_floor = 0.0;
       /** \brief The measured depth is rounded to a multiple of this, in metres (default 0: not
         * rounded; StructuredLight and TimeOfFlight): a driver's integer millimetres. */
       double depth_resolution = 0.0;
@@ -96,8 +101,8 @@ namespace pcl_frontier
       double margin_bottom = 0.0;
 
       /** \brief A Kinect-type structured-light sensor: 0.5 to 6 m, 1/8 px disparity steps on a
-        * 575 px focal length and a 7.5 cm baseline, disparity noise 0.015 px, depths in whole
-        * millimetres, projector shadows, no return beyond 80 degrees of incidence or below
+        * 575 px focal length and a 7.5 cm baseline, disparity noise 0.042 px and a 0.4 mm noise
+        * floor (both fitted to frame a's depth noise), depths in whole millimetres, projector shadows, no return beyond 80 degrees of incidence or below
         * albedo 0.08, 0.01 % random dropout, no flying pixels (the development frames show
         * none; set flying_probability for a raw stereo sensor), and the registered margins of
         * the development frames (left 1.4 %, right 5.2 %, top 3.3 %, bottom 1.7 %). */
