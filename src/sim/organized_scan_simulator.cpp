@@ -282,15 +282,17 @@ namespace pcl_frontier
     {
       const double fb = model_.disparity_focal * model_.baseline;
       double disparity = fb / z + model_.disparity_noise * noise;
+      // The floor is a depth noise, given to the disparity (its own stream, so that the other
+      // effects' draws stay those of a model without it) so that depths stay on the levels.
+      if (model_.noise_floor > 0.0)
+        disparity += model_.noise_floor * fb / (static_cast<double> (z) * z) *
+                     sim_detail::hashedNormal (
+                       sim_detail::splitMix64 (streamKey (seed_, pixel, kNoise) ^ kFloorSalt));
       if (model_.disparity_step > 0.0)
         disparity = std::round (disparity / model_.disparity_step) * model_.disparity_step;
       if (!(disparity > 0.0))
         return (std::numeric_limits<float>::quiet_NaN ());
       measured = fb / disparity;
-      // Its own stream, so that the other effects' draws stay those of a model without it.
-      if (model_.noise_floor > 0.0)
-        measured += model_.noise_floor * sim_detail::hashedNormal (sim_detail::splitMix64 (
-                                           streamKey (seed_, pixel, kNoise) ^ kFloorSalt));
     }
     else
       measured = z + (model_.noise_constant + model_.noise_linear * z) * noise;

@@ -64,10 +64,11 @@ namespace pcl_frontier
       /** \brief Standard deviation of the Gaussian disparity noise, in pixels (default 0.015;
         * StructuredLight): depth noise z^2 sigma / (disparity_focal baseline). */
       double disparity_noise = 0.015;
-      /** \brief Standard deviation of a Gaussian depth noise independent of depth, in metres,
-        * added to the depth from the disparity before the millimetre rounding, so in quadrature
-        * with the disparity noise: sigma_z = sqrt (noise_floor^2 + (z^2 disparity_noise /
-        * (disparity_focal baseline))^2) (default 0: none; StructuredLight). */
+      /** \brief Standard deviation of a Gaussian depth noise independent of depth, in metres
+        * (default 0: none; StructuredLight). It enters the disparity before its rounding (as
+        * noise_floor disparity_focal baseline / z^2 px), so depths stay on the disparity levels
+        * and, to first order, sigma_z = sqrt (noise_floor^2 + (z^2 disparity_noise /
+        * (disparity_focal baseline))^2). */
       double noise_floor = 0.0;
       /** \brief The measured depth is rounded to a multiple of this, in metres (default 0: not
         * rounded; StructuredLight and TimeOfFlight): a driver's integer millimetres. */
