@@ -224,10 +224,9 @@ TEST (OrganizedScanSimulator, NoiseFloorAddsInQuadrature)
     const double sigma = std::sqrt (sum2 / n - (sum / n) * (sum / n));
     const double disparity_part = z * z * model.disparity_noise / fb;
     // 10^4 samples estimate a standard deviation within 0.7 % (one sigma); 3 % is > 4 sigma.
-    EXPECT_NEAR (sigma,
-                 std::sqrt (model.noise_floor * model.noise_floor +
-                            disparity_part * disparity_part),
-                 0.03 * sigma)
+    EXPECT_NEAR (
+      sigma, std::sqrt (model.noise_floor * model.noise_floor + disparity_part * disparity_part),
+      0.03 * sigma)
       << "at " << z << " m";
   }
 }

@@ -57,9 +57,9 @@ namespace pcl_frontier
             max_incidence_deg <= 90.0 && probability (dropout_probability) &&
             probability (flying_probability) && min_albedo >= 0.0 && disparity_focal > 0.0 &&
             baseline > 0.0 && disparity_step >= 0.0 && disparity_noise >= 0.0 &&
-            noise_floor >= 0.0 && depth_resolution >= 0.0 && noise_constant >= 0.0 && noise_linear >= 0.0 &&
-            flying_jump >= 0.0 && margin (margin_left) && margin (margin_right) &&
-            margin (margin_top) && margin (margin_bottom));
+            noise_floor >= 0.0 && depth_resolution >= 0.0 && noise_constant >= 0.0 &&
+            noise_linear >= 0.0 && flying_jump >= 0.0 && margin (margin_left) &&
+            margin (margin_right) && margin (margin_top) && margin (margin_bottom));
   }
 
   std::string

@@ -225,15 +225,15 @@ namespace pcl_frontier
     if (width_ == 0 || height_ == 0 || !(focal_ > 0.0) || !(model_.max_depth > 0.0) ||
         !(noise_coefficient_ >= 0.0) || !model_.valid ())
     {
-      PCL_ERROR ("[pcl_frontier::OrganizedScanSimulator::scan] Invalid parameters: image %u x %u, "
-                 "focal length %g px, noise coefficient %g, sensor model '%s' (%s: depths %g to "
-                 "%g m, incidence %g deg, dropout %g, flying %g, noise floor %g m, margins %g %g %g %g).\n",
-                 width_, height_, focal_, noise_coefficient_,
-                 depthSensorName (model_.type).c_str (), model_.valid () ? "valid" : "invalid",
-                 model_.min_depth, model_.max_depth, model_.max_incidence_deg,
-                 model_.dropout_probability, model_.flying_probability, model_.noise_floor,
-                 model_.margin_left,
-                 model_.margin_right, model_.margin_top, model_.margin_bottom);
+      PCL_ERROR (
+        "[pcl_frontier::OrganizedScanSimulator::scan] Invalid parameters: image %u x %u, "
+        "focal length %g px, noise coefficient %g, sensor model '%s' (%s: depths %g to "
+        "%g m, incidence %g deg, dropout %g, flying %g, noise floor %g m, margins %g %g %g %g).\n",
+        width_, height_, focal_, noise_coefficient_, depthSensorName (model_.type).c_str (),
+        model_.valid () ? "valid" : "invalid", model_.min_depth, model_.max_depth,
+        model_.max_incidence_deg, model_.dropout_probability, model_.flying_probability,
+        model_.noise_floor, model_.margin_left, model_.margin_right, model_.margin_top,
+        model_.margin_bottom);
       return;
     }
     cloud.resize (static_cast<std::size_t> (width_) * height_);

@@ -247,14 +247,14 @@ namespace
     {
       const double z = 0.5 * (kBands[b] + kBands[b + 1]);
       const BandResiduals& r = residuals[b];
-      std::printf ("| %.1f-%.1f | %.3f | %zu | %.2f | %.2f (%zu) / %.2f (%zu) | %.2f | %.2f | %.2f | "
-                   "%.2f |\n",
-                   kBands[b], kBands[b + 1],
-                   static_cast<double> (band_pixels[b]) / std::max<std::size_t> (valid, 1),
-                   r.all.size (), 1e3 * median (r.all), 1e3 * median (r.facing), r.facing.size (),
-                   1e3 * median (r.oblique), r.oblique.size (),
-                   r.square_sum > 0.0 ? r.lag_sum / r.square_sum : std::nan (""),
-                   1e3 * median (r.floor), 1e3 * steps[b], 1e3 * kinectStep (z));
+      std::printf (
+        "| %.1f-%.1f | %.3f | %zu | %.2f | %.2f (%zu) / %.2f (%zu) | %.2f | %.2f | %.2f | "
+        "%.2f |\n",
+        kBands[b], kBands[b + 1],
+        static_cast<double> (band_pixels[b]) / std::max<std::size_t> (valid, 1), r.all.size (),
+        1e3 * median (r.all), 1e3 * median (r.facing), r.facing.size (), 1e3 * median (r.oblique),
+        r.oblique.size (), r.square_sum > 0.0 ? r.lag_sum / r.square_sum : std::nan (""),
+        1e3 * median (r.floor), 1e3 * steps[b], 1e3 * kinectStep (z));
     }
   }
 } // namespace
