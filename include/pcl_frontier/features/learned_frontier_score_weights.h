@@ -14,9 +14,9 @@ namespace pcl_frontier
   namespace learned_score_weights
   {
     /** \brief Bias of the logit. */
-    constexpr double kBias = -4.7944966030102769;
+    constexpr double kBias = -5.2730645166022807;
     /** \brief Weight of each feature of learnedScoreFeatures(), in its order. */
-    constexpr double kWeights[7] = {7.0091084591497923, 2.7229912034055008, -0.24980823941296218, 1.929824848385929, 3.5210934781696213, -0.94349769015315244, 0.093485340951067822};
+    constexpr double kWeights[7] = {7.5460466196591032, 2.0375981830207852, -0.17869407177316526, 1.9102700218120015, 3.8038391928133182, -0.84962732584908096, 0.22912236984616899};
   } // namespace learned_score_weights
 } // namespace pcl_frontier
 // clang-format on
