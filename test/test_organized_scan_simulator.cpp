@@ -4,7 +4,8 @@
  */
 /** \file test_organized_scan_simulator.cpp
  *  \brief OrganizedScanSimulator's sensor models: the default is the original code path, the
- *  structured-light depths sit on the analytic disparity levels, noise grows as the model says,
+ *  structured-light depths sit on the analytic disparity levels, noise grows as the model says
+ *  (the noise floor in quadrature with the disparity noise, on its own random stream),
  *  flying pixels only at depth jumps, no return outside the range and incidence limits.
  */
 #include <pcl_frontier/sim/organized_scan_simulator.h>

@@ -4,8 +4,10 @@
  */
 /** \file depth_statistics.cpp
  *  \brief The depth statistics of organized scans behind doc/real_scans.md's "Simulated against
- *  real" table: valid-pixel share, plane-fit residual and distinct-depth step per depth band,
- *  the share of true frontier pixels and voxels, and of flying pixels at depth jumps.
+ *  real" table: valid-pixel share, plane-fit residual (all, facing and oblique patches), its
+ *  neighbour correlation, the depth noise left without the Kinect's quantisation and the
+ *  distinct-depth step per depth band, the share of true frontier pixels and voxels, and of
+ *  flying pixels at depth jumps.
  *
  *  depth_statistics SCAN ...   (a PCD file, sim:SEED or sim:FAMILY:SEED[:SENSOR])
  */
