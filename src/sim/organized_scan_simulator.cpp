@@ -147,6 +147,9 @@ namespace pcl_frontier
       kNoise = 3
     };
 
+    /** Mixed into the noise key for the noise floor's own stream. */
+    constexpr std::uint64_t kFloorSalt = 0x6A09E667F3BCC909ull;
+
     std::uint64_t
     streamKey (std::uint32_t seed, std::uint64_t pixel, Stream stream)
     {
@@ -222,14 +225,15 @@ namespace pcl_frontier
     if (width_ == 0 || height_ == 0 || !(focal_ > 0.0) || !(model_.max_depth > 0.0) ||
         !(noise_coefficient_ >= 0.0) || !model_.valid ())
     {
-      PCL_ERROR ("[pcl_frontier::OrganizedScanSimulator::scan] Invalid parameters: image %u x %u, "
-                 "focal length %g px, noise coefficient %g, sensor model '%s' (%s: depths %g to "
-                 "%g m, incidence %g deg, dropout %g, flying %g, margins %g %g %g %g).\n",
-                 width_, height_, focal_, noise_coefficient_,
-                 depthSensorName (model_.type).c_str (), model_.valid () ? "valid" : "invalid",
-                 model_.min_depth, model_.max_depth, model_.max_incidence_deg,
-                 model_.dropout_probability, model_.flying_probability, model_.margin_left,
-                 model_.margin_right, model_.margin_top, model_.margin_bottom);
+      PCL_ERROR (
+        "[pcl_frontier::OrganizedScanSimulator::scan] Invalid parameters: image %u x %u, "
+        "focal length %g px, noise coefficient %g, sensor model '%s' (%s: depths %g to "
+        "%g m, incidence %g deg, dropout %g, flying %g, noise floor %g m, margins %g %g %g %g).\n",
+        width_, height_, focal_, noise_coefficient_, depthSensorName (model_.type).c_str (),
+        model_.valid () ? "valid" : "invalid", model_.min_depth, model_.max_depth,
+        model_.max_incidence_deg, model_.dropout_probability, model_.flying_probability,
+        model_.noise_floor, model_.margin_left, model_.margin_right, model_.margin_top,
+        model_.margin_bottom);
       return;
     }
     cloud.resize (static_cast<std::size_t> (width_) * height_);
@@ -278,6 +282,12 @@ namespace pcl_frontier
     {
       const double fb = model_.disparity_focal * model_.baseline;
       double disparity = fb / z + model_.disparity_noise * noise;
+      // The floor is a depth noise, given to the disparity (its own stream, so that the other
+      // effects' draws stay those of a model without it) so that depths stay on the levels.
+      if (model_.noise_floor > 0.0)
+        disparity += model_.noise_floor * fb / (static_cast<double> (z) * z) *
+                     sim_detail::hashedNormal (
+                       sim_detail::splitMix64 (streamKey (seed_, pixel, kNoise) ^ kFloorSalt));
       if (model_.disparity_step > 0.0)
         disparity = std::round (disparity / model_.disparity_step) * model_.disparity_step;
       if (!(disparity > 0.0))
