@@ -21,6 +21,7 @@ endif()
 
 # common, search, features, filters, mapping, exploration
 pcl_frontier_add_test(test_growing_array)
+pcl_frontier_add_test(test_cell_table)
 pcl_frontier_add_test(test_point_spacing)
 pcl_frontier_add_test(test_cell_hash ${shapes})
 pcl_frontier_add_test(test_default_search ${shapes})

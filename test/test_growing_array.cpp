@@ -140,6 +140,24 @@ TEST (GrowingArray, MemoryCountsTheWrittenPagesNotTheCapacity)
   EXPECT_LE (a.memoryBytes (), a.capacity () * sizeof (std::uint32_t));
 }
 
+TEST (GrowingArray, StorageOfTwoMebibytesOrMoreStartsAtAHugePageBoundary)
+{
+  // Whole huge pages (Linux): the storage starts at a 2 MiB boundary from its first allocation
+  // of 2 MiB on, and still does after it has moved to grow, with every record kept.
+  GrowingArray<std::uint32_t> a;
+  const std::uintptr_t huge = std::uintptr_t (2) << 20;
+  for (std::uint32_t i = 0; i < (3u << 20); ++i)
+  {
+    a.push_back (i);
+#if defined(__linux__)
+    if (a.capacity () * sizeof (std::uint32_t) >= huge)
+      ASSERT_EQ (reinterpret_cast<std::uintptr_t> (a.data ()) % huge, 0u) << a.capacity ();
+#endif
+  }
+  for (std::uint32_t i = 0; i < (3u << 20); ++i)
+    ASSERT_EQ (a[i], i);
+}
+
 TEST (GrowingArray, ReleasingTheUnusedPagesKeepsTheRecordsAndZeroFillsRegrowth)
 {
   std::size_t page = 4096;

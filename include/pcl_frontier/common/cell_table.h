@@ -50,10 +50,13 @@ namespace pcl_frontier
       static inline bool
       cellIndex (double value, double inverse_cell_size, std::int32_t& index)
       {
-        const double c = std::floor (value * inverse_cell_size);
-        if (!(c >= -2147483648.0 && c <= 2147483647.0))
+        // floor (c) fits into 32 bits exactly when c is in [-2^31, 2^31); there, floor is the
+        // truncation minus one for a negative non-integer (fewer instructions than std::floor).
+        const double c = value * inverse_cell_size;
+        if (!(c >= -2147483648.0 && c < 2147483648.0))
           return (false);
-        index = static_cast<std::int32_t> (c);
+        const auto truncated = static_cast<std::int64_t> (c);
+        index = static_cast<std::int32_t> (truncated - (static_cast<double> (truncated) > c));
         return (true);
       }
 

@@ -47,6 +47,46 @@ namespace pcl_frontier
 #endif
   }
 
+  /** \brief Ask Linux to fault in the memory pages of [data, data + bytes) for writing now, in
+    * one call per thread instead of one trap per page at the first write (Linux 5.14 and later;
+    * elsewhere, or when refused, nothing happens and the first writes fault as usual). The
+    * range is split between \a threads threads at 2 MiB boundaries. Changes no content. */
+  inline void
+  prefaultPages (void* data, std::size_t bytes, unsigned int threads)
+  {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+    static const std::uintptr_t page = static_cast<std::uintptr_t> (::sysconf (_SC_PAGESIZE));
+    constexpr std::uintptr_t huge = std::uintptr_t (2) << 20;
+    if (!data || bytes == 0)
+      return;
+    const std::uintptr_t begin = reinterpret_cast<std::uintptr_t> (data) & ~(page - 1);
+    const std::uintptr_t end =
+      (reinterpret_cast<std::uintptr_t> (data) + bytes + page - 1) & ~(page - 1);
+    const auto parts = static_cast<std::ptrdiff_t> (std::max (1u, threads));
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+    for (std::ptrdiff_t t = 0; t < parts; ++t)
+    {
+      const auto cut = [&] (std::ptrdiff_t k)
+      {
+        if (k == 0)
+          return (begin);
+        if (k == parts)
+          return (end);
+        const std::uintptr_t at = begin + (end - begin) / static_cast<std::uintptr_t> (parts) *
+                                            static_cast<std::uintptr_t> (k);
+        return (std::min (end, std::max (begin, at & ~(huge - 1))));
+      };
+      const std::uintptr_t lo = cut (t), hi = cut (t + 1);
+      if (hi > lo)
+        ::madvise (reinterpret_cast<void*> (lo), hi - lo, MADV_POPULATE_WRITE);
+    }
+#else
+    (void)data;
+    (void)bytes;
+    (void)threads;
+#endif
+  }
+
   /** \brief A contiguous array of trivially copyable records, for the per-point arrays of a map
     * that only grows (IncrementalFrontiers' scores, CellHash's entries, PointCloudMap's chain
     * links).
@@ -196,16 +236,29 @@ namespace pcl_frontier
         if (n <= capacity_)
           return;
         const std::size_t target = std::max (n, 2 * capacity_);
-        const std::size_t bytes = roundToPages (target * sizeof (T));
+        std::size_t bytes = roundToPages (target * sizeof (T));
         void* grown = nullptr;
 #if defined(__linux__)
+        // From 2 MiB on, whole huge pages at a huge-page boundary: an unaligned mapping keeps
+        // up to 2 MiB at each end in small pages, each a separate fault.
+        void* const aligned =
+          bytes >= kHugePage ? mapAligned (bytes = roundUp (bytes, kHugePage)) : nullptr;
+        if (aligned == MAP_FAILED)
+          throw std::bad_alloc ();
         if (!data_)
-          grown =
-            ::mmap (nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+          grown = aligned ? aligned
+                          : ::mmap (nullptr, bytes, PROT_READ | PROT_WRITE,
+                                    MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        else if (aligned)
+          grown = ::mremap (data_, mapped_bytes_, bytes, MREMAP_MAYMOVE | MREMAP_FIXED, aligned);
         else
           grown = ::mremap (data_, mapped_bytes_, bytes, MREMAP_MAYMOVE);
         if (grown == MAP_FAILED)
+        {
+          if (aligned)
+            ::munmap (aligned, bytes);
           throw std::bad_alloc ();
+        }
 #else
         grown = std::realloc (data_, bytes);
         if (!grown)
@@ -322,6 +375,34 @@ namespace pcl_frontier
       }
 
     private:
+      static constexpr std::size_t kHugePage = std::size_t (2) << 20;
+
+      static std::size_t
+      roundUp (std::size_t bytes, std::size_t unit)
+      {
+        return ((bytes + unit - 1) / unit * unit);
+      }
+
+#if defined(__linux__)
+      /** \brief A fresh mapping of \a bytes (a multiple of kHugePage) that starts at a huge-page
+        * boundary: a larger one trimmed at both ends; MAP_FAILED when the system refuses. */
+      static void*
+      mapAligned (std::size_t bytes)
+      {
+        void* const raw = ::mmap (nullptr, bytes + kHugePage, PROT_READ | PROT_WRITE,
+                                  MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+        if (raw == MAP_FAILED)
+          return (MAP_FAILED);
+        const std::uintptr_t first = reinterpret_cast<std::uintptr_t> (raw);
+        const std::uintptr_t begin = roundUp (first, kHugePage);
+        if (begin > first)
+          ::munmap (raw, begin - first);
+        if (first + kHugePage > begin)
+          ::munmap (reinterpret_cast<void*> (begin + bytes), first + kHugePage - begin);
+        return (reinterpret_cast<void*> (begin));
+      }
+#endif
+
       static std::size_t
       roundToPages (std::size_t bytes)
       {

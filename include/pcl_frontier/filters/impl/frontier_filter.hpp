@@ -214,6 +214,7 @@ pcl_frontier::FrontierFilter<PointT>::prepareScoresAndSearch ()
     ScoreCloud ().swap (scores_);
     scores_.reserve (indices_->size ());
     adviseHugePages (scores_.data (), indices_->size () * sizeof (FrontierScore));
+    prefaultPages (scores_.data (), indices_->size () * sizeof (FrontierScore), threads_);
   }
   scores_.resize (indices_->size ());
   scores_.header = input_->header;

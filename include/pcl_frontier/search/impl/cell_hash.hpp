@@ -156,6 +156,10 @@ pcl_frontier::search::CellHash<PointT>::buildIndex ()
     try
     {
       Chunk& part = parts[t];
+      // Consecutive points mostly share a cell (scans and maps are stored in sweep order): the
+      // last cell's number is reused without a look-up.
+      CellCoordinates last{0, 0, 0};
+      std::uint32_t last_id = CellTable::kEmpty;
       for (std::size_t k = n * t / chunks, end = n * (t + 1) / chunks; k < end; ++k)
       {
         local[k] = CellTable::kEmpty;
@@ -171,15 +175,20 @@ pcl_frontier::search::CellHash<PointT>::buildIndex ()
           ++part.out_of_grid;
           continue;
         }
-        std::uint32_t& id = part.table.insert (c);
-        if (id == CellTable::kEmpty)
+        if (last_id == CellTable::kEmpty || !(c == last))
         {
-          id = static_cast<std::uint32_t> (part.cells.size ());
-          part.cells.push_back (c);
-          part.counts.push_back (0);
+          std::uint32_t& id = part.table.insert (c);
+          if (id == CellTable::kEmpty)
+          {
+            id = static_cast<std::uint32_t> (part.cells.size ());
+            part.cells.push_back (c);
+            part.counts.push_back (0);
+          }
+          last = c;
+          last_id = id;
         }
-        local[k] = id;
-        ++part.counts[id];
+        local[k] = last_id;
+        ++part.counts[last_id];
       }
       part.table = CellTable ();
     }
@@ -194,6 +203,13 @@ pcl_frontier::search::CellHash<PointT>::buildIndex ()
 
   // Merge: global cell numbers by first appearance, then each chunk's place in each cell.
   std::vector<std::vector<std::uint32_t> > global (chunks);
+  // Room for the largest chunk's cells, at most the whole's, at once: fewer tables to fault in
+  // than growth from empty gives, and the same final capacity for every thread count.
+  std::size_t chunk_cells = 0;
+  for (const Chunk& part : parts)
+    chunk_cells = std::max (chunk_cells, part.cells.size ());
+  cells_.reserve (chunk_cells);
+  cell_records_.reserve (chunk_cells);
   for (std::size_t t = 0; t < chunks; ++t)
   {
     Chunk& part = parts[t];
