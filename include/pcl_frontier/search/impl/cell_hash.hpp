@@ -177,15 +177,16 @@ pcl_frontier::search::CellHash<PointT>::buildIndex ()
         }
         if (last_id == CellTable::kEmpty || !(c == last))
         {
-          std::uint32_t& id = part.table.insert (c);
-          if (id == CellTable::kEmpty)
+          // The inline look-up first; the table grows only for a cell seen for the first time.
+          last_id = part.table.find (c);
+          if (last_id == CellTable::kEmpty)
           {
-            id = static_cast<std::uint32_t> (part.cells.size ());
+            last_id = static_cast<std::uint32_t> (part.cells.size ());
+            part.table.insert (c) = last_id;
             part.cells.push_back (c);
             part.counts.push_back (0);
           }
           last = c;
-          last_id = id;
         }
         local[k] = last_id;
         ++part.counts[last_id];
