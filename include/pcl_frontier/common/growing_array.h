@@ -62,7 +62,8 @@ namespace pcl_frontier
     const std::uintptr_t begin = reinterpret_cast<std::uintptr_t> (data) & ~(page - 1);
     const std::uintptr_t end =
       (reinterpret_cast<std::uintptr_t> (data) + bytes + page - 1) & ~(page - 1);
-    const auto parts = static_cast<std::ptrdiff_t> (std::max (1u, threads));
+    // Below a few huge pages one call does it (no thread team for a small array).
+    const auto parts = static_cast<std::ptrdiff_t> (bytes < 4 * huge ? 1u : std::max (1u, threads));
 #pragma omp parallel for num_threads(parts) schedule(static, 1)
     for (std::ptrdiff_t t = 0; t < parts; ++t)
     {
@@ -96,7 +97,9 @@ namespace pcl_frontier
     * by one. On Linux, GrowingArray keeps its records
     * in an anonymous memory mapping and grows it with mremap, which moves the page table and
     * neither copies nor touches the records already written; only pages written for the first
-    * time are faulted in. Elsewhere it uses std::realloc (which may copy).
+    * time are faulted in. From 2 MiB on, the mapping starts at a 2 MiB boundary and ends at
+    * one, so that all of it can be backed by huge pages. Elsewhere it uses std::realloc (which
+    * may copy).
     *
     * Capacity beyond size() is address space only: its pages are never written until the array
     * reaches them, so memoryBytes() counts the pages written, not the capacity.
