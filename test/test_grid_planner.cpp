@@ -226,3 +226,40 @@ TEST (GridPlanner, StartNearAWallSnapsToTheNearestTraversableCell)
   // Beyond radius + one cell from any traversable cell: no start.
   EXPECT_FALSE (planner.computeCosts (Eigen::Vector3f (-0.7f, 2.1f, 0.f)));
 }
+
+TEST (GridPlanner, BlindStartPlansFromEveryTraversableCellInReach)
+{
+  // The robot stands at (0.1, 0.1) with no mapped floor within 2.6 m (a lidar's blind zone).
+  // Nearest to it, 3.0 m east, lies a fragment of floor (5 x 5 cells) whose only traversable
+  // cell is (15, 0): a rough floor seen sparsely leaves such fragments. The real floor begins
+  // 3.2 m west.
+  Cloud::Ptr cloud (new Cloud);
+  addFlat (*cloud, 2.6f, 3.6f, -0.4f, 0.6f, 0.f);
+  addFlat (*cloud, -6.f, -2.7f, -2.f, 2.2f, 0.f);
+  Grid grid;
+  build (grid, cloud);
+  Planner planner;
+  planner.setGrid (grid);
+  const Eigen::Vector3f robot (0.1f, 0.1f, 0.f), west (-4.9f, 0.1f, 0.f);
+  ASSERT_TRUE (grid.isTraversable (Cell (15, 0)));
+  ASSERT_FALSE (planner.computeCosts (robot));
+  // Planning from the nearest traversable cell alone strands the robot on the fragment.
+  ASSERT_TRUE (planner.computeCosts (grid.cellCentre (Cell (15, 0))));
+  EXPECT_EQ (planner.reachedCount (), 1u);
+  EXPECT_FALSE (std::isfinite (planner.costTo (west)));
+  // From every cell within 4 m, each at its distance: the west floor costs the straight 5.0 m
+  // (3.2 m to its first traversable cell on the line, then 9 cells), which bounds any path.
+  ASSERT_TRUE (planner.computeCostsWithin (robot, 4.f));
+  EXPECT_TRUE (planner.getStartCell () == Cell (15, 0));
+  EXPECT_NEAR (planner.costTo (Cell (15, 0)), 3.0f, 1e-5f);
+  EXPECT_NEAR (planner.costTo (west), 5.0f, 1e-4f);
+  std::vector<Eigen::Vector3f> path;
+  ASSERT_TRUE (planner.getPath (west, path));
+  for (const auto& waypoint : path)
+    EXPECT_TRUE (grid.isTraversable (grid.cellOf (waypoint)));
+  EXPECT_GE ((path.front () - robot).head<2> ().norm () + 1e-4f, 3.2f);
+  // Nothing within the radius, or a bad radius: no costs.
+  EXPECT_FALSE (planner.computeCostsWithin (robot, 2.9f));
+  EXPECT_FALSE (std::isfinite (planner.costTo (Cell (15, 0))));
+  EXPECT_FALSE (planner.computeCostsWithin (robot, -1.f));
+}

@@ -262,26 +262,14 @@ namespace pcl_frontier
       }
 
       /** Dijkstra from the floor under \a robot (sensor position) or, when that floor lies in
-        * the lidar's blind zone (the start), from the nearest traversable cell within
-        * blind_radius; false when there is none. */
+        * the lidar's blind zone (the start), from every traversable cell within blind_radius;
+        * false when there is none. */
       bool
       computeCosts (const Eigen::Vector3f& robot)
       {
-        if (planner.computeCosts (robot - Eigen::Vector3f (0.f, 0.f, p.robot.sensor_height)))
-          return (true);
-        float best = std::numeric_limits<float>::infinity ();
-        Eigen::Vector3f from = robot;
-        for (const auto& cell : grid.getTraversableCells ())
-        {
-          const Eigen::Vector3f c = grid.cellCentre (cell);
-          const float d = (c.head<2> () - robot.head<2> ()).norm ();
-          if (d < best)
-          {
-            best = d;
-            from = c;
-          }
-        }
-        return (best <= static_cast<float> (p.blind_radius) && planner.computeCosts (from));
+        const Eigen::Vector3f floor = robot - Eigen::Vector3f (0.f, 0.f, p.robot.sensor_height);
+        return (planner.computeCosts (floor) ||
+                planner.computeCostsWithin (floor, static_cast<float> (p.blind_radius)));
       }
 
       /** The reachable, not blacklisted goal poses from \a robot, best first. */

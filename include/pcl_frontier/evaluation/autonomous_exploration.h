@@ -79,7 +79,7 @@ namespace pcl_frontier
       /** \brief How far from a cluster's goal the robot may stand, in metres (default 2). */
       double goal_search_radius = 2.0;
       /** \brief When the floor under the robot is unmapped (the lidar's blind zone around the
-        * start: an OS1-64 at 1 m sees the floor from 2.4 m on), the robot plans from the nearest
+        * start: an OS1-64 at 1 m sees the floor from 2.4 m on), the robot plans from every
         * traversable cell within this horizontal distance, in metres (default 4). */
       double blind_radius = 4.0;
       /** \brief FrontierClustering's minimum cluster size, in points or voxels (default 10). */

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace pcl_frontier
@@ -54,6 +55,15 @@ namespace pcl_frontier
         * \return false (no costs) without a grid or when no traversable cell is near start */
       bool
       computeCosts (const Eigen::Vector3f& start);
+
+      /** \brief Dijkstra from every traversable cell whose centre lies within \a radius metres
+        * (horizontally) of \a centre, each starting at its horizontal distance from \a centre:
+        * the costs of a robot whose own floor is unmapped (a lidar's blind zone), which may first
+        * reach any of those cells. Starting from the nearest one alone could strand the robot
+        * on an isolated traversable cell of a rough floor.
+        * \return false (no costs) without a grid, a finite centre and radius, or a cell in reach */
+      bool
+      computeCostsWithin (const Eigen::Vector3f& centre, float radius);
 
       /** \brief The path cost, in metres, from the last computeCosts start to the cell of \a p;
         * +inf when unreachable or before computeCosts. */
@@ -130,10 +140,11 @@ namespace pcl_frontier
                            static_cast<int> (static_cast<std::uint32_t> (k))));
       }
 
-      /** \brief Run Dijkstra (\a goal null) or A* towards \a goal from \a start into \a nodes.
+      /** \brief Run Dijkstra (\a goal null) or A* towards \a goal from the \a starts (cells
+        * with their initial costs) into \a nodes.
         * \return the goal's cost (+inf when unreached; 0 for Dijkstra) */
       float
-      search (const CellIndex& start, const CellIndex* goal,
+      search (const std::vector<std::pair<CellIndex, float>>& starts, const CellIndex* goal,
               std::unordered_map<Key, Node>& nodes) const;
 
       /** \brief Follow \a nodes' parents from \a goal back to the start. */

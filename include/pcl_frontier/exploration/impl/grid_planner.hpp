@@ -59,7 +59,8 @@ pcl_frontier::GridPlanner<PointT>::snap (const Eigen::Vector3f& p, CellIndex& ce
 
 template <typename PointT>
 float
-pcl_frontier::GridPlanner<PointT>::search (const CellIndex& start, const CellIndex* goal,
+pcl_frontier::GridPlanner<PointT>::search (const std::vector<std::pair<CellIndex, float>>& starts,
+                                           const CellIndex* goal,
                                            std::unordered_map<Key, Node>& nodes) const
 {
   using Entry = std::pair<float, Key>; // (priority, cell): equal priorities by lower key
@@ -73,8 +74,15 @@ pcl_frontier::GridPlanner<PointT>::search (const CellIndex& start, const CellInd
   };
   std::unordered_set<Key> closed;
   nodes.clear ();
-  nodes[keyOf (start)] = Node{0.f, keyOf (start)};
-  open.emplace (heuristic (grid_->cellCentre (start)), keyOf (start));
+  for (const auto& start : starts)
+  {
+    const Key key = keyOf (start.first);
+    const auto it = nodes.find (key);
+    if (it != nodes.end () && !(start.second < it->second.cost))
+      continue;
+    nodes[key] = Node{start.second, key};
+    open.emplace (start.second + heuristic (grid_->cellCentre (start.first)), key);
+  }
   while (!open.empty ())
   {
     const Key key = open.top ().second;
@@ -127,7 +135,52 @@ pcl_frontier::GridPlanner<PointT>::computeCosts (const Eigen::Vector3f& start)
   }
   if (!snap (start, start_cell_))
     return (false);
-  search (start_cell_, nullptr, nodes_);
+  search ({{start_cell_, 0.f}}, nullptr, nodes_);
+  return (true);
+}
+
+template <typename PointT>
+bool
+pcl_frontier::GridPlanner<PointT>::computeCostsWithin (const Eigen::Vector3f& centre, float radius)
+{
+  nodes_.clear ();
+  if (!grid_)
+  {
+    PCL_ERROR ("[pcl_frontier::%s::computeCostsWithin] No grid (setGrid).\n", name_.c_str ());
+    return (false);
+  }
+  if (!centre.allFinite () || !(radius >= 0.f) || !std::isfinite (radius))
+  {
+    PCL_ERROR ("[pcl_frontier::%s::computeCostsWithin] Invalid centre or radius %g m.\n",
+               name_.c_str (), radius);
+    return (false);
+  }
+  const float size = grid_->getCellSize ();
+  const CellIndex own = grid_->cellOf (centre);
+  const int n = static_cast<int> (std::ceil (radius / size)) + 1;
+  std::vector<std::pair<CellIndex, float>> starts;
+  float nearest = std::numeric_limits<float>::infinity ();
+  // By ascending (ix, iy): the start cell reported is the nearest, ties by the lower index.
+  for (int dx = -n; dx <= n; ++dx)
+    for (int dy = -n; dy <= n; ++dy)
+    {
+      const CellIndex c (own.x () + dx, own.y () + dy);
+      if (!grid_->isTraversable (c))
+        continue;
+      const Eigen::Vector3f cell_centre = grid_->cellCentre (c);
+      const float d = std::hypot (cell_centre.x () - centre.x (), cell_centre.y () - centre.y ());
+      if (d > radius)
+        continue;
+      starts.emplace_back (c, d);
+      if (d < nearest)
+      {
+        nearest = d;
+        start_cell_ = c;
+      }
+    }
+  if (starts.empty ())
+    return (false);
+  search (starts, nullptr, nodes_);
   return (true);
 }
 
@@ -196,7 +249,7 @@ pcl_frontier::GridPlanner<PointT>::planPath (const Eigen::Vector3f& start,
   if (!snap (start, from) || !snap (goal, to))
     return (false);
   std::unordered_map<Key, Node> nodes;
-  planned_cost_ = search (from, &to, nodes);
+  planned_cost_ = search ({{from, 0.f}}, &to, nodes);
   if (!std::isfinite (planned_cost_))
     return (false);
   trace (nodes, to, waypoints);
