@@ -44,12 +44,16 @@ namespace pcl_frontier
     *   4-neighbours) is steeper than max_slope_deg.
     *
     * A cell is traversable when every cell whose centre lies within GroundRobot::radius of its
-    * centre is known, not blocked and not rough. Unknown cells are never traversable, so a path
-    * over traversable cells never crosses unmapped space.
+    * centre is known and not rough, and no blocking point (a point of a blocked column at body
+    * height above that column's floor) lies within GroundRobot::radius of its centre,
+    * horizontally: the robot's disc is tested against the obstacles' own positions, not their
+    * whole cells, so a doorway of width w passes a cell centre on its middle line iff w > 2
+    * radius (and in any alignment iff w > 2 radius + cell size). Unknown cells are never
+    * traversable, so a path over traversable cells never crosses unmapped space.
     *
     * update (added) takes the indices of the points appended to the map since the last call
     * (PointCloudMap::insert's result) and re-evaluates only the cells near them (within radius +
-    * 3 cells: support, filling and roughness each look one cell further); the grid is then identical to compute () on the whole map, whatever the order in
+    * 3.5 cells: support, filling and roughness each look one cell further); the grid is then identical to compute () on the whole map, whatever the order in
     * which the points arrived, because each cell is a function of the sorted heights of its
     * column and of its neighbours.
     * \code
@@ -211,6 +215,10 @@ namespace pcl_frontier
       {
           /** \brief The heights of the column's points, ascending. */
           std::vector<float> z;
+          /** \brief The column's points, in the order they arrived. */
+          std::vector<Eigen::Vector3f> points;
+          /** \brief The x, y of the points at body height above the floor (blocking points). */
+          std::vector<Eigen::Vector2f> obstacles;
           /** \brief The floor from the column's own supported points; NaN when none. */
           float own_floor = std::numeric_limits<float>::quiet_NaN ();
           /** \brief The floor height (own or filled); NaN when unknown. */
@@ -278,8 +286,11 @@ namespace pcl_frontier
       CloudConstPtr input_;
       /** \brief The columns by key. */
       std::unordered_map<Key, Column> columns_;
-      /** \brief Cell offsets (dx, dy) of the footprint. */
+      /** \brief Cell offsets (dx, dy) of the footprint: the cells whose centre lies within the
+        * radius. */
       std::vector<Eigen::Vector2i> footprint_;
+      /** \brief Cells (Chebyshev) within which a blocking point can lie within the radius. */
+      int obstacle_reach_ = 0;
       /** \brief Number of traversable cells. */
       std::size_t traversable_count_ = 0;
       /** \brief compute () ran with the current parameters and input. */

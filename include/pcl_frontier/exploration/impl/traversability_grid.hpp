@@ -72,6 +72,7 @@ pcl_frontier::TraversabilityGrid<PointT>::compute ()
     for (int dy = -reach; dy <= reach; ++dy)
       if (std::hypot (static_cast<float> (dx), static_cast<float> (dy)) * cell_ <= robot_.radius)
         footprint_.emplace_back (dx, dy);
+  obstacle_reach_ = static_cast<int> (std::ceil (robot_.radius / cell_ + 0.5f));
   std::vector<Key> touched;
   for (std::size_t i = 0; i < input_->size (); ++i)
     addPoint (static_cast<pcl::index_t> (i), touched);
@@ -112,7 +113,9 @@ pcl_frontier::TraversabilityGrid<PointT>::addPoint (pcl::index_t index, std::vec
     return (false);
   const CellIndex c = cellOf (p.getVector3fMap ());
   const Key key = keyOf (c.x (), c.y ());
-  columns_[key].z.push_back (p.z);
+  Column& column = columns_[key];
+  column.z.push_back (p.z);
+  column.points.push_back (p.getVector3fMap ());
   touched.push_back (key);
   return (true);
 }
@@ -239,9 +242,22 @@ pcl_frontier::TraversabilityGrid<PointT>::fitsFootprint (int ix, int iy) const
   for (const auto& offset : footprint_)
   {
     const Column* c = find (ix + offset.x (), iy + offset.y ());
-    if (!c || std::isnan (c->floor) || c->blocked || c->rough)
+    if (!c || std::isnan (c->floor) || c->rough)
       return (false);
   }
+  const Eigen::Vector2f centre ((static_cast<float> (ix) + 0.5f) * cell_,
+                                (static_cast<float> (iy) + 0.5f) * cell_);
+  const float squared = robot_.radius * robot_.radius;
+  for (int dx = -obstacle_reach_; dx <= obstacle_reach_; ++dx)
+    for (int dy = -obstacle_reach_; dy <= obstacle_reach_; ++dy)
+    {
+      const Column* c = find (ix + dx, iy + dy);
+      if (!c || !c->blocked)
+        continue;
+      for (const auto& obstacle : c->obstacles)
+        if ((obstacle - centre).squaredNorm () <= squared)
+          return (false);
+    }
   return (true);
 }
 
@@ -271,11 +287,19 @@ pcl_frontier::TraversabilityGrid<PointT>::refresh (std::vector<Key> touched)
     Column& column = columns_[key];
     column.floor = std::isnan (column.own_floor) ? filled : column.own_floor;
     column.blocked = false;
+    column.obstacles.clear ();
     if (std::isnan (column.floor))
       continue;
-    const auto low =
-      std::upper_bound (column.z.begin (), column.z.end (), column.floor + robot_.max_step);
-    column.blocked = low != column.z.end () && *low <= column.floor + robot_.height;
+    // Sorted by position, so the list does not depend on the order the points arrived in.
+    for (const auto& q : column.points)
+      if (q.z () > column.floor + robot_.max_step && q.z () <= column.floor + robot_.height)
+        column.obstacles.push_back (Eigen::Vector2f (q.x (), q.y ()));
+    std::sort (column.obstacles.begin (), column.obstacles.end (),
+               [] (const Eigen::Vector2f& a, const Eigen::Vector2f& b)
+               {
+                 return (a.x () < b.x () || (a.x () == b.x () && a.y () < b.y ()));
+               });
+    column.blocked = !column.obstacles.empty ();
   }
   const std::vector<Key> rough = dilate (floors, 1, false);
   for (const Key key : rough)
@@ -285,8 +309,7 @@ pcl_frontier::TraversabilityGrid<PointT>::refresh (std::vector<Key> touched)
       !std::isnan (column.floor) &&
       isRough (static_cast<int> (key >> 32), static_cast<int> (static_cast<std::uint32_t> (key)));
   }
-  const int reach = static_cast<int> (std::ceil (robot_.radius / cell_));
-  for (const Key key : dilate (rough, reach, false))
+  for (const Key key : dilate (rough, std::max (obstacle_reach_, 1), false))
   {
     Column& column = columns_[key];
     const bool traversable = fitsFootprint (static_cast<int> (key >> 32),
