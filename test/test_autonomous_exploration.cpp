@@ -121,8 +121,16 @@ TEST (AutonomousExploration, PathsCrossOnlyMappedTraversableFloorAndFrontiersSta
       // Goals are ranked by utility, highest first, with the planner's path cost in it.
       for (std::size_t k = 1; k < state.goals->size (); ++k)
         EXPECT_GE ((*state.goals)[k - 1].utility, (*state.goals)[k].utility);
-      EXPECT_NEAR (state.goal->path_cost, polylineLength (*state.path),
-                   1e-3f * (1.f + state.goal->path_cost));
+      // The cost is the path's length; from a blind start (no mapped floor under the robot),
+      // plus the straight distance to the path's first cell.
+      const Eigen::Vector3f robot = exploration.getMapperPoses ().back ().translation ();
+      const float length = polylineLength (*state.path);
+      const float blind = (state.path->front () - robot).head<2> ().norm ();
+      const float tolerance = 1e-3f * (1.f + state.goal->path_cost);
+      EXPECT_TRUE (std::abs (state.goal->path_cost - length) < tolerance ||
+                   std::abs (state.goal->path_cost - length - blind) < tolerance)
+        << "cycle " << state.cycle << ": cost " << state.goal->path_cost << ", path " << length
+        << ", blind " << blind;
     });
   std::vector<CycleRecord> cycles;
   ExplorationSummary summary;
@@ -186,6 +194,8 @@ TEST (AutonomousExploration, BlacklistedPlacesAreNeverChosenAgain)
       EXPECT_FALSE (state.blacklist->contains (state.goal->position)) << "cycle " << state.cycle;
       for (const auto& entry : state.blacklist->getEntries ())
         EXPECT_GT ((state.goal->position - entry.centre).norm (), entry.radius);
+      // A chosen goal is worth its path.
+      EXPECT_GT (state.goal->utility, p.min_utility) << "cycle " << state.cycle;
       chosen.push_back (state.goal->position);
     });
   std::vector<CycleRecord> cycles;

@@ -182,6 +182,11 @@ namespace pcl_frontier
                    value.first, value.second);
         return (false);
       }
+    if (std::isnan (p.min_utility))
+    {
+      PCL_ERROR ("[pcl_frontier::AutonomousExploration] Invalid minimum utility NaN.\n");
+      return (false);
+    }
     if (p.max_visits < 1 || p.min_cluster_size < 1 || p.min_floor_points < 1)
     {
       PCL_ERROR ("[pcl_frontier::AutonomousExploration] Invalid max visits %u, minimum cluster "
@@ -326,6 +331,13 @@ namespace pcl_frontier
         return (visits.back ());
       }
 
+      /** Whether \a goal promises more than min_utility (Yamauchi's nearest frontier takes any). */
+      bool
+      worthIt (const GoalPose& goal) const
+      {
+        return (p.method == ExplorationMethod::VoxelNearest || goal.utility > p.min_utility);
+      }
+
       /** The best goal of \a poses that is neither retired nor unplannable, with its path;
         * retires and blacklists on the way. Null when none is left. */
       const GoalPose*
@@ -335,6 +347,8 @@ namespace pcl_frontier
         for (const auto& goal : poses)
         {
           if (self.blacklist_.contains (goal.position))
+            continue;
+          if (!worthIt (goal))
             continue;
           if (visitAt (goal.position).count >= p.max_visits ||
               !planner.getPath (goal.position, path) || path.empty ())
@@ -473,9 +487,10 @@ namespace pcl_frontier
       const GoalPose* goal = run.choose (poses, path);
       record.goals_left =
         static_cast<std::size_t> (std::count_if (poses.begin (), poses.end (),
-                                                 [this] (const GoalPose& g)
+                                                 [this, &run] (const GoalPose& g)
                                                  {
-                                                   return (!blacklist_.contains (g.position));
+                                                   return (!blacklist_.contains (g.position) &&
+                                                           run.worthIt (g));
                                                  }));
       run.cycle_cpu_ms += cpuMilliseconds (cpu);
       if (cycle_callback_)
