@@ -148,6 +148,33 @@ TEST (TraversabilityGrid, SlopeLimit)
   }
 }
 
+TEST (TraversabilityGrid, SlopeBelowTheLimitIsNoStepOnDiagonalOrCoarseCells)
+{
+  // A ramp rising along the diagonal x = y on 0.3 m cells, with the default robot (0.15 m steps,
+  // 30 degrees): 22 degrees rise 0.171 m between diagonal neighbours, more than max_step but
+  // within the slope's own rise (climbable); 35 degrees exceed the slope limit.
+  for (const float degrees : {15.f, 22.f, 35.f})
+  {
+    const float gradient = std::tan (degrees * static_cast<float> (M_PI) / 180.f);
+    Cloud::Ptr cloud (new Cloud);
+    addFloor (*cloud, 0.f, 6.f, 0.f, 6.f,
+              [gradient] (float x, float y)
+              {
+                return (gradient * (x + y) / std::sqrt (2.f));
+              });
+    Grid grid;
+    grid.setCellSize (0.3f);
+    grid.setInputCloud (cloud);
+    ASSERT_TRUE (grid.compute ());
+    const bool climbable = degrees < grid.getRobot ().max_slope_deg;
+    for (int k = 4; k < 16; ++k)
+      EXPECT_EQ (grid.isTraversable (Cell (k, k)), climbable) << degrees << " deg, cell " << k;
+  }
+  GroundRobot robot;
+  EXPECT_FLOAT_EQ (robot.climbable (0.1f), robot.max_step);
+  EXPECT_NEAR (robot.climbable (1.f), std::tan (robot.max_slope_deg * M_PI / 180.0), 1e-6);
+}
+
 TEST (TraversabilityGrid, UnmappedFloorIsUnknownAndNeverTraversable)
 {
   // A floor with a hole of 4 x 4 cells (ix, iy = 9..12) and one missing row of cells (iy = 16).

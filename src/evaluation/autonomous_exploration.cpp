@@ -182,11 +182,6 @@ namespace pcl_frontier
                    value.first, value.second);
         return (false);
       }
-    if (std::isnan (p.min_utility))
-    {
-      PCL_ERROR ("[pcl_frontier::AutonomousExploration] Invalid minimum utility NaN.\n");
-      return (false);
-    }
     if (p.max_visits < 1 || p.min_cluster_size < 1 || p.min_floor_points < 1)
     {
       PCL_ERROR ("[pcl_frontier::AutonomousExploration] Invalid max visits %u, minimum cluster "
@@ -227,6 +222,7 @@ namespace pcl_frontier
         self.true_poses_.push_back (truth);
         self.mapper_poses_.push_back (believed);
         const pcl::Indices& added = sim.getLastAdded ();
+        last_added = added.size ();
         pending.insert (pending.end (), added.begin (), added.end ());
         if (p.method == ExplorationMethod::PointCloud)
           cycle_cpu_ms += record.mapper_cpu_ms + (sim.getParameters ().plane_projection
@@ -302,7 +298,7 @@ namespace pcl_frontier
         clustering.setStandOff (p.standoff);
         clustering.setSizeWeight (p.size_weight);
         clustering.setDistanceWeight (p.distance_weight);
-        std::vector<FrontierCluster> clusters;
+        clusters.clear ();
         clustering.extract (clusters);
         finder.compute (clusters, grid, planner, poses);
         poses.erase (std::remove_if (poses.begin (), poses.end (),
@@ -331,13 +327,6 @@ namespace pcl_frontier
         return (visits.back ());
       }
 
-      /** Whether \a goal promises more than min_utility (Yamauchi's nearest frontier takes any). */
-      bool
-      worthIt (const GoalPose& goal) const
-      {
-        return (p.method == ExplorationMethod::VoxelNearest || goal.utility > p.min_utility);
-      }
-
       /** The best goal of \a poses that is neither retired nor unplannable, with its path;
         * retires and blacklists on the way. Null when none is left. */
       const GoalPose*
@@ -347,8 +336,6 @@ namespace pcl_frontier
         for (const auto& goal : poses)
         {
           if (self.blacklist_.contains (goal.position))
-            continue;
-          if (!worthIt (goal))
             continue;
           if (visitAt (goal.position).count >= p.max_visits ||
               !planner.getPath (goal.position, path) || path.empty ())
@@ -422,6 +409,8 @@ namespace pcl_frontier
       GridPlanner<pcl::PointXYZ> planner;
       GoalPoseFinder<pcl::PointXYZ> finder;
       std::vector<Visit> visits;
+      std::vector<FrontierCluster> clusters; ///< the last goals () call's clusters
+      std::size_t last_added = 0;            ///< map points the last scan added
       pcl::Indices pending;
       Eigen::Vector3f position = Eigen::Vector3f::Zero (); ///< believed sensor position
       float yaw = 0.f;
@@ -487,10 +476,9 @@ namespace pcl_frontier
       const GoalPose* goal = run.choose (poses, path);
       record.goals_left =
         static_cast<std::size_t> (std::count_if (poses.begin (), poses.end (),
-                                                 [this, &run] (const GoalPose& g)
+                                                 [this] (const GoalPose& g)
                                                  {
-                                                   return (!blacklist_.contains (g.position) &&
-                                                           run.worthIt (g));
+                                                   return (!blacklist_.contains (g.position));
                                                  }));
       run.cycle_cpu_ms += cpuMilliseconds (cpu);
       if (cycle_callback_)
@@ -509,9 +497,14 @@ namespace pcl_frontier
       {
         record.goal = goal->position;
         const GoalPose chosen_goal = *goal;
+        const std::size_t promised = run.clusters[chosen_goal.cluster].size ();
         if (!run.drive (path, chosen_goal.yaw))
           return (false);
         ++run.visitAt (chosen_goal.position).count;
+        // The scan at the goal added fewer map points than its cluster had frontier points: the
+        // frontier is a shadow this viewpoint cannot open, retired now rather than revisited.
+        if (parameters_.retire_without_gain && run.last_added < promised)
+          blacklist_.add (chosen_goal.position, static_cast<float> (parameters_.blacklist_radius));
       }
       record.path_length = run.path_length;
       record.observed_fraction = simulation_.getGroundTruth ().observedFraction ();

@@ -23,7 +23,7 @@ namespace pcl_frontier
   /** \brief GridPlanner finds shortest paths between traversable cells of a TraversabilityGrid,
     * 8-connected, the cost of a move being the metres driven: the 3D distance between the two
     * cells' centres on their floors. A diagonal move needs both cells beside it traversable
-    * (no corner cutting), and a move never climbs more than GroundRobot::max_step.
+    * (no corner cutting), and a move never climbs more than GroundRobot::climbable over its length.
     *
     * computeCosts (start) runs Dijkstra from the robot to every reachable cell, so that the
     * goals are ranked by the length of the path to them (costTo), and getPath follows its tree;

@@ -8,6 +8,9 @@
  */
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 namespace pcl_frontier
 {
   /** \brief A ground robot's footprint, body height and mobility limits, in metres and degrees
@@ -35,5 +38,16 @@ namespace pcl_frontier
       /** \brief Height of the lidar above the floor, in metres (default 0.6): a pose's sensor
         * position is its floor point + sensor_height. */
       float sensor_height = 0.6f;
+
+      /** \brief The largest floor height change, in metres, between two floor points \a
+        * horizontal metres apart that the robot can drive: a step of max_step, or the rise of a
+        * max_slope_deg slope over that distance when it is more (a slope is judged by its
+        * gradient, not as a step). */
+      inline float
+      climbable (float horizontal) const
+      {
+        return (std::max (max_step,
+                          horizontal * std::tan (max_slope_deg * static_cast<float> (M_PI) / 180.f)));
+      }
   };
 } // namespace pcl_frontier

@@ -66,7 +66,7 @@ pcl_frontier::GridPlanner<PointT>::search (const std::vector<std::pair<CellIndex
   using Entry = std::pair<float, Key>; // (priority, cell): equal priorities by lower key
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   const float size = grid_->getCellSize ();
-  const float max_step = grid_->getRobot ().max_step;
+  const GroundRobot& robot = grid_->getRobot ();
   const Eigen::Vector3f goal_centre = goal ? grid_->cellCentre (*goal) : Eigen::Vector3f::Zero ();
   const auto heuristic = [&] (const Eigen::Vector3f& centre)
   {
@@ -107,10 +107,10 @@ pcl_frontier::GridPlanner<PointT>::search (const std::vector<std::pair<CellIndex
           continue;
         const Eigen::Vector3f next_centre = grid_->cellCentre (next);
         const float dz = next_centre.z () - centre.z ();
-        if (std::abs (dz) > max_step)
+        const float apart = std::sqrt (static_cast<float> (dx * dx + dy * dy)) * size;
+        if (std::abs (dz) > robot.climbable (apart))
           continue;
-        const float step =
-          std::sqrt (static_cast<float> (dx * dx + dy * dy) * size * size + dz * dz);
+        const float step = std::sqrt (apart * apart + dz * dz);
         const float next_cost = cost + step;
         const Key next_key = keyOf (next);
         const auto it = nodes.find (next_key);

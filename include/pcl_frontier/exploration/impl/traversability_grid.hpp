@@ -147,7 +147,8 @@ pcl_frontier::TraversabilityGrid<PointT>::ownFloor (int ix, int iy) const
     return (std::numeric_limits<float>::quiet_NaN ());
   for (const float z : self->z)
   {
-    if (z > *lowest + robot_.max_step)
+    // A slope rises between the cell's points and a diagonal neighbour's as much as a step.
+    if (z > *lowest + robot_.climbable (std::sqrt (2.f) * cell_))
       break;
     const auto lo = std::lower_bound (around.begin (), around.end (), z - half);
     const auto hi = std::upper_bound (around.begin (), around.end (), z + half);
@@ -168,7 +169,8 @@ pcl_frontier::TraversabilityGrid<PointT>::filledFloor (int ix, int iy) const
     const Column* a = find (ix + d[0], iy + d[1]);
     const Column* b = find (ix - d[0], iy - d[1]);
     if (a && b && !std::isnan (a->own_floor) && !std::isnan (b->own_floor) &&
-        std::abs (a->own_floor - b->own_floor) <= robot_.max_step)
+        std::abs (a->own_floor - b->own_floor) <=
+          robot_.climbable (2.f * cell_))
       return (0.5f * (a->own_floor + b->own_floor));
   }
   return (std::numeric_limits<float>::quiet_NaN ());
@@ -213,7 +215,8 @@ pcl_frontier::TraversabilityGrid<PointT>::isRough (int ix, int iy) const
     for (int dy = -1; dy <= 1; ++dy)
     {
       const Column* n = (dx || dy) ? find (ix + dx, iy + dy) : nullptr;
-      if (n && !std::isnan (n->floor) && std::abs (n->floor - f) > robot_.max_step)
+      const float apart = std::hypot (static_cast<float> (dx), static_cast<float> (dy)) * cell_;
+      if (n && !std::isnan (n->floor) && std::abs (n->floor - f) > robot_.climbable (apart))
         return (true);
     }
   // Gradient by central (or one-sided) differences over the known 4-neighbours.
