@@ -148,31 +148,16 @@ TEST (TraversabilityGrid, SlopeLimit)
   }
 }
 
-TEST (TraversabilityGrid, SlopeBelowTheLimitIsNoStepOnDiagonalOrCoarseCells)
+TEST (TraversabilityGrid, ClimbableIsTheStepOrTheSlopesRise)
 {
-  // A ramp rising along the diagonal x = y on 0.3 m cells, with the default robot (0.15 m steps,
-  // 30 degrees): 22 degrees rise 0.171 m between diagonal neighbours, more than max_step but
-  // within the slope's own rise (climbable); 35 degrees exceed the slope limit.
-  for (const float degrees : {15.f, 22.f, 35.f})
-  {
-    const float gradient = std::tan (degrees * static_cast<float> (M_PI) / 180.f);
-    Cloud::Ptr cloud (new Cloud);
-    addFloor (*cloud, 0.f, 6.f, 0.f, 6.f,
-              [gradient] (float x, float y)
-              {
-                return (gradient * (x + y) / std::sqrt (2.f));
-              });
-    Grid grid;
-    grid.setCellSize (0.3f);
-    grid.setInputCloud (cloud);
-    ASSERT_TRUE (grid.compute ());
-    const bool climbable = degrees < grid.getRobot ().max_slope_deg;
-    for (int k = 4; k < 16; ++k)
-      EXPECT_EQ (grid.isTraversable (Cell (k, k)), climbable) << degrees << " deg, cell " << k;
-  }
+  // Between neighbours a slope within the limit is no step: the limit is the larger of max_step
+  // and the rise of max_slope_deg over the distance (0.173 m across a 0.3 m cell, 0.245 m across
+  // its diagonal, for 0.15 m and 30 degrees).
   GroundRobot robot;
   EXPECT_FLOAT_EQ (robot.climbable (0.1f), robot.max_step);
-  EXPECT_NEAR (robot.climbable (1.f), std::tan (robot.max_slope_deg * M_PI / 180.0), 1e-6);
+  EXPECT_NEAR (robot.climbable (0.3f), 0.3 * std::tan (M_PI / 6.0), 1e-6);
+  EXPECT_NEAR (robot.climbable (0.3f * std::sqrt (2.f)), 0.3 * std::sqrt (2.0) * std::tan (M_PI / 6.0),
+               1e-6);
 }
 
 TEST (TraversabilityGrid, UnmappedFloorIsUnknownAndNeverTraversable)

@@ -222,7 +222,6 @@ namespace pcl_frontier
         self.true_poses_.push_back (truth);
         self.mapper_poses_.push_back (believed);
         const pcl::Indices& added = sim.getLastAdded ();
-        last_added = added.size ();
         pending.insert (pending.end (), added.begin (), added.end ());
         if (p.method == ExplorationMethod::PointCloud)
           cycle_cpu_ms += record.mapper_cpu_ms + (sim.getParameters ().plane_projection
@@ -298,7 +297,7 @@ namespace pcl_frontier
         clustering.setStandOff (p.standoff);
         clustering.setSizeWeight (p.size_weight);
         clustering.setDistanceWeight (p.distance_weight);
-        clusters.clear ();
+        std::vector<FrontierCluster> clusters;
         clustering.extract (clusters);
         finder.compute (clusters, grid, planner, poses);
         poses.erase (std::remove_if (poses.begin (), poses.end (),
@@ -409,8 +408,6 @@ namespace pcl_frontier
       GridPlanner<pcl::PointXYZ> planner;
       GoalPoseFinder<pcl::PointXYZ> finder;
       std::vector<Visit> visits;
-      std::vector<FrontierCluster> clusters; ///< the last goals () call's clusters
-      std::size_t last_added = 0;            ///< map points the last scan added
       pcl::Indices pending;
       Eigen::Vector3f position = Eigen::Vector3f::Zero (); ///< believed sensor position
       float yaw = 0.f;
@@ -497,14 +494,9 @@ namespace pcl_frontier
       {
         record.goal = goal->position;
         const GoalPose chosen_goal = *goal;
-        const std::size_t promised = run.clusters[chosen_goal.cluster].size ();
         if (!run.drive (path, chosen_goal.yaw))
           return (false);
         ++run.visitAt (chosen_goal.position).count;
-        // The scan at the goal added fewer map points than its cluster had frontier points: the
-        // frontier is a shadow this viewpoint cannot open, retired now rather than revisited.
-        if (parameters_.retire_without_gain && run.last_added < promised)
-          blacklist_.add (chosen_goal.position, static_cast<float> (parameters_.blacklist_radius));
       }
       record.path_length = run.path_length;
       record.observed_fraction = simulation_.getGroundTruth ().observedFraction ();

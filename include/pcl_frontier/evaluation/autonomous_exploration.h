@@ -74,10 +74,6 @@ namespace pcl_frontier
       /** \brief A goal reached this many times that is still chosen is retired (blacklisted)
         * (default 2; >= 1). */
       unsigned int max_visits = 2;
-      /** \brief Retire a goal at once when the scan taken at it added fewer map points than its
-        * cluster had frontier points (default true): the visit gained less surface than the
-        * frontier promised, so the frontier is a shadow that viewpoint cannot open. */
-      bool retire_without_gain = false;
       /** \brief Radius of a blacklisted or retired goal's surroundings, in metres (default 1). */
       double blacklist_radius = 1.0;
       /** \brief How far from a cluster's goal the robot may stand, in metres (default 2). */
@@ -162,9 +158,8 @@ namespace pcl_frontier
     * every method keeps that map for planning, so only the frontiers (and hence the goals)
     * differ between methods. A goal that cannot be planned to is blacklisted with its
     * surroundings (blacklist_radius); a goal reached max_visits times and chosen again (a
-    * shadow that scanning cannot close) is retired the same way, and so is a goal whose scan
-    * added fewer map points than its cluster's frontier points (retire_without_gain); a
-    * blacklisted place is never chosen again.
+    * shadow that scanning cannot close) is retired the same way; a blacklisted place is never
+    * chosen again.
     *
     * With drift, the robot believes it follows its path in the map frame; its true pose is the
     * believed one moved by a random walk of drift_translation metres and drift_rotation_deg

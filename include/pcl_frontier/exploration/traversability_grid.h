@@ -30,12 +30,11 @@ namespace pcl_frontier
     * - floor: the lowest point of the column that is supported, i.e. whose band [z - floor band
     *   / 2, z + floor band / 2] holds at least the minimum number of points of the cell and its
     *   8 neighbours (a lidar map samples its floor in rings, 1 to 4 points per 0.2 m cell), and
-    *   that lies at most GroundRobot::climbable (cell diagonal) above the lowest supported point
-    *   of those 9 cells (a column
+    *   that lies at most max_step above the lowest supported point of those 9 cells (a column
     *   holding only a tunnel's ceiling or a ledge has no floor of its own); the floor height is
     *   the median of the supporting points. Lone lower points (noise) are skipped. A cell
     *   without a supported floor of its own is filled when two opposite neighbours (along x, y or a
-    *   diagonal) have floors within climbable (2 cells) of each other: the mean of the first such pair (a gap
+    *   diagonal) have floors within max_step of each other: the mean of the first such pair (a gap
     *   of one cell between two lidar rings), so the floor is interpolated, never extrapolated
     *   beyond the mapped floor. Any other cell is unknown.
     * - blocked: a point of the column lies in (floor + max_step, floor + height]: a wall, a beam

@@ -147,8 +147,7 @@ pcl_frontier::TraversabilityGrid<PointT>::ownFloor (int ix, int iy) const
     return (std::numeric_limits<float>::quiet_NaN ());
   for (const float z : self->z)
   {
-    // A slope rises between the cell's points and a diagonal neighbour's as much as a step.
-    if (z > *lowest + robot_.climbable (std::sqrt (2.f) * cell_))
+    if (z > *lowest + robot_.max_step)
       break;
     const auto lo = std::lower_bound (around.begin (), around.end (), z - half);
     const auto hi = std::upper_bound (around.begin (), around.end (), z + half);
@@ -169,8 +168,7 @@ pcl_frontier::TraversabilityGrid<PointT>::filledFloor (int ix, int iy) const
     const Column* a = find (ix + d[0], iy + d[1]);
     const Column* b = find (ix - d[0], iy - d[1]);
     if (a && b && !std::isnan (a->own_floor) && !std::isnan (b->own_floor) &&
-        std::abs (a->own_floor - b->own_floor) <=
-          robot_.climbable (2.f * cell_))
+        std::abs (a->own_floor - b->own_floor) <= robot_.max_step)
       return (0.5f * (a->own_floor + b->own_floor));
   }
   return (std::numeric_limits<float>::quiet_NaN ());
