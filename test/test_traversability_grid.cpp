@@ -156,8 +156,8 @@ TEST (TraversabilityGrid, ClimbableIsTheStepOrTheSlopesRise)
   GroundRobot robot;
   EXPECT_FLOAT_EQ (robot.climbable (0.1f), robot.max_step);
   EXPECT_NEAR (robot.climbable (0.3f), 0.3 * std::tan (M_PI / 6.0), 1e-6);
-  EXPECT_NEAR (robot.climbable (0.3f * std::sqrt (2.f)), 0.3 * std::sqrt (2.0) * std::tan (M_PI / 6.0),
-               1e-6);
+  EXPECT_NEAR (robot.climbable (0.3f * std::sqrt (2.f)),
+               0.3 * std::sqrt (2.0) * std::tan (M_PI / 6.0), 1e-6);
 }
 
 TEST (TraversabilityGrid, UnmappedFloorIsUnknownAndNeverTraversable)
@@ -317,7 +317,8 @@ namespace
     for (int k = 0; k * pcl_frontier_test::kSpacing < 3.f; ++k)
       for (const float sign : {-1.f, 1.f})
       {
-        const float y = c + sign * (0.5f * w + static_cast<float> (k) * pcl_frontier_test::kSpacing);
+        const float y =
+          c + sign * (0.5f * w + static_cast<float> (k) * pcl_frontier_test::kSpacing);
         for (float x = 2.725f; x < 3.f && std::abs (y) < 3.f; x += pcl_frontier_test::kSpacing)
           for (float z = 0.025f; z < 2.f; z += pcl_frontier_test::kSpacing)
             cloud->push_back (pcl::PointXYZ (x, y, z));

@@ -46,8 +46,8 @@ namespace pcl_frontier
       inline float
       climbable (float horizontal) const
       {
-        return (std::max (max_step,
-                          horizontal * std::tan (max_slope_deg * static_cast<float> (M_PI) / 180.f)));
+        return (std::max (
+          max_step, horizontal * std::tan (max_slope_deg * static_cast<float> (M_PI) / 180.f)));
       }
   };
 } // namespace pcl_frontier
