@@ -54,9 +54,9 @@ namespace pcl_frontier
     *
     * update (added) takes the indices of the points appended to the map since the last call
     * (PointCloudMap::insert's result) and re-evaluates only the cells near them (within radius +
-    * 3.5 cells: support, filling and roughness each look one cell further); the grid is then identical to compute () on the whole map, whatever the order in
-    * which the points arrived, because each cell is a function of the sorted heights of its
-    * column and of its neighbours.
+    * 3.5 cells: support, filling and roughness each look one cell further); the grid is then
+    * identical to compute () on the whole map, whatever the order in which the points arrived,
+    * because each cell is a function of the set of points of its column and its neighbours.
     * \code
     * pcl_frontier::TraversabilityGrid<pcl::PointXYZ> grid;
     * grid.setInputCloud (map.getCloud ());
