@@ -120,6 +120,20 @@ namespace
   {
     return ((std::isnan (a) && std::isnan (b)) || a == b);
   }
+
+  /** The standard deviation of the depths of \a scan, a wall at depth \a z. */
+  double
+  depthStdDev (const Cloud& scan, float z)
+  {
+    double sum = 0.0, sum2 = 0.0;
+    for (const auto& p : scan)
+    {
+      sum += p.z - z;
+      sum2 += (p.z - z) * (p.z - z);
+    }
+    const double n = static_cast<double> (scan.size ());
+    return (std::sqrt (sum2 / n - (sum / n) * (sum / n)));
+  }
 } // namespace
 
 TEST (OrganizedScanSimulator, DefaultModelIsTheOriginalCodePath)
@@ -182,14 +196,7 @@ TEST (OrganizedScanSimulator, StructuredLightNoiseGrowsWithDepthSquared)
   for (const float z : {1.0f, 2.0f, 3.0f, 4.0f})
   {
     const Cloud scan = scanOf (wall (z), model, 80, 60, 65.625, 3);
-    double sum = 0.0, sum2 = 0.0;
-    for (const auto& p : scan)
-    {
-      sum += p.z - z;
-      sum2 += (p.z - z) * (p.z - z);
-    }
-    const double n = static_cast<double> (scan.size ());
-    const double sigma = std::sqrt (sum2 / n - (sum / n) * (sum / n));
+    const double sigma = depthStdDev (scan, z);
     // First order: sigma_z = z^2 sigma_d / fb; 4800 samples estimate it within 3 %.
     EXPECT_NEAR (sigma, z * z * model.disparity_noise / fb, 0.06 * sigma) << "at " << z << " m";
     log_z.push_back (std::log (z));
@@ -215,14 +222,7 @@ TEST (OrganizedScanSimulator, NoiseFloorAddsInQuadrature)
   for (const float z : {0.5f, 1.0f, 2.0f})
   {
     const Cloud scan = scanOf (wall (z), model, 100, 100, 80.0, 4);
-    double sum = 0.0, sum2 = 0.0;
-    for (const auto& p : scan)
-    {
-      sum += p.z - z;
-      sum2 += (p.z - z) * (p.z - z);
-    }
-    const double n = static_cast<double> (scan.size ());
-    const double sigma = std::sqrt (sum2 / n - (sum / n) * (sum / n));
+    const double sigma = depthStdDev (scan, z);
     const double disparity_part = z * z * model.disparity_noise / fb;
     // 10^4 samples estimate a standard deviation within 0.7 % (one sigma); 3 % is > 4 sigma.
     EXPECT_NEAR (

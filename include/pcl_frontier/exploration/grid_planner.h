@@ -140,6 +140,11 @@ namespace pcl_frontier
                            static_cast<int> (static_cast<std::uint32_t> (k))));
       }
 
+      /** \brief The traversable cells whose centres lie within \a radius metres (horizontally)
+        * of \a p, each with that distance, by ascending (ix, iy). */
+      std::vector<std::pair<CellIndex, float>>
+      traversableWithin (const Eigen::Vector3f& p, float radius) const;
+
       /** \brief Run Dijkstra (\a goal null) or A* towards \a goal from the \a starts (cells
         * with their initial costs) into \a nodes.
         * \return the goal's cost (+inf when unreached; 0 for Dijkstra) */

@@ -36,10 +36,26 @@ pcl_frontier::GridPlanner<PointT>::snap (const Eigen::Vector3f& p, CellIndex& ce
     cell = own;
     return (true);
   }
-  const float size = grid_->getCellSize ();
-  const float reach = grid_->getRobot ().radius + size;
-  const int n = static_cast<int> (std::ceil (reach / size));
   float best = std::numeric_limits<float>::infinity ();
+  for (const auto& [c, d] :
+       traversableWithin (p, grid_->getRobot ().radius + grid_->getCellSize ()))
+    if (d < best) // by ascending (ix, iy): ties keep the lower
+    {
+      best = d;
+      cell = c;
+    }
+  return (std::isfinite (best));
+}
+
+template <typename PointT>
+std::vector<std::pair<typename pcl_frontier::GridPlanner<PointT>::CellIndex, float>>
+pcl_frontier::GridPlanner<PointT>::traversableWithin (const Eigen::Vector3f& p, float radius) const
+{
+  const float size = grid_->getCellSize ();
+  const CellIndex own = grid_->cellOf (p);
+  // p lies within half a cell of its own cell's centre, so no cell beyond this ring is in reach.
+  const int n = static_cast<int> (std::ceil (radius / size)) + 1;
+  std::vector<std::pair<CellIndex, float>> cells;
   for (int dx = -n; dx <= n; ++dx)
     for (int dy = -n; dy <= n; ++dy)
     {
@@ -48,13 +64,10 @@ pcl_frontier::GridPlanner<PointT>::snap (const Eigen::Vector3f& p, CellIndex& ce
         continue;
       const Eigen::Vector3f centre = grid_->cellCentre (c);
       const float d = std::hypot (centre.x () - p.x (), centre.y () - p.y ());
-      if (d <= reach && d < best) // the scan runs by ascending (ix, iy): ties keep the lower
-      {
-        best = d;
-        cell = c;
-      }
+      if (d <= radius)
+        cells.emplace_back (c, d);
     }
-  return (std::isfinite (best));
+  return (cells);
 }
 
 template <typename PointT>
@@ -155,28 +168,14 @@ pcl_frontier::GridPlanner<PointT>::computeCostsWithin (const Eigen::Vector3f& ce
                name_.c_str (), radius);
     return (false);
   }
-  const float size = grid_->getCellSize ();
-  const CellIndex own = grid_->cellOf (centre);
-  const int n = static_cast<int> (std::ceil (radius / size)) + 1;
-  std::vector<std::pair<CellIndex, float>> starts;
+  const std::vector<std::pair<CellIndex, float>> starts = traversableWithin (centre, radius);
   float nearest = std::numeric_limits<float>::infinity ();
   // By ascending (ix, iy): the start cell reported is the nearest, ties by the lower index.
-  for (int dx = -n; dx <= n; ++dx)
-    for (int dy = -n; dy <= n; ++dy)
+  for (const auto& [c, d] : starts)
+    if (d < nearest)
     {
-      const CellIndex c (own.x () + dx, own.y () + dy);
-      if (!grid_->isTraversable (c))
-        continue;
-      const Eigen::Vector3f cell_centre = grid_->cellCentre (c);
-      const float d = std::hypot (cell_centre.x () - centre.x (), cell_centre.y () - centre.y ());
-      if (d > radius)
-        continue;
-      starts.emplace_back (c, d);
-      if (d < nearest)
-      {
-        nearest = d;
-        start_cell_ = c;
-      }
+      nearest = d;
+      start_cell_ = c;
     }
   if (starts.empty ())
     return (false);
