@@ -58,4 +58,22 @@ namespace pcl_frontier_test
       addFlat (cloud, x0, x1, y0, y1, z);
     }
   }
+
+  // A floor of 6 x 6 m and, in column ix = 9 of 0.3 m cells (x in [2.7, 3.0)), a wall 2 m high
+  // with a doorway of width w centred on y = c: the jambs' faces sampled exactly at c -+ w / 2.
+  inline pcl::PointCloud<pcl::PointXYZ>::Ptr
+  doorwayWorld (float w, float c)
+  {
+    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (new pcl::PointCloud<pcl::PointXYZ>);
+    addFlat (*cloud, 0.f, 6.f, -3.f, 3.f, 0.f);
+    for (int k = 0; static_cast<float> (k) * kSpacing < 3.f; ++k)
+      for (const float sign : {-1.f, 1.f})
+      {
+        const float y = c + sign * (0.5f * w + static_cast<float> (k) * kSpacing);
+        for (float x = 2.725f; x < 3.f && std::abs (y) < 3.f; x += kSpacing)
+          for (float z = 0.025f; z < 2.f; z += kSpacing)
+            cloud->push_back (pcl::PointXYZ (x, y, z));
+      }
+    return (cloud);
+  }
 } // namespace pcl_frontier_test

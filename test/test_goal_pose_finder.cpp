@@ -60,7 +60,7 @@ namespace
     const auto cell = room.grid.cellOf (pose.position);
     EXPECT_TRUE (room.grid.isTraversable (cell));
     EXPECT_EQ (pose.position.z (), room.grid.floorHeight (cell));
-    EXPECT_TRUE ((pose.position - room.grid.cellCentre (cell)).norm () < 1e-6f);
+    EXPECT_TRUE ((pose.position - room.grid.standPosition (cell)).norm () < 1e-6f);
     EXPECT_FLOAT_EQ (pose.path_cost, room.planner.costTo (cell));
     EXPECT_NEAR (
       pose.yaw,

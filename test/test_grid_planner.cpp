@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -262,4 +263,51 @@ TEST (GridPlanner, BlindStartPlansFromEveryTraversableCellInReach)
   EXPECT_FALSE (planner.computeCostsWithin (robot, 2.9f));
   EXPECT_FALSE (std::isfinite (planner.costTo (Cell (15, 0))));
   EXPECT_FALSE (planner.computeCostsWithin (robot, -1.f));
+}
+
+namespace
+{
+  // The horizontal distance from q to the segment [a, b].
+  float
+  distanceToSegment (const Eigen::Vector2f& q, const Eigen::Vector2f& a, const Eigen::Vector2f& b)
+  {
+    const Eigen::Vector2f along = b - a;
+    const float squared = along.squaredNorm ();
+    const float t = squared > 0.f ? std::clamp ((q - a).dot (along) / squared, 0.f, 1.f) : 0.f;
+    return ((q - (a + t * along)).norm ());
+  }
+} // namespace
+
+TEST (GridPlanner, DoorwayPathsKeepTheDiscClearInEveryAlignment)
+{
+  // 0.3 m cells, stand positions on a 0.1 m lattice: from one side of the wall to the other the
+  // planner finds a path iff the doorway is wider than the robot by more than a stand position's
+  // distance to its middle line (so in every alignment iff w > 0.9 m, never when w <= 0.8 m),
+  // and every segment of the path keeps each body-height point of the map farther than the
+  // radius: the disc never touches a jamb while driving through.
+  for (const float w : {0.7f, 0.79f, 0.85f, 0.95f, 1.0f, 1.15f})
+    for (int k = 0; k < 6; ++k)
+    {
+      const float c = 0.05f * static_cast<float> (k);
+      const Cloud::Ptr cloud = pcl_frontier_test::doorwayWorld (w, c);
+      Grid grid;
+      grid.setCellSize (0.3f);
+      grid.setStandStep (0.1f);
+      build (grid, cloud);
+      Planner planner;
+      planner.setGrid (grid);
+      std::vector<Eigen::Vector3f> path;
+      const bool found =
+        planner.planPath (Eigen::Vector3f (1.f, c, 0.f), Eigen::Vector3f (5.f, c, 0.f), path);
+      const float off_lattice = k % 2 == 0 ? 0.05f : 0.f;
+      EXPECT_EQ (found, off_lattice < 0.5f * (w - 0.8f)) << w << " " << c;
+      const float radius = grid.getRobot ().radius;
+      for (std::size_t i = 1; i < path.size (); ++i)
+        for (const auto& q : *cloud)
+          if (q.z > grid.getRobot ().max_step && q.z <= grid.getRobot ().height)
+            ASSERT_GT (distanceToSegment (Eigen::Vector2f (q.x, q.y), path[i - 1].head<2> (),
+                                          path[i].head<2> ()),
+                       radius)
+              << w << " " << c << " segment " << i;
+    }
 }

@@ -307,37 +307,17 @@ TEST (TraversabilityGrid, UpdateChangesOnlyCellsNearTheAddedPoints)
 
 namespace
 {
-  // A floor of 6 x 6 m and, in column ix = 9 of 0.3 m cells (x in [2.7, 3.0)), a wall 2 m high
-  // with a doorway of width w centred on y = c: the jambs' faces sampled exactly at c -+ w / 2.
-  Cloud::Ptr
-  doorway (float w, float c)
-  {
-    Cloud::Ptr cloud (new Cloud);
-    addFlat (*cloud, 0.f, 6.f, -3.f, 3.f, 0.f);
-    for (int k = 0; k * pcl_frontier_test::kSpacing < 3.f; ++k)
-      for (const float sign : {-1.f, 1.f})
-      {
-        const float y =
-          c + sign * (0.5f * w + static_cast<float> (k) * pcl_frontier_test::kSpacing);
-        for (float x = 2.725f; x < 3.f && std::abs (y) < 3.f; x += pcl_frontier_test::kSpacing)
-          for (float z = 0.025f; z < 2.f; z += pcl_frontier_test::kSpacing)
-            cloud->push_back (pcl::PointXYZ (x, y, z));
-      }
-    return (cloud);
-  }
-
-  // Whether the robot can stand on the doorway's cells ix = 8..10 (before, in, after the wall)
-  // in some row iy: the doorway passes.
+  // Whether the robot can stand on the doorway's wall cell (ix = 9) in some row iy.
   bool
-  doorwayPasses (float w, float c)
+  doorwayPasses (float w, float c, float stand_step)
   {
     Grid grid;
     grid.setCellSize (0.3f);
-    grid.setInputCloud (doorway (w, c));
+    grid.setStandStep (stand_step);
+    grid.setInputCloud (pcl_frontier_test::doorwayWorld (w, c));
     EXPECT_TRUE (grid.compute ());
     for (int iy = -2; iy <= 2; ++iy)
-      if (grid.isTraversable (Cell (8, iy)) && grid.isTraversable (Cell (9, iy)) &&
-          grid.isTraversable (Cell (10, iy)))
+      if (grid.isTraversable (Cell (9, iy)))
         return (true);
     return (false);
   }
@@ -345,14 +325,33 @@ namespace
 
 TEST (TraversabilityGrid, DoorwayPassesIffWiderThanTheRobotPlusTheCellOffset)
 {
-  // The robot's disc (radius 0.4 m) against the jambs' points: with the doorway's middle line on
-  // a row of cell centres (c = 0.15) it passes iff w > 0.8 m; with the middle line on a cell
-  // border (c = 0.3: the nearest centres 0.15 m off it) iff w - 2 x 0.15 > 0.8 m.
+  // Standing at cell centres only, the disc (radius 0.4 m) against the jambs' points: with the
+  // doorway's middle line on a row of cell centres (c = 0.15) it passes iff w > 0.8 m; with the
+  // middle line on a cell border (c = 0.3: the nearest centres 0.15 m off it) iff w - 0.3 > 0.8.
   for (const float w : {0.6f, 0.75f, 0.85f, 0.95f, 1.0f, 1.05f, 1.15f, 1.3f})
   {
-    EXPECT_EQ (doorwayPasses (w, 0.15f), w > 0.8f) << w;
-    EXPECT_EQ (doorwayPasses (w, 0.3f), w > 1.1f) << w;
+    EXPECT_EQ (doorwayPasses (w, 0.15f, 0.f), w > 0.8f) << w;
+    EXPECT_EQ (doorwayPasses (w, 0.3f, 0.f), w > 1.1f) << w;
   }
+}
+
+TEST (TraversabilityGrid, DoorwayPassesInEveryAlignmentIffWiderThanTheRobotPlusTheStandPitch)
+{
+  // Stand positions on the 0.1 m lattice y = 0.05 + 0.1 k: the doorway passes iff one lies
+  // closer than (w - 0.8) / 2 to its middle line y = c, so in every alignment iff w > 0.9 and
+  // never when w <= 0.8.
+  for (const float w : {0.6f, 0.7f, 0.79f, 0.85f, 0.95f, 1.0f, 1.05f, 1.15f, 1.3f})
+    for (int k = 0; k < 6; ++k)
+    {
+      const float c = 0.05f * static_cast<float> (k);
+      const float off_lattice = k % 2 == 0 ? 0.05f : 0.f; // distance to the nearest position
+      const bool passes = doorwayPasses (w, c, 0.1f);
+      EXPECT_EQ (passes, off_lattice < 0.5f * (w - 0.8f)) << w << " " << c;
+      if (w > 0.9f)
+        EXPECT_TRUE (passes) << w << " " << c;
+      if (w < 0.8f)
+        EXPECT_FALSE (passes) << w << " " << c;
+    }
 }
 
 TEST (TraversabilityGrid, BadParametersGiveFalseAndAnEmptyGrid)

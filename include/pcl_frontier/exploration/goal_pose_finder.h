@@ -20,7 +20,7 @@ namespace pcl_frontier
 {
   /** \brief GoalPoseFinder turns each frontier cluster's goal (FrontierCluster::goal, a
     * stand-off point in free space that may lie in the air or below the floor) into a pose on
-    * mapped, traversable floor: the traversable cell reached by the planner whose centre lies
+    * mapped, traversable floor: the traversable cell reached by the planner whose stand position lies
     * horizontally nearest to the goal, within the search radius (ties by the lower path cost,
     * then the lower cell index), facing the cluster's centroid. Clusters without such a cell
     * (unreachable, or no mapped floor near them) are left out.

@@ -22,18 +22,21 @@ namespace pcl_frontier
 {
   /** \brief GridPlanner finds shortest paths between traversable cells of a TraversabilityGrid,
     * 8-connected, the cost of a move being the metres driven: the 3D distance between the two
-    * cells' centres on their floors. A diagonal move needs both cells beside it traversable
-    * (no corner cutting), and a move never climbs more than GroundRobot::climbable over its length.
+    * cells' stand positions (TraversabilityGrid::standPosition) on their floors. A move needs the
+    * robot's disc clear of the blocking points along its segment (isClearBetween), a diagonal
+    * move both cells beside it traversable (no corner cutting), and a move never climbs more
+    * than GroundRobot::climbable over its length.
     *
     * computeCosts (start) runs Dijkstra from the robot to every reachable cell, so that the
     * goals are ranked by the length of the path to them (costTo), and getPath follows its tree;
     * planPath runs A* (Euclidean heuristic, admissible since every move costs at least the
     * straight distance it covers) for one start and goal and gives the same cost. A start or goal
     * whose cell is not traversable is snapped to the nearest traversable cell within
-    * GroundRobot::radius + one cell (horizontal distance to the cell centre, ties by lower
+    * GroundRobot::radius + one cell (horizontal distance to the stand position, ties by lower
     * (ix, iy)).
     *
-    * Every path is a list of traversable cell centres, so it never crosses unmapped space.
+    * Every path is a list of traversable cells' stand positions, so it never crosses unmapped
+    * space.
     * Equal costs are broken by the cell index, so a run is repeatable.
     */
   template <typename PointT>
@@ -56,7 +59,7 @@ namespace pcl_frontier
       bool
       computeCosts (const Eigen::Vector3f& start);
 
-      /** \brief Dijkstra from every traversable cell whose centre lies within \a radius metres
+      /** \brief Dijkstra from every traversable cell whose stand position lies within \a radius metres
         * (horizontally) of \a centre, each starting at its horizontal distance from \a centre:
         * the costs of a robot whose own floor is unmapped (a lidar's blind zone), which may first
         * reach any of those cells. Starting from the nearest one alone could strand the robot
@@ -75,7 +78,7 @@ namespace pcl_frontier
       costTo (const CellIndex& cell) const;
 
       /** \brief The path from the last computeCosts start to the cell of \a goal, along the
-        * Dijkstra tree: cell centres on their floors, start first, goal last.
+        * Dijkstra tree: stand positions on their floors, start first, goal last.
         * \return false (empty \a waypoints) when the goal cell is unreachable */
       bool
       getPath (const Eigen::Vector3f& goal, std::vector<Eigen::Vector3f>& waypoints) const;
@@ -140,7 +143,7 @@ namespace pcl_frontier
                            static_cast<int> (static_cast<std::uint32_t> (k))));
       }
 
-      /** \brief The traversable cells whose centres lie within \a radius metres (horizontally)
+      /** \brief The traversable cells whose stand positions lie within \a radius metres (horizontally)
         * of \a p, each with that distance, by ascending (ix, iy). */
       std::vector<std::pair<CellIndex, float>>
       traversableWithin (const Eigen::Vector3f& p, float radius) const;

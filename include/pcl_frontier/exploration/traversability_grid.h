@@ -44,17 +44,25 @@ namespace pcl_frontier
     *   wall seen from above), or the floor's gradient (central differences over the known
     *   4-neighbours) is steeper than max_slope_deg.
     *
-    * A cell is traversable when every cell whose centre lies within GroundRobot::radius of its
-    * centre is known and not rough, and no blocking point (a point of a blocked column at body
-    * height above that column's floor) lies within GroundRobot::radius of its centre,
-    * horizontally: the robot's disc is tested against the obstacles' own positions, not their
-    * whole cells, so a doorway of width w passes a cell centre on its middle line iff w > 2
-    * radius (and in any alignment iff w > 2 radius + cell size). Unknown cells are never
-    * traversable, so a path over traversable cells never crosses unmapped space.
+    * The robot may stand at any of n x n stand positions of a cell, a lattice of pitch cell / n
+    * (n odd, the smallest with pitch <= the stand step; the centre is one of them). A position
+    * fits when every cell whose centre lies within GroundRobot::radius of it (and its own cell)
+    * is known and not rough, and no blocking point (a point of a blocked column at body height
+    * above that column's floor) lies within GroundRobot::radius of it, horizontally: the disc is
+    * tested against the obstacles' own positions, not their whole cells. A cell is traversable
+    * when one of its positions fits; its stand position (standPosition) is the fitting one
+    * farthest from the blocking points (distances capped at radius + one cell, ties towards the
+    * centre), so that the cells of a doorway line up on its middle. The lattice of positions
+    * is the same across cells, so a doorway of width w has a fitting position on every cell
+    * of a row crossing it, in every alignment of the grid, iff w > 2 radius + pitch; never
+    * when w <= 2 radius. Unknown cells are never traversable, and a stand position lies inside
+    * its cell, so a path over traversable cells never crosses unmapped space. isClearBetween
+    * tells whether the disc stays clear of the blocking points along the segment between two
+    * cells' stand positions (GridPlanner's moves).
     *
     * update (added) takes the indices of the points appended to the map since the last call
     * (PointCloudMap::insert's result) and re-evaluates only the cells near them (within radius +
-    * 3.5 cells: support, filling and roughness each look one cell further); the grid is then
+    * 5 cells: support, filling and roughness each look one cell further); the grid is then
     * identical to compute () on the whole map, whatever the order in which the points arrived,
     * because each cell is a function of the set of points of its column and its neighbours.
     * \code
@@ -64,7 +72,8 @@ namespace pcl_frontier
     * const pcl::Indices added = map.insert (*scan, sensor_pose);
     * grid.update (added);
     * \endcode
-    * Bad parameters (cell size <= 0, a negative or non-finite robot dimension, no input) print a
+    * Bad parameters (cell size <= 0, a negative or non-finite robot dimension or stand step, no
+    * input) print a
     * PCL_ERROR naming the class and the value, and compute () / update () return false with an
     * empty grid.
     */
@@ -78,7 +87,7 @@ namespace pcl_frontier
       using CellIndex = Eigen::Vector2i;
 
       /** \brief An empty grid: cell 0.2 m, the default GroundRobot, 3 floor points in a 0.1 m
-        * band. */
+        * band, the robot standing at cell centres. */
       TraversabilityGrid () = default;
 
       /** \brief Set the cell size, in metres (default 0.2; > 0). */
@@ -143,6 +152,23 @@ namespace pcl_frontier
         return (floor_band_);
       }
 
+      /** \brief Set the stand step, in metres (default 0: the cell centre only; >= 0): the
+        * largest pitch of the lattice of positions the robot may stand at within a cell, so the
+        * margin by which a doorway must be wider than the robot to pass in every alignment. */
+      inline void
+      setStandStep (float metres)
+      {
+        stand_step_ = metres;
+        valid_ = false;
+      }
+
+      /** \brief Get the stand step, in metres. */
+      inline float
+      getStandStep () const
+      {
+        return (stand_step_);
+      }
+
       /** \brief Set the map (e.g. PointCloudMap::getCloud ()); compute () reads all of it,
         * update () the given indices. */
       inline void
@@ -195,6 +221,17 @@ namespace pcl_frontier
       Eigen::Vector3f
       cellCentre (const CellIndex& cell) const;
 
+      /** \brief Where the robot stands on a traversable cell: x, y of its stand position (the
+        * centre on other cells), z the floor height (NaN when unknown). */
+      Eigen::Vector3f
+      standPosition (const CellIndex& cell) const;
+
+      /** \brief Whether the robot's disc, driven along the segment between the stand positions
+        * of two traversable cells, stays farther than GroundRobot::radius from every blocking
+        * point; false when either cell is not traversable. */
+      bool
+      isClearBetween (const CellIndex& a, const CellIndex& b) const;
+
       /** \brief The number of traversable cells. */
       inline std::size_t
       traversableCount () const
@@ -230,6 +267,11 @@ namespace pcl_frontier
           bool rough = false;
           /** \brief The robot can stand here. */
           bool traversable = false;
+          /** \brief The stand position (x, y) when traversable. */
+          Eigen::Vector2f stand = Eigen::Vector2f::Zero ();
+          /** \brief The stand position's distance to the nearest blocking point, capped at
+            * radius + one cell. */
+          float clearance = 0.f;
       };
       using Key = std::int64_t;
 
@@ -265,9 +307,14 @@ namespace pcl_frontier
       bool
       isRough (int ix, int iy) const;
 
-      /** \brief The traversable flag of a cell from its footprint. */
+      /** \brief The traversable flag of a cell, its stand position and clearance. */
       bool
-      fitsFootprint (int ix, int iy) const;
+      fitsFootprint (int ix, int iy, Eigen::Vector2f& stand, float& clearance) const;
+
+      /** \brief The distance from \a p to the nearest blocking point of the cells within
+        * obstacle_reach_ of (ix, iy), capped at radius + one cell. */
+      float
+      clearanceAt (int ix, int iy, const Eigen::Vector2f& p) const;
 
       /** \brief Re-evaluate the cells that the columns \a touched influence. */
       void
@@ -287,10 +334,15 @@ namespace pcl_frontier
       CloudConstPtr input_;
       /** \brief The columns by key. */
       std::unordered_map<Key, Column> columns_;
-      /** \brief Cell offsets (dx, dy) of the footprint: the cells whose centre lies within the
-        * radius. */
-      std::vector<Eigen::Vector2i> footprint_;
-      /** \brief Cells (Chebyshev) within which a blocking point can lie within the radius. */
+      /** \brief Stand step, metres. */
+      float stand_step_ = 0.f;
+      /** \brief The stand positions' offsets from the cell centre, nearest the centre first. */
+      std::vector<Eigen::Vector2f> stands_;
+      /** \brief Per stand position, the cell offsets (dx, dy) of its footprint: its own cell and
+        * the cells whose centre lies within the radius of it. */
+      std::vector<std::vector<Eigen::Vector2i>> footprints_;
+      /** \brief Cells (Chebyshev) within which a blocking point can lie within radius + one
+        * cell of a stand position. */
       int obstacle_reach_ = 0;
       /** \brief Number of traversable cells. */
       std::size_t traversable_count_ = 0;

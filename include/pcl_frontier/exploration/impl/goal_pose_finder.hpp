@@ -57,7 +57,7 @@ pcl_frontier::GoalPoseFinder<PointT>::compute (const std::vector<FrontierCluster
         const float cost = planner.costTo (cell);
         if (!std::isfinite (cost))
           continue;
-        const Eigen::Vector3f centre = grid.cellCentre (cell);
+        const Eigen::Vector3f centre = grid.standPosition (cell);
         const float d =
           std::hypot (centre.x () - cluster.goal.x (), centre.y () - cluster.goal.y ());
         if (d > search_radius_)

@@ -62,7 +62,7 @@ pcl_frontier::GridPlanner<PointT>::traversableWithin (const Eigen::Vector3f& p, 
       const CellIndex c (own.x () + dx, own.y () + dy);
       if (!grid_->isTraversable (c))
         continue;
-      const Eigen::Vector3f centre = grid_->cellCentre (c);
+      const Eigen::Vector3f centre = grid_->standPosition (c);
       const float d = std::hypot (centre.x () - p.x (), centre.y () - p.y ());
       if (d <= radius)
         cells.emplace_back (c, d);
@@ -80,7 +80,7 @@ pcl_frontier::GridPlanner<PointT>::search (const std::vector<std::pair<CellIndex
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   const float size = grid_->getCellSize ();
   const GroundRobot& robot = grid_->getRobot ();
-  const Eigen::Vector3f goal_centre = goal ? grid_->cellCentre (*goal) : Eigen::Vector3f::Zero ();
+  const Eigen::Vector3f goal_centre = goal ? grid_->standPosition (*goal) : Eigen::Vector3f::Zero ();
   const auto heuristic = [&] (const Eigen::Vector3f& centre)
   {
     return (goal ? (centre - goal_centre).norm () : 0.f);
@@ -94,7 +94,7 @@ pcl_frontier::GridPlanner<PointT>::search (const std::vector<std::pair<CellIndex
     if (it != nodes.end () && !(start.second < it->second.cost))
       continue;
     nodes[key] = Node{start.second, key};
-    open.emplace (start.second + heuristic (grid_->cellCentre (start.first)), key);
+    open.emplace (start.second + heuristic (grid_->standPosition (start.first)), key);
   }
   while (!open.empty ())
   {
@@ -107,7 +107,7 @@ pcl_frontier::GridPlanner<PointT>::search (const std::vector<std::pair<CellIndex
     // A cell can be queued more than once; only its first (cheapest) entry is expanded.
     if (!closed.insert (key).second)
       continue;
-    const Eigen::Vector3f centre = grid_->cellCentre (cell);
+    const Eigen::Vector3f centre = grid_->standPosition (cell);
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
       {
@@ -118,7 +118,9 @@ pcl_frontier::GridPlanner<PointT>::search (const std::vector<std::pair<CellIndex
             (!grid_->isTraversable (CellIndex (cell.x () + dx, cell.y ())) ||
              !grid_->isTraversable (CellIndex (cell.x (), cell.y () + dy))))
           continue;
-        const Eigen::Vector3f next_centre = grid_->cellCentre (next);
+        if (!grid_->isClearBetween (cell, next))
+          continue;
+        const Eigen::Vector3f next_centre = grid_->standPosition (next);
         const float dz = next_centre.z () - centre.z ();
         const float apart = std::sqrt (static_cast<float> (dx * dx + dy * dy)) * size;
         if (std::abs (dz) > robot.climbable (apart))
@@ -210,7 +212,7 @@ pcl_frontier::GridPlanner<PointT>::trace (const std::unordered_map<Key, Node>& n
   Key key = keyOf (goal);
   while (true)
   {
-    waypoints.push_back (grid_->cellCentre (cellOfKey (key)));
+    waypoints.push_back (grid_->standPosition (cellOfKey (key)));
     const Key parent = nodes.at (key).parent;
     if (parent == key)
       break;

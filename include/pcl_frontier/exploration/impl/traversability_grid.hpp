@@ -49,6 +49,12 @@ pcl_frontier::TraversabilityGrid<PointT>::checkParameters () const
                name, floor_band_, min_floor_points_);
     return (false);
   }
+  if (!(stand_step_ >= 0.f) || !std::isfinite (stand_step_))
+  {
+    PCL_ERROR ("[pcl_frontier::%s] Invalid stand step %g m: it must be >= 0 and finite.\n", name,
+               stand_step_);
+    return (false);
+  }
   if (!input_)
   {
     PCL_ERROR ("[pcl_frontier::%s] No input cloud.\n", name);
@@ -62,17 +68,41 @@ bool
 pcl_frontier::TraversabilityGrid<PointT>::compute ()
 {
   columns_.clear ();
-  footprint_.clear ();
+  stands_.clear ();
+  footprints_.clear ();
   traversable_count_ = 0;
   valid_ = false;
   if (!checkParameters ())
     return (false);
-  const int reach = static_cast<int> (std::ceil (robot_.radius / cell_));
-  for (int dx = -reach; dx <= reach; ++dx)
-    for (int dy = -reach; dy <= reach; ++dy)
-      if (std::hypot (static_cast<float> (dx), static_cast<float> (dy)) * cell_ <= robot_.radius)
-        footprint_.emplace_back (dx, dy);
-  obstacle_reach_ = static_cast<int> (std::ceil (robot_.radius / cell_ + 0.5f));
+  // n odd, so the centre is a stand position; the lattice pitch cell / n is the same in every cell.
+  int n = stand_step_ > 0.f ? static_cast<int> (std::ceil (cell_ / stand_step_ - 1e-4f)) : 1;
+  n = std::min (std::max (n, 1), 15) | 1;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      stands_.emplace_back ((static_cast<float> (i) + 0.5f) / static_cast<float> (n) - 0.5f,
+                            (static_cast<float> (j) + 0.5f) / static_cast<float> (n) - 0.5f);
+  std::stable_sort (stands_.begin (), stands_.end (),
+                    [] (const Eigen::Vector2f& a, const Eigen::Vector2f& b)
+                    {
+                      return (a.squaredNorm () < b.squaredNorm ());
+                    });
+  const int reach = static_cast<int> (std::ceil (robot_.radius / cell_)) + 1;
+  for (auto& stand : stands_)
+  {
+    stand *= cell_;
+    std::vector<Eigen::Vector2i> footprint{Eigen::Vector2i::Zero ()};
+    for (int dx = -reach; dx <= reach; ++dx)
+      for (int dy = -reach; dy <= reach; ++dy)
+        if ((dx || dy) && (Eigen::Vector2f (static_cast<float> (dx) * cell_,
+                                            static_cast<float> (dy) * cell_) -
+                           stand)
+                              .norm () <= robot_.radius)
+          footprint.emplace_back (dx, dy);
+    footprints_.push_back (std::move (footprint));
+  }
+  // A blocking point within radius + one cell of a stand position lies at most that far plus
+  // half a cell from the centre along each axis.
+  obstacle_reach_ = static_cast<int> (std::ceil ((robot_.radius + cell_) / cell_ - 1e-4f));
   std::vector<Key> touched;
   for (std::size_t i = 0; i < input_->size (); ++i)
     addPoint (static_cast<pcl::index_t> (i), touched);
@@ -237,18 +267,12 @@ pcl_frontier::TraversabilityGrid<PointT>::isRough (int ix, int iy) const
 }
 
 template <typename PointT>
-bool
-pcl_frontier::TraversabilityGrid<PointT>::fitsFootprint (int ix, int iy) const
+float
+pcl_frontier::TraversabilityGrid<PointT>::clearanceAt (int ix, int iy,
+                                                       const Eigen::Vector2f& p) const
 {
-  for (const auto& offset : footprint_)
-  {
-    const Column* c = find (ix + offset.x (), iy + offset.y ());
-    if (!c || std::isnan (c->floor) || c->rough)
-      return (false);
-  }
-  const Eigen::Vector2f centre ((static_cast<float> (ix) + 0.5f) * cell_,
-                                (static_cast<float> (iy) + 0.5f) * cell_);
-  const float squared = robot_.radius * robot_.radius;
+  float nearest = robot_.radius + cell_;
+  float squared = nearest * nearest;
   for (int dx = -obstacle_reach_; dx <= obstacle_reach_; ++dx)
     for (int dy = -obstacle_reach_; dy <= obstacle_reach_; ++dy)
     {
@@ -256,8 +280,83 @@ pcl_frontier::TraversabilityGrid<PointT>::fitsFootprint (int ix, int iy) const
       if (!c || !c->blocked)
         continue;
       for (const auto& obstacle : c->obstacles)
-        if ((obstacle - centre).squaredNorm () <= squared)
+        squared = std::min (squared, (obstacle - p).squaredNorm ());
+    }
+  return (std::min (nearest, std::sqrt (squared)));
+}
+
+template <typename PointT>
+bool
+pcl_frontier::TraversabilityGrid<PointT>::fitsFootprint (int ix, int iy, Eigen::Vector2f& stand,
+                                                         float& clearance) const
+{
+  const Eigen::Vector2f centre ((static_cast<float> (ix) + 0.5f) * cell_,
+                                (static_cast<float> (iy) + 0.5f) * cell_);
+  bool fits = false;
+  clearance = 0.f;
+  stand = centre;
+  for (std::size_t k = 0; k < stands_.size (); ++k)
+  {
+    bool known = true;
+    for (const auto& offset : footprints_[k])
+    {
+      const Column* c = find (ix + offset.x (), iy + offset.y ());
+      if (!c || std::isnan (c->floor) || c->rough)
+      {
+        known = false;
+        break;
+      }
+    }
+    if (!known)
+      continue;
+    const Eigen::Vector2f p = centre + stands_[k];
+    const float d = clearanceAt (ix, iy, p);
+    // Strictly farther: on a tie the position nearer the centre (earlier) is kept.
+    if (d > robot_.radius && d > clearance)
+    {
+      fits = true;
+      clearance = d;
+      stand = p;
+    }
+  }
+  return (fits);
+}
+
+template <typename PointT>
+bool
+pcl_frontier::TraversabilityGrid<PointT>::isClearBetween (const CellIndex& a,
+                                                          const CellIndex& b) const
+{
+  const Column* ca = find (a.x (), a.y ());
+  const Column* cb = find (b.x (), b.y ());
+  if (!ca || !cb || !ca->traversable || !cb->traversable)
+    return (false);
+  const Eigen::Vector2f pa = ca->stand, pb = cb->stand;
+  const Eigen::Vector2f along = pb - pa;
+  const float length = along.norm ();
+  // Every point of the segment lies within half its length of an end.
+  if (std::min (ca->clearance, cb->clearance) > robot_.radius + 0.5f * length)
+    return (true);
+  const float r = robot_.radius;
+  const CellIndex lo = cellOf (Eigen::Vector3f (std::min (pa.x (), pb.x ()) - r,
+                                                std::min (pa.y (), pb.y ()) - r, 0.f));
+  const CellIndex hi = cellOf (Eigen::Vector3f (std::max (pa.x (), pb.x ()) + r,
+                                                std::max (pa.y (), pb.y ()) + r, 0.f));
+  const float squared_length = length * length;
+  for (int ix = lo.x (); ix <= hi.x (); ++ix)
+    for (int iy = lo.y (); iy <= hi.y (); ++iy)
+    {
+      const Column* c = find (ix, iy);
+      if (!c || !c->blocked)
+        continue;
+      for (const auto& q : c->obstacles)
+      {
+        const float t = squared_length > 0.f
+                          ? std::max (0.f, std::min (1.f, (q - pa).dot (along) / squared_length))
+                          : 0.f;
+        if ((q - (pa + t * along)).squaredNorm () <= r * r)
           return (false);
+      }
     }
   return (true);
 }
@@ -313,8 +412,10 @@ pcl_frontier::TraversabilityGrid<PointT>::refresh (std::vector<Key> touched)
   for (const Key key : dilate (rough, std::max (obstacle_reach_, 1), false))
   {
     Column& column = columns_[key];
-    const bool traversable = fitsFootprint (static_cast<int> (key >> 32),
-                                            static_cast<int> (static_cast<std::uint32_t> (key)));
+    const bool traversable =
+      fitsFootprint (static_cast<int> (key >> 32),
+                     static_cast<int> (static_cast<std::uint32_t> (key)), column.stand,
+                     column.clearance);
     if (traversable != column.traversable)
       traversable_count_ = traversable ? traversable_count_ + 1 : traversable_count_ - 1;
     column.traversable = traversable;
@@ -365,6 +466,16 @@ pcl_frontier::TraversabilityGrid<PointT>::cellCentre (const CellIndex& cell) con
 {
   return (Eigen::Vector3f ((static_cast<float> (cell.x ()) + 0.5f) * cell_,
                            (static_cast<float> (cell.y ()) + 0.5f) * cell_, floorHeight (cell)));
+}
+
+template <typename PointT>
+Eigen::Vector3f
+pcl_frontier::TraversabilityGrid<PointT>::standPosition (const CellIndex& cell) const
+{
+  const Column* c = find (cell.x (), cell.y ());
+  if (!c || !c->traversable)
+    return (cellCentre (cell));
+  return (Eigen::Vector3f (c->stand.x (), c->stand.y (), c->floor));
 }
 
 template <typename PointT>
