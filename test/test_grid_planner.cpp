@@ -311,3 +311,25 @@ TEST (GridPlanner, DoorwayPathsKeepTheDiscClearInEveryAlignment)
               << w << " " << c << " segment " << i;
     }
 }
+
+TEST (GridPlanner, PathAvoidsAPointBetweenTwoClearCells)
+{
+  // The point grazes the direct move (5, 5) -> (6, 5) (TraversabilityGrid's segment test), so the
+  // path between them detours, and no segment of it comes within the radius of the point.
+  Cloud::Ptr cloud (new Cloud);
+  addFlat (*cloud, 0.f, 4.f, 0.f, 4.f, 0.f);
+  const Eigen::Vector2f point (1.2f, 1.49f);
+  cloud->push_back (pcl::PointXYZ (point.x (), point.y (), 0.5f));
+  Grid grid;
+  build (grid, cloud);
+  Planner planner;
+  planner.setGrid (grid);
+  std::vector<Eigen::Vector3f> path;
+  ASSERT_TRUE (planner.planPath (grid.cellCentre (Cell (5, 5)), grid.cellCentre (Cell (6, 5)), path));
+  EXPECT_GT (path.size (), 2u);
+  EXPECT_GT (planner.getPlannedCost (), kCell + 1e-3f);
+  for (std::size_t i = 1; i < path.size (); ++i)
+    EXPECT_GT (distanceToSegment (point, path[i - 1].head<2> (), path[i].head<2> ()),
+               grid.getRobot ().radius)
+      << i;
+}

@@ -28,9 +28,10 @@ namespace
   constexpr int kReach = 2;
 
   Grid
-  gridOf (const Cloud::Ptr& cloud)
+  gridOf (const Cloud::Ptr& cloud, float stand_step = 0.f)
   {
     Grid grid;
+    grid.setStandStep (stand_step);
     grid.setInputCloud (cloud);
     EXPECT_TRUE (grid.compute ());
     return (grid);
@@ -233,6 +234,8 @@ namespace
         ASSERT_EQ (a.isTraversable (c), b.isTraversable (c));
         if (a.isKnown (c))
           ASSERT_EQ (a.floorHeight (c), b.floorHeight (c)); // bit for bit
+        if (a.isTraversable (c))
+          ASSERT_EQ (a.standPosition (c), b.standPosition (c));
       }
   }
 } // namespace
@@ -240,18 +243,21 @@ namespace
 TEST (TraversabilityGrid, UpdateEqualsComputeForRandomInsertOrders)
 {
   const Cloud::Ptr world = mixedWorld ();
-  const Grid reference = gridOf (world);
-  EXPECT_GT (reference.traversableCount (), 0u);
-  // The lone point below the floor is skipped: the floor there is the real one.
-  EXPECT_FLOAT_EQ (reference.floorHeight (Cell (2, 2)), 0.f);
   std::mt19937 random (7);
-  for (int order = 0; order < 3; ++order)
+  // Standing at cell centres, and anywhere on a 0.1 m lattice (the stand positions too).
+  for (int order = 0; order < 4; ++order)
   {
+    const float stand_step = order < 3 ? 0.f : 0.1f;
+    const Grid reference = gridOf (world, stand_step);
+    EXPECT_GT (reference.traversableCount (), 0u);
+    // The lone point below the floor is skipped: the floor there is the real one.
+    EXPECT_FLOAT_EQ (reference.floorHeight (Cell (2, 2)), 0.f);
     std::vector<std::size_t> permutation (world->size ());
     std::iota (permutation.begin (), permutation.end (), 0);
     std::shuffle (permutation.begin (), permutation.end (), random);
     Cloud::Ptr map (new Cloud);
     Grid grid;
+    grid.setStandStep (stand_step);
     grid.setInputCloud (map);
     ASSERT_TRUE (grid.compute ());
     const std::size_t chunk = world->size () / 7 + 1;
@@ -389,4 +395,21 @@ TEST (TraversabilityGrid, BadParametersGiveFalseAndAnEmptyGrid)
   ASSERT_TRUE (grid.compute ());
   EXPECT_FALSE (grid.update (pcl::Indices{static_cast<pcl::index_t> (cloud->size ())}));
   EXPECT_EQ (grid.traversableCount (), 0u);
+}
+
+TEST (TraversabilityGrid, SegmentBetweenTwoClearPositionsCanGrazeAPoint)
+{
+  // One body-height point 0.39 m beside the middle of the move between the centres of cells
+  // (5, 5) and (6, 5), 0.2 m apart: both centres lie sqrt (0.1^2 + 0.39^2) = 0.403 m > 0.4 m from
+  // it, so both cells are traversable, but the disc driven between them touches it.
+  Cloud::Ptr cloud (new Cloud);
+  addFlat (*cloud, 0.f, 4.f, 0.f, 4.f, 0.f);
+  cloud->push_back (pcl::PointXYZ (1.2f, 1.49f, 0.5f));
+  const Grid grid = gridOf (cloud);
+  ASSERT_TRUE (grid.isTraversable (Cell (5, 5)));
+  ASSERT_TRUE (grid.isTraversable (Cell (6, 5)));
+  EXPECT_FALSE (grid.isClearBetween (Cell (5, 5), Cell (6, 5)));
+  EXPECT_TRUE (grid.isClearBetween (Cell (5, 4), Cell (6, 4))); // 0.59 m from the point
+  EXPECT_TRUE (grid.isClearBetween (Cell (5, 5), Cell (5, 5)));
+  EXPECT_FALSE (grid.isClearBetween (Cell (5, 5), Cell (-5, 5))); // not traversable
 }
