@@ -122,10 +122,12 @@ pcl_frontier::GridPlanner<PointT>::search (const std::vector<std::pair<CellIndex
           continue;
         const Eigen::Vector3f next_centre = grid_->standPosition (next);
         const float dz = next_centre.z () - centre.z ();
+        // The floors are the cells' own, so the climb is judged over the cells' distance; the
+        // cost is the distance driven between the stand positions.
         const float apart = std::sqrt (static_cast<float> (dx * dx + dy * dy)) * size;
         if (std::abs (dz) > robot.climbable (apart))
           continue;
-        const float step = std::sqrt (apart * apart + dz * dz);
+        const float step = (next_centre - centre).norm ();
         const float next_cost = cost + step;
         const Key next_key = keyOf (next);
         const auto it = nodes.find (next_key);
