@@ -325,7 +325,8 @@ TEST (GridPlanner, PathAvoidsAPointBetweenTwoClearCells)
   Planner planner;
   planner.setGrid (grid);
   std::vector<Eigen::Vector3f> path;
-  ASSERT_TRUE (planner.planPath (grid.cellCentre (Cell (5, 5)), grid.cellCentre (Cell (6, 5)), path));
+  ASSERT_TRUE (
+    planner.planPath (grid.cellCentre (Cell (5, 5)), grid.cellCentre (Cell (6, 5)), path));
   EXPECT_GT (path.size (), 2u);
   EXPECT_GT (planner.getPlannedCost (), kCell + 1e-3f);
   for (std::size_t i = 1; i < path.size (); ++i)

@@ -203,7 +203,8 @@ namespace pcl_frontier
       {
         grid.setCellSize (static_cast<float> (p.cell_size));
         grid.setMinFloorPoints (p.min_floor_points);
-        grid.setStandStep (0.1f); // a doorway passes in every alignment iff 0.1 m wider than the robot
+        // A doorway passes in every alignment of the grid iff 0.1 m wider than the robot.
+        grid.setStandStep (0.1f);
         grid.setRobot (p.robot);
         grid.setInputCloud (sim.getMap ().getCloud ());
         planner.setGrid (grid);

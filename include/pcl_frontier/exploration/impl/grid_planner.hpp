@@ -80,7 +80,8 @@ pcl_frontier::GridPlanner<PointT>::search (const std::vector<std::pair<CellIndex
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   const float size = grid_->getCellSize ();
   const GroundRobot& robot = grid_->getRobot ();
-  const Eigen::Vector3f goal_centre = goal ? grid_->standPosition (*goal) : Eigen::Vector3f::Zero ();
+  const Eigen::Vector3f goal_centre =
+    goal ? grid_->standPosition (*goal) : Eigen::Vector3f::Zero ();
   const auto heuristic = [&] (const Eigen::Vector3f& centre)
   {
     return (goal ? (centre - goal_centre).norm () : 0.f);

@@ -93,10 +93,10 @@ pcl_frontier::TraversabilityGrid<PointT>::compute ()
     std::vector<Eigen::Vector2i> footprint{Eigen::Vector2i::Zero ()};
     for (int dx = -reach; dx <= reach; ++dx)
       for (int dy = -reach; dy <= reach; ++dy)
-        if ((dx || dy) && (Eigen::Vector2f (static_cast<float> (dx) * cell_,
-                                            static_cast<float> (dy) * cell_) -
-                           stand)
-                              .norm () <= robot_.radius)
+        if ((dx || dy) &&
+            (Eigen::Vector2f (static_cast<float> (dx) * cell_, static_cast<float> (dy) * cell_) -
+             stand)
+                .norm () <= robot_.radius)
           footprint.emplace_back (dx, dy);
     footprints_.push_back (std::move (footprint));
   }
@@ -338,10 +338,10 @@ pcl_frontier::TraversabilityGrid<PointT>::isClearBetween (const CellIndex& a,
   if (std::min (ca->clearance, cb->clearance) > robot_.radius + 0.5f * length)
     return (true);
   const float r = robot_.radius;
-  const CellIndex lo = cellOf (Eigen::Vector3f (std::min (pa.x (), pb.x ()) - r,
-                                                std::min (pa.y (), pb.y ()) - r, 0.f));
-  const CellIndex hi = cellOf (Eigen::Vector3f (std::max (pa.x (), pb.x ()) + r,
-                                                std::max (pa.y (), pb.y ()) + r, 0.f));
+  const CellIndex lo = cellOf (
+    Eigen::Vector3f (std::min (pa.x (), pb.x ()) - r, std::min (pa.y (), pb.y ()) - r, 0.f));
+  const CellIndex hi = cellOf (
+    Eigen::Vector3f (std::max (pa.x (), pb.x ()) + r, std::max (pa.y (), pb.y ()) + r, 0.f));
   const float squared_length = length * length;
   for (int ix = lo.x (); ix <= hi.x (); ++ix)
     for (int iy = lo.y (); iy <= hi.y (); ++iy)
@@ -412,10 +412,9 @@ pcl_frontier::TraversabilityGrid<PointT>::refresh (std::vector<Key> touched)
   for (const Key key : dilate (rough, std::max (obstacle_reach_, 1), false))
   {
     Column& column = columns_[key];
-    const bool traversable =
-      fitsFootprint (static_cast<int> (key >> 32),
-                     static_cast<int> (static_cast<std::uint32_t> (key)), column.stand,
-                     column.clearance);
+    const bool traversable = fitsFootprint (static_cast<int> (key >> 32),
+                                            static_cast<int> (static_cast<std::uint32_t> (key)),
+                                            column.stand, column.clearance);
     if (traversable != column.traversable)
       traversable_count_ = traversable ? traversable_count_ + 1 : traversable_count_ - 1;
     column.traversable = traversable;
