@@ -311,10 +311,9 @@ namespace pcl_frontier
       bool
       fitsFootprint (int ix, int iy, Eigen::Vector2f& stand, float& clearance) const;
 
-      /** \brief The distance from \a p to the nearest blocking point of the cells within
-        * obstacle_reach_ of (ix, iy), capped at radius + one cell. */
-      float
-      clearanceAt (int ix, int iy, const Eigen::Vector2f& p) const;
+      /** \brief The blocking points of the cells within obstacle_reach_ of (ix, iy). */
+      void
+      gatherObstacles (int ix, int iy, std::vector<Eigen::Vector2f>& out) const;
 
       /** \brief Re-evaluate the cells that the columns \a touched influence. */
       void

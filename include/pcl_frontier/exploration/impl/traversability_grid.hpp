@@ -267,22 +267,18 @@ pcl_frontier::TraversabilityGrid<PointT>::isRough (int ix, int iy) const
 }
 
 template <typename PointT>
-float
-pcl_frontier::TraversabilityGrid<PointT>::clearanceAt (int ix, int iy,
-                                                       const Eigen::Vector2f& p) const
+void
+pcl_frontier::TraversabilityGrid<PointT>::gatherObstacles (int ix, int iy,
+                                                           std::vector<Eigen::Vector2f>& out) const
 {
-  float nearest = robot_.radius + cell_;
-  float squared = nearest * nearest;
+  out.clear ();
   for (int dx = -obstacle_reach_; dx <= obstacle_reach_; ++dx)
     for (int dy = -obstacle_reach_; dy <= obstacle_reach_; ++dy)
     {
       const Column* c = find (ix + dx, iy + dy);
-      if (!c || !c->blocked)
-        continue;
-      for (const auto& obstacle : c->obstacles)
-        squared = std::min (squared, (obstacle - p).squaredNorm ());
+      if (c && c->blocked)
+        out.insert (out.end (), c->obstacles.begin (), c->obstacles.end ());
     }
-  return (std::min (nearest, std::sqrt (squared)));
 }
 
 template <typename PointT>
@@ -292,7 +288,8 @@ pcl_frontier::TraversabilityGrid<PointT>::fitsFootprint (int ix, int iy, Eigen::
 {
   const Eigen::Vector2f centre ((static_cast<float> (ix) + 0.5f) * cell_,
                                 (static_cast<float> (iy) + 0.5f) * cell_);
-  bool fits = false;
+  bool fits = false, gathered = false;
+  std::vector<Eigen::Vector2f> obstacles;
   clearance = 0.f;
   stand = centre;
   for (std::size_t k = 0; k < stands_.size (); ++k)
@@ -309,8 +306,14 @@ pcl_frontier::TraversabilityGrid<PointT>::fitsFootprint (int ix, int iy, Eigen::
     }
     if (!known)
       continue;
+    if (!gathered)
+      gatherObstacles (ix, iy, obstacles);
+    gathered = true;
     const Eigen::Vector2f p = centre + stands_[k];
-    const float d = clearanceAt (ix, iy, p);
+    float squared = (robot_.radius + cell_) * (robot_.radius + cell_);
+    for (const auto& obstacle : obstacles)
+      squared = std::min (squared, (obstacle - p).squaredNorm ());
+    const float d = std::sqrt (squared);
     // Strictly farther: on a tie the position nearer the centre (earlier) is kept.
     if (d > robot_.radius && d > clearance)
     {
