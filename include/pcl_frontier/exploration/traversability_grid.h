@@ -73,9 +73,8 @@ namespace pcl_frontier
     * grid.update (added);
     * \endcode
     * Bad parameters (cell size <= 0, a negative or non-finite robot dimension or stand step, no
-    * input) print a
-    * PCL_ERROR naming the class and the value, and compute () / update () return false with an
-    * empty grid.
+    * input) print a PCL_ERROR naming the class and the value, and compute () / update () return
+    * false with an empty grid.
     */
   template <typename PointT>
   class TraversabilityGrid
