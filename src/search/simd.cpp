@@ -161,23 +161,11 @@ pcl_frontier::search::detail::sumWithinRadiusAvx512 (const float* x, const float
     sz0 = _mm512_add_pd (sz0, _mm512_maskz_loadu_pd (in0, z_double + j));
     sz1 = _mm512_add_pd (sz1, _mm512_maskz_loadu_pd (in1, z_double + j + 8));
   }
-  alignas (64) double lanes[3][8];
-  _mm512_store_pd (lanes[0], _mm512_add_pd (sx0, sx1));
-  _mm512_store_pd (lanes[1], _mm512_add_pd (sy0, sy1));
-  _mm512_store_pd (lanes[2], _mm512_add_pd (sz0, sz1));
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    double sum = 0.0;
-    for (const double lane : lanes[axis])
-      sum += lane;
-    sums[axis] = sum;
-  }
-  alignas (64) std::uint32_t lane_counts[16];
-  _mm512_store_si512 (lane_counts, counts);
-  std::size_t count = 0;
-  for (const std::uint32_t c : lane_counts)
-    count += c;
-  return (count);
+  // Reduced as trees: exact sums (the only ones used) have the same bits in every order.
+  sums[0] = _mm512_reduce_add_pd (_mm512_add_pd (sx0, sx1));
+  sums[1] = _mm512_reduce_add_pd (_mm512_add_pd (sy0, sy1));
+  sums[2] = _mm512_reduce_add_pd (_mm512_add_pd (sz0, sz1));
+  return (static_cast<std::size_t> (_mm512_reduce_add_epi32 (counts)));
 }
 
 // The box test on the records as they lie (x, y, z, index in each 128-bit lane): the gaps of the
