@@ -277,3 +277,40 @@ TEST (FrontierDetection, DegenerateCloudsDoNotCrash)
   EXPECT_TRUE (indices.empty ());
   EXPECT_FALSE (on_nan.getScores ().is_dense);
 }
+
+TEST (FrontierDetection, OneDetectorOverCloudsOfChangingSizeAndIndicesEqualsFreshDetectors)
+{
+  // The whole cloud's indices are made before PCL's own; a smaller, a larger cloud and a set of
+  // indices in turn must each give a fresh detector's result.
+  const auto large = plane (1);
+  Cloud::Ptr small (new Cloud);
+  for (std::size_t i = 0; i < large.cloud->size (); i += 2)
+    small->push_back ((*large.cloud)[i]);
+  auto indices = pcl::make_shared<pcl::Indices> ();
+  for (std::size_t i = 0; i < large.cloud->size (); i += 3)
+    indices->push_back (static_cast<int> (i));
+  const auto fresh = [&] (const Cloud::ConstPtr& cloud, const pcl::IndicesPtr& subset)
+  {
+    auto detector = detectorFor (cloud);
+    if (subset)
+      detector.setIndices (subset);
+    pcl::Indices result;
+    detector.filter (result);
+    return (result);
+  };
+  auto reused = detectorFor (small);
+  pcl::Indices result;
+  reused.filter (result);
+  EXPECT_EQ (result, fresh (small, nullptr));
+  reused.setInputCloud (large.cloud);
+  reused.filter (result);
+  EXPECT_EQ (result, fresh (large.cloud, nullptr));
+  EXPECT_EQ (reused.getScores ().size (), large.cloud->size ());
+  reused.setIndices (indices);
+  reused.filter (result);
+  EXPECT_EQ (result, fresh (large.cloud, indices));
+  EXPECT_EQ (reused.getIndices ()->size (), indices->size ());
+  Cloud frontier_points;
+  reused.filter (frontier_points);
+  EXPECT_EQ (frontier_points.size (), result.size ());
+}

@@ -189,3 +189,17 @@ TEST (GrowingArray, ReleasingTheUnusedPagesKeepsTheRecordsAndZeroFillsRegrowth)
     ASSERT_EQ (a[i], 0u) << i;
   EXPECT_EQ (a.memoryBytes (), 8 * page);
 }
+
+TEST (ReserveFreshPages, GivesAnEmptyVectorOfTheCapacityOrKeepsOneLargeEnough)
+{
+  std::vector<std::uint32_t> v (10, 7u);
+  pcl_frontier::reserveFreshPages (v, 5, 2);
+  EXPECT_EQ (v, std::vector<std::uint32_t> (10, 7u)); // capacity enough: untouched
+  constexpr std::size_t n = std::size_t (3) << 20;    // 12 MiB: huge pages and 4 KiB ends
+  pcl_frontier::reserveFreshPages (v, n, 2);
+  EXPECT_TRUE (v.empty ());
+  ASSERT_GE (v.capacity (), n);
+  v.resize (n);
+  for (std::size_t i = 0; i < n; ++i)
+    ASSERT_EQ (v[i], 0u) << "at " << i;
+}

@@ -3,8 +3,15 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/common/cell_table.h>
+#include <pcl_frontier/common/growing_array.h>
 
 #include <utility>
+
+namespace
+{
+  // From this size on a new table's pages are faulted in by one call (16 pages of 4 KiB).
+  constexpr std::size_t kFreshPagesBytes = std::size_t (64) << 10;
+} // namespace
 
 void
 pcl_frontier::CellTable::clear ()
@@ -27,7 +34,11 @@ pcl_frontier::CellTable::reserve (std::size_t cells)
 void
 pcl_frontier::CellTable::rehash (std::size_t capacity)
 {
-  std::vector<Slot> old (capacity);
+  std::vector<Slot> old;
+  // A large table in fresh pages faulted in at once (a trap per 4 KiB page costs more).
+  if (capacity * sizeof (Slot) >= kFreshPagesBytes)
+    reserveFreshPages (old, capacity, 1);
+  old.resize (capacity);
   std::swap (old, slots_);
   mask_ = capacity - 1;
   for (const auto& s : old)

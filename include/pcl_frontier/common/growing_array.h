@@ -88,6 +88,23 @@ namespace pcl_frontier
 #endif
   }
 
+  /** \brief Give \a v room for \a n elements in fresh memory whose pages are advised for huge
+    * pages (adviseHugePages) and faulted in (prefaultPages) before the first write, when its
+    * capacity is below \a n; the old content is dropped (v is then empty). For the large arrays
+    * a call fills once: the first write to a fresh 4 KiB page costs a trap each. */
+  template <typename Vector>
+  inline void
+  reserveFreshPages (Vector& v, std::size_t n, unsigned int threads)
+  {
+    if (v.capacity () >= n)
+      return;
+    Vector fresh;
+    fresh.reserve (n);
+    adviseHugePages (fresh.data (), n * sizeof (typename Vector::value_type));
+    prefaultPages (fresh.data (), n * sizeof (typename Vector::value_type), threads);
+    v.swap (fresh);
+  }
+
   /** \brief A contiguous array of trivially copyable records, for the per-point arrays of a map
     * that only grows (IncrementalFrontiers' scores, CellHash's entries, PointCloudMap's chain
     * links).

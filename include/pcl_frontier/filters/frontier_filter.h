@@ -72,6 +72,25 @@ namespace pcl_frontier
         pcl::FilterIndices<PointT>::setInputCloud (cloud ? cloud : no_input_);
       }
 
+      /** \brief The frontiers' indices (or the rest, with setNegative): pcl::FilterIndices::filter,
+        * with the indices of the whole cloud that PCL makes when none are set written to fresh,
+        * prefaulted pages. */
+      inline void
+      filter (pcl::Indices& indices)
+      {
+        prepareWholeCloudIndices ();
+        pcl::FilterIndices<PointT>::filter (indices);
+      }
+
+      /** \brief The frontier points (or the rest, with setNegative): pcl::Filter::filter, as
+        * filter (indices). */
+      inline void
+      filter (PointCloud& output)
+      {
+        prepareWholeCloudIndices ();
+        pcl::FilterIndices<PointT>::filter (output);
+      }
+
       /** \brief Set the minimal point distance MPD of the map, in metres (default 0.1). */
       inline void
       setMinPointDistance (double min_point_distance)
@@ -255,6 +274,7 @@ namespace pcl_frontier
 
       using pcl::FilterIndices<PointT>::input_;
       using pcl::FilterIndices<PointT>::indices_;
+      using pcl::FilterIndices<PointT>::fake_indices_;
       using pcl::FilterIndices<PointT>::negative_;
       using pcl::FilterIndices<PointT>::removed_indices_;
       using pcl::FilterIndices<PointT>::extract_removed_indices_;
@@ -273,6 +293,11 @@ namespace pcl_frontier
         * std::bad_alloc (only outside its OpenMP region). */
       void
       applyFilterIndices (pcl::Indices& indices);
+
+      /** \brief Before PCL's initCompute: without indices set, room for the whole cloud's
+        * indices in fresh, prefaulted pages. */
+      void
+      prepareWholeCloudIndices ();
 
       /** \brief Size the scores for the indices and point search_ at the input (a CellHash sized
         * for the block path when none is set). */

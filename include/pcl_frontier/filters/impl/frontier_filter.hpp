@@ -157,6 +157,24 @@ pcl_frontier::FrontierFilter<PointT>::clearOnOutOfMemory ()
 
 template <typename PointT>
 void
+pcl_frontier::FrontierFilter<PointT>::prepareWholeCloudIndices ()
+{
+  // What PCLBase::initCompute does next without indices: fill 0 .. n - 1, here into fresh pages.
+  if (!input_ || (indices_ && !fake_indices_))
+    return;
+  if (!indices_)
+  {
+    indices_.reset (new pcl::Indices);
+    fake_indices_ = true;
+  }
+  if (indices_->size () == input_->size ())
+    return;
+  indices_->clear ();
+  reserveFreshPages (*indices_, input_->size (), threads_);
+}
+
+template <typename PointT>
+void
 pcl_frontier::FrontierFilter<PointT>::applyFilter (PointCloud& output)
 {
   if (!canFilter ())
@@ -208,14 +226,7 @@ template <typename PointT>
 void
 pcl_frontier::FrontierFilter<PointT>::prepareScoresAndSearch ()
 {
-  if (scores_.points.capacity () < indices_->size ())
-  {
-    // Fresh memory for the scores, in huge pages where the system gives them.
-    ScoreCloud ().swap (scores_);
-    scores_.reserve (indices_->size ());
-    adviseHugePages (scores_.data (), indices_->size () * sizeof (FrontierScore));
-    prefaultPages (scores_.data (), indices_->size () * sizeof (FrontierScore), threads_);
-  }
+  reserveFreshPages (scores_.points, indices_->size (), threads_);
   scores_.resize (indices_->size ());
   scores_.header = input_->header;
   if (indices_->empty ())
@@ -253,7 +264,9 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
     kInvalid = 2
   };
   // Written once per slot by decide().
-  const std::unique_ptr<std::uint8_t[]> labels (new std::uint8_t[indices_->size ()]);
+  std::vector<std::uint8_t> labels;
+  reserveFreshPages (labels, indices_->size (), threads_);
+  labels.resize (indices_->size ());
   const FrontierParameters params = params_;
   const FrontierDecision decision = decision_;
   const double confidence_threshold = confidence_threshold_;

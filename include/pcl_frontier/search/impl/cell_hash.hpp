@@ -210,7 +210,8 @@ pcl_frontier::search::CellHash<PointT>::buildIndex ()
   for (const Chunk& part : parts)
     chunk_cells = std::max (chunk_cells, part.cells.size ());
   cells_.reserve (chunk_cells);
-  cell_records_.reserve (chunk_cells);
+  if (cell_records_.empty ())
+    reserveFreshPages (cell_records_, chunk_cells, threads_);
   for (std::size_t t = 0; t < chunks; ++t)
   {
     Chunk& part = parts[t];
