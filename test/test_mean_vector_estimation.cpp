@@ -287,3 +287,41 @@ TEST (MeanVectorEstimation, DegenerateCloudsDoNotCrash)
   mve.compute (scores);
   EXPECT_TRUE (scores.empty ());
 }
+
+TEST (MeanVectorEstimation, OneEstimatorOverCloudsOfChangingSizeAndIndicesEqualsFreshOnes)
+{
+  // compute () sizes the whole cloud's indices and the output before PCL does; a smaller, a
+  // larger cloud and a set of indices in turn must each give a fresh estimator's scores.
+  pcl_frontier::ShapeGenerator generator;
+  const auto large = generator.generate (pcl_frontier::Shape::Plane).cloud;
+  Cloud::Ptr small (new Cloud);
+  for (std::size_t i = 0; i < large->size (); i += 2)
+    small->push_back ((*large)[i]);
+  auto indices = pcl::make_shared<pcl::Indices> ();
+  for (std::size_t i = 0; i < large->size (); i += 3)
+    indices->push_back (static_cast<int> (i));
+  const auto fresh = [] (const Cloud::ConstPtr& cloud, const pcl::IndicesPtr& subset)
+  {
+    MeanVectorEstimation<pcl::PointXYZ> mve (2);
+    mve.setInputCloud (cloud);
+    if (subset)
+      mve.setIndices (subset);
+    mve.setRadiusSearch (0.35);
+    Scores scores;
+    mve.compute (scores);
+    return (scores);
+  };
+  MeanVectorEstimation<pcl::PointXYZ> reused (2);
+  reused.setRadiusSearch (0.35);
+  Scores scores;
+  reused.setInputCloud (small);
+  reused.compute (scores);
+  EXPECT_TRUE (pcl_frontier_test::identical (scores, fresh (small, nullptr)));
+  reused.setInputCloud (large);
+  reused.compute (scores);
+  EXPECT_TRUE (pcl_frontier_test::identical (scores, fresh (large, nullptr)));
+  reused.setIndices (indices);
+  reused.compute (scores);
+  EXPECT_TRUE (pcl_frontier_test::identical (scores, fresh (large, indices)));
+  EXPECT_EQ (scores.size (), indices->size ());
+}

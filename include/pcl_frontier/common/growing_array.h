@@ -105,6 +105,27 @@ namespace pcl_frontier
     v.swap (fresh);
   }
 
+  /** \brief Before PCL's initCompute, which makes the indices 0 .. n - 1 when none are set
+    * (\a fake true, or \a indices null): room for them in fresh, prefaulted pages
+    * (reserveFreshPages), so that PCL's fill does not trap on every 4 KiB page. Indices the user
+    * set (fake false) are left alone. */
+  template <typename IndicesPtr>
+  inline void
+  reserveWholeCloudIndices (IndicesPtr& indices, bool& fake, std::size_t n, unsigned int threads)
+  {
+    if (indices && !fake)
+      return;
+    if (!indices)
+    {
+      indices.reset (new typename IndicesPtr::element_type);
+      fake = true;
+    }
+    if (indices->size () == n)
+      return;
+    indices->clear ();
+    reserveFreshPages (*indices, n, threads);
+  }
+
   /** \brief A contiguous array of trivially copyable records, for the per-point arrays of a map
     * that only grows (IncrementalFrontiers' scores, CellHash's entries, PointCloudMap's chain
     * links).

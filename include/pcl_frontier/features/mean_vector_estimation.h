@@ -7,6 +7,7 @@
  */
 #pragma once
 
+#include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/common/point_types.h>
 
 #include <pcl/features/feature.h>
@@ -80,6 +81,19 @@ namespace pcl_frontier
         return (threads_);
       }
 
+      /** \brief Score every indexed input point (pcl::Feature::compute), with an output too
+        * small for the input given fresh, prefaulted pages first (the first call would
+        * otherwise trap on each 4 KiB page as it sizes the output). */
+      inline void
+      compute (PointCloudOut& output)
+      {
+        if (input_)
+          reserveFreshPages (output.points,
+                             indices_ && !fake_indices_ ? indices_->size () : input_->size (),
+                             threads_);
+        pcl::Feature<PointInT, PointOutT>::compute (output);
+      }
+
       /** \brief Score after projection onto the fitted plane instead of the plain score.
         * \param[in] plane_projection true for the plane-projection score (default: false)
         */
@@ -100,6 +114,7 @@ namespace pcl_frontier
       using pcl::Feature<PointInT, PointOutT>::feature_name_;
       using pcl::Feature<PointInT, PointOutT>::getClassName;
       using pcl::Feature<PointInT, PointOutT>::indices_;
+      using pcl::Feature<PointInT, PointOutT>::fake_indices_;
       using pcl::Feature<PointInT, PointOutT>::input_;
       using pcl::Feature<PointInT, PointOutT>::surface_;
       using pcl::Feature<PointInT, PointOutT>::tree_;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_frontier/features/mean_vector_estimation.h>
+#include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/common/neighbourhood_statistics.h>
 #include <pcl_frontier/common/neighbour_order.h>
 #include <pcl_frontier/common/thread_count.h>
@@ -63,6 +64,7 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::initCompute ()
     hash->setNumberOfThreads (threads_);
     tree_ = hash;
   }
+  reserveWholeCloudIndices (indices_, fake_indices_, input_->size (), threads_);
   try // builds the search tree
   {
     if (!pcl::Feature<PointInT, PointOutT>::initCompute ())

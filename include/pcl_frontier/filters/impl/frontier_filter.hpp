@@ -159,18 +159,8 @@ template <typename PointT>
 void
 pcl_frontier::FrontierFilter<PointT>::prepareWholeCloudIndices ()
 {
-  // What PCLBase::initCompute does next without indices: fill 0 .. n - 1, here into fresh pages.
-  if (!input_ || (indices_ && !fake_indices_))
-    return;
-  if (!indices_)
-  {
-    indices_.reset (new pcl::Indices);
-    fake_indices_ = true;
-  }
-  if (indices_->size () == input_->size ())
-    return;
-  indices_->clear ();
-  reserveFreshPages (*indices_, input_->size (), threads_);
+  if (input_)
+    reserveWholeCloudIndices (indices_, fake_indices_, input_->size (), threads_);
 }
 
 template <typename PointT>
