@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -67,6 +68,51 @@ namespace
   }
 
   const Eigen::Vector3f kStart (0.5f, 0.0f, 1.0f);
+
+  /** Adds the quad a, b, c, d (in order around it) to \a world as two triangles. */
+  void
+  addQuad (pcl_frontier::World& world, const Eigen::Vector3f& a, const Eigen::Vector3f& b,
+           const Eigen::Vector3f& c, const Eigen::Vector3f& d)
+  {
+    const auto base = static_cast<std::uint32_t> (world.vertices.size ());
+    world.vertices.insert (world.vertices.end (), {a, b, c, d});
+    world.triangles.push_back ({base, base + 1, base + 2});
+    world.triangles.push_back ({base, base + 2, base + 3});
+  }
+
+  /** A closed corridor, x in [0, 12], y in [-1.5, 1.5], z in [0, 3], with a 1 m square shaft
+    * rising 5 m from its ceiling over x in [5.5, 6.5]. The lidar (elevation up to 22.5 degrees,
+    * 0.6 m above the floor) sees into the shaft at most 0.4 m from any floor pose: its walls'
+    * seen rim is a frontier that no scan from the corridor can close. */
+  const pcl_frontier::World&
+  shaftWorld ()
+  {
+    static const pcl_frontier::World world = []
+    {
+      using V = Eigen::Vector3f;
+      pcl_frontier::World w;
+      const float x0 = 0.f, x1 = 12.f, y = 1.5f, h = 3.f, s0 = 5.5f, s1 = 6.5f, r = 0.5f, top = 8.f;
+      addQuad (w, V (x0, -y, 0), V (x1, -y, 0), V (x1, y, 0), V (x0, y, 0));
+      addQuad (w, V (x0, -y, 0), V (x1, -y, 0), V (x1, -y, h), V (x0, -y, h));
+      addQuad (w, V (x0, y, 0), V (x1, y, 0), V (x1, y, h), V (x0, y, h));
+      addQuad (w, V (x0, -y, 0), V (x0, y, 0), V (x0, y, h), V (x0, -y, h));
+      addQuad (w, V (x1, -y, 0), V (x1, y, 0), V (x1, y, h), V (x1, -y, h));
+      // The ceiling around the shaft's mouth.
+      addQuad (w, V (x0, -y, h), V (s0, -y, h), V (s0, y, h), V (x0, y, h));
+      addQuad (w, V (s1, -y, h), V (x1, -y, h), V (x1, y, h), V (s1, y, h));
+      addQuad (w, V (s0, -y, h), V (s1, -y, h), V (s1, -r, h), V (s0, -r, h));
+      addQuad (w, V (s0, r, h), V (s1, r, h), V (s1, y, h), V (s0, y, h));
+      // The shaft.
+      addQuad (w, V (s0, -r, h), V (s1, -r, h), V (s1, -r, top), V (s0, -r, top));
+      addQuad (w, V (s0, r, h), V (s1, r, h), V (s1, r, top), V (s0, r, top));
+      addQuad (w, V (s0, -r, h), V (s0, r, h), V (s0, r, top), V (s0, -r, top));
+      addQuad (w, V (s1, -r, h), V (s1, r, h), V (s1, r, top), V (s1, -r, top));
+      addQuad (w, V (s0, -r, top), V (s1, -r, top), V (s1, r, top), V (s0, r, top));
+      w.name = "shaft";
+      return (w);
+    }();
+    return (world);
+  }
 
   /** The records without their times. */
   void
@@ -349,4 +395,40 @@ TEST (AutonomousExploration, GoalsAreRankedByPathCostNotStraightLine)
   EXPECT_EQ (poses[0].cluster, 1u);
   EXPECT_GT (poses[1].path_cost, 20.f);
   EXPECT_LT (poses[0].path_cost, 8.5f);
+}
+
+TEST (AutonomousExploration, ShaftAboveTheLidarsViewIsSetAsideAfterCloseScans)
+{
+  // Without the rule (and no retiring by visits) the shaft's frontier keeps drawing the robot
+  // back until the cycle budget ends; with it, the loop gives the shaft up and finishes.
+  const auto run = [] (unsigned int close_scans, std::size_t& shaft_choices)
+  {
+    AutonomousExploration exploration;
+    configure (exploration, ExplorationMethod::PointCloud, 2, 12);
+    AutonomousParameters p = exploration.getParameters ();
+    p.max_visits = 100;
+    p.close_scans = close_scans;
+    exploration.setParameters (p);
+    shaft_choices = 0;
+    exploration.setCycleCallback (
+      [&] (const CycleState& state)
+      {
+        if (state.goal != nullptr && std::abs (state.goal->position.x () - 6.f) < 2.5f)
+          ++shaft_choices;
+      });
+    std::vector<CycleRecord> cycles;
+    ExplorationSummary summary;
+    EXPECT_TRUE (
+      exploration.run (shaftWorld (), Eigen::Vector3f (1.f, 0.f, 0.6f), cycles, summary));
+    return (summary);
+  };
+  std::size_t with_rule = 0, without_rule = 0;
+  const ExplorationSummary kept = run (0, without_rule);
+  const ExplorationSummary given_up = run (2, with_rule);
+  EXPECT_FALSE (kept.finished);
+  EXPECT_GT (without_rule, 5u);
+  EXPECT_TRUE (given_up.finished);
+  EXPECT_LE (with_rule, 2u) << "with the rule";
+  // Giving the shaft up loses nothing the other run's scans could see.
+  EXPECT_GE (given_up.observed_fraction, kept.observed_fraction - 0.002);
 }

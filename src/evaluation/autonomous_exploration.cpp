@@ -12,10 +12,13 @@
 #include <pcl/console/print.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <ctime>
 #include <limits>
 #include <memory>
+#include <unordered_map>
 
 namespace pcl_frontier
 {
@@ -116,6 +119,30 @@ namespace pcl_frontier
       }
     }
 
+    /** A frontier point's (or voxel's) position, bit for bit: map points and voxel centres
+      * never move, so it names the same frontier element from cycle to cycle. */
+    using PositionKey = std::array<std::uint32_t, 3>;
+
+    PositionKey
+    positionKey (const pcl::PointXYZ& point)
+    {
+      PositionKey key;
+      std::memcpy (key.data (), point.data, sizeof (key));
+      return (key);
+    }
+
+    struct PositionKeyHash
+    {
+        std::size_t
+        operator() (const PositionKey& key) const
+        {
+          std::uint64_t h = 1469598103934665603ull;
+          for (const std::uint32_t v : key)
+            h = (h ^ v) * 1099511628211ull;
+          return (static_cast<std::size_t> (h));
+        }
+    };
+
     /** A place the robot has reached as a goal, and how often. */
     struct Visit
     {
@@ -159,7 +186,8 @@ namespace pcl_frontier
                                                        {"scan spacing", p.scan_spacing},
                                                        {"cluster tolerance", p.cluster_tolerance},
                                                        {"goal search radius", p.goal_search_radius},
-                                                       {"blind radius", p.blind_radius}};
+                                                       {"blind radius", p.blind_radius},
+                                                       {"close radius", p.close_radius}};
     for (const auto& value : positive)
       if (!(value.second > 0.0) || !std::isfinite (value.second))
       {
@@ -283,6 +311,9 @@ namespace pcl_frontier
         pcl::PointCloud<FrontierScore>::Ptr scores;
         frontiers (cloud, indices, scores);
         frontier_count = indices->size ();
+        const std::size_t scans_now = self.mapper_poses_.size ();
+        for (const pcl::index_t i : *indices)
+          first_seen.emplace (positionKey ((*cloud)[i]), scans_now);
         if (!computeCosts (robot))
           return (false);
         if (indices->empty ())
@@ -301,18 +332,42 @@ namespace pcl_frontier
         clustering.extract (clusters);
         finder.compute (clusters, grid, planner, poses);
         poses.erase (std::remove_if (poses.begin (), poses.end (),
-                                     [this] (const GoalPose& g)
+                                     [&] (const GoalPose& g)
                                      {
-                                       return (self.blacklist_.contains (g.position));
+                                       return (self.blacklist_.contains (g.position) ||
+                                               isShadow (g, clusters[g.cluster], *cloud));
                                      }),
                      poses.end ());
-        if (p.method == ExplorationMethod::VoxelNearest)
+        if (p.nearest_first || p.method == ExplorationMethod::VoxelNearest)
           std::stable_sort (poses.begin (), poses.end (),
                             [] (const GoalPose& a, const GoalPose& b)
                             {
                               return (a.path_cost < b.path_cost);
                             });
         return (true);
+      }
+
+      /** True when close_scans scans were taken within close_radius of \a goal (and at its
+        * floor's level) since \a cluster's newest frontier point first appeared: scans from
+        * there did not move its rim (a real passage's rim moves on when scanned from close). */
+      bool
+      isShadow (const GoalPose& goal, const FrontierCluster& cluster, const Cloud& cloud) const
+      {
+        if (p.close_scans == 0)
+          return (false);
+        std::size_t since = 0;
+        for (const pcl::index_t i : cluster.indices)
+          since = std::max (since, first_seen.at (positionKey (cloud[i])));
+        const auto radius = static_cast<float> (p.close_radius);
+        unsigned int close = 0;
+        for (std::size_t k = since; k < self.mapper_poses_.size (); ++k)
+        {
+          const Eigen::Vector3f scan = self.mapper_poses_[k].translation ();
+          if ((scan - goal.position).head<2> ().norm () <= radius &&
+              std::abs (scan.z () - p.robot.sensor_height - goal.position.z ()) <= p.robot.height)
+            ++close;
+        }
+        return (close >= p.close_scans);
       }
 
       /** The visit record of the place at \a position (a new one when none is near). */
@@ -408,6 +463,8 @@ namespace pcl_frontier
       GridPlanner<pcl::PointXYZ> planner;
       GoalPoseFinder<pcl::PointXYZ> finder;
       std::vector<Visit> visits;
+      /** The scan count when each frontier element was first a frontier. */
+      std::unordered_map<PositionKey, std::size_t, PositionKeyHash> first_seen;
       pcl::Indices pending;
       Eigen::Vector3f position = Eigen::Vector3f::Zero (); ///< believed sensor position
       float yaw = 0.f;

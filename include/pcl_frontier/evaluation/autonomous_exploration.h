@@ -74,6 +74,13 @@ namespace pcl_frontier
       /** \brief A goal reached this many times that is still chosen is retired (blacklisted)
         * (default 2; >= 1). */
       unsigned int max_visits = 2;
+      /** \brief A goal whose cluster gained no new frontier point while the robot scanned this
+        * many times from within close_radius of the goal is set aside as a shadow: scanning from
+        * where the goal would take the robot did not change it (default 2; 0: never). */
+      unsigned int close_scans = 2;
+      /** \brief Horizontal distance from a goal within which a scan counts for close_scans, in
+        * metres (default 2; > 0). */
+      double close_radius = 2.0;
       /** \brief Radius of a blacklisted or retired goal's surroundings, in metres (default 1). */
       double blacklist_radius = 1.0;
       /** \brief How far from a cluster's goal the robot may stand, in metres (default 2). */
@@ -88,6 +95,9 @@ namespace pcl_frontier
       double cluster_tolerance = 0.4;
       /** \brief FrontierClustering's stand-off, in metres (default 1). */
       double standoff = 1.0;
+      /** \brief Rank every method's goals by path cost alone, nearest first, instead of by
+        * utility (default false; ExplorationMethod::VoxelNearest always does). */
+      bool nearest_first = false;
       /** \brief Utility weight per frontier point (default 1). */
       double size_weight = 1.0;
       /** \brief Utility weight per metre of path (default 1). */
@@ -159,7 +169,9 @@ namespace pcl_frontier
     * differ between methods. A goal that cannot be planned to is blacklisted with its
     * surroundings (blacklist_radius); a goal reached max_visits times and chosen again (a
     * shadow that scanning cannot close) is retired the same way; a blacklisted place is never
-    * chosen again.
+    * chosen again. A goal is also left out, for as long as its cluster gains no new frontier
+    * point, once close_scans scans were taken within close_radius of it since the cluster last
+    * gained one: the lidar already looked from there and the frontier stayed.
     *
     * With drift, the robot believes it follows its path in the map frame; its true pose is the
     * believed one moved by a random walk of drift_translation metres and drift_rotation_deg
