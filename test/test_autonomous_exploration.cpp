@@ -164,9 +164,9 @@ TEST (AutonomousExploration, PathsCrossOnlyMappedTraversableFloorAndFrontiersSta
         EXPECT_TRUE (state.grid->isTraversable (cell)) << "cycle " << state.cycle;
         ++checked_waypoints;
       }
-      // Goals are ranked by utility, highest first, with the planner's path cost in it.
+      // Goals are ranked by the planner's path cost, nearest first (the default ranking).
       for (std::size_t k = 1; k < state.goals->size (); ++k)
-        EXPECT_GE ((*state.goals)[k - 1].utility, (*state.goals)[k].utility);
+        EXPECT_LE ((*state.goals)[k - 1].path_cost, (*state.goals)[k].path_cost);
       // The cost is the path's length; from a blind start (no mapped floor under the robot),
       // plus the straight distance to the path's first cell.
       const Eigen::Vector3f robot = exploration.getMapperPoses ().back ().translation ();
@@ -222,6 +222,26 @@ TEST (AutonomousExploration, NearestFrontierRunChoosesTheLeastPathCost)
   ExplorationSummary summary;
   ASSERT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
   EXPECT_GT (choices, 2u);
+}
+
+TEST (AutonomousExploration, UtilityRankingPutsTheHighestUtilityFirst)
+{
+  AutonomousExploration exploration;
+  configure (exploration, ExplorationMethod::PointCloud, 2, 3);
+  AutonomousParameters p = exploration.getParameters ();
+  p.nearest_first = false;
+  exploration.setParameters (p);
+  std::size_t ranked = 0;
+  exploration.setCycleCallback (
+    [&] (const CycleState& state)
+    {
+      for (std::size_t k = 1; k < state.goals->size (); ++k, ++ranked)
+        EXPECT_GE ((*state.goals)[k - 1].utility, (*state.goals)[k].utility);
+    });
+  std::vector<CycleRecord> cycles;
+  ExplorationSummary summary;
+  ASSERT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
+  EXPECT_GT (ranked, 0u);
 }
 
 TEST (AutonomousExploration, BlacklistedPlacesAreNeverChosenAgain)
@@ -399,36 +419,55 @@ TEST (AutonomousExploration, GoalsAreRankedByPathCostNotStraightLine)
 
 TEST (AutonomousExploration, ShaftAboveTheLidarsViewIsSetAsideAfterCloseScans)
 {
-  // Without the rule (and no retiring by visits) the shaft's frontier keeps drawing the robot
-  // back until the cycle budget ends; with it, the loop gives the shaft up and finishes.
-  const auto run = [] (unsigned int close_scans, std::size_t& shaft_choices)
+  // The shaft's walls above 3.4 m (4 x 1 m x 4.6 m) and its 1 m^2 cap are out of the lidar's
+  // view from every floor pose: 19.4 of the world's 182 m^2, so at most 89.3 % is observable.
+  const auto run = [] (unsigned int close_scans)
   {
     AutonomousExploration exploration;
-    configure (exploration, ExplorationMethod::PointCloud, 2, 12);
+    configure (exploration, ExplorationMethod::PointCloud, 2, 24);
     AutonomousParameters p = exploration.getParameters ();
-    p.max_visits = 100;
+    p.max_visits = 100; // no retiring by visits: only the rule gives goals up
     p.close_scans = close_scans;
     exploration.setParameters (p);
-    shaft_choices = 0;
-    exploration.setCycleCallback (
-      [&] (const CycleState& state)
-      {
-        if (state.goal != nullptr && std::abs (state.goal->position.x () - 6.f) < 2.5f)
-          ++shaft_choices;
-      });
     std::vector<CycleRecord> cycles;
     ExplorationSummary summary;
     EXPECT_TRUE (
       exploration.run (shaftWorld (), Eigen::Vector3f (1.f, 0.f, 0.6f), cycles, summary));
     return (summary);
   };
-  std::size_t with_rule = 0, without_rule = 0;
-  const ExplorationSummary kept = run (0, without_rule);
-  const ExplorationSummary given_up = run (2, with_rule);
+  const ExplorationSummary kept = run (0);
+  const ExplorationSummary given_up = run (2);
+  // Without the rule, goals that scanning cannot close hold the loop until its cycle budget.
   EXPECT_FALSE (kept.finished);
-  EXPECT_GT (without_rule, 5u);
+  EXPECT_EQ (kept.cycles, 24u);
+  // With it, the loop ends with no goal left, having seen nearly all that can be seen.
   EXPECT_TRUE (given_up.finished);
-  EXPECT_LE (with_rule, 2u) << "with the rule";
-  // Giving the shaft up loses nothing the other run's scans could see.
+  EXPECT_LT (given_up.cycles, 24u);
+  EXPECT_LE (given_up.observed_fraction, 0.893 + 0.005);
+  EXPECT_GT (given_up.observed_fraction, 0.85);
   EXPECT_GE (given_up.observed_fraction, kept.observed_fraction - 0.002);
+}
+
+TEST (AutonomousExploration, CloseScansRuleKeepsRealPassages)
+{
+  // The U's far tunnel is reached only along the floor: a rule that dropped real passages
+  // would end the run before it is seen. Both runs go until no goal is left.
+  const auto run = [] (unsigned int close_scans)
+  {
+    AutonomousExploration exploration;
+    configure (exploration, ExplorationMethod::PointCloud, 2, 60);
+    AutonomousParameters p = exploration.getParameters ();
+    p.close_scans = close_scans;
+    p.max_path = 200.0;
+    exploration.setParameters (p);
+    std::vector<CycleRecord> cycles;
+    ExplorationSummary summary;
+    EXPECT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
+    return (summary);
+  };
+  const ExplorationSummary without = run (0);
+  const ExplorationSummary with = run (2);
+  EXPECT_TRUE (with.finished);
+  EXPECT_GE (with.observed_fraction, without.observed_fraction - 0.005);
+  EXPECT_GT (with.observed_fraction, 0.9);
 }

@@ -71,11 +71,13 @@ namespace pcl_frontier_cli
       s.start = Eigen::Vector3f (static_cast<float> (start[0]), static_cast<float> (start[1]),
                                  static_cast<float> (start[2]));
       double max_path = 0.0, max_cycles = 0.0, visits = s.loop.max_visits,
-             spacing = s.loop.scan_spacing, close = s.loop.close_scans;
+             spacing = s.loop.scan_spacing, close = s.loop.close_scans,
+             close_radius = s.loop.close_radius;
       if (!number (options, "--max-path", max_path) ||
           !integer (options, "--max-cycles", 0, 1e9, max_cycles) ||
           !integer (options, "--max-visits", 1, 1e6, visits) ||
           !integer (options, "--close-scans", 0, 1e6, close) ||
+          !number (options, "--close-radius", close_radius) ||
           !number (options, "--scan-spacing", spacing))
         return (false);
       if (options.count ("--max-path") && !(max_path > 0.0))
@@ -102,8 +104,9 @@ namespace pcl_frontier_cli
       s.loop.max_cycles = static_cast<std::size_t> (max_cycles);
       s.loop.max_visits = static_cast<unsigned int> (visits);
       s.loop.close_scans = static_cast<unsigned int> (close);
+      s.loop.close_radius = close_radius;
       const std::string ranking =
-        options.count ("--ranking") ? options.at ("--ranking") : "utility";
+        options.count ("--ranking") ? options.at ("--ranking") : "nearest";
       if (ranking != "utility" && ranking != "nearest")
       {
         fail ("option --ranking must be utility or nearest, got '%s'.", ranking.c_str ());
@@ -266,10 +269,12 @@ namespace pcl_frontier_cli
       "                      driven, one run per method and value (default 0)\n"
       "  --scan-spacing X    metres driven between scans (default 2)\n"
       "  --max-visits N      visits after which a goal still chosen is retired (default 2)\n"
-      "  --close-scans N     scans within 2 m of a goal, its cluster not growing, after which\n"
-      "                      it is set aside as a shadow (default 2; 0: never)\n"
-      "  --ranking R         utility (size against path cost) or nearest (path cost alone;\n"
-      "                      voxel_nearest always) for every method (default utility)\n"
+      "  --close-scans N     scans within --close-radius of a goal whose cluster gained no\n"
+      "                      frontier point since, after which it is set aside as a shadow\n"
+      "                      (default 2; 0: never)\n"
+      "  --close-radius M    that distance, m (default 2)\n"
+      "  --ranking R         nearest (path cost alone; voxel_nearest always) or utility\n"
+      "                      (size against path cost), for every method (default nearest)\n"
       "  --out DIR           (with --autonomous) exploration.csv, exploration_summary.csv,\n"
       "                      paths.csv, coverage.png, paths_top_view.png\n");
   }

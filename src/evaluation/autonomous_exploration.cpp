@@ -348,16 +348,23 @@ namespace pcl_frontier
       }
 
       /** True when close_scans scans were taken within close_radius of \a goal (and at its
-        * floor's level) since \a cluster's newest frontier point first appeared: scans from
-        * there did not move its rim (a real passage's rim moves on when scanned from close). */
+        * floor's level) since \a cluster last grew by a tenth: scans from there did not move its
+        * rim (a real passage's rim moves on as a whole when scanned from close; a shadow's
+        * only gains the odd point of range noise). */
       bool
       isShadow (const GoalPose& goal, const FrontierCluster& cluster, const Cloud& cloud) const
       {
-        if (p.close_scans == 0)
+        if (p.close_scans == 0 || cluster.indices.empty ())
           return (false);
-        std::size_t since = 0;
+        std::vector<std::size_t> seen;
+        seen.reserve (cluster.indices.size ());
         for (const pcl::index_t i : cluster.indices)
-          since = std::max (since, first_seen.at (positionKey (cloud[i])));
+          seen.push_back (first_seen.at (positionKey (cloud[i])));
+        // The oldest of the newest tenth (the newest point in clusters of fewer than ten).
+        const std::size_t tenth = (seen.size () + 9) / 10;
+        const auto at = seen.end () - static_cast<std::ptrdiff_t> (tenth);
+        std::nth_element (seen.begin (), at, seen.end ());
+        const std::size_t since = *at;
         const auto radius = static_cast<float> (p.close_radius);
         unsigned int close = 0;
         for (std::size_t k = since; k < self.mapper_poses_.size (); ++k)

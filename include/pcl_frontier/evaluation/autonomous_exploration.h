@@ -33,10 +33,10 @@ namespace pcl_frontier
   /** \brief Where AutonomousExploration's goals come from; everything else is shared. */
   enum class ExplorationMethod
   {
-    /** \brief Mean-vector frontiers of the point-cloud map, FrontierClustering goals ranked by
-      * utility (size against path cost). */
+    /** \brief Mean-vector frontiers of the point-cloud map, FrontierClustering goals (ranked as
+      * AutonomousParameters::nearest_first says). */
     PointCloud,
-    /** \brief OctoMap frontier voxels, clustered and ranked the same way. */
+    /** \brief OctoMap frontier voxels, clustered and ranked the same way as PointCloud. */
     Voxel,
     /** \brief OctoMap frontier voxels, the goal of least path cost (Yamauchi's nearest
       * frontier). */
@@ -95,9 +95,11 @@ namespace pcl_frontier
       double cluster_tolerance = 0.4;
       /** \brief FrontierClustering's stand-off, in metres (default 1). */
       double standoff = 1.0;
-      /** \brief Rank every method's goals by path cost alone, nearest first, instead of by
-        * utility (default false; ExplorationMethod::VoxelNearest always does). */
-      bool nearest_first = false;
+      /** \brief Rank every method's goals by the planner's path cost alone, nearest first (true),
+        * or by utility, size_weight * cluster size - distance_weight * path cost (false).
+        * Nearest first finishes a branch before leaving it, and close_scans bounds what its
+        * small nearby shadows cost (default true; ExplorationMethod::VoxelNearest always). */
+      bool nearest_first = true;
       /** \brief Utility weight per frontier point (default 1). */
       double size_weight = 1.0;
       /** \brief Utility weight per metre of path (default 1). */
