@@ -74,9 +74,10 @@ namespace pcl_frontier
       /** \brief A goal reached this many times that is still chosen is retired (blacklisted)
         * (default 2; >= 1). */
       unsigned int max_visits = 2;
-      /** \brief A goal whose cluster gained no new frontier point while the robot scanned this
-        * many times from within close_radius of the goal is set aside as a shadow: scanning from
-        * where the goal would take the robot did not change it (default 2; 0: never). */
+      /** \brief A goal whose cluster did not grow by a tenth of its points while the robot
+        * scanned this many times from within close_radius of the goal is set aside as a shadow:
+        * scanning from where the goal would take the robot did not move its rim (default 2; 0:
+        * never). */
       unsigned int close_scans = 2;
       /** \brief Horizontal distance from a goal within which a scan counts for close_scans, in
         * metres (default 2; > 0). */
@@ -171,9 +172,9 @@ namespace pcl_frontier
     * differ between methods. A goal that cannot be planned to is blacklisted with its
     * surroundings (blacklist_radius); a goal reached max_visits times and chosen again (a
     * shadow that scanning cannot close) is retired the same way; a blacklisted place is never
-    * chosen again. A goal is also left out, for as long as its cluster gains no new frontier
-    * point, once close_scans scans were taken within close_radius of it since the cluster last
-    * gained one: the lidar already looked from there and the frontier stayed.
+    * chosen again. A goal is also left out, for as long as its cluster does not grow, once
+    * close_scans scans were taken within close_radius of it since the cluster last grew by a
+    * tenth of its points: the lidar already looked from there and the frontier stayed.
     *
     * With drift, the robot believes it follows its path in the map frame; its true pose is the
     * believed one moved by a random walk of drift_translation metres and drift_rotation_deg
