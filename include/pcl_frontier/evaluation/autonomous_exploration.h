@@ -76,9 +76,9 @@ namespace pcl_frontier
       unsigned int max_visits = 2;
       /** \brief A goal whose cluster did not grow by a tenth of its points while the robot
         * scanned this many times from within close_radius of the goal is set aside as a shadow:
-        * scanning from where the goal would take the robot did not move its rim (default 2; 0:
-        * never). */
-      unsigned int close_scans = 2;
+        * scanning from near where the goal would take the robot did not move its rim (default 0:
+        * never; it fails where an occluder, e.g. a doorway, lies between goal and scans). */
+      unsigned int close_scans = 0;
       /** \brief Horizontal distance from a goal within which a scan counts for close_scans, in
         * metres (default 2; > 0). */
       double close_radius = 2.0;
@@ -98,8 +98,8 @@ namespace pcl_frontier
       double standoff = 1.0;
       /** \brief Rank every method's goals by the planner's path cost alone, nearest first (true),
         * or by utility, size_weight * cluster size - distance_weight * path cost (false).
-        * Nearest first finishes a branch before leaving it, and close_scans bounds what its
-        * small nearby shadows cost (default true; ExplorationMethod::VoxelNearest always). */
+        * Nearest first finishes a branch before leaving it, and the shadows it visits on the way
+        * are near (default true; ExplorationMethod::VoxelNearest always). */
       bool nearest_first = true;
       /** \brief Utility weight per frontier point (default 1). */
       double size_weight = 1.0;
@@ -172,9 +172,10 @@ namespace pcl_frontier
     * differ between methods. A goal that cannot be planned to is blacklisted with its
     * surroundings (blacklist_radius); a goal reached max_visits times and chosen again (a
     * shadow that scanning cannot close) is retired the same way; a blacklisted place is never
-    * chosen again. A goal is also left out, for as long as its cluster does not grow, once
-    * close_scans scans were taken within close_radius of it since the cluster last grew by a
-    * tenth of its points: the lidar already looked from there and the frontier stayed.
+    * chosen again. With close_scans > 0, a goal is also left out, for as long as its cluster
+    * does not grow, once close_scans scans were taken within close_radius of it since the
+    * cluster last grew by a tenth of its points: the lidar already looked from there and the
+    * frontier stayed.
     *
     * With drift, the robot believes it follows its path in the map frame; its true pose is the
     * believed one moved by a random walk of drift_translation metres and drift_rotation_deg
