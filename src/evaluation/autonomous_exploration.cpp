@@ -293,17 +293,18 @@ namespace pcl_frontier
         * the lidar's blind zone (the start), from every traversable cell within blind_radius;
         * false when there is none. */
       bool
-      computeCosts (const Eigen::Vector3f& robot)
+      computeCosts (const Eigen::Vector3f& robot, bool blind)
       {
         const Eigen::Vector3f floor = robot - Eigen::Vector3f (0.f, 0.f, p.robot.sensor_height);
-        return (planner.computeCosts (floor) ||
+        return ((!blind && planner.computeCosts (floor)) ||
                 planner.computeCostsWithin (floor, static_cast<float> (p.blind_radius)));
       }
 
-      /** The reachable, not blacklisted goal poses from \a robot, best first. */
+      /** The reachable, not blacklisted goal poses from \a robot, best first; with \a blind,
+        * planned from every traversable cell within blind_radius. */
       bool
       goals (const Eigen::Vector3f& robot, std::vector<GoalPose>& poses,
-             std::size_t& frontier_count)
+             std::size_t& frontier_count, bool blind = false)
       {
         poses.clear ();
         Cloud::Ptr cloud;
@@ -314,7 +315,7 @@ namespace pcl_frontier
         const std::size_t scans_now = self.mapper_poses_.size ();
         for (const pcl::index_t i : *indices)
           first_seen.emplace (positionKey ((*cloud)[i]), scans_now);
-        if (!computeCosts (robot))
+        if (!computeCosts (robot, blind))
           return (false);
         if (indices->empty ())
           return (true);
@@ -535,6 +536,10 @@ namespace pcl_frontier
         poses.clear ();
       std::vector<Eigen::Vector3f> path;
       const GoalPose* goal = run.choose (poses, path);
+      // The floor around the robot lies in the lidar's blind zone at every pose: before giving
+      // up, plan as at the start, from the traversable floor in reach of it.
+      if (goal == nullptr && !lost && run.goals (run.position, poses, record.frontiers, true))
+        goal = run.choose (poses, path);
       record.goals_left =
         static_cast<std::size_t> (std::count_if (poses.begin (), poses.end (),
                                                  [this] (const GoalPose& g)
