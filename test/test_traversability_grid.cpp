@@ -28,9 +28,10 @@ namespace
   constexpr int kReach = 2;
 
   Grid
-  gridOf (const Cloud::Ptr& cloud)
+  gridOf (const Cloud::Ptr& cloud, float stand_step = 0.f)
   {
     Grid grid;
+    grid.setStandStep (stand_step);
     grid.setInputCloud (cloud);
     EXPECT_TRUE (grid.compute ());
     return (grid);
@@ -233,6 +234,8 @@ namespace
         ASSERT_EQ (a.isTraversable (c), b.isTraversable (c));
         if (a.isKnown (c))
           ASSERT_EQ (a.floorHeight (c), b.floorHeight (c)); // bit for bit
+        if (a.isTraversable (c))
+          ASSERT_EQ (a.standPosition (c), b.standPosition (c));
       }
   }
 } // namespace
@@ -240,18 +243,21 @@ namespace
 TEST (TraversabilityGrid, UpdateEqualsComputeForRandomInsertOrders)
 {
   const Cloud::Ptr world = mixedWorld ();
-  const Grid reference = gridOf (world);
-  EXPECT_GT (reference.traversableCount (), 0u);
-  // The lone point below the floor is skipped: the floor there is the real one.
-  EXPECT_FLOAT_EQ (reference.floorHeight (Cell (2, 2)), 0.f);
   std::mt19937 random (7);
-  for (int order = 0; order < 3; ++order)
+  // Standing at cell centres, and anywhere on a 0.1 m lattice (the stand positions too).
+  for (int order = 0; order < 4; ++order)
   {
+    const float stand_step = order < 3 ? 0.f : 0.1f;
+    const Grid reference = gridOf (world, stand_step);
+    EXPECT_GT (reference.traversableCount (), 0u);
+    // The lone point below the floor is skipped: the floor there is the real one.
+    EXPECT_FLOAT_EQ (reference.floorHeight (Cell (2, 2)), 0.f);
     std::vector<std::size_t> permutation (world->size ());
     std::iota (permutation.begin (), permutation.end (), 0);
     std::shuffle (permutation.begin (), permutation.end (), random);
     Cloud::Ptr map (new Cloud);
     Grid grid;
+    grid.setStandStep (stand_step);
     grid.setInputCloud (map);
     ASSERT_TRUE (grid.compute ());
     const std::size_t chunk = world->size () / 7 + 1;
@@ -307,37 +313,17 @@ TEST (TraversabilityGrid, UpdateChangesOnlyCellsNearTheAddedPoints)
 
 namespace
 {
-  // A floor of 6 x 6 m and, in column ix = 9 of 0.3 m cells (x in [2.7, 3.0)), a wall 2 m high
-  // with a doorway of width w centred on y = c: the jambs' faces sampled exactly at c -+ w / 2.
-  Cloud::Ptr
-  doorway (float w, float c)
-  {
-    Cloud::Ptr cloud (new Cloud);
-    addFlat (*cloud, 0.f, 6.f, -3.f, 3.f, 0.f);
-    for (int k = 0; k * pcl_frontier_test::kSpacing < 3.f; ++k)
-      for (const float sign : {-1.f, 1.f})
-      {
-        const float y =
-          c + sign * (0.5f * w + static_cast<float> (k) * pcl_frontier_test::kSpacing);
-        for (float x = 2.725f; x < 3.f && std::abs (y) < 3.f; x += pcl_frontier_test::kSpacing)
-          for (float z = 0.025f; z < 2.f; z += pcl_frontier_test::kSpacing)
-            cloud->push_back (pcl::PointXYZ (x, y, z));
-      }
-    return (cloud);
-  }
-
-  // Whether the robot can stand on the doorway's cells ix = 8..10 (before, in, after the wall)
-  // in some row iy: the doorway passes.
+  // Whether the robot can stand on the doorway's wall cell (ix = 9) in some row iy.
   bool
-  doorwayPasses (float w, float c)
+  doorwayPasses (float w, float c, float stand_step)
   {
     Grid grid;
     grid.setCellSize (0.3f);
-    grid.setInputCloud (doorway (w, c));
+    grid.setStandStep (stand_step);
+    grid.setInputCloud (pcl_frontier_test::doorwayWorld (w, c));
     EXPECT_TRUE (grid.compute ());
     for (int iy = -2; iy <= 2; ++iy)
-      if (grid.isTraversable (Cell (8, iy)) && grid.isTraversable (Cell (9, iy)) &&
-          grid.isTraversable (Cell (10, iy)))
+      if (grid.isTraversable (Cell (9, iy)))
         return (true);
     return (false);
   }
@@ -345,14 +331,33 @@ namespace
 
 TEST (TraversabilityGrid, DoorwayPassesIffWiderThanTheRobotPlusTheCellOffset)
 {
-  // The robot's disc (radius 0.4 m) against the jambs' points: with the doorway's middle line on
-  // a row of cell centres (c = 0.15) it passes iff w > 0.8 m; with the middle line on a cell
-  // border (c = 0.3: the nearest centres 0.15 m off it) iff w - 2 x 0.15 > 0.8 m.
+  // Standing at cell centres only, the disc (radius 0.4 m) against the jambs' points: with the
+  // doorway's middle line on a row of cell centres (c = 0.15) it passes iff w > 0.8 m; with the
+  // middle line on a cell border (c = 0.3: the nearest centres 0.15 m off it) iff w - 0.3 > 0.8.
   for (const float w : {0.6f, 0.75f, 0.85f, 0.95f, 1.0f, 1.05f, 1.15f, 1.3f})
   {
-    EXPECT_EQ (doorwayPasses (w, 0.15f), w > 0.8f) << w;
-    EXPECT_EQ (doorwayPasses (w, 0.3f), w > 1.1f) << w;
+    EXPECT_EQ (doorwayPasses (w, 0.15f, 0.f), w > 0.8f) << w;
+    EXPECT_EQ (doorwayPasses (w, 0.3f, 0.f), w > 1.1f) << w;
   }
+}
+
+TEST (TraversabilityGrid, DoorwayPassesInEveryAlignmentIffWiderThanTheRobotPlusTheStandPitch)
+{
+  // Stand positions on the 0.1 m lattice y = 0.05 + 0.1 k: the doorway passes iff one lies
+  // closer than (w - 0.8) / 2 to its middle line y = c, so in every alignment iff w > 0.9 and
+  // never when w <= 0.8.
+  for (const float w : {0.6f, 0.7f, 0.79f, 0.85f, 0.95f, 1.0f, 1.05f, 1.15f, 1.3f})
+    for (int k = 0; k < 6; ++k)
+    {
+      const float c = 0.05f * static_cast<float> (k);
+      const float off_lattice = k % 2 == 0 ? 0.05f : 0.f; // distance to the nearest position
+      const bool passes = doorwayPasses (w, c, 0.1f);
+      EXPECT_EQ (passes, off_lattice < 0.5f * (w - 0.8f)) << w << " " << c;
+      if (w > 0.9f)
+        EXPECT_TRUE (passes) << w << " " << c;
+      if (w < 0.8f)
+        EXPECT_FALSE (passes) << w << " " << c;
+    }
 }
 
 TEST (TraversabilityGrid, BadParametersGiveFalseAndAnEmptyGrid)
@@ -390,4 +395,21 @@ TEST (TraversabilityGrid, BadParametersGiveFalseAndAnEmptyGrid)
   ASSERT_TRUE (grid.compute ());
   EXPECT_FALSE (grid.update (pcl::Indices{static_cast<pcl::index_t> (cloud->size ())}));
   EXPECT_EQ (grid.traversableCount (), 0u);
+}
+
+TEST (TraversabilityGrid, SegmentBetweenTwoClearPositionsCanGrazeAPoint)
+{
+  // One body-height point 0.39 m beside the middle of the move between the centres of cells
+  // (5, 5) and (6, 5), 0.2 m apart: both centres lie sqrt (0.1^2 + 0.39^2) = 0.403 m > 0.4 m from
+  // it, so both cells are traversable, but the disc driven between them touches it.
+  Cloud::Ptr cloud (new Cloud);
+  addFlat (*cloud, 0.f, 4.f, 0.f, 4.f, 0.f);
+  cloud->push_back (pcl::PointXYZ (1.2f, 1.49f, 0.5f));
+  const Grid grid = gridOf (cloud);
+  ASSERT_TRUE (grid.isTraversable (Cell (5, 5)));
+  ASSERT_TRUE (grid.isTraversable (Cell (6, 5)));
+  EXPECT_FALSE (grid.isClearBetween (Cell (5, 5), Cell (6, 5)));
+  EXPECT_TRUE (grid.isClearBetween (Cell (5, 4), Cell (6, 4))); // 0.59 m from the point
+  EXPECT_TRUE (grid.isClearBetween (Cell (5, 5), Cell (5, 5)));
+  EXPECT_FALSE (grid.isClearBetween (Cell (5, 5), Cell (-5, 5))); // not traversable
 }
