@@ -87,8 +87,9 @@ namespace pcl_frontier
       /** \brief How far from a cluster's goal the robot may stand, in metres (default 2). */
       double goal_search_radius = 2.0;
       /** \brief When the floor under the robot is unmapped (the lidar's blind zone around the
-        * start: an OS1-64 at 1 m sees the floor from 2.4 m on), the robot plans from every
-        * traversable cell within this horizontal distance, in metres (default 4). */
+        * start: an OS1-64 at 1 m sees the floor from 2.4 m on), and once more before a run
+        * ends for want of goals, the robot plans from every traversable cell within this
+        * horizontal distance, in metres (default 4). */
       double blind_radius = 4.0;
       /** \brief FrontierClustering's minimum cluster size, in points or voxels (default 10). */
       unsigned int min_cluster_size = 10;
