@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -68,6 +69,51 @@ namespace
 
   const Eigen::Vector3f kStart (0.5f, 0.0f, 1.0f);
 
+  /** Adds the quad a, b, c, d (in order around it) to \a world as two triangles. */
+  void
+  addQuad (pcl_frontier::World& world, const Eigen::Vector3f& a, const Eigen::Vector3f& b,
+           const Eigen::Vector3f& c, const Eigen::Vector3f& d)
+  {
+    const auto base = static_cast<std::uint32_t> (world.vertices.size ());
+    world.vertices.insert (world.vertices.end (), {a, b, c, d});
+    world.triangles.push_back ({base, base + 1, base + 2});
+    world.triangles.push_back ({base, base + 2, base + 3});
+  }
+
+  /** A closed corridor, x in [0, 12], y in [-1.5, 1.5], z in [0, 3], with a 1 m square shaft
+    * rising 5 m from its ceiling over x in [5.5, 6.5]. The lidar (elevation up to 22.5 degrees,
+    * 0.6 m above the floor) sees into the shaft at most 0.4 m from any floor pose: its walls'
+    * seen rim is a frontier that no scan from the corridor can close. */
+  const pcl_frontier::World&
+  shaftWorld ()
+  {
+    static const pcl_frontier::World world = []
+    {
+      using V = Eigen::Vector3f;
+      pcl_frontier::World w;
+      const float x0 = 0.f, x1 = 12.f, y = 1.5f, h = 3.f, s0 = 5.5f, s1 = 6.5f, r = 0.5f, top = 8.f;
+      addQuad (w, V (x0, -y, 0), V (x1, -y, 0), V (x1, y, 0), V (x0, y, 0));
+      addQuad (w, V (x0, -y, 0), V (x1, -y, 0), V (x1, -y, h), V (x0, -y, h));
+      addQuad (w, V (x0, y, 0), V (x1, y, 0), V (x1, y, h), V (x0, y, h));
+      addQuad (w, V (x0, -y, 0), V (x0, y, 0), V (x0, y, h), V (x0, -y, h));
+      addQuad (w, V (x1, -y, 0), V (x1, y, 0), V (x1, y, h), V (x1, -y, h));
+      // The ceiling around the shaft's mouth.
+      addQuad (w, V (x0, -y, h), V (s0, -y, h), V (s0, y, h), V (x0, y, h));
+      addQuad (w, V (s1, -y, h), V (x1, -y, h), V (x1, y, h), V (s1, y, h));
+      addQuad (w, V (s0, -y, h), V (s1, -y, h), V (s1, -r, h), V (s0, -r, h));
+      addQuad (w, V (s0, r, h), V (s1, r, h), V (s1, y, h), V (s0, y, h));
+      // The shaft.
+      addQuad (w, V (s0, -r, h), V (s1, -r, h), V (s1, -r, top), V (s0, -r, top));
+      addQuad (w, V (s0, r, h), V (s1, r, h), V (s1, r, top), V (s0, r, top));
+      addQuad (w, V (s0, -r, h), V (s0, r, h), V (s0, r, top), V (s0, -r, top));
+      addQuad (w, V (s1, -r, h), V (s1, r, h), V (s1, r, top), V (s1, -r, top));
+      addQuad (w, V (s0, -r, top), V (s1, -r, top), V (s1, r, top), V (s0, r, top));
+      w.name = "shaft";
+      return (w);
+    }();
+    return (world);
+  }
+
   /** The records without their times. */
   void
   expectSameRun (const std::vector<CycleRecord>& a, const std::vector<CycleRecord>& b)
@@ -118,9 +164,9 @@ TEST (AutonomousExploration, PathsCrossOnlyMappedTraversableFloorAndFrontiersSta
         EXPECT_TRUE (state.grid->isTraversable (cell)) << "cycle " << state.cycle;
         ++checked_waypoints;
       }
-      // Goals are ranked by utility, highest first, with the planner's path cost in it.
+      // Goals are ranked by the planner's path cost, nearest first (the default ranking).
       for (std::size_t k = 1; k < state.goals->size (); ++k)
-        EXPECT_GE ((*state.goals)[k - 1].utility, (*state.goals)[k].utility);
+        EXPECT_LE ((*state.goals)[k - 1].path_cost, (*state.goals)[k].path_cost);
       // The cost is the path's length; from a blind start (no mapped floor under the robot),
       // plus the straight distance to the path's first cell.
       const Eigen::Vector3f robot = exploration.getMapperPoses ().back ().translation ();
@@ -176,6 +222,26 @@ TEST (AutonomousExploration, NearestFrontierRunChoosesTheLeastPathCost)
   ExplorationSummary summary;
   ASSERT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
   EXPECT_GT (choices, 2u);
+}
+
+TEST (AutonomousExploration, UtilityRankingPutsTheHighestUtilityFirst)
+{
+  AutonomousExploration exploration;
+  configure (exploration, ExplorationMethod::PointCloud, 2, 3);
+  AutonomousParameters p = exploration.getParameters ();
+  p.nearest_first = false;
+  exploration.setParameters (p);
+  std::size_t ranked = 0;
+  exploration.setCycleCallback (
+    [&] (const CycleState& state)
+    {
+      for (std::size_t k = 1; k < state.goals->size (); ++k, ++ranked)
+        EXPECT_GE ((*state.goals)[k - 1].utility, (*state.goals)[k].utility);
+    });
+  std::vector<CycleRecord> cycles;
+  ExplorationSummary summary;
+  ASSERT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
+  EXPECT_GT (ranked, 0u);
 }
 
 TEST (AutonomousExploration, BlacklistedPlacesAreNeverChosenAgain)
@@ -349,4 +415,59 @@ TEST (AutonomousExploration, GoalsAreRankedByPathCostNotStraightLine)
   EXPECT_EQ (poses[0].cluster, 1u);
   EXPECT_GT (poses[1].path_cost, 20.f);
   EXPECT_LT (poses[0].path_cost, 8.5f);
+}
+
+TEST (AutonomousExploration, ShaftAboveTheLidarsViewIsSetAsideAfterCloseScans)
+{
+  // The shaft's walls above 3.4 m (4 x 1 m x 4.6 m) and its 1 m^2 cap are out of the lidar's
+  // view from every floor pose: 19.4 of the world's 182 m^2, so at most 89.3 % is observable.
+  const auto run = [] (unsigned int close_scans)
+  {
+    AutonomousExploration exploration;
+    configure (exploration, ExplorationMethod::PointCloud, 2, 24);
+    AutonomousParameters p = exploration.getParameters ();
+    p.max_visits = 100; // no retiring by visits: only the rule gives goals up
+    p.close_scans = close_scans;
+    exploration.setParameters (p);
+    std::vector<CycleRecord> cycles;
+    ExplorationSummary summary;
+    EXPECT_TRUE (
+      exploration.run (shaftWorld (), Eigen::Vector3f (1.f, 0.f, 0.6f), cycles, summary));
+    return (summary);
+  };
+  const ExplorationSummary kept = run (0);
+  const ExplorationSummary given_up = run (2);
+  // Without the rule, goals that scanning cannot close hold the loop until its cycle budget.
+  EXPECT_FALSE (kept.finished);
+  EXPECT_EQ (kept.cycles, 24u);
+  // With it, the loop ends with no goal left, having seen nearly all that can be seen.
+  EXPECT_TRUE (given_up.finished);
+  EXPECT_LT (given_up.cycles, 24u);
+  EXPECT_LE (given_up.observed_fraction, 0.893 + 0.005);
+  EXPECT_GT (given_up.observed_fraction, 0.85);
+  EXPECT_GE (given_up.observed_fraction, kept.observed_fraction - 0.002);
+}
+
+TEST (AutonomousExploration, CloseScansRuleKeepsRealPassages)
+{
+  // The U's far tunnel is reached only along the floor: a rule that dropped real passages
+  // would end the run before it is seen. Both runs go until no goal is left.
+  const auto run = [] (unsigned int close_scans)
+  {
+    AutonomousExploration exploration;
+    configure (exploration, ExplorationMethod::PointCloud, 2, 60);
+    AutonomousParameters p = exploration.getParameters ();
+    p.close_scans = close_scans;
+    p.max_path = 200.0;
+    exploration.setParameters (p);
+    std::vector<CycleRecord> cycles;
+    ExplorationSummary summary;
+    EXPECT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
+    return (summary);
+  };
+  const ExplorationSummary without = run (0);
+  const ExplorationSummary with = run (2);
+  EXPECT_TRUE (with.finished);
+  EXPECT_GE (with.observed_fraction, without.observed_fraction - 0.005);
+  EXPECT_GT (with.observed_fraction, 0.9);
 }

@@ -33,10 +33,10 @@ namespace pcl_frontier
   /** \brief Where AutonomousExploration's goals come from; everything else is shared. */
   enum class ExplorationMethod
   {
-    /** \brief Mean-vector frontiers of the point-cloud map, FrontierClustering goals ranked by
-      * utility (size against path cost). */
+    /** \brief Mean-vector frontiers of the point-cloud map, FrontierClustering goals (ranked as
+      * AutonomousParameters::nearest_first says). */
     PointCloud,
-    /** \brief OctoMap frontier voxels, clustered and ranked the same way. */
+    /** \brief OctoMap frontier voxels, clustered and ranked the same way as PointCloud. */
     Voxel,
     /** \brief OctoMap frontier voxels, the goal of least path cost (Yamauchi's nearest
       * frontier). */
@@ -74,13 +74,22 @@ namespace pcl_frontier
       /** \brief A goal reached this many times that is still chosen is retired (blacklisted)
         * (default 2; >= 1). */
       unsigned int max_visits = 2;
+      /** \brief A goal whose cluster did not grow by a tenth of its points while the robot
+        * scanned this many times from within close_radius of the goal is set aside as a shadow:
+        * scanning from near where the goal would take the robot did not move its rim (default 0:
+        * never; it fails where an occluder, e.g. a doorway, lies between goal and scans). */
+      unsigned int close_scans = 0;
+      /** \brief Horizontal distance from a goal within which a scan counts for close_scans, in
+        * metres (default 2; > 0). */
+      double close_radius = 2.0;
       /** \brief Radius of a blacklisted or retired goal's surroundings, in metres (default 1). */
       double blacklist_radius = 1.0;
       /** \brief How far from a cluster's goal the robot may stand, in metres (default 2). */
       double goal_search_radius = 2.0;
       /** \brief When the floor under the robot is unmapped (the lidar's blind zone around the
-        * start: an OS1-64 at 1 m sees the floor from 2.4 m on), the robot plans from every
-        * traversable cell within this horizontal distance, in metres (default 4). */
+        * start: an OS1-64 at 1 m sees the floor from 2.4 m on), and once more before a run
+        * ends for want of goals, the robot plans from every traversable cell within this
+        * horizontal distance, in metres (default 4). */
       double blind_radius = 4.0;
       /** \brief FrontierClustering's minimum cluster size, in points or voxels (default 10). */
       unsigned int min_cluster_size = 10;
@@ -88,6 +97,11 @@ namespace pcl_frontier
       double cluster_tolerance = 0.4;
       /** \brief FrontierClustering's stand-off, in metres (default 1). */
       double standoff = 1.0;
+      /** \brief Rank every method's goals by the planner's path cost alone, nearest first (true),
+        * or by utility, size_weight * cluster size - distance_weight * path cost (false).
+        * Nearest first finishes a branch before leaving it, and the shadows it visits on the way
+        * are near (default true; ExplorationMethod::VoxelNearest always). */
+      bool nearest_first = true;
       /** \brief Utility weight per frontier point (default 1). */
       double size_weight = 1.0;
       /** \brief Utility weight per metre of path (default 1). */
@@ -159,7 +173,10 @@ namespace pcl_frontier
     * differ between methods. A goal that cannot be planned to is blacklisted with its
     * surroundings (blacklist_radius); a goal reached max_visits times and chosen again (a
     * shadow that scanning cannot close) is retired the same way; a blacklisted place is never
-    * chosen again.
+    * chosen again. With close_scans > 0, a goal is also left out, for as long as its cluster
+    * does not grow, once close_scans scans were taken within close_radius of it since the
+    * cluster last grew by a tenth of its points: the lidar already looked from there and the
+    * frontier stayed.
     *
     * With drift, the robot believes it follows its path in the map frame; its true pose is the
     * believed one moved by a random walk of drift_translation metres and drift_rotation_deg
