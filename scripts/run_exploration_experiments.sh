@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 EXE=${EXE:-build/tools/pcl_frontier_explore_sim}
 OUT=${OUT:-out/exploration}
 WORLDS=${WORLDS-"tunnel cave urban mine labyrinth"}
-METHODS=${METHODS-"point_cloud voxel voxel_nearest"}
+METHODS=${METHODS-"point_cloud voxel"}
 DRIFT_WORLDS=${DRIFT_WORLDS-"mine"}
 DRIFT_METHODS=${DRIFT_METHODS-"point_cloud voxel"}
 DRIFTS=${DRIFTS-"0.01 0.03"}
