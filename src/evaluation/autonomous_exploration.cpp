@@ -314,9 +314,11 @@ namespace pcl_frontier
         pcl::PointCloud<FrontierScore>::Ptr scores;
         frontiers (cloud, indices, scores);
         frontier_count = indices->size ();
+        // Only the close-scans rule reads when a frontier element appeared.
         const std::size_t scans_now = self.mapper_poses_.size ();
-        for (const pcl::index_t i : *indices)
-          first_seen.emplace (positionKey ((*cloud)[i]), scans_now);
+        if (p.close_scans > 0)
+          for (const pcl::index_t i : *indices)
+            first_seen.emplace (positionKey ((*cloud)[i]), scans_now);
         if (!computeCosts (robot, blind))
           return (false);
         if (indices->empty ())
