@@ -36,13 +36,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
+#include <thread>
 #include <tuple>
 
 #include <sys/resource.h>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -274,6 +279,33 @@ namespace
     pcl_frontier::search::setSimdLevel (level);
   }
 
+  /** Writes \a bytes of fresh memory in 2 MiB pages and frees it again, returning the time of
+    * the write in ms. Under a hypervisor that reclaims the guest's free memory (virtio-balloon
+    * free page reporting: freed memory idle for about 2 s goes back to the host), fresh memory
+    * costs a host fault per page on its first write; just after this call the kernel's free
+    * pages are backed again, so a first call that follows pays only the guest's own cost. */
+  double
+  writeAndFreeHugePages (std::size_t bytes)
+  {
+    const auto start = std::chrono::steady_clock::now ();
+#ifdef __linux__
+    const std::size_t huge = std::size_t (2) << 20;
+    void* mapping =
+      mmap (nullptr, bytes + huge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (mapping == MAP_FAILED)
+      return (0.0);
+    const auto begin = (reinterpret_cast<std::uintptr_t> (mapping) + huge - 1) & ~(huge - 1);
+    madvise (reinterpret_cast<void*> (begin), bytes, MADV_HUGEPAGE);
+    std::memset (reinterpret_cast<void*> (begin), 1, bytes);
+    benchmark::ClobberMemory ();
+    munmap (mapping, bytes + huge);
+#else
+    (void)bytes;
+#endif
+    return (std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start)
+              .count ());
+  }
+
   /** Wall milliseconds of an OpenMP loop of KdTreeFLANN radius searches (LNR) over every point
     * of \a cloud on \a threads threads, the tree built beforehand (not timed): the reference of
     * the default-construction rows, run in the same process as they are. */
@@ -300,9 +332,11 @@ namespace
     * as in the README (no search set), its first filter() call (the CellHash built inside it)
     * and a repeated call, wall clock; or (mean_vector) a fresh MeanVectorEstimation's first and
     * repeated compute(). Each iteration is a fresh object; the iteration time is the first call.
-    * Beside them, the KdTreeFLANN loop of kdtreeLoopMs() in the same run, and the ratios. */
+    * Beside them, the KdTreeFLANN loop of kdtreeLoopMs() in the same run, and the ratios. With
+    * \a backed, the first call follows writeAndFreeHugePages (512 MiB), not timed: the first call
+    * on a machine whose free memory costs only the guest kernel's page faults. */
   void
-  BM_DefaultConstruction (benchmark::State& state, bool mean_vector)
+  BM_DefaultConstruction (benchmark::State& state, bool mean_vector, bool backed = false)
   {
     const auto cloud = cloudOfSize (static_cast<std::size_t> (state.range (0)));
     const auto threads = static_cast<unsigned> (state.range (1));
@@ -323,6 +357,8 @@ namespace
         mve.setInputCloud (cloud);
         mve.setRadiusSearch (kLnr);
         pcl::PointCloud<pcl_frontier::FrontierScore> scores;
+        if (backed)
+          writeAndFreeHugePages (std::size_t (512) << 20);
         auto start = std::chrono::steady_clock::now ();
         mve.compute (scores);
         first = ms (start);
@@ -341,6 +377,8 @@ namespace
         fd.setNumberOfThreads (threads);
         fd.addFalsePositiveFilter (makeFilter (Filter::NeighbourCount));
         pcl::Indices frontiers;
+        if (backed)
+          writeAndFreeHugePages (std::size_t (512) << 20);
         auto start = std::chrono::steady_clock::now ();
         fd.filter (frontiers);
         first = ms (start);
@@ -441,6 +479,26 @@ namespace
     state.counters["us_per_page"] = benchmark::Counter (
       static_cast<double> (bytes / page) / 1e6,
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  }
+
+  /** What fresh memory costs by the MiB in 2 MiB pages, written just after the same amount was
+    * freed (pause 0 s) or after the freed memory sat idle for state.range (0) seconds (long
+    * enough for a hypervisor's free page reporting to take it back). */
+  void
+  BM_FreshHugePages (benchmark::State& state)
+  {
+    const std::size_t mib = 128;
+    double write_ms = 0.0;
+    for (auto _ : state)
+    {
+      writeAndFreeHugePages (mib << 20);
+      std::this_thread::sleep_for (std::chrono::seconds (state.range (0)));
+      const double ms = writeAndFreeHugePages (mib << 20);
+      write_ms += ms;
+      state.SetIterationTime (ms / 1000.0);
+    }
+    state.counters["ms_per_MiB"] =
+      write_ms / static_cast<double> (state.iterations ()) / static_cast<double> (mib);
   }
 
   /** A 30 k point scan merged into a map of n points and its frontiers refreshed (map insert +
@@ -765,20 +823,28 @@ main (int argc, char** argv)
           },
           true);
   }
-  for (const bool mean_vector : {false, true})
-    for (const auto n : sizes)
-      if (static_cast<std::size_t> (n) <= std::min (max_fast, max_slow * 2))
-        benchmark::RegisterBenchmark (mean_vector ? "Default/MeanVectorEstimation"
-                                                  : "Default/FrontierDetection/neighbour_count",
-                                      [mean_vector] (benchmark::State& s)
+  for (const bool backed : {false, true})
+    for (const bool mean_vector : {false, true})
+      for (const auto n : sizes)
+      {
+        if (static_cast<std::size_t> (n) > std::min (max_fast, max_slow * 2) ||
+            (backed && n != 2000000))
+          continue;
+        const std::string name =
+          std::string (mean_vector ? "Default/MeanVectorEstimation"
+                                   : "Default/FrontierDetection/neighbour_count") +
+          (backed ? "/free_memory_backed" : "");
+        benchmark::RegisterBenchmark (name.c_str (),
+                                      [mean_vector, backed] (benchmark::State& s)
                                       {
-                                        BM_DefaultConstruction (s, mean_vector);
+                                        BM_DefaultConstruction (s, mean_vector, backed);
                                       })
           ->Args ({n, 2})
           ->ArgNames ({"points", "threads"})
           ->UseManualTime ()
           ->Unit (benchmark::kMillisecond)
           ->Iterations (n >= 1000000 ? 3 : 10);
+      }
   add (
     "PclBoundary/normal_estimation_omp+boundary_estimation", max_slow,
     [] (benchmark::State& s)
@@ -812,6 +878,13 @@ main (int argc, char** argv)
     ->UseRealTime ()
     ->Unit (benchmark::kMillisecond)
     ->Iterations (10);
+  benchmark::RegisterBenchmark ("Memory/fresh_2MiB_pages", BM_FreshHugePages)
+    ->Arg (0)
+    ->Arg (3)
+    ->ArgNames ({"idle_s"})
+    ->UseManualTime ()
+    ->Unit (benchmark::kMillisecond)
+    ->Iterations (3);
   benchmark::RegisterBenchmark ("KernelPeak/sum_within_radius_152_candidates", BM_KernelPeak)
     ->UseRealTime ()
     ->Unit (benchmark::kMicrosecond);
