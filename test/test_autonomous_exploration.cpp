@@ -358,6 +358,12 @@ TEST (AutonomousExploration, BadParametersFail)
     {
       p.max_path = std::numeric_limits<double>::quiet_NaN ();
     }));
+  for (const double share : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN ()})
+    EXPECT_TRUE (bad (
+      [share] (AutonomousParameters& p)
+      {
+        p.view_share = share;
+      }));
   AutonomousExploration exploration;
   configure (exploration, ExplorationMethod::PointCloud);
   EXPECT_FALSE (exploration.run (uWorld (), Eigen::Vector3f (0.f, 0.f, NAN), cycles, summary));
@@ -417,27 +423,35 @@ TEST (AutonomousExploration, GoalsAreRankedByPathCostNotStraightLine)
   EXPECT_LT (poses[0].path_cost, 8.5f);
 }
 
-TEST (AutonomousExploration, ShaftAboveTheLidarsViewIsSetAsideAfterCloseScans)
+namespace
 {
-  // The shaft's walls above 3.4 m (4 x 1 m x 4.6 m) and its 1 m^2 cap are out of the lidar's
-  // view from every floor pose: 19.4 of the world's 182 m^2, so at most 89.3 % is observable.
-  const auto run = [] (unsigned int close_scans)
+  // The shaft world explored with max_visits 100 (no retiring by visits), 24 cycles at most.
+  ExplorationSummary
+  exploreShaft (unsigned int close_scans, double view_share)
   {
     AutonomousExploration exploration;
     configure (exploration, ExplorationMethod::PointCloud, 2, 24);
     AutonomousParameters p = exploration.getParameters ();
-    p.max_visits = 100; // no retiring by visits: only the rule gives goals up
+    p.max_visits = 100;
     p.close_scans = close_scans;
+    p.view_share = view_share;
     exploration.setParameters (p);
     std::vector<CycleRecord> cycles;
     ExplorationSummary summary;
     EXPECT_TRUE (
       exploration.run (shaftWorld (), Eigen::Vector3f (1.f, 0.f, 0.6f), cycles, summary));
     return (summary);
-  };
-  const ExplorationSummary kept = run (0);
-  const ExplorationSummary given_up = run (2);
-  // Without the rule, goals that scanning cannot close hold the loop until its cycle budget.
+  }
+} // namespace
+
+TEST (AutonomousExploration, ShaftAboveTheLidarsViewIsSetAsideAfterCloseScans)
+{
+  // The shaft's walls above 3.4 m (4 x 1 m x 4.6 m) and its 1 m^2 cap are out of the lidar's
+  // view from every floor pose: 19.4 of the world's 182 m^2, so at most 89.3 % is observable.
+  // Without the view test (the close-scans rule's own premise) and without the rule, goals
+  // that scanning cannot close hold the loop until its cycle budget.
+  const ExplorationSummary kept = exploreShaft (0, 0.0);
+  const ExplorationSummary given_up = exploreShaft (2, 0.0);
   EXPECT_FALSE (kept.finished);
   EXPECT_EQ (kept.cycles, 24u);
   // With it, the loop ends with no goal left, having seen nearly all that can be seen.
@@ -446,6 +460,22 @@ TEST (AutonomousExploration, ShaftAboveTheLidarsViewIsSetAsideAfterCloseScans)
   EXPECT_LE (given_up.observed_fraction, 0.893 + 0.005);
   EXPECT_GT (given_up.observed_fraction, 0.85);
   EXPECT_GE (given_up.observed_fraction, kept.observed_fraction - 0.002);
+}
+
+TEST (AutonomousExploration, GoalsNoPoseSeesAreNoGoals)
+{
+  // The shaft's upper rims lie above the lidar's band from every pose within the goal search
+  // radius: with the view test (the default share) they are no goals, and the loop finishes
+  // without the close-scans rule and without retiring by visits, having seen nearly all that
+  // can be seen; without the test (view share 0) they hold it until its cycle budget.
+  const ExplorationSummary plain = exploreShaft (0, 0.0);
+  const ExplorationSummary viewed = exploreShaft (0, AutonomousParameters ().view_share);
+  EXPECT_GT (AutonomousParameters ().view_share, 0.0);
+  EXPECT_FALSE (plain.finished);
+  EXPECT_TRUE (viewed.finished);
+  EXPECT_LT (viewed.cycles, 24u);
+  EXPECT_LE (viewed.observed_fraction, 0.893 + 0.005);
+  EXPECT_GT (viewed.observed_fraction, 0.85);
 }
 
 TEST (AutonomousExploration, CloseScansRuleKeepsRealPassages)

@@ -163,6 +163,83 @@ TEST (GoalPoseFinder, BadParametersGiveFalseAndNoPoses)
   EXPECT_TRUE (poses.empty ());
 }
 
+namespace
+{
+  // 20 frontier points in a row along x centred on (x, 1.5, z), 2 cm apart, in \a cloud.
+  FrontierCluster
+  rowCluster (Cloud& cloud, float x, float z, const Eigen::Vector3f& direction)
+  {
+    FrontierCluster c;
+    for (int k = 0; k < 20; ++k)
+    {
+      c.indices.push_back (static_cast<pcl::index_t> (cloud.size ()));
+      cloud.push_back (pcl::PointXYZ (x + 0.02f * static_cast<float> (k - 10), 1.5f, z));
+    }
+    c.centroid = Eigen::Vector3f (x - 0.01f, 1.5f, z);
+    c.goal = c.centroid + direction; // FrontierClustering's goal, 1 m along the direction
+    return (c);
+  }
+} // namespace
+
+TEST (GoalPoseFinder, SensorViewStandsWhereTheBeamsReachTheCluster)
+{
+  // A corridor floor 14 x 3 m, the robot at its west end; an OS1-64 (+-22.5 deg) 0.6 m up.
+  Cloud::Ptr floor (new Cloud);
+  addFlat (*floor, 0.f, 14.f, 0.f, 3.f, 0.f);
+  Grid grid;
+  grid.setInputCloud (floor);
+  grid.compute ();
+  Planner planner;
+  planner.setGrid (grid);
+  ASSERT_TRUE (planner.computeCosts (Eigen::Vector3f (0.5f, 1.5f, 0.f)));
+  const float height = 0.6f, band = static_cast<float> (22.5 * M_PI / 180.0);
+  Cloud::Ptr frontier (new Cloud);
+  // A ceiling rim 3 m up (its goal 1 m above it) and a floor gap (its goal 1 m below the floor).
+  const std::vector<FrontierCluster> clusters{
+    rowCluster (*frontier, 12.f, 3.f, Eigen::Vector3f::UnitZ ()),
+    rowCluster (*frontier, 6.f, 0.f, -Eigen::Vector3f::UnitZ ())};
+  // Without the view test each pose stands under its cluster, where no beam reaches it.
+  Finder finder;
+  finder.setSearchRadius (7.f);
+  std::vector<GoalPose> poses;
+  ASSERT_TRUE (finder.compute (clusters, grid, planner, poses));
+  ASSERT_EQ (poses.size (), 2u);
+  for (const auto& pose : poses)
+    EXPECT_LT ((pose.position - clusters[pose.cluster].centroid).head<2> ().norm (), 0.3f);
+  // With it, the nearest cell from which the points' elevation lies within the band: the
+  // ceiling from (3 - 0.6) / tan (22.5 deg) = 5.79 m away, the floor from 0.6 / tan = 1.45 m
+  // (a point 0.1 m beyond the centroid is in view one row of cells later: 0.1 + 0.3 m of slack).
+  finder.setSensorView (frontier, height, -band, band, 0.3f, 30.f, 0.5f);
+  ASSERT_TRUE (finder.compute (clusters, grid, planner, poses));
+  ASSERT_EQ (poses.size (), 2u);
+  for (const auto& pose : poses)
+  {
+    const FrontierCluster& c = clusters[pose.cluster];
+    const float rise = std::abs (c.centroid.z () - height);
+    const float d = (pose.position - c.centroid).head<2> ().norm ();
+    EXPECT_GE (d, rise / std::tan (band) - 0.2f) << "cluster " << pose.cluster;
+    EXPECT_LE (d, rise / std::tan (band) + 0.4f) << "cluster " << pose.cluster;
+  }
+  // Within 2 m of its goal no cell sees the ceiling rim: it is left out, the floor gap is not.
+  finder.setSearchRadius (2.f);
+  ASSERT_TRUE (finder.compute (clusters, grid, planner, poses));
+  ASSERT_EQ (poses.size (), 1u);
+  EXPECT_EQ (poses[0].cluster, 1u);
+  // Bad views: no poses and false.
+  for (const float share : {0.f, 1.5f})
+  {
+    finder.setSensorView (frontier, height, -band, band, 0.3f, 30.f, share);
+    EXPECT_FALSE (finder.compute (clusters, grid, planner, poses));
+    EXPECT_TRUE (poses.empty ());
+  }
+  finder.setSensorView (frontier, height, band, -band, 0.3f, 30.f, 0.5f);
+  EXPECT_FALSE (finder.compute (clusters, grid, planner, poses));
+  // Cleared, the finder is the plain one again.
+  finder.clearSensorView ();
+  ASSERT_TRUE (finder.compute (clusters, grid, planner, poses));
+  EXPECT_EQ (poses.size (), 2u);
+}
+
 #ifdef PCL_FRONTIER_TEST_WITH_SIM
 #include <pcl_frontier/evaluation/exploration_simulation.h>
 #include <pcl_frontier/exploration/frontier_clustering.h>

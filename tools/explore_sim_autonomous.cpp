@@ -72,12 +72,13 @@ namespace pcl_frontier_cli
                                  static_cast<float> (start[2]));
       double max_path = 0.0, max_cycles = 0.0, visits = s.loop.max_visits,
              spacing = s.loop.scan_spacing, close = s.loop.close_scans,
-             close_radius = s.loop.close_radius;
+             close_radius = s.loop.close_radius, view_share = s.loop.view_share;
       if (!number (options, "--max-path", max_path) ||
           !integer (options, "--max-cycles", 0, 1e9, max_cycles) ||
           !integer (options, "--max-visits", 1, 1e6, visits) ||
           !integer (options, "--close-scans", 0, 1e6, close) ||
           !number (options, "--close-radius", close_radius) ||
+          !number (options, "--view-share", view_share) ||
           !number (options, "--scan-spacing", spacing))
         return (false);
       if (options.count ("--max-path") && !(max_path > 0.0))
@@ -90,6 +91,12 @@ namespace pcl_frontier_cli
         fail ("option --scan-spacing must be positive, got %g.", spacing);
         return (false);
       }
+      if (!(view_share >= 0.0 && view_share <= 1.0))
+      {
+        fail ("option --view-share must be in [0, 1], got %g.", view_share);
+        return (false);
+      }
+      s.loop.view_share = view_share;
       const double passages = pcl_frontier::passageLength (world.centre_line);
       if (!options.count ("--max-path"))
       {
@@ -273,6 +280,8 @@ namespace pcl_frontier_cli
       "                      tenth since, after which it is set aside as a shadow\n"
       "                      (default 0: never)\n"
       "  --close-radius M    that distance, m (default 2)\n"
+      "  --view-share S      share of a cluster a goal pose must have in the lidar's\n"
+      "                      elevation band and range; 0: no test (default 0.5)\n"
       "  --ranking R         nearest (path cost alone; voxel_nearest always) or utility\n"
       "                      (size against path cost), for every method (default nearest)\n"
       "  --out DIR           (with --autonomous) exploration.csv, exploration_summary.csv,\n"

@@ -29,9 +29,10 @@ namespace pcl_frontier_cli
   };
 
   /** \brief The option names --autonomous adds to the tool's. */
-  const char* const kAutonomousOptions[] = {
-    "--start",      "--max-path",     "--max-cycles",  "--methods",      "--pose-drift",
-    "--max-visits", "--scan-spacing", "--close-scans", "--close-radius", "--ranking"};
+  const char* const kAutonomousOptions[] = {"--start",        "--max-path",    "--max-cycles",
+                                            "--methods",      "--pose-drift",  "--max-visits",
+                                            "--scan-spacing", "--close-scans", "--close-radius",
+                                            "--ranking",      "--view-share"};
 
   /** \brief Print the --autonomous part of --help. */
   void

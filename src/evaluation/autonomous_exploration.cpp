@@ -188,6 +188,13 @@ namespace pcl_frontier
                                                        {"goal search radius", p.goal_search_radius},
                                                        {"blind radius", p.blind_radius},
                                                        {"close radius", p.close_radius}};
+    if (!(p.view_share >= 0.0 && p.view_share <= 1.0))
+    {
+      PCL_ERROR ("[pcl_frontier::AutonomousExploration] Invalid view share %g: it must be in "
+                 "[0, 1].\n",
+                 p.view_share);
+      return (false);
+    }
     for (const auto& value : positive)
       if (!(value.second > 0.0) || !std::isfinite (value.second))
       {
@@ -335,7 +342,20 @@ namespace pcl_frontier
         clustering.setDistanceWeight (p.distance_weight);
         std::vector<FrontierCluster> clusters;
         clustering.extract (clusters);
+        if (p.view_share > 0.0)
+        {
+          const auto& beams = sim.getLidar ().getBeamPattern ();
+          const auto rad = [] (double deg)
+          {
+            return (static_cast<float> (deg * M_PI / 180.0));
+          };
+          finder.setSensorView (cloud, p.robot.sensor_height, rad (beams.min_elevation_deg),
+                                rad (beams.max_elevation_deg), static_cast<float> (beams.min_range),
+                                static_cast<float> (beams.max_range),
+                                static_cast<float> (p.view_share));
+        }
         finder.compute (clusters, grid, planner, poses);
+        finder.clearSensorView (); // the finder keeps no map copy between cycles
         poses.erase (std::remove_if (poses.begin (), poses.end (),
                                      [&] (const GoalPose& g)
                                      {

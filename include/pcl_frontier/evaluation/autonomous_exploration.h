@@ -82,6 +82,13 @@ namespace pcl_frontier
       /** \brief Horizontal distance from a goal within which a scan counts for close_scans, in
         * metres (default 2; > 0). */
       double close_radius = 2.0;
+      /** \brief Share of a cluster's points that its goal pose must have in the lidar's view
+        * (elevation band and range of the simulation's beam pattern, from the sensor above the
+        * stand position), in [0, 1]; a cluster that no pose within goal_search_radius sees is
+        * no goal. A ceiling rim straight above a stand position, or a floor gap in its blind
+        * zone, is then looked at from where the beams reach it (default 0.5; 0: no view test,
+        * the pose nearest to the cluster's goal). */
+      double view_share = 0.5;
       /** \brief Radius of a blacklisted or retired goal's surroundings, in metres (default 1). */
       double blacklist_radius = 1.0;
       /** \brief How far from a cluster's goal the robot may stand, in metres (default 2). */

@@ -13,6 +13,8 @@
 #include <pcl_frontier/exploration/grid_planner.h>
 #include <pcl_frontier/exploration/traversability_grid.h>
 
+#include <pcl/point_cloud.h>
+
 #include <string>
 #include <vector>
 
@@ -82,6 +84,29 @@ namespace pcl_frontier
         return (distance_weight_);
       }
 
+      /** \brief Require that a pose see its cluster (see the class comment).
+        * \param[in] cloud the points the clusters' indices refer to
+        * \param[in] sensor_height the sensor above the stand position, in metres
+        * \param[in] min_elevation lowest and \a max_elevation highest beam, in radians
+        * \param[in] min_range shortest and \a max_range longest range, in metres
+        * \param[in] share of the cluster's points that must be in view, in (0, 1]
+        * (default: no view test) */
+      inline void
+      setSensorView (const typename pcl::PointCloud<PointT>::ConstPtr& cloud, float sensor_height,
+                     float min_elevation, float max_elevation, float min_range, float max_range,
+                     float share)
+      {
+        view_cloud_ = cloud;
+        view_ = {sensor_height, min_elevation, max_elevation, min_range, max_range, share};
+      }
+
+      /** \brief Drop the sensor view: poses need not see their clusters (the default). */
+      inline void
+      clearSensorView ()
+      {
+        view_cloud_.reset ();
+      }
+
       /** \brief One pose per cluster with a reachable standing cell, best first.
         * \param[in] planner a planner whose computeCosts ran from the robot on \a grid
         * \return false (empty \a poses) on bad parameters */
@@ -90,6 +115,20 @@ namespace pcl_frontier
                const GridPlanner<PointT>& planner, std::vector<GoalPose>& poses) const;
 
     protected:
+      /** \brief The lidar as seen from a stand position (setSensorView). */
+      struct SensorView
+      {
+          float sensor_height, min_elevation, max_elevation, min_range, max_range, share;
+      };
+
+      /** \brief True when the pose at \a stand sees at least the view's share of \a cluster. */
+      bool
+      sees (const FrontierCluster& cluster, const Eigen::Vector3f& stand) const;
+
+      /** \brief The cloud of the view test (null: no test). */
+      typename pcl::PointCloud<PointT>::ConstPtr view_cloud_;
+      /** \brief The view test's sensor. */
+      SensorView view_{0.f, 0.f, 0.f, 0.f, 0.f, 1.f};
       /** \brief The class name, for messages. */
       std::string name_ = "GoalPoseFinder";
       /** \brief Search radius, metres. */
