@@ -16,6 +16,7 @@
  *  PCL_FRONTIER_BENCH_MAX_POINTS_SLOW (default 1000000) those of the KdTreeFLANN and PCL runs,
  *  which are 30 to 100 times slower. Sizes: 10k, 100k, 1M, 2M, 4M.
  */
+#include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/mapping/incremental_frontiers.h>
 #include <pcl_frontier/features/mean_vector_estimation.h>
@@ -295,7 +296,7 @@ namespace
     if (mapping == MAP_FAILED)
       return (0.0);
     const auto begin = (reinterpret_cast<std::uintptr_t> (mapping) + huge - 1) & ~(huge - 1);
-    madvise (reinterpret_cast<void*> (begin), bytes, MADV_HUGEPAGE);
+    pcl_frontier::adviseHugePages (reinterpret_cast<void*> (begin), bytes);
     std::memset (reinterpret_cast<void*> (begin), 1, bytes);
     benchmark::ClobberMemory ();
     munmap (mapping, bytes + huge);

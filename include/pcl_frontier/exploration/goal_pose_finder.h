@@ -27,6 +27,12 @@ namespace pcl_frontier
     * then the lower cell index), facing the cluster's centroid. Clusters without such a cell
     * (unreachable, or no mapped floor near them) are left out.
     *
+    * With a sensor view (setSensorView), a cell counts only when, from the sensor above its
+    * stand position, at least the view's share of the cluster's points lie within the
+    * sensor's elevation band and range; the nearest such cell is the pose, and a cluster that
+    * no cell within the search radius sees is left out. Without one (the default) every
+    * reachable cell counts.
+    *
     * The poses are ranked by utility = size_weight * cluster size - distance_weight * path
     * cost, the planner's metres instead of FrontierClustering's straight-line distance; highest
     * first, ties by the lower cluster index.
@@ -84,13 +90,15 @@ namespace pcl_frontier
         return (distance_weight_);
       }
 
-      /** \brief Require that a pose see its cluster (see the class comment).
+      /** \brief Require that a pose see its cluster (see the class comment; default: no view
+        * test).
         * \param[in] cloud the points the clusters' indices refer to
-        * \param[in] sensor_height the sensor above the stand position, in metres
-        * \param[in] min_elevation lowest and \a max_elevation highest beam, in radians
-        * \param[in] min_range shortest and \a max_range longest range, in metres
-        * \param[in] share of the cluster's points that must be in view, in (0, 1]
-        * (default: no view test) */
+        * \param[in] sensor_height height of the sensor above the stand position, in metres
+        * \param[in] min_elevation elevation of the lowest beam, in radians (> -pi / 2)
+        * \param[in] max_elevation elevation of the highest beam, in radians (< pi / 2)
+        * \param[in] min_range shortest range the sensor measures, in metres (>= 0)
+        * \param[in] max_range longest range the sensor measures, in metres
+        * \param[in] share share of the cluster's points that must be in view, in (0, 1] */
       inline void
       setSensorView (const typename pcl::PointCloud<PointT>::ConstPtr& cloud, float sensor_height,
                      float min_elevation, float max_elevation, float min_range, float max_range,
