@@ -19,6 +19,8 @@ packages=(
   python3-geometry-msgs python3-visualization-msgs python3-std-srvs python3-tf2-msgs
   # The style check (scripts/check_style.sh).
   clang-format-14 git
+  # The API reference (scripts/build_docs.sh).
+  doxygen
   # The Python module (python/) and its tests; Open3D for examples/python (about 140 MB).
   pybind11-dev python3-dev python3-numpy python3-pytest python3-open3d
 )

@@ -121,7 +121,12 @@ namespace pcl_frontier
 
   /** \brief Fill \a stats from the neighbours \a nn_indices (indices into \a surface) of the test
     * point \a query.
+    * \param[in] surface the points \a nn_indices index
+    * \param[in] nn_indices the neighbours of \a query
+    * \param[in] query the test point P_t
     * \param[in] with_covariance also compute the covariance (needed for the plane quantities)
+    * \param[out] stats the statistics of the neighbourhood
+    *
     * The mean is the double sum of the float coordinates in the order of \a nn_indices, divided
     * by N (non-finite points skipped when the surface is not dense): the operations of
     * pcl::compute3DCentroid, written out so that the block path of search::CellHash can do the
@@ -199,7 +204,10 @@ namespace pcl_frontier
 
   /** \brief Write a score into a FrontierScore-like point: score = ||offset|| / radius,
     * direction = -offset / ||offset|| (from P_m towards P_t), zero when offset is zero.
-    * \param[in] offset P_m - P_t (or its in-plane part), in metres */
+    * \param[out] out the point whose score and direction are set
+    * \param[in] offset P_m - P_t (or its in-plane part), in metres
+    * \param[in] neighbours the neighbour count N
+    * \param[in] radius LNR, in metres */
   template <typename PointOutT>
   inline void
   setFrontierScore (PointOutT& out, const Eigen::Vector3d& offset, std::uint32_t neighbours,

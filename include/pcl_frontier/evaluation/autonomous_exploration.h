@@ -267,6 +267,8 @@ namespace pcl_frontier
       checkParameters () const;
 
       /** \brief Explore \a world from the sensor position \a start (true frame, metres).
+        * \param[in] world the world to explore
+        * \param[in] start the sensor's start position, in metres
         * \param[out] cycles one record per cycle
         * \param[out] summary the outcome
         * \return false (PCL_ERROR) on invalid parameters, an empty world, a start without

@@ -114,6 +114,7 @@ namespace pcl_frontier
 
       /** \brief Downsample the valid pixels with pcl::VoxelGrid at leaf size \a mpd (metres) and
         * carry the ground truth over.
+        * \param[in] mpd the leaf size (MPD), in metres
         * \param[out] voxels the centroids, in pcl::VoxelGrid's order
         * \param[out] voxel_labels 1 where any pixel of the voxel is a frontier, else 0
         * \param[out] voxel_of_pixel for every pixel the index of its voxel, -1 for no return

@@ -116,7 +116,10 @@ namespace pcl_frontier
       }
 
       /** \brief One pose per cluster with a reachable standing cell, best first.
+        * \param[in] clusters the frontier clusters, one pose sought for each
+        * \param[in] grid the traversability grid the robot stands on
         * \param[in] planner a planner whose computeCosts ran from the robot on \a grid
+        * \param[out] poses the goal poses, best first
         * \return false (empty \a poses) on bad parameters */
       bool
       compute (const std::vector<FrontierCluster>& clusters, const TraversabilityGrid<PointT>& grid,

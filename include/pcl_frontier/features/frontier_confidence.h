@@ -285,7 +285,11 @@ namespace pcl_frontier
     * NeighbourhoodScores::confidence_rim, NeighbourhoodScores::angular_gap and
     * NeighbourhoodScores::confidence_gap, from the same neighbourhoods (no second search).
     * Empty and a PCL_ERROR when the radius is not positive or MPD is not in (0, LNR).
-    * \param[in] min_point_distance MPD, in metres */
+    * \param[in] cloud the points scored, also the search surface
+    * \param[in] radius LNR, in metres
+    * \param[in] min_point_distance MPD, in metres
+    * \param[in] threads OpenMP threads (0: all cores)
+    * \param[out] scores one entry per point of \a cloud, in cloud order */
   template <typename PointT>
   void
   computeNeighbourhoodScores (const typename pcl::PointCloud<PointT>::ConstPtr& cloud,

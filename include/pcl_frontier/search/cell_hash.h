@@ -219,6 +219,11 @@ namespace pcl_frontier
           * \a with_covariance), or visit (i, nullptr) when the query is not finite or has no
           * neighbour. The queries are processed cell by cell on \a threads OpenMP threads; each
           * i is visited once, from one thread.
+          * \param[in] query_cloud the cloud the queries index
+          * \param[in] queries the indices of the query points
+          * \param[in] radius the search radius, in metres
+          * \param[in] with_covariance also accumulate the covariance
+          * \param[in] threads OpenMP threads (0: all cores)
           * \param[in] visit callable as visit (std::ptrdiff_t, NeighbourhoodStatistics*); it must
           * be safe to call concurrently for different i */
         template <typename Visitor>

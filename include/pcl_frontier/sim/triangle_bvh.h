@@ -33,6 +33,9 @@ namespace pcl_frontier
 
       /** \brief The first hit of the ray origin + t * direction with 0 < t <= max_distance
         * (\a direction need not be unit length; t is in its units).
+        * \param[in] origin the ray's origin
+        * \param[in] direction the ray's direction
+        * \param[in] max_distance the largest t that counts as a hit
         * \param[out] distance t of the hit
         * \param[out] triangle index of the triangle hit, when not null
         * \return false when the ray hits nothing within max_distance */
