@@ -38,6 +38,8 @@ namespace pcl_frontier
     *
     * The value 0xffffffff (kEmpty) is reserved: it marks an empty slot and is what find() returns
     * for a cell that is not in the table.
+    * \ingroup common
+    * \beyondmethod{based on open addressing with linear probing}
     */
   class PCL_EXPORTS CellTable
   {

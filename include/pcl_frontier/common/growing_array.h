@@ -145,6 +145,8 @@ namespace pcl_frontier
     * New records of resize() are zero-filled (value-initialised for the plain records this
     * class holds). Iterators and pointers are invalidated by every growth.
     * \tparam T a trivially copyable, trivially destructible record
+    * \ingroup common
+    * \beyondmethod{the project's own}
     */
   template <typename T>
   class GrowingArray

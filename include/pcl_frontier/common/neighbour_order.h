@@ -35,6 +35,8 @@ namespace pcl_frontier
     * N terms is a multiple of 2^(E_min - 150) below N * 2^(E_max - 126), so it is exact in double
     * (53 bits) when E_max - E_min + 24 + ceil(log2 N) <= 53. Zeros are exact in any sum and are
     * ignored; subnormals count as E = 1.
+    * \ingroup common
+    * \beyondmethod{the project's own}
     */
   class ExactSumCheck
   {

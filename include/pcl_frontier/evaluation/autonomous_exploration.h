@@ -197,6 +197,8 @@ namespace pcl_frontier
     * pcl_frontier::ExplorationSummary summary;
     * exploration.run (world, Eigen::Vector3f (0, 0, 1), cycles, summary);
     * \endcode
+    * \ingroup evaluation
+    * \beyondmethod{the project's own loop around the method's chain}
     */
   class AutonomousExploration
   {

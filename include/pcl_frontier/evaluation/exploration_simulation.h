@@ -116,6 +116,8 @@ namespace pcl_frontier
     * the map points within 2 LNR of the added points instead. Either way the result equals
     * FrontierDetection on the whole map (detectOnWholeMap(), detectOnWholeMapWithPlaneProjection()),
     * at a cost that follows the scan, not the map.
+    * \ingroup evaluation
+    * \methodsource
     */
   class ExplorationSimulation
   {

@@ -33,7 +33,9 @@ namespace pcl_frontier
     * feature is standardised with the rows' mean and standard deviation, the classes are weighted
     * to equal total weight, an L2 penalty (setPenalty) acts on the standardised weights but not
     * on the bias, and Newton's method with step halving runs from zero weights. Single threaded,
-    * sums in row order: the same bits on every run. */
+    * sums in row order: the same bits on every run.
+    * \ingroup evaluation
+    * \beyondmethod{based on L2-penalised logistic regression fitted by Newton's method} */
   class FrontierScoreTrainer
   {
     public:

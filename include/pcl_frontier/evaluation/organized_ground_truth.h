@@ -50,6 +50,8 @@ namespace pcl_frontier
     *
     * Bad input (no cloud, a cloud that is not organized, a ratio <= 0) prints a PCL_ERROR naming
     * the class and the value, and gives an empty result.
+    * \ingroup evaluation
+    * \beyondmethod{the project's own}
     */
   template <typename PointT>
   class OrganizedGroundTruth

@@ -86,6 +86,8 @@ namespace pcl_frontier
     *   LNR) swept over its angle threshold, one ROC point per threshold.
     * Every score and the sweep get the ROC AUC and the average precision (area under the
     * precision-recall curve, one step per threshold).
+    * \ingroup evaluation
+    * \beyondmethod{the project's own}
     */
   class OrganizedStudy
   {

@@ -115,6 +115,8 @@ namespace pcl_frontier
     * std::vector<pcl_frontier::ShapeStudyCell> cells;
     * study.compute (cells);
     * \endcode
+    * \ingroup evaluation
+    * \methodsource
     */
   class ShapeStudy
   {

@@ -67,6 +67,8 @@ namespace pcl_frontier
     *   sample (precision), a true frontier sample is recalled when a reported point lies within
     *   the match distance (recall), and an opening is found when a reported point lies within
     *   the opening distance (default 1 m) of one of its samples.
+    * \ingroup evaluation
+    * \beyondmethod{the project's own}
     */
   class SurfaceGroundTruth
   {

@@ -37,6 +37,8 @@ namespace pcl_frontier
     * pcl::PointCloud<pcl::PointXYZ> frontiers;
     * voxels.getFrontierCloud (frontiers);     // voxel centres
     * \endcode
+    * \ingroup evaluation
+    * \methodsource
     */
   template <typename PointT>
   class VoxelFrontierDetector

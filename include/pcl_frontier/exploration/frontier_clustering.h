@@ -81,6 +81,7 @@ namespace pcl_frontier
     * extract() gives an empty result. Non-finite frontier points are left out and duplicate
     * indices count once, so the result depends on the set of frontier indices, not their order.
     * \ingroup segmentation
+    * \beyondmethod{the project's own ranking of the clusters of the method's section 4.2.3}
     */
   template <typename PointT>
   class FrontierClustering : public pcl::PCLBase<PointT>

@@ -47,6 +47,8 @@ namespace pcl_frontier
     * const auto& goals = explorer.computeGoals ();         // best first, blacklist applied
     * if (explorer.isDone ()) ...                           // a map, and no goal left
     * \endcode
+    * \ingroup exploration
+    * \beyondmethod{the project's own session around the method's chain}
     */
   class FrontierExplorer
   {

@@ -30,6 +30,8 @@ namespace pcl_frontier
     * blacklist.add (Eigen::Vector3f (4.0f, 0.0f, 0.5f), 1.0f);   // the goal we could not reach
     * blacklist.apply (goals);                                     // goals[0]: the best one left
     * \endcode
+    * \ingroup exploration
+    * \beyondmethod{the project's own}
     */
   class GoalBlacklist
   {

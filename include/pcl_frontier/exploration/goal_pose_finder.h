@@ -44,6 +44,8 @@ namespace pcl_frontier
     * std::vector<pcl_frontier::GoalPose> poses;
     * finder.compute (clusters, grid, planner, poses);   // poses[0]: the best reachable goal
     * \endcode
+    * \ingroup exploration
+    * \beyondmethod{the project's own}
     */
   template <typename PointT>
   class GoalPoseFinder

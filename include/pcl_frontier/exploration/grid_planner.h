@@ -38,6 +38,8 @@ namespace pcl_frontier
     * Every path is a list of traversable cells' stand positions, so it never crosses unmapped
     * space.
     * Equal costs are broken by the cell index, so a run is repeatable.
+    * \ingroup exploration
+    * \beyondmethod{based on Dijkstra's algorithm and A\* search on a grid}
     */
   template <typename PointT>
   class GridPlanner

@@ -75,6 +75,8 @@ namespace pcl_frontier
     * Bad parameters (cell size <= 0, a negative or non-finite robot dimension or stand step, no
     * input) print a PCL_ERROR naming the class and the value, and compute () / update () return
     * false with an empty grid.
+    * \ingroup exploration
+    * \beyondmethod{the project's own}
     */
   template <typename PointT>
   class TraversabilityGrid

@@ -71,7 +71,9 @@ namespace pcl_frontier
   /** \brief LearnedFrontierScore is a logistic model of learnedScoreFeatures(): probability
     * 1 / (1 + exp (-(bias + w . x))) that a point is a frontier. The default-constructed model
     * holds the weights of learned_frontier_score_weights.h, trained on simulated organized scans
-    * with tools/analysis/train_frontier_score (doc/real_scans.md, "A learned score"). */
+    * with tools/analysis/train_frontier_score (doc/real_scans.md, "A learned score").
+    * \ingroup features
+    * \beyondmethod{the project's own research score (a logistic model)} */
   class LearnedFrontierScore
   {
     public:

@@ -48,6 +48,7 @@ namespace pcl_frontier
     * mve.compute (scores);
     * \endcode
     * \ingroup features
+    * \methodsource
     */
   template <typename PointInT, typename PointOutT = FrontierScore>
   class MeanVectorEstimation : public pcl::Feature<PointInT, PointOutT>

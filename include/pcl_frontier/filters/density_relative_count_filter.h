@@ -21,6 +21,7 @@ namespace pcl_frontier
     * N / N_full = 4 sqrt(lambda_1 lambda_2) / LNR^2 does not depend on the density at all.
     * It needs the covariance (one 3 x 3 eigen decomposition per candidate, no extra search).
     * \ingroup filters
+    * \beyondmethod{the project's own variant of the method's neighbour count filter}
     */
   template <typename PointT>
   class DensityRelativeCountFilter : public FalsePositiveFilter<PointT, DensityRelativeCountTest>

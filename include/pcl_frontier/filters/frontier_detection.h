@@ -47,6 +47,7 @@ namespace pcl_frontier
     * See FrontierFilter for the search, setNegative, setKeepOrganized, removed indices, threads,
     * errors and getScores().
     * \ingroup filters
+    * \methodsource
     */
   template <typename PointT>
   class FrontierDetection : public FrontierFilter<PointT>

@@ -47,6 +47,8 @@ namespace pcl_frontier
     *
     * The OpenMP loop fills one slot per index and the output is compacted afterwards in index
     * order, so the output is identical for every number of threads.
+    * \ingroup filters
+    * \methodsource
     */
   template <typename PointT>
   class FrontierFilter : public pcl::FilterIndices<PointT>
@@ -358,6 +360,8 @@ namespace pcl_frontier
     * getFrontierTest()): its threshold counts, the filter's MPD, LNR, T, search, threads and
     * input do not; the detector's are used. The test is shared, not copied, so changing the
     * filter's threshold later changes the chain's too.
+    * \ingroup filters
+    * \methodsource
     */
   template <typename PointT, typename TestT>
   class FalsePositiveFilter : public FrontierFilter<PointT>

@@ -32,6 +32,8 @@ namespace pcl_frontier
     * A test holds only its own threshold (T_points, T_f, T_p, f); MPD, LNR and T come from the
     * FrontierFilter that runs it (the detector's, in FrontierDetection's chain), as do the
     * search and the threads. A test holds no point type and is safe to call concurrently.
+    * \ingroup filters
+    * \methodsource
     */
   class FrontierTest
   {
@@ -75,6 +77,8 @@ namespace pcl_frontier
     * about half a disc of neighbours, an object edge or crease a full disc or more, so a
     * candidate is rejected when its neighbourhood holds more than T_points points (itself
     * included). Needs no covariance. See NeighbourCountFilter.
+    * \ingroup filters
+    * \methodsource
     */
   class NeighbourCountTest : public FrontierTest
   {
@@ -122,6 +126,8 @@ namespace pcl_frontier
     * the neighbourhood (through P_m, normal n of the smallest covariance eigenvalue) and the
     * candidate is rejected as an object edge when d = |(P_t - P_m) . n| > T_f. Needs the
     * covariance. See PlaneDistanceFilter.
+    * \ingroup filters
+    * \methodsource
     */
   class PlaneDistanceTest : public FrontierTest
   {
@@ -165,6 +171,8 @@ namespace pcl_frontier
     * candidate are projected onto their fitted plane and the mean-vector test is applied again,
     * s_p = ||(P_t - P_m) - ((P_t - P_m) . n) n|| / LNR; the candidate is kept when s_p > T_p.
     * Needs the covariance. See PlaneProjectionFilter.
+    * \ingroup filters
+    * \methodsource
     */
   class PlaneProjectionTest : public FrontierTest
   {
@@ -209,6 +217,8 @@ namespace pcl_frontier
     * 4 sqrt(lambda_1 lambda_2) / LNR^2 compares the count with a full disc at that density, and
     * the candidate is kept when it is at most f. Needs the covariance. See
     * DensityRelativeCountFilter.
+    * \ingroup filters
+    * \beyondmethod{the project's own variant of the method's neighbour count rule}
     */
   class DensityRelativeCountTest : public FrontierTest
   {

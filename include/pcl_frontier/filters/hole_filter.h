@@ -24,6 +24,7 @@ namespace pcl_frontier
     * searches the map within R (the filter's search, a search::CellHash by default), so it costs one radius search of R per candidate that the other tests kept; in
     * IncrementalFrontiers the frontiers within R of the added points are retested as well.
     * \ingroup filters
+    * \beyondmethod{the project's own}
     */
   template <typename PointT>
   class HoleFilter : public FalsePositiveFilter<PointT, HoleTest<PointT> >

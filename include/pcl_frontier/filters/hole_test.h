@@ -34,6 +34,8 @@ namespace pcl_frontier
     * on two simulated worlds by the rules in doc/underground.md. A hole wider than R stays a frontier;
     * an opening narrower than R across the outward direction (a doorway seen from its jamb)
     * loses that rim. See HoleFilter.
+    * \ingroup filters
+    * \beyondmethod{the project's own}
     */
   template <typename PointT>
   class HoleTest : public MapFrontierTest<PointT>

@@ -23,6 +23,8 @@ namespace pcl_frontier
     * reject more as points are added beyond LNR of the candidate (see FrontierTest::reach).
     * accept() on the statistics alone keeps every candidate. The test runs only in a filter of
     * the same point type; in any other it is not called. Safe to call concurrently.
+    * \ingroup filters
+    * \beyondmethod{the project's own}
     */
   template <typename PointT>
   class MapFrontierTest : public FrontierTest

@@ -22,6 +22,7 @@ namespace pcl_frontier
     * neighbours on. It costs nothing beyond the search. Thin objects (poles) and corners keep
     * few neighbours and survive as false frontiers; the rule assumes a uniform density.
     * \ingroup filters
+    * \methodsource
     */
   template <typename PointT>
   class NeighbourCountFilter : public FalsePositiveFilter<PointT, NeighbourCountTest>

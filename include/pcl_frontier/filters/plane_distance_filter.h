@@ -24,6 +24,7 @@ namespace pcl_frontier
     * A frontier point on a crease or on rough terrain is removed too; small values also remove
     * frontier points on curved surfaces.
     * \ingroup filters
+    * \methodsource
     */
   template <typename PointT>
   class PlaneDistanceFilter : public FalsePositiveFilter<PointT, PlaneDistanceTest>

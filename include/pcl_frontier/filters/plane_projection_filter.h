@@ -25,6 +25,7 @@ namespace pcl_frontier
     * MeanVectorEstimation::setPlaneProjection (true) computes the same score for every point.
     * It removes object edges and corners without losing flat frontiers; it needs the covariance.
     * \ingroup filters
+    * \methodsource
     */
   template <typename PointT>
   class PlaneProjectionFilter : public FalsePositiveFilter<PointT, PlaneProjectionTest>

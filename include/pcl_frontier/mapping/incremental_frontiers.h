@@ -52,6 +52,8 @@ namespace pcl_frontier
     * Memory beyond the points: the CellHash (23 to 24 bytes per point on a tunnel surface), one
     * FrontierScore (20 bytes, in a GrowingArray that grows without copying), one label byte and
     * one work byte per point (doc/performance.md).
+    * \ingroup mapping
+    * \beyondmethod{the project's own incremental form of the method's detector}
     */
   template <typename PointT>
   class IncrementalFrontiers

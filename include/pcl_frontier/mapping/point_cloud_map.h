@@ -47,6 +47,8 @@ namespace pcl_frontier
     * Memory: the cell table (16 bytes per slot, 3/8 to 3/4 full; a 4 MPD cell of a surface
     * holds about 10 map points) and a 4-byte chain link per point, beyond the points themselves:
     * about 6 to 10 bytes per point on a surface.
+    * \ingroup mapping
+    * \methodsource
     */
   template <typename PointT>
   class PointCloudMap

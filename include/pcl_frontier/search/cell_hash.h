@@ -85,6 +85,7 @@ namespace pcl_frontier
       * order of neighbour_order.h, so the results are identical. The invariants that make them
       * so are listed at the top of impl/cell_hash_block.hpp.
       * \ingroup search
+      * \beyondmethod{the project's own uniform cell grid behind pcl::search::Search}
       */
     template <typename PointT>
     class CellHash : public pcl::search::Search<PointT>,

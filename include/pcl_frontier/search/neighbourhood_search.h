@@ -28,6 +28,8 @@ namespace pcl_frontier
       * pcl::search::Search, when it can compute the NeighbourhoodStatistics of a whole set of
       * queries itself, faster than one radiusSearch() per query. FrontierFilter uses it when
       * its search method implements it, with the same statistics bit for bit.
+      * \ingroup search
+      * \beyondmethod{the project's own}
       */
     template <typename PointT>
     class NeighbourhoodSearch
@@ -49,7 +51,9 @@ namespace pcl_frontier
 
     /** \brief Implements NeighbourhoodSearch for a search class \a SearchT that has a template
       * forEachNeighbourhood (query_cloud, queries, radius, with_covariance, threads, visit) with
-      * the same meaning: SearchT derives from NeighbourhoodSearchOf<PointT, SearchT>. */
+      * the same meaning: SearchT derives from NeighbourhoodSearchOf<PointT, SearchT>.
+      * \ingroup search
+      * \beyondmethod{the project's own} */
     template <typename PointT, typename SearchT>
     class NeighbourhoodSearchOf : public NeighbourhoodSearch<PointT>
     {

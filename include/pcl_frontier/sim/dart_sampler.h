@@ -21,6 +21,8 @@ namespace pcl_frontier
     * closer than the minimal point distance MPD, so no two kept points are closer than MPD.
     * The test looks at the 27 MPD-sized cells around the dart. Where the darts come from is
     * the caller's: throw them uniformly over a surface for a Poisson-disk sample of it.
+    * \ingroup sim
+    * \beyondmethod{based on dart throwing (Poisson-disk sampling)}
     */
   class DartSampler
   {

@@ -70,6 +70,8 @@ namespace pcl_frontier
     * pcl::PointCloud<pcl::PointXYZ> scan;
     * lidar.scan (pose, scan);                    // pose: sensor to world
     * \endcode
+    * \ingroup sim
+    * \beyondmethod{the project's own}
     */
   class LidarSimulator
   {

@@ -82,6 +82,8 @@ namespace pcl_frontier
     *
     * The same seed gives the same scan. tableScene() builds a random room corner with a table and
     * objects, the kind of scene the real Kinect frames show.
+    * \ingroup sim
+    * \beyondmethod{the project's own}
     */
   class OrganizedScanSimulator
   {

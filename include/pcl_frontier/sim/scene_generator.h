@@ -60,6 +60,8 @@ namespace pcl_frontier
     * surface with an albedo (walls 0.5 to 0.9, furniture 0.15 to 0.8, dark objects such as
     * monitors and clothes 0.02 to 0.07, below a Kinect's DepthSensorModel::min_albedo). The
     * same family and seed give the same scene.
+    * \ingroup sim
+    * \beyondmethod{the project's own}
     */
   class SceneGenerator
   {

@@ -66,6 +66,8 @@ namespace pcl_frontier
     *
     * Dart throwing saturates at a density of about 0.7 / MPD^2 (random sequential adsorption
     * of discs of diameter MPD), lower than the 1 / MPD^2 that the method's eq. 3.2 assumes.
+    * \ingroup sim
+    * \methodsource
     */
   class ShapeGenerator
   {

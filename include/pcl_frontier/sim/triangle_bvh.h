@@ -23,6 +23,8 @@ namespace pcl_frontier
     * (leaves of at most four triangles), flattened depth-first into 32-byte nodes, and traversed
     * near child first with the Moeller-Trumbore ray-triangle test. intersect() is const and
     * thread-safe, so one tree serves all threads of a scan.
+    * \ingroup sim
+    * \beyondmethod{based on a surface-area-heuristic BVH and the Moeller-Trumbore test}
     */
   class TriangleBvh
   {

@@ -58,6 +58,8 @@ namespace pcl_frontier
   /** \brief World is what the lidar simulator scans and what the ground truth is sampled on: a
     * triangle mesh (metres, world frame, z up) and, for the procedural worlds, the centre line
     * of its passages. Only the triangles matter: normals and orientation are not used.
+    * \ingroup sim
+    * \beyondmethod{the project's own}
     */
   class World
   {

@@ -55,6 +55,8 @@ namespace pcl_frontier
     * indexed, closed triangle mesh. Junctions and doorways are therefore real openings in the
     * walls, with no hidden inner faces. The centre line (the passages' graph at sensor height,
     * 1 m above the floor) comes with it; node 0 is the start.
+    * \ingroup sim
+    * \beyondmethod{based on marching tetrahedra on an implicit function}
     */
   class WorldGenerator
   {
