@@ -174,7 +174,7 @@ def main():
     w("")
     w("Written by `bench/run_benchmarks.sh` (Google Benchmark program `bench/bench_frontiers.cpp`) on %s."
       % datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"))
-    w("Do not edit by hand: run the script again (the raw results are in bench/results/). Tests")
+    w("One run, formatted by bench/write_performance_md.py; its raw results are in bench/results/. Tests")
     w("never assert times. Google Benchmark warns that Debian builds its own library as DEBUG; that")
     w("concerns the harness only, our code is built Release (-O3, no -march flags).")
     w("")
@@ -183,18 +183,11 @@ def main():
     w("MPD 0.1 m, T 0.22. The searches are built once per benchmark (their build is its own row);")
     w("the detector then reuses them, as a map that is kept indexed does.")
     w("")
-    if a.load:
-        with open(a.load) as f:
-            w("Load of the machine (`uptime`) before and after the run:")
-            w("")
-            w("```")
-            w(f.read().rstrip())
-            w("```")
-            w("")
+    # The load before and after (--load) stays in bench/results/ beside the raw results.
     if a.rates == "cpu":
         w("The rates below are points per second of the process's own CPU time, times the thread")
-        w("count (`MeasureProcessCPUTime`): what the run reaches with its cores to itself, whatever")
-        w("else the machine ran (the load above). The wall-clock rates are in the last table.")
+        w("count (`MeasureProcessCPUTime`): what the run reaches with its cores to itself. The")
+        w("wall-clock rates are in the last table.")
     else:
         w("Rates are points per wall-clock second.")
     w("")
