@@ -50,6 +50,8 @@ namespace pcl_frontier
     *
     * Bad input (no cloud, a cloud that is not organized, a ratio <= 0) prints a PCL_ERROR naming
     * the class and the value, and gives an empty result.
+    * \ingroup evaluation
+    * \beyondmethod{the project's own}
     */
   template <typename PointT>
   class OrganizedGroundTruth
@@ -114,6 +116,7 @@ namespace pcl_frontier
 
       /** \brief Downsample the valid pixels with pcl::VoxelGrid at leaf size \a mpd (metres) and
         * carry the ground truth over.
+        * \param[in] mpd the leaf size (MPD), in metres
         * \param[out] voxels the centroids, in pcl::VoxelGrid's order
         * \param[out] voxel_labels 1 where any pixel of the voxel is a frontier, else 0
         * \param[out] voxel_of_pixel for every pixel the index of its voxel, -1 for no return

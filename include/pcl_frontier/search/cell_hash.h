@@ -85,6 +85,7 @@ namespace pcl_frontier
       * order of neighbour_order.h, so the results are identical. The invariants that make them
       * so are listed at the top of impl/cell_hash_block.hpp.
       * \ingroup search
+      * \beyondmethod{the project's own uniform cell grid behind pcl::search::Search}
       */
     template <typename PointT>
     class CellHash : public pcl::search::Search<PointT>,
@@ -219,6 +220,11 @@ namespace pcl_frontier
           * \a with_covariance), or visit (i, nullptr) when the query is not finite or has no
           * neighbour. The queries are processed cell by cell on \a threads OpenMP threads; each
           * i is visited once, from one thread.
+          * \param[in] query_cloud the cloud the queries index
+          * \param[in] queries the indices of the query points
+          * \param[in] radius the search radius, in metres
+          * \param[in] with_covariance also accumulate the covariance
+          * \param[in] threads OpenMP threads (0: all cores)
           * \param[in] visit callable as visit (std::ptrdiff_t, NeighbourhoodStatistics*); it must
           * be safe to call concurrently for different i */
         template <typename Visitor>
