@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Lists the functions longer than the project allows: 150 lines in the libraries (include/,
+"""Lists the functions longer than the project allows: 80 lines in the libraries (include/,
 src/), 200 in tools/. A function is a top-level brace block (at namespace or class level) opened
 after a closing parenthesis, a const/override/noexcept or a constructor's initialiser list; its
 length runs from its signature's first line to its closing brace, lambdas and local classes
@@ -11,7 +11,7 @@ import pathlib
 import re
 import sys
 
-LIMITS = {"include": 150, "src": 150, "tools": 200}
+LIMITS = {"include": 80, "src": 80, "tools": 200}
 SUFFIXES = {".h", ".hpp", ".cpp"}
 
 
