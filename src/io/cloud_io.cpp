@@ -78,6 +78,74 @@ namespace pcl_frontier
         }
         return (std::string ());
       }
+
+      /** The byte offsets of x, y and z in \a blob and whether they are doubles; "" or why the
+        * cloud is not a map. */
+      std::string
+      findXyz (const std::string& file, const pcl::PCLPointCloud2& blob, int (&offsets)[3],
+               bool& is_double)
+      {
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          const char* name = axis == 0 ? "x" : (axis == 1 ? "y" : "z");
+          const int index = pcl::getFieldIndex (blob, name);
+          if (index < 0)
+          {
+            return (message ("'%s' has no %s field: a map needs x y z.", file.c_str (), name));
+          }
+          const auto& field = blob.fields[index];
+          const bool f32 = field.datatype == pcl::PCLPointField::FLOAT32;
+          const bool f64 = field.datatype == pcl::PCLPointField::FLOAT64;
+          if ((!f32 && !f64) || field.count != 1 || (axis > 0 && f64 != is_double))
+          {
+            return (message ("'%s': x y z must all be single floats (SIZE 4 TYPE F) or all doubles "
+                             "(SIZE 8 TYPE F).",
+                             file.c_str ()));
+          }
+          is_double = f64;
+          offsets[axis] = static_cast<int> (field.offset);
+        }
+        return (std::string ());
+      }
+
+      /** Double coordinates: shift to a local origin before going to float. */
+      void
+      shiftToLocalOrigin (const int (&offsets)[3], LoadedCloud& cloud)
+      {
+        const std::size_t n = static_cast<std::size_t> (cloud.blob.width) * cloud.blob.height;
+        auto coordinate = [&] (std::size_t i, int axis)
+        {
+          double v;
+          std::memcpy (&v, &cloud.blob.data[i * cloud.blob.point_step + offsets[axis]], sizeof (v));
+          return (v);
+        };
+        bool origin_set = false;
+        cloud.xyz->resize (n);
+        cloud.xyz->width = cloud.blob.width;
+        cloud.xyz->height = cloud.blob.height;
+        cloud.xyz->is_dense = true;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+          const Eigen::Vector3d p (coordinate (i, 0), coordinate (i, 1), coordinate (i, 2));
+          if (!p.allFinite ())
+          {
+            const float nan = std::numeric_limits<float>::quiet_NaN ();
+            (*cloud.xyz)[i] = pcl::PointXYZ (nan, nan, nan);
+            cloud.xyz->is_dense = false;
+            continue;
+          }
+          if (!origin_set)
+          {
+            cloud.local_origin =
+              Eigen::Vector3d (std::round (p.x ()), std::round (p.y ()), std::round (p.z ()));
+            origin_set = true;
+          }
+          const Eigen::Vector3d local = p - cloud.local_origin;
+          (*cloud.xyz)[i] =
+            pcl::PointXYZ (static_cast<float> (local.x ()), static_cast<float> (local.y ()),
+                           static_cast<float> (local.z ()));
+        }
+      }
     } // namespace
 
     std::string
@@ -104,26 +172,9 @@ namespace pcl_frontier
       }
       int offsets[3];
       bool is_double = false;
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        const char* name = axis == 0 ? "x" : (axis == 1 ? "y" : "z");
-        const int index = pcl::getFieldIndex (cloud.blob, name);
-        if (index < 0)
-        {
-          return (message ("'%s' has no %s field: a map needs x y z.", file.c_str (), name));
-        }
-        const auto& field = cloud.blob.fields[index];
-        const bool f32 = field.datatype == pcl::PCLPointField::FLOAT32;
-        const bool f64 = field.datatype == pcl::PCLPointField::FLOAT64;
-        if ((!f32 && !f64) || field.count != 1 || (axis > 0 && f64 != is_double))
-        {
-          return (message (
-            "'%s': x y z must all be single floats (SIZE 4 TYPE F) or all doubles (SIZE 8 TYPE F).",
-            file.c_str ()));
-        }
-        is_double = f64;
-        offsets[axis] = static_cast<int> (field.offset);
-      }
+      const std::string layout = findXyz (file, cloud.blob, offsets, is_double);
+      if (!layout.empty ())
+        return (layout);
       cloud.xyz.reset (new pcl::PointCloud<pcl::PointXYZ>);
       if (!is_double)
       {
@@ -133,40 +184,7 @@ namespace pcl_frontier
           pcl::fromPCLPointCloud2 (cloud.blob, *cloud.xyz);
         return (std::string ());
       }
-      // Double coordinates: shift to a local origin before going to float.
-      const std::size_t n = static_cast<std::size_t> (cloud.blob.width) * cloud.blob.height;
-      auto coordinate = [&] (std::size_t i, int axis)
-      {
-        double v;
-        std::memcpy (&v, &cloud.blob.data[i * cloud.blob.point_step + offsets[axis]], sizeof (v));
-        return (v);
-      };
-      bool origin_set = false;
-      cloud.xyz->resize (n);
-      cloud.xyz->width = cloud.blob.width;
-      cloud.xyz->height = cloud.blob.height;
-      cloud.xyz->is_dense = true;
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        const Eigen::Vector3d p (coordinate (i, 0), coordinate (i, 1), coordinate (i, 2));
-        if (!p.allFinite ())
-        {
-          const float nan = std::numeric_limits<float>::quiet_NaN ();
-          (*cloud.xyz)[i] = pcl::PointXYZ (nan, nan, nan);
-          cloud.xyz->is_dense = false;
-          continue;
-        }
-        if (!origin_set)
-        {
-          cloud.local_origin =
-            Eigen::Vector3d (std::round (p.x ()), std::round (p.y ()), std::round (p.z ()));
-          origin_set = true;
-        }
-        const Eigen::Vector3d local = p - cloud.local_origin;
-        (*cloud.xyz)[i] =
-          pcl::PointXYZ (static_cast<float> (local.x ()), static_cast<float> (local.y ()),
-                         static_cast<float> (local.z ()));
-      }
+      shiftToLocalOrigin (offsets, cloud);
       return (std::string ());
     }
 

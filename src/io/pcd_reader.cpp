@@ -110,6 +110,60 @@ namespace pcl_frontier
         std::memcpy (at, &value, sizeof (T));
       }
 
+      /** Store \a v as a signed integer of \a size bytes; false when it is out of that range. */
+      bool
+      storeSigned (long long v, std::uint64_t size, std::uint8_t* at)
+      {
+        switch (size)
+        {
+          case 1:
+            if (v < INT8_MIN || v > INT8_MAX)
+              return (false);
+            store (at, static_cast<std::int8_t> (v));
+            return (true);
+          case 2:
+            if (v < INT16_MIN || v > INT16_MAX)
+              return (false);
+            store (at, static_cast<std::int16_t> (v));
+            return (true);
+          case 4:
+            if (v < INT32_MIN || v > INT32_MAX)
+              return (false);
+            store (at, static_cast<std::int32_t> (v));
+            return (true);
+          default:
+            store (at, static_cast<std::int64_t> (v));
+            return (true);
+        }
+      }
+
+      /** Store \a v as an unsigned integer of \a size bytes; false when it is out of that range. */
+      bool
+      storeUnsigned (unsigned long long v, std::uint64_t size, std::uint8_t* at)
+      {
+        switch (size)
+        {
+          case 1:
+            if (v > UINT8_MAX)
+              return (false);
+            store (at, static_cast<std::uint8_t> (v));
+            return (true);
+          case 2:
+            if (v > UINT16_MAX)
+              return (false);
+            store (at, static_cast<std::uint16_t> (v));
+            return (true);
+          case 4:
+            if (v > UINT32_MAX)
+              return (false);
+            store (at, static_cast<std::uint32_t> (v));
+            return (true);
+          default:
+            store (at, static_cast<std::uint64_t> (v));
+            return (true);
+        }
+      }
+
       /** Parse one ASCII value of \a field into \a at; false when it is not a value of that type. */
       bool
       parseValue (const std::string& token, const Field& field, std::uint8_t* at)
@@ -141,27 +195,7 @@ namespace pcl_frontier
           const long long v = std::strtoll (text, &end, 10);
           if (end == text || *end != '\0' || errno == ERANGE)
             return (false);
-          switch (field.size)
-          {
-            case 1:
-              if (v < INT8_MIN || v > INT8_MAX)
-                return (false);
-              store (at, static_cast<std::int8_t> (v));
-              return (true);
-            case 2:
-              if (v < INT16_MIN || v > INT16_MAX)
-                return (false);
-              store (at, static_cast<std::int16_t> (v));
-              return (true);
-            case 4:
-              if (v < INT32_MIN || v > INT32_MAX)
-                return (false);
-              store (at, static_cast<std::int32_t> (v));
-              return (true);
-            default:
-              store (at, static_cast<std::int64_t> (v));
-              return (true);
-          }
+          return (storeSigned (v, field.size, at));
         }
         if (token[0] == '-')
           return (false);
@@ -175,27 +209,7 @@ namespace pcl_frontier
           store (at, v == 1);
           return (true);
         }
-        switch (field.size)
-        {
-          case 1:
-            if (v > UINT8_MAX)
-              return (false);
-            store (at, static_cast<std::uint8_t> (v));
-            return (true);
-          case 2:
-            if (v > UINT16_MAX)
-              return (false);
-            store (at, static_cast<std::uint16_t> (v));
-            return (true);
-          case 4:
-            if (v > UINT32_MAX)
-              return (false);
-            store (at, static_cast<std::uint32_t> (v));
-            return (true);
-          default:
-            store (at, static_cast<std::uint64_t> (v));
-            return (true);
-        }
+        return (storeUnsigned (v, field.size, at));
       }
 
       std::string
@@ -218,11 +232,145 @@ namespace pcl_frontier
           Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity ();
       };
 
+      /** The header lines read so far, each of which may come once. */
+      struct LinesSeen
+      {
+          bool fields = false, size = false, type = false, count = false;
+          bool height = false, viewpoint = false;
+      };
+
+      /** True the first time \a seen is passed, which it then sets. */
+      bool
+      once (bool& seen)
+      {
+        const bool first = !seen;
+        seen = true;
+        return (first);
+      }
+
+      std::string
+      readFieldsLine (const std::vector<std::string>& values, LinesSeen& seen, Header& header)
+      {
+        if (!once (seen.fields))
+          return ("its header has two FIELDS lines");
+        if (values.empty ())
+          return ("its FIELDS line names no field");
+        for (const std::string& name : values)
+        {
+          Field field;
+          field.name = name;
+          header.fields.push_back (field);
+        }
+        return ("");
+      }
+
+      /** A SIZE, TYPE or COUNT line: one entry per field. */
+      std::string
+      readColumnLine (const std::string& key, const std::vector<std::string>& values,
+                      LinesSeen& seen, Header& header)
+      {
+        if (!seen.fields)
+          return ("its " + key + " line comes before FIELDS");
+        if (values.size () != header.fields.size ())
+          return ("its " + key + " line has " + std::to_string (values.size ()) + " entries for " +
+                  std::to_string (header.fields.size ()) + " fields");
+        bool& seen_key = key == "SIZE" ? seen.size : key == "TYPE" ? seen.type : seen.count;
+        if (!once (seen_key))
+          return ("its header has two " + key + " lines");
+        for (std::size_t i = 0; i < values.size (); ++i)
+        {
+          Field& field = header.fields[i];
+          if (key == "TYPE")
+          {
+            if (values[i].size () != 1)
+              return ("its TYPE line has an invalid value '" + values[i].substr (0, 16) + "'");
+            field.type = values[i][0];
+          }
+          else if (!wholeNumber (values[i], key == "SIZE" ? 8 : kMaxCount,
+                                 key == "SIZE" ? field.size : field.count) ||
+                   (key == "COUNT" && field.count == 0))
+            return ("its " + key + " line has an invalid value '" + values[i].substr (0, 16) + "'");
+        }
+        return ("");
+      }
+
+      /** A WIDTH, HEIGHT or POINTS line: one whole number. */
+      std::string
+      readSizeLine (const std::string& key, const std::vector<std::string>& values, LinesSeen& seen,
+                    Header& header)
+      {
+        bool& seen_key = key == "WIDTH"    ? header.have_width
+                         : key == "HEIGHT" ? seen.height
+                                           : header.have_points;
+        std::uint64_t& target = key == "WIDTH"    ? header.width
+                                : key == "HEIGHT" ? header.height
+                                                  : header.points;
+        if (!once (seen_key))
+          return ("its header has two " + key + " lines");
+        if (values.size () != 1 ||
+            !wholeNumber (values[0], std::numeric_limits<std::uint32_t>::max (), target))
+          return ("its " + key + " line has an invalid value");
+        return ("");
+      }
+
+      std::string
+      readViewpointLine (const std::vector<std::string>& values, LinesSeen& seen, Header& header)
+      {
+        if (!once (seen.viewpoint))
+          return ("its header has two VIEWPOINT lines");
+        double v[7];
+        if (values.size () != 7)
+          return ("its VIEWPOINT line needs 7 values (tx ty tz qw qx qy qz)");
+        for (int i = 0; i < 7; ++i)
+        {
+          char* end = nullptr;
+          v[i] = std::strtod (values[i].c_str (), &end);
+          if (end == values[i].c_str () || *end != '\0' || !std::isfinite (v[i]))
+            return ("its VIEWPOINT line has an invalid value");
+        }
+        header.origin = Eigen::Vector4f (static_cast<float> (v[0]), static_cast<float> (v[1]),
+                                         static_cast<float> (v[2]), 0.0f);
+        header.orientation =
+          Eigen::Quaternionf (static_cast<float> (v[3]), static_cast<float> (v[4]),
+                              static_cast<float> (v[5]), static_cast<float> (v[6]));
+        return ("");
+      }
+
+      /** After DATA: every field has a PCL type and the point count is consistent. */
+      std::string
+      checkHeader (const LinesSeen& seen, Header& header)
+      {
+        if (!seen.fields)
+          return ("it has no FIELDS line");
+        if (!seen.size || !seen.type)
+          return (std::string ("it has no ") + (seen.size ? "TYPE" : "SIZE") + " line");
+        for (Field& field : header.fields)
+        {
+          field.datatype = datatypeOf (field.size, field.type);
+          if (field.datatype < 0)
+            return ("its field '" + field.name.substr (0, 32) + "' has SIZE " +
+                    std::to_string (field.size) + " and TYPE " + std::string (1, field.type) +
+                    ", which is no type PCL has");
+        }
+        if (!header.have_width)
+        {
+          if (!header.have_points || seen.height)
+            return ("its header gives no WIDTH");
+          header.width = header.points; // PCD 0.6: POINTS only
+        }
+        const std::uint64_t n = header.width * header.height;
+        if (n > std::numeric_limits<std::uint32_t>::max ())
+          return ("its WIDTH x HEIGHT is more points than PCL can index");
+        if (header.have_points && header.points != n)
+          return ("its POINTS (" + std::to_string (header.points) + ") is not WIDTH x HEIGHT (" +
+                  std::to_string (n) + ")");
+        return ("");
+      }
+
       std::string
       readHeader (std::istream& in, Header& header)
       {
-        bool have_fields = false, have_size = false, have_type = false, have_count = false;
-        bool have_height = false, have_viewpoint = false;
+        LinesSeen seen;
         std::string line;
         for (int n = 0;; ++n)
         {
@@ -236,92 +384,18 @@ namespace pcl_frontier
             continue;
           const std::string& key = words[0];
           const std::vector<std::string> values (words.begin () + 1, words.end ());
-          auto once = [&] (bool& seen)
-          {
-            const bool first = !seen;
-            seen = true;
-            return (first);
-          };
+          std::string problem;
           if (key == "VERSION")
             continue;
           if (key == "FIELDS" || key == "COLUMNS")
-          {
-            if (!once (have_fields))
-              return ("its header has two FIELDS lines");
-            if (values.empty ())
-              return ("its FIELDS line names no field");
-            for (const std::string& name : values)
-            {
-              Field field;
-              field.name = name;
-              header.fields.push_back (field);
-            }
-            continue;
-          }
-          if (key == "SIZE" || key == "TYPE" || key == "COUNT")
-          {
-            if (!have_fields)
-              return ("its " + key + " line comes before FIELDS");
-            if (values.size () != header.fields.size ())
-              return ("its " + key + " line has " + std::to_string (values.size ()) +
-                      " entries for " + std::to_string (header.fields.size ()) + " fields");
-            bool& seen = key == "SIZE" ? have_size : key == "TYPE" ? have_type : have_count;
-            if (!once (seen))
-              return ("its header has two " + key + " lines");
-            for (std::size_t i = 0; i < values.size (); ++i)
-            {
-              Field& field = header.fields[i];
-              if (key == "TYPE")
-              {
-                if (values[i].size () != 1)
-                  return ("its TYPE line has an invalid value '" + values[i].substr (0, 16) + "'");
-                field.type = values[i][0];
-              }
-              else if (!wholeNumber (values[i], key == "SIZE" ? 8 : kMaxCount,
-                                     key == "SIZE" ? field.size : field.count) ||
-                       (key == "COUNT" && field.count == 0))
-                return ("its " + key + " line has an invalid value '" + values[i].substr (0, 16) +
-                        "'");
-            }
-            continue;
-          }
-          if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS")
-          {
-            bool& seen = key == "WIDTH"    ? header.have_width
-                         : key == "HEIGHT" ? have_height
-                                           : header.have_points;
-            std::uint64_t& target = key == "WIDTH"    ? header.width
-                                    : key == "HEIGHT" ? header.height
-                                                      : header.points;
-            if (!once (seen))
-              return ("its header has two " + key + " lines");
-            if (values.size () != 1 ||
-                !wholeNumber (values[0], std::numeric_limits<std::uint32_t>::max (), target))
-              return ("its " + key + " line has an invalid value");
-            continue;
-          }
-          if (key == "VIEWPOINT")
-          {
-            if (!once (have_viewpoint))
-              return ("its header has two VIEWPOINT lines");
-            double v[7];
-            if (values.size () != 7)
-              return ("its VIEWPOINT line needs 7 values (tx ty tz qw qx qy qz)");
-            for (int i = 0; i < 7; ++i)
-            {
-              char* end = nullptr;
-              v[i] = std::strtod (values[i].c_str (), &end);
-              if (end == values[i].c_str () || *end != '\0' || !std::isfinite (v[i]))
-                return ("its VIEWPOINT line has an invalid value");
-            }
-            header.origin = Eigen::Vector4f (static_cast<float> (v[0]), static_cast<float> (v[1]),
-                                             static_cast<float> (v[2]), 0.0f);
-            header.orientation =
-              Eigen::Quaternionf (static_cast<float> (v[3]), static_cast<float> (v[4]),
-                                  static_cast<float> (v[5]), static_cast<float> (v[6]));
-            continue;
-          }
-          if (key == "DATA")
+            problem = readFieldsLine (values, seen, header);
+          else if (key == "SIZE" || key == "TYPE" || key == "COUNT")
+            problem = readColumnLine (key, values, seen, header);
+          else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS")
+            problem = readSizeLine (key, values, seen, header);
+          else if (key == "VIEWPOINT")
+            problem = readViewpointLine (values, seen, header);
+          else if (key == "DATA")
           {
             if (values.size () != 1 ||
                 (values[0] != "ascii" && values[0] != "binary" && values[0] != "binary_compressed"))
@@ -329,34 +403,14 @@ namespace pcl_frontier
             header.format = values[0];
             break;
           }
-          return ("its header has an unknown line '" + key.substr (0, 32) + "'");
+          else
+            return ("its header has an unknown line '" + key.substr (0, 32) + "'");
+          if (!problem.empty ())
+            return (problem);
         }
-        if (!have_fields)
-          return ("it has no FIELDS line");
-        if (!have_size || !have_type)
-          return (std::string ("it has no ") + (have_size ? "TYPE" : "SIZE") + " line");
-        for (Field& field : header.fields)
-        {
-          field.datatype = datatypeOf (field.size, field.type);
-          if (field.datatype < 0)
-            return ("its field '" + field.name.substr (0, 32) + "' has SIZE " +
-                    std::to_string (field.size) + " and TYPE " + std::string (1, field.type) +
-                    ", which is no type PCL has");
-        }
-        if (!header.have_width)
-        {
-          if (!header.have_points || have_height)
-            return ("its header gives no WIDTH");
-          header.width = header.points; // PCD 0.6: POINTS only
-        }
-        const std::uint64_t n = header.width * header.height;
-        if (n > std::numeric_limits<std::uint32_t>::max ())
-          return ("its WIDTH x HEIGHT is more points than PCL can index");
-        if (header.have_points && header.points != n)
-          return ("its POINTS (" + std::to_string (header.points) + ") is not WIDTH x HEIGHT (" +
-                  std::to_string (n) + ")");
-        return ("");
+        return (checkHeader (seen, header));
       }
+
       /** Decompress a binary_compressed body into \a cloud's data (sized and laid out already);
         * "" or the reason it failed. */
       std::string
@@ -469,6 +523,59 @@ namespace pcl_frontier
         }
         return (true);
       }
+      /** The layout, as pcl::PCDReader gives it: fields packed in header order. Stops early when
+        * \a point_step outgrows 32 bits. */
+      void
+      layOutFields (const Header& header, pcl::PCLPointCloud2& cloud, std::uint64_t& point_step,
+                    std::uint64_t& values_per_point)
+      {
+        for (const Field& field : header.fields)
+        {
+          pcl::PCLPointField out;
+          out.name = field.name;
+          out.offset = static_cast<pcl::uindex_t> (point_step);
+          out.datatype = static_cast<std::uint8_t> (field.datatype);
+          out.count = static_cast<pcl::uindex_t> (field.count);
+          cloud.fields.push_back (out);
+          point_step += field.size * field.count;
+          values_per_point += field.count;
+          if (point_step > std::numeric_limits<std::uint32_t>::max ())
+            break;
+        }
+      }
+
+      /** The bytes of points a body of \a body bytes can fill at most, known before anything is
+        * allocated. */
+      double
+      mostBytes (const Header& header, double body, std::uint64_t point_step,
+                 std::uint64_t values_per_point)
+      {
+        return (header.format == "binary" ? body
+                : header.format == "binary_compressed"
+                  ? kLzfMaxExpansion * body
+                  // ascii: every value takes a character and a separator or the line's end
+                  : (body + 1.0) / (2.0 * static_cast<double> (values_per_point)) *
+                      static_cast<double> (point_step));
+      }
+
+      /** Read the body in the header's format into \a cloud's data (sized already); "" or the
+        * reason it failed. */
+      std::string
+      readBody (std::istream& in, const Header& header, double body, std::uint64_t values_per_point,
+                const std::string& announced, pcl::PCLPointCloud2& cloud)
+      {
+        if (header.format == "binary")
+        {
+          const std::size_t size = cloud.data.size ();
+          if (size > 0 && !in.read (reinterpret_cast<char*> (cloud.data.data ()),
+                                    static_cast<std::streamsize> (size)))
+            return ("it is truncated");
+          return ("");
+        }
+        return (header.format == "binary_compressed"
+                  ? readCompressedBody (in, header, body, announced, cloud)
+                  : readAsciiBody (in, header, values_per_point, announced, cloud));
+      }
     } // namespace
 
     std::string
@@ -492,21 +599,8 @@ namespace pcl_frontier
       const std::streamoff body_begin = in.tellg ();
       const double body = body_begin < 0 ? 0.0 : static_cast<double> (file_size - body_begin);
 
-      // The layout, as pcl::PCDReader gives it: fields packed in header order.
       std::uint64_t point_step = 0, values_per_point = 0;
-      for (const Field& field : header.fields)
-      {
-        pcl::PCLPointField out;
-        out.name = field.name;
-        out.offset = static_cast<pcl::uindex_t> (point_step);
-        out.datatype = static_cast<std::uint8_t> (field.datatype);
-        out.count = static_cast<pcl::uindex_t> (field.count);
-        cloud.fields.push_back (out);
-        point_step += field.size * field.count;
-        values_per_point += field.count;
-        if (point_step > std::numeric_limits<std::uint32_t>::max ())
-          break;
-      }
+      layOutFields (header, cloud, point_step, values_per_point);
       if (point_step > std::numeric_limits<std::uint32_t>::max () ||
           point_step * header.width > std::numeric_limits<std::uint32_t>::max ())
       {
@@ -517,15 +611,7 @@ namespace pcl_frontier
       const double bytes = static_cast<double> (n) * static_cast<double> (point_step);
       const std::string announced = "its header announces " + std::to_string (n) + " points";
 
-      // What the file's size can fill at most, before anything is allocated.
-      const double most =
-        header.format == "binary" ? body
-        : header.format == "binary_compressed"
-          ? kLzfMaxExpansion * body
-          // ascii: every value takes a character and a separator or the line's end
-          : (body + 1.0) / (2.0 * static_cast<double> (values_per_point)) *
-              static_cast<double> (point_step);
-      if (bytes > most)
+      if (bytes > mostBytes (header, body, point_step, values_per_point))
       {
         cloud = pcl::PCLPointCloud2 ();
         return (announced + ", more than the " + number (body) + " bytes after it can hold");
@@ -552,21 +638,10 @@ namespace pcl_frontier
         cloud = pcl::PCLPointCloud2 ();
         return (why);
       };
-      if (header.format == "binary")
-      {
-        if (size > 0 && !in.read (reinterpret_cast<char*> (cloud.data.data ()),
-                                  static_cast<std::streamsize> (size)))
-          return (failed ("it is truncated"));
-      }
-      else
-      {
-        const std::string body_problem =
-          header.format == "binary_compressed"
-            ? readCompressedBody (in, header, body, announced, cloud)
-            : readAsciiBody (in, header, values_per_point, announced, cloud);
-        if (!body_problem.empty ())
-          return (failed (body_problem));
-      }
+      const std::string body_problem =
+        readBody (in, header, body, values_per_point, announced, cloud);
+      if (!body_problem.empty ())
+        return (failed (body_problem));
       cloud.is_dense = isDense (header, cloud);
       origin = header.origin;
       orientation = header.orientation;
