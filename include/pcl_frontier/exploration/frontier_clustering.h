@@ -294,6 +294,21 @@ namespace pcl_frontier
         return (name_);
       }
 
+      /** \brief The part of checkParameters that needs the input: the scores match their indices
+        * and every index lies in the input cloud. */
+      bool
+      checkScoredIndices () const;
+
+      /** \brief The frontier points: finite, each once, ascending. */
+      pcl::IndicesPtr
+      finiteFrontier () const;
+
+      /** \brief The unit direction (or zero) of every point of \a frontier, from its score;
+        * false, with a message, when a point has no score. */
+      bool
+      frontierDirections (const pcl::Indices& frontier,
+                          std::vector<Eigen::Vector3f>& directions) const;
+
       /** \brief Fill the geometry, direction, goal, distance and utility of \a cluster from its
         * indices; \a directions[k] is the unit direction (or zero) of map point \a frontier[k],
         * \a frontier sorted. */

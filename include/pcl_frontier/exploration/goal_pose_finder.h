@@ -129,6 +129,17 @@ namespace pcl_frontier
           float sensor_height, min_elevation, max_elevation, min_range, max_range, share;
       };
 
+      /** \brief True when the parameters are valid; otherwise false, with a message. */
+      bool
+      checkParameters () const;
+
+      /** \brief The pose for \a cluster: the reachable traversable cell nearest its goal (within
+        * the search radius, the cheaper on a tie) that passes the view test, facing the cluster;
+        * false when there is none. Leaves \a best's cluster index to the caller. */
+      bool
+      choosePose (const FrontierCluster& cluster, const TraversabilityGrid<PointT>& grid,
+                  const GridPlanner<PointT>& planner, GoalPose& best) const;
+
       /** \brief True when the pose at \a stand sees at least the view's share of \a cluster. */
       bool
       sees (const FrontierCluster& cluster, const Eigen::Vector3f& stand) const;

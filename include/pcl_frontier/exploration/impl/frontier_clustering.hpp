@@ -83,44 +83,49 @@ pcl_frontier::FrontierClustering<PointT>::checkParameters () const
     PCL_ERROR ("[pcl_frontier::%s::extract] No frontier scores given (setScores).\n", name);
     return (false);
   }
-  if (input_)
+  return (!input_ || checkScoredIndices ());
+}
+
+template <typename PointT>
+bool
+pcl_frontier::FrontierClustering<PointT>::checkScoredIndices () const
+{
+  const char* name = getClassName ().c_str ();
+  const std::size_t map_size = input_->size ();
+  if (!scored_indices_ && scores_->size () != map_size)
   {
-    const std::size_t map_size = input_->size ();
-    if (!scored_indices_ && scores_->size () != map_size)
+    PCL_ERROR ("[pcl_frontier::%s::extract] %zu scores for a map of %zu points: without scored "
+               "indices there must be one score per map point.\n",
+               name, scores_->size (), map_size);
+    return (false);
+  }
+  if (scored_indices_)
+  {
+    if (scores_->size () != scored_indices_->size ())
     {
-      PCL_ERROR ("[pcl_frontier::%s::extract] %zu scores for a map of %zu points: without scored "
-                 "indices there must be one score per map point.\n",
-                 name, scores_->size (), map_size);
+      PCL_ERROR ("[pcl_frontier::%s::extract] %zu scores for %zu scored indices: there must be "
+                 "one score per index.\n",
+                 name, scores_->size (), scored_indices_->size ());
       return (false);
     }
-    if (scored_indices_)
-    {
-      if (scores_->size () != scored_indices_->size ())
+    for (const auto index : *scored_indices_)
+      if (index < 0 || static_cast<std::size_t> (index) >= map_size)
       {
-        PCL_ERROR ("[pcl_frontier::%s::extract] %zu scores for %zu scored indices: there must be "
-                   "one score per index.\n",
-                   name, scores_->size (), scored_indices_->size ());
+        PCL_ERROR ("[pcl_frontier::%s::extract] Scored index %d is out of range: the input "
+                   "cloud has %zu points.\n",
+                   name, static_cast<int> (index), map_size);
         return (false);
       }
-      for (const auto index : *scored_indices_)
-        if (index < 0 || static_cast<std::size_t> (index) >= map_size)
-        {
-          PCL_ERROR ("[pcl_frontier::%s::extract] Scored index %d is out of range: the input "
-                     "cloud has %zu points.\n",
-                     name, static_cast<int> (index), map_size);
-          return (false);
-        }
-    }
-    if (indices_)
-      for (const auto index : *indices_)
-        if (index < 0 || static_cast<std::size_t> (index) >= map_size)
-        {
-          PCL_ERROR ("[pcl_frontier::%s::extract] Frontier index %d is out of range: the input "
-                     "cloud has %zu points.\n",
-                     name, static_cast<int> (index), map_size);
-          return (false);
-        }
   }
+  if (indices_)
+    for (const auto index : *indices_)
+      if (index < 0 || static_cast<std::size_t> (index) >= map_size)
+      {
+        PCL_ERROR ("[pcl_frontier::%s::extract] Frontier index %d is out of range: the input "
+                   "cloud has %zu points.\n",
+                   name, static_cast<int> (index), map_size);
+        return (false);
+      }
   return (true);
 }
 
@@ -204,6 +209,66 @@ pcl_frontier::FrontierClustering<PointT>::describeCluster (
 }
 
 template <typename PointT>
+pcl::IndicesPtr
+pcl_frontier::FrontierClustering<PointT>::finiteFrontier () const
+{
+  const PointCloud& cloud = *input_;
+  pcl::IndicesPtr frontier (new pcl::Indices);
+  frontier->reserve (indices_->size ());
+  for (const auto index : *indices_)
+    if (pcl::isXYZFinite (cloud[index]))
+      frontier->push_back (index);
+  std::sort (frontier->begin (), frontier->end ());
+  frontier->erase (std::unique (frontier->begin (), frontier->end ()), frontier->end ());
+  return (frontier);
+}
+
+template <typename PointT>
+bool
+pcl_frontier::FrontierClustering<PointT>::frontierDirections (
+  const pcl::Indices& frontier, std::vector<Eigen::Vector3f>& directions) const
+{
+  const char* name = getClassName ().c_str ();
+  directions.assign (frontier.size (), Eigen::Vector3f::Zero ());
+  std::vector<std::uint8_t> has_score (frontier.size (), 0);
+  auto take = [&] (std::size_t slot, const FrontierScore& score)
+  {
+    const Eigen::Vector3f d (score.direction_x, score.direction_y, score.direction_z);
+    const float norm = d.norm ();
+    directions[slot] =
+      (std::isfinite (norm) && norm > 0.0f) ? Eigen::Vector3f (d / norm) : Eigen::Vector3f::Zero ();
+    has_score[slot] = 1;
+  };
+  if (!scored_indices_)
+  {
+    for (std::size_t slot = 0; slot < frontier.size (); ++slot)
+      take (slot, (*scores_)[frontier[slot]]);
+  }
+  else
+  {
+    std::unordered_map<pcl::index_t, std::size_t> slot_of;
+    slot_of.reserve (frontier.size ());
+    for (std::size_t slot = 0; slot < frontier.size (); ++slot)
+      slot_of.emplace (frontier[slot], slot);
+    for (std::size_t k = 0; k < scored_indices_->size (); ++k)
+    {
+      const auto it = slot_of.find ((*scored_indices_)[k]);
+      if (it != slot_of.end () && !has_score[it->second])
+        take (it->second, (*scores_)[k]);
+    }
+  }
+  for (std::size_t slot = 0; slot < frontier.size (); ++slot)
+    if (!has_score[slot])
+    {
+      PCL_ERROR ("[pcl_frontier::%s::extract] Frontier index %d has no score: the scores belong "
+                 "to other indices than the frontier indices came from.\n",
+                 name, static_cast<int> (frontier[slot]));
+      return (false);
+    }
+  return (true);
+}
+
+template <typename PointT>
 void
 pcl_frontier::FrontierClustering<PointT>::extract (std::vector<FrontierCluster>& clusters)
 {
@@ -222,59 +287,18 @@ pcl_frontier::FrontierClustering<PointT>::extract (std::vector<FrontierCluster>&
     return;
   }
 
-  // The frontier points: finite, each once, ascending.
-  const PointCloud& cloud = *input_;
-  pcl::IndicesPtr frontier (new pcl::Indices);
-  frontier->reserve (indices_->size ());
-  for (const auto index : *indices_)
-    if (pcl::isXYZFinite (cloud[index]))
-      frontier->push_back (index);
-  std::sort (frontier->begin (), frontier->end ());
-  frontier->erase (std::unique (frontier->begin (), frontier->end ()), frontier->end ());
+  const pcl::IndicesPtr frontier = finiteFrontier ();
   if (frontier->empty ())
   {
     deinitCompute ();
     return;
   }
-
-  // The unit direction of every frontier point, from its score.
-  std::vector<Eigen::Vector3f> directions (frontier->size (), Eigen::Vector3f::Zero ());
-  std::vector<std::uint8_t> has_score (frontier->size (), 0);
-  auto take = [&] (std::size_t slot, const FrontierScore& score)
+  std::vector<Eigen::Vector3f> directions;
+  if (!frontierDirections (*frontier, directions))
   {
-    const Eigen::Vector3f d (score.direction_x, score.direction_y, score.direction_z);
-    const float norm = d.norm ();
-    directions[slot] =
-      (std::isfinite (norm) && norm > 0.0f) ? Eigen::Vector3f (d / norm) : Eigen::Vector3f::Zero ();
-    has_score[slot] = 1;
-  };
-  if (!scored_indices_)
-  {
-    for (std::size_t slot = 0; slot < frontier->size (); ++slot)
-      take (slot, (*scores_)[(*frontier)[slot]]);
+    deinitCompute ();
+    return;
   }
-  else
-  {
-    std::unordered_map<pcl::index_t, std::size_t> slot_of;
-    slot_of.reserve (frontier->size ());
-    for (std::size_t slot = 0; slot < frontier->size (); ++slot)
-      slot_of.emplace ((*frontier)[slot], slot);
-    for (std::size_t k = 0; k < scored_indices_->size (); ++k)
-    {
-      const auto it = slot_of.find ((*scored_indices_)[k]);
-      if (it != slot_of.end () && !has_score[it->second])
-        take (it->second, (*scores_)[k]);
-    }
-  }
-  for (std::size_t slot = 0; slot < frontier->size (); ++slot)
-    if (!has_score[slot])
-    {
-      PCL_ERROR ("[pcl_frontier::%s::extract] Frontier index %d has no score: the scores belong "
-                 "to other indices than the frontier indices came from.\n",
-                 name, static_cast<int> ((*frontier)[slot]));
-      deinitCompute ();
-      return;
-    }
 
   // Euclidean connectivity, by PCL.
   pcl::EuclideanClusterExtraction<PointT> extraction;

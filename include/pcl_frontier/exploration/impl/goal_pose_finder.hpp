@@ -14,12 +14,8 @@
 
 template <typename PointT>
 bool
-pcl_frontier::GoalPoseFinder<PointT>::compute (const std::vector<FrontierCluster>& clusters,
-                                               const TraversabilityGrid<PointT>& grid,
-                                               const GridPlanner<PointT>& planner,
-                                               std::vector<GoalPose>& poses) const
+pcl_frontier::GoalPoseFinder<PointT>::checkParameters () const
 {
-  poses.clear ();
   const char* name = name_.c_str ();
   if (!(search_radius_ > 0.f) || !std::isfinite (search_radius_))
   {
@@ -48,6 +44,16 @@ pcl_frontier::GoalPoseFinder<PointT>::compute (const std::vector<FrontierCluster
                view_.max_range, view_.sensor_height);
     return (false);
   }
+  return (true);
+}
+
+template <typename PointT>
+bool
+pcl_frontier::GoalPoseFinder<PointT>::choosePose (const FrontierCluster& cluster,
+                                                  const TraversabilityGrid<PointT>& grid,
+                                                  const GridPlanner<PointT>& planner,
+                                                  GoalPose& best) const
+{
   const float size = grid.getCellSize ();
   const int n = static_cast<int> (std::ceil (search_radius_ / size)) + 1;
   struct Candidate
@@ -56,52 +62,63 @@ pcl_frontier::GoalPoseFinder<PointT>::compute (const std::vector<FrontierCluster
       float distance, cost;
   };
   std::vector<Candidate> candidates;
+  const auto own = grid.cellOf (cluster.goal);
+  // Cells by ascending (ix, iy); the stable sort keeps the lower index on a full tie.
+  for (int dx = -n; dx <= n; ++dx)
+    for (int dy = -n; dy <= n; ++dy)
+    {
+      const typename TraversabilityGrid<PointT>::CellIndex cell (own.x () + dx, own.y () + dy);
+      if (!grid.isTraversable (cell))
+        continue;
+      const float cost = planner.costTo (cell);
+      if (!std::isfinite (cost))
+        continue;
+      const Eigen::Vector3f centre = grid.standPosition (cell);
+      const float d = std::hypot (centre.x () - cluster.goal.x (), centre.y () - cluster.goal.y ());
+      if (d <= search_radius_)
+        candidates.push_back (Candidate{centre, d, cost});
+    }
+  std::stable_sort (candidates.begin (), candidates.end (),
+                    [] (const Candidate& a, const Candidate& b)
+                    {
+                      return (a.distance < b.distance ||
+                              (a.distance == b.distance && a.cost < b.cost));
+                    });
+  const auto chosen = std::find_if (candidates.begin (), candidates.end (),
+                                    [&] (const Candidate& c)
+                                    {
+                                      return (!view_cloud_ || sees (cluster, c.position));
+                                    });
+  if (chosen == candidates.end ())
+    return (false);
+  best.position = chosen->position;
+  best.path_cost = chosen->cost;
+  const Eigen::Vector2f to_cluster = cluster.centroid.head<2> () - best.position.head<2> ();
+  best.yaw = to_cluster.norm () > 1e-3f * size ? std::atan2 (to_cluster.y (), to_cluster.x ())
+                                               : cluster.heading;
+  best.utility =
+    size_weight_ * static_cast<float> (cluster.size ()) - distance_weight_ * best.path_cost;
+  return (true);
+}
+
+template <typename PointT>
+bool
+pcl_frontier::GoalPoseFinder<PointT>::compute (const std::vector<FrontierCluster>& clusters,
+                                               const TraversabilityGrid<PointT>& grid,
+                                               const GridPlanner<PointT>& planner,
+                                               std::vector<GoalPose>& poses) const
+{
+  poses.clear ();
+  if (!checkParameters ())
+    return (false);
   for (std::size_t i = 0; i < clusters.size (); ++i)
   {
-    const FrontierCluster& cluster = clusters[i];
-    if (!cluster.goal.allFinite ())
-      continue;
-    const auto own = grid.cellOf (cluster.goal);
-    candidates.clear ();
-    // Cells by ascending (ix, iy); the stable sort keeps the lower index on a full tie.
-    for (int dx = -n; dx <= n; ++dx)
-      for (int dy = -n; dy <= n; ++dy)
-      {
-        const typename TraversabilityGrid<PointT>::CellIndex cell (own.x () + dx, own.y () + dy);
-        if (!grid.isTraversable (cell))
-          continue;
-        const float cost = planner.costTo (cell);
-        if (!std::isfinite (cost))
-          continue;
-        const Eigen::Vector3f centre = grid.standPosition (cell);
-        const float d =
-          std::hypot (centre.x () - cluster.goal.x (), centre.y () - cluster.goal.y ());
-        if (d <= search_radius_)
-          candidates.push_back (Candidate{centre, d, cost});
-      }
-    std::stable_sort (candidates.begin (), candidates.end (),
-                      [] (const Candidate& a, const Candidate& b)
-                      {
-                        return (a.distance < b.distance ||
-                                (a.distance == b.distance && a.cost < b.cost));
-                      });
-    const auto chosen = std::find_if (candidates.begin (), candidates.end (),
-                                      [&] (const Candidate& c)
-                                      {
-                                        return (!view_cloud_ || sees (cluster, c.position));
-                                      });
-    if (chosen == candidates.end ())
-      continue;
-    GoalPose best;
-    best.position = chosen->position;
-    best.path_cost = chosen->cost;
-    const Eigen::Vector2f to_cluster = cluster.centroid.head<2> () - best.position.head<2> ();
-    best.yaw = to_cluster.norm () > 1e-3f * size ? std::atan2 (to_cluster.y (), to_cluster.x ())
-                                                 : cluster.heading;
-    best.utility =
-      size_weight_ * static_cast<float> (cluster.size ()) - distance_weight_ * best.path_cost;
-    best.cluster = i;
-    poses.push_back (best);
+    GoalPose pose;
+    if (clusters[i].goal.allFinite () && choosePose (clusters[i], grid, planner, pose))
+    {
+      pose.cluster = i;
+      poses.push_back (pose);
+    }
   }
   std::stable_sort (poses.begin (), poses.end (),
                     [] (const GoalPose& a, const GoalPose& b)
