@@ -237,24 +237,45 @@ namespace pcl_frontier
         float reach_ = 0.0f, noise_ = 0.0f;
     };
 
-    /** Marching tetrahedra (six per cube, around the main diagonal, so that the face diagonals of
-      * neighbouring cubes agree and the mesh is closed) on the zero level of \a field. */
-    void
-    extractSurface (const Field& field, double cell, World& world)
+    /** The sample lattice of extractSurface: \a n points along each axis, \a h apart. */
+    struct SampleLattice
     {
-      const float h = static_cast<float> (cell);
-      const Eigen::Vector3f origin = field.minPoint () - Eigen::Vector3f::Constant (2.0f * h);
-      const Eigen::Vector3f extent =
-        field.maxPoint () + Eigen::Vector3f::Constant (2.0f * h) - origin;
-      const int nx = static_cast<int> (std::ceil (extent.x () / h)) + 1;
-      const int ny = static_cast<int> (std::ceil (extent.y () / h)) + 1;
-      const int nz = static_cast<int> (std::ceil (extent.z () / h)) + 1;
-      const std::size_t count = static_cast<std::size_t> (nx) * ny * nz;
-      std::vector<float> values (count);
-      auto id = [nx, ny] (int i, int j, int k)
-      {
-        return ((static_cast<std::size_t> (k) * ny + j) * nx + i);
-      };
+        Eigen::Vector3f origin;
+        float h;
+        int nx, ny, nz;
+
+        std::size_t
+        count () const
+        {
+          return (static_cast<std::size_t> (nx) * ny * nz);
+        }
+
+        std::size_t
+        id (int i, int j, int k) const
+        {
+          return ((static_cast<std::size_t> (k) * ny + j) * nx + i);
+        }
+
+        Eigen::Vector3f
+        position (std::size_t index) const
+        {
+          const int i = static_cast<int> (index % nx);
+          const int j = static_cast<int> ((index / nx) % ny);
+          const int k = static_cast<int> (index / (static_cast<std::size_t> (nx) * ny));
+          return (Eigen::Vector3f (origin + h * Eigen::Vector3f (static_cast<float> (i),
+                                                                 static_cast<float> (j),
+                                                                 static_cast<float> (k))));
+        }
+    };
+
+    /** The field at every lattice point, rock on the lattice's border and never exactly zero. */
+    std::vector<float>
+    sampleField (const Field& field, const SampleLattice& lattice)
+    {
+      const Eigen::Vector3f origin = lattice.origin;
+      const float h = lattice.h;
+      const int nx = lattice.nx, ny = lattice.ny, nz = lattice.nz;
+      std::vector<float> values (lattice.count ());
 #pragma omp parallel for schedule(dynamic, 4)
       for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j)
@@ -267,87 +288,127 @@ namespace pcl_frontier
               v = std::max (v, h); // rock all around: a closed surface
             if (v == 0.0f)
               v = 1e-6f; // no vertex exactly on the level: no degenerate triangle
-            values[id (i, j, k)] = v;
+            values[lattice.id (i, j, k)] = v;
           }
+      return (values);
+    }
 
-      auto position = [&] (std::size_t index)
-      {
-        const int i = static_cast<int> (index % nx);
-        const int j = static_cast<int> ((index / nx) % ny);
-        const int k = static_cast<int> (index / (static_cast<std::size_t> (nx) * ny));
-        return (Eigen::Vector3f (origin + h * Eigen::Vector3f (static_cast<float> (i),
-                                                               static_cast<float> (j),
-                                                               static_cast<float> (k))));
-      };
-      std::unordered_map<std::uint64_t, std::uint32_t> edge_vertex;
-      auto vertexOn = [&] (std::size_t a, std::size_t b)
-      {
-        if (a > b)
-          std::swap (a, b);
-        const std::uint64_t key = static_cast<std::uint64_t> (a) * count + b;
-        const auto it = edge_vertex.find (key);
-        if (it != edge_vertex.end ())
-          return (it->second);
-        const float fa = values[a], fb = values[b];
-        const float t = fa / (fa - fb);
-        world.vertices.push_back (position (a) + t * (position (b) - position (a)));
-        const auto index = static_cast<std::uint32_t> (world.vertices.size () - 1);
-        edge_vertex.emplace (key, index);
-        return (index);
-      };
-      auto addTriangle = [&] (std::uint32_t a, std::uint32_t b, std::uint32_t c)
-      {
-        // Slivers of (near) zero area are kept: dropping one would open the mesh along its
-        // edges, and the ray test skips them anyway.
-        if (a == b || b == c || a == c)
-          return;
-        world.triangles.push_back (World::Triangle{a, b, c});
-      };
+    /** Marching tetrahedra (six per cube, around the main diagonal, so that the face diagonals of
+      * neighbouring cubes agree and the mesh is closed) on the zero level of sampled values. */
+    class TetrahedronMesher
+    {
+      public:
+        TetrahedronMesher (const SampleLattice& lattice, const std::vector<float>& values,
+                           World& world)
+          : lattice_ (lattice), values_ (values), world_ (world)
+        {
+        }
 
-      static const int corner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                                       {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-      static const int tets[6][4] = {{0, 5, 1, 6}, {0, 1, 2, 6}, {0, 2, 3, 6},
-                                     {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}};
-      for (int k = 0; k + 1 < nz; ++k)
-        for (int j = 0; j + 1 < ny; ++j)
-          for (int i = 0; i + 1 < nx; ++i)
+        /** Add the triangles of every cube the level crosses, cube by cube in lattice order. */
+        void
+        run ()
+        {
+          static const int corner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                           {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+          static const int tets[6][4] = {{0, 5, 1, 6}, {0, 1, 2, 6}, {0, 2, 3, 6},
+                                         {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}};
+          for (int k = 0; k + 1 < lattice_.nz; ++k)
+            for (int j = 0; j + 1 < lattice_.ny; ++j)
+              for (int i = 0; i + 1 < lattice_.nx; ++i)
+              {
+                std::size_t ids[8];
+                bool any_in = false, any_out = false;
+                for (int c = 0; c < 8; ++c)
+                {
+                  ids[c] = lattice_.id (i + corner[c][0], j + corner[c][1], k + corner[c][2]);
+                  (values_[ids[c]] < 0.0f ? any_in : any_out) = true;
+                }
+                if (!(any_in && any_out))
+                  continue;
+                for (const auto& tet : tets)
+                  addTetrahedron (ids[tet[0]], ids[tet[1]], ids[tet[2]], ids[tet[3]]);
+              }
+        }
+
+      private:
+        /** The triangles of one tetrahedron of lattice points \a v0..v3. */
+        void
+        addTetrahedron (std::size_t v0, std::size_t v1, std::size_t v2, std::size_t v3)
+        {
+          const std::size_t corners[4] = {v0, v1, v2, v3};
+          std::size_t in[4], out[4];
+          int n_in = 0, n_out = 0;
+          for (int c = 0; c < 4; ++c)
           {
-            std::size_t ids[8];
-            bool any_in = false, any_out = false;
-            for (int c = 0; c < 8; ++c)
-            {
-              ids[c] = id (i + corner[c][0], j + corner[c][1], k + corner[c][2]);
-              (values[ids[c]] < 0.0f ? any_in : any_out) = true;
-            }
-            if (!(any_in && any_out))
-              continue;
-            for (const auto& tet : tets)
-            {
-              std::size_t in[4], out[4];
-              int n_in = 0, n_out = 0;
-              for (int c = 0; c < 4; ++c)
-              {
-                const std::size_t v = ids[tet[c]];
-                if (values[v] < 0.0f)
-                  in[n_in++] = v;
-                else
-                  out[n_out++] = v;
-              }
-              if (n_in == 1)
-                addTriangle (vertexOn (in[0], out[0]), vertexOn (in[0], out[1]),
-                             vertexOn (in[0], out[2]));
-              else if (n_in == 3)
-                addTriangle (vertexOn (out[0], in[0]), vertexOn (out[0], in[1]),
-                             vertexOn (out[0], in[2]));
-              else if (n_in == 2)
-              {
-                const std::uint32_t a = vertexOn (in[0], out[0]), b = vertexOn (in[0], out[1]);
-                const std::uint32_t c = vertexOn (in[1], out[1]), d = vertexOn (in[1], out[0]);
-                addTriangle (a, b, c);
-                addTriangle (a, c, d);
-              }
-            }
+            const std::size_t v = corners[c];
+            if (values_[v] < 0.0f)
+              in[n_in++] = v;
+            else
+              out[n_out++] = v;
           }
+          if (n_in == 1)
+            addTriangle (vertexOn (in[0], out[0]), vertexOn (in[0], out[1]),
+                         vertexOn (in[0], out[2]));
+          else if (n_in == 3)
+            addTriangle (vertexOn (out[0], in[0]), vertexOn (out[0], in[1]),
+                         vertexOn (out[0], in[2]));
+          else if (n_in == 2)
+          {
+            const std::uint32_t a = vertexOn (in[0], out[0]), b = vertexOn (in[0], out[1]);
+            const std::uint32_t c = vertexOn (in[1], out[1]), d = vertexOn (in[1], out[0]);
+            addTriangle (a, b, c);
+            addTriangle (a, c, d);
+          }
+        }
+
+        /** The vertex where the level crosses the lattice edge \a a - \a b, made once. */
+        std::uint32_t
+        vertexOn (std::size_t a, std::size_t b)
+        {
+          if (a > b)
+            std::swap (a, b);
+          const std::uint64_t key = static_cast<std::uint64_t> (a) * lattice_.count () + b;
+          const auto it = edge_vertex_.find (key);
+          if (it != edge_vertex_.end ())
+            return (it->second);
+          const float fa = values_[a], fb = values_[b];
+          const float t = fa / (fa - fb);
+          world_.vertices.push_back (lattice_.position (a) +
+                                     t * (lattice_.position (b) - lattice_.position (a)));
+          const auto index = static_cast<std::uint32_t> (world_.vertices.size () - 1);
+          edge_vertex_.emplace (key, index);
+          return (index);
+        }
+
+        void
+        addTriangle (std::uint32_t a, std::uint32_t b, std::uint32_t c)
+        {
+          // Slivers of (near) zero area are kept: dropping one would open the mesh along its
+          // edges, and the ray test skips them anyway.
+          if (a == b || b == c || a == c)
+            return;
+          world_.triangles.push_back (World::Triangle{a, b, c});
+        }
+
+        const SampleLattice& lattice_;
+        const std::vector<float>& values_;
+        World& world_;
+        std::unordered_map<std::uint64_t, std::uint32_t> edge_vertex_;
+    };
+
+    /** The closed mesh of the zero level of \a field, sampled every \a cell metres. */
+    void
+    extractSurface (const Field& field, double cell, World& world)
+    {
+      const float h = static_cast<float> (cell);
+      const Eigen::Vector3f origin = field.minPoint () - Eigen::Vector3f::Constant (2.0f * h);
+      const Eigen::Vector3f extent =
+        field.maxPoint () + Eigen::Vector3f::Constant (2.0f * h) - origin;
+      const SampleLattice lattice{origin, h, static_cast<int> (std::ceil (extent.x () / h)) + 1,
+                                  static_cast<int> (std::ceil (extent.y () / h)) + 1,
+                                  static_cast<int> (std::ceil (extent.z () / h)) + 1};
+      const std::vector<float> values = sampleField (field, lattice);
+      TetrahedronMesher (lattice, values, world).run ();
     }
 
     /** Union-find over graph nodes, to keep a lattice connected while edges are dropped. */
@@ -416,64 +477,90 @@ namespace pcl_frontier
         }
     };
 
-    void
-    buildTunnelNetwork (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
+    /** Grows straight tunnels from the nodes of a centre line, each kept clear of the ones
+      * placed before. */
+    class TunnelGrower
     {
-      Layout layout;
-      line.nodes.push_back (Eigen::Vector3f (0.0f, 0.0f, sensor_height));
-      auto addEdge = [&] (int from, const Eigen::Vector3f& to_point, float width)
-      {
-        line.nodes.push_back (to_point);
-        const int to = static_cast<int> (line.nodes.size () - 1);
-        CentreLine::Edge edge;
-        edge.from = from;
-        edge.to = to;
-        edge.points = {line.nodes[from], to_point};
-        line.edges.push_back (edge);
-        const float height = std::clamp (0.75f * width, 2.6f, 5.0f);
-        spec.passages.push_back (Passage{edge.points, {width, width}, {height, height}});
-        layout.placed.push_back (Layout::Placed{line.nodes[from], to_point, width});
-        return (to);
-      };
-      auto grow = [&] (int from, float heading, float length, float width, float& out_heading)
-      {
-        for (int attempt = 0; attempt < 30; ++attempt)
+      public:
+        TunnelGrower (Random& random, FieldSpec& spec, CentreLine& line)
+          : random_ (random), spec_ (spec), line_ (line)
         {
-          const float h = heading + static_cast<float> (random.uniform (-0.45, 0.45)) *
-                                      (1.0f + 0.1f * static_cast<float> (attempt));
-          const float dz = static_cast<float> (random.uniform (-0.5, 0.5));
-          const Eigen::Vector3f p = line.nodes[from];
-          const Eigen::Vector3f q =
-            p + Eigen::Vector3f (length * std::cos (h), length * std::sin (h), dz);
-          if (!layout.clear (p, p, q, width, 3.0f, 0.5f * width + 7.5f))
-            continue;
-          out_heading = h;
-          return (addEdge (from, q, width));
         }
-        return (-1);
-      };
 
-      // The trunk: six straight tunnels with bends between them.
+        /** A tunnel of \a length and \a width from node \a from, about along \a heading (up to
+          * 30 tries, each swinging wider); its node, or -1 when none keeps clear. */
+        int
+        grow (int from, float heading, float length, float width, float& out_heading)
+        {
+          for (int attempt = 0; attempt < 30; ++attempt)
+          {
+            const float h = heading + static_cast<float> (random_.uniform (-0.45, 0.45)) *
+                                        (1.0f + 0.1f * static_cast<float> (attempt));
+            const float dz = static_cast<float> (random_.uniform (-0.5, 0.5));
+            const Eigen::Vector3f p = line_.nodes[from];
+            const Eigen::Vector3f q =
+              p + Eigen::Vector3f (length * std::cos (h), length * std::sin (h), dz);
+            if (!layout_.clear (p, p, q, width, 3.0f, 0.5f * width + 7.5f))
+              continue;
+            out_heading = h;
+            return (addEdge (from, q, width));
+          }
+          return (-1);
+        }
+
+      private:
+        int
+        addEdge (int from, const Eigen::Vector3f& to_point, float width)
+        {
+          line_.nodes.push_back (to_point);
+          const int to = static_cast<int> (line_.nodes.size () - 1);
+          CentreLine::Edge edge;
+          edge.from = from;
+          edge.to = to;
+          edge.points = {line_.nodes[from], to_point};
+          line_.edges.push_back (edge);
+          const float height = std::clamp (0.75f * width, 2.6f, 5.0f);
+          spec_.passages.push_back (Passage{edge.points, {width, width}, {height, height}});
+          layout_.placed.push_back (Layout::Placed{line_.nodes[from], to_point, width});
+          return (to);
+        }
+
+        Random& random_;
+        FieldSpec& spec_;
+        CentreLine& line_;
+        Layout layout_;
+    };
+
+    /** The tunnel network's trunk: six straight tunnels with bends between them, from node 0;
+      * its nodes and the heading each was reached along. */
+    void
+    growTrunk (Random& random, TunnelGrower& grower, std::vector<int>& trunk,
+               std::vector<float>& trunk_heading)
+    {
       const float trunk_width = static_cast<float> (random.uniform (3.5, 6.0));
-      std::vector<int> trunk{0};
-      std::vector<float> trunk_heading{0.0f};
+      trunk = {0};
+      trunk_heading = {0.0f};
       float heading = 0.0f;
       for (int k = 0; k < 6; ++k)
       {
         const float width =
           std::clamp (trunk_width * static_cast<float> (random.uniform (0.85, 1.15)), 2.0f, 8.0f);
         float out = heading;
-        const int node = grow (trunk.back (), heading,
-                               static_cast<float> (random.uniform (9.0, 14.0)), width, out);
+        const int node = grower.grow (trunk.back (), heading,
+                                      static_cast<float> (random.uniform (9.0, 14.0)), width, out);
         if (node < 0)
           break;
         heading = out;
         trunk.push_back (node);
         trunk_heading.push_back (heading);
       }
-      line.main_route = trunk;
+    }
 
-      // Branches off the trunk's inner nodes, one or two tunnels long, some with a sub-branch.
+    /** Branches off the trunk's inner nodes, one or two tunnels long, some with a sub-branch. */
+    void
+    growBranches (Random& random, TunnelGrower& grower, const std::vector<int>& trunk,
+                  const std::vector<float>& trunk_heading)
+    {
       for (std::size_t t = 1; t + 1 < trunk.size (); ++t)
       {
         if (random.uniform () < 0.35)
@@ -487,22 +574,34 @@ namespace pcl_frontier
         for (int piece = 0; piece < pieces; ++piece)
         {
           float out = branch_heading;
-          const int next = grow (node, branch_heading,
-                                 static_cast<float> (random.uniform (8.0, 13.0)), width, out);
+          const int next = grower.grow (
+            node, branch_heading, static_cast<float> (random.uniform (8.0, 13.0)), width, out);
           if (next < 0)
             break;
           if (piece == 0 && pieces == 2 && random.uniform () < 0.6)
           {
             float sub_out = 0.0f;
             const float sub_side = random.uniform () < 0.5 ? -1.0f : 1.0f;
-            grow (next, out + sub_side * static_cast<float> (random.uniform (1.0, 1.6)),
-                  static_cast<float> (random.uniform (7.0, 10.0)),
-                  static_cast<float> (random.uniform (2.0, 5.0)), sub_out);
+            grower.grow (next, out + sub_side * static_cast<float> (random.uniform (1.0, 1.6)),
+                         static_cast<float> (random.uniform (7.0, 10.0)),
+                         static_cast<float> (random.uniform (2.0, 5.0)), sub_out);
           }
           node = next;
           branch_heading = out;
         }
       }
+    }
+
+    void
+    buildTunnelNetwork (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
+    {
+      TunnelGrower grower (random, spec, line);
+      line.nodes.push_back (Eigen::Vector3f (0.0f, 0.0f, sensor_height));
+      std::vector<int> trunk;
+      std::vector<float> trunk_heading;
+      growTrunk (random, grower, trunk, trunk_heading);
+      line.main_route = trunk;
+      growBranches (random, grower, trunk, trunk_heading);
       spec.exponent = 4.0f;
       spec.centre_fraction = 0.4f;
       spec.coarse_amplitude = 0.12f;
@@ -551,21 +650,22 @@ namespace pcl_frontier
       return (passage);
     }
 
+    /** Mark the pieces of \a passage as placed in \a layout. */
     void
-    buildCave (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
+    place (const Passage& passage, Layout& layout)
     {
-      Layout layout;
-      const Passage trunk =
-        growCave (random, Eigen::Vector3f (0.0f, 0.0f, sensor_height), 0.0f,
-                  static_cast<float> (random.uniform (65.0, 75.0)), 5.5f, layout, 0.0f);
-      spec.passages.push_back (trunk);
-      for (std::size_t i = 0; i + 1 < trunk.points.size (); ++i)
-        layout.placed.push_back (Layout::Placed{trunk.points[i], trunk.points[i + 1],
-                                                std::max (trunk.width[i], trunk.width[i + 1])});
-      // Two branches from the trunk, at about a third and two thirds of its length.
+      for (std::size_t i = 0; i + 1 < passage.points.size (); ++i)
+        layout.placed.push_back (Layout::Placed{passage.points[i], passage.points[i + 1],
+                                                std::max (passage.width[i], passage.width[i + 1])});
+    }
+
+    /** Two branches from the cave's trunk, at about a third and two thirds of its length; those
+      * long enough are kept, with the trunk point each leaves from. */
+    void
+    growCaveBranches (Random& random, const Passage& trunk, Layout& layout, FieldSpec& spec,
+                      std::vector<int>& junctions, std::vector<Passage>& branches)
+    {
       const int n = static_cast<int> (trunk.points.size ());
-      std::vector<int> junctions;
-      std::vector<Passage> branches;
       for (const double fraction : {0.33, 0.66})
       {
         const int j =
@@ -580,14 +680,18 @@ namespace pcl_frontier
                     0.5f * trunk.width[j] + 7.5f);
         if (branch.points.size () < 6)
           continue;
-        for (std::size_t i = 0; i + 1 < branch.points.size (); ++i)
-          layout.placed.push_back (Layout::Placed{branch.points[i], branch.points[i + 1],
-                                                  std::max (branch.width[i], branch.width[i + 1])});
+        place (branch, layout);
         junctions.push_back (j);
         branches.push_back (branch);
         spec.passages.push_back (branch);
       }
-      // The graph: the trunk split at the junctions, and the branches.
+    }
+
+    /** The cave's graph: the trunk split at the junctions, and the branches. */
+    void
+    caveGraph (const Passage& trunk, const std::vector<int>& junctions,
+               const std::vector<Passage>& branches, CentreLine& line)
+    {
       std::vector<int> order (junctions.size ());
       for (std::size_t i = 0; i < order.size (); ++i)
         order[i] = static_cast<int> (i);
@@ -629,7 +733,21 @@ namespace pcl_frontier
                                   trunk.points.begin () + previous_index, trunk.points.end ())));
       for (std::size_t b = 0; b < branches.size (); ++b)
         addEdge (junction_node[b], branches[b].points);
+    }
 
+    void
+    buildCave (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
+    {
+      Layout layout;
+      const Passage trunk =
+        growCave (random, Eigen::Vector3f (0.0f, 0.0f, sensor_height), 0.0f,
+                  static_cast<float> (random.uniform (65.0, 75.0)), 5.5f, layout, 0.0f);
+      spec.passages.push_back (trunk);
+      place (trunk, layout);
+      std::vector<int> junctions;
+      std::vector<Passage> branches;
+      growCaveBranches (random, trunk, layout, spec, junctions, branches);
+      caveGraph (trunk, junctions, branches, line);
       spec.exponent = 2.0f;
       spec.centre_fraction = 0.45f;
       spec.coarse_amplitude = 0.45f;
@@ -638,87 +756,161 @@ namespace pcl_frontier
       spec.fine_wavelength = 0.9f;
     }
 
+    /** The urban world's floor plan: corridors, rooms and doorways as boxes of air. */
+    struct UrbanPlan
+    {
+        static constexpr float wall = 0.4f, height = 3.0f, door_width = 1.0f, door_height = 2.1f;
+        float sensor_height;
+        FieldSpec& spec;
+
+        void
+        box (float x0, float y0, float z0, float x1, float y1, float z1)
+        {
+          spec.boxes.push_back (Box{Eigen::Vector3f (x0, y0, z0), Eigen::Vector3f (x1, y1, z1)});
+        }
+    };
+
+    /** A room's doorway: where it leaves its corridor, and the path into the room. */
+    struct Door
+    {
+        float along;
+        std::vector<Eigen::Vector3f> path; // from the corridor's centre line into the room
+    };
+
+    /** Rooms along a side: [lo, hi] along the corridor, the side's wall at `face` (a coordinate
+      * across), rooms extending by `sign` across. `along_x`: corridor 1 (along x) or 2 (along y).
+      * Adds each room's doorway to \a doors. */
+    void
+    addRooms (Random& random, UrbanPlan& plan, bool along_x, float lo, float hi, float face,
+              float sign, float centre_across, std::vector<Door>& doors)
+    {
+      const float wall = plan.wall, height = plan.height;
+      const float door_width = plan.door_width, door_height = plan.door_height;
+      const float sensor_height = plan.sensor_height;
+      auto box = [&plan] (float x0, float y0, float z0, float x1, float y1, float z1)
+      {
+        plan.box (x0, y0, z0, x1, y1, z1);
+      };
+      float start = lo;
+      float previous_end = -1.0f;
+      float previous_mid = 0.0f;
+      while (hi - start >= 3.0f)
+      {
+        float room = static_cast<float> (random.uniform (4.0, 7.0));
+        if (hi - (start + room) < 3.0f)
+          room = hi - start;
+        const float depth = static_cast<float> (random.uniform (4.0, 6.0));
+        const float a0 = start, a1 = start + room;
+        const float c0 = face + sign * wall, c1 = face + sign * (wall + depth);
+        const float across_lo = std::min (c0, c1), across_hi = std::max (c0, c1);
+        if (along_x)
+          box (a0, across_lo, 0.0f, a1, across_hi, height);
+        else
+          box (across_lo, a0, 0.0f, across_hi, a1, height);
+        // The doorway to the corridor.
+        const float door = static_cast<float> (random.uniform (a0 + 0.9, a1 - 0.9));
+        const float d_lo = std::min (face - sign * 0.1f, face + sign * (wall + 0.1f));
+        const float d_hi = std::max (face - sign * 0.1f, face + sign * (wall + 0.1f));
+        if (along_x)
+          box (door - 0.5f * door_width, d_lo, 0.0f, door + 0.5f * door_width, d_hi, door_height);
+        else
+          box (d_lo, door - 0.5f * door_width, 0.0f, d_hi, door + 0.5f * door_width, door_height);
+        const float room_mid = 0.5f * (a0 + a1), room_across = 0.5f * (c0 + c1);
+        Door d;
+        d.along = door;
+        auto point = [&] (float along, float across)
+        {
+          return (along_x ? Eigen::Vector3f (along, across, sensor_height)
+                          : Eigen::Vector3f (across, along, sensor_height));
+        };
+        d.path = {point (door, centre_across), point (door, face + sign * 0.5f * wall),
+                  point (room_mid, room_across)};
+        doors.push_back (d);
+        // Sometimes a doorway to the previous room as well.
+        if (previous_end >= 0.0f && random.uniform () < 0.35)
+        {
+          const float across = room_across + static_cast<float> (random.uniform (-1.0, 1.0));
+          (void)previous_mid;
+          if (along_x)
+            box (previous_end - 0.1f, across - 0.5f * door_width, 0.0f, a0 + 0.1f,
+                 across + 0.5f * door_width, door_height);
+          else
+            box (across - 0.5f * door_width, previous_end - 0.1f, 0.0f, across + 0.5f * door_width,
+                 a0 + 0.1f, door_height);
+        }
+        previous_end = a1;
+        previous_mid = room_mid;
+        start = a1 + wall;
+      }
+    }
+
+    /** The centre line along one corridor, from node \a from at \a from_point to \a to_point,
+      * with a node at every doorway and an edge into every room; the corridor's last node. */
+    int
+    chainDoors (CentreLine& line, int from, const Eigen::Vector3f& from_point,
+                const Eigen::Vector3f& to_point, std::vector<Door>& doors, bool along_x)
+    {
+      std::sort (doors.begin (), doors.end (),
+                 [] (const Door& a, const Door& b)
+                 {
+                   return (a.along < b.along);
+                 });
+      int node = from;
+      Eigen::Vector3f previous = from_point;
+      std::vector<std::pair<int, const Door*> > rooms;
+      for (const auto& door : doors)
+      {
+        const float along_from = along_x ? from_point.x () : from_point.y ();
+        const float along_to = along_x ? to_point.x () : to_point.y ();
+        if (door.along <= along_from + 0.2f || door.along >= along_to - 0.2f)
+        {
+          rooms.emplace_back (door.along <= along_from + 0.2f ? from : -1, &door);
+          continue;
+        }
+        const Eigen::Vector3f p = door.path.front ();
+        if ((p - previous).norm () > 0.2f)
+        {
+          line.nodes.push_back (p);
+          line.edges.push_back (
+            CentreLine::Edge{node, static_cast<int> (line.nodes.size () - 1), {previous, p}});
+          node = static_cast<int> (line.nodes.size () - 1);
+          line.main_route.push_back (node);
+          previous = p;
+        }
+        rooms.emplace_back (node, &door);
+      }
+      line.nodes.push_back (to_point);
+      line.edges.push_back (
+        CentreLine::Edge{node, static_cast<int> (line.nodes.size () - 1), {previous, to_point}});
+      const int last = static_cast<int> (line.nodes.size () - 1);
+      line.main_route.push_back (last);
+      for (auto& room : rooms)
+      {
+        const int root = room.first < 0 ? last : room.first;
+        std::vector<Eigen::Vector3f> path = room.second->path;
+        path.front () = line.nodes[root];
+        line.nodes.push_back (path.back ());
+        line.edges.push_back (
+          CentreLine::Edge{root, static_cast<int> (line.nodes.size () - 1), path});
+      }
+      return (last);
+    }
+
     void
     buildUrban (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
     {
-      const float wall = 0.4f, height = 3.0f, door_width = 1.0f, door_height = 2.1f;
+      UrbanPlan plan{sensor_height, spec};
+      const float wall = plan.wall, height = plan.height;
       const float half = 1.2f;                  // corridor half width
       const float x_end = 37.0f, y_end = 17.0f; // corridor 1 along x to x_end, corridor 2 along y
-      auto box = [&] (float x0, float y0, float z0, float x1, float y1, float z1)
-      {
-        spec.boxes.push_back (Box{Eigen::Vector3f (x0, y0, z0), Eigen::Vector3f (x1, y1, z1)});
-      };
-      box (-1.0f, -half, 0.0f, x_end, half, height);
-      box (x_end - 2.0f * half, -half, 0.0f, x_end, y_end, height);
+      plan.box (-1.0f, -half, 0.0f, x_end, half, height);
+      plan.box (x_end - 2.0f * half, -half, 0.0f, x_end, y_end, height);
 
-      // Corridor nodes: (coordinate along the corridor, room edge) for each door.
-      struct Door
-      {
-          float along;
-          std::vector<Eigen::Vector3f> path; // from the corridor's centre line into the room
-      };
       std::vector<Door> doors1, doors2;
-      // Rooms along a side: [lo, hi] along the corridor, the side's wall at `face` (a coordinate
-      // across), rooms extending by `sign` across. `along_x`: corridor 1 (along x) or 2 (along y).
-      auto side = [&] (bool along_x, float lo, float hi, float face, float sign,
-                       float centre_across, std::vector<Door>& doors)
-      {
-        float start = lo;
-        float previous_end = -1.0f;
-        float previous_mid = 0.0f;
-        while (hi - start >= 3.0f)
-        {
-          float room = static_cast<float> (random.uniform (4.0, 7.0));
-          if (hi - (start + room) < 3.0f)
-            room = hi - start;
-          const float depth = static_cast<float> (random.uniform (4.0, 6.0));
-          const float a0 = start, a1 = start + room;
-          const float c0 = face + sign * wall, c1 = face + sign * (wall + depth);
-          const float across_lo = std::min (c0, c1), across_hi = std::max (c0, c1);
-          if (along_x)
-            box (a0, across_lo, 0.0f, a1, across_hi, height);
-          else
-            box (across_lo, a0, 0.0f, across_hi, a1, height);
-          // The doorway to the corridor.
-          const float door = static_cast<float> (random.uniform (a0 + 0.9, a1 - 0.9));
-          const float d_lo = std::min (face - sign * 0.1f, face + sign * (wall + 0.1f));
-          const float d_hi = std::max (face - sign * 0.1f, face + sign * (wall + 0.1f));
-          if (along_x)
-            box (door - 0.5f * door_width, d_lo, 0.0f, door + 0.5f * door_width, d_hi, door_height);
-          else
-            box (d_lo, door - 0.5f * door_width, 0.0f, d_hi, door + 0.5f * door_width, door_height);
-          const float room_mid = 0.5f * (a0 + a1), room_across = 0.5f * (c0 + c1);
-          Door d;
-          d.along = door;
-          auto point = [&] (float along, float across)
-          {
-            return (along_x ? Eigen::Vector3f (along, across, sensor_height)
-                            : Eigen::Vector3f (across, along, sensor_height));
-          };
-          d.path = {point (door, centre_across), point (door, face + sign * 0.5f * wall),
-                    point (room_mid, room_across)};
-          doors.push_back (d);
-          // Sometimes a doorway to the previous room as well.
-          if (previous_end >= 0.0f && random.uniform () < 0.35)
-          {
-            const float across = room_across + static_cast<float> (random.uniform (-1.0, 1.0));
-            (void)previous_mid;
-            if (along_x)
-              box (previous_end - 0.1f, across - 0.5f * door_width, 0.0f, a0 + 0.1f,
-                   across + 0.5f * door_width, door_height);
-            else
-              box (across - 0.5f * door_width, previous_end - 0.1f, 0.0f,
-                   across + 0.5f * door_width, a0 + 0.1f, door_height);
-          }
-          previous_end = a1;
-          previous_mid = room_mid;
-          start = a1 + wall;
-        }
-      };
-      side (true, -1.0f, x_end - 2.0f * half - wall, half, 1.0f, 0.0f,
-            doors1);                                                       // north of corridor 1
-      side (true, -1.0f, x_end, -half, -1.0f, 0.0f, doors1);               // south of corridor 1
-      side (false, half + wall, y_end, x_end, 1.0f, x_end - half, doors2); // east of corridor 2
+      // North and south of corridor 1, east of corridor 2.
+      addRooms (random, plan, true, -1.0f, x_end - 2.0f * half - wall, half, 1.0f, 0.0f, doors1);
+      addRooms (random, plan, true, -1.0f, x_end, -half, -1.0f, 0.0f, doors1);
+      addRooms (random, plan, false, half + wall, y_end, x_end, 1.0f, x_end - half, doors2);
 
       // The centre line: corridor 1 from node 0, then corridor 2, with an edge into every room.
       const Eigen::Vector3f start (-0.2f, 0.0f, sensor_height);
@@ -726,56 +918,8 @@ namespace pcl_frontier
       const Eigen::Vector3f end (x_end - half, y_end - 0.8f, sensor_height);
       line.nodes.push_back (start);
       line.main_route.push_back (0);
-      auto chain = [&] (int from, const Eigen::Vector3f& from_point,
-                        const Eigen::Vector3f& to_point, std::vector<Door>& doors, bool along_x)
-      {
-        std::sort (doors.begin (), doors.end (),
-                   [] (const Door& a, const Door& b)
-                   {
-                     return (a.along < b.along);
-                   });
-        int node = from;
-        Eigen::Vector3f previous = from_point;
-        std::vector<std::pair<int, const Door*> > rooms;
-        for (const auto& door : doors)
-        {
-          const float along_from = along_x ? from_point.x () : from_point.y ();
-          const float along_to = along_x ? to_point.x () : to_point.y ();
-          if (door.along <= along_from + 0.2f || door.along >= along_to - 0.2f)
-          {
-            rooms.emplace_back (door.along <= along_from + 0.2f ? from : -1, &door);
-            continue;
-          }
-          const Eigen::Vector3f p = door.path.front ();
-          if ((p - previous).norm () > 0.2f)
-          {
-            line.nodes.push_back (p);
-            line.edges.push_back (
-              CentreLine::Edge{node, static_cast<int> (line.nodes.size () - 1), {previous, p}});
-            node = static_cast<int> (line.nodes.size () - 1);
-            line.main_route.push_back (node);
-            previous = p;
-          }
-          rooms.emplace_back (node, &door);
-        }
-        line.nodes.push_back (to_point);
-        line.edges.push_back (
-          CentreLine::Edge{node, static_cast<int> (line.nodes.size () - 1), {previous, to_point}});
-        const int last = static_cast<int> (line.nodes.size () - 1);
-        line.main_route.push_back (last);
-        for (auto& room : rooms)
-        {
-          const int root = room.first < 0 ? last : room.first;
-          std::vector<Eigen::Vector3f> path = room.second->path;
-          path.front () = line.nodes[root];
-          line.nodes.push_back (path.back ());
-          line.edges.push_back (
-            CentreLine::Edge{root, static_cast<int> (line.nodes.size () - 1), path});
-        }
-        return (last);
-      };
-      const int corner_node = chain (0, start, corner, doors1, true);
-      chain (corner_node, corner, end, doors2, false);
+      const int corner_node = chainDoors (line, 0, start, corner, doors1, true);
+      chainDoors (line, corner_node, corner, end, doors2, false);
       spec.coarse_amplitude = 0.0f;
       spec.fine_amplitude = 0.0f;
     }
@@ -873,19 +1017,28 @@ namespace pcl_frontier
       spec.passages.push_back (Passage{points, {width, width}, {height, height}});
     }
 
-    void
-    buildMine (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
+    /** The mine's lattice of drifts: three rows and three columns of crossings. */
+    constexpr int kMineColumns = 3, kMineRows = 3;
+
+    /** The node of the mine's crossing in row \a r, column \a c (node 0 is the portal). */
+    int
+    mineNode (int r, int c)
     {
-      const int columns = 3, rows = 3;
+      return (1 + r * kMineColumns + c);
+    }
+
+    /** The mine's crossings, jittered, on a slight grade, and its candidate drifts: the portal
+      * drift, the rows, the columns. The portal, row 0 and the last column are protected (an
+      * outer ring the far corner is always reachable along). */
+    LatticeGraph
+    mineLattice (Random& random, float sensor_height, std::vector<std::uint8_t>& protected_edge)
+    {
+      const int columns = kMineColumns, rows = kMineRows;
       const float pitch_x = static_cast<float> (random.uniform (14.0, 16.0));
       const float pitch_y = static_cast<float> (random.uniform (12.0, 14.0));
       const float grade = static_cast<float> (random.uniform (-0.03, 0.03));
       LatticeGraph graph;
       graph.nodes.push_back (Eigen::Vector3f (-10.0f, 0.0f, sensor_height - 10.0f * grade));
-      auto lattice = [columns] (int r, int c)
-      {
-        return (1 + r * columns + c);
-      };
       for (int r = 0; r < rows; ++r)
         for (int c = 0; c < columns; ++c)
         {
@@ -895,26 +1048,29 @@ namespace pcl_frontier
                           (r > 0 ? static_cast<float> (random.uniform (-0.6, 0.6)) : 0.0f);
           graph.nodes.push_back (Eigen::Vector3f (x, y, sensor_height + grade * x));
         }
-      // The portal drift, the rows, the columns; the portal, row 0 and the last column stay whole
-      // (an outer ring the far corner is always reachable along).
-      std::vector<std::uint8_t> protected_edge;
-      graph.edges.emplace_back (0, lattice (0, 0));
+      graph.edges.emplace_back (0, mineNode (0, 0));
       protected_edge.push_back (1);
       for (int r = 0; r < rows; ++r)
         for (int c = 0; c + 1 < columns; ++c)
         {
-          graph.edges.emplace_back (lattice (r, c), lattice (r, c + 1));
+          graph.edges.emplace_back (mineNode (r, c), mineNode (r, c + 1));
           protected_edge.push_back (r == 0 ? 1 : 0);
         }
       for (int c = 0; c < columns; ++c)
         for (int r = 0; r + 1 < rows; ++r)
         {
-          graph.edges.emplace_back (lattice (r, c), lattice (r + 1, c));
+          graph.edges.emplace_back (mineNode (r, c), mineNode (r + 1, c));
           protected_edge.push_back (c == columns - 1 ? 1 : 0);
         }
-      // Two drifts go: the first is missing (solid rock), the second collapsed in its middle.
-      const std::vector<std::uint8_t> keep = dropEdges (random, graph, protected_edge, 2);
-      line.nodes = graph.nodes;
+      return (graph);
+    }
+
+    /** The mine's drifts: the kept edges whole; of the dropped ones the first is missing (solid
+      * rock), the second collapsed in its middle. */
+    void
+    addMineDrifts (Random& random, const LatticeGraph& graph, const std::vector<std::uint8_t>& keep,
+                   FieldSpec& spec, CentreLine& line)
+    {
       int dropped = 0;
       for (std::size_t e = 0; e < graph.edges.size (); ++e)
       {
@@ -937,15 +1093,21 @@ namespace pcl_frontier
                               line);
         }
       }
-      // Three dead-end stubs leave outer drifts: from the top row (+y), the first column's
-      // far rows (-x) and the bottom row's inner nodes (-y).
+    }
+
+    /** Three dead-end stubs leave outer drifts: from the top row (+y), the first column's far
+      * rows (-x) and the bottom row's inner nodes (-y). */
+    void
+    addMineStubs (Random& random, FieldSpec& spec, CentreLine& line)
+    {
+      const int rows = kMineRows;
       const std::pair<int, Eigen::Vector2f> candidates[] = {
-        {lattice (rows - 1, 1), Eigen::Vector2f (0.0f, 1.0f)},
-        {lattice (rows - 1, 2), Eigen::Vector2f (0.0f, 1.0f)},
-        {lattice (1, 0), Eigen::Vector2f (-1.0f, 0.0f)},
-        {lattice (rows - 1, 0), Eigen::Vector2f (-1.0f, 0.0f)},
-        {lattice (0, 1), Eigen::Vector2f (0.0f, -1.0f)},
-        {lattice (0, 2), Eigen::Vector2f (0.0f, -1.0f)}};
+        {mineNode (rows - 1, 1), Eigen::Vector2f (0.0f, 1.0f)},
+        {mineNode (rows - 1, 2), Eigen::Vector2f (0.0f, 1.0f)},
+        {mineNode (1, 0), Eigen::Vector2f (-1.0f, 0.0f)},
+        {mineNode (rows - 1, 0), Eigen::Vector2f (-1.0f, 0.0f)},
+        {mineNode (0, 1), Eigen::Vector2f (0.0f, -1.0f)},
+        {mineNode (0, 2), Eigen::Vector2f (0.0f, -1.0f)}};
       for (int pair = 0; pair < 3; ++pair)
       {
         const auto& pick = candidates[2 * pair + (random.uniform () < 0.5 ? 0 : 1)];
@@ -957,6 +1119,18 @@ namespace pcl_frontier
                             static_cast<float> (random.uniform (3.6, 4.2)),
                             static_cast<float> (random.uniform (3.3, 3.6)), spec, line);
       }
+    }
+
+    void
+    buildMine (Random& random, float sensor_height, FieldSpec& spec, CentreLine& line)
+    {
+      std::vector<std::uint8_t> protected_edge;
+      const LatticeGraph graph = mineLattice (random, sensor_height, protected_edge);
+      // Two drifts go.
+      const std::vector<std::uint8_t> keep = dropEdges (random, graph, protected_edge, 2);
+      line.nodes = graph.nodes;
+      addMineDrifts (random, graph, keep, spec, line);
+      addMineStubs (random, spec, line);
       line.main_route = farthestRoute (line);
       spec.exponent = 6.0f;
       spec.centre_fraction = 0.4f;
