@@ -50,6 +50,143 @@ namespace pcl_frontier
         std::reverse (points.begin (), points.end ());
       return (points);
     }
+    /** The edges at each node of a centre line. */
+    struct Adjacency
+    {
+        const CentreLine& line;
+        std::vector<std::vector<int> > edges_at;
+
+        explicit Adjacency (const CentreLine& centre_line)
+          : line (centre_line), edges_at (centre_line.nodes.size ())
+        {
+          for (std::size_t e = 0; e < line.edges.size (); ++e)
+          {
+            edges_at[line.edges[e].from].push_back (static_cast<int> (e));
+            edges_at[line.edges[e].to].push_back (static_cast<int> (e));
+          }
+        }
+
+        /** The node at the other end of edge \a e from \a node. */
+        int
+        other (int e, int node) const
+        {
+          const auto& edge = line.edges[e];
+          return (edge.from == node ? edge.to : edge.from);
+        }
+    };
+
+    /** The longest path from node 0 (a tree: depth-first distances), as nodes. */
+    std::vector<int>
+    longestPathFromStart (const Adjacency& adjacency)
+    {
+      const CentreLine& centre_line = adjacency.line;
+      const int n = static_cast<int> (centre_line.nodes.size ());
+      std::vector<double> distance (n, -1.0);
+      std::vector<int> parent (n, -1);
+      std::vector<int> stack{0};
+      distance[0] = 0.0;
+      while (!stack.empty ())
+      {
+        const int node = stack.back ();
+        stack.pop_back ();
+        for (const int e : adjacency.edges_at[node])
+        {
+          const int next = adjacency.other (e, node);
+          if (distance[next] >= 0.0)
+            continue;
+          double length = 0.0;
+          const auto& pts = centre_line.edges[e].points;
+          for (std::size_t i = 1; i < pts.size (); ++i)
+            length += (pts[i] - pts[i - 1]).norm ();
+          distance[next] = distance[node] + length;
+          parent[next] = node;
+          stack.push_back (next);
+        }
+      }
+      int far = 0;
+      for (int i = 0; i < n; ++i)
+        if (distance[i] > distance[far])
+          far = i;
+      std::vector<int> nodes;
+      for (int node = far; node >= 0; node = parent[node])
+        nodes.insert (nodes.begin (), node);
+      return (nodes);
+    }
+
+    /** The main route (the longest path from node 0 when the line names none) as one polyline. */
+    std::vector<Eigen::Vector3f>
+    mainRoutePiece (const Adjacency& adjacency)
+    {
+      std::vector<int> nodes = adjacency.line.main_route;
+      if (nodes.size () < 2)
+        nodes = longestPathFromStart (adjacency);
+      std::vector<Eigen::Vector3f> piece;
+      for (std::size_t i = 0; i + 1 < nodes.size (); ++i)
+        for (const int e : adjacency.edges_at[nodes[i]])
+          if (adjacency.other (e, nodes[i]) == nodes[i + 1])
+          {
+            const auto points = oriented (adjacency.line.edges[e], nodes[i]);
+            piece.insert (piece.end (), points.begin () + (piece.empty () ? 0 : 1), points.end ());
+            break;
+          }
+      return (piece);
+    }
+
+    /** Every edge, depth first from node 0: one polyline up to each dead end, then a jump back. */
+    std::vector<std::vector<Eigen::Vector3f> >
+    depthFirstPieces (const Adjacency& adjacency)
+    {
+      std::vector<std::vector<Eigen::Vector3f> > pieces;
+      std::vector<std::uint8_t> visited (adjacency.line.edges.size (), 0);
+      std::vector<Eigen::Vector3f> piece;
+      std::function<void (int)> visit = [&] (int node)
+      {
+        for (const int e : adjacency.edges_at[node])
+        {
+          if (visited[e])
+            continue;
+          visited[e] = 1;
+          const auto points = oriented (adjacency.line.edges[e], node);
+          piece.insert (piece.end (), points.begin () + (piece.empty () ? 0 : 1), points.end ());
+          visit (adjacency.other (e, node));
+          if (!piece.empty ())
+          {
+            pieces.push_back (piece); // reached a dead end: jump back
+            piece.clear ();
+          }
+        }
+      };
+      visit (0);
+      return (pieces);
+    }
+
+    /** A pose every \a step metres of arc along \a piece, facing along it. */
+    void
+    addPosesAlong (const std::vector<Eigen::Vector3f>& piece, double step, PoseVector& poses)
+    {
+      if (piece.size () < 2)
+        return;
+      double carried = 0.0; // arc length until the next pose
+      for (std::size_t i = 0; i + 1 < piece.size (); ++i)
+      {
+        const Eigen::Vector3f a = piece[i], b = piece[i + 1];
+        const double length = (b - a).norm ();
+        if (length <= 0.0)
+          continue;
+        const Eigen::Vector3f direction = (b - a) / static_cast<float> (length);
+        const float yaw = std::atan2 (direction.y (), direction.x ());
+        double s = carried;
+        while (s <= length)
+        {
+          Eigen::Affine3f pose = Eigen::Affine3f::Identity ();
+          pose.linear () = Eigen::AngleAxisf (yaw, Eigen::Vector3f::UnitZ ()).toRotationMatrix ();
+          pose.translation () = a + direction * static_cast<float> (s);
+          poses.push_back (pose);
+          s += step;
+        }
+        carried = s - length;
+      }
+    }
   } // namespace
 
   bool
@@ -148,117 +285,15 @@ namespace pcl_frontier
                  "from a file has none: give a trajectory file).\n");
       return (poses);
     }
-    const int n = static_cast<int> (centre_line.nodes.size ());
-    std::vector<std::vector<int> > adjacent (n);
-    for (std::size_t e = 0; e < centre_line.edges.size (); ++e)
-    {
-      adjacent[centre_line.edges[e].from].push_back (static_cast<int> (e));
-      adjacent[centre_line.edges[e].to].push_back (static_cast<int> (e));
-    }
-    auto other = [&] (int e, int node)
-    {
-      const auto& edge = centre_line.edges[e];
-      return (edge.from == node ? edge.to : edge.from);
-    };
-
+    const Adjacency adjacency (centre_line);
     // The pieces to drive, each a polyline; scans every `step` metres of arc within a piece.
     std::vector<std::vector<Eigen::Vector3f> > pieces;
     if (route == Route::MainRoute)
-    {
-      std::vector<int> nodes = centre_line.main_route;
-      if (nodes.size () < 2)
-      {
-        // The longest path from node 0 (a tree: depth-first distances).
-        std::vector<double> distance (n, -1.0);
-        std::vector<int> parent (n, -1);
-        std::vector<int> stack{0};
-        distance[0] = 0.0;
-        while (!stack.empty ())
-        {
-          const int node = stack.back ();
-          stack.pop_back ();
-          for (const int e : adjacent[node])
-          {
-            const int next = other (e, node);
-            if (distance[next] >= 0.0)
-              continue;
-            double length = 0.0;
-            const auto& pts = centre_line.edges[e].points;
-            for (std::size_t i = 1; i < pts.size (); ++i)
-              length += (pts[i] - pts[i - 1]).norm ();
-            distance[next] = distance[node] + length;
-            parent[next] = node;
-            stack.push_back (next);
-          }
-        }
-        int far = 0;
-        for (int i = 0; i < n; ++i)
-          if (distance[i] > distance[far])
-            far = i;
-        nodes.clear ();
-        for (int node = far; node >= 0; node = parent[node])
-          nodes.insert (nodes.begin (), node);
-      }
-      std::vector<Eigen::Vector3f> piece;
-      for (std::size_t i = 0; i + 1 < nodes.size (); ++i)
-        for (const int e : adjacent[nodes[i]])
-          if (other (e, nodes[i]) == nodes[i + 1])
-          {
-            const auto points = oriented (centre_line.edges[e], nodes[i]);
-            piece.insert (piece.end (), points.begin () + (piece.empty () ? 0 : 1), points.end ());
-            break;
-          }
-      pieces.push_back (piece);
-    }
+      pieces.push_back (mainRoutePiece (adjacency));
     else
-    {
-      std::vector<std::uint8_t> visited (centre_line.edges.size (), 0);
-      std::vector<Eigen::Vector3f> piece;
-      std::function<void (int)> visit = [&] (int node)
-      {
-        for (const int e : adjacent[node])
-        {
-          if (visited[e])
-            continue;
-          visited[e] = 1;
-          const auto points = oriented (centre_line.edges[e], node);
-          piece.insert (piece.end (), points.begin () + (piece.empty () ? 0 : 1), points.end ());
-          visit (other (e, node));
-          if (!piece.empty ())
-          {
-            pieces.push_back (piece); // reached a dead end: jump back
-            piece.clear ();
-          }
-        }
-      };
-      visit (0);
-    }
-
+      pieces = depthFirstPieces (adjacency);
     for (const auto& piece : pieces)
-    {
-      if (piece.size () < 2)
-        continue;
-      double carried = 0.0; // arc length until the next pose
-      for (std::size_t i = 0; i + 1 < piece.size (); ++i)
-      {
-        const Eigen::Vector3f a = piece[i], b = piece[i + 1];
-        const double length = (b - a).norm ();
-        if (length <= 0.0)
-          continue;
-        const Eigen::Vector3f direction = (b - a) / static_cast<float> (length);
-        const float yaw = std::atan2 (direction.y (), direction.x ());
-        double s = carried;
-        while (s <= length)
-        {
-          Eigen::Affine3f pose = Eigen::Affine3f::Identity ();
-          pose.linear () = Eigen::AngleAxisf (yaw, Eigen::Vector3f::UnitZ ()).toRotationMatrix ();
-          pose.translation () = a + direction * static_cast<float> (s);
-          poses.push_back (pose);
-          s += step;
-        }
-        carried = s - length;
-      }
-    }
+      addPosesAlong (piece, step, poses);
     return (poses);
   }
 } // namespace pcl_frontier
