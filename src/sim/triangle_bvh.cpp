@@ -21,6 +21,82 @@ namespace pcl_frontier
       const Eigen::Vector3f d = (hi - lo).cwiseMax (0.0f);
       return (d.x () * d.y () + d.y () * d.z () + d.z () * d.x ());
     }
+    /** A binned-SAH split: the axis, the first bin of the right side and the cost (axis -1:
+      * none found). */
+    struct SahSplit
+    {
+        int axis = -1, bin = -1;
+        float cost = std::numeric_limits<float>::max ();
+    };
+
+    /** Bin the triangles \a order[begin, end) by centroid along \a axis of the centroid bounds
+      * [\a clo, \a chi], and keep in \a best the cheapest split between bins if it beats it. */
+    void
+    findSahSplit (int axis, const Eigen::Vector3f& clo, const Eigen::Vector3f& chi,
+                  const std::vector<std::uint32_t>& order, std::uint32_t begin, std::uint32_t end,
+                  const std::vector<Eigen::Vector3f>& centroids,
+                  const std::vector<Eigen::Vector3f>& lower,
+                  const std::vector<Eigen::Vector3f>& upper, SahSplit& best)
+    {
+      const float extent = chi[axis] - clo[axis];
+      if (!(extent > 0.0f))
+        return;
+      std::array<Eigen::Vector3f, kBins> bin_lo, bin_hi;
+      std::array<std::uint32_t, kBins> bin_count{};
+      bin_lo.fill (Eigen::Vector3f::Constant (std::numeric_limits<float>::max ()));
+      bin_hi.fill (Eigen::Vector3f::Constant (-std::numeric_limits<float>::max ()));
+      const float scale = kBins / extent;
+      for (std::uint32_t i = begin; i < end; ++i)
+      {
+        const std::uint32_t t = order[i];
+        const int b =
+          std::min (kBins - 1, static_cast<int> ((centroids[t][axis] - clo[axis]) * scale));
+        ++bin_count[b];
+        bin_lo[b] = bin_lo[b].cwiseMin (lower[t]);
+        bin_hi[b] = bin_hi[b].cwiseMax (upper[t]);
+      }
+      // Sweep from the left: the count and area of bins [0, b]; then from the right, costing
+      // each split against the left side.
+      std::array<float, kBins> left_area{};
+      std::array<std::uint32_t, kBins> left_count{};
+      Eigen::Vector3f l_lo = Eigen::Vector3f::Constant (std::numeric_limits<float>::max ()),
+                      l_hi = -l_lo;
+      std::uint32_t l_n = 0;
+      for (int b = 0; b < kBins - 1; ++b)
+      {
+        l_n += bin_count[b];
+        if (bin_count[b])
+        {
+          l_lo = l_lo.cwiseMin (bin_lo[b]);
+          l_hi = l_hi.cwiseMax (bin_hi[b]);
+        }
+        left_count[b] = l_n;
+        left_area[b] = l_n ? halfArea (l_lo, l_hi) : 0.0f;
+      }
+      Eigen::Vector3f r_lo = Eigen::Vector3f::Constant (std::numeric_limits<float>::max ()),
+                      r_hi = -r_lo;
+      std::uint32_t r_n = 0;
+      for (int b = kBins - 1; b > 0; --b)
+      {
+        r_n += bin_count[b];
+        if (bin_count[b])
+        {
+          r_lo = r_lo.cwiseMin (bin_lo[b]);
+          r_hi = r_hi.cwiseMax (bin_hi[b]);
+        }
+        const std::uint32_t l = left_count[b - 1];
+        if (l == 0 || r_n == 0)
+          continue;
+        const float cost = left_area[b - 1] * static_cast<float> (l) +
+                           halfArea (r_lo, r_hi) * static_cast<float> (r_n);
+        if (cost < best.cost)
+        {
+          best.cost = cost;
+          best.axis = axis;
+          best.bin = b;
+        }
+      }
+    }
   } // namespace
 
   void
@@ -94,67 +170,10 @@ namespace pcl_frontier
       return (makeLeaf ());
 
     // Binned SAH over the centroid bounds, on every axis.
-    int best_axis = -1, best_bin = -1;
-    float best_cost = std::numeric_limits<float>::max ();
+    SahSplit best;
     for (int axis = 0; axis < 3; ++axis)
-    {
-      const float extent = chi[axis] - clo[axis];
-      if (!(extent > 0.0f))
-        continue;
-      std::array<Eigen::Vector3f, kBins> bin_lo, bin_hi;
-      std::array<std::uint32_t, kBins> bin_count{};
-      bin_lo.fill (Eigen::Vector3f::Constant (std::numeric_limits<float>::max ()));
-      bin_hi.fill (Eigen::Vector3f::Constant (-std::numeric_limits<float>::max ()));
-      const float scale = kBins / extent;
-      for (std::uint32_t i = begin; i < end; ++i)
-      {
-        const std::uint32_t t = triangle_index_[i];
-        const int b =
-          std::min (kBins - 1, static_cast<int> ((centroids[t][axis] - clo[axis]) * scale));
-        ++bin_count[b];
-        bin_lo[b] = bin_lo[b].cwiseMin (lower[t]);
-        bin_hi[b] = bin_hi[b].cwiseMax (upper[t]);
-      }
-      std::array<float, kBins> left_area{};
-      std::array<std::uint32_t, kBins> left_count{};
-      Eigen::Vector3f l_lo = Eigen::Vector3f::Constant (std::numeric_limits<float>::max ()),
-                      l_hi = -l_lo;
-      std::uint32_t l_n = 0;
-      for (int b = 0; b < kBins - 1; ++b)
-      {
-        l_n += bin_count[b];
-        if (bin_count[b])
-        {
-          l_lo = l_lo.cwiseMin (bin_lo[b]);
-          l_hi = l_hi.cwiseMax (bin_hi[b]);
-        }
-        left_count[b] = l_n;
-        left_area[b] = l_n ? halfArea (l_lo, l_hi) : 0.0f;
-      }
-      Eigen::Vector3f r_lo = Eigen::Vector3f::Constant (std::numeric_limits<float>::max ()),
-                      r_hi = -r_lo;
-      std::uint32_t r_n = 0;
-      for (int b = kBins - 1; b > 0; --b)
-      {
-        r_n += bin_count[b];
-        if (bin_count[b])
-        {
-          r_lo = r_lo.cwiseMin (bin_lo[b]);
-          r_hi = r_hi.cwiseMax (bin_hi[b]);
-        }
-        const std::uint32_t l = left_count[b - 1];
-        if (l == 0 || r_n == 0)
-          continue;
-        const float cost = left_area[b - 1] * static_cast<float> (l) +
-                           halfArea (r_lo, r_hi) * static_cast<float> (r_n);
-        if (cost < best_cost)
-        {
-          best_cost = cost;
-          best_axis = axis;
-          best_bin = b;
-        }
-      }
-    }
+      findSahSplit (axis, clo, chi, triangle_index_, begin, end, centroids, lower, upper, best);
+    const int best_axis = best.axis, best_bin = best.bin;
 
     std::uint32_t middle = begin;
     if (best_axis >= 0)
@@ -185,6 +204,55 @@ namespace pcl_frontier
     return (index);
   }
 
+  float
+  TriangleBvh::boxEntry (const Node& node, const Eigen::Vector3f& origin,
+                         const Eigen::Vector3f& inv, float limit)
+  {
+    float t0 = 0.0f, t1 = limit;
+    for (int k = 0; k < 3; ++k)
+    {
+      float a = (node.min_pt[k] - origin[k]) * inv[k];
+      float b = (node.max_pt[k] - origin[k]) * inv[k];
+      if (a > b)
+        std::swap (a, b);
+      t0 = a > t0 ? a : t0; // NaN (0 * inf) leaves t0 / t1 unchanged
+      t1 = b < t1 ? b : t1;
+      if (t0 > t1)
+        return (std::numeric_limits<float>::infinity ());
+    }
+    return (t0);
+  }
+
+  void
+  TriangleBvh::intersectLeaf (const Node& node, const Eigen::Vector3f& origin,
+                              const Eigen::Vector3f& direction, float& best,
+                              std::uint32_t& best_triangle) const
+  {
+    for (std::uint32_t i = node.offset; i < node.offset + node.count_axis; ++i)
+    {
+      const Triangle& tri = triangles_[i];
+      const Eigen::Vector3f p = direction.cross (tri.e2);
+      const float det = tri.e1.dot (p);
+      if (std::abs (det) < 1e-12f)
+        continue;
+      const float inv_det = 1.0f / det;
+      const Eigen::Vector3f s = origin - tri.v0;
+      const float u = s.dot (p) * inv_det;
+      if (u < 0.0f || u > 1.0f)
+        continue;
+      const Eigen::Vector3f q = s.cross (tri.e1);
+      const float v = direction.dot (q) * inv_det;
+      if (v < 0.0f || u + v > 1.0f)
+        continue;
+      const float t = tri.e2.dot (q) * inv_det;
+      if (t > 0.0f && t <= best)
+      {
+        best = t;
+        best_triangle = i;
+      }
+    }
+  }
+
   bool
   TriangleBvh::intersect (const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
                           float max_distance, float& distance, std::uint32_t* triangle) const
@@ -194,61 +262,25 @@ namespace pcl_frontier
     const Eigen::Vector3f inv (1.0f / direction.x (), 1.0f / direction.y (), 1.0f / direction.z ());
     float best = max_distance;
     std::uint32_t best_triangle = std::numeric_limits<std::uint32_t>::max ();
-    auto boxEntry = [&] (const Node& node, float limit)
+    auto entry = [&] (const Node& node, float limit)
     {
-      float t0 = 0.0f, t1 = limit;
-      for (int k = 0; k < 3; ++k)
-      {
-        float a = (node.min_pt[k] - origin[k]) * inv[k];
-        float b = (node.max_pt[k] - origin[k]) * inv[k];
-        if (a > b)
-          std::swap (a, b);
-        t0 = a > t0 ? a : t0; // NaN (0 * inf) leaves t0 / t1 unchanged
-        t1 = b < t1 ? b : t1;
-        if (t0 > t1)
-          return (std::numeric_limits<float>::infinity ());
-      }
-      return (t0);
+      return (boxEntry (node, origin, inv, limit));
     };
     std::uint32_t stack[128];
     int top = 0;
     std::uint32_t current = 0;
-    if (boxEntry (nodes_[0], best) == std::numeric_limits<float>::infinity ())
+    if (entry (nodes_[0], best) == std::numeric_limits<float>::infinity ())
       return (false);
     while (true)
     {
       const Node& node = nodes_[current];
       if (node.count_axis > 0)
-      {
-        for (std::uint32_t i = node.offset; i < node.offset + node.count_axis; ++i)
-        {
-          const Triangle& tri = triangles_[i];
-          const Eigen::Vector3f p = direction.cross (tri.e2);
-          const float det = tri.e1.dot (p);
-          if (std::abs (det) < 1e-12f)
-            continue;
-          const float inv_det = 1.0f / det;
-          const Eigen::Vector3f s = origin - tri.v0;
-          const float u = s.dot (p) * inv_det;
-          if (u < 0.0f || u > 1.0f)
-            continue;
-          const Eigen::Vector3f q = s.cross (tri.e1);
-          const float v = direction.dot (q) * inv_det;
-          if (v < 0.0f || u + v > 1.0f)
-            continue;
-          const float t = tri.e2.dot (q) * inv_det;
-          if (t > 0.0f && t <= best)
-          {
-            best = t;
-            best_triangle = i;
-          }
-        }
-      }
+        intersectLeaf (node, origin, direction, best, best_triangle);
       else
       {
         const std::uint32_t first = current + 1, second = node.offset;
-        const float d1 = boxEntry (nodes_[first], best);
-        const float d2 = boxEntry (nodes_[second], best);
+        const float d1 = entry (nodes_[first], best);
+        const float d2 = entry (nodes_[second], best);
         const bool hit1 = d1 != std::numeric_limits<float>::infinity ();
         const bool hit2 = d2 != std::numeric_limits<float>::infinity ();
         if (hit1 && hit2)
@@ -269,7 +301,7 @@ namespace pcl_frontier
       while (top > 0)
       {
         const std::uint32_t candidate = stack[--top];
-        if (boxEntry (nodes_[candidate], best) != std::numeric_limits<float>::infinity ())
+        if (entry (nodes_[candidate], best) != std::numeric_limits<float>::infinity ())
         {
           current = candidate;
           found = true;

@@ -71,6 +71,19 @@ namespace pcl_frontier
           Eigen::Vector3f v0, e1, e2;
       };
 
+      /** The ray's entry distance into \a node's box within [0, \a limit], infinity on a miss;
+        * \a inv holds the direction's reciprocals. */
+      static float
+      boxEntry (const Node& node, const Eigen::Vector3f& origin, const Eigen::Vector3f& inv,
+                float limit);
+
+      /** Test the ray against the triangles of leaf \a node, keeping the nearest hit within
+        * \a best. */
+      void
+      intersectLeaf (const Node& node, const Eigen::Vector3f& origin,
+                     const Eigen::Vector3f& direction, float& best,
+                     std::uint32_t& best_triangle) const;
+
       std::uint32_t
       buildRecursive (std::uint32_t begin, std::uint32_t end,
                       std::vector<Eigen::Vector3f>& centroids, std::vector<Eigen::Vector3f>& lower,
