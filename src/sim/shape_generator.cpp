@@ -112,11 +112,75 @@ namespace pcl_frontier
         }
     };
 
+    /** An open-topped cube of side 2 m without its +x wall: floor and three walls. */
+    void
+    addCubePatches (std::vector<std::unique_ptr<Patch> >& patches)
+    {
+      const Side O = Side::Open, G = Side::Geometric;
+      const double s = 2.0;
+      // floor z = 0: x = 0 meets the -x wall, x = s borders the missing +x wall.
+      patches.emplace_back (new RectanglePatch (
+        s, s,
+        [] (double u, double v)
+        {
+          return Eigen::Vector3d (u, v, 0.0);
+        },
+        G, O, G, G));
+      // wall x = 0 (u = y, v = z): the top is missing.
+      patches.emplace_back (new RectanglePatch (
+        s, s,
+        [] (double u, double v)
+        {
+          return Eigen::Vector3d (0.0, u, v);
+        },
+        G, G, G, O));
+      // walls y = 0 and y = s (u = x, v = z): +x and top missing.
+      patches.emplace_back (new RectanglePatch (
+        s, s,
+        [] (double u, double v)
+        {
+          return Eigen::Vector3d (u, 0.0, v);
+        },
+        G, O, G, O));
+      patches.emplace_back (new RectanglePatch (
+        s, s,
+        [s] (double u, double v)
+        {
+          return Eigen::Vector3d (u, s, v);
+        },
+        G, O, G, O));
+    }
+
+    /** A half-cylinder tunnel of length 4 m and radius 1.5 m, open at both ends, on a floor. */
+    void
+    addTunnelPatches (std::vector<std::unique_ptr<Patch> >& patches)
+    {
+      const Side O = Side::Open, G = Side::Geometric;
+      const double length = 4.0, radius = 1.5;
+      // floor: u = x, v = y + radius; ends open, sides meet the wall.
+      patches.emplace_back (new RectanglePatch (
+        length, 2.0 * radius,
+        [radius] (double u, double v)
+        {
+          return Eigen::Vector3d (u, v - radius, 0.0);
+        },
+        O, O, G, G));
+      // wall: u = x, v = radius * theta, theta in [0, pi].
+      patches.emplace_back (new RectanglePatch (
+        length, M_PI * radius,
+        [radius] (double u, double v)
+        {
+          const double theta = v / radius;
+          return Eigen::Vector3d (u, radius * std::cos (theta), radius * std::sin (theta));
+        },
+        O, O, G, G));
+    }
+
     std::vector<std::unique_ptr<Patch> >
     makePatches (Shape shape)
     {
       std::vector<std::unique_ptr<Patch> > patches;
-      const Side O = Side::Open, G = Side::Geometric;
+      const Side O = Side::Open;
       switch (shape)
       {
         case Shape::Plane:
@@ -132,68 +196,16 @@ namespace pcl_frontier
           break;
         }
         case Shape::Cube:
-        {
-          const double s = 2.0;
-          // floor z = 0: x = 0 meets the -x wall, x = s borders the missing +x wall.
-          patches.emplace_back (new RectanglePatch (
-            s, s,
-            [] (double u, double v)
-            {
-              return Eigen::Vector3d (u, v, 0.0);
-            },
-            G, O, G, G));
-          // wall x = 0 (u = y, v = z): the top is missing.
-          patches.emplace_back (new RectanglePatch (
-            s, s,
-            [] (double u, double v)
-            {
-              return Eigen::Vector3d (0.0, u, v);
-            },
-            G, G, G, O));
-          // walls y = 0 and y = s (u = x, v = z): +x and top missing.
-          patches.emplace_back (new RectanglePatch (
-            s, s,
-            [] (double u, double v)
-            {
-              return Eigen::Vector3d (u, 0.0, v);
-            },
-            G, O, G, O));
-          patches.emplace_back (new RectanglePatch (
-            s, s,
-            [s] (double u, double v)
-            {
-              return Eigen::Vector3d (u, s, v);
-            },
-            G, O, G, O));
+          addCubePatches (patches);
           break;
-        }
         case Shape::Sphere:
         {
           patches.emplace_back (new SphereCapPatch (1.5, -0.75));
           break;
         }
         case Shape::Tunnel:
-        {
-          const double length = 4.0, radius = 1.5;
-          // floor: u = x, v = y + radius; ends open, sides meet the wall.
-          patches.emplace_back (new RectanglePatch (
-            length, 2.0 * radius,
-            [radius] (double u, double v)
-            {
-              return Eigen::Vector3d (u, v - radius, 0.0);
-            },
-            O, O, G, G));
-          // wall: u = x, v = radius * theta, theta in [0, pi].
-          patches.emplace_back (new RectanglePatch (
-            length, M_PI * radius,
-            [radius] (double u, double v)
-            {
-              const double theta = v / radius;
-              return Eigen::Vector3d (u, radius * std::cos (theta), radius * std::sin (theta));
-            },
-            O, O, G, G));
+          addTunnelPatches (patches);
           break;
-        }
       }
       return (patches);
     }
