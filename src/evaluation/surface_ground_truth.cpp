@@ -222,14 +222,11 @@ namespace pcl_frontier
   }
 
   void
-  SurfaceGroundTruth::computeOpenings (std::vector<Opening>& openings,
-                                       std::vector<std::uint8_t>& true_frontier) const
+  SurfaceGroundTruth::unobservedPatches (std::vector<Opening>& patches,
+                                         std::vector<std::uint8_t>& patch_borders,
+                                         std::vector<std::uint8_t>& border) const
   {
-    openings.clear ();
-    true_frontier.assign (samples_.size (), 0);
     const std::size_t n = samples_.size ();
-    if (n == 0)
-      return;
     const double link = 2.5 * spacing_;
     const float link2 = static_cast<float> (link * link);
     std::vector<int> all (n);
@@ -237,9 +234,8 @@ namespace pcl_frontier
     Grid grid;
     buildGrid (samples_, all, link, grid);
 
-    // Patches of unobserved samples, and which of their samples border observed surface.
     DisjointSets sets (n);
-    std::vector<std::uint8_t> border (n, 0);
+    border.assign (n, 0);
     for (std::size_t i = 0; i < n; ++i)
     {
       if (observed_[i])
@@ -258,8 +254,6 @@ namespace pcl_frontier
                      });
     }
     std::unordered_map<int, int> patch_of_root;
-    std::vector<Opening> patches;
-    std::vector<std::uint8_t> patch_borders;
     for (std::size_t i = 0; i < n; ++i)
     {
       if (observed_[i])
@@ -275,6 +269,50 @@ namespace pcl_frontier
       patches[it->second].samples.push_back (static_cast<int> (i));
       patch_borders[it->second] |= border[i];
     }
+  }
+
+  void
+  SurfaceGroundTruth::markTrueFrontiers (const std::vector<Opening>& openings,
+                                         std::vector<std::uint8_t>& true_frontier) const
+  {
+    std::vector<int> opening_samples;
+    for (const auto& opening : openings)
+      opening_samples.insert (opening_samples.end (), opening.samples.begin (),
+                              opening.samples.end ());
+    Grid opening_grid;
+    buildGrid (samples_, opening_samples, frontier_band_, opening_grid);
+    const float band2 = static_cast<float> (frontier_band_ * frontier_band_);
+    for (std::size_t i = 0; i < samples_.size (); ++i)
+    {
+      if (!observed_[i])
+        continue;
+      const Eigen::Vector3f p = samples_[i].getVector3fMap ();
+      forNeighbours (opening_grid, p,
+                     [&] (int j)
+                     {
+                       if ((samples_[j].getVector3fMap () - p).squaredNorm () <= band2)
+                       {
+                         true_frontier[i] = 1;
+                         return (false);
+                       }
+                       return (true);
+                     });
+    }
+  }
+
+  void
+  SurfaceGroundTruth::computeOpenings (std::vector<Opening>& openings,
+                                       std::vector<std::uint8_t>& true_frontier) const
+  {
+    openings.clear ();
+    true_frontier.assign (samples_.size (), 0);
+    if (samples_.empty ())
+      return;
+    // Patches of unobserved samples, and which of their samples border observed surface.
+    std::vector<Opening> patches;
+    std::vector<std::uint8_t> patch_borders, border;
+    unobservedPatches (patches, patch_borders, border);
+    // The openings: the patches that border observed surface and are large enough.
     for (std::size_t k = 0; k < patches.size (); ++k)
     {
       Opening& patch = patches[k];
@@ -292,31 +330,47 @@ namespace pcl_frontier
       patch.border_centroid = (sum / std::max (count, 1)).cast<float> ();
       openings.push_back (std::move (patch));
     }
-
     // True frontiers: observed samples within the frontier band of an opening's sample.
-    std::vector<int> opening_samples;
-    for (const auto& opening : openings)
-      opening_samples.insert (opening_samples.end (), opening.samples.begin (),
-                              opening.samples.end ());
-    Grid opening_grid;
-    buildGrid (samples_, opening_samples, frontier_band_, opening_grid);
-    const float band2 = static_cast<float> (frontier_band_ * frontier_band_);
-    for (std::size_t i = 0; i < n; ++i)
+    markTrueFrontiers (openings, true_frontier);
+  }
+
+  bool
+  SurfaceGroundTruth::anyWithin (const Grid& grid, const pcl::PointCloud<pcl::PointXYZ>& points,
+                                 const Eigen::Vector3f& p, float r2)
+  {
+    bool hit = false;
+    forNeighbours (grid, p,
+                   [&] (int j)
+                   {
+                     hit = (points[j].getVector3fMap () - p).squaredNorm () <= r2;
+                     return (!hit);
+                   });
+    return (hit);
+  }
+
+  bool
+  SurfaceGroundTruth::reachesOpening (const std::unordered_map<CellKey, std::vector<int> >& cells,
+                                      const Grid& near, const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                      float open2) const
+  {
+    for (const auto& cell : cells)
     {
-      if (!observed_[i])
-        continue;
-      const Eigen::Vector3f p = samples_[i].getVector3fMap ();
-      forNeighbours (opening_grid, p,
-                     [&] (int j)
+      // Any reported point near this cell? Test the samples of the cell precisely.
+      const auto& first = samples_[cell.second.front ()];
+      bool any = false;
+      forNeighbours (near, first.getVector3fMap (),
+                     [&] (int)
                      {
-                       if ((samples_[j].getVector3fMap () - p).squaredNorm () <= band2)
-                       {
-                         true_frontier[i] = 1;
-                         return (false);
-                       }
-                       return (true);
+                       any = true;
+                       return (false);
                      });
+      if (!any)
+        continue;
+      for (const int i : cell.second)
+        if (anyWithin (near, cloud, samples_[i].getVector3fMap (), open2))
+          return (true);
     }
+    return (false);
   }
 
   FrontierEvaluation
@@ -368,17 +422,7 @@ namespace pcl_frontier
 
       std::size_t correct = 0;
       for (const auto& point : cloud)
-      {
-        const Eigen::Vector3f p = point.getVector3fMap ();
-        bool hit = false;
-        forNeighbours (truth_grid, p,
-                       [&] (int j)
-                       {
-                         hit = (samples_[j].getVector3fMap () - p).squaredNorm () <= match2;
-                         return (!hit);
-                       });
-        correct += hit ? 1 : 0;
-      }
+        correct += anyWithin (truth_grid, samples_, point.getVector3fMap (), match2) ? 1 : 0;
       result.precision =
         cloud.empty () ? nan : static_cast<double> (correct) / static_cast<double> (cloud.size ());
 
@@ -386,17 +430,7 @@ namespace pcl_frontier
       buildGrid (cloud, all, match_distance_, reported);
       std::size_t recalled = 0;
       for (const int i : truth)
-      {
-        const Eigen::Vector3f p = samples_[i].getVector3fMap ();
-        bool hit = false;
-        forNeighbours (reported, p,
-                       [&] (int j)
-                       {
-                         hit = (cloud[j].getVector3fMap () - p).squaredNorm () <= match2;
-                         return (!hit);
-                       });
-        recalled += hit ? 1 : 0;
-      }
+        recalled += anyWithin (reported, cloud, samples_[i].getVector3fMap (), match2) ? 1 : 0;
       result.recall =
         truth.empty () ? nan : static_cast<double> (recalled) / static_cast<double> (truth.size ());
 
@@ -405,35 +439,7 @@ namespace pcl_frontier
       result.opening_found.assign (openings.size (), 0);
       for (std::size_t k = 0; k < openings.size (); ++k)
       {
-        bool found = false;
-        for (const auto& cell : opening_cells[k])
-        {
-          // Any reported point near this cell? Test the samples of the cell precisely.
-          const auto& first = samples_[cell.second.front ()];
-          bool any = false;
-          forNeighbours (near, first.getVector3fMap (),
-                         [&] (int)
-                         {
-                           any = true;
-                           return (false);
-                         });
-          if (!any)
-            continue;
-          for (const int i : cell.second)
-          {
-            const Eigen::Vector3f p = samples_[i].getVector3fMap ();
-            forNeighbours (near, p,
-                           [&] (int j)
-                           {
-                             found = (cloud[j].getVector3fMap () - p).squaredNorm () <= open2;
-                             return (!found);
-                           });
-            if (found)
-              break;
-          }
-          if (found)
-            break;
-        }
+        const bool found = reachesOpening (opening_cells[k], near, cloud, open2);
         result.opening_found[k] = found ? 1 : 0;
         result.openings_found += found ? 1 : 0;
       }

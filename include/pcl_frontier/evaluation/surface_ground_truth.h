@@ -184,6 +184,28 @@ namespace pcl_frontier
       static void
       forNeighbours (const Grid& grid, const Eigen::Vector3f& p, Visit visit);
 
+      /** The connected patches of unobserved samples; per patch whether it borders observed
+        * surface, per sample whether it does. */
+      void
+      unobservedPatches (std::vector<Opening>& patches, std::vector<std::uint8_t>& patch_borders,
+                         std::vector<std::uint8_t>& border) const;
+
+      /** Mark the observed samples within the frontier band of a sample of \a openings. */
+      void
+      markTrueFrontiers (const std::vector<Opening>& openings,
+                         std::vector<std::uint8_t>& true_frontier) const;
+
+      /** True when a point of \a points indexed in \a grid lies within sqrt (\a r2) of \a p. */
+      static bool
+      anyWithin (const Grid& grid, const pcl::PointCloud<pcl::PointXYZ>& points,
+                 const Eigen::Vector3f& p, float r2);
+
+      /** True when a point of \a cloud (indexed in \a near) lies within sqrt (\a open2) of a
+        * sample of an opening, given as its samples by cell. */
+      bool
+      reachesOpening (const std::unordered_map<CellKey, std::vector<int> >& cells, const Grid& near,
+                      const pcl::PointCloud<pcl::PointXYZ>& cloud, float open2) const;
+
       double spacing_ = 0.05;
       double observation_radius_ = 0.25;
       double frontier_band_ = 0.35;
