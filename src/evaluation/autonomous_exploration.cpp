@@ -487,6 +487,103 @@ namespace pcl_frontier
         return (true);
       }
 
+      /** Check \a owner's parameters and the start, set the simulation's chain to the method's
+        * frontiers (the point-cloud map is always kept for planning) and load \a world. */
+      static bool
+      prepare (AutonomousExploration& owner, const World& world, const Eigen::Vector3f& start)
+      {
+        if (!owner.checkParameters ())
+          return (false);
+        if (!start.allFinite ())
+        {
+          PCL_ERROR (
+            "[pcl_frontier::AutonomousExploration::run] The start position is not finite.\n");
+          return (false);
+        }
+        ExplorationParameters chain = owner.simulation_.getParameters ();
+        chain.search = ExplorationSearch::CellHash;
+        chain.point_cloud_frontiers = owner.parameters_.method == ExplorationMethod::PointCloud;
+        chain.voxel_baseline = !chain.point_cloud_frontiers;
+        owner.simulation_.setParameters (chain);
+        return (owner.simulation_.setWorld (world));
+      }
+
+      /** The cycle's goal among \a poses and the path to it (nullptr: none); when there is none
+        * and the robot is not lost, plan again from the floor in reach, as at the start. Counts
+        * the goals not blacklisted into \a record. */
+      const GoalPose*
+      chooseGoal (bool lost, std::vector<GoalPose>& poses, std::vector<Eigen::Vector3f>& path,
+                  CycleRecord& record)
+      {
+        const GoalPose* goal = choose (poses, path);
+        // The floor around the robot lies in the lidar's blind zone at every pose: before giving
+        // up, plan as at the start, from the traversable floor in reach of it.
+        if (goal == nullptr && !lost && goals (position, poses, record.frontiers, true))
+          goal = choose (poses, path);
+        record.goals_left = static_cast<std::size_t> (
+          std::count_if (poses.begin (), poses.end (),
+                         [this] (const GoalPose& g)
+                         {
+                           return (!self.blacklist_.contains (g.position));
+                         }));
+        return (goal);
+      }
+
+      /** Hand the cycle's state to the cycle callback, if one is set. */
+      void
+      showCycle (std::size_t cycle, const std::vector<GoalPose>& poses, const GoalPose* goal,
+                 const std::vector<Eigen::Vector3f>& path)
+      {
+        if (!self.cycle_callback_)
+          return;
+        CycleState state;
+        state.cycle = cycle;
+        state.grid = &grid;
+        state.goals = &poses;
+        state.blacklist = &self.blacklist_;
+        state.goal = goal;
+        state.path = &path;
+        state.simulation = &self.simulation_;
+        self.cycle_callback_ (state);
+      }
+
+      /** Complete \a record with the cycle's totals, keep it, report it, and start the next
+        * cycle's counts. */
+      void
+      closeCycle (CycleRecord& record, std::vector<CycleRecord>& cycles)
+      {
+        record.path_length = path_length;
+        record.observed_fraction = self.simulation_.getGroundTruth ().observedFraction ();
+        record.cpu_ms = cycle_cpu_ms;
+        record.scans = cycle_scans;
+        record.blacklisted = self.blacklist_.size ();
+        cycles.push_back (record);
+        if (self.record_callback_)
+          self.record_callback_ (record);
+        cycle_cpu_ms = 0.0;
+        cycle_scans = 0;
+      }
+
+      /** The run's totals and the precision of its final frontiers. */
+      void
+      summarize (const std::vector<CycleRecord>& cycles, bool finished,
+                 ExplorationSummary& summary) const
+      {
+        summary.cycles = cycles.size ();
+        summary.scans = self.true_poses_.size ();
+        summary.path_length = path_length;
+        summary.observed_fraction = self.simulation_.getGroundTruth ().observedFraction ();
+        summary.finished = finished;
+        for (const auto& c : cycles)
+          summary.cpu_s += c.cpu_ms / 1000.0;
+        Cloud::Ptr frontier (new Cloud);
+        self.getFrontierCloud (*frontier);
+        const FrontierEvaluation evaluation =
+          self.simulation_.getGroundTruth ().evaluate (*frontier);
+        summary.frontier_points = evaluation.frontier_points;
+        summary.precision = evaluation.precision;
+      }
+
       AutonomousExploration& self;
       const AutonomousParameters& p;
       ExplorationSimulation& sim;
@@ -514,20 +611,7 @@ namespace pcl_frontier
     true_poses_.clear ();
     mapper_poses_.clear ();
     blacklist_.clear ();
-    if (!checkParameters ())
-      return (false);
-    if (!start.allFinite ())
-    {
-      PCL_ERROR ("[pcl_frontier::AutonomousExploration::run] The start position is not finite.\n");
-      return (false);
-    }
-    // Each method runs only its own frontiers; the point-cloud map is always kept for planning.
-    ExplorationParameters chain = simulation_.getParameters ();
-    chain.search = ExplorationSearch::CellHash;
-    chain.point_cloud_frontiers = parameters_.method == ExplorationMethod::PointCloud;
-    chain.voxel_baseline = !chain.point_cloud_frontiers;
-    simulation_.setParameters (chain);
-    if (!simulation_.setWorld (world))
+    if (!Run::prepare (*this, world, start))
       return (false);
 
     Run run (*this);
@@ -559,30 +643,9 @@ namespace pcl_frontier
       if (lost)
         poses.clear ();
       std::vector<Eigen::Vector3f> path;
-      const GoalPose* goal = run.choose (poses, path);
-      // The floor around the robot lies in the lidar's blind zone at every pose: before giving
-      // up, plan as at the start, from the traversable floor in reach of it.
-      if (goal == nullptr && !lost && run.goals (run.position, poses, record.frontiers, true))
-        goal = run.choose (poses, path);
-      record.goals_left =
-        static_cast<std::size_t> (std::count_if (poses.begin (), poses.end (),
-                                                 [this] (const GoalPose& g)
-                                                 {
-                                                   return (!blacklist_.contains (g.position));
-                                                 }));
+      const GoalPose* goal = run.chooseGoal (lost, poses, path, record);
       run.cycle_cpu_ms += cpuMilliseconds (cpu);
-      if (cycle_callback_)
-      {
-        CycleState state;
-        state.cycle = cycle;
-        state.grid = &run.grid;
-        state.goals = &poses;
-        state.blacklist = &blacklist_;
-        state.goal = goal;
-        state.path = &path;
-        state.simulation = &simulation_;
-        cycle_callback_ (state);
-      }
+      run.showCycle (cycle, poses, goal, path);
       if (goal != nullptr)
       {
         record.goal = goal->position;
@@ -591,34 +654,14 @@ namespace pcl_frontier
           return (false);
         ++run.visitAt (chosen_goal.position).count;
       }
-      record.path_length = run.path_length;
-      record.observed_fraction = simulation_.getGroundTruth ().observedFraction ();
-      record.cpu_ms = run.cycle_cpu_ms;
-      record.scans = run.cycle_scans;
-      record.blacklisted = blacklist_.size ();
-      cycles.push_back (record);
-      if (record_callback_)
-        record_callback_ (record);
-      run.cycle_cpu_ms = 0.0;
-      run.cycle_scans = 0;
+      run.closeCycle (record, cycles);
       if (goal == nullptr)
       {
         finished = !lost;
         break;
       }
     }
-    summary.cycles = cycles.size ();
-    summary.scans = true_poses_.size ();
-    summary.path_length = run.path_length;
-    summary.observed_fraction = simulation_.getGroundTruth ().observedFraction ();
-    summary.finished = finished;
-    for (const auto& c : cycles)
-      summary.cpu_s += c.cpu_ms / 1000.0;
-    Cloud::Ptr frontier (new Cloud);
-    getFrontierCloud (*frontier);
-    const FrontierEvaluation evaluation = simulation_.getGroundTruth ().evaluate (*frontier);
-    summary.frontier_points = evaluation.frontier_points;
-    summary.precision = evaluation.precision;
+    run.summarize (cycles, finished, summary);
     return (true);
   }
 
