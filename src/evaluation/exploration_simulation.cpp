@@ -306,25 +306,10 @@ namespace pcl_frontier
 
     // The point-cloud chain: map insert, then the local frontier update.
     std::clock_t cpu = std::clock ();
-    last_added_ = map_.insert (*filtered, mapper_pose);
+    std::vector<CellKey> touched;
+    insertIntoMap (*filtered, mapper_pose, touched);
     const pcl::Indices& added = last_added_;
     const Cloud& map = *map_.getCloud ();
-    std::vector<CellKey> touched;
-    if (p.search == ExplorationSearch::KdTree)
-    {
-      touched.reserve (added.size ());
-      for (const auto index : added)
-      {
-        const CellKey key = cellKey (map[index]);
-        cells_[key].push_back (static_cast<int> (index));
-        touched.push_back (key);
-      }
-      std::sort (touched.begin (), touched.end ());
-      touched.erase (std::unique (touched.begin (), touched.end ()), touched.end ());
-    }
-    frontier_.resize (map.size (), 0);
-    if (p.plane_projection)
-      plane_projection_frontier_.resize (map.size (), 0);
     record.added_points = added.size ();
     record.map_points = map.size ();
     record.mapper_ms = millisecondsSince (clock);
@@ -343,17 +328,51 @@ namespace pcl_frontier
     record.plane_projection_frontiers = static_cast<std::size_t> (
       std::count (plane_projection_frontier_.begin (), plane_projection_frontier_.end (), 1));
 
-    // The voxel baseline on the same filtered scan, on a thread of its own that this one waits
-    // for: glibc gives that thread its own malloc arena, so the many small nodes OctoMap frees are
-    // tidied by OctoMap's own later allocations, never by the point-cloud chain's.
-    // The caller waits, so the process CPU time over the job is the job's own.
-    if (!p.voxel_baseline)
-      return (true);
+    // The voxel baseline on the same filtered scan.
+    if (p.voxel_baseline)
+      updateVoxelBaseline (*filtered, mapper_pose, record);
+    return (true);
+  }
+
+  void
+  ExplorationSimulation::insertIntoMap (const Cloud& filtered, const Eigen::Affine3f& mapper_pose,
+                                        std::vector<CellKey>& touched)
+  {
+    const ExplorationParameters& p = parameters_;
+    last_added_ = map_.insert (filtered, mapper_pose);
+    const pcl::Indices& added = last_added_;
+    const Cloud& map = *map_.getCloud ();
+    if (p.search == ExplorationSearch::KdTree)
+    {
+      touched.reserve (added.size ());
+      for (const auto index : added)
+      {
+        const CellKey key = cellKey (map[index]);
+        cells_[key].push_back (static_cast<int> (index));
+        touched.push_back (key);
+      }
+      std::sort (touched.begin (), touched.end ());
+      touched.erase (std::unique (touched.begin (), touched.end ()), touched.end ());
+    }
+    frontier_.resize (map.size (), 0);
+    if (p.plane_projection)
+      plane_projection_frontier_.resize (map.size (), 0);
+  }
+
+  void
+  ExplorationSimulation::updateVoxelBaseline (const Cloud& filtered,
+                                              const Eigen::Affine3f& mapper_pose,
+                                              ScanRecord& record)
+  {
+    // On a thread of its own that this one waits for: glibc gives that thread its own malloc
+    // arena, so the many small nodes OctoMap frees are tidied by OctoMap's own later
+    // allocations, never by the point-cloud chain's. The caller waits, so the process CPU time
+    // over the job is the job's own.
     baseline_thread_->run (
       [&]
       {
         Cloud filtered_world;
-        pcl::transformPointCloud (*filtered, filtered_world, mapper_pose);
+        pcl::transformPointCloud (filtered, filtered_world, mapper_pose);
         Clock::time_point start = Clock::now ();
         std::clock_t voxel_cpu = std::clock ();
         voxels_.insertScan (filtered_world, Eigen::Vector3f (mapper_pose.translation ()));
@@ -363,7 +382,6 @@ namespace pcl_frontier
         record.voxel_cpu_ms = cpuMillisecondsSince (voxel_cpu);
         record.voxel_frontiers = voxels_.size ();
       });
-    return (true);
   }
 
   void
@@ -391,20 +409,13 @@ namespace pcl_frontier
   }
 
   void
-  ExplorationSimulation::updateWithKdTree (const pcl::Indices& added,
-                                           const std::vector<CellKey>& touched, ScanRecord& record)
+  ExplorationSimulation::gatherSurface (const std::vector<CellKey>& touched, Cloud& local,
+                                        std::vector<int>& origin) const
   {
-    const ExplorationParameters& p = parameters_;
     const Cloud& map = *map_.getCloud ();
-    Clock::time_point clock = Clock::now ();
-    std::clock_t cpu = std::clock ();
-    // The search surface: the map points within 2 LNR cells of an added point (every neighbour
-    // of a point within LNR of an added point is among them).
     const std::unordered_set<CellKey> surface = dilate (touched, 2);
     std::vector<CellKey> surface_sorted (surface.begin (), surface.end ());
     std::sort (surface_sorted.begin (), surface_sorted.end ());
-    Cloud::Ptr local (new Cloud);
-    std::vector<int> origin;
     for (const auto key : surface_sorted)
     {
       const auto it = cells_.find (key);
@@ -412,13 +423,19 @@ namespace pcl_frontier
         continue;
       for (const int index : it->second)
       {
-        local->push_back (map[index]);
+        local.push_back (map[index]);
         origin.push_back (index);
       }
     }
-    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree (new pcl::search::KdTree<pcl::PointXYZ> (false));
-    tree->setInputCloud (local);
-    // The points to test again: exactly those within LNR of an added point.
+  }
+
+  pcl::IndicesPtr
+  ExplorationSimulation::nearAdded (const pcl::Indices& added,
+                                    const pcl::search::Search<pcl::PointXYZ>& tree,
+                                    std::size_t local_size) const
+  {
+    const ExplorationParameters& p = parameters_;
+    const Cloud& map = *map_.getCloud ();
     std::vector<pcl::Indices> near (added.size ());
     const auto n_added = static_cast<std::ptrdiff_t> (added.size ());
 #ifdef _OPENMP
@@ -428,9 +445,9 @@ namespace pcl_frontier
     for (std::ptrdiff_t i = 0; i < n_added; ++i)
     {
       std::vector<float> distances;
-      tree->radiusSearch (map[added[i]], p.radius, near[i], distances);
+      tree.radiusSearch (map[added[i]], p.radius, near[i], distances);
     }
-    std::vector<std::uint8_t> mark (local->size (), 0);
+    std::vector<std::uint8_t> mark (local_size, 0);
     for (const auto& list : near)
       for (const auto j : list)
         mark[j] = 1;
@@ -438,6 +455,23 @@ namespace pcl_frontier
     for (std::size_t j = 0; j < mark.size (); ++j)
       if (mark[j])
         rescored->push_back (static_cast<int> (j));
+    return (rescored);
+  }
+
+  void
+  ExplorationSimulation::updateWithKdTree (const pcl::Indices& added,
+                                           const std::vector<CellKey>& touched, ScanRecord& record)
+  {
+    const ExplorationParameters& p = parameters_;
+    const Cloud& map = *map_.getCloud ();
+    Clock::time_point clock = Clock::now ();
+    std::clock_t cpu = std::clock ();
+    Cloud::Ptr local (new Cloud);
+    std::vector<int> origin;
+    gatherSurface (touched, *local, origin);
+    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree (new pcl::search::KdTree<pcl::PointXYZ> (false));
+    tree->setInputCloud (local);
+    const pcl::IndicesPtr rescored = nearAdded (added, *tree, local->size ());
     const double search_ms = millisecondsSince (clock);
     const double search_cpu_ms = cpuMillisecondsSince (cpu);
 

@@ -19,6 +19,7 @@
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <pcl/search/search.h>
 
 #include <Eigen/Geometry>
 
@@ -252,6 +253,19 @@ namespace pcl_frontier
       CellKey
       cellKey (const pcl::PointXYZ& p) const;
 
+      /** \brief Insert the filtered scan into the map at \a mapper_pose; for
+        * ExplorationSearch::KdTree file the added points in cells_ and give the sorted cells they
+        * touched. Grows the frontier labels to the map. */
+      void
+      insertIntoMap (const pcl::PointCloud<pcl::PointXYZ>& filtered,
+                     const Eigen::Affine3f& mapper_pose, std::vector<CellKey>& touched);
+
+      /** \brief The voxel baseline's insert and frontier update on the filtered scan, on the
+        * baseline's own thread. */
+      void
+      updateVoxelBaseline (const pcl::PointCloud<pcl::PointXYZ>& filtered,
+                           const Eigen::Affine3f& mapper_pose, ScanRecord& record);
+
       /** \brief ExplorationSearch::CellHash: both chains' IncrementalFrontiers::update(). */
       void
       updateIncremental (ScanRecord& record);
@@ -262,6 +276,19 @@ namespace pcl_frontier
       void
       updateWithKdTree (const pcl::Indices& added, const std::vector<std::int64_t>& touched,
                         ScanRecord& record);
+
+      /** \brief The search surface: the map points within 2 LNR cells of \a touched (every
+        * neighbour of a point within LNR of an added point is among them), with their map
+        * indices in \a origin. */
+      void
+      gatherSurface (const std::vector<CellKey>& touched, pcl::PointCloud<pcl::PointXYZ>& local,
+                     std::vector<int>& origin) const;
+
+      /** \brief The points of the search surface (\a local_size points in \a tree) to test
+        * again: exactly those within LNR of a point of \a added. */
+      pcl::IndicesPtr
+      nearAdded (const pcl::Indices& added, const pcl::search::Search<pcl::PointXYZ>& tree,
+                 std::size_t local_size) const;
 
       ExplorationParameters parameters_;
       LidarSimulator lidar_;
