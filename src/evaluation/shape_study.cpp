@@ -138,9 +138,8 @@ namespace pcl_frontier
   }
 
   bool
-  ShapeStudy::compute (std::vector<ShapeStudyCell>& cells) const
+  ShapeStudy::checkParameters () const
   {
-    cells.clear ();
     const double mpd = min_point_distance_;
     if (!(mpd > 0.0) || !std::isfinite (mpd))
     {
@@ -179,6 +178,63 @@ namespace pcl_frontier
         return (false);
       }
 
+    return (true);
+  }
+
+  bool
+  ShapeStudy::poolSeeds (ShapeGenerator& generator, Shape shape, std::size_t total,
+                         std::size_t& done, std::vector<std::vector<float> >& pooled_scores,
+                         std::vector<std::uint8_t>& pooled_labels) const
+  {
+    const double mpd = min_point_distance_;
+    char step[160];
+    for (unsigned int s = 0; s < seeds_; ++s)
+    {
+      generator.setSeed (first_seed_ + s);
+      const LabelledCloud sample = generator.generate (shape);
+      if (sample.cloud->empty ())
+      {
+        PCL_ERROR ("[pcl_frontier::ShapeStudy::compute] The %s sampled at MPD = %g m has no "
+                   "points.\n",
+                   shapeName (shape).c_str (), mpd);
+        return (false);
+      }
+      pooled_labels.insert (pooled_labels.end (), sample.frontier.begin (), sample.frontier.end ());
+      pcl::search::KdTree<Point>::Ptr tree (new pcl::search::KdTree<Point> (false));
+      tree->setInputCloud (sample.cloud);
+      for (std::size_t ri = 0; ri < ratios_.size (); ++ri)
+        for (std::size_t mi = 0; mi < methods_.size (); ++mi)
+        {
+          const std::vector<float> scores =
+            scoreWithTree (sample.cloud, tree, ratios_[ri] * mpd, methods_[mi], threads_);
+          if (scores.size () != sample.cloud->size ())
+          {
+            PCL_ERROR ("[pcl_frontier::ShapeStudy::compute] Scoring the %s failed at r = %g.\n",
+                       shapeName (shape).c_str (), ratios_[ri]);
+            return (false);
+          }
+          auto& pool = pooled_scores[ri * methods_.size () + mi];
+          pool.insert (pool.end (), scores.begin (), scores.end ());
+          ++done;
+          if (progress_)
+          {
+            std::snprintf (step, sizeof (step), "%s seed %u/%u r %.3g %s",
+                           shapeName (shape).c_str (), s + 1, seeds_, ratios_[ri],
+                           scoreMethodName (methods_[mi]).c_str ());
+            progress_ (done, total, step);
+          }
+        }
+    }
+    return (true);
+  }
+
+  bool
+  ShapeStudy::compute (std::vector<ShapeStudyCell>& cells) const
+  {
+    cells.clear ();
+    if (!checkParameters ())
+      return (false);
+    const double mpd = min_point_distance_;
     ShapeGenerator generator;
     generator.setMinPointDistance (mpd);
     generator.setNoiseStdDev (noise_sigma_);
@@ -187,51 +243,15 @@ namespace pcl_frontier
     const std::size_t per_shape = ratios_.size () * methods_.size ();
     const std::size_t total = shapes_.size () * seeds_ * per_shape;
     std::size_t done = 0;
-    char step[160];
     for (const Shape shape : shapes_)
     {
       // Pooled scores and labels of every seed, one pool per (r, method).
       std::vector<std::vector<float> > pooled_scores (per_shape);
       std::vector<std::uint8_t> pooled_labels;
-      for (unsigned int s = 0; s < seeds_; ++s)
+      if (!poolSeeds (generator, shape, total, done, pooled_scores, pooled_labels))
       {
-        generator.setSeed (first_seed_ + s);
-        const LabelledCloud sample = generator.generate (shape);
-        if (sample.cloud->empty ())
-        {
-          PCL_ERROR ("[pcl_frontier::ShapeStudy::compute] The %s sampled at MPD = %g m has no "
-                     "points.\n",
-                     shapeName (shape).c_str (), mpd);
-          cells.clear ();
-          return (false);
-        }
-        pooled_labels.insert (pooled_labels.end (), sample.frontier.begin (),
-                              sample.frontier.end ());
-        pcl::search::KdTree<Point>::Ptr tree (new pcl::search::KdTree<Point> (false));
-        tree->setInputCloud (sample.cloud);
-        for (std::size_t ri = 0; ri < ratios_.size (); ++ri)
-          for (std::size_t mi = 0; mi < methods_.size (); ++mi)
-          {
-            const std::vector<float> scores =
-              scoreWithTree (sample.cloud, tree, ratios_[ri] * mpd, methods_[mi], threads_);
-            if (scores.size () != sample.cloud->size ())
-            {
-              PCL_ERROR ("[pcl_frontier::ShapeStudy::compute] Scoring the %s failed at r = %g.\n",
-                         shapeName (shape).c_str (), ratios_[ri]);
-              cells.clear ();
-              return (false);
-            }
-            auto& pool = pooled_scores[ri * methods_.size () + mi];
-            pool.insert (pool.end (), scores.begin (), scores.end ());
-            ++done;
-            if (progress_)
-            {
-              std::snprintf (step, sizeof (step), "%s seed %u/%u r %.3g %s",
-                             shapeName (shape).c_str (), s + 1, seeds_, ratios_[ri],
-                             scoreMethodName (methods_[mi]).c_str ());
-              progress_ (done, total, step);
-            }
-          }
+        cells.clear ();
+        return (false);
       }
       for (std::size_t ri = 0; ri < ratios_.size (); ++ri)
         for (std::size_t mi = 0; mi < methods_.size (); ++mi)

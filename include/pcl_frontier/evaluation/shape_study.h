@@ -273,6 +273,20 @@ namespace pcl_frontier
       compute (std::vector<ShapeStudyCell>& cells) const;
 
     private:
+      /** \brief True when MPD, the darts, the noise, the ratios and the counts are valid;
+        * otherwise false, with a message. */
+      bool
+      checkParameters () const;
+
+      /** \brief Sample \a shape once per seed and add its labels to \a pooled_labels and its
+        * scores, per (ratio, method), to \a pooled_scores; counts the steps in \a done of
+        * \a total for the progress callback. False, with a message, when a sample or a score
+        * fails. */
+      bool
+      poolSeeds (ShapeGenerator& generator, Shape shape, std::size_t total, std::size_t& done,
+                 std::vector<std::vector<float> >& pooled_scores,
+                 std::vector<std::uint8_t>& pooled_labels) const;
+
       double min_point_distance_ = 0.1;
       std::vector<double> ratios_ = publishedRatios ();
       std::vector<Shape> shapes_ = allShapes ();
