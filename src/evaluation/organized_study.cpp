@@ -212,6 +212,38 @@ namespace pcl_frontier
       }
       return (sweepRoc (sweep, positives, negatives));
     }
+    /** The scan's voxels at MPD \a mpd (0: twice the median pixel spacing), the radius
+      * \a ratio times that, and each voxel's truth, into \a result; false when the scan has no
+      * pixel spacing, cannot be downsampled, or lacks frontier or interior voxels. */
+    bool
+    voxelsWithTruth (const Cloud::ConstPtr& scan, double mpd, double ratio, double depth_jump_ratio,
+                     OrganizedStudyResult& result, std::size_t& positives, std::size_t& negatives)
+    {
+      OrganizedGroundTruth<pcl::PointXYZ> truth;
+      truth.setInputCloud (scan);
+      truth.setDepthJumpRatio (depth_jump_ratio);
+      result.pixel_spacing = truth.medianPixelSpacing ();
+      if (!std::isfinite (result.pixel_spacing))
+        return (false);
+      result.image_width = scan->width;
+      result.min_point_distance = mpd > 0.0 ? mpd : 2.0 * result.pixel_spacing;
+      result.radius = ratio * result.min_point_distance;
+      result.voxels.reset (new Cloud);
+      if (!truth.downsample (result.min_point_distance, *result.voxels, result.truth,
+                             result.voxel_of_pixel))
+        return (false);
+      positives =
+        static_cast<std::size_t> (std::count (result.truth.begin (), result.truth.end (), 1));
+      negatives = result.truth.size () - positives;
+      if (positives == 0 || negatives == 0)
+      {
+        PCL_ERROR ("[pcl_frontier::OrganizedStudy::compute] The downsampled scan has %zu frontier "
+                   "and %zu interior voxels: both are needed.\n",
+                   positives, negatives);
+        return (false);
+      }
+      return (true);
+    }
   } // namespace
 
   bool
@@ -225,29 +257,9 @@ namespace pcl_frontier
                  ratio_, mpd_);
       return (false);
     }
-    OrganizedGroundTruth<pcl::PointXYZ> truth;
-    truth.setInputCloud (scan);
-    truth.setDepthJumpRatio (depth_jump_ratio_);
-    result.pixel_spacing = truth.medianPixelSpacing ();
-    if (!std::isfinite (result.pixel_spacing))
+    std::size_t positives = 0, negatives = 0;
+    if (!voxelsWithTruth (scan, mpd_, ratio_, depth_jump_ratio_, result, positives, negatives))
       return (false);
-    result.image_width = scan->width;
-    result.min_point_distance = mpd_ > 0.0 ? mpd_ : 2.0 * result.pixel_spacing;
-    result.radius = ratio_ * result.min_point_distance;
-    result.voxels.reset (new Cloud);
-    if (!truth.downsample (result.min_point_distance, *result.voxels, result.truth,
-                           result.voxel_of_pixel))
-      return (false);
-    const std::size_t positives =
-      static_cast<std::size_t> (std::count (result.truth.begin (), result.truth.end (), 1));
-    const std::size_t negatives = result.truth.size () - positives;
-    if (positives == 0 || negatives == 0)
-    {
-      PCL_ERROR ("[pcl_frontier::OrganizedStudy::compute] The downsampled scan has %zu frontier "
-                 "and %zu interior voxels: both are needed.\n",
-                 positives, negatives);
-      return (false);
-    }
     const Cloud::ConstPtr voxels = result.voxels;
     const double lnr = result.radius, mpd = result.min_point_distance;
 
