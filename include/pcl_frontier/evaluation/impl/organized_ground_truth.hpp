@@ -134,6 +134,64 @@ pcl_frontier::OrganizedGroundTruth<PointT>::medianPixelSpacing () const
   return (*middle);
 }
 
+namespace pcl_frontier
+{
+  namespace detail
+  {
+    /** The voxel of every valid pixel (\a valid[i] is pixel \a pixel_of_valid[i]) among the
+      * centroids \a voxels that \a grid made of them, into \a voxel_of_pixel; a voxel is
+      * labelled 1 when any of its pixels is a frontier. */
+    template <typename PointT>
+    void
+    assignPixelsToVoxels (const pcl::VoxelGrid<PointT>& grid, const pcl::PointCloud<PointT>& voxels,
+                          const pcl::PointCloud<PointT>& valid, const pcl::Indices& pixel_of_valid,
+                          const std::vector<std::uint8_t>& pixel_labels,
+                          std::vector<std::uint8_t>& voxel_labels, pcl::Indices& voxel_of_pixel)
+    {
+      // A voxel's centroid lies inside the voxel: its grid coordinates name the voxel.
+      auto key = [] (const Eigen::Vector3i& ijk)
+      {
+        constexpr std::int64_t offset = std::int64_t (1) << 20;
+        return (((ijk[0] + offset) << 42) | ((ijk[1] + offset) << 21) | (ijk[2] + offset));
+      };
+      std::unordered_map<std::int64_t, pcl::index_t> voxel_of_key;
+      voxel_of_key.reserve (voxels.size ());
+      for (std::size_t v = 0; v < voxels.size (); ++v)
+        voxel_of_key.emplace (key (grid.getGridCoordinates (voxels[v].x, voxels[v].y, voxels[v].z)),
+                              static_cast<pcl::index_t> (v));
+      // Rounding may put a centroid on a voxel face: such pixels go to the nearest centroid.
+      pcl::KdTreeFLANN<PointT> nearest;
+      bool nearest_ready = false;
+      pcl::Indices nn (1);
+      std::vector<float> nn_sqr (1);
+      voxel_labels.assign (voxels.size (), 0);
+      for (std::size_t i = 0; i < valid.size (); ++i)
+      {
+        const PointT& point = valid[i];
+        const auto found =
+          voxel_of_key.find (key (grid.getGridCoordinates (point.x, point.y, point.z)));
+        pcl::index_t voxel;
+        if (found != voxel_of_key.end ())
+          voxel = found->second;
+        else
+        {
+          if (!nearest_ready)
+          {
+            nearest.setInputCloud (voxels.makeShared ());
+            nearest_ready = true;
+          }
+          nearest.nearestKSearch (point, 1, nn, nn_sqr);
+          voxel = nn[0];
+        }
+        const pcl::index_t pixel = pixel_of_valid[i];
+        voxel_of_pixel[pixel] = voxel;
+        if (pixel_labels[pixel] == kPixelFrontier)
+          voxel_labels[voxel] = 1;
+      }
+    }
+  } // namespace detail
+} // namespace pcl_frontier
+
 template <typename PointT>
 bool
 pcl_frontier::OrganizedGroundTruth<PointT>::downsample (double mpd, PointCloud& voxels,
@@ -175,46 +233,8 @@ pcl_frontier::OrganizedGroundTruth<PointT>::downsample (double mpd, PointCloud& 
   grid.setInputCloud (valid);
   grid.filter (voxels);
 
-  // A voxel's centroid lies inside the voxel: its grid coordinates name the voxel.
-  auto key = [] (const Eigen::Vector3i& ijk)
-  {
-    constexpr std::int64_t offset = std::int64_t (1) << 20;
-    return (((ijk[0] + offset) << 42) | ((ijk[1] + offset) << 21) | (ijk[2] + offset));
-  };
-  std::unordered_map<std::int64_t, pcl::index_t> voxel_of_key;
-  voxel_of_key.reserve (voxels.size ());
-  for (std::size_t v = 0; v < voxels.size (); ++v)
-    voxel_of_key.emplace (key (grid.getGridCoordinates (voxels[v].x, voxels[v].y, voxels[v].z)),
-                          static_cast<pcl::index_t> (v));
-  // Rounding may put a centroid on a voxel face: such pixels go to the nearest centroid.
-  pcl::KdTreeFLANN<PointT> nearest;
-  bool nearest_ready = false;
-  pcl::Indices nn (1);
-  std::vector<float> nn_sqr (1);
-  voxel_labels.assign (voxels.size (), 0);
-  for (std::size_t i = 0; i < valid->size (); ++i)
-  {
-    const PointT& point = (*valid)[i];
-    const auto found =
-      voxel_of_key.find (key (grid.getGridCoordinates (point.x, point.y, point.z)));
-    pcl::index_t voxel;
-    if (found != voxel_of_key.end ())
-      voxel = found->second;
-    else
-    {
-      if (!nearest_ready)
-      {
-        nearest.setInputCloud (voxels.makeShared ());
-        nearest_ready = true;
-      }
-      nearest.nearestKSearch (point, 1, nn, nn_sqr);
-      voxel = nn[0];
-    }
-    const pcl::index_t pixel = pixel_of_valid[i];
-    voxel_of_pixel[pixel] = voxel;
-    if (pixel_labels[pixel] == kPixelFrontier)
-      voxel_labels[voxel] = 1;
-  }
+  detail::assignPixelsToVoxels (grid, voxels, *valid, pixel_of_valid, pixel_labels, voxel_labels,
+                                voxel_of_pixel);
   return (true);
 }
 
