@@ -204,7 +204,7 @@ namespace pcl_frontier
     return (index);
   }
 
-  float
+  inline float
   TriangleBvh::boxEntry (const Node& node, const Eigen::Vector3f& origin,
                          const Eigen::Vector3f& inv, float limit)
   {
@@ -223,7 +223,7 @@ namespace pcl_frontier
     return (t0);
   }
 
-  void
+  inline void
   TriangleBvh::intersectLeaf (const Node& node, const Eigen::Vector3f& origin,
                               const Eigen::Vector3f& direction, float& best,
                               std::uint32_t& best_triangle) const

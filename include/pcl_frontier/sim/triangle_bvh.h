@@ -72,14 +72,15 @@ namespace pcl_frontier
       };
 
       /** The ray's entry distance into \a node's box within [0, \a limit], infinity on a miss;
-        * \a inv holds the direction's reciprocals. */
-      static float
+        * \a inv holds the direction's reciprocals. Inline, like intersectLeaf, so that the ray
+        * loop keeps them in its body. */
+      static inline float
       boxEntry (const Node& node, const Eigen::Vector3f& origin, const Eigen::Vector3f& inv,
                 float limit);
 
       /** Test the ray against the triangles of leaf \a node, keeping the nearest hit within
         * \a best. */
-      void
+      inline void
       intersectLeaf (const Node& node, const Eigen::Vector3f& origin,
                      const Eigen::Vector3f& direction, float& best,
                      std::uint32_t& best_triangle) const;
