@@ -97,7 +97,7 @@ TEST (FrontierExplorer, DefaultsAreTheLibrarysDefaults)
   const ExplorerParameters p;
   const pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
   const pcl_frontier::FrontierClustering<pcl::PointXYZ> clustering;
-  EXPECT_EQ (p.mpd, detector.getMinPointDistance ());
+  EXPECT_EQ (p.min_point_distance, detector.getMinPointDistance ());
   EXPECT_EQ (p.radius, detector.getRadiusSearch ());
   EXPECT_EQ (p.threshold, detector.getThreshold ());
   EXPECT_EQ (static_cast<unsigned int> (p.min_cluster_size), clustering.getMinClusterSize ());
@@ -121,7 +121,7 @@ TEST (FrontierExplorer, BadParametersNameTheFieldAndValue)
   EXPECT_EQ (error (
                [] (ExplorerParameters& p)
                {
-                 p.mpd = -1;
+                 p.min_point_distance = -1;
                })
                .rfind ("mpd = -1:", 0),
              0u);
@@ -176,9 +176,9 @@ TEST (FrontierExplorer, BadParametersNameTheFieldAndValue)
              0u);
   FrontierExplorer explorer;
   ExplorerParameters bad;
-  bad.mpd = 0.0;
+  bad.min_point_distance = 0.0;
   EXPECT_FALSE (explorer.setParameters (bad));
-  EXPECT_EQ (explorer.getParameters ().mpd, 0.1); // unchanged
+  EXPECT_EQ (explorer.getParameters ().min_point_distance, 0.1); // unchanged
   EXPECT_TRUE (explorer.setParameters (withFilter ("count,plane_distance,plane_projection")));
   pcl::console::setVerbosityLevel (pcl::console::L_INFO);
 }

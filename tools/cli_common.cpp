@@ -81,15 +81,13 @@ namespace pcl_frontier_cli
       return (false);
     }
     const char* text = argv[index + 1];
-    char* end = nullptr;
-    errno = 0;
-    const double parsed = std::strtod (text, &end);
-    if (end == text || *end != '\0' || errno == ERANGE)
+    const pcl_frontier::parse::NumberText read = pcl_frontier::parse::readNumber (text, value);
+    if (read != pcl_frontier::parse::NumberText::Finite &&
+        read != pcl_frontier::parse::NumberText::NotFinite)
     {
       fail ("option %s: '%s' is not a number.", name, text);
       return (false);
     }
-    value = parsed;
     return (true);
   }
 
@@ -120,17 +118,23 @@ namespace pcl_frontier_cli
     }
     options.threads = static_cast<unsigned int> (threads);
     pcl::console::parse_argument (argc, argv, "-filter", options.filter_names);
-    pcl::console::parse_argument (argc, argv, "-search", options.search);
-    if (options.search != "cell_hash" && options.search != "kdtree")
+    using pcl_frontier::parse::enumFromName;
+    using pcl_frontier::parse::enumName;
+    using pcl_frontier::parse::enumNames;
+    std::string search = enumName (kSearchNames, options.search);
+    pcl::console::parse_argument (argc, argv, "-search", search);
+    if (!enumFromName (kSearchNames, search, options.search))
     {
-      fail ("option -search: '%s' is not a search (cell_hash or kdtree).", options.search.c_str ());
+      fail ("option -search: '%s' is not a search (%s).", search.c_str (),
+            enumNames (kSearchNames).c_str ());
       return (false);
     }
-    pcl::console::parse_argument (argc, argv, "-score", options.score);
-    if (options.score != "plain" && options.score != "confidence" && options.score != "learned")
+    std::string score = enumName (pcl_frontier::kFrontierDecisionNames, options.score);
+    pcl::console::parse_argument (argc, argv, "-score", score);
+    if (!enumFromName (pcl_frontier::kFrontierDecisionNames, score, options.score))
     {
-      fail ("option -score: '%s' is not a score (plain, confidence or learned).",
-            options.score.c_str ());
+      fail ("option -score: '%s' is not a score (%s).", score.c_str (),
+            enumNames (pcl_frontier::kFrontierDecisionNames).c_str ());
       return (false);
     }
     return (true);
@@ -148,10 +152,13 @@ namespace pcl_frontier_cli
     print_value ("%g", options.parameters.min_point_distance);
     print_info (" m, T ");
     print_value ("%g", options.parameters.threshold);
-    if (options.score != "plain")
+    if (options.score != pcl_frontier::FrontierDecision::PlainScore)
     {
       print_info (", score ");
-      print_value ("%s > %g", options.score.c_str (), options.score_threshold);
+      print_value (
+        "%s > %g",
+        pcl_frontier::parse::enumName (pcl_frontier::kFrontierDecisionNames, options.score),
+        options.score_threshold);
     }
     if (options.voxel_leaf > 0.0)
     {
@@ -180,7 +187,8 @@ namespace pcl_frontier_cli
       "     -score NAME         = the deciding score: plain (||P_t - P_m|| / LNR > T, the "
       "method's original), confidence or learned (a probability > -score_thresh; "
       "doc/real_scans.md) (default: ");
-    print_value ("%s", DetectionOptions ().score.c_str ());
+    print_value ("%s", pcl_frontier::parse::enumName (pcl_frontier::kFrontierDecisionNames,
+                                                      DetectionOptions ().score));
     print_info (")\n");
     print_info ("     -score_thresh X     = threshold of the confidence or learned score "
                 "(default: ");
@@ -197,11 +205,11 @@ namespace pcl_frontier_cli
     print_info (" at the defaults)\n");
     print_info ("     -plane_dist X       = plane_distance filter: largest distance of P_t from "
                 "its fitted plane in metres (default: ");
-    print_value ("0.05");
+    print_value ("%g", DetectionOptions ().plane_distance_threshold);
     print_info (")\n");
     print_info ("     -projected_thresh X = plane_projection filter: threshold on the projected "
                 "score (default: ");
-    print_value ("0.2");
+    print_value ("%g", DetectionOptions ().projected_threshold);
     print_info (")\n");
     print_info ("     -threads N          = OpenMP threads, 0 = all cores (default: ");
     print_value ("0");
@@ -209,7 +217,7 @@ namespace pcl_frontier_cli
     print_info (
       "     -search S           = neighbour search: cell_hash or kdtree (PCL's KdTreeFLANN), "
       "identical results (default: ");
-    print_value ("cell_hash");
+    print_value ("%s", pcl_frontier::parse::enumName (kSearchNames, DetectionOptions ().search));
     print_info (")\n");
     print_info ("     -voxel LEAF         = thin the input with pcl::VoxelGrid at LEAF metres "
                 "before detection (e.g. the MPD, for a scan denser than the map the method "
@@ -226,13 +234,11 @@ namespace pcl_frontier_cli
     detector.setRadiusSearch (options.parameters.radius);
     detector.setThreshold (options.parameters.threshold);
     detector.setNumberOfThreads (options.threads);
-    if (options.score == "plain")
-      detector.setDecision (pcl_frontier::FrontierDecision::PlainScore);
+    if (options.score == pcl_frontier::FrontierDecision::PlainScore)
+      detector.setDecision (options.score);
     else
-      detector.setDecision (options.score == "learned" ? pcl_frontier::FrontierDecision::Learned
-                                                       : pcl_frontier::FrontierDecision::Confidence,
-                            options.score_threshold);
-    if (options.search == "kdtree")
+      detector.setDecision (options.score, options.score_threshold);
+    if (options.search == SearchKind::KdTree)
       detector.setSearchMethod (pcl::make_shared<pcl::search::KdTree<Point> > (false));
     else
       detector.setSearchMethod (pcl::make_shared<pcl_frontier::search::CellHash<Point> > (
@@ -460,15 +466,11 @@ namespace pcl_frontier_cli
     const auto it = options.find (name);
     if (it == options.end ())
       return (true);
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod (it->second.c_str (), &end);
-    if (end == it->second.c_str () || *end != '\0' || errno == ERANGE || !std::isfinite (v))
+    if (!pcl_frontier::parse::parseNumber (it->second, value))
     {
       fail ("option %s needs a number, got '%s'.", name.c_str (), it->second.c_str ());
       return (false);
     }
-    value = v;
     return (true);
   }
 

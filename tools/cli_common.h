@@ -9,6 +9,8 @@
  */
 #pragma once
 
+#include <pcl_frontier/common/parse.h>
+#include <pcl_frontier/filters/frontier_defaults.h>
 #include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/io/cloud_io.h>
 
@@ -36,32 +38,53 @@ namespace pcl_frontier_cli
   std::vector<std::string>
   positionalArguments (int argc, char** argv);
 
-  /** Parse "-name value" as a number; false (after one error line) when the value is present
-    * but is not a number. \a value is left alone when the option is absent. */
+  /** Parse "-name value" as a number (NaN and infinities pass, for the library's checks to
+    * name); false (after one error line) when the value is present but is not a number.
+    * \a value is left alone when the option is absent. */
   bool
   parseNumber (int argc, char** argv, const char* name, double& value);
 
-  /** The detector's options, shared by every CLI that detects frontiers. */
+  /** The neighbour searches of the tools' -search and --search. */
+  enum class SearchKind
+  {
+    /** pcl_frontier::search::CellHash, the block-wise fast path. */
+    CellHash,
+    /** PCL's KdTreeFLANN; the same results. */
+    KdTree
+  };
+
+  /** The names of the searches, as -search and --search take them. */
+  constexpr pcl_frontier::parse::EnumName<SearchKind> kSearchNames[] = {
+    {SearchKind::CellHash, "cell_hash"}, {SearchKind::KdTree, "kdtree"}};
+
+  /** The detector's options, shared by every CLI that detects frontiers; the method's defaults
+    * are pcl_frontier::FrontierDefaults'. */
   struct DetectionOptions
   {
+      /** -mpd, -radius, -thresh: MPD and LNR in metres, T. */
       pcl_frontier::FrontierParameters parameters;
-      /** none, count, plane_distance, plane_projection, or a comma-separated chain. */
-      std::string filter_names = "none";
-      double count_threshold = 0.0; // 0: derived from LNR and MPD
-      double plane_distance_threshold = 0.05;
-      double projected_threshold = 0.20;
+      /** -filter: none, count, plane_distance, plane_projection, hole, or a comma-separated
+        * chain. */
+      std::string filter_names = pcl_frontier::FrontierDefaults::filter_chain;
+      /** -count_thresh: T_points, in points (0: derived from LNR and MPD). */
+      double count_threshold = pcl_frontier::FrontierDefaults::count_threshold;
+      /** -plane_dist: T_f, in metres. */
+      double plane_distance_threshold = pcl_frontier::FrontierDefaults::plane_distance_threshold;
+      /** -projected_thresh: T_p. */
+      double projected_threshold = pcl_frontier::FrontierDefaults::projected_threshold;
+      /** -threads: OpenMP threads (0: all cores). */
       unsigned int threads = 0;
-      /** Neighbour search: cell_hash (default, the fast path) or kdtree (PCL's KdTreeFLANN);
-        * the results are identical. */
-      std::string search = "cell_hash";
+      /** -search: cell_hash (default, the fast path) or kdtree (PCL's KdTreeFLANN); the
+        * results are identical. */
+      SearchKind search = SearchKind::CellHash;
       /** -voxel: the leaf size of a pcl::VoxelGrid applied to the input before detection, in
         * metres; 0 (the default) detects on the input's own points. */
       double voxel_leaf = 0.0;
       /** -score: the deciding score, plain (the method's ||P_t - P_m|| / LNR against T),
-        * confidence or learned (FrontierDecision). */
-      std::string score = "plain";
-      /** -score_thresh: the threshold of the confidence or learned decision (default 0.5). */
-      double score_threshold = 0.5;
+        * confidence or learned (pcl_frontier::kFrontierDecisionNames). */
+      pcl_frontier::FrontierDecision score = pcl_frontier::FrontierDefaults::decision;
+      /** -score_thresh: the threshold of the confidence or learned decision. */
+      double score_threshold = pcl_frontier::FrontierDefaults::confidence_threshold;
   };
 
   /** Read -radius -mpd -thresh -filter -count_thresh -plane_dist -projected_thresh -threads

@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,32 +35,17 @@ namespace pcl_frontier_cli
         std::vector<double> drifts{0.0};
     };
 
-    /** Split \a text at commas into finite numbers; false on an empty field or a non-number. */
-    bool
-    numberList (const std::string& text, std::vector<double>& values)
-    {
-      values.clear ();
-      std::stringstream stream (text);
-      std::string field;
-      while (std::getline (stream, field, ','))
-      {
-        char* end = nullptr;
-        errno = 0;
-        const double v = std::strtod (field.c_str (), &end);
-        if (field.empty () || end == field.c_str () || *end != '\0' || errno == ERANGE ||
-            !std::isfinite (v))
-          return (false);
-        values.push_back (v);
-      }
-      return (!values.empty () && text.back () != ',');
-    }
+    /** The names of --ranking: true for the nearest goal first. */
+    constexpr pcl_frontier::parse::EnumName<bool> kRankingNames[] = {{false, "utility"},
+                                                                     {true, "nearest"}};
 
     /** Read and check the --autonomous options; false after one error line. */
     bool
     parseLoop (const OptionMap& options, const pcl_frontier::World& world, LoopSettings& s)
     {
       std::vector<double> start;
-      if (!options.count ("--start") || !numberList (options.at ("--start"), start) ||
+      if (!options.count ("--start") ||
+          !pcl_frontier::parse::parseNumberList (options.at ("--start"), start) ||
           start.size () != 3)
       {
         fail ("option --start needs x,y,z (the sensor's start, metres), got '%s'.",
@@ -112,14 +96,16 @@ namespace pcl_frontier_cli
       s.loop.max_visits = static_cast<unsigned int> (visits);
       s.loop.close_scans = static_cast<unsigned int> (close);
       s.loop.close_radius = close_radius;
-      const std::string ranking =
-        options.count ("--ranking") ? options.at ("--ranking") : "nearest";
-      if (ranking != "utility" && ranking != "nearest")
+      s.loop.nearest_first = true;
+      if (options.count ("--ranking") &&
+          !pcl_frontier::parse::enumFromName (kRankingNames, options.at ("--ranking"),
+                                              s.loop.nearest_first))
       {
-        fail ("option --ranking must be utility or nearest, got '%s'.", ranking.c_str ());
+        fail ("option --ranking must be %s, got '%s'.",
+              pcl_frontier::parse::enumNames (kRankingNames).c_str (),
+              options.at ("--ranking").c_str ());
         return (false);
       }
-      s.loop.nearest_first = ranking == "nearest";
       s.loop.scan_spacing = spacing;
       const std::string methods =
         options.count ("--methods") ? options.at ("--methods") : "point_cloud,voxel";
@@ -146,7 +132,7 @@ namespace pcl_frontier_cli
       }
       if (options.count ("--pose-drift"))
       {
-        bool ok = numberList (options.at ("--pose-drift"), s.drifts);
+        bool ok = pcl_frontier::parse::parseNumberList (options.at ("--pose-drift"), s.drifts);
         for (const double d : s.drifts)
           ok = ok && d >= 0.0;
         if (!ok)

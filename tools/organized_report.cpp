@@ -4,6 +4,7 @@
  */
 #include "organized_report.h"
 
+#include <pcl_frontier/common/parse.h>
 #include <pcl_frontier/filters/frontier_decision.h>
 #include <pcl_frontier/evaluation/organized_ground_truth.h>
 #include <pcl_frontier/sim/scene_generator.h>
@@ -347,15 +348,14 @@ namespace pcl_frontier
         return (1);
       }
       const std::string value = argv[++i];
-      char* end = nullptr;
       if (arg == "--organized")
         scan = value;
       else if (arg == "--out")
         out = value;
       else if (arg == "--mpd" || arg == "--r" || arg == "--threads")
       {
-        const double number = std::strtod (value.c_str (), &end);
-        if (end == value.c_str () || *end != '\0' || !std::isfinite (number) || number < 0.0 ||
+        double number = 0.0;
+        if (!parse::parseNumber (value, number) || number < 0.0 ||
             (arg == "--r" && !(number > 1.0)))
         {
           std::fprintf (stderr, "pcl_frontier_eval: error: invalid %s value '%s'.\n", arg.c_str (),

@@ -66,7 +66,7 @@ namespace
                 "method: a point P_t is a frontier when ||P_t - P_m|| / LNR > T, P_m the mean "
                 "of the map points within LNR.\n");
     print_info ("  where options are:\n");
-    pcl_frontier_cli::printDetectionOptionsHelp ("none");
+    pcl_frontier_cli::printDetectionOptionsHelp (pcl_frontier::FrontierDefaults::filter_chain);
     print_info ("     -scores FILE        = also write every input point, in input order, with x y "
                 "z, score, neighbours, direction_x/y/z, projected_score, confidence, "
                 "confidence_rim, confidence_gap (frontier_confidence.h) and frontier (0/1)\n");

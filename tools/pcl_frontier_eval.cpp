@@ -20,7 +20,6 @@
 #include <pcl/console/print.h>
 #include <pcl/console/time.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -65,7 +64,7 @@ namespace
 
   /** r and threshold of the pictures of classified shapes (the method's figure 3.2). */
   constexpr double kPictureRatio = 3.5;
-  constexpr double kPictureThreshold = 0.22;
+  constexpr double kPictureThreshold = pcl_frontier::FrontierDefaults::threshold;
   /** Points per written ROC curve (thinRoc keeps the ends and the best point). */
   constexpr std::size_t kRocPoints = 400;
   /** A cell differing from the published value by more than this is marked in tables.md. */
@@ -77,7 +76,7 @@ namespace
       unsigned int seeds = 20;
       unsigned int first_seed = 1;
       bool quick = false;
-      double mpd = 0.1;
+      double mpd = pcl_frontier::FrontierDefaults::min_point_distance;
       double darts = 30.0;
       unsigned int threads = 0;
       bool plots = true;
@@ -100,7 +99,7 @@ namespace
       "  --seeds N           seeds pooled per cell (default 20)\n"
       "  --first-seed S      seeds are S, S + 1, ... (default 1)\n"
       "  --quick             coarse run: one seed\n"
-      "  --mpd MPD           minimal point distance of the shapes, metres (default 0.1);\n"
+      "  --mpd MPD           minimal point distance of the shapes, metres (default %g);\n"
       "                      LNR = r * MPD\n"
       "  --darts D           darts thrown per MPD^2 of surface (default 30: near\n"
       "                      saturation, about 0.66 points per MPD^2; fewer: sparser)\n"
@@ -108,17 +107,15 @@ namespace
       "  --no-plots          write the numbers only\n"
       "  --plot-script FILE  the plotting script (default %s)\n"
       "  -h, --help          this text\n",
-      program, defaultPlotScript ().c_str ());
+      program, Options ().mpd, defaultPlotScript ().c_str ());
   }
 
   bool
   parseCount (const std::string& name, const std::string& text, unsigned int low, unsigned int high,
               unsigned int& value)
   {
-    char* end = nullptr;
-    errno = 0;
-    const long parsed = std::strtol (text.c_str (), &end, 10);
-    if (text.empty () || *end != '\0' || errno == ERANGE || parsed < static_cast<long> (low) ||
+    long parsed = 0;
+    if (!pcl_frontier::parse::parseInteger (text, parsed) || parsed < static_cast<long> (low) ||
         parsed > static_cast<long> (high))
     {
       fail ("option %s: '%s' is not a whole number in [%u, %u].", name.c_str (), text.c_str (), low,
@@ -187,11 +184,7 @@ namespace
       else if (arg == "--mpd" || arg == "--darts")
       {
         double& target = arg == "--mpd" ? options.mpd : options.darts;
-        char* end = nullptr;
-        errno = 0;
-        target = std::strtod (value.c_str (), &end);
-        if (value.empty () || *end != '\0' || errno == ERANGE || !(target > 0.0) ||
-            !std::isfinite (target))
+        if (!pcl_frontier::parse::parseNumber (value, target) || !(target > 0.0))
         {
           fail ("option %s: '%s' is not a positive number.", arg.c_str (), value.c_str ());
           return (1);

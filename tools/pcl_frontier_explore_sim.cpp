@@ -48,6 +48,7 @@ namespace
   void
   printHelp (const char* program)
   {
+    const pcl_frontier::ExplorationParameters defaults;
     std::printf (
       "Usage: %s (--world FILE | --scenario tunnel|cave|urban|mine|labyrinth) "
       "[--autonomous --start x,y,z] --out DIR [options]\n"
@@ -60,10 +61,10 @@ namespace
       "  --trajectory FILE   sensor poses, x,y,z,qw,qx,qy,qz per line (default: along the "
       "scenario's centre line)\n"
       "  --seed N            world, noise and sampling seed (default 1)\n"
-      "  --mpd X             minimal point distance MPD of the map, m (default 0.1)\n"
-      "  --radius X          local neighbourhood radius LNR, m (default 0.35)\n"
-      "  --threshold X       score threshold T (default 0.22)\n"
-      "  --voxel X           VoxelGrid leaf and OctoMap resolution, m (default 0.1)\n"
+      "  --mpd X             minimal point distance MPD of the map, m (default %g)\n"
+      "  --radius X          local neighbourhood radius LNR, m (default %g)\n"
+      "  --threshold X       score threshold T (default %g)\n"
+      "  --voxel X           VoxelGrid leaf and OctoMap resolution, m (default %g)\n"
       "  --lidar NAME        os1-64 (64 x 1024, +-22.5 deg, 30 m; default) or vlp-16\n"
       "  --rings N           override the lidar's number of rings\n"
       "  --columns N         override the lidar's number of columns\n"
@@ -87,7 +88,8 @@ namespace
       "                      os_sensor) and /tf (map -> base_link -> os_sensor), 10 Hz%s\n"
       "  --out DIR           output folder: summary.csv, timings.csv, openings.csv, map.pcd,\n"
       "                      frontiers_point_cloud.pcd, frontiers_voxel.pcd, top_view.png\n",
-      program, kBagNote);
+      program, defaults.min_point_distance, defaults.radius, defaults.threshold,
+      defaults.voxel_leaf, kBagNote);
     pcl_frontier_cli::printAutonomousHelp ();
   }
 
@@ -186,6 +188,10 @@ namespace
       double seed = 1.0, noise = 0.02, step = 1.5, max_scans = 0.0;
   };
 
+  /** The names of --route. */
+  constexpr pcl_frontier::parse::EnumName<pcl_frontier::Route> kRouteNames[] = {
+    {pcl_frontier::Route::MainRoute, "main"}, {pcl_frontier::Route::AllEdges, "all"}};
+
   /** Read and check every numeric and named option; false after one error line. */
   bool
   parseSettings (const Options& options, Settings& settings)
@@ -195,8 +201,8 @@ namespace
       return (options.count (name) > 0);
     };
     pcl_frontier::ExplorationParameters& parameters = settings.parameters;
-    double voxel = 0.1, plane_projection = 0.0, hole = 0.0, threads = 0.0, rings = 0.0,
-           columns = 0.0, range = 0.0;
+    double voxel = parameters.voxel_leaf, plane_projection = 0.0, hole = 0.0, threads = 0.0,
+           rings = 0.0, columns = 0.0, range = 0.0;
     if (!integer (options, "--seed", 0, 4294967295.0, settings.seed) ||
         !number (options, "--mpd", parameters.min_point_distance) ||
         !number (options, "--radius", parameters.radius) ||
@@ -248,18 +254,22 @@ namespace
     parameters.threads = static_cast<unsigned int> (threads);
     if (has ("--search"))
     {
-      if (options.at ("--search") == "kdtree" && parameters.hole_filter)
+      pcl_frontier_cli::SearchKind search = pcl_frontier_cli::SearchKind::CellHash;
+      const bool known = pcl_frontier::parse::enumFromName (pcl_frontier_cli::kSearchNames,
+                                                            options.at ("--search"), search);
+      if (search == pcl_frontier_cli::SearchKind::KdTree && parameters.hole_filter)
       {
         fail ("--hole 1 needs --search cell_hash (the kd-tree update looks within LNR only).");
         return (false);
       }
-      if (options.at ("--search") == "kdtree")
-        parameters.search = pcl_frontier::ExplorationSearch::KdTree;
-      else if (options.at ("--search") != "cell_hash")
+      if (!known)
       {
-        fail ("unknown --search '%s': use cell_hash or kdtree.", options.at ("--search").c_str ());
+        fail ("unknown --search '%s': use %s.", options.at ("--search").c_str (),
+              pcl_frontier::parse::enumNames (pcl_frontier_cli::kSearchNames).c_str ());
         return (false);
       }
+      if (search == pcl_frontier_cli::SearchKind::KdTree)
+        parameters.search = pcl_frontier::ExplorationSearch::KdTree;
     }
 
     pcl_frontier::BeamPattern& pattern = settings.pattern;
@@ -274,15 +284,12 @@ namespace
       pattern.columns = static_cast<int> (columns);
     if (range > 0.0)
       pattern.max_range = range;
-    if (has ("--route"))
+    if (has ("--route") &&
+        !pcl_frontier::parse::enumFromName (kRouteNames, options.at ("--route"), settings.route))
     {
-      if (options.at ("--route") == "all")
-        settings.route = pcl_frontier::Route::AllEdges;
-      else if (options.at ("--route") != "main")
-      {
-        fail ("unknown --route '%s': use main or all.", options.at ("--route").c_str ());
-        return (false);
-      }
+      fail ("unknown --route '%s': use %s.", options.at ("--route").c_str (),
+            pcl_frontier::parse::enumNames (kRouteNames).c_str ());
+      return (false);
     }
     return (true);
   }

@@ -16,12 +16,10 @@
 #include <pcl/console/print.h>
 #include <pcl/console/time.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -31,6 +29,10 @@ namespace
 {
   const char* const kCsvHeader =
     "rank,size,goal_x,goal_y,goal_z,dir_x,dir_y,dir_z,centroid_x,centroid_y,centroid_z,utility";
+
+  /** The tool's filter chain unless -filter is given: goals on object edges are useless, so it
+    * removes them (doc/tools.md), where the other front ends chain none. */
+  constexpr const char* kGoalsFilterChain = "plane_projection";
 
   void
   printHelp (const char* program)
@@ -42,7 +44,7 @@ namespace
                 "(tolerance LNR + MPD / 2), each with a goal beyond it, ranked by the utility "
                 "size - distance from the robot to the goal (in points and metres).\n");
     print_info ("  where options are:\n");
-    pcl_frontier_cli::printDetectionOptionsHelp ("plane_projection");
+    pcl_frontier_cli::printDetectionOptionsHelp (kGoalsFilterChain);
     print_info ("     -robot x,y,z        = robot position in metres, for the ranking (default: ");
     print_value ("0,0,0");
     print_info (")\n");
@@ -64,20 +66,8 @@ namespace
   bool
   parsePosition (const std::string& text, Eigen::Vector3f& position)
   {
-    std::stringstream parts (text);
-    std::string part;
     std::vector<double> values;
-    while (std::getline (parts, part, ','))
-    {
-      char* end = nullptr;
-      errno = 0;
-      const double value = std::strtod (part.c_str (), &end);
-      if (part.empty () || end == part.c_str () || *end != '\0' || errno == ERANGE ||
-          !std::isfinite (value))
-        return (false);
-      values.push_back (value);
-    }
-    if (values.size () != 3 || (!text.empty () && text.back () == ','))
+    if (!pcl_frontier::parse::parseNumberList (text, values) || values.size () != 3)
       return (false);
     position = Eigen::Vector3f (static_cast<float> (values[0]), static_cast<float> (values[1]),
                                 static_cast<float> (values[2]));
@@ -213,7 +203,7 @@ main (int argc, char** argv)
   const std::string& csv_file = files[1];
 
   pcl_frontier_cli::DetectionOptions options;
-  options.filter_names = "plane_projection";
+  options.filter_names = kGoalsFilterChain;
   if (!pcl_frontier_cli::parseDetectionOptions (argc, argv, options))
     return (1);
 

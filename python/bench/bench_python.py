@@ -60,7 +60,7 @@ def cpp_times(build, path, runs, mode):
 def python_times(array, confidence):
     """Wall clock and CPU time (every thread of the process) of one detect(), ms."""
     start, cpu_start = time.perf_counter(), time.process_time()
-    indices, _ = pf.detect(array, confidence=confidence)
+    indices, _ = pf.detect(array, filters="count", confidence=confidence)
     cpu = 1000.0 * (time.process_time() - cpu_start)
     return 1000.0 * (time.perf_counter() - start), cpu, len(indices)
 

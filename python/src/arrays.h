@@ -10,6 +10,7 @@
 #pragma once
 
 #include <pcl_frontier/common/point_types.h>
+#include <pcl_frontier/filters/frontier_defaults.h>
 #include <pcl_frontier/filters/frontier_detection.h>
 
 #include <pcl/point_cloud.h>
@@ -103,11 +104,11 @@ namespace pcl_frontier_python
       /** \brief none, count, plane_distance, plane_projection, in chain order. */
       std::vector<std::string> names;
       /** \brief Largest neighbour count of a frontier (0: derived from LNR and MPD). */
-      double count_threshold = 0.0;
+      double count_threshold = pcl_frontier::FrontierDefaults::count_threshold;
       /** \brief Largest distance of P_t from its fitted plane, metres. */
-      double plane_distance = 0.05;
+      double plane_distance = pcl_frontier::FrontierDefaults::plane_distance_threshold;
       /** \brief Threshold on the projected score. */
-      double projected_threshold = 0.20;
+      double projected_threshold = pcl_frontier::FrontierDefaults::projected_threshold;
   };
 
   /** \brief Set MPD, LNR, T, the threads, the CLIs' default search (a CellHash) and the filter

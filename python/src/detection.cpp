@@ -366,6 +366,7 @@ namespace pcl_frontier_python
                       "), utility=" + std::to_string (c.utility) + ")");
             });
 
+    using Defaults = pcl_frontier::FrontierDefaults;
     m.def ("detect", &detect,
            "The frontier points of a map (FrontierDetection, the mean-vector method).\n\n"
            "points: (N, 3) float32 or float64 array (NaN rows are kept, never frontiers).\n"
@@ -373,15 +374,16 @@ namespace pcl_frontier_python
            "structured record per row (score, neighbours, direction (3,), projected_score, "
            "confidence; without the last two when confidence=False, which skips their "
            "second pass over the map).",
-           "points"_a, "mpd"_a = 0.1, "radius"_a = 0.35, "threshold"_a = 0.22,
-           "filters"_a = py::make_tuple ("count"), "threads"_a = 0, py::kw_only (),
-           "count_threshold"_a = 0.0, "plane_distance"_a = 0.05, "projected_threshold"_a = 0.20,
-           "confidence"_a = true);
+           "points"_a, "mpd"_a = Defaults::min_point_distance, "radius"_a = Defaults::radius,
+           "threshold"_a = Defaults::threshold, "filters"_a = Defaults::filter_chain,
+           "threads"_a = 0, py::kw_only (), "count_threshold"_a = Defaults::count_threshold,
+           "plane_distance"_a = Defaults::plane_distance_threshold,
+           "projected_threshold"_a = Defaults::projected_threshold, "confidence"_a = true);
     m.def ("mean_vector", &meanVector,
            "The mean-vector score ||P_t - P_m|| / LNR of every row (MeanVectorEstimation).\n\n"
            "Returns (scores, directions): float32 (N,) and float32 (N, 3), NaN and zero for a "
            "non-finite row.",
-           "points"_a, "radius"_a = 0.35, "threads"_a = 0);
+           "points"_a, "radius"_a = Defaults::radius, "threads"_a = 0);
     m.def ("goals", &goals,
            "Exploration goals from the frontier points (FrontierClustering), best first.\n\n"
            "frontier_indices and scores as detect() returns them. Returns a list of Goal, or with "

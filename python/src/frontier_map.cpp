@@ -139,14 +139,17 @@ namespace pcl_frontier_python
                       ", stopped_frontier=" + std::to_string (c.stopped_frontier.size ()) + ")");
             });
 
+    using Defaults = pcl_frontier::FrontierDefaults;
     py::class_<FrontierMap> (
       m, "FrontierMap",
       "A point-cloud map kept at the minimal point distance MPD (PointCloudMap) and its frontier "
       "labels, updated incrementally (IncrementalFrontiers): insert scans, then update().")
       .def (py::init<double, double, double, const py::handle&, int, double, double, double> (),
-            "mpd"_a = 0.1, "radius"_a = 0.35, "threshold"_a = 0.22,
-            "filters"_a = py::make_tuple ("count"), "threads"_a = 0, py::kw_only (),
-            "count_threshold"_a = 0.0, "plane_distance"_a = 0.05, "projected_threshold"_a = 0.20)
+            "mpd"_a = Defaults::min_point_distance, "radius"_a = Defaults::radius,
+            "threshold"_a = Defaults::threshold, "filters"_a = Defaults::filter_chain,
+            "threads"_a = 0, py::kw_only (), "count_threshold"_a = Defaults::count_threshold,
+            "plane_distance"_a = Defaults::plane_distance_threshold,
+            "projected_threshold"_a = Defaults::projected_threshold)
       .def ("insert", &FrontierMap::insert,
             "Insert a scan: (N, 3) points in the sensor frame and the sensor pose, a 4x4 matrix or "
             "(position, quaternion (x, y, z, w)); pose None: points already in the map frame. "

@@ -67,7 +67,7 @@ namespace pcl_frontier_ros
   {
     pcl_frontier::ExplorerParameters p;
     const ros::NodeHandle& n = private_node_;
-    if (!readNumber (n, "mpd", p.mpd) || !readNumber (n, "radius", p.radius) ||
+    if (!readNumber (n, "mpd", p.min_point_distance) || !readNumber (n, "radius", p.radius) ||
         !readNumber (n, "threshold", p.threshold) || !readString (n, "filter", p.filter) ||
         !readNumber (n, "min_cluster_size", p.min_cluster_size) ||
         !readNumber (n, "cluster_tolerance", p.cluster_tolerance) ||
@@ -82,7 +82,10 @@ namespace pcl_frontier_ros
       return (false);
     }
     NodeParameters& q = parameters_;
-    if (!readString (n, "input", q.input) || !readString (n, "map_cloud_mode", q.map_cloud_mode) ||
+    using pcl_frontier::parse::enumName;
+    std::string input = enumName (kInputNames, q.input);
+    std::string map_cloud_mode = enumName (kMapCloudModeNames, q.map_cloud_mode);
+    if (!readString (n, "input", input) || !readString (n, "map_cloud_mode", map_cloud_mode) ||
         !readString (n, "map_frame", q.map_frame) ||
         !readString (n, "robot_frame", q.robot_frame) ||
         !readNumber (n, "map_publish_period", q.map_publish_period) ||
@@ -94,10 +97,13 @@ namespace pcl_frontier_ros
                  value.c_str (), rule);
       return (false);
     };
-    if (q.input != "scan" && q.input != "map")
-      return (bad ("input", q.input, "must be scan or map"));
-    if (q.map_cloud_mode != "whole" && q.map_cloud_mode != "new")
-      return (bad ("map_cloud_mode", q.map_cloud_mode, "must be whole or new"));
+    using pcl_frontier::parse::enumFromName;
+    using pcl_frontier::parse::enumNames;
+    if (!enumFromName (kInputNames, input, q.input))
+      return (bad ("input", input, ("must be " + enumNames (kInputNames)).c_str ()));
+    if (!enumFromName (kMapCloudModeNames, map_cloud_mode, q.map_cloud_mode))
+      return (bad ("map_cloud_mode", map_cloud_mode,
+                   ("must be " + enumNames (kMapCloudModeNames)).c_str ()));
     if (q.map_frame.empty ())
       return (bad ("map_frame", "''", "must name a frame"));
     if (!(q.map_publish_period >= 0.0) || !std::isfinite (q.map_publish_period))
@@ -127,14 +133,14 @@ namespace pcl_frontier_ros
       private_node_.advertiseService ("clear_blacklist", &FrontierNode::clearBlacklist, this);
     blacklist_subscriber_ =
       node_.subscribe ("blacklist_point", 10, &FrontierNode::blacklistCallback, this);
-    if (parameters_.input == "scan")
+    if (parameters_.input == NodeInput::Scan)
       input_subscriber_ = node_.subscribe ("scan", 10, &FrontierNode::scanCallback, this);
     else
       input_subscriber_ = node_.subscribe ("map_cloud_in", 2, &FrontierNode::mapCallback, this);
     ROS_INFO ("pcl_frontier: %s from %s in frame %s (MPD %g m, LNR %g m, T %g, filter %s).",
-              parameters_.input == "scan" ? "mapping scans" : "taking the SLAM map",
+              parameters_.input == NodeInput::Scan ? "mapping scans" : "taking the SLAM map",
               input_subscriber_.getTopic ().c_str (), parameters_.map_frame.c_str (),
-              explorer_.getParameters ().mpd, explorer_.getParameters ().radius,
+              explorer_.getParameters ().min_point_distance, explorer_.getParameters ().radius,
               explorer_.getParameters ().threshold, explorer_.getParameters ().filter.c_str ());
     return (true);
   }
@@ -180,9 +186,7 @@ namespace pcl_frontier_ros
     pcl::fromROSMsg (*msg, cloud);
     if (msg->header.frame_id != parameters_.map_frame)
       pcl::transformPointCloud (cloud, cloud, pose);
-    explorer_.insertMap (cloud, parameters_.map_cloud_mode == "whole"
-                                  ? pcl_frontier::FrontierExplorer::MapUpdate::Whole
-                                  : pcl_frontier::FrontierExplorer::MapUpdate::NewPoints);
+    explorer_.insertMap (cloud, parameters_.map_cloud_mode);
     updateRobotPosition (msg->header.stamp);
     publishResults (msg->header.stamp);
   }
@@ -326,7 +330,7 @@ namespace pcl_frontier_ros
       points.id = arrow.id = label.id = static_cast<int> (rank);
       points.ns = "clusters";
       points.type = visualization_msgs::Marker::POINTS;
-      points.scale.x = points.scale.y = 0.5 * explorer_.getParameters ().mpd;
+      points.scale.x = points.scale.y = 0.5 * explorer_.getParameters ().min_point_distance;
       points.color = rankColour (rank);
       points.pose.orientation.w = 1.0;
       for (const pcl::index_t i : g.indices)

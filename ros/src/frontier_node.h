@@ -8,6 +8,7 @@
  */
 #pragma once
 
+#include <pcl_frontier/common/parse.h>
 #include <pcl_frontier/exploration/frontier_explorer.h>
 
 #include <geometry_msgs/PointStamped.h>
@@ -23,15 +24,34 @@
 
 namespace pcl_frontier_ros
 {
+  /** \brief What the node maps: its ~input. */
+  enum class NodeInput
+  {
+    /** The scans of `scan`, placed with tf ("scan"). */
+    Scan,
+    /** A SLAM map from `map_cloud_in` ("map"). */
+    Map
+  };
+
+  /** \brief The names of ~input. */
+  constexpr pcl_frontier::parse::EnumName<NodeInput> kInputNames[] = {{NodeInput::Scan, "scan"},
+                                                                      {NodeInput::Map, "map"}};
+
+  /** \brief The names of ~map_cloud_mode. */
+  constexpr pcl_frontier::parse::EnumName<pcl_frontier::FrontierExplorer::MapUpdate>
+    kMapCloudModeNames[] = {{pcl_frontier::FrontierExplorer::MapUpdate::Whole, "whole"},
+                            {pcl_frontier::FrontierExplorer::MapUpdate::NewPoints, "new"}};
+
   /** \brief The node's settings beyond the library's (pcl_frontier::ExplorerParameters). */
   struct NodeParameters
   {
       /** \brief ~input: scan (build the map from `scan` and tf; default) or map (take a SLAM map
         * from `map_cloud_in`). */
-      std::string input = "scan";
+      NodeInput input = NodeInput::Scan;
       /** \brief ~map_cloud_mode: whole (each `map_cloud_in` message is the whole map; default) or
         * new (only the points the SLAM map added). */
-      std::string map_cloud_mode = "whole";
+      pcl_frontier::FrontierExplorer::MapUpdate map_cloud_mode =
+        pcl_frontier::FrontierExplorer::MapUpdate::Whole;
       /** \brief ~map_frame: the frame of the map and of every output (default map). */
       std::string map_frame = "map";
       /** \brief ~robot_frame: the robot's frame, whose position ranks the goals (default

@@ -3,7 +3,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """exploration.launch in the build tree's ROS package layout, without a master: roslaunch finds
 the built node (the nodelet with manager:=, the voxel baseline with voxel_baseline:=), and sets every parameter the node reads
-under the node's private name, in the namespace given by ns:=."""
+under the node's private name, in the namespace given by ns:=, only when its argument is
+given (so that the node's own defaults, FrontierDefaults', hold otherwise)."""
 import os
 import shutil
 import subprocess
@@ -14,6 +15,10 @@ import tempfile
 PARAMETERS = {"input", "map_cloud_mode", "map_frame", "robot_frame", "mpd", "radius", "threshold",
               "filter", "min_cluster_size", "standoff", "blacklist_radius", "map_publish_period",
               "threads"}
+# Values, other than the node's defaults, that the arguments of the numeric parameters are given.
+SETTINGS = {"mpd": 0.2, "radius": 0.7, "threshold": 0.3, "filter": "count", "min_cluster_size": 7,
+            "standoff": 2.5, "blacklist_radius": 1.5, "map_publish_period": 4.0, "threads": 2,
+            "input": "map", "map_cloud_mode": "new"}
 
 
 def roslaunch(env, *args):
@@ -52,13 +57,30 @@ def check(env, node):
     print(("ok    " if ok else "FAIL  ") + "voxel_baseline:=true runs pcl_frontier_voxel_node")
     failures += not ok
     code, out = roslaunch(env, "--dump-params", "pcl_frontier", "exploration.launch", "ns:=robot1")
-    names = {line.split(":")[0][len("/robot1/pcl_frontier/"):] for line in out.splitlines()
-             if line.startswith("/robot1/pcl_frontier/")}
-    ok = code == 0 and names == PARAMETERS
-    print(("ok    " if ok else "FAIL  ") + "parameters under /robot1/pcl_frontier: " +
-          ", ".join(sorted(names)))
+    values = dumped(out, "/robot1/pcl_frontier/")
+    ok = code == 0 and values == {}
+    print(("ok    " if ok else "FAIL  ") + "by default the launch file sets no parameter (the "
+          "node's own defaults hold): " + ", ".join(sorted(values)))
+    failures += not ok
+    given = {name: SETTINGS.get(name, name + "_value") for name in PARAMETERS}
+    code, out = roslaunch(env, "--dump-params", "pcl_frontier", "exploration.launch", "ns:=robot1",
+                          *("%s:=%s" % item for item in given.items()))
+    values = dumped(out, "/robot1/pcl_frontier/")
+    ok = code == 0 and values == {name: str(value) for name, value in given.items()}
+    print(("ok    " if ok else "FAIL  ") + "each argument sets its parameter under "
+          "/robot1/pcl_frontier: " + ", ".join(sorted(values)))
     failures += not ok
     return 1 if failures else 0
+
+
+def dumped(out, prefix):
+    """The parameters of roslaunch --dump-params under prefix, name -> value as text."""
+    values = {}
+    for line in out.splitlines():
+        if line.startswith(prefix):
+            name, value = line[len(prefix):].split(":", 1)
+            values[name] = value.strip().strip("'")
+    return values
 
 
 if __name__ == "__main__":

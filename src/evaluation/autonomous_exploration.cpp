@@ -6,6 +6,7 @@
 #include <pcl_frontier/exploration/frontier_clustering.h>
 #include <pcl_frontier/exploration/goal_pose_finder.h>
 #include <pcl_frontier/exploration/grid_planner.h>
+#include <pcl_frontier/common/parse.h>
 
 #include "../sim/sim_random.h"
 
@@ -151,31 +152,24 @@ namespace pcl_frontier
     };
   } // namespace
 
+  namespace
+  {
+    constexpr parse::EnumName<ExplorationMethod> kMethodNames[] = {
+      {ExplorationMethod::PointCloud, "point_cloud"},
+      {ExplorationMethod::Voxel, "voxel"},
+      {ExplorationMethod::VoxelNearest, "voxel_nearest"}};
+  } // namespace
+
   const char*
   methodName (ExplorationMethod method)
   {
-    switch (method)
-    {
-      case ExplorationMethod::Voxel:
-        return ("voxel");
-      case ExplorationMethod::VoxelNearest:
-        return ("voxel_nearest");
-      default:
-        return ("point_cloud");
-    }
+    return (parse::enumName (kMethodNames, method, "point_cloud"));
   }
 
   bool
   parseExplorationMethod (const std::string& name, ExplorationMethod& method)
   {
-    for (const auto m :
-         {ExplorationMethod::PointCloud, ExplorationMethod::Voxel, ExplorationMethod::VoxelNearest})
-      if (name == methodName (m))
-      {
-        method = m;
-        return (true);
-      }
-    return (false);
+    return (parse::enumFromName (kMethodNames, name, method));
   }
 
   bool

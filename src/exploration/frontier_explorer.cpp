@@ -35,9 +35,9 @@ namespace pcl_frontier
   std::string
   FrontierExplorer::checkParameters (const ExplorerParameters& p)
   {
-    if (!(p.mpd > 0.0) || !std::isfinite (p.mpd))
-      return (describe ("mpd", p.mpd, "must be a finite distance > 0 m"));
-    if (!(p.radius > p.mpd) || !std::isfinite (p.radius))
+    if (!(p.min_point_distance > 0.0) || !std::isfinite (p.min_point_distance))
+      return (describe ("mpd", p.min_point_distance, "must be a finite distance > 0 m"));
+    if (!(p.radius > p.min_point_distance) || !std::isfinite (p.radius))
       return (describe ("radius", p.radius, "must be a finite distance > mpd"));
     if (!(p.threshold > 0.0 && p.threshold < 1.0))
       return (describe ("threshold", p.threshold, "must lie in (0, 1)"));
@@ -71,7 +71,7 @@ namespace pcl_frontier
       return (false);
     }
     parameters_ = parameters;
-    map_->setMinPointDistance (parameters_.mpd);
+    map_->setMinPointDistance (parameters_.min_point_distance);
     map_->setNumberOfThreads (static_cast<unsigned int> (parameters_.threads));
     frontiers_->setDetector (makeDetector ());
     frontiers_->recompute ();
@@ -82,7 +82,7 @@ namespace pcl_frontier
   FrontierExplorer::makeDetector () const
   {
     auto detector = pcl::make_shared<FrontierDetection<Point> > ();
-    detector->setMinPointDistance (parameters_.mpd);
+    detector->setMinPointDistance (parameters_.min_point_distance);
     detector->setRadiusSearch (parameters_.radius);
     detector->setThreshold (parameters_.threshold);
     detector->setNumberOfThreads (static_cast<unsigned int> (parameters_.threads));
@@ -96,7 +96,7 @@ namespace pcl_frontier
   FrontierExplorer::reset ()
   {
     map_ = std::make_unique<PointCloudMap<Point> > ();
-    map_->setMinPointDistance (parameters_.mpd);
+    map_->setMinPointDistance (parameters_.min_point_distance);
     map_->setNumberOfThreads (static_cast<unsigned int> (parameters_.threads));
     frontiers_ = std::make_unique<IncrementalFrontiers<Point> > ();
     frontiers_->setDetector (makeDetector ());
@@ -112,7 +112,7 @@ namespace pcl_frontier
     input->is_dense = false; // let VoxelGrid skip non-finite returns
     PointCloud filtered;
     pcl::VoxelGrid<Point> voxel;
-    const float leaf = static_cast<float> (parameters_.mpd);
+    const float leaf = static_cast<float> (parameters_.min_point_distance);
     voxel.setLeafSize (leaf, leaf, leaf);
     voxel.setInputCloud (input);
     voxel.filter (filtered);

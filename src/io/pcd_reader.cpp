@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/io/pcd_reader.h>
+#include <pcl_frontier/common/parse.h>
 
 #include <pcl/io/lzf.h>
 
@@ -308,12 +309,8 @@ namespace pcl_frontier
             if (values.size () != 7)
               return ("its VIEWPOINT line needs 7 values (tx ty tz qw qx qy qz)");
             for (int i = 0; i < 7; ++i)
-            {
-              char* end = nullptr;
-              v[i] = std::strtod (values[i].c_str (), &end);
-              if (end == values[i].c_str () || *end != '\0' || !std::isfinite (v[i]))
+              if (!parse::parseNumber (values[i], v[i]))
                 return ("its VIEWPOINT line has an invalid value");
-            }
             header.origin = Eigen::Vector4f (static_cast<float> (v[0]), static_cast<float> (v[1]),
                                              static_cast<float> (v[2]), 0.0f);
             header.orientation =

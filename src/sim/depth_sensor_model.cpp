@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/sim/depth_sensor_model.h>
+#include <pcl_frontier/common/parse.h>
 
 namespace pcl_frontier
 {
@@ -62,31 +63,37 @@ namespace pcl_frontier
             margin (margin_right) && margin (margin_top) && margin (margin_bottom));
   }
 
+  namespace
+  {
+    constexpr parse::EnumName<DepthSensorType> kDepthSensorNames[] = {
+      {DepthSensorType::Ideal, "ideal"},
+      {DepthSensorType::StructuredLight, "kinect"},
+      {DepthSensorType::TimeOfFlight, "tof"}};
+  } // namespace
+
   std::string
   depthSensorName (DepthSensorType type)
   {
-    switch (type)
-    {
-      case DepthSensorType::StructuredLight:
-        return ("kinect");
-      case DepthSensorType::TimeOfFlight:
-        return ("tof");
-      default:
-        return ("ideal");
-    }
+    return (parse::enumName (kDepthSensorNames, type, "ideal"));
   }
 
   bool
   parseDepthSensor (const std::string& name, DepthSensorModel& model)
   {
-    if (name == "ideal")
-      model = DepthSensorModel ();
-    else if (name == "kinect")
-      model = DepthSensorModel::kinect ();
-    else if (name == "tof")
-      model = DepthSensorModel::timeOfFlight ();
-    else
+    DepthSensorType type = DepthSensorType::Ideal;
+    if (!parse::enumFromName (kDepthSensorNames, name, type))
       return (false);
+    switch (type)
+    {
+      case DepthSensorType::StructuredLight:
+        model = DepthSensorModel::kinect ();
+        break;
+      case DepthSensorType::TimeOfFlight:
+        model = DepthSensorModel::timeOfFlight ();
+        break;
+      default:
+        model = DepthSensorModel ();
+    }
     return (true);
   }
 } // namespace pcl_frontier

@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/sim/scene_generator.h>
+#include <pcl_frontier/common/parse.h>
 
 #include "sim/sim_random.h"
 
@@ -313,26 +314,19 @@ namespace pcl_frontier
     }
   } // namespace
 
+  namespace
+  {
+    constexpr parse::EnumName<SceneFamily> kSceneFamilyNames[] = {
+      {SceneFamily::Table, "table"},       {SceneFamily::Room, "room"},
+      {SceneFamily::Office, "office"},     {SceneFamily::People, "people"},
+      {SceneFamily::TableTop, "tabletop"}, {SceneFamily::Shelves, "shelves"},
+      {SceneFamily::Corridor, "corridor"}};
+  } // namespace
+
   std::string
   sceneFamilyName (SceneFamily family)
   {
-    switch (family)
-    {
-      case SceneFamily::Room:
-        return ("room");
-      case SceneFamily::Office:
-        return ("office");
-      case SceneFamily::People:
-        return ("people");
-      case SceneFamily::TableTop:
-        return ("tabletop");
-      case SceneFamily::Shelves:
-        return ("shelves");
-      case SceneFamily::Corridor:
-        return ("corridor");
-      default:
-        return ("table");
-    }
+    return (parse::enumName (kSceneFamilyNames, family, "table"));
   }
 
   std::vector<SceneFamily>
@@ -346,13 +340,7 @@ namespace pcl_frontier
   bool
   parseSceneFamily (const std::string& name, SceneFamily& family)
   {
-    for (const SceneFamily f : allSceneFamilies ())
-      if (sceneFamilyName (f) == name)
-      {
-        family = f;
-        return (true);
-      }
-    return (false);
+    return (parse::enumFromName (kSceneFamilyNames, name, family));
   }
 
   OrganizedScene

@@ -5,6 +5,7 @@
 #include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl_frontier/sim/dart_sampler.h>
+#include <pcl_frontier/common/parse.h>
 
 #include "sim/sim_random.h"
 
@@ -199,33 +200,24 @@ namespace pcl_frontier
     }
   } // namespace
 
+  namespace
+  {
+    constexpr parse::EnumName<Shape> kShapeNames[] = {{Shape::Plane, "plane"},
+                                                      {Shape::Cube, "cube"},
+                                                      {Shape::Sphere, "sphere"},
+                                                      {Shape::Tunnel, "tunnel"}};
+  } // namespace
+
   std::string
   shapeName (Shape shape)
   {
-    switch (shape)
-    {
-      case Shape::Plane:
-        return ("plane");
-      case Shape::Cube:
-        return ("cube");
-      case Shape::Sphere:
-        return ("sphere");
-      case Shape::Tunnel:
-        return ("tunnel");
-    }
-    return ("unknown");
+    return (parse::enumName (kShapeNames, shape, "unknown"));
   }
 
   bool
   parseShape (const std::string& name, Shape& shape)
   {
-    for (const Shape s : allShapes ())
-      if (shapeName (s) == name)
-      {
-        shape = s;
-        return (true);
-      }
-    return (false);
+    return (parse::enumFromName (kShapeNames, name, shape));
   }
 
   std::vector<Shape>

@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/sim/trajectory.h>
+#include <pcl_frontier/common/parse.h>
 
 #include <pcl/console/print.h>
 
@@ -26,15 +27,10 @@ namespace pcl_frontier
       std::string field;
       while (std::getline (stream, field, ','))
       {
-        const char* begin = field.c_str ();
-        char* end = nullptr;
-        errno = 0;
-        const double value = std::strtod (begin, &end);
-        if (end == begin || errno == ERANGE || !std::isfinite (value))
-          return (false);
-        while (*end == ' ' || *end == '\t' || *end == '\r')
-          ++end;
-        if (*end != '\0')
+        // White space may follow a number (a CR line end, aligned columns).
+        field.erase (field.find_last_not_of (" \t\r") + 1);
+        double value = 0.0;
+        if (!parse::parseNumber (field, value))
           return (false);
         values.push_back (value);
       }

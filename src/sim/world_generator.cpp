@@ -5,6 +5,7 @@
 #include <pcl_frontier/sim/world_generator.h>
 
 #include "sim/sim_random.h"
+#include <pcl_frontier/common/parse.h>
 
 #include <pcl/console/print.h>
 
@@ -1074,38 +1075,24 @@ namespace pcl_frontier
       world.centre_line = std::move (line);
       return (world);
     }
+
+    constexpr parse::EnumName<WorldType> kWorldTypeNames[] = {{WorldType::Tunnel, "tunnel"},
+                                                              {WorldType::Cave, "cave"},
+                                                              {WorldType::Urban, "urban"},
+                                                              {WorldType::Mine, "mine"},
+                                                              {WorldType::Labyrinth, "labyrinth"}};
   } // namespace
 
   std::string
   worldTypeName (WorldType type)
   {
-    switch (type)
-    {
-      case WorldType::Tunnel:
-        return ("tunnel");
-      case WorldType::Cave:
-        return ("cave");
-      case WorldType::Urban:
-        return ("urban");
-      case WorldType::Mine:
-        return ("mine");
-      case WorldType::Labyrinth:
-        return ("labyrinth");
-    }
-    return ("unknown");
+    return (parse::enumName (kWorldTypeNames, type, "unknown"));
   }
 
   bool
   parseWorldType (const std::string& name, WorldType& type)
   {
-    for (const WorldType t : {WorldType::Tunnel, WorldType::Cave, WorldType::Urban, WorldType::Mine,
-                              WorldType::Labyrinth})
-      if (worldTypeName (t) == name)
-      {
-        type = t;
-        return (true);
-      }
-    return (false);
+    return (parse::enumFromName (kWorldTypeNames, name, type));
   }
 
   World

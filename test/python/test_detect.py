@@ -53,6 +53,26 @@ def test_detect_equals_the_cli(cloud, tmp_path, filters):
     assert len(indices) > 0
 
 
+def test_the_defaults_are_the_clis(cloud, tmp_path):
+    """detect() without options is pcl_frontier_detect without options: the plain score, no
+    false-positive filter, the same MPD, LNR and T."""
+    points = cloud.astype(np.float32)
+    pcd.write_xyz(tmp_path / "map.pcd", points)
+    subprocess.run(
+        [cli("PCL_FRONTIER_DETECT"), str(tmp_path / "map.pcd"), str(tmp_path / "out.pcd"),
+         "-scores", str(tmp_path / "scores.pcd")],
+        check=True, capture_output=True)
+    expected = pcd.read(tmp_path / "scores.pcd")
+
+    indices, _ = pf.detect(points)
+    unfiltered, _ = pf.detect(points, filters="none")
+    counted, _ = pf.detect(points, filters="count")
+
+    np.testing.assert_array_equal(indices, np.flatnonzero(expected["frontier"]))
+    np.testing.assert_array_equal(indices, unfiltered)
+    assert len(counted) < len(indices)
+
+
 def test_scores_are_one_structured_record_per_row(cloud):
     indices, scores = pf.detect(cloud)
     assert scores.dtype == pf.SCORE_DTYPE

@@ -44,6 +44,19 @@ def test_the_incremental_frontiers_equal_a_full_detection():
     assert len(frontier_map.frontiers) > 0
 
 
+def test_the_default_map_detects_as_the_default_detect():
+    """FrontierMap() and detect() share their defaults: the plain score, no filter chained."""
+    frontier_map = pf.FrontierMap()
+    for sensor, pose, _, _ in scans_of(plane_with_hole()):
+        frontier_map.insert(sensor, pose)
+        frontier_map.update()
+    default_indices, _ = pf.detect(frontier_map.points)
+    unfiltered, _ = pf.detect(frontier_map.points, filters="none")
+    np.testing.assert_array_equal(frontier_map.frontiers, default_indices)
+    np.testing.assert_array_equal(default_indices, unfiltered)
+    assert len(default_indices) > 0
+
+
 def test_a_4x4_pose_and_position_quaternion_give_the_same_map():
     points = plane_with_hole()
     by_matrix, by_quaternion = pf.FrontierMap(), pf.FrontierMap()

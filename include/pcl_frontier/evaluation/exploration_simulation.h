@@ -9,6 +9,7 @@
  */
 #pragma once
 
+#include <pcl_frontier/filters/frontier_defaults.h>
 #include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/mapping/incremental_frontiers.h>
 #include <pcl_frontier/sim/lidar_simulator.h>
@@ -44,12 +45,13 @@ namespace pcl_frontier
   /** \brief The parameters of both methods in an ExplorationSimulation. */
   struct ExplorationParameters
   {
-      /** \brief Minimal point distance MPD of the point-cloud map, in metres (default 0.1). */
-      double min_point_distance = 0.1;
-      /** \brief Local neighbourhood radius LNR, in metres (default 0.35). */
-      double radius = 0.35;
-      /** \brief Score threshold T (default 0.22). */
-      double threshold = 0.22;
+      /** \brief Minimal point distance MPD of the point-cloud map, in metres (default
+        * FrontierDefaults::min_point_distance). */
+      double min_point_distance = FrontierDefaults::min_point_distance;
+      /** \brief Local neighbourhood radius LNR, in metres (default FrontierDefaults::radius). */
+      double radius = FrontierDefaults::radius;
+      /** \brief Score threshold T (default FrontierDefaults::threshold). */
+      double threshold = FrontierDefaults::threshold;
       /** \brief Leaf size of the pcl::VoxelGrid applied to each scan, in metres (default 0.1). */
       double voxel_leaf = 0.1;
       /** \brief OctoMap resolution of the voxel baseline, in metres (default 0.1). */
@@ -57,8 +59,9 @@ namespace pcl_frontier
       /** \brief Also run the chain with the PlaneProjectionFilter instead of the
         * NeighbourCountFilter (default false). */
       bool plane_projection = false;
-      /** \brief T_p of the PlaneProjectionFilter (default 0.20). */
-      double projected_threshold = 0.20;
+      /** \brief T_p of the PlaneProjectionFilter (default
+        * FrontierDefaults::projected_threshold). */
+      double projected_threshold = FrontierDefaults::projected_threshold;
       /** \brief Append the HoleFilter, with its defaults, to each chain (default false); needs
         * ExplorationSearch::CellHash. */
       bool hole_filter = false;

@@ -8,24 +8,29 @@
  */
 #pragma once
 
+#include <pcl_frontier/filters/frontier_defaults.h>
+
 #include <string>
 
 namespace pcl_frontier
 {
   /** \brief The settings of a FrontierExplorer. Field names are those of the ROS node's private
-    * parameters (~mpd, ~radius, ...), so one check serves every front end. */
+    * parameters (~radius, ~threshold, ...; ~mpd sets min_point_distance), so one check serves
+    * every front end. The method's defaults are FrontierDefaults'. */
   struct ExplorerParameters
   {
-      /** \brief Minimal point distance MPD of the map, in metres (default 0.1; > 0); also the
-        * pcl::VoxelGrid leaf size of the scans. */
-      double mpd = 0.1;
-      /** \brief Local neighbourhood radius LNR, in metres (default 0.35; > mpd). */
-      double radius = 0.35;
-      /** \brief Threshold T on ||P_t - P_m|| / LNR (default 0.22; in (0, 1)). */
-      double threshold = 0.22;
-      /** \brief The false-positive filters: none, count, plane_distance, plane_projection, or a
-        * comma-separated chain of them (default none), each with its default threshold. */
-      std::string filter = "none";
+      /** \brief Minimal point distance MPD of the map, in metres (> 0; default
+        * FrontierDefaults::min_point_distance); also the pcl::VoxelGrid leaf size of the scans. */
+      double min_point_distance = FrontierDefaults::min_point_distance;
+      /** \brief Local neighbourhood radius LNR, in metres (> MPD; default
+        * FrontierDefaults::radius). */
+      double radius = FrontierDefaults::radius;
+      /** \brief Threshold T on ||P_t - P_m|| / LNR (in (0, 1); default FrontierDefaults::threshold). */
+      double threshold = FrontierDefaults::threshold;
+      /** \brief The false-positive filters: none, count, plane_distance, plane_projection, hole,
+        * or a comma-separated chain of them, each with its default threshold (default
+        * FrontierDefaults::filter_chain, none). */
+      std::string filter = FrontierDefaults::filter_chain;
       /** \brief Minimum number of frontier points of a goal's cluster (default 10; >= 1). */
       int min_cluster_size = 10;
       /** \brief Cluster tolerance, in metres (default 0.4; > 0): frontier points closer than this

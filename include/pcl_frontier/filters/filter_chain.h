@@ -3,11 +3,14 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 /** \file
- * The false-positive filters named in a chain such as "count,plane_distance": the one reading
- * of filter names that the CLIs, the ROS node and the Python module share.
+ * The false-positive filters named in a chain such as "count,plane_distance", and the names of
+ * the deciding scores: the one reading of these names that the CLIs, the ROS node and the Python
+ * module share.
  */
 #pragma once
 
+#include <pcl_frontier/common/parse.h>
+#include <pcl_frontier/filters/frontier_defaults.h>
 #include <pcl_frontier/filters/frontier_filter.h>
 #include <pcl_frontier/filters/hole_filter.h>
 #include <pcl_frontier/filters/neighbour_count_filter.h>
@@ -21,29 +24,58 @@
 namespace pcl_frontier
 {
   /** \brief The thresholds the filters of a chain are built with; each defaults to its filter's
-    * own default. */
+    * own default, the value of the same name in FrontierDefaults. */
   struct FilterChainThresholds
   {
-      /** \brief NeighbourCountFilter's neighbour count (default 0: derived from LNR and MPD). */
-      double count_threshold = 0.0;
-      /** \brief PlaneDistanceFilter's plane distance in metres (default 0.05). */
-      double plane_distance_threshold = 0.05;
-      /** \brief PlaneProjectionFilter's projected-score threshold (default 0.20). */
-      double projected_threshold = 0.20;
-      /** \brief HoleFilter's reach, in LNR (default 2.5). */
-      double hole_reach = 2.5;
-      /** \brief HoleFilter's cone half-angle, in degrees (default 30). */
-      double hole_cone_angle = 30.0;
-      /** \brief HoleFilter's elevation limit, in degrees (default 10). */
-      double hole_elevation = 10.0;
-      /** \brief HoleFilter's number of points in the cone that makes a hole (default 5). */
-      unsigned int hole_min_points = 5;
-      /** \brief HoleFilter's neighbour fraction phi (default 0: no limit). */
-      double hole_neighbour_fraction = 0.0;
+      /** \brief NeighbourCountFilter's neighbour count T_points, in points (0: derived from
+        * LNR and MPD). */
+      double count_threshold = FrontierDefaults::count_threshold;
+      /** \brief PlaneDistanceFilter's plane distance T_f, in metres. */
+      double plane_distance_threshold = FrontierDefaults::plane_distance_threshold;
+      /** \brief PlaneProjectionFilter's projected-score threshold T_p, dimensionless. */
+      double projected_threshold = FrontierDefaults::projected_threshold;
+      /** \brief HoleFilter's reach R, in LNR. */
+      double hole_reach = FrontierDefaults::hole_reach;
+      /** \brief HoleFilter's cone half-angle alpha, in degrees. */
+      double hole_cone_angle = FrontierDefaults::hole_cone_angle;
+      /** \brief HoleFilter's elevation limit beta, in degrees. */
+      double hole_elevation = FrontierDefaults::hole_elevation;
+      /** \brief HoleFilter's number of points N_h in the cone that makes a hole. */
+      unsigned int hole_min_points = FrontierDefaults::hole_min_points;
+      /** \brief HoleFilter's neighbour fraction phi (0: no limit). */
+      double hole_neighbour_fraction = FrontierDefaults::hole_neighbour_fraction;
   };
 
-  /** \brief The names a filter chain may hold, as listed in error messages. */
-  constexpr const char* kFilterChainNames = "none, count, plane_distance, plane_projection, hole";
+  /** \brief The false-positive filters a chain may name. */
+  enum class FalsePositiveFilterKind
+  {
+    /** No filter ("none"). */
+    None,
+    /** NeighbourCountFilter ("count"). */
+    Count,
+    /** PlaneDistanceFilter ("plane_distance"). */
+    PlaneDistance,
+    /** PlaneProjectionFilter ("plane_projection"). */
+    PlaneProjection,
+    /** HoleFilter ("hole"). */
+    Hole
+  };
+
+  /** \brief The names of the filters in a chain, as the CLIs' -filter, the ROS node's ~filter and
+    * the Python module's filters= take them. */
+  constexpr parse::EnumName<FalsePositiveFilterKind> kFalsePositiveFilterNames[] = {
+    {FalsePositiveFilterKind::None, "none"},
+    {FalsePositiveFilterKind::Count, "count"},
+    {FalsePositiveFilterKind::PlaneDistance, "plane_distance"},
+    {FalsePositiveFilterKind::PlaneProjection, "plane_projection"},
+    {FalsePositiveFilterKind::Hole, "hole"}};
+
+  /** \brief The names of the deciding scores (FrontierDecision), as the CLIs' -score takes
+    * them. */
+  constexpr parse::EnumName<FrontierDecision> kFrontierDecisionNames[] = {
+    {FrontierDecision::PlainScore, "plain"},
+    {FrontierDecision::Confidence, "confidence"},
+    {FrontierDecision::Learned, "learned"}};
 
   /** \brief The names of a comma-separated chain, in order ("count,plane_distance" gives two;
     * an empty chain none). Names are not checked here; "none" is kept. */
@@ -73,40 +105,49 @@ namespace pcl_frontier
     filters.clear ();
     for (const std::string& name : names)
     {
-      if (name == "none")
-        continue;
-      if (name == "count")
-      {
-        auto filter = pcl::make_shared<NeighbourCountFilter<PointT> > ();
-        filter->setCountThreshold (thresholds.count_threshold);
-        filters.push_back (filter);
-      }
-      else if (name == "plane_distance")
-      {
-        auto filter = pcl::make_shared<PlaneDistanceFilter<PointT> > ();
-        filter->setPlaneDistanceThreshold (thresholds.plane_distance_threshold);
-        filters.push_back (filter);
-      }
-      else if (name == "plane_projection")
-      {
-        auto filter = pcl::make_shared<PlaneProjectionFilter<PointT> > ();
-        filter->setProjectedThreshold (thresholds.projected_threshold);
-        filters.push_back (filter);
-      }
-      else if (name == "hole")
-      {
-        auto filter = pcl::make_shared<HoleFilter<PointT> > ();
-        filter->setReach (thresholds.hole_reach);
-        filter->setConeAngle (thresholds.hole_cone_angle);
-        filter->setElevationLimit (thresholds.hole_elevation);
-        filter->setMinHolePoints (thresholds.hole_min_points);
-        filter->setNeighbourFraction (thresholds.hole_neighbour_fraction);
-        filters.push_back (filter);
-      }
-      else
+      FalsePositiveFilterKind kind = FalsePositiveFilterKind::None;
+      if (!parse::enumFromName (kFalsePositiveFilterNames, name, kind))
       {
         filters.clear ();
-        return ("unknown filter '" + name + "' (" + kFilterChainNames + ")");
+        return ("unknown filter '" + name + "' (" +
+                parse::enumNames (kFalsePositiveFilterNames, ", ") + ")");
+      }
+      switch (kind)
+      {
+        case FalsePositiveFilterKind::None:
+          break;
+        case FalsePositiveFilterKind::Count:
+        {
+          auto filter = pcl::make_shared<NeighbourCountFilter<PointT> > ();
+          filter->setCountThreshold (thresholds.count_threshold);
+          filters.push_back (filter);
+          break;
+        }
+        case FalsePositiveFilterKind::PlaneDistance:
+        {
+          auto filter = pcl::make_shared<PlaneDistanceFilter<PointT> > ();
+          filter->setPlaneDistanceThreshold (thresholds.plane_distance_threshold);
+          filters.push_back (filter);
+          break;
+        }
+        case FalsePositiveFilterKind::PlaneProjection:
+        {
+          auto filter = pcl::make_shared<PlaneProjectionFilter<PointT> > ();
+          filter->setProjectedThreshold (thresholds.projected_threshold);
+          filters.push_back (filter);
+          break;
+        }
+        case FalsePositiveFilterKind::Hole:
+        {
+          auto filter = pcl::make_shared<HoleFilter<PointT> > ();
+          filter->setReach (thresholds.hole_reach);
+          filter->setConeAngle (thresholds.hole_cone_angle);
+          filter->setElevationLimit (thresholds.hole_elevation);
+          filter->setMinHolePoints (thresholds.hole_min_points);
+          filter->setNeighbourFraction (thresholds.hole_neighbour_fraction);
+          filters.push_back (filter);
+          break;
+        }
       }
     }
     return ("");

@@ -340,7 +340,7 @@ namespace pcl_frontier
       /** \brief Plain scores of the last call, one per index. */
       ScoreCloud scores_;
       /** \brief The deciding score (default PlainScore). */
-      FrontierDecision decision_ = FrontierDecision::PlainScore;
+      FrontierDecision decision_ = FrontierDefaults::decision;
       /** \brief Threshold of the confidence decision (default 0.5). */
       double confidence_threshold_ = kDefaultConfidenceThreshold;
       /** \brief Whether filter() checks that the data fit (default true). */

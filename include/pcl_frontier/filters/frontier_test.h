@@ -10,20 +10,24 @@
 #pragma once
 
 #include <pcl_frontier/common/neighbourhood_statistics.h>
+#include <pcl_frontier/filters/frontier_defaults.h>
 
 #include <pcl/memory.h>
 
 namespace pcl_frontier
 {
-  /** \brief The parameters of the mean-vector method that every frontier filter shares. */
+  /** \brief The parameters of the mean-vector method that every frontier filter shares
+    * (defaults: FrontierDefaults). */
   struct FrontierParameters
   {
-      /** \brief Minimal point distance MPD of the map, in metres (default 0.1). */
-      double min_point_distance = 0.1;
-      /** \brief Local neighbourhood radius LNR, in metres (default 0.35). */
-      double radius = 0.35;
-      /** \brief Threshold T on the score ||P_t - P_m|| / LNR, in (0, 1) (default 0.22). */
-      double threshold = 0.22;
+      /** \brief Minimal point distance MPD of the map, in metres
+        * (default FrontierDefaults::min_point_distance). */
+      double min_point_distance = FrontierDefaults::min_point_distance;
+      /** \brief Local neighbourhood radius LNR, in metres (default FrontierDefaults::radius). */
+      double radius = FrontierDefaults::radius;
+      /** \brief Threshold T on the score ||P_t - P_m|| / LNR, in (0, 1)
+        * (default FrontierDefaults::threshold). */
+      double threshold = FrontierDefaults::threshold;
   };
 
   /** \brief FrontierTest judges a frontier candidate (a point whose score already exceeds T) on
@@ -82,8 +86,9 @@ namespace pcl_frontier
       using Ptr = pcl::shared_ptr<NeighbourCountTest>;
       using ConstPtr = pcl::shared_ptr<const NeighbourCountTest>;
 
-      /** \brief Set T_points, the largest neighbour count of a frontier, in points; 0 (the
-        * default) derives it from LNR and MPD as pi * LNR^2 / (2 * MPD^2). */
+      /** \brief Set T_points, the largest neighbour count of a frontier, in points; 0 derives
+        * it from LNR and MPD as pi * LNR^2 / (2 * MPD^2) (default
+        * FrontierDefaults::count_threshold, 0: derived). */
       inline void
       setCountThreshold (double count_threshold)
       {
@@ -115,7 +120,7 @@ namespace pcl_frontier
 
     private:
       /** \brief T_points as set; 0 = derived. */
-      double count_threshold_ = 0.0;
+      double count_threshold_ = FrontierDefaults::count_threshold;
   };
 
   /** \brief The method's "distance from fitted plane" rule (section 3.3.2): a plane is fitted to
@@ -130,7 +135,7 @@ namespace pcl_frontier
       using ConstPtr = pcl::shared_ptr<const PlaneDistanceTest>;
 
       /** \brief Set T_f, the largest distance of P_t from its fitted plane for a frontier, in
-        * metres (default 0.05). */
+        * metres (default FrontierDefaults::plane_distance_threshold). */
       inline void
       setPlaneDistanceThreshold (double plane_distance_threshold)
       {
@@ -158,7 +163,7 @@ namespace pcl_frontier
 
     private:
       /** \brief T_f, in metres. */
-      double plane_distance_threshold_ = 0.05;
+      double plane_distance_threshold_ = FrontierDefaults::plane_distance_threshold;
   };
 
   /** \brief The method's "projection on plane" rule (section 3.3.2): the neighbourhood and the
@@ -173,7 +178,7 @@ namespace pcl_frontier
       using ConstPtr = pcl::shared_ptr<const PlaneProjectionTest>;
 
       /** \brief Set T_p, the threshold on the projected score, dimensionless in (0, 1)
-        * (default 0.20). */
+        * (default FrontierDefaults::projected_threshold). */
       inline void
       setProjectedThreshold (double projected_threshold)
       {
@@ -201,7 +206,7 @@ namespace pcl_frontier
 
     private:
       /** \brief T_p. */
-      double projected_threshold_ = 0.20;
+      double projected_threshold_ = FrontierDefaults::projected_threshold;
   };
 
   /** \brief The neighbour count rule measured against the neighbourhood's own density: with
@@ -217,7 +222,8 @@ namespace pcl_frontier
       using ConstPtr = pcl::shared_ptr<const DensityRelativeCountTest>;
 
       /** \brief Set the count fraction f in (0, 1]: a candidate is kept when its count is at most
-        * f times the count of a full disc at its own density (dimensionless, default 0.75). */
+        * f times the count of a full disc at its own density (dimensionless, default
+        * FrontierDefaults::count_fraction). */
       inline void
       setCountFraction (double fraction)
       {
@@ -249,7 +255,7 @@ namespace pcl_frontier
       checkParameters (const FrontierParameters& params, const char* class_name) const override;
 
     private:
-      /** \brief Count fraction f (default 0.75). */
-      double count_fraction_ = 0.75;
+      /** \brief Count fraction f. */
+      double count_fraction_ = FrontierDefaults::count_fraction;
   };
 } // namespace pcl_frontier

@@ -8,6 +8,7 @@
  */
 #pragma once
 
+#include <pcl_frontier/filters/frontier_defaults.h>
 #include <pcl_frontier/filters/map_frontier_test.h>
 
 namespace pcl_frontier
@@ -145,16 +146,16 @@ namespace pcl_frontier
       checkParameters (const FrontierParameters& params, const char* class_name) const override;
 
     private:
-      /** \brief R, in LNR (default 2.5). */
-      double reach_in_radii_ = 2.5;
-      /** \brief alpha, in degrees (default 30). */
-      double cone_angle_ = 30.0;
-      /** \brief beta, in degrees (default 10; 90: a plain cone). */
-      double elevation_ = 10.0;
-      /** \brief N_h (default 5). */
-      unsigned int min_points_ = 5;
-      /** \brief phi (default 0: no neighbour limit). */
-      double neighbour_fraction_ = 0.0;
+      /** \brief R, in LNR. */
+      double reach_in_radii_ = FrontierDefaults::hole_reach;
+      /** \brief alpha, in degrees. */
+      double cone_angle_ = FrontierDefaults::hole_cone_angle;
+      /** \brief beta, in degrees (90: a plain cone). */
+      double elevation_ = FrontierDefaults::hole_elevation;
+      /** \brief N_h. */
+      unsigned int min_points_ = FrontierDefaults::hole_min_points;
+      /** \brief phi (0: no neighbour limit). */
+      double neighbour_fraction_ = FrontierDefaults::hole_neighbour_fraction;
   };
 } // namespace pcl_frontier
 
