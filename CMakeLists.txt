@@ -103,6 +103,7 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/evaluation/shape_study.cpp
     src/evaluation/organized_ground_truth.cpp
     src/evaluation/organized_study.cpp
+    src/evaluation/organized_report.cpp
     src/evaluation/frontier_score_trainer.cpp
     src/evaluation/surface_ground_truth.cpp
     src/evaluation/voxel_frontier_detector.cpp

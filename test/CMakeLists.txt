@@ -99,7 +99,7 @@ if(TARGET pcl_frontier_sim)
   set(weights_header "${PROJECT_SOURCE_DIR}/include/pcl_frontier/features/learned_frontier_score_weights.h")
   target_compile_definitions(test_frontier_score_trainer PRIVATE
     PCL_FRONTIER_WEIGHTS_HEADER="${weights_header}")
-  pcl_frontier_add_test(test_organized_study pcl_frontier_eval_report)
+  pcl_frontier_add_test(test_organized_study pcl_frontier_sim)
   pcl_frontier_add_test(test_explore_sim pcl_frontier_sim)
   add_dependencies(test_explore_sim pcl_frontier_explore_sim)
   target_compile_definitions(test_explore_sim PRIVATE

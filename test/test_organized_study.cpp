@@ -6,7 +6,7 @@
 // every score is the one computeRoc gives for the study's own scores and truth, the sweep's
 // average precision is the step sum over the precision-recall points the report writes, and the
 // tables carry it.
-#include "organized_report.h"
+#include <pcl_frontier/evaluation/organized_report.h>
 #include <pcl_frontier/sim/organized_scan_simulator.h>
 #include <pcl_frontier/evaluation/organized_study.h>
 

@@ -22,17 +22,9 @@ pcl_frontier_add_tool(pcl_frontier_detect)
 pcl_frontier_add_tool(pcl_frontier_goals)
 
 if(PCL_FRONTIER_BUILD_SIM)
-  # The organized-scan report (tables, gnuplot plots, pictures) of pcl_frontier_eval --organized.
-  add_library(pcl_frontier_eval_report STATIC organized_report.cpp)
-  target_link_libraries(pcl_frontier_eval_report PUBLIC pcl_frontier_cli pcl_frontier_sim)
-  set_target_properties(pcl_frontier_eval_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_compile_options(pcl_frontier_eval_report PRIVATE -Wall -Wextra)
-  if(OpenMP_CXX_FOUND)
-    target_link_libraries(pcl_frontier_eval_report PRIVATE OpenMP::OpenMP_CXX)
-  endif()
-
   # The chapter 3 study (ROC, AUC, Youden's J on the synthetic shapes); plots via plot_eval.py.
-  pcl_frontier_add_tool(pcl_frontier_eval pcl_frontier_eval_report)
+  # Its --organized mode is the sim library's runOrganizedEvaluation (organized_report.h).
+  pcl_frontier_add_tool(pcl_frontier_eval pcl_frontier_sim)
   target_compile_definitions(pcl_frontier_eval PRIVATE
     PCL_FRONTIER_PLOT_EVAL_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_eval.py")
   # Installed, it finds the script in share/pcl_frontier beside its bin folder.
@@ -40,7 +32,9 @@ if(PCL_FRONTIER_BUILD_SIM)
 
   # The chapter 4 chain in a simulated underground, beside OctoMap (doc/underground.md).
   pcl_frontier_add_tool(pcl_frontier_explore_sim pcl_frontier_sim)
-  target_sources(pcl_frontier_explore_sim PRIVATE explore_sim_autonomous.cpp)
+  # --autonomous: the exploration experiment driver (tools/analysis; its commands are in
+  # scripts/run_exploration_experiments.sh).
+  target_sources(pcl_frontier_explore_sim PRIVATE analysis/explore_sim_autonomous.cpp)
   # --bag FILE: the scans as a ROS 1 bag, with rosbag's C++ API when ROS is built.
   if(PCL_FRONTIER_BUILD_ROS)
     target_sources(pcl_frontier_explore_sim PRIVATE scan_bag_writer.cpp)

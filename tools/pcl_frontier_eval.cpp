@@ -14,7 +14,7 @@
  */
 #include "cli_common.h"
 
-#include "organized_report.h"
+#include <pcl_frontier/evaluation/organized_report.h>
 #include <pcl_frontier/evaluation/shape_study.h>
 
 #include <pcl/console/print.h>

@@ -7,7 +7,7 @@
  *  world, beside the OctoMap voxel-frontier baseline, scored against the world's ground truth.
  */
 #include "cli_common.h"
-#include "explore_sim_autonomous.h"
+#include "analysis/explore_sim_autonomous.h"
 #ifdef PCL_FRONTIER_HAVE_ROSBAG
 #include "scan_bag_writer.h"
 #endif

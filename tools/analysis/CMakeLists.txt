@@ -1,5 +1,7 @@
 # The analysis programs behind doc/real_scans.md. They are built with the tools, so that they
-# keep compiling as the library changes, but no test runs them (minutes each). From the build:
+# keep compiling as the library changes, but no test runs them (minutes each). The exploration
+# experiment driver explore_sim_autonomous.cpp is not a program of its own: it is
+# pcl_frontier_explore_sim --autonomous (tools/CMakeLists.txt). From the build:
 #   build/tools/analysis/organized_breakdown SCAN   (a PCD file or sim:SEED)
 #   build/tools/analysis/cap_variants 4 5 6 7 8     (shapes, then sim:SEEDs)
 #   build/tools/analysis/rim_suppression SCAN ...   (shapes, then each scan)

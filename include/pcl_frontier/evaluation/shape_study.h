@@ -273,7 +273,7 @@ namespace pcl_frontier
       compute (std::vector<ShapeStudyCell>& cells) const;
 
     private:
-      double min_point_distance_ = 0.1;
+      double min_point_distance_ = FrontierDefaults::min_point_distance;
       std::vector<double> ratios_ = publishedRatios ();
       std::vector<Shape> shapes_ = allShapes ();
       std::vector<ScoreMethod> methods_{ScoreMethod::Plain, ScoreMethod::Projected};

@@ -25,7 +25,8 @@ namespace pcl_frontier
       /** \brief Local neighbourhood radius LNR, in metres (> MPD; default
         * FrontierDefaults::radius). */
       double radius = FrontierDefaults::radius;
-      /** \brief Threshold T on ||P_t - P_m|| / LNR (in (0, 1); default FrontierDefaults::threshold). */
+      /** \brief Threshold T on ||P_t - P_m|| / LNR (in (0, 1); default
+        * FrontierDefaults::threshold). */
       double threshold = FrontierDefaults::threshold;
       /** \brief The false-positive filters: none, count, plane_distance, plane_projection, hole,
         * or a comma-separated chain of them, each with its default threshold (default

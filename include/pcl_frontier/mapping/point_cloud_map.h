@@ -10,6 +10,7 @@
 
 #include <pcl_frontier/common/cell_table.h>
 #include <pcl_frontier/common/growing_array.h>
+#include <pcl_frontier/filters/frontier_defaults.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/types.h>
@@ -56,7 +57,7 @@ namespace pcl_frontier
       using PointCloudPtr = typename PointCloud::Ptr;
       using PointCloudConstPtr = typename PointCloud::ConstPtr;
 
-      /** \brief An empty map with MPD 0.1 m. */
+      /** \brief An empty map with the default MPD (FrontierDefaults::min_point_distance). */
       PointCloudMap ();
 
       /** \brief Set the minimal point distance MPD, in metres (default 0.1); it must be positive
@@ -133,7 +134,7 @@ namespace pcl_frontier
       rebuildCells ();
 
       /** \brief MPD, in metres. */
-      double min_point_distance_ = 0.1;
+      double min_point_distance_ = FrontierDefaults::min_point_distance;
       /** \brief OpenMP threads of insert(). */
       unsigned int threads_ = 1;
       /** \brief 1 / cell size; the cell is 4 MPD (enlarged by 1e-5 relative), so the MPD ball is

@@ -8,6 +8,8 @@
  */
 #pragma once
 
+#include <pcl_frontier/filters/frontier_defaults.h>
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -127,7 +129,7 @@ namespace pcl_frontier
       generate (Shape shape) const;
 
     private:
-      double min_point_distance_ = 0.1;
+      double min_point_distance_ = FrontierDefaults::min_point_distance;
       double noise_sigma_ = 0.0;
       double darts_per_area_ = 30.0;
       std::uint32_t seed_ = 1;

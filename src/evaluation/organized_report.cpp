@@ -2,7 +2,7 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include "organized_report.h"
+#include <pcl_frontier/evaluation/organized_report.h>
 
 #include <pcl_frontier/common/parse.h>
 #include <pcl_frontier/filters/frontier_decision.h>
