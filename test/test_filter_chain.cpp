@@ -2,8 +2,11 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
+#include <pcl_frontier/exploration/explorer_parameters.h>
+#include <pcl_frontier/filters/density_relative_count_filter.h>
 #include <pcl_frontier/filters/filter_chain.h>
 #include <pcl_frontier/filters/frontier_detection.h>
+#include <pcl_frontier/mapping/point_cloud_map.h>
 #include <pcl_frontier/sim/shape_generator.h>
 
 #include <gtest/gtest.h>
@@ -55,6 +58,44 @@ TEST (FilterChain, DefaultThresholdsAreTheFiltersOwn)
              PlaneDistanceFilter<Point> ().getPlaneDistanceThreshold ());
   EXPECT_EQ (dynamic_cast<PlaneProjectionFilter<Point>&> (*filters[2]).getProjectedThreshold (),
              PlaneProjectionFilter<Point> ().getProjectedThreshold ());
+}
+
+TEST (FilterChain, EveryDefaultIsFrontierDefaults)
+{
+  // The classes a user constructs and the structs the front ends fill start from the one source.
+  const FrontierDetection<Point> detection;
+  EXPECT_EQ (detection.getMinPointDistance (), FrontierDefaults::min_point_distance);
+  EXPECT_EQ (detection.getRadiusSearch (), FrontierDefaults::radius);
+  EXPECT_EQ (detection.getThreshold (), FrontierDefaults::threshold);
+  EXPECT_EQ (detection.getDecision (), FrontierDefaults::decision);
+  EXPECT_EQ (detection.getConfidenceThreshold (), FrontierDefaults::confidence_threshold);
+  EXPECT_EQ (NeighbourCountFilter<Point> ().getCountThreshold (),
+             FrontierDefaults::count_threshold);
+  EXPECT_EQ (PlaneDistanceFilter<Point> ().getPlaneDistanceThreshold (),
+             FrontierDefaults::plane_distance_threshold);
+  EXPECT_EQ (PlaneProjectionFilter<Point> ().getProjectedThreshold (),
+             FrontierDefaults::projected_threshold);
+  EXPECT_EQ (DensityRelativeCountFilter<Point> ().getCountFraction (),
+             FrontierDefaults::count_fraction);
+  const HoleFilter<Point> hole;
+  EXPECT_EQ (hole.getReach (), FrontierDefaults::hole_reach);
+  EXPECT_EQ (hole.getConeAngle (), FrontierDefaults::hole_cone_angle);
+  EXPECT_EQ (hole.getElevationLimit (), FrontierDefaults::hole_elevation);
+  EXPECT_EQ (hole.getMinHolePoints (), FrontierDefaults::hole_min_points);
+  EXPECT_EQ (hole.getNeighbourFraction (), FrontierDefaults::hole_neighbour_fraction);
+  EXPECT_EQ (PointCloudMap<Point> ().getMinPointDistance (), FrontierDefaults::min_point_distance);
+  const ExplorerParameters explorer;
+  EXPECT_EQ (explorer.min_point_distance, FrontierDefaults::min_point_distance);
+  EXPECT_EQ (explorer.radius, FrontierDefaults::radius);
+  EXPECT_EQ (explorer.threshold, FrontierDefaults::threshold);
+  EXPECT_EQ (explorer.filter, FrontierDefaults::filter_chain);
+  // The default chain is the plain score: it builds no filter.
+  std::vector<FilterPtr> filters;
+  ASSERT_EQ (
+    makeFalsePositiveFilters<Point> (splitFilterChain (FrontierDefaults::filter_chain), filters),
+    "");
+  EXPECT_TRUE (filters.empty ());
+  EXPECT_EQ (FrontierDefaults::decision, FrontierDecision::PlainScore);
 }
 
 TEST (FilterChain, AnUnknownNameIsNamedAndBuildsNothing)
