@@ -48,6 +48,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # Core library, by module: needs PCL and OpenMP only.
 add_library(pcl_frontier
   src/common/cell_table.cpp
+  src/common/parse.cpp
   src/search/cell_hash.cpp
   src/search/simd.cpp
   src/features/mean_vector_estimation.cpp
@@ -102,6 +103,7 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/evaluation/shape_study.cpp
     src/evaluation/organized_ground_truth.cpp
     src/evaluation/organized_study.cpp
+    src/evaluation/organized_report.cpp
     src/evaluation/frontier_score_trainer.cpp
     src/evaluation/surface_ground_truth.cpp
     src/evaluation/voxel_frontier_detector.cpp

@@ -22,6 +22,7 @@ endif()
 # common, search, features, filters, mapping, exploration
 pcl_frontier_add_test(test_growing_array)
 pcl_frontier_add_test(test_cell_table)
+pcl_frontier_add_test(test_parse)
 pcl_frontier_add_test(test_point_spacing)
 pcl_frontier_add_test(test_cell_hash ${shapes})
 pcl_frontier_add_test(test_default_search ${shapes})
@@ -39,6 +40,11 @@ pcl_frontier_add_test(test_frontier_explorer ${shapes})
 pcl_frontier_add_test(test_traversability_grid)
 pcl_frontier_add_test(test_grid_planner)
 pcl_frontier_add_test(test_goal_pose_finder)
+# The simulator's name tables are checked beside the core's when the sim library is built.
+if(TARGET pcl_frontier_sim)
+  target_link_libraries(test_parse PRIVATE pcl_frontier_sim)
+  target_compile_definitions(test_parse PRIVATE PCL_FRONTIER_TEST_WITH_SIM)
+endif()
 # Its tunnel check scans a generated world when the sim library is built.
 if(TARGET pcl_frontier_sim)
   target_link_libraries(test_goal_pose_finder PRIVATE pcl_frontier_sim)
@@ -93,7 +99,7 @@ if(TARGET pcl_frontier_sim)
   set(weights_header "${PROJECT_SOURCE_DIR}/include/pcl_frontier/features/learned_frontier_score_weights.h")
   target_compile_definitions(test_frontier_score_trainer PRIVATE
     PCL_FRONTIER_WEIGHTS_HEADER="${weights_header}")
-  pcl_frontier_add_test(test_organized_study pcl_frontier_eval_report)
+  pcl_frontier_add_test(test_organized_study pcl_frontier_sim)
   pcl_frontier_add_test(test_explore_sim pcl_frontier_sim)
   add_dependencies(test_explore_sim pcl_frontier_explore_sim)
   target_compile_definitions(test_explore_sim PRIVATE

@@ -289,7 +289,7 @@ namespace pcl_frontier
                  std::vector<std::vector<float> >& pooled_scores,
                  std::vector<std::uint8_t>& pooled_labels) const;
 
-      double min_point_distance_ = 0.1;
+      double min_point_distance_ = FrontierDefaults::min_point_distance;
       std::vector<double> ratios_ = publishedRatios ();
       std::vector<Shape> shapes_ = allShapes ();
       std::vector<ScoreMethod> methods_{ScoreMethod::Plain, ScoreMethod::Projected};
