@@ -9,7 +9,6 @@
 
 #include <pcl_frontier/exploration/frontier_clustering.h>
 #include <pcl_frontier/filters/frontier_detection.h>
-#include <pcl_frontier/filters/plane_projection_filter.h>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/common/io.h>
@@ -128,16 +127,14 @@ namespace
         return (rows);
       }
 
-      /** What the library gives with the CLI's defaults (plane projection filter, tolerance
-        * LNR + MPD / 2) and the given options. */
+      /** What the library gives with the CLI's defaults (no filter, tolerance LNR + MPD / 2)
+        * and the given options. */
       static std::vector<pcl_frontier::FrontierCluster>
       library (const pcl::PointCloud<pcl::PointXYZ>::Ptr& map, const Eigen::Vector3f& robot,
                unsigned int min_size, double stand_off)
       {
         pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
         detector.setInputCloud (map);
-        detector.addFalsePositiveFilter (
-          pcl::make_shared<pcl_frontier::PlaneProjectionFilter<pcl::PointXYZ> > ());
         pcl::IndicesPtr frontiers (new pcl::Indices);
         detector.filter (*frontiers);
         pcl_frontier::FrontierClustering<pcl::PointXYZ> clustering;

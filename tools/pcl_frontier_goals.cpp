@@ -9,6 +9,7 @@
 #include "cli_common.h"
 
 #include <pcl_frontier/exploration/frontier_clustering.h>
+#include <pcl_frontier/filters/frontier_defaults.h>
 #include <pcl_frontier/filters/frontier_detection.h>
 
 #include <pcl/common/io.h>
@@ -30,10 +31,6 @@ namespace
   const char* const kCsvHeader =
     "rank,size,goal_x,goal_y,goal_z,dir_x,dir_y,dir_z,centroid_x,centroid_y,centroid_z,utility";
 
-  /** The tool's filter chain unless -filter is given: goals on object edges are useless, so it
-    * removes them (doc/tools.md), where the other front ends chain none. */
-  constexpr const char* kGoalsFilterChain = "plane_projection";
-
   void
   printHelp (const char* program)
   {
@@ -44,7 +41,7 @@ namespace
                 "(tolerance LNR + MPD / 2), each with a goal beyond it, ranked by the utility "
                 "size - distance from the robot to the goal (in points and metres).\n");
     print_info ("  where options are:\n");
-    pcl_frontier_cli::printDetectionOptionsHelp (kGoalsFilterChain);
+    pcl_frontier_cli::printDetectionOptionsHelp (pcl_frontier::FrontierDefaults::filter_chain);
     print_info ("     -robot x,y,z        = robot position in metres, for the ranking (default: ");
     print_value ("0,0,0");
     print_info (")\n");
@@ -203,7 +200,7 @@ main (int argc, char** argv)
   const std::string& csv_file = files[1];
 
   pcl_frontier_cli::DetectionOptions options;
-  options.filter_names = kGoalsFilterChain;
+  options.filter_names = pcl_frontier::FrontierDefaults::filter_chain;
   if (!pcl_frontier_cli::parseDetectionOptions (argc, argv, options))
     return (1);
 
