@@ -48,6 +48,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # Core library, by module: needs PCL and OpenMP only.
 add_library(pcl_frontier
   src/common/cell_table.cpp
+  src/common/growing_array.cpp
   src/search/cell_hash.cpp
   src/search/simd.cpp
   src/features/mean_vector_estimation.cpp

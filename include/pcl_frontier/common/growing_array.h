@@ -3,9 +3,13 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 /** \file growing_array.h
- *  \brief GrowingArray: a contiguous array of plain records that grows without copying them.
+ *  \brief GrowingArray: a contiguous array of plain records that grows without copying them,
+ *  and the page hints (huge pages, prefaulting) of large arrays. The system calls are in
+ *  src/common/growing_array.cpp.
  */
 #pragma once
+
+#include <pcl/pcl_macros.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -16,11 +20,6 @@
 #include <type_traits>
 #include <utility>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#include <unistd.h>
-#endif
-
 namespace pcl_frontier
 {
   /** \brief Ask Linux to back the memory pages that hold [data, data + bytes) with transparent
@@ -29,64 +28,38 @@ namespace pcl_frontier
     * changes no content, nothing elsewhere. Call it before the range is first written. The
     * advice covers whole pages, so a mapping advised whole stays one mapping (mremap needs
     * that). */
-  inline void
-  adviseHugePages (void* data, std::size_t bytes)
-  {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::size_t huge = std::size_t (2) << 20;
-    if (!data || bytes < huge)
-      return;
-    static const std::uintptr_t page = static_cast<std::uintptr_t> (::sysconf (_SC_PAGESIZE));
-    const std::uintptr_t first = reinterpret_cast<std::uintptr_t> (data);
-    const std::uintptr_t begin = first & ~(page - 1);
-    const std::uintptr_t end = (first + bytes + page - 1) & ~(page - 1);
-    ::madvise (reinterpret_cast<void*> (begin), end - begin, MADV_HUGEPAGE);
-#else
-    (void)data;
-    (void)bytes;
-#endif
-  }
+  PCL_EXPORTS void
+  adviseHugePages (void* data, std::size_t bytes);
 
   /** \brief Ask Linux to fault in the memory pages of [data, data + bytes) for writing now, in
     * one call per thread instead of one trap per page at the first write (Linux 5.14 and later;
     * elsewhere, or when refused, nothing happens and the first writes fault as usual). The
     * range is split between \a threads threads at 2 MiB boundaries. Changes no content. */
-  inline void
-  prefaultPages (void* data, std::size_t bytes, unsigned int threads)
+  PCL_EXPORTS void
+  prefaultPages (void* data, std::size_t bytes, unsigned int threads);
+
+  namespace detail
   {
-#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
-    static const std::uintptr_t page = static_cast<std::uintptr_t> (::sysconf (_SC_PAGESIZE));
-    constexpr std::uintptr_t huge = std::uintptr_t (2) << 20;
-    if (!data || bytes == 0)
-      return;
-    const std::uintptr_t begin = reinterpret_cast<std::uintptr_t> (data) & ~(page - 1);
-    const std::uintptr_t end =
-      (reinterpret_cast<std::uintptr_t> (data) + bytes + page - 1) & ~(page - 1);
-    // Below a few huge pages one call does it (no thread team for a small array).
-    const auto parts = static_cast<std::ptrdiff_t> (bytes < 4 * huge ? 1u : std::max (1u, threads));
-#pragma omp parallel for num_threads(parts) schedule(static, 1)
-    for (std::ptrdiff_t t = 0; t < parts; ++t)
-    {
-      const auto cut = [&] (std::ptrdiff_t k)
-      {
-        if (k == 0)
-          return (begin);
-        if (k == parts)
-          return (end);
-        const std::uintptr_t at = begin + (end - begin) / static_cast<std::uintptr_t> (parts) *
-                                            static_cast<std::uintptr_t> (k);
-        return (std::min (end, std::max (begin, at & ~(huge - 1))));
-      };
-      const std::uintptr_t lo = cut (t), hi = cut (t + 1);
-      if (hi > lo)
-        ::madvise (reinterpret_cast<void*> (lo), hi - lo, MADV_POPULATE_WRITE);
-    }
-#else
-    (void)data;
-    (void)bytes;
-    (void)threads;
-#endif
-  }
+    /** \brief The storage of a GrowingArray (src/common/growing_array.cpp): grow the block
+      * \a data of \a mapped_bytes (null and 0 for none) to hold at least \a bytes, whole pages,
+      * keeping its content; \a bytes becomes the new block's size. Throws std::bad_alloc when
+      * the system refuses, leaving the old block as it was. */
+    PCL_EXPORTS void*
+    growStorage (void* data, std::size_t mapped_bytes, std::size_t& bytes);
+
+    /** \brief Give the whole pages of the block past its first \a used_bytes back to the system,
+      * keeping the address space; whether any was (Linux only). */
+    PCL_EXPORTS bool
+    releasePagesBeyond (void* data, std::size_t used_bytes, std::size_t mapped_bytes);
+
+    /** \brief Give a block of growStorage back to the system. */
+    PCL_EXPORTS void
+    freeStorage (void* data, std::size_t mapped_bytes);
+
+    /** \brief \a bytes rounded up to whole memory pages. */
+    PCL_EXPORTS std::size_t
+    roundToPages (std::size_t bytes);
+  } // namespace detail
 
   /** \brief Give \a v room for \a n elements in fresh memory whose pages are advised for huge
     * pages (adviseHugePages) and faulted in (prefaultPages) before the first write, when its
@@ -277,37 +250,9 @@ namespace pcl_frontier
         if (n <= capacity_)
           return;
         const std::size_t target = std::max (n, 2 * capacity_);
-        std::size_t bytes = roundToPages (target * sizeof (T));
-        void* grown = nullptr;
-#if defined(__linux__)
-        // From 2 MiB on, whole huge pages at a huge-page boundary: an unaligned mapping keeps
-        // up to 2 MiB at each end in small pages, each a separate fault.
-        void* const aligned =
-          bytes >= kHugePage ? mapAligned (bytes = roundUp (bytes, kHugePage)) : nullptr;
-        if (aligned == MAP_FAILED)
-          throw std::bad_alloc ();
-        if (!data_)
-          grown = aligned ? aligned
-                          : ::mmap (nullptr, bytes, PROT_READ | PROT_WRITE,
-                                    MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-        else if (aligned)
-          grown = ::mremap (data_, mapped_bytes_, bytes, MREMAP_MAYMOVE | MREMAP_FIXED, aligned);
-        else
-          grown = ::mremap (data_, mapped_bytes_, bytes, MREMAP_MAYMOVE);
-        if (grown == MAP_FAILED)
-        {
-          if (aligned)
-            ::munmap (aligned, bytes);
-          throw std::bad_alloc ();
-        }
-#else
-        grown = std::realloc (data_, bytes);
-        if (!grown)
-          throw std::bad_alloc ();
-#endif
-        data_ = static_cast<T*> (grown);
+        std::size_t bytes = target * sizeof (T);
+        data_ = static_cast<T*> (detail::growStorage (data_, mapped_bytes_, bytes));
         mapped_bytes_ = bytes;
-        adviseHugePages (data_, bytes);
         capacity_ = bytes / sizeof (T);
       }
 
@@ -369,14 +314,8 @@ namespace pcl_frontier
       void
       releaseUnusedPages ()
       {
-#if defined(__linux__)
-        const std::size_t keep = roundToPages (size_ * sizeof (T));
-        if (data_ && keep < mapped_bytes_)
-        {
-          ::madvise (reinterpret_cast<char*> (data_) + keep, mapped_bytes_ - keep, MADV_DONTNEED);
+        if (detail::releasePagesBeyond (data_, size_ * sizeof (T), mapped_bytes_))
           written_ = size_;
-        }
-#endif
       }
 
       /** \brief Remove every record and give the storage back to the system. */
@@ -384,13 +323,7 @@ namespace pcl_frontier
       release ()
       {
         if (data_)
-        {
-#if defined(__linux__)
-          ::munmap (data_, mapped_bytes_);
-#else
-          std::free (data_);
-#endif
-        }
+          detail::freeStorage (data_, mapped_bytes_);
         data_ = nullptr;
         size_ = capacity_ = written_ = mapped_bytes_ = 0;
       }
@@ -412,49 +345,10 @@ namespace pcl_frontier
       inline std::size_t
       memoryBytes () const
       {
-        return (std::min (mapped_bytes_, roundToPages (written_ * sizeof (T))));
+        return (std::min (mapped_bytes_, detail::roundToPages (written_ * sizeof (T))));
       }
 
     private:
-      static constexpr std::size_t kHugePage = std::size_t (2) << 20;
-
-      static std::size_t
-      roundUp (std::size_t bytes, std::size_t unit)
-      {
-        return ((bytes + unit - 1) / unit * unit);
-      }
-
-#if defined(__linux__)
-      /** \brief A fresh mapping of \a bytes (a multiple of kHugePage) that starts at a huge-page
-        * boundary: a larger one trimmed at both ends; MAP_FAILED when the system refuses. */
-      static void*
-      mapAligned (std::size_t bytes)
-      {
-        void* const raw = ::mmap (nullptr, bytes + kHugePage, PROT_READ | PROT_WRITE,
-                                  MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-        if (raw == MAP_FAILED)
-          return (MAP_FAILED);
-        const std::uintptr_t first = reinterpret_cast<std::uintptr_t> (raw);
-        const std::uintptr_t begin = roundUp (first, kHugePage);
-        if (begin > first)
-          ::munmap (raw, begin - first);
-        if (first + kHugePage > begin)
-          ::munmap (reinterpret_cast<void*> (begin + bytes), first + kHugePage - begin);
-        return (reinterpret_cast<void*> (begin));
-      }
-#endif
-
-      static std::size_t
-      roundToPages (std::size_t bytes)
-      {
-#if defined(__linux__)
-        static const std::size_t page = static_cast<std::size_t> (::sysconf (_SC_PAGESIZE));
-#else
-        constexpr std::size_t page = 4096;
-#endif
-        return ((bytes + page - 1) / page * page);
-      }
-
       T* data_ = nullptr;
       std::size_t size_ = 0;
       std::size_t capacity_ = 0;
