@@ -9,11 +9,8 @@
  */
 #pragma once
 
-#include <pcl_frontier/common/cell_table.h>
-#include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/common/neighbourhood_statistics.h>
-#include <pcl_frontier/search/detail/candidate_block.h>
-#include <pcl_frontier/search/detail/gather.h>
+#include <pcl_frontier/search/detail/cell_index.h>
 #include <pcl_frontier/search/neighbourhood_search.h>
 
 #include <pcl/point_cloud.h>
@@ -23,8 +20,10 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <type_traits>
 #include <vector>
 
 namespace pcl_frontier
@@ -81,9 +80,13 @@ namespace pcl_frontier
       * forEachNeighbourhood() is the block-wise path used by FrontierDetection: the queries of
       * one cell share the candidates of the surrounding cells that lie within reach of the
       * block, and their distances are computed four (SSE2), eight (AVX2) or sixteen (AVX-512F,
-      * search/simd.h) at a time; the statistics are those of computeNeighbourhoodStatistics() in the canonical
-      * order of neighbour_order.h, so the results are identical. The invariants that make them
-      * so are listed at the top of impl/cell_hash_block.hpp.
+      * search/simd.h) at a time; the statistics are those of computeNeighbourhoodStatistics() in
+      * the canonical order of neighbour_order.h, so the results are identical. The invariants
+      * that make them so are listed at the top of impl/cell_hash_block.hpp.
+      *
+      * The index and the block path are compiled into the library for the point types of
+      * point_types.h; with PCL_NO_PRECOMPILE defined, this header includes their definitions for
+      * any point type with x, y, z, as PCL's do.
       * \ingroup search
       */
     template <typename PointT>
@@ -123,7 +126,7 @@ namespace pcl_frontier
         inline double
         getCellSize () const
         {
-          return (cell_size_);
+          return (index_.cellSize ());
         }
 
         /** \brief Set the number of OpenMP threads that build the index.
@@ -169,14 +172,14 @@ namespace pcl_frontier
         inline std::size_t
         size () const
         {
-          return (indexed_);
+          return (index_.size ());
         }
 
         /** \brief Number of occupied cells (0 while the index waits for its first query). */
         inline std::size_t
         cellCount () const
         {
-          return (cells_.size ());
+          return (index_.cellCount ());
         }
 
         /** \brief Bytes held by the index (entries, cell records and cell table, and those of the
@@ -228,141 +231,30 @@ namespace pcl_frontier
                               Visitor&& visit) const;
 
       protected:
-        /** \brief The candidates of one block of queries as structure-of-arrays, padded with
-          * candidates at +infinity (detail/candidate_block.h). */
-        using CandidateBlock = detail::CandidateBlock;
-
-        /** \brief The block-wise traversal behind forEachNeighbourList() and
-          * forEachNeighbourhood(): visit (i, block, scratch) for every query i, with the
-          * candidates of its block (null when the query is not finite); with \a with_doubles the
-          * block carries its coordinates as doubles too. Same threading and out-of-memory
-          * contract as forEachNeighbourList(). */
-        template <typename Scratch, typename Visitor>
-        void
-        forEachQueryInBlocks (const PointCloud& query_cloud, const pcl::Indices& queries,
-                              double radius, unsigned int threads, bool with_doubles,
-                              Visitor&& visit) const;
-
         using pcl::search::Search<PointT>::input_;
         using pcl::search::Search<PointT>::indices_;
         using pcl::search::Search<PointT>::sorted_results_;
 
-        /** \brief One occupied cell: where its entries are in entries_ (its coordinates are
-          * in cells_, which maps them to the record's number). */
-        using Cell = detail::CellRecord;
-
-        /** \brief Inclusive range of cell coordinates. */
-        struct CellRange
-        {
-            CellCoordinates lo;
-            CellCoordinates hi;
-        };
-
-        /** \brief The cells that may hold points within \a radius of the box [lo, hi]; false when
-          * the range does not fit into 32-bit cell coordinates. */
-        bool
-        cellRange (const double lo[3], const double hi[3], double radius, CellRange& range) const;
-
-        /** \brief The queries of forEachQueryInBlocks() grouped into blocks that share their
-          * candidates, one per cell of this hash's grid. */
-        struct QueryBlocks
-        {
-            /** \brief Whether the queries are the whole indexed input in order: the cells are then
-              * the blocks, and an entry's index is its query's slot. */
-            bool identity = false;
-            /** \brief Number of blocks. */
-            std::size_t count = 0;
-            /** \brief Without identity: count + 1 offsets into slots, and the query slots block by
-              * block. */
-            std::vector<std::uint32_t> begin;
-            std::vector<std::uint32_t> slots;
-        };
-
-        /** \brief What one thread of forEachQueryInBlocks() reuses from block to block. */
-        struct BlockWorkspace
-        {
-            /** \brief The block's query slots. */
-            std::vector<std::uint32_t> slots;
-            /** \brief The cells that the block's query balls touch. */
-            std::vector<const Cell*> cells;
-            /** \brief Their records, then those within reach of the block. */
-            std::vector<Entry> gathered;
-            /** \brief The block's candidate arrays. */
-            detail::CandidateBuffer candidates;
-        };
-
-        /** \brief Group \a queries into \a blocks; the non-finite queries are visited here with
-          * a null block, and those out of the 32-bit grid with a block of their own. */
-        template <typename Scratch, typename Visitor>
+      private:
+        /** \brief forEachNeighbourList() with the visitors type-erased (compiled in). */
         void
-        groupQueries (const PointCloud& query_cloud, const pcl::Indices& queries, double radius,
-                      bool with_doubles, Visitor& visit, QueryBlocks& blocks) const;
+        visitNeighbourLists (const PointCloud& query_cloud, const pcl::Indices& queries,
+                             double radius, unsigned int threads,
+                             const detail::NeighbourListVisitors<NeighbourList>& make) const;
 
-        /** \brief Whether \a queries are the whole indexed input cloud, in order. */
-        bool
-        queriesAreTheIndexedInput (const PointCloud& query_cloud,
-                                   const pcl::Indices& queries) const;
-
-        /** \brief The block of a query beyond the 32-bit grid: its radiusSearch neighbours,
-          * written into \a buffer. */
-        CandidateBlock
-        outOfGridBlock (const PointT& query, double radius, bool with_doubles,
-                        detail::CandidateBuffer& buffer) const;
-
-        /** \brief Prefetch the table slots of the cells within \a reach cells of block \a b's
-          * first query (a hint: changes no result). */
+        /** \brief forEachNeighbourhood() with the visitor type-erased (compiled in). */
         void
-        prefetchBlock (const PointCloud& query_cloud, const pcl::Indices& queries,
-                       const QueryBlocks& blocks, std::ptrdiff_t b, std::int32_t reach) const;
+        visitStatistics (const PointCloud& query_cloud, const pcl::Indices& queries, double radius,
+                         bool with_covariance, unsigned int threads,
+                         const NeighbourhoodVisitor& visit) const;
 
-        /** \brief The query slots of block \a b, into \a slots. */
+        /** \brief The block traversal of the index that suits \a radius (the index's
+          * forEachQueryInBlocks), which builds the index first when it waits for a query. */
+        template <typename MakeVisitor>
         void
-        blockQueries (const QueryBlocks& blocks, std::ptrdiff_t b,
-                      std::vector<std::uint32_t>& slots) const;
-
-        /** \brief The bounding box [lo, hi] of the (non-empty) queries \a slots. */
-        static void
-        queryBox (const PointCloud& query_cloud, const pcl::Indices& queries,
-                  const std::vector<std::uint32_t>& slots, double lo[3], double hi[3]);
-
-        /** \brief The candidates of the block whose queries span [lo, hi]: the entries of the
-          * cells their balls touch that lie within reach of the box, in \a workspace. */
-        CandidateBlock
-        gatherCandidates (const double lo[3], const double hi[3], double radius, bool with_doubles,
-                          BlockWorkspace& workspace) const;
-
-        /** \brief CandidateBlock::exponent_span of the \a count candidates, from the cell
-          * \a range where it keeps away from 0 (null: unknown), else from their coordinates. */
-        int
-        blockExponentSpan (const CellRange* range, const detail::CandidateBuffer& candidates,
-                           std::size_t count) const;
-
-        /** \brief Call f (const Cell&) for every occupied cell of \a range (every cell when the
-          * range is larger than the number of occupied cells). */
-        template <typename F>
-        void
-        forEachCell (const CellRange& range, F&& f) const;
-
-        /** \brief Index one point (no compaction). */
-        void
-        addPoint (std::uint32_t index);
-
-        /** \brief Append \a extra entry slots (GrowingArray: no entry is copied). */
-        void
-        growEntries (std::size_t extra);
-
-        /** \brief Rewrite entries_ without the free space left by growth. */
-        void
-        compact ();
-
-        /** \brief Drop the index. */
-        void
-        reset ();
-
-        /** \brief Build the index of the input (indices_, or its first input_count_ points),
-          * now that the cell size is known. */
-        void
-        buildIndex ();
+        forEachQueryInBlocks (const PointCloud& query_cloud, const pcl::Indices& queries,
+                              double radius, unsigned int threads, bool with_doubles,
+                              const MakeVisitor& make) const;
 
         /** \brief Build the index if it waits for its first query, with cells of \a cell_size
           * when none was given; safe to call from concurrent queries. */
@@ -371,32 +263,12 @@ namespace pcl_frontier
 
         /** \brief The index that the block-wise path uses for \a radius: this one, or the grid of
           * kBlockCellSizeInRadii radii built for it (kept until the index changes). */
-        const CellHash&
+        const detail::CellIndex<PointT>&
         blockingIndex (double radius) const;
 
-        /** \brief Edge of the cells, in metres. */
-        double cell_size_;
-        /** \brief 1 / cell_size_. */
-        double inverse_cell_size_;
-        /** \brief Cell coordinates -> cell number. */
-        CellTable cells_;
-        /** \brief Cell records, by cell number. */
-        std::vector<Cell> cell_records_;
-        /** \brief The indexed points, cell by cell (grown in place, GrowingArray). */
-        GrowingArray<Entry> entries_;
-        /** \brief Number of indexed points. */
-        std::size_t indexed_ = 0;
-        /** \brief Number of entry slots lost to growth. */
-        std::size_t free_entries_ = 0;
-        /** \brief Input points seen so far (indexed or not finite), for addAppendedPoints. */
-        std::size_t seen_ = 0;
-        /** \brief Finite points not indexed because their cell does not fit into 32-bit cell
-          * coordinates (beyond 2^31 cells from the origin). */
-        std::size_t out_of_grid_ = 0;
-        /** \brief Points of the input cloud when it was set: what a deferred build indexes. */
-        std::size_t input_count_ = 0;
-        /** \brief Whether addPoints() indexed points since the input was set. */
-        bool grown_ = false;
+        /** \brief The cells and the entries (built late, by a const query, when the cell size
+          * waits for one). */
+        mutable detail::CellIndex<PointT> index_;
         /** \brief OpenMP threads of the build. */
         unsigned int threads_ = 1;
         /** \brief False while the index waits for its first query to know its cell size. */
@@ -404,12 +276,42 @@ namespace pcl_frontier
         /** \brief Serialises the deferred build and that of blocking_. */
         mutable std::mutex build_mutex_;
         /** \brief The block-wise path's own grid, when the cell size does not suit it. */
-        mutable std::shared_ptr<const CellHash> blocking_;
+        mutable std::shared_ptr<const detail::CellIndex<PointT> > blocking_;
     };
+
+    template <typename PointT>
+    template <typename Scratch, typename Visitor>
+    void
+    CellHash<PointT>::forEachNeighbourList (const PointCloud& query_cloud,
+                                            const pcl::Indices& queries, double radius,
+                                            unsigned int threads, Visitor&& visit) const
+    {
+      using Thread =
+        detail::ScratchListVisitor<NeighbourList, Scratch, std::remove_reference_t<Visitor> >;
+      visitNeighbourLists (query_cloud, queries, radius, threads,
+                           [&visit] ()
+                           {
+                             return (std::unique_ptr<detail::NeighbourListVisitor<NeighbourList> > (
+                               new Thread (visit)));
+                           });
+    }
+
+    template <typename PointT>
+    template <typename Visitor>
+    void
+    CellHash<PointT>::forEachNeighbourhood (const PointCloud& query_cloud,
+                                            const pcl::Indices& queries, double radius,
+                                            bool with_covariance, unsigned int threads,
+                                            Visitor&& visit) const
+    {
+      if constexpr (std::is_same<std::decay_t<Visitor>, NeighbourhoodVisitor>::value)
+        visitStatistics (query_cloud, queries, radius, with_covariance, threads, visit);
+      else
+        visitStatistics (query_cloud, queries, radius, with_covariance, threads,
+                         NeighbourhoodVisitor (std::ref (visit)));
+    }
   } // namespace search
 } // namespace pcl_frontier
-
-#include <pcl_frontier/search/impl/cell_hash_block.hpp>
 
 #ifdef PCL_NO_PRECOMPILE
 #include <pcl_frontier/search/impl/cell_hash.hpp>

@@ -3,8 +3,9 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 /** \file cell_hash_block.hpp
- *  \brief The member templates of search::CellHash that take a callable (always compiled in):
- *  forEachCell and the block path behind forEachNeighbourList and forEachNeighbourhood.
+ *  \brief The block path of search::CellHash behind forEachNeighbourList and
+ *  forEachNeighbourhood: detail::CellIndex's block traversal and the visitors of its queries.
+ *  Included by impl/cell_hash.hpp (compiled into the library, or with PCL_NO_PRECOMPILE).
  *
  *  The block path gives every query the neighbour set of KdTreeFLANN and, through the canonical
  *  order, the same bits; these invariants make it so (and the tests that guard each):
@@ -54,10 +55,264 @@
 #include <numeric>
 #include <utility>
 
+namespace pcl_frontier
+{
+  namespace search
+  {
+    namespace detail
+    {
+      /** \brief What one thread of the block traversal reuses from block to block. */
+      struct BlockWorkspace
+      {
+          /** \brief The block's query slots. */
+          std::vector<std::uint32_t> slots;
+          /** \brief The cells that the block's query balls touch. */
+          std::vector<const CellRecord*> cells;
+          /** \brief Their records, then those within reach of the block. */
+          std::vector<CellEntry> gathered;
+          /** \brief The block's candidate arrays. */
+          CandidateBuffer candidates;
+      };
+
+      /** \brief The visitor of one thread of forEachNeighbourList(): selects each query's
+        * neighbours among its block's candidates and hands them to the caller's visitor. */
+      template <typename PointT, typename List>
+      class NeighbourListSelection
+      {
+        public:
+          NeighbourListSelection (const pcl::PointCloud<PointT>& query_cloud,
+                                  const pcl::Indices& queries, float sqr_radius,
+                                  std::unique_ptr<NeighbourListVisitor<List> > visitor)
+            : query_cloud_ (query_cloud), queries_ (queries), sqr_radius_ (sqr_radius),
+              visitor_ (std::move (visitor))
+          {
+          }
+
+          void
+          operator() (std::ptrdiff_t i, const CandidateBlock* block)
+          {
+            if (!block)
+            {
+              visitor_->visit (i, nullptr);
+              return;
+            }
+            const PointT& query = query_cloud_[queries_[i]];
+            const std::size_t count =
+              selectWithinRadius (block->x, block->y, block->z, block->count, query.x, query.y,
+                                  query.z, sqr_radius_, block->selected);
+            List list{block->x,
+                      block->y,
+                      block->z,
+                      block->index,
+                      block->selected,
+                      count,
+                      block->exponent_span};
+            visitor_->visit (i, &list);
+          }
+
+        private:
+          const pcl::PointCloud<PointT>& query_cloud_;
+          const pcl::Indices& queries_;
+          float sqr_radius_;
+          std::unique_ptr<NeighbourListVisitor<List> > visitor_;
+      };
+
+      /** \brief The visitor of one thread of forEachNeighbourhood(): the NeighbourhoodStatistics
+        * of each query's neighbours among its block's candidates, in the canonical order. */
+      template <typename PointT>
+      class NeighbourhoodStatisticsOfBlocks
+      {
+        public:
+          NeighbourhoodStatisticsOfBlocks (const pcl::PointCloud<PointT>& query_cloud,
+                                           const pcl::Indices& queries, double radius,
+                                           bool with_covariance, SimdLevel level,
+                                           const NeighbourhoodVisitor& visit)
+            : query_cloud_ (query_cloud), queries_ (queries),
+              sqr_radius_ (static_cast<float> (radius * radius)),
+              with_covariance_ (with_covariance), level_ (level), visit_ (visit)
+          {
+          }
+
+          void
+          operator() (std::ptrdiff_t i, const CandidateBlock* block)
+          {
+            if (!block)
+            {
+              visit_ (i, nullptr);
+              return;
+            }
+            const PointT& query = query_cloud_[queries_[i]];
+            if (!with_covariance_ && visitExactMean (i, *block, query))
+              return;
+            const std::size_t count =
+              selectWithinRadius (block->x, block->y, block->z, block->count, query.x, query.y,
+                                  query.z, sqr_radius_, block->selected);
+            if (count == 0)
+            {
+              visit_ (i, nullptr);
+              return;
+            }
+            visitStatistics (i, *block, count);
+          }
+
+        private:
+          /** \brief The mean alone, fused into the distance loop: when the block's exponent span
+            * proves the sums exact for this count, they are the bits of the canonical order
+            * without selecting (or ordering) a single neighbour. Whether query i was visited. */
+          bool
+          visitExactMean (std::ptrdiff_t i, const CandidateBlock& block, const PointT& query)
+          {
+            double sums[3];
+            const std::size_t count =
+              sumWithinRadius (block, query.x, query.y, query.z, sqr_radius_, level_, sums);
+            if (count == 0)
+            {
+              visit_ (i, nullptr);
+              return (true);
+            }
+            if (!ExactSumCheck::exactForSpan (block.exponent_span, count))
+              return (false);
+            NeighbourhoodStatistics stats;
+            setNeighbourhoodMean (sums[0], sums[1], sums[2], static_cast<std::uint32_t> (count),
+                                  query, stats);
+            visit_ (i, &stats);
+            return (true);
+          }
+
+          /** \brief The statistics of query i's neighbours block.selected[0, count), in the
+            * canonical order (neighbour_order.h): by index unless the order provably does not
+            * matter. */
+          void
+          visitStatistics (std::ptrdiff_t i, const CandidateBlock& block, std::size_t count)
+          {
+            std::uint32_t* const ps = block.selected;
+            bool sort = with_covariance_;
+            if (!sort && !ExactSumCheck::exactForSpan (block.exponent_span, count))
+            {
+              ExactSumCheck check;
+              for (std::size_t k = 0; k < count; ++k)
+                check.add (block.x[ps[k]], block.y[ps[k]], block.z[ps[k]]);
+              sort = !check.exact (count);
+            }
+            if (sort)
+            {
+              const std::uint32_t* const index = block.index;
+              std::sort (ps, ps + count,
+                         [index] (std::uint32_t a, std::uint32_t b)
+                         {
+                           return (index[a] < index[b]);
+                         });
+            }
+            NeighbourhoodStatistics stats;
+            const PointT& query = query_cloud_[queries_[i]];
+            if (!with_covariance_)
+            {
+              // The mean alone: summed straight from the candidate arrays, no copy.
+              computeNeighbourhoodMean (block.x, block.y, block.z, ps, count, query, stats);
+              visit_ (i, &stats);
+              return;
+            }
+            copyNeighbours (block, count);
+            computeNeighbourhoodStatistics (neighbours_, ordinal_, query, with_covariance_, stats);
+            visit_ (i, &stats);
+          }
+
+          /** \brief The neighbours block.selected[0, count) into neighbours_, with ordinal_ their
+            * numbers 0 .. count - 1. */
+          void
+          copyNeighbours (const CandidateBlock& block, std::size_t count)
+          {
+            const std::uint32_t* const ps = block.selected;
+            neighbours_.resize (count);
+            for (std::size_t k = 0; k < count; ++k)
+            {
+              PointT& p = neighbours_[k];
+              p.x = block.x[ps[k]];
+              p.y = block.y[ps[k]];
+              p.z = block.z[ps[k]];
+            }
+            if (ordinal_.size () != count)
+            {
+              const std::size_t old = ordinal_.size ();
+              ordinal_.resize (count);
+              if (count > old)
+                std::iota (ordinal_.begin () + old, ordinal_.end (),
+                           static_cast<pcl::index_t> (old));
+            }
+          }
+
+          const pcl::PointCloud<PointT>& query_cloud_;
+          const pcl::Indices& queries_;
+          float sqr_radius_;
+          bool with_covariance_;
+          SimdLevel level_;
+          const NeighbourhoodVisitor& visit_;
+          /** \brief The neighbours' coordinates and their ordinals, for the covariance. */
+          pcl::PointCloud<PointT> neighbours_;
+          pcl::Indices ordinal_;
+      };
+    } // namespace detail
+  }   // namespace search
+} // namespace pcl_frontier
+
+template <typename PointT>
+void
+pcl_frontier::search::CellHash<PointT>::visitNeighbourLists (
+  const PointCloud& query_cloud, const pcl::Indices& queries, double radius, unsigned int threads,
+  const detail::NeighbourListVisitors<NeighbourList>& make) const
+{
+  const float sqr_radius = static_cast<float> (radius * radius);
+  forEachQueryInBlocks (query_cloud, queries, radius, threads, false,
+                        [&] ()
+                        {
+                          return (detail::NeighbourListSelection<PointT, NeighbourList> (
+                            query_cloud, queries, sqr_radius, make ()));
+                        });
+}
+
+template <typename PointT>
+void
+pcl_frontier::search::CellHash<PointT>::visitStatistics (const PointCloud& query_cloud,
+                                                         const pcl::Indices& queries, double radius,
+                                                         bool with_covariance, unsigned int threads,
+                                                         const NeighbourhoodVisitor& visit) const
+{
+  const SimdLevel level = getSimdLevel ();
+  forEachQueryInBlocks (query_cloud, queries, radius, threads, !with_covariance,
+                        [&] ()
+                        {
+                          return (detail::NeighbourhoodStatisticsOfBlocks<PointT> (
+                            query_cloud, queries, radius, with_covariance, level, visit));
+                        });
+}
+
+template <typename PointT>
+template <typename MakeVisitor>
+void
+pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& query_cloud,
+                                                              const pcl::Indices& queries,
+                                                              double radius, unsigned int threads,
+                                                              bool with_doubles,
+                                                              const MakeVisitor& make) const
+{
+  if (queries.empty ())
+    return;
+  // The blocks are the cells of an index of about kBlockCellSizeInRadii radii: this one when
+  // its cells are near that size, else its grid for this radius.
+  const bool usable = radius > 0.0 && std::isfinite (radius);
+  if (!usable)
+    ensureIndex (kDefaultCellSize);
+  const detail::CellIndex<PointT>& index = usable ? blockingIndex (radius) : index_;
+  // A query beyond the grid gets the neighbours of radiusSearch: sorted as this search sorts
+  // them when the blocks are its own cells.
+  const bool sorted = &index == &index_ && sorted_results_;
+  index.forEachQueryInBlocks (query_cloud, queries, radius, threads, with_doubles, sorted, make);
+}
+
 template <typename PointT>
 template <typename F>
 void
-pcl_frontier::search::CellHash<PointT>::forEachCell (const CellRange& range, F&& f) const
+pcl_frontier::search::detail::CellIndex<PointT>::forEachCell (const CellRange& range, F&& f) const
 {
   const std::int64_t nx = static_cast<std::int64_t> (range.hi.x) - range.lo.x + 1;
   const std::int64_t ny = static_cast<std::int64_t> (range.hi.y) - range.lo.y + 1;
@@ -97,39 +352,24 @@ pcl_frontier::search::CellHash<PointT>::forEachCell (const CellRange& range, F&&
 }
 
 template <typename PointT>
-template <typename Scratch, typename Visitor>
+template <typename MakeVisitor>
 void
-pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& query_cloud,
-                                                              const pcl::Indices& queries,
-                                                              double radius, unsigned int threads,
-                                                              bool with_doubles,
-                                                              Visitor&& visit) const
+pcl_frontier::search::detail::CellIndex<PointT>::forEachQueryInBlocks (
+  const PointCloud& query_cloud, const pcl::Indices& queries, double radius, unsigned int threads,
+  bool with_doubles, bool sorted, const MakeVisitor& make) const
 {
   const std::size_t n = queries.size ();
   if (n == 0)
     return;
-  // The blocks are the cells of an index of about kBlockCellSizeInRadii radii: this one when
-  // its cells are near that size, else its grid for this radius.
-  const bool usable = radius > 0.0 && std::isfinite (radius);
-  if (!usable)
-    ensureIndex (kDefaultCellSize);
-  const CellHash& index = usable ? blockingIndex (radius) : *this;
-  if (&index != this)
-  {
-    index.template forEachQueryInBlocks<Scratch> (query_cloud, queries, radius, threads,
-                                                  with_doubles, std::forward<Visitor> (visit));
-    return;
-  }
   if (indexed_ == 0 || !(radius >= 0.0))
   {
-    Scratch scratch;
+    auto visitor = make ();
     for (std::size_t i = 0; i < n; ++i)
-      visit (static_cast<std::ptrdiff_t> (i), static_cast<const CandidateBlock*> (nullptr),
-             scratch);
+      visitor (static_cast<std::ptrdiff_t> (i), static_cast<const CandidateBlock*> (nullptr));
     return;
   }
   QueryBlocks blocks;
-  groupQueries<Scratch> (query_cloud, queries, radius, with_doubles, visit, blocks);
+  groupQueries (query_cloud, queries, radius, with_doubles, sorted, make, blocks);
   const auto block_count = static_cast<std::ptrdiff_t> (blocks.count);
   // The cells around a block: 27 when they are at least the radius wide, else 125 (the
   // tolerance keeps a cell size equal to the radius up to rounding at 27).
@@ -139,7 +379,7 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
 #pragma omp parallel num_threads(threads)
   {
     BlockWorkspace workspace;
-    Scratch scratch;
+    auto visitor = make ();
 #pragma omp for schedule(dynamic, 16)
     for (std::ptrdiff_t b = 0; b < block_count; ++b)
     {
@@ -154,8 +394,7 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
         queryBox (query_cloud, queries, workspace.slots, lo, hi);
         const CandidateBlock block = gatherCandidates (lo, hi, radius, with_doubles, workspace);
         for (const auto slot : workspace.slots)
-          visit (static_cast<std::ptrdiff_t> (slot), static_cast<const CandidateBlock*> (&block),
-                 scratch);
+          visitor (static_cast<std::ptrdiff_t> (slot), static_cast<const CandidateBlock*> (&block));
       }
       catch (const std::bad_alloc&)
       {
@@ -170,19 +409,16 @@ pcl_frontier::search::CellHash<PointT>::forEachQueryInBlocks (const PointCloud& 
 }
 
 template <typename PointT>
-template <typename Scratch, typename Visitor>
+template <typename MakeVisitor>
 void
-pcl_frontier::search::CellHash<PointT>::groupQueries (const PointCloud& query_cloud,
-                                                      const pcl::Indices& queries, double radius,
-                                                      bool with_doubles, Visitor& visit,
-                                                      QueryBlocks& blocks) const
+pcl_frontier::search::detail::CellIndex<PointT>::groupQueries (const PointCloud& query_cloud,
+                                                               const pcl::Indices& queries,
+                                                               double radius, bool with_doubles,
+                                                               bool sorted, const MakeVisitor& make,
+                                                               QueryBlocks& blocks) const
 {
   const std::size_t n = queries.size ();
-  Scratch scratch;
-  const auto visitAlone = [&] (std::size_t i, const CandidateBlock* block)
-  {
-    visit (static_cast<std::ptrdiff_t> (i), block, scratch);
-  };
+  auto visitAlone = make ();
   blocks.identity = queriesAreTheIndexedInput (query_cloud, queries);
   if (blocks.identity)
   {
@@ -190,24 +426,24 @@ pcl_frontier::search::CellHash<PointT>::groupQueries (const PointCloud& query_cl
     blocks.count = cell_records_.size ();
     for (std::size_t i = 0; i < n; ++i)
       if (!pcl::isXYZFinite (query_cloud[i]))
-        visitAlone (i, nullptr);
+        visitAlone (static_cast<std::ptrdiff_t> (i), static_cast<const CandidateBlock*> (nullptr));
     return;
   }
   CellTable block_of;
   block_of.reserve (n / 4 + 16);
   std::vector<std::uint32_t> block_id (n, CellTable::kEmpty);
   std::vector<std::uint32_t> counts;
-  detail::CandidateBuffer alone;
+  CandidateBuffer alone;
   for (std::size_t i = 0; i < n; ++i)
   {
     const PointT& p = query_cloud[queries[i]];
     CellCoordinates c;
     if (!pcl::isXYZFinite (p))
-      visitAlone (i, nullptr);
+      visitAlone (static_cast<std::ptrdiff_t> (i), static_cast<const CandidateBlock*> (nullptr));
     else if (!CellTable::cellOf (p.x, p.y, p.z, inverse_cell_size_, c))
     {
-      const CandidateBlock block = outOfGridBlock (p, radius, with_doubles, alone);
-      visitAlone (i, &block);
+      const CandidateBlock block = outOfGridBlock (p, radius, with_doubles, sorted, alone);
+      visitAlone (static_cast<std::ptrdiff_t> (i), &block);
     }
     else
     {
@@ -236,7 +472,7 @@ pcl_frontier::search::CellHash<PointT>::groupQueries (const PointCloud& query_cl
 
 template <typename PointT>
 bool
-pcl_frontier::search::CellHash<PointT>::queriesAreTheIndexedInput (
+pcl_frontier::search::detail::CellIndex<PointT>::queriesAreTheIndexedInput (
   const PointCloud& query_cloud, const pcl::Indices& queries) const
 {
   const std::size_t n = queries.size ();
@@ -248,16 +484,16 @@ pcl_frontier::search::CellHash<PointT>::queriesAreTheIndexedInput (
 }
 
 template <typename PointT>
-typename pcl_frontier::search::CellHash<PointT>::CandidateBlock
-pcl_frontier::search::CellHash<PointT>::outOfGridBlock (const PointT& query, double radius,
-                                                        bool with_doubles,
-                                                        detail::CandidateBuffer& buffer) const
+pcl_frontier::search::detail::CandidateBlock
+pcl_frontier::search::detail::CellIndex<PointT>::outOfGridBlock (const PointT& query, double radius,
+                                                                 bool with_doubles, bool sorted,
+                                                                 CandidateBuffer& buffer) const
 {
-  // The virtual path (a scan of every cell) finds the neighbours; the distance test, repeated
-  // on them, keeps them all (it is the same float test).
+  // The point-by-point search (a scan of every cell) finds the neighbours; the distance test,
+  // repeated on them, keeps them all (it is the same float test).
   pcl::Indices nn;
   std::vector<float> d;
-  radiusSearch (query, radius, nn, d);
+  radiusSearch (query, radius, nn, d, 0, sorted);
   buffer.reserve (nn.size ());
   for (std::size_t k = 0; k < nn.size (); ++k)
   {
@@ -273,10 +509,11 @@ pcl_frontier::search::CellHash<PointT>::outOfGridBlock (const PointT& query, dou
 
 template <typename PointT>
 void
-pcl_frontier::search::CellHash<PointT>::prefetchBlock (const PointCloud& query_cloud,
-                                                       const pcl::Indices& queries,
-                                                       const QueryBlocks& blocks, std::ptrdiff_t b,
-                                                       std::int32_t reach) const
+pcl_frontier::search::detail::CellIndex<PointT>::prefetchBlock (const PointCloud& query_cloud,
+                                                                const pcl::Indices& queries,
+                                                                const QueryBlocks& blocks,
+                                                                std::ptrdiff_t b,
+                                                                std::int32_t reach) const
 {
   // The table slots of the cells around the block's first query, prefetched while the block
   // before it is processed, so that their cache misses on a large table overlap with that work.
@@ -284,10 +521,10 @@ pcl_frontier::search::CellHash<PointT>::prefetchBlock (const PointCloud& query_c
   float p[3];
   if (blocks.identity)
   {
-    const Cell& cell = cell_records_[b];
+    const CellRecord& cell = cell_records_[b];
     if (cell.count == 0)
       return;
-    const Entry& e = entries_[cell.begin];
+    const CellEntry& e = entries_[cell.begin];
     p[0] = e.x;
     p[1] = e.y;
     p[2] = e.z;
@@ -316,13 +553,13 @@ pcl_frontier::search::CellHash<PointT>::prefetchBlock (const PointCloud& query_c
 
 template <typename PointT>
 void
-pcl_frontier::search::CellHash<PointT>::blockQueries (const QueryBlocks& blocks, std::ptrdiff_t b,
-                                                      std::vector<std::uint32_t>& slots) const
+pcl_frontier::search::detail::CellIndex<PointT>::blockQueries (
+  const QueryBlocks& blocks, std::ptrdiff_t b, std::vector<std::uint32_t>& slots) const
 {
   slots.clear ();
   if (blocks.identity)
   {
-    const Cell& cell = cell_records_[b];
+    const CellRecord& cell = cell_records_[b];
     for (std::uint32_t k = cell.begin; k < cell.begin + cell.count; ++k)
       slots.push_back (entries_[k].index);
   }
@@ -333,10 +570,10 @@ pcl_frontier::search::CellHash<PointT>::blockQueries (const QueryBlocks& blocks,
 
 template <typename PointT>
 void
-pcl_frontier::search::CellHash<PointT>::queryBox (const PointCloud& query_cloud,
-                                                  const pcl::Indices& queries,
-                                                  const std::vector<std::uint32_t>& slots,
-                                                  double lo[3], double hi[3])
+pcl_frontier::search::detail::CellIndex<PointT>::queryBox (const PointCloud& query_cloud,
+                                                           const pcl::Indices& queries,
+                                                           const std::vector<std::uint32_t>& slots,
+                                                           double lo[3], double hi[3])
 {
   const PointT& first = query_cloud[queries[slots[0]]];
   lo[0] = hi[0] = first.x;
@@ -355,21 +592,22 @@ pcl_frontier::search::CellHash<PointT>::queryBox (const PointCloud& query_cloud,
 }
 
 template <typename PointT>
-typename pcl_frontier::search::CellHash<PointT>::CandidateBlock
-pcl_frontier::search::CellHash<PointT>::gatherCandidates (const double lo[3], const double hi[3],
-                                                          double radius, bool with_doubles,
-                                                          BlockWorkspace& workspace) const
+pcl_frontier::search::detail::CandidateBlock
+pcl_frontier::search::detail::CellIndex<PointT>::gatherCandidates (const double lo[3],
+                                                                   const double hi[3],
+                                                                   double radius, bool with_doubles,
+                                                                   BlockWorkspace& workspace) const
 {
   // The cells that the block's query balls touch (all of them when the range leaves the grid),
   // their records copied one cell after the other, those within reach of the query box kept,
   // then transposed into the candidate arrays.
-  std::vector<const Cell*>& cells = workspace.cells;
+  std::vector<const CellRecord*>& cells = workspace.cells;
   cells.clear ();
   CellRange range;
   const bool ranged = cellRange (lo, hi, radius, range);
   if (ranged)
     forEachCell (range,
-                 [&cells] (const Cell& cell)
+                 [&cells] (const CellRecord& cell)
                  {
                    cells.push_back (&cell);
                  });
@@ -377,19 +615,17 @@ pcl_frontier::search::CellHash<PointT>::gatherCandidates (const double lo[3], co
     for (const auto& cell : cell_records_)
       cells.push_back (&cell);
   std::size_t in_cells = 0;
-  for (const Cell* cell : cells)
+  for (const CellRecord* cell : cells)
     in_cells += cell->count;
-  detail::CandidateBuffer& candidates = workspace.candidates;
+  CandidateBuffer& candidates = workspace.candidates;
   candidates.reserve (in_cells);
   if (workspace.gathered.size () < in_cells)
-    workspace.gathered.resize (detail::paddedCount (in_cells));
-  Entry* const gathered = workspace.gathered.data ();
-  std::size_t count =
-    detail::gatherCells (entries_.data (), cells.data (), cells.size (), gathered);
-  count =
-    detail::keepReachable (detail::reachBox (lo, hi, radius), gathered, count, getSimdLevel ());
-  detail::transposeEntries (gathered, count, candidates.x.data (), candidates.y.data (),
-                            candidates.z.data (), candidates.index.data ());
+    workspace.gathered.resize (paddedCount (in_cells));
+  CellEntry* const gathered = workspace.gathered.data ();
+  std::size_t count = gatherCells (entries_.data (), cells.data (), cells.size (), gathered);
+  count = keepReachable (reachBox (lo, hi, radius), gathered, count, getSimdLevel ());
+  transposeEntries (gathered, count, candidates.x.data (), candidates.y.data (),
+                    candidates.z.data (), candidates.index.data ());
   candidates.finish (count, with_doubles);
   return (candidates.view (count, with_doubles,
                            blockExponentSpan (ranged ? &range : nullptr, candidates, count)));
@@ -397,8 +633,8 @@ pcl_frontier::search::CellHash<PointT>::gatherCandidates (const double lo[3], co
 
 template <typename PointT>
 int
-pcl_frontier::search::CellHash<PointT>::blockExponentSpan (
-  const CellRange* range, const detail::CandidateBuffer& candidates, std::size_t count) const
+pcl_frontier::search::detail::CellIndex<PointT>::blockExponentSpan (
+  const CellRange* range, const CandidateBuffer& candidates, std::size_t count) const
 {
   // Per axis: the bound from the cells' extent when they keep away from 0 (no pass over the
   // candidates), else a scan of the candidates' exponents.
@@ -411,150 +647,9 @@ pcl_frontier::search::CellHash<PointT>::blockExponentSpan (
     {
       const std::int32_t lo[3] = {range->lo.x, range->lo.y, range->lo.z};
       const std::int32_t hi[3] = {range->hi.x, range->hi.y, range->hi.z};
-      bound = detail::exponentSpanOfCells (lo[axis], hi[axis], cell_size_);
+      bound = exponentSpanOfCells (lo[axis], hi[axis], cell_size_);
     }
-    span = std::max (span, bound >= 0 ? bound : detail::magnitudeRange (axes[axis], count).span ());
+    span = std::max (span, bound >= 0 ? bound : magnitudeRange (axes[axis], count).span ());
   }
   return (span);
-}
-
-template <typename PointT>
-template <typename Scratch, typename Visitor>
-void
-pcl_frontier::search::CellHash<PointT>::forEachNeighbourList (const PointCloud& query_cloud,
-                                                              const pcl::Indices& queries,
-                                                              double radius, unsigned int threads,
-                                                              Visitor&& visit) const
-{
-  const float sqr_radius = static_cast<float> (radius * radius);
-  forEachQueryInBlocks<Scratch> (
-    query_cloud, queries, radius, threads, false,
-    [&] (std::ptrdiff_t i, const CandidateBlock* block, Scratch& scratch)
-    {
-      if (!block)
-      {
-        visit (i, static_cast<NeighbourList*> (nullptr), scratch);
-        return;
-      }
-      const PointT& query = query_cloud[queries[i]];
-      const std::size_t count =
-        detail::selectWithinRadius (block->x, block->y, block->z, block->count, query.x, query.y,
-                                    query.z, sqr_radius, block->selected);
-      NeighbourList list{
-        block->x, block->y, block->z, block->index, block->selected, count, block->exponent_span};
-      visit (i, &list, scratch);
-    });
-}
-
-template <typename PointT>
-template <typename Visitor>
-void
-pcl_frontier::search::CellHash<PointT>::forEachNeighbourhood (const PointCloud& query_cloud,
-                                                              const pcl::Indices& queries,
-                                                              double radius, bool with_covariance,
-                                                              unsigned int threads,
-                                                              Visitor&& visit) const
-{
-  struct Scratch
-  {
-      pcl::PointCloud<PointT> neighbours;
-      pcl::Indices ordinal;
-  };
-  const float sqr_radius = static_cast<float> (radius * radius);
-  const SimdLevel level = getSimdLevel ();
-  // The statistics of one query's neighbours block->selected[0, count), in the canonical order
-  // (neighbour_order.h): by index unless the order provably does not matter.
-  const auto statistics =
-    [&] (std::ptrdiff_t i, const CandidateBlock& block, std::size_t count, Scratch& scratch)
-  {
-    std::uint32_t* const ps = block.selected;
-    bool sort = with_covariance;
-    if (!sort && !ExactSumCheck::exactForSpan (block.exponent_span, count))
-    {
-      ExactSumCheck check;
-      for (std::size_t k = 0; k < count; ++k)
-        check.add (block.x[ps[k]], block.y[ps[k]], block.z[ps[k]]);
-      sort = !check.exact (count);
-    }
-    if (sort)
-    {
-      const std::uint32_t* const index = block.index;
-      std::sort (ps, ps + count,
-                 [index] (std::uint32_t a, std::uint32_t b)
-                 {
-                   return (index[a] < index[b]);
-                 });
-    }
-    NeighbourhoodStatistics stats;
-    if (!with_covariance)
-    {
-      // The mean alone: summed straight from the candidate arrays, no copy.
-      computeNeighbourhoodMean (block.x, block.y, block.z, ps, count, query_cloud[queries[i]],
-                                stats);
-      visit (i, &stats);
-      return;
-    }
-    scratch.neighbours.resize (count);
-    for (std::size_t k = 0; k < count; ++k)
-    {
-      PointT& p = scratch.neighbours[k];
-      p.x = block.x[ps[k]];
-      p.y = block.y[ps[k]];
-      p.z = block.z[ps[k]];
-    }
-    pcl::Indices& ordinal = scratch.ordinal;
-    if (ordinal.size () != count)
-    {
-      const std::size_t old = ordinal.size ();
-      ordinal.resize (count);
-      if (count > old)
-        std::iota (ordinal.begin () + old, ordinal.end (), static_cast<pcl::index_t> (old));
-    }
-    computeNeighbourhoodStatistics (scratch.neighbours, ordinal, query_cloud[queries[i]],
-                                    with_covariance, stats);
-    visit (i, &stats);
-  };
-
-  forEachQueryInBlocks<Scratch> (
-    query_cloud, queries, radius, threads, !with_covariance,
-    [&] (std::ptrdiff_t i, const CandidateBlock* block, Scratch& scratch)
-    {
-      if (!block)
-      {
-        visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
-        return;
-      }
-      const PointT& query = query_cloud[queries[i]];
-      if (!with_covariance)
-      {
-        // The mean alone, fused into the distance loop: when the block's exponent span proves the
-        // sums exact for this count, they are the bits of the canonical order without selecting
-        // (or ordering) a single neighbour.
-        double sums[3];
-        const std::size_t count =
-          detail::sumWithinRadius (*block, query.x, query.y, query.z, sqr_radius, level, sums);
-        if (count == 0)
-        {
-          visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
-          return;
-        }
-        if (ExactSumCheck::exactForSpan (block->exponent_span, count))
-        {
-          NeighbourhoodStatistics stats;
-          setNeighbourhoodMean (sums[0], sums[1], sums[2], static_cast<std::uint32_t> (count),
-                                query, stats);
-          visit (i, &stats);
-          return;
-        }
-      }
-      const std::size_t count =
-        detail::selectWithinRadius (block->x, block->y, block->z, block->count, query.x, query.y,
-                                    query.z, sqr_radius, block->selected);
-      if (count == 0)
-      {
-        visit (i, static_cast<NeighbourhoodStatistics*> (nullptr));
-        return;
-      }
-      statistics (i, *block, count, scratch);
-    });
 }
