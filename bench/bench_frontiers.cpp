@@ -25,6 +25,8 @@
 #include <pcl_frontier/filters/plane_projection_filter.h>
 #include <pcl_frontier/mapping/point_cloud_map.h>
 #include <pcl_frontier/search/cell_hash.h>
+#include <pcl_frontier/search/detail/distance_test.h>
+#include <pcl_frontier/search/detail/gather.h>
 #include <pcl_frontier/search/simd.h>
 
 #include <pcl/features/boundary.h>
