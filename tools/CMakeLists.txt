@@ -23,8 +23,9 @@ pcl_frontier_add_tool(pcl_frontier_goals)
 
 if(PCL_FRONTIER_BUILD_SIM)
   # The chapter 3 study (ROC, AUC, Youden's J on the synthetic shapes); plots via plot_eval.py.
-  # Its --organized mode is the sim library's runOrganizedEvaluation (organized_report.h).
+  # Its --organized mode (eval_organized.cpp) writes the evaluation library's organized report.
   pcl_frontier_add_tool(pcl_frontier_eval pcl_frontier_sim)
+  target_sources(pcl_frontier_eval PRIVATE eval_organized.cpp)
   target_compile_definitions(pcl_frontier_eval PRIVATE
     PCL_FRONTIER_PLOT_EVAL_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_eval.py")
   # Installed, it finds the script in share/pcl_frontier beside its bin folder.

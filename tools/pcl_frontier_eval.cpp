@@ -13,8 +13,8 @@
  *                           [--darts D] [--threads N] [--no-plots] [--plot-script FILE]
  */
 #include "cli_common.h"
+#include "eval_organized.h"
 
-#include <pcl_frontier/evaluation/organized_report.h>
 #include <pcl_frontier/evaluation/shape_study.h>
 
 #include <pcl/console/print.h>
@@ -545,7 +545,7 @@ main (int argc, char** argv)
   // Organized depth scans (doc/real_scans.md): --organized SCAN.pcd|sim:...|shapes --out DIR.
   for (int i = 1; i < argc; ++i)
     if (std::string (argv[i]) == "--organized")
-      return (pcl_frontier::runOrganizedEvaluation (argc, argv));
+      return (pcl_frontier_cli::runOrganizedEvaluation (argc, argv));
   Options options;
   const int parsed = parseOptions (argc, argv, options);
   if (parsed != 0)

@@ -4,14 +4,11 @@
  */
 #include <pcl_frontier/evaluation/organized_report.h>
 
-#include <pcl_frontier/common/parse.h>
 #include <pcl_frontier/filters/frontier_decision.h>
 #include <pcl_frontier/evaluation/organized_ground_truth.h>
-#include <pcl_frontier/sim/scene_generator.h>
 #include <pcl_frontier/sim/shape_generator.h>
 
 #include <pcl/console/print.h>
-#include <pcl/io/pcd_io.h>
 #include <pcl/io/png_io.h>
 
 #include <cmath>
@@ -105,57 +102,36 @@ namespace pcl_frontier
       std::snprintf (buffer, sizeof (buffer), fmt, a);
       return (buffer);
     }
-  } // namespace
 
-  bool
-  writeOrganizedReport (const OrganizedStudyResult& result, const std::string& scan_name,
-                        const std::string& dir)
-  {
-    std::error_code error;
-    std::filesystem::create_directories (dir, error);
-    if (error)
+    /** The fraction of true frontiers among the voxels: the AP of a random ranking. */
+    double
+    positiveFraction (const OrganizedStudyResult& result)
     {
-      PCL_ERROR ("[pcl_frontier::writeOrganizedReport] Cannot create '%s': %s.\n", dir.c_str (),
-                 error.message ().c_str ());
-      return (false);
+      std::size_t positives = 0;
+      for (const auto t : result.truth)
+        positives += t;
+      return (static_cast<double> (positives) / static_cast<double> (result.truth.size ()));
     }
-    std::size_t positives = 0;
-    for (const auto t : result.truth)
-      positives += t;
-    std::ostringstream md, csv;
-    md << "# " << scan_name << "\n\n"
-       << "Median pixel spacing " << format ("%.4f", result.pixel_spacing) << " m, MPD "
-       << format ("%.4f", result.min_point_distance) << " m, LNR " << format ("%.4f", result.radius)
-       << " m; " << result.voxels->size () << " voxels, " << positives
-       << " true frontiers (positive fraction "
-       << format ("%.4f",
-                  static_cast<double> (positives) / static_cast<double> (result.truth.size ()))
-       << ": the AP of a random ranking).\n\n"
-       << "| score | AUC | AP | Youden threshold | TPR | FPR | J |\n"
-          "|---|---|---|---|---|---|---|\n";
-    csv << "score,auc,threshold,tpr,fpr,ap,precision\n";
-    for (const auto& score : result.rocs)
+
+    /** roc_<score>.csv: the score's ROC, thinned to 400 points (the PCL sweep as it is). */
+    bool
+    writeRocCsv (const std::string& dir, const OrganizedStudyScore& score)
     {
-      const RocPoint& best = score.roc.best;
-      md << "| " << score.name << " | " << format ("%.3f", score.roc.auc) << " | "
-         << format ("%.3f", score.roc.average_precision) << " | " << format ("%.3f", best.threshold)
-         << " | " << format ("%.3f", best.tpr) << " | " << format ("%.3f", best.fpr) << " | "
-         << format ("%.3f", best.tpr - best.fpr) << " |\n";
-      csv << score.name << "," << format ("%.5f", score.roc.auc) << ","
-          << format ("%.5f", best.threshold) << "," << format ("%.5f", best.tpr) << ","
-          << format ("%.5f", best.fpr) << "," << format ("%.5f", score.roc.average_precision)
-          << ",\n";
       std::ostringstream roc;
       roc << "threshold,fpr,tpr\n";
       for (const auto& p :
            score.name == "pcl_boundary" ? score.roc.points : thinRoc (score.roc, 400))
         roc << format ("%.6g", p.threshold) << "," << format ("%.6f", p.fpr) << ","
             << format ("%.6f", p.tpr) << "\n";
-      if (!writeAtomically (dir + "/roc_" + score.name + ".csv", roc.str ()))
-        return (false);
-      // Precision-recall for plotting: the sweep's points as they are; a score's points
-      // thinned to those where recall or precision moved by 0.0025 since the last written one
-      // (and the last), since most of its thresholds lie in the flat low-precision tail.
+      return (writeAtomically (dir + "/roc_" + score.name + ".csv", roc.str ()));
+    }
+
+    /** pr_<score>.csv: precision-recall for plotting. The sweep's points as they are; a score's
+      * points thinned to those where recall or precision moved by 0.0025 since the last written
+      * one (and the last), since most of its thresholds lie in the flat low-precision tail. */
+    bool
+    writePrCsv (const std::string& dir, const OrganizedStudyScore& score)
+    {
       std::ostringstream pr;
       pr << "threshold,recall,precision\n";
       const auto pr_points =
@@ -171,41 +147,83 @@ namespace pcl_frontier
         pr << format ("%.6g", p.threshold) << "," << format ("%.6f", p.recall) << ","
            << format ("%.6f", p.precision) << "\n";
       }
-      if (!writeAtomically (dir + "/pr_" + score.name + ".csv", pr.str ()))
-        return (false);
+      return (writeAtomically (dir + "/pr_" + score.name + ".csv", pr.str ()));
     }
-    md << "\n(pcl_boundary: NormalEstimationOMP + BoundaryEstimation at radius LNR, its threshold "
-          "the angle in radians; its AP is the step sum over the sweep's points, ordered by rising "
-          "recall, closed by labelling everything positive.)\n\n"
-          "| final labels | TPR | FPR | J | single-point AUC | precision |\n"
-          "|---|---|---|---|---|---|\n";
-    for (const auto& labels : result.labels)
-    {
-      md << "| " << labels.name << " | " << format ("%.3f", labels.tpr) << " | "
-         << format ("%.3f", labels.fpr) << " | " << format ("%.3f", labels.tpr - labels.fpr)
-         << " | " << format ("%.3f", labels.auc) << " | " << format ("%.3f", labels.precision)
-         << " |\n";
-      csv << labels.name << "," << format ("%.5f", labels.auc) << ",,"
-          << format ("%.5f", labels.tpr) << "," << format ("%.5f", labels.fpr) << ",,"
-          << format ("%.5f", labels.precision) << "\n";
-    }
-    md << "\nTimes: project scores " << format ("%.0f", result.project_ms)
-       << " ms, PCL normals + boundary sweep " << format ("%.0f", result.pcl_ms) << " ms.\n";
-    if (!writeAtomically (dir + "/summary.md", md.str ()) ||
-        !writeAtomically (dir + "/auc.csv", csv.str ()))
-      return (false);
 
-    // Pictures of the scan.
-    const std::size_t pixels = result.voxel_of_pixel.size ();
-    std::uint32_t width = 0, height = 0;
-    if (result.voxels && pixels > 0)
+    /** The text of summary.md: the scan's spacing, the score table and the label table. */
+    std::string
+    summaryMarkdown (const OrganizedStudyResult& result, const std::string& scan_name)
     {
-      width = result.image_width;
-      height = static_cast<std::uint32_t> (pixels / std::max<std::uint32_t> (1, width));
+      std::size_t positives = 0;
+      for (const auto t : result.truth)
+        positives += t;
+      std::ostringstream md;
+      md << "# " << scan_name << "\n\n"
+         << "Median pixel spacing " << format ("%.4f", result.pixel_spacing) << " m, MPD "
+         << format ("%.4f", result.min_point_distance) << " m, LNR "
+         << format ("%.4f", result.radius) << " m; " << result.voxels->size () << " voxels, "
+         << positives << " true frontiers (positive fraction "
+         << format ("%.4f", positiveFraction (result)) << ": the AP of a random ranking).\n\n"
+         << "| score | AUC | AP | Youden threshold | TPR | FPR | J |\n"
+            "|---|---|---|---|---|---|---|\n";
+      for (const auto& score : result.rocs)
+      {
+        const RocPoint& best = score.roc.best;
+        md << "| " << score.name << " | " << format ("%.3f", score.roc.auc) << " | "
+           << format ("%.3f", score.roc.average_precision) << " | "
+           << format ("%.3f", best.threshold) << " | " << format ("%.3f", best.tpr) << " | "
+           << format ("%.3f", best.fpr) << " | " << format ("%.3f", best.tpr - best.fpr) << " |\n";
+      }
+      md << "\n(pcl_boundary: NormalEstimationOMP + BoundaryEstimation at radius LNR, its "
+            "threshold the angle in radians; its AP is the step sum over the sweep's points, "
+            "ordered by rising recall, closed by labelling everything positive.)\n\n"
+            "| final labels | TPR | FPR | J | single-point AUC | precision |\n"
+            "|---|---|---|---|---|---|\n";
+      for (const auto& labels : result.labels)
+        md << "| " << labels.name << " | " << format ("%.3f", labels.tpr) << " | "
+           << format ("%.3f", labels.fpr) << " | " << format ("%.3f", labels.tpr - labels.fpr)
+           << " | " << format ("%.3f", labels.auc) << " | " << format ("%.3f", labels.precision)
+           << " |\n";
+      md << "\nTimes: project scores " << format ("%.0f", result.project_ms)
+         << " ms, PCL normals + boundary sweep " << format ("%.0f", result.pcl_ms) << " ms.\n";
+      return (md.str ());
     }
-    if (width > 0 && height > 0)
+
+    /** The text of auc.csv: a row per score (AUC, Youden point, AP) and per final labels. */
+    std::string
+    aucCsv (const OrganizedStudyResult& result)
     {
-      std::vector<std::uint8_t> all_true (result.truth.size (), 1);
+      std::ostringstream csv;
+      csv << "score,auc,threshold,tpr,fpr,ap,precision\n";
+      for (const auto& score : result.rocs)
+      {
+        const RocPoint& best = score.roc.best;
+        csv << score.name << "," << format ("%.5f", score.roc.auc) << ","
+            << format ("%.5f", best.threshold) << "," << format ("%.5f", best.tpr) << ","
+            << format ("%.5f", best.fpr) << "," << format ("%.5f", score.roc.average_precision)
+            << ",\n";
+      }
+      for (const auto& labels : result.labels)
+        csv << labels.name << "," << format ("%.5f", labels.auc) << ",,"
+            << format ("%.5f", labels.tpr) << "," << format ("%.5f", labels.fpr) << ",,"
+            << format ("%.5f", labels.precision) << "\n";
+      return (csv.str ());
+    }
+
+    /** truth.png and classified_<score>.png of the scores at their Youden threshold, then
+      * classified_confidence_default.png; nothing when the scan has no image. */
+    bool
+    writePictures (const OrganizedStudyResult& result, const std::string& dir)
+    {
+      const std::size_t pixels = result.voxel_of_pixel.size ();
+      std::uint32_t width = 0, height = 0;
+      if (result.voxels && pixels > 0)
+      {
+        width = result.image_width;
+        height = static_cast<std::uint32_t> (pixels / std::max<std::uint32_t> (1, width));
+      }
+      if (width == 0 || height == 0)
+        return (true);
       // truth.png: TP = frontier voxels, TN grey.
       if (!writePicture (dir + "/truth.png", result,
                          OrganizedStudy::classifyPixels (result, result.truth), width, height))
@@ -221,13 +239,37 @@ namespace pcl_frontier
           return (false);
       }
       const auto by_default = threshold (result.scores, "confidence", kDefaultConfidenceThreshold);
-      if (!writePicture (dir + "/classified_confidence_default.png", result,
-                         OrganizedStudy::classifyPixels (result, by_default), width, height))
-        return (false);
+      return (writePicture (dir + "/classified_confidence_default.png", result,
+                            OrganizedStudy::classifyPixels (result, by_default), width, height));
     }
 
-    // ROC plot with gnuplot, when there.
-    if (std::system ("gnuplot --version > /dev/null 2>&1") == 0)
+    /** The scores the plots leave out (too close to others to tell apart). */
+    bool
+    unplotted (const std::string& name)
+    {
+      return (name == "missing_area" || name == "anisotropy" || name == "angular_gap");
+    }
+
+    /** Write the gnuplot script \a plot into \a dir/\a stem.gp and run it: \a stem.png when
+      * gnuplot succeeds, else no picture. False when the script cannot be written. */
+    bool
+    runGnuplot (const std::string& dir, const std::string& stem, const std::string& plot)
+    {
+      const std::string script = dir + "/" + stem + ".gp";
+      if (!writeAtomically (script, plot))
+        return (false);
+      std::error_code error;
+      if (std::system (("gnuplot '" + script + "' > /dev/null 2>&1").c_str ()) == 0)
+        std::filesystem::rename (dir + "/" + stem + ".png.tmp", dir + "/" + stem + ".png", error);
+      else
+        std::filesystem::remove (dir + "/" + stem + ".png.tmp", error);
+      return (true);
+    }
+
+    /** roc.gp and roc.png: the ROC of every plotted score, its AUC in the key. */
+    bool
+    writeRocPlot (const OrganizedStudyResult& result, const std::string& scan_name,
+                  const std::string& dir)
     {
       std::ostringstream gp;
       gp << "set terminal pngcairo size 760,640 noenhanced\nset output '" << dir
@@ -238,8 +280,7 @@ namespace pcl_frontier
       bool first = true;
       for (const auto& score : result.rocs)
       {
-        if (score.name == "missing_area" || score.name == "anisotropy" ||
-            score.name == "angular_gap")
+        if (unplotted (score.name))
           continue;
         gp << (first ? "" : ", ") << "'" << dir << "/roc_" << score.name
            << ".csv' skip 1 using 2:3 with lines lw 2 title '" << score.name << " ("
@@ -247,45 +288,57 @@ namespace pcl_frontier
         first = false;
       }
       gp << ", x with lines dt 2 lc 'grey' notitle\n";
-      const std::string script = dir + "/roc.gp";
-      if (!writeAtomically (script, gp.str ()))
-        return (false);
-      if (std::system (("gnuplot '" + script + "' > /dev/null 2>&1").c_str ()) == 0)
-      {
-        std::filesystem::rename (dir + "/roc.png.tmp", dir + "/roc.png", error);
-      }
-      else
-        std::filesystem::remove (dir + "/roc.png.tmp", error);
+      return (runGnuplot (dir, "roc", gp.str ()));
+    }
 
-      // Precision-recall plot: steps at the precision of each threshold, as the AP sums them.
+    /** pr.gp and pr.png: steps at the precision of each threshold, as the AP sums them, and the
+      * random ranking's level. */
+    bool
+    writePrPlot (const OrganizedStudyResult& result, const std::string& scan_name,
+                 const std::string& dir)
+    {
       std::ostringstream pr;
       pr << "set terminal pngcairo size 760,640 noenhanced\nset output '" << dir << "/pr.png.tmp'\n"
          << "set title '" << scan_name << ": precision-recall'\nset xlabel 'recall'\n"
          << "set ylabel 'precision'\nset key bottom left\nset datafile separator ','\n"
          << "set xrange [0:1]\nset yrange [0:1]\nset grid\nplot ";
-      first = true;
+      bool first = true;
       for (const auto& score : result.rocs)
       {
-        if (score.name == "missing_area" || score.name == "anisotropy" ||
-            score.name == "angular_gap")
+        if (unplotted (score.name))
           continue;
         pr << (first ? "" : ", ") << "'" << dir << "/pr_" << score.name
            << ".csv' skip 1 using 2:3 with fsteps lw 2 title '" << score.name << " (AP "
            << format ("%.3f", score.roc.average_precision) << ")'";
         first = false;
       }
-      pr << ", "
-         << format ("%.6f",
-                    static_cast<double> (positives) / static_cast<double> (result.truth.size ()))
+      pr << ", " << format ("%.6f", positiveFraction (result))
          << " with lines dt 2 lc 'grey' title 'random'\n";
-      const std::string pr_script = dir + "/pr.gp";
-      if (!writeAtomically (pr_script, pr.str ()))
-        return (false);
-      if (std::system (("gnuplot '" + pr_script + "' > /dev/null 2>&1").c_str ()) == 0)
-        std::filesystem::rename (dir + "/pr.png.tmp", dir + "/pr.png", error);
-      else
-        std::filesystem::remove (dir + "/pr.png.tmp", error);
+      return (runGnuplot (dir, "pr", pr.str ()));
     }
+  } // namespace
+
+  bool
+  writeOrganizedReport (const OrganizedStudyResult& result, const std::string& scan_name,
+                        const std::string& dir)
+  {
+    std::error_code error;
+    std::filesystem::create_directories (dir, error);
+    if (error)
+    {
+      PCL_ERROR ("[pcl_frontier::writeOrganizedReport] Cannot create '%s': %s.\n", dir.c_str (),
+                 error.message ().c_str ());
+      return (false);
+    }
+    for (const auto& score : result.rocs)
+      if (!writeRocCsv (dir, score) || !writePrCsv (dir, score))
+        return (false);
+    if (!writeAtomically (dir + "/summary.md", summaryMarkdown (result, scan_name)) ||
+        !writeAtomically (dir + "/auc.csv", aucCsv (result)) || !writePictures (result, dir))
+      return (false);
+    // The plots, when gnuplot is there.
+    if (std::system ("gnuplot --version > /dev/null 2>&1") == 0)
+      return (writeRocPlot (result, scan_name, dir) && writePrPlot (result, scan_name, dir));
     return (true);
   }
 
@@ -333,131 +386,17 @@ namespace pcl_frontier
     return (md.str ());
   }
 
-  int
-  runOrganizedEvaluation (int argc, char** argv)
+  bool
+  writeShapeConfidenceReport (double ratio, unsigned int threads, const std::string& dir,
+                              std::string& text)
   {
-    std::string scan, out;
-    double mpd = 0.0, ratio = 3.5;
-    unsigned int threads = 0;
-    for (int i = 1; i < argc; ++i)
-    {
-      const std::string arg = argv[i];
-      if (i + 1 >= argc)
-      {
-        std::fprintf (stderr, "pcl_frontier_eval: error: %s needs a value.\n", arg.c_str ());
-        return (1);
-      }
-      const std::string value = argv[++i];
-      if (arg == "--organized")
-        scan = value;
-      else if (arg == "--out")
-        out = value;
-      else if (arg == "--mpd" || arg == "--r" || arg == "--threads")
-      {
-        double number = 0.0;
-        if (!parse::parseNumber (value, number) || number < 0.0 ||
-            (arg == "--r" && !(number > 1.0)))
-        {
-          std::fprintf (stderr, "pcl_frontier_eval: error: invalid %s value '%s'.\n", arg.c_str (),
-                        value.c_str ());
-          return (1);
-        }
-        if (arg == "--mpd")
-          mpd = number;
-        else if (arg == "--r")
-          ratio = number;
-        else
-          threads = static_cast<unsigned int> (number);
-      }
-      else
-      {
-        std::fprintf (stderr,
-                      "pcl_frontier_eval: error: unknown option '%s' with --organized "
-                      "(use --organized SCAN --out DIR [--mpd M] [--r R] [--threads N]).\n",
-                      arg.c_str ());
-        return (1);
-      }
-    }
-    if (scan.empty () || out.empty ())
-    {
-      std::fprintf (stderr, "pcl_frontier_eval: error: --organized needs SCAN and --out DIR.\n");
-      return (1);
-    }
-    if (scan == "shapes")
-    {
-      std::error_code error;
-      std::filesystem::create_directories (out, error);
-      std::ostringstream md;
-      md << "# Synthetic shapes, r = " << ratio << ", MPD 0.1 m, 5 seeds pooled\n\nNo noise:\n\n"
-         << shapeConfidenceTable (ratio, 5, 0.0, threads) << "\nNoise sigma 0.01 m:\n\n"
-         << shapeConfidenceTable (ratio, 5, 0.01, threads);
-      if (error || !writeAtomically (out + "/shapes.md", md.str ()))
-      {
-        std::fprintf (stderr, "pcl_frontier_eval: error: cannot write '%s/shapes.md'.\n",
-                      out.c_str ());
-        return (1);
-      }
-      std::printf ("%s", md.str ().c_str ());
-      return (0);
-    }
-    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (new pcl::PointCloud<pcl::PointXYZ>);
-    if (scan.rfind ("sim:", 0) == 0)
-    {
-      pcl::console::VERBOSITY_LEVEL level = pcl::console::getVerbosityLevel ();
-      pcl::console::setVerbosityLevel (pcl::console::L_ALWAYS);
-      const bool simulated = simulateScanSpec (scan, *cloud);
-      pcl::console::setVerbosityLevel (level);
-      if (!simulated)
-      {
-        std::fprintf (stderr,
-                      "pcl_frontier_eval: error: invalid simulated scan '%s' (use sim:SEED or "
-                      "sim:FAMILY:SEED[:SENSOR]).\n",
-                      scan.c_str ());
-        return (1);
-      }
-    }
-    else
-    {
-      pcl::console::VERBOSITY_LEVEL level = pcl::console::getVerbosityLevel ();
-      pcl::console::setVerbosityLevel (pcl::console::L_ALWAYS);
-      const int status = pcl::io::loadPCDFile (scan, *cloud);
-      pcl::console::setVerbosityLevel (level);
-      if (status < 0)
-      {
-        std::fprintf (stderr, "pcl_frontier_eval: error: cannot read the PCD file '%s'.\n",
-                      scan.c_str ());
-        return (1);
-      }
-    }
-    if (cloud->height <= 1)
-    {
-      std::fprintf (stderr,
-                    "pcl_frontier_eval: error: '%s' is not an organized scan (height "
-                    "%u).\n",
-                    scan.c_str (), cloud->height);
-      return (1);
-    }
-    OrganizedStudy study;
-    study.setMinPointDistance (mpd);
-    study.setRatio (ratio);
-    study.setNumberOfThreads (threads);
-    OrganizedStudyResult result;
-    if (!study.compute (cloud, result))
-    {
-      std::fprintf (stderr, "pcl_frontier_eval: error: the study of '%s' failed.\n", scan.c_str ());
-      return (1);
-    }
-    const std::string name = std::filesystem::path (scan).filename ().string ();
-    if (!writeOrganizedReport (result, name, out))
-    {
-      std::fprintf (stderr, "pcl_frontier_eval: error: cannot write the report into '%s'.\n",
-                    out.c_str ());
-      return (1);
-    }
-    std::ifstream summary (out + "/summary.md");
-    std::printf ("%s", std::string ((std::istreambuf_iterator<char> (summary)),
-                                    std::istreambuf_iterator<char> ())
-                         .c_str ());
-    return (0);
+    std::error_code error;
+    std::filesystem::create_directories (dir, error);
+    std::ostringstream md;
+    md << "# Synthetic shapes, r = " << ratio << ", MPD 0.1 m, 5 seeds pooled\n\nNo noise:\n\n"
+       << shapeConfidenceTable (ratio, 5, 0.0, threads) << "\nNoise sigma 0.01 m:\n\n"
+       << shapeConfidenceTable (ratio, 5, 0.01, threads);
+    text = md.str ();
+    return (!error && writeAtomically (dir + "/shapes.md", text));
   }
 } // namespace pcl_frontier

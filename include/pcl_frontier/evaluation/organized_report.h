@@ -3,9 +3,9 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 /** \file organized_report.h
- *  \brief The organized-scan mode of pcl_frontier_eval (--organized): runs OrganizedStudy on a
- *  real or simulated organized scan and writes its tables, ROC curves and pictures (part of the
- *  pcl_frontier::sim library, so that the CLI stays one dispatch line).
+ *  \brief The report of OrganizedStudy on a real or simulated organized scan (its tables, ROC
+ *  and precision-recall curves and pictures) and the confidence table on the synthetic shapes,
+ *  as pcl_frontier_eval --organized writes them.
  */
 #pragma once
 
@@ -34,10 +34,11 @@ namespace pcl_frontier
   std::string
   shapeConfidenceTable (double ratio, unsigned int seeds, double noise, unsigned int threads);
 
-  /** \brief pcl_frontier_eval --organized SCAN [--mpd M] [--r R] [--threads N] --out DIR: SCAN
-    * is a PCD file, "sim:SEED" or "sim:FAMILY:SEED[:SENSOR]" for a simulated scan
-    * (simulateScanSpec), or "shapes" for shapeConfidenceTable. Returns the exit status; errors are one line on
-    * stderr. */
-  int
-  runOrganizedEvaluation (int argc, char** argv);
+  /** \brief Write shapes.md into \a dir (created when missing): shapeConfidenceTable at LNR =
+    * \a ratio MPD, 5 seeds pooled, without noise and with noise sigma 0.01 m, under a title; the
+    * same text in \a text. False when \a dir cannot be created or the file cannot be written
+    * (then after a PCL_ERROR). */
+  bool
+  writeShapeConfidenceReport (double ratio, unsigned int threads, const std::string& dir,
+                              std::string& text);
 } // namespace pcl_frontier
