@@ -305,10 +305,12 @@ TEST_F (CliGoals, DoubleCoordinatesComeBackInTheFilesFrame)
   }
 }
 
-TEST_F (CliGoals, ClosedBoxHasNoGoals)
+// A closed box's edges are object edges, not frontiers: the plane projection filter removes them
+// (the default chain, no filter, does not).
+TEST_F (CliGoals, ClosedBoxHasNoGoalsWithPlaneProjection)
 {
   const std::string csv = dir_ + "/box_goals.csv";
-  ASSERT_EQ (run ("\"" + dir_ + "/box.pcd\" \"" + csv + "\""), 0);
+  ASSERT_EQ (run ("\"" + dir_ + "/box.pcd\" \"" + csv + "\" -filter plane_projection"), 0);
   std::string header;
   const auto rows = readCsv (csv, header);
   EXPECT_EQ (header, kHeader);
