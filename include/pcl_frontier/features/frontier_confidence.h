@@ -269,12 +269,12 @@ namespace pcl_frontier
       float confidence_gap = std::numeric_limits<float>::quiet_NaN ();
   };
 
-  /** \brief The NeighbourhoodScores of every point of \a cloud within LNR \a radius (one
-    * radius search per point over a search::CellHash of one-LNR cells, the neighbour set of
-    * pcl::search::KdTree, neighbours in the canonical order of
+  /** \brief The NeighbourhoodScores of every point of \a cloud within LNR \a radius (the
+    * neighbourhood loop of search/neighbourhood_loop.h over a search::CellHash of one-LNR cells:
+    * the neighbour set of pcl::search::KdTree, neighbours in the canonical order of
     * neighbour_order.h, as FrontierFilter computes them), in cloud order; OpenMP over
     * \a threads (0: all cores), the same result for every thread count. Empty and a PCL_ERROR
-    * when the radius is not positive. */
+    * when the radius is not positive or memory runs out. */
   template <typename PointT>
   void
   computeNeighbourhoodScores (const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
@@ -283,8 +283,9 @@ namespace pcl_frontier
 
   /** \brief As computeNeighbourhoodScores() above, and also NeighbourhoodScores::open_ahead,
     * NeighbourhoodScores::confidence_rim, NeighbourhoodScores::angular_gap and
-    * NeighbourhoodScores::confidence_gap, from the same neighbourhoods (no second search).
-    * Empty and a PCL_ERROR when the radius is not positive or MPD is not in (0, LNR).
+    * NeighbourhoodScores::confidence_gap, from the same neighbourhoods (no second search; these
+    * need the neighbours themselves, so the loop runs one radiusSearch() per point). Empty and a
+    * PCL_ERROR when the radius is not positive, MPD is not in (0, LNR) or memory runs out.
     * \param[in] min_point_distance MPD, in metres */
   template <typename PointT>
   void

@@ -15,11 +15,11 @@
 #include <pcl_frontier/filters/frontier_test.h>
 #include <pcl_frontier/filters/map_frontier_test.h>
 #include <pcl_frontier/search/cell_hash.h>
-#include <pcl_frontier/search/neighbourhood_search.h>
 
 #include <pcl/filters/filter_indices.h>
 #include <pcl/search/search.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace pcl_frontier
@@ -65,30 +65,14 @@ namespace pcl_frontier
       using pcl::FilterIndices<PointT>::getClassName;
 
       /** \brief Set the map to filter. Without one (null, the default) filter() gives an empty
-        * result and a PCL_ERROR, and getInputCloud() returns an empty cloud. */
+        * result and a PCL_ERROR, and getInputCloud() returns an empty cloud. While no indices are
+        * set, the whole cloud's indices that PCL's filter() makes get fresh, prefaulted pages
+        * here, the last step before filter() that every call path runs. */
       void
       setInputCloud (const typename PointCloud::ConstPtr& cloud) override
       {
         pcl::FilterIndices<PointT>::setInputCloud (cloud ? cloud : no_input_);
-      }
-
-      /** \brief The frontiers' indices (or the rest, with setNegative): pcl::FilterIndices::filter,
-        * with the indices of the whole cloud that PCL makes when none are set written to fresh,
-        * prefaulted pages. */
-      inline void
-      filter (pcl::Indices& indices)
-      {
         prepareWholeCloudIndices ();
-        pcl::FilterIndices<PointT>::filter (indices);
-      }
-
-      /** \brief The frontier points (or the rest, with setNegative): pcl::Filter::filter, as
-        * filter (indices). */
-      inline void
-      filter (PointCloud& output)
-      {
-        prepareWholeCloudIndices ();
-        pcl::FilterIndices<PointT>::filter (output);
       }
 
       /** \brief Set the minimal point distance MPD of the map, in metres (default 0.1). */
@@ -190,8 +174,6 @@ namespace pcl_frontier
       setSearchMethod (const SearchPtr& search)
       {
         search_ = search;
-        block_search_ = dynamic_cast<const search::NeighbourhoodSearch<PointT>*> (search.get ());
-        cell_hash_ = dynamic_cast<const search::CellHash<PointT>*> (search.get ());
         own_search_.reset ();
       }
 
@@ -294,8 +276,30 @@ namespace pcl_frontier
       void
       applyFilterIndices (pcl::Indices& indices);
 
-      /** \brief Before PCL's initCompute: without indices set, room for the whole cloud's
-        * indices in fresh, prefaulted pages. */
+      /** \brief Deciding: the score of every index into scores_ and its label (FrontierLabel)
+        * into \a labels, sized for the indices; one neighbourhood loop over search_. */
+      void
+      decideFrontiers (std::vector<std::uint8_t>& labels);
+
+      /** \brief Compacting: the indices labelled as wanted (frontiers, or the rest with
+        * setNegative) into \a indices and the others into the removed indices, in index order;
+        * the scores' shape and is_dense. */
+      void
+      compactFrontiers (const std::vector<std::uint8_t>& labels, pcl::Indices& indices);
+
+      /** \brief The label of one index in decideFrontiers(). */
+      enum FrontierLabel : std::uint8_t
+      {
+        /** Finite, not a frontier. */
+        kInterior = 0,
+        /** A frontier. */
+        kFrontier = 1,
+        /** Not finite, or no neighbour. */
+        kInvalid = 2
+      };
+
+      /** \brief Without indices set, room for the whole cloud's indices, which PCL's initCompute
+        * fills, in fresh, prefaulted pages. */
       void
       prepareWholeCloudIndices ();
 
@@ -328,11 +332,6 @@ namespace pcl_frontier
       unsigned int threads_ = 1;
       /** \brief Neighbour search over the input. */
       SearchPtr search_;
-      /** \brief search_ as a block-wise search, or null when it is not one. */
-      const search::NeighbourhoodSearch<PointT>* block_search_ = nullptr;
-      /** \brief search_ as a CellHash (its block path called without a virtual call per
-        * query), or null. */
-      const search::CellHash<PointT>* cell_hash_ = nullptr;
       /** \brief The default search, when the filter made search_ itself. */
       typename search::CellHash<PointT>::Ptr own_search_;
       /** \brief The tests a candidate must pass. */

@@ -5,20 +5,71 @@
 #pragma once
 
 #include <pcl_frontier/features/frontier_confidence.h>
-#include <pcl_frontier/common/neighbour_order.h>
 #include <pcl_frontier/search/cell_hash.h>
+#include <pcl_frontier/search/neighbourhood_loop.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include <new>
+#include <vector>
 
 namespace pcl_frontier
 {
   namespace detail
   {
+    /** The loop of neighbourhoodScores(), over a CellHash of one-LNR cells; may throw
+      * std::bad_alloc (only outside its OpenMP region). */
+    template <typename PointT>
+    void
+    neighbourhoodScoresLoop (const typename pcl::PointCloud<PointT>::ConstPtr& cloud, double radius,
+                             double min_point_distance, bool with_rim, unsigned int threads,
+                             std::vector<NeighbourhoodScores>& scores)
+    {
+      search::CellHash<PointT> search (radius);
+      search.setNumberOfThreads (threads);
+      search.setInputCloud (cloud);
+      pcl::Indices queries (cloud->size ());
+      for (std::size_t i = 0; i < queries.size (); ++i)
+        queries[i] = static_cast<pcl::index_t> (i);
+      // The scores of point i from its neighbourhood (null: not finite or no neighbour).
+      const auto score =
+        [&] (std::ptrdiff_t i, NeighbourhoodStatistics* stats, const pcl::Indices* nn_indices)
+      {
+        if (!stats)
+          return;
+        NeighbourhoodScores& out = scores[i];
+        out.neighbours = stats->neighbours;
+        out.score = static_cast<float> (stats->score (radius));
+        out.confidence = static_cast<float> (frontierConfidence (*stats, radius));
+        out.parts = frontierConfidenceParts (*stats, radius);
+        out.projected_score = static_cast<float> (stats->projectedScore (radius));
+        if (!nn_indices)
+          return;
+        const PointT& query = (*cloud)[i];
+        out.open_ahead = openAhead (*cloud, *nn_indices, query, *stats, min_point_distance);
+        // From the stored float, so that confidence_rim is reproducible from the fields.
+        out.confidence_rim =
+          static_cast<float> (rimConfidence (static_cast<double> (out.confidence), out.open_ahead));
+        out.angular_gap = angularGap (*cloud, *nn_indices, query, *stats);
+        out.confidence_gap =
+          static_cast<float> (gapConfidence (out.parts, out.angular_gap, out.open_ahead));
+      };
+      if (with_rim)
+        search::forEachNeighbourhood (
+          search, *cloud, queries, radius, true, threads,
+          [&score] (std::ptrdiff_t i, NeighbourhoodStatistics* stats, const pcl::Indices& nn)
+          {
+            score (i, stats, &nn);
+          });
+      else
+        search::forEachNeighbourhood (search, *cloud, queries, radius, true, threads,
+                                      [&score] (std::ptrdiff_t i, NeighbourhoodStatistics* stats)
+                                      {
+                                        score (i, stats, nullptr);
+                                      });
+    }
+
     /** The body of both computeNeighbourhoodScores(): the rim and gap fields only when
       * \a with_rim. */
     template <typename PointT>
@@ -30,44 +81,17 @@ namespace pcl_frontier
       scores.resize (cloud->size ());
       if (cloud->empty ())
         return;
-#ifdef _OPENMP
-      const int nr_threads = threads == 0 ? omp_get_num_procs () : static_cast<int> (threads);
-#else
-      (void)threads;
-#endif
-      search::CellHash<PointT> search (radius);
-      search.setNumberOfThreads (threads);
-      search.setInputCloud (cloud);
-      pcl::Indices nn_indices;
-      std::vector<float> nn_sqr_distances;
-      const auto size = static_cast<std::ptrdiff_t> (cloud->size ());
-#pragma omp parallel for num_threads(nr_threads) schedule(dynamic, 256) \
-  firstprivate(nn_indices, nn_sqr_distances)
-      for (std::ptrdiff_t i = 0; i < size; ++i)
+      try
       {
-        const PointT& query = (*cloud)[i];
-        if (!pcl::isXYZFinite (query) ||
-            search.radiusSearch (query, radius, nn_indices, nn_sqr_distances) <= 0)
-          continue;
-        orderNeighbours (*cloud, nn_indices, true);
-        NeighbourhoodStatistics stats;
-        computeNeighbourhoodStatistics (*cloud, nn_indices, query, true, stats);
-        NeighbourhoodScores& out = scores[i];
-        out.neighbours = stats.neighbours;
-        out.score = static_cast<float> (stats.score (radius));
-        out.confidence = static_cast<float> (frontierConfidence (stats, radius));
-        out.parts = frontierConfidenceParts (stats, radius);
-        out.projected_score = static_cast<float> (stats.projectedScore (radius));
-        if (with_rim)
-        {
-          out.open_ahead = openAhead (*cloud, nn_indices, query, stats, min_point_distance);
-          // From the stored float, so that confidence_rim is reproducible from the fields.
-          out.confidence_rim = static_cast<float> (
-            rimConfidence (static_cast<double> (out.confidence), out.open_ahead));
-          out.angular_gap = angularGap (*cloud, nn_indices, query, stats);
-          out.confidence_gap =
-            static_cast<float> (gapConfidence (out.parts, out.angular_gap, out.open_ahead));
-        }
+        neighbourhoodScoresLoop<PointT> (cloud, radius, min_point_distance, with_rim, threads,
+                                         scores);
+      }
+      catch (const std::bad_alloc&)
+      {
+        PCL_ERROR ("[pcl_frontier::computeNeighbourhoodScores] Out of memory for %zu points (LNR "
+                   "= %g m): the scores are empty.\n",
+                   cloud->size (), radius);
+        std::vector<NeighbourhoodScores> ().swap (scores);
       }
     }
   } // namespace detail

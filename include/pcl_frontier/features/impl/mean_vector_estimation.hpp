@@ -7,18 +7,14 @@
 #include <pcl_frontier/features/mean_vector_estimation.h>
 #include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/common/neighbourhood_statistics.h>
-#include <pcl_frontier/common/neighbour_order.h>
 #include <pcl_frontier/common/thread_count.h>
 #include <pcl_frontier/search/cell_hash.h>
+#include <pcl_frontier/search/neighbourhood_loop.h>
 
 #include <pcl/common/point_tests.h>
 
 #include <cmath>
 #include <new>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 template <typename PointInT, typename PointOutT>
 void
@@ -95,11 +91,7 @@ template <typename PointInT, typename PointOutT>
 void
 pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::computeFeature (PointCloudOut& output)
 {
-  const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
   const double radius = search_parameter_;
-  // Out of memory in a neighbour search: recorded here (no exception crosses the OpenMP
-  // region), then a PCL_ERROR and an empty output.
-  bool out_of_memory = false;
   // The score of slot i from its neighbourhood's statistics (null: not finite or no neighbour).
   const auto score = [&] (std::ptrdiff_t i, NeighbourhoodStatistics* stats)
   {
@@ -113,58 +105,12 @@ pcl_frontier::MeanVectorEstimation<PointInT, PointOutT>::computeFeature (PointCl
     else
       setFrontierScore (output[i], stats->mean_offset, stats->neighbours, radius);
   };
-
-  const auto* hash = dynamic_cast<const search::CellHash<PointInT>*> (tree_.get ());
-  const auto* block = dynamic_cast<const search::NeighbourhoodSearch<PointInT>*> (tree_.get ());
-  if (hash || block)
+  try
   {
-    // Block-wise over the surface: the statistics of the loop below, bit for bit (the same
-    // neighbour sets, accumulated in the canonical order).
-    try
-    {
-      if (hash)
-        hash->forEachNeighbourhood (*input_, *indices_, radius, plane_projection_, threads_, score);
-      else
-        block->visitNeighbourhoods (*input_, *indices_, radius, plane_projection_, threads_, score);
-    }
-    catch (const std::bad_alloc&)
-    {
-      out_of_memory = true;
-    }
+    search::forEachNeighbourhood (*tree_, *input_, *indices_, radius, plane_projection_, threads_,
+                                  score);
   }
-  else
-  {
-    pcl::Indices nn_indices;
-    std::vector<float> nn_sqr_distances;
-#pragma omp parallel for num_threads(threads_) schedule(dynamic, 256) \
-  firstprivate(nn_indices, nn_sqr_distances)
-    for (std::ptrdiff_t i = 0; i < size; ++i)
-    {
-      try
-      {
-        const auto index = (*indices_)[i];
-        const PointInT& query = (*input_)[index];
-        if (!pcl::isXYZFinite (query) ||
-            this->searchForNeighbors (index, radius, nn_indices, nn_sqr_distances) <= 0)
-        {
-          score (i, nullptr);
-          continue;
-        }
-        // Canonical accumulation order, so that every search gives the same bits.
-        orderNeighbours (*surface_, nn_indices, plane_projection_);
-        NeighbourhoodStatistics stats;
-        computeNeighbourhoodStatistics (*surface_, nn_indices, query, plane_projection_, stats);
-        score (i, &stats);
-      }
-      catch (const std::bad_alloc&)
-      {
-#pragma omp atomic write
-        out_of_memory = true;
-      }
-    }
-  }
-
-  if (out_of_memory)
+  catch (const std::bad_alloc&)
   {
     PCL_ERROR ("[pcl_frontier::%s::compute] Out of memory for %zu points (LNR = %g m): the "
                "output is empty.\n",

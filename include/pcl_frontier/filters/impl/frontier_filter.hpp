@@ -6,8 +6,8 @@
 
 #include <pcl_frontier/filters/frontier_filter.h>
 #include <pcl_frontier/common/growing_array.h>
-#include <pcl_frontier/common/neighbour_order.h>
 #include <pcl_frontier/common/thread_count.h>
+#include <pcl_frontier/search/neighbourhood_loop.h>
 #include <pcl_frontier/features/frontier_confidence.h>
 #include <pcl_frontier/features/learned_frontier_score.h>
 
@@ -18,10 +18,6 @@
 #include <cstdint>
 #include <memory>
 #include <new>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 template <typename PointT>
 pcl_frontier::FrontierFilter<PointT>::FrontierFilter (bool extract_removed_indices,
@@ -241,50 +237,38 @@ template <typename PointT>
 void
 pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
 {
-  const auto size = static_cast<std::ptrdiff_t> (indices_->size ());
   prepareScoresAndSearch ();
-  if (size == 0)
+  if (indices_->empty ())
     return;
-
-  // Per index: 0 not a frontier, 1 frontier, 2 not finite.
-  enum Label : std::uint8_t
-  {
-    kInterior = 0,
-    kFrontier = 1,
-    kInvalid = 2
-  };
-  // Written once per slot by decide().
+  // Written once per slot by decideFrontiers().
   std::vector<std::uint8_t> labels;
   reserveFreshPages (labels, indices_->size (), threads_);
   labels.resize (indices_->size ());
+  decideFrontiers (labels);
+  compactFrontiers (labels, indices);
+}
+
+template <typename PointT>
+void
+pcl_frontier::FrontierFilter<PointT>::decideFrontiers (std::vector<std::uint8_t>& labels)
+{
   const FrontierParameters params = params_;
   const FrontierDecision decision = decision_;
   const double confidence_threshold = confidence_threshold_;
-  const bool learned = decision == FrontierDecision::Learned;
-  const bool with_covariance =
-    needsCovariance () || decision == FrontierDecision::Confidence || learned;
+  const bool with_covariance = needsCovariance () || decision != FrontierDecision::PlainScore;
   const LearnedFrontierScore model;
   const Search& search = *search_;
   const PointCloud& cloud = *input_;
-  pcl::Indices nn_indices;
-  std::vector<float> nn_sqr_distances;
-  bool out_of_memory = false;
   // The tests that read the map beyond the neighbourhood; they run last, on the survivors.
   std::vector<const MapFrontierTest<PointT>*> map_tests;
   for (const auto& test : tests_)
     if (const auto* map_test = dynamic_cast<const MapFrontierTest<PointT>*> (test.get ()))
       map_tests.push_back (map_test);
-  auto acceptedOnMap = [&] (std::ptrdiff_t i, const NeighbourhoodStatistics& stats)
-  {
-    for (const auto* map_test : map_tests)
-      if (!map_test->acceptOnMap (cloud, search, (*indices_)[i], stats, params))
-        return (false);
-    return (true);
-  };
 
-  // The decision for slot i from its neighbourhood's statistics (null: not finite or no
-  // neighbour); called once per slot, from either path below.
-  auto decide = [&] (std::ptrdiff_t i, NeighbourhoodStatistics* stats)
+  // The decision rule for slot i from its neighbourhood's statistics (null: not finite or no
+  // neighbour) and, for the learned score only, the neighbours themselves.
+  const auto decide =
+    [&] (std::ptrdiff_t i, NeighbourhoodStatistics* stats, const pcl::Indices* neighbours)
   {
     if (!stats)
     {
@@ -293,71 +277,46 @@ pcl_frontier::FrontierFilter<PointT>::applyFilterIndices (pcl::Indices& indices)
       return;
     }
     setFrontierScore (scores_[i], stats->mean_offset, stats->neighbours, params.radius);
-    const bool candidate = decision == FrontierDecision::Confidence
-                             ? frontierConfidence (*stats, params.radius) > confidence_threshold
-                             : static_cast<double> (scores_[i].score) > params.threshold;
-    const bool frontier = candidate && isFrontier (*stats, params) && acceptedOnMap (i, *stats);
-    labels[i] = frontier ? kFrontier : kInterior;
-  };
-  // The learned decision for slot i: it needs the neighbours themselves, not only their moments.
-  auto decide_learned = [&] (std::ptrdiff_t i, NeighbourhoodStatistics& stats, const PointT& query,
-                             const pcl::Indices& neighbours)
-  {
-    setFrontierScore (scores_[i], stats.mean_offset, stats.neighbours, params.radius);
-    const LearnedScoreFeatures x = learnedScoreFeatures (cloud, neighbours, query, stats,
-                                                         params.radius, params.min_point_distance);
-    const bool candidate = model.probability (x) > confidence_threshold;
-    const bool frontier = candidate && isFrontier (stats, params) && acceptedOnMap (i, stats);
+    bool candidate = static_cast<double> (scores_[i].score) > params.threshold;
+    if (decision == FrontierDecision::Confidence)
+      candidate = frontierConfidence (*stats, params.radius) > confidence_threshold;
+    else if (decision == FrontierDecision::Learned)
+      candidate =
+        model.probability (learnedScoreFeatures (cloud, *neighbours, cloud[(*indices_)[i]], *stats,
+                                                 params.radius, params.min_point_distance)) >
+        confidence_threshold;
+    bool frontier = candidate && isFrontier (*stats, params);
+    for (auto it = map_tests.begin (); frontier && it != map_tests.end (); ++it)
+      frontier = (*it)->acceptOnMap (cloud, search, (*indices_)[i], *stats, params);
     labels[i] = frontier ? kFrontier : kInterior;
   };
 
-  if (cell_hash_ && !learned)
-    cell_hash_->forEachNeighbourhood (cloud, *indices_, params.radius, with_covariance, threads_,
-                                      decide);
-  else if (block_search_ && !learned)
-  {
-    // Block-wise: the same neighbour sets and statistics in the same canonical order
-    // (neighbour_order.h), so the same result, without a virtual search call per query.
-    block_search_->visitNeighbourhoods (cloud, *indices_, params.radius, with_covariance, threads_,
-                                        decide);
-  }
+  if (decision == FrontierDecision::Learned)
+    search::forEachNeighbourhood (
+      search, cloud, *indices_, params.radius, with_covariance, threads_,
+      [&decide] (std::ptrdiff_t i, NeighbourhoodStatistics* stats, const pcl::Indices& neighbours)
+      {
+        decide (i, stats, &neighbours);
+      });
   else
-  {
-#pragma omp parallel for num_threads(threads_) schedule(dynamic, 256) \
-  firstprivate(nn_indices, nn_sqr_distances)
-    for (std::ptrdiff_t i = 0; i < size; ++i)
-    {
-      try
-      {
-        const PointT& query = cloud[(*indices_)[i]];
-        if (!pcl::isXYZFinite (query) ||
-            search.radiusSearch (query, params.radius, nn_indices, nn_sqr_distances) <= 0)
-        {
-          decide (i, nullptr);
-          continue;
-        }
-        orderNeighbours (cloud, nn_indices, with_covariance);
-        NeighbourhoodStatistics stats;
-        computeNeighbourhoodStatistics (cloud, nn_indices, query, with_covariance, stats);
-        if (learned)
-          decide_learned (i, stats, query, nn_indices);
-        else
-          decide (i, &stats);
-      }
-      catch (const std::bad_alloc&)
-      {
-#pragma omp atomic write
-        out_of_memory = true;
-      }
-    }
-  }
-  if (out_of_memory)
-    throw std::bad_alloc ();
+    search::forEachNeighbourhood (search, cloud, *indices_, params.radius, with_covariance,
+                                  threads_,
+                                  [&decide] (std::ptrdiff_t i, NeighbourhoodStatistics* stats)
+                                  {
+                                    decide (i, stats, nullptr);
+                                  });
+}
 
+template <typename PointT>
+void
+pcl_frontier::FrontierFilter<PointT>::compactFrontiers (const std::vector<std::uint8_t>& labels,
+                                                        pcl::Indices& indices)
+{
   scores_.width = static_cast<std::uint32_t> (scores_.size ());
   scores_.height = 1;
   scores_.is_dense = true;
   const std::uint8_t wanted = negative_ ? kInterior : kFrontier;
+  const auto size = static_cast<std::ptrdiff_t> (labels.size ());
   for (std::ptrdiff_t i = 0; i < size; ++i)
   {
     if (labels[i] == kInvalid)
