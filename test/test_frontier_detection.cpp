@@ -314,3 +314,30 @@ TEST (FrontierDetection, OneDetectorOverCloudsOfChangingSizeAndIndicesEqualsFres
   reused.filter (frontier_points);
   EXPECT_EQ (frontier_points.size (), result.size ());
 }
+
+TEST (FrontierDetection, ThroughTheFilterIndicesBaseEqualsTheDirectCall)
+{
+  // Every call path gives the same result: PCL code holds a detector as a pcl::FilterIndices
+  // or a pcl::Filter, whose filter() are not virtual.
+  const auto shape = plane (3);
+  auto direct = detectorFor (shape.cloud);
+  pcl::Indices expected;
+  direct.filter (expected);
+  ASSERT_FALSE (expected.empty ());
+  auto held = detectorFor (shape.cloud);
+  pcl::FilterIndices<pcl::PointXYZ>& base = held;
+  pcl::Indices result;
+  base.filter (result);
+  EXPECT_EQ (result, expected);
+  EXPECT_EQ (*held.getRemovedIndices (), *direct.getRemovedIndices ());
+  EXPECT_TRUE (pcl_frontier_test::identical (held.getScores (), direct.getScores ()));
+
+  Cloud expected_points, points;
+  direct.filter (expected_points);
+  auto held_cloud = detectorFor (shape.cloud);
+  pcl::Filter<pcl::PointXYZ>& filter_base = held_cloud;
+  filter_base.filter (points);
+  ASSERT_EQ (points.size (), expected_points.size ());
+  for (std::size_t i = 0; i < points.size (); ++i)
+    EXPECT_TRUE (points[i].getVector3fMap () == expected_points[i].getVector3fMap ());
+}

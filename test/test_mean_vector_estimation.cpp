@@ -325,3 +325,31 @@ TEST (MeanVectorEstimation, OneEstimatorOverCloudsOfChangingSizeAndIndicesEquals
   EXPECT_TRUE (pcl_frontier_test::identical (scores, fresh (large, indices)));
   EXPECT_EQ (scores.size (), indices->size ());
 }
+
+TEST (MeanVectorEstimation, ThroughTheFeatureBaseEqualsTheDirectCall)
+{
+  // PCL code holds an estimator as a pcl::Feature, whose compute() is not virtual: the same
+  // scores, bit for bit, on the whole cloud and on a set of indices.
+  pcl_frontier::ShapeGenerator generator;
+  const auto cloud = generator.generate (pcl_frontier::Shape::Plane).cloud;
+  auto indices = pcl::make_shared<pcl::Indices> ();
+  for (std::size_t i = 0; i < cloud->size (); i += 2)
+    indices->push_back (static_cast<int> (i));
+  for (const auto& subset : {pcl::IndicesPtr (), indices})
+  {
+    MeanVectorEstimation<pcl::PointXYZ> direct (2), held (2);
+    for (auto* mve : {&direct, &held})
+    {
+      mve->setInputCloud (cloud);
+      if (subset)
+        mve->setIndices (subset);
+      mve->setRadiusSearch (0.35);
+    }
+    Scores expected, scores;
+    direct.compute (expected);
+    pcl::Feature<pcl::PointXYZ, FrontierScore>& base = held;
+    base.compute (scores);
+    ASSERT_EQ (expected.size (), subset ? subset->size () : cloud->size ());
+    EXPECT_TRUE (pcl_frontier_test::identical (scores, expected));
+  }
+}
