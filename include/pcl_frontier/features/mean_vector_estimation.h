@@ -83,7 +83,10 @@ namespace pcl_frontier
 
       /** \brief Score every indexed input point (pcl::Feature::compute), with an output too
         * small for the input given fresh, prefaulted pages first (the first call would
-        * otherwise trap on each 4 KiB page as it sizes the output). */
+        * otherwise trap on each 4 KiB page as it sizes the output). Called through a
+        * pcl::Feature reference the scores are the same; only this step is skipped, since
+        * pcl::Feature::compute sizes the caller's output between initCompute() and
+        * computeFeature(), with no virtual step between that could see the output. */
       inline void
       compute (PointCloudOut& output)
       {

@@ -26,8 +26,10 @@ namespace pcl_frontier
 
     /** \brief NeighbourhoodSearch is what a neighbour search implements, next to
       * pcl::search::Search, when it can compute the NeighbourhoodStatistics of a whole set of
-      * queries itself, faster than one radiusSearch() per query. FrontierFilter uses it when
-      * its search method implements it, with the same statistics bit for bit.
+      * queries itself, faster than one radiusSearch() per query. The neighbourhood loop
+      * (search::forEachNeighbourhood, neighbourhood_loop.h) that FrontierFilter,
+      * MeanVectorEstimation and computeNeighbourhoodScores() run uses it when their search
+      * implements it, with the same statistics bit for bit.
       */
     template <typename PointT>
     class NeighbourhoodSearch
