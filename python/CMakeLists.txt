@@ -66,8 +66,10 @@ if(PCL_FRONTIER_BUILD_TESTS)
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${PROJECT_SOURCE_DIR}/test/python/test_${name}.py
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_environment}" TIMEOUT 600)
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_environment}" TIMEOUT 600
+      LABELS python)
   endforeach()
   # Both install this build tree (and its install_manifest.txt): never at the same time.
-  set_tests_properties(python_install PROPERTIES RESOURCE_LOCK build_tree_install)
+  set_tests_properties(python_install PROPERTIES RESOURCE_LOCK build_tree_install
+    LABELS "python;install")
 endif()

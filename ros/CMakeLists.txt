@@ -71,14 +71,15 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
         --voxel-node $<TARGET_FILE:pcl_frontier_voxel_node>
         --sim $<TARGET_FILE:pcl_frontier_explore_sim> --share ${CMAKE_CURRENT_BINARY_DIR}/share
         --prefix ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(ros_node_against_roscore PROPERTIES TIMEOUT 240)
+    set_tests_properties(ros_node_against_roscore PROPERTIES TIMEOUT 240 LABELS ros)
     add_test(NAME ros_autonomous_bag
       COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_autonomous_bag.py
         --sim $<TARGET_FILE:pcl_frontier_explore_sim>)
-    set_tests_properties(ros_autonomous_bag PROPERTIES TIMEOUT 300)
+    set_tests_properties(ros_autonomous_bag PROPERTIES TIMEOUT 300 LABELS ros)
     add_test(NAME ros_launch_file
       COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_launch_file.py
         $<TARGET_FILE:pcl_frontier_node> ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(ros_launch_file PROPERTIES LABELS ros)
   else()
     message(WARNING "The ROS tests need roscore (python3-roslaunch), /usr/lib/nodelet/nodelet "
       "(libnodeletlib-tools) and /usr/bin/python3 with rospy, rosbag, numpy and the message "

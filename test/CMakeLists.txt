@@ -1,11 +1,67 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The module of each test program. Every test carries two labels, its program's name and its
+# module, and the tests of the core modules a third, core: `ctest -L filters` runs a module's
+# tests, `ctest -L test_simd` (or -R test_simd) one program's, `ctest -L core` the core's. The
+# target tests_<module> builds a module's programs, tests_core the core's. A new program is
+# listed here.
+set(pcl_frontier_core_test_modules common search features filters mapping exploration io
+    reliability tools)
+set(pcl_frontier_tests_common test_growing_array test_cell_table test_point_spacing)
+set(pcl_frontier_tests_search test_cell_hash test_default_search test_simd)
+set(pcl_frontier_tests_features test_mean_vector_estimation test_frontier_confidence
+    test_learned_frontier_score)
+set(pcl_frontier_tests_filters test_frontier_detection test_false_positive_filters
+    test_filter_chain test_hole_filter)
+set(pcl_frontier_tests_mapping test_point_cloud_map test_incremental_frontiers)
+set(pcl_frontier_tests_exploration test_frontier_clustering test_goal_blacklist
+    test_frontier_explorer test_traversability_grid test_grid_planner test_goal_pose_finder)
+set(pcl_frontier_tests_io test_pcd_reader)
+set(pcl_frontier_tests_reliability test_bad_input test_large_coordinates test_out_of_memory)
+# The core's command-line programs; the tests of pcl_frontier_explore_sim, the evaluation's
+# front end, are under evaluation.
+set(pcl_frontier_tests_tools test_cli_detect test_cli_goals test_fuzz_regressions)
+set(pcl_frontier_tests_sim test_shape_generator test_lidar_simulator test_world_generator
+    test_organized_scan_simulator test_scene_generator)
+set(pcl_frontier_tests_evaluation test_surface_ground_truth test_roc test_shape_study
+    test_voxel_frontier_detector test_organized_ground_truth test_frontier_score_trainer
+    test_organized_study test_explore_sim test_autonomous_exploration test_cli_autonomous)
+set(pcl_frontier_test_modules ${pcl_frontier_core_test_modules} sim evaluation)
+
 # One test program per class, plus the tools' and the installed package's checks.
 function(pcl_frontier_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE pcl_frontier GTest::gtest GTest::gtest_main ${ARGN})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}." TEST_LIST ${name}_TESTS)
+  set(module "")
+  foreach(candidate ${pcl_frontier_test_modules})
+    if(name IN_LIST pcl_frontier_tests_${candidate})
+      set(module ${candidate})
+    endif()
+  endforeach()
+  if(NOT module)
+    message(FATAL_ERROR "${name}: add it to the list of its module (pcl_frontier_tests_<module>) "
+      "at the top of test/CMakeLists.txt")
+  endif()
+  set(labels ${name} ${module})
+  set(groups ${module})
+  if(module IN_LIST pcl_frontier_core_test_modules)
+    list(APPEND labels core)
+    list(APPEND groups core)
+  endif()
+  # gtest_discover_tests flattens a list given in its PROPERTIES: the labels are set on the
+  # discovered tests by a file that ctest reads after the discovered list.
+  set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${labels_file} "if(DEFINED ${name}_TESTS)\n"
+    "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${labels}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
+  foreach(group ${groups})
+    if(NOT TARGET tests_${group})
+      add_custom_target(tests_${group})
+    endif()
+    add_dependencies(tests_${group} ${name})
+  endforeach()
 endfunction()
 
 # The core's tests draw their maps from ShapeGenerator. Without the sim library (no OctoMap)
@@ -117,7 +173,8 @@ add_test(NAME installed_package_consumer
     -DC_COMPILER=${CMAKE_C_COMPILER} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DSANITIZE=${PCL_FRONTIER_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_consumer.cmake)
-set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 900 RESOURCE_LOCK build_tree_install)
+set_tests_properties(installed_package_consumer PROPERTIES TIMEOUT 900 RESOURCE_LOCK build_tree_install
+  LABELS install)
 
 # The examples, run on the demo's tunnel.
 if(TARGET pcl_frontier_demo)
@@ -125,4 +182,5 @@ if(TARGET pcl_frontier_demo)
     COMMAND ${CMAKE_COMMAND} -DBIN_DIR=${PROJECT_BINARY_DIR}/examples
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/examples_check
       -P ${CMAKE_CURRENT_SOURCE_DIR}/examples_check.cmake)
+  set_tests_properties(examples_run PROPERTIES LABELS examples)
 endif()
