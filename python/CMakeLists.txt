@@ -21,7 +21,10 @@ if(OpenMP_CXX_FOUND)
 endif()
 if(PCL_FRONTIER_BUILD_SIM)
   target_link_libraries(pcl_frontier_python PRIVATE pcl_frontier_sim)
-  target_compile_definitions(pcl_frontier_python PRIVATE PCL_FRONTIER_PYTHON_SIM=1)
+  # On the one source that reads it, so that the others compile as in a build without the sim
+  # library (scripts/test_core_only.sh reuses their objects).
+  set_source_files_properties(src/simulation.cpp PROPERTIES COMPILE_DEFINITIONS
+    PCL_FRONTIER_PYTHON_SIM=1)
 endif()
 
 # Installed as Debian lays out its Python packages (/usr/lib/python3/dist-packages for the

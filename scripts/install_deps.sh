@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ccache
   libpcl-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   liboctomap-dev

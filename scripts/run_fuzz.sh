@@ -13,12 +13,16 @@ if ! command -v clang++ >/dev/null 2>&1; then
   echo "run_fuzz.sh: clang++ not found; the libFuzzer run is skipped."
   exit 0
 fi
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# The target needs the core library and the CLI's loading code only.
+source scripts/compiler_cache.sh
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo "${cache_flags[@]}" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DPCL_FRONTIER_SANITIZE=address,undefined,fuzzer-no-link -DPCL_FRONTIER_BUILD_FUZZERS=ON \
-  -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF
+  -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF -DPCL_FRONTIER_BUILD_SIM=OFF \
+  -DCMAKE_DISABLE_FIND_PACKAGE_octomap=ON -DPCL_FRONTIER_BUILD_ROS=OFF \
+  -DPCL_FRONTIER_BUILD_PYTHON=OFF
 cmake --build build-fuzz -j"$(nproc)" --target fuzz_load_detect
 rm -rf build-fuzz/corpus build-fuzz/artifacts
 mkdir -p build-fuzz/corpus build-fuzz/artifacts

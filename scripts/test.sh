@@ -1,6 +1,16 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the whole test suite with ctest.
+# Installs, builds and runs the whole test suite with ctest (the README's test command).
+#   --quick  only the core's tests (ctest label core: the core library's modules and the core
+#            tools), building only their programs (target tests_core); no sim, evaluation,
+#            ROS, Python, install or examples tests
+# Further arguments go to ctest, e.g. `bash scripts/test.sh --quick -L '^filters$'`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh
-ctest --test-dir build --output-on-failure -j"$(nproc)"
+if [[ ${1:-} == --quick ]]; then
+  shift
+  bash scripts/build.sh --target tests_core
+  ctest --test-dir build --output-on-failure -j"$(nproc)" -L '^core$' "$@"
+else
+  bash scripts/build.sh
+  ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"
+fi

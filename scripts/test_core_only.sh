@@ -6,8 +6,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
+# The same compiler and flags as scripts/build.sh: through ccache, the objects that build/ already
+# compiled (the core library, its tests and tools) are reused, not compiled again.
+source scripts/compiler_cache.sh
 cmake -S . -B build-core -DCMAKE_BUILD_TYPE=Release -DPCL_FRONTIER_BUILD_SIM=OFF \
   -DCMAKE_DISABLE_FIND_PACKAGE_octomap=ON -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF \
-  -DPCL_FRONTIER_BUILD_ROS=OFF
+  -DPCL_FRONTIER_BUILD_ROS=OFF "${cache_flags[@]}"
 cmake --build build-core -j"$(nproc)"
 ctest --test-dir build-core --output-on-failure -j"$(nproc)"

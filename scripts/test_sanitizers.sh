@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
-# Builds the whole project with AddressSanitizer and UndefinedBehaviorSanitizer in build-asan
-# (PCL_FRONTIER_SANITIZE=address,undefined) and runs the whole ctest suite there. Any report
-# (memory error, leak, undefined behaviour) is fatal: the test fails and so does this script.
-# Leak reports that come from PCL's or VTK's own allocations are suppressed, each with its
-# reason, in test/sanitizer_suppressions/lsan.supp.
+# Builds the libraries and their test programs with AddressSanitizer and UndefinedBehaviorSanitizer
+# in build-asan (PCL_FRONTIER_SANITIZE=address,undefined) and runs the tests of the core, sim and
+# evaluation libraries there (ctest labels core, sim, evaluation). Left out: the programs labelled
+# long (whole simulated explorations through pcl_frontier_explore_sim, minutes under ASan, over
+# library code that the other tests run), and the install, examples, ROS and Python tests, which
+# check packaging and front ends rather than memory. Arguments go to ctest (e.g. -R test_simd).
+# Any report (memory error, leak, undefined behaviour) is fatal: the test fails and so does this
+# script. Leak reports that come from PCL's or VTK's own allocations are suppressed, each with
+# its reason, in test/sanitizer_suppressions/lsan.supp.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 bash scripts/install_deps.sh
+source scripts/compiler_cache.sh
 # ROS off: Debian's ROS libraries are not instrumented.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "${cache_flags[@]}" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DPCL_FRONTIER_SANITIZE=address,undefined -DPCL_FRONTIER_BUILD_BENCHMARKS=OFF \
   -DPCL_FRONTIER_BUILD_ROS=OFF -DPCL_FRONTIER_BUILD_PYTHON=OFF
@@ -22,5 +27,6 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 export ASAN_OPTIONS="halt_on_error=1:print_stacktrace=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1:alloc_dealloc_mismatch=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$root/test/sanitizer_suppressions/lsan.supp:print_suppressions=0"
-cmake --build build-asan -j"$(nproc)"
-ctest --test-dir build-asan --output-on-failure -j"$(nproc)" "$@"
+cmake --build build-asan -j"$(nproc)" --target tests_short
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -L '^(core|sim|evaluation)$' \
+  -LE '^long$' "$@"

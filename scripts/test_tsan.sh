@@ -15,7 +15,11 @@ if ! command -v clang++ >/dev/null 2>&1; then
 fi
 tests=(test_mean_vector_estimation test_frontier_detection test_false_positive_filters
        test_cell_hash test_incremental_frontiers test_out_of_memory)
-cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# The parallel loops are all in the core library: the sim library is not built (the tests take
+# their maps from ShapeGenerator's source alone, as in scripts/test_core_only.sh).
+source scripts/compiler_cache.sh
+cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo "${cache_flags[@]}" \
+  -DPCL_FRONTIER_BUILD_SIM=OFF -DCMAKE_DISABLE_FIND_PACKAGE_octomap=ON \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \

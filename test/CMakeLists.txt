@@ -4,8 +4,8 @@ include(GoogleTest)
 # The module of each test program. Every test carries two labels, its program's name and its
 # module, and the tests of the core modules a third, core: `ctest -L filters` runs a module's
 # tests, `ctest -L test_simd` (or -R test_simd) one program's, `ctest -L core` the core's. The
-# target tests_<module> builds a module's programs, tests_core the core's. A new program is
-# listed here.
+# target tests_<module> builds a module's programs, tests_core the core's, tests_short all but
+# the long ones. A new program is listed here.
 set(pcl_frontier_core_test_modules common search features filters mapping exploration io
     reliability tools)
 set(pcl_frontier_tests_common test_growing_array test_cell_table test_point_spacing)
@@ -28,6 +28,9 @@ set(pcl_frontier_tests_evaluation test_surface_ground_truth test_roc test_shape_
     test_voxel_frontier_detector test_organized_ground_truth test_frontier_score_trainer
     test_organized_study test_explore_sim test_autonomous_exploration test_cli_autonomous)
 set(pcl_frontier_test_modules ${pcl_frontier_core_test_modules} sim evaluation)
+# The programs that run whole simulated explorations through pcl_frontier_explore_sim: labelled
+# long and left out of tests_short, the programs that the sanitizer run builds.
+set(pcl_frontier_long_tests test_explore_sim test_cli_autonomous)
 
 # One test program per class, plus the tools' and the installed package's checks.
 function(pcl_frontier_add_test name)
@@ -49,6 +52,11 @@ function(pcl_frontier_add_test name)
   if(module IN_LIST pcl_frontier_core_test_modules)
     list(APPEND labels core)
     list(APPEND groups core)
+  endif()
+  if(name IN_LIST pcl_frontier_long_tests)
+    list(APPEND labels long)
+  else()
+    list(APPEND groups short)
   endif()
   # gtest_discover_tests flattens a list given in its PROPERTIES: the labels are set on the
   # discovered tests by a file that ctest reads after the discovered list.
