@@ -1,3 +1,4 @@
+# shellcheck shell=bash disable=SC2034
 # Sourced by the build scripts, from the repository's root: compile through ccache when it is
 # installed. CCACHE_BASEDIR is the root, so a clone in another folder reuses the same entries;
 # CCACHE_NOHASHDIR does the same for the builds with debug information (the sanitizer runs),
