@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs, builds and runs the whole test suite with ctest (the README's test command).
-#   --quick  only the core's tests (ctest label core: the core library's modules and the core
-#            tools), building only their programs (target tests_core); no sim, evaluation,
-#            ROS, Python, install or examples tests
+#   --quick  only the core library's tests (ctest label core: its modules, common to io, and the
+#            reliability tests), building only their programs (target tests_core); no tools,
+#            sim, evaluation, ROS, Python, install or examples tests
 # Further arguments go to ctest, e.g. `bash scripts/test.sh --quick -L '^filters$'`.
 set -euo pipefail
 cd "$(dirname "$0")/.."

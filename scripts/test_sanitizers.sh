@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Builds the libraries and their test programs with AddressSanitizer and UndefinedBehaviorSanitizer
-# in build-asan (PCL_FRONTIER_SANITIZE=address,undefined) and runs the tests of the core, sim and
-# evaluation libraries there (ctest labels core, sim, evaluation). Left out: the programs labelled
-# long (whole simulated explorations through pcl_frontier_explore_sim, minutes under ASan, over
-# library code that the other tests run), and the install, examples, ROS and Python tests, which
-# check packaging and front ends rather than memory. Arguments go to ctest (e.g. -R test_simd).
+# in build-asan (PCL_FRONTIER_SANITIZE=address,undefined) and runs there the tests of the core,
+# sim and evaluation libraries and of the core's tools (ctest labels core, tools, sim,
+# evaluation). Left out: the programs labelled long (whole simulated explorations through
+# pcl_frontier_explore_sim, minutes under ASan, over library code that the other tests run), and
+# the install, examples, ROS and Python tests, which check packaging and front ends rather than
+# memory. Arguments go to ctest (e.g. -R test_simd).
 # Any report (memory error, leak, undefined behaviour) is fatal: the test fails and so does this
 # script. Leak reports that come from PCL's or VTK's own allocations are suppressed, each with
 # its reason, in test/sanitizer_suppressions/lsan.supp.
@@ -28,5 +29,5 @@ export ASAN_OPTIONS="halt_on_error=1:print_stacktrace=1:detect_leaks=1:strict_st
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$root/test/sanitizer_suppressions/lsan.supp:print_suppressions=0"
 cmake --build build-asan -j"$(nproc)" --target tests_short
-ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -L '^(core|sim|evaluation)$' \
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -L '^(core|tools|sim|evaluation)$' \
   -LE '^long$' "$@"

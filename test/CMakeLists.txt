@@ -2,12 +2,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # The module of each test program. Every test carries two labels, its program's name and its
-# module, and the tests of the core modules a third, core: `ctest -L filters` runs a module's
-# tests, `ctest -L test_simd` (or -R test_simd) one program's, `ctest -L core` the core's. The
-# target tests_<module> builds a module's programs, tests_core the core's, tests_short all but
-# the long ones. A new program is listed here.
+# module, and the tests of the core library's modules a third, core: `ctest -L filters` runs a
+# module's tests, `ctest -L test_simd` (or -R test_simd) one program's, `ctest -L core` the
+# core's. The target tests_<module> builds a module's programs, tests_core the core's,
+# tests_short all but the long ones. A new program is listed here.
 set(pcl_frontier_core_test_modules common search features filters mapping exploration io
-    reliability tools)
+    reliability)
 set(pcl_frontier_tests_common test_growing_array test_cell_table test_point_spacing)
 set(pcl_frontier_tests_search test_cell_hash test_default_search test_simd)
 set(pcl_frontier_tests_features test_mean_vector_estimation test_frontier_confidence
@@ -27,7 +27,7 @@ set(pcl_frontier_tests_sim test_shape_generator test_lidar_simulator test_world_
 set(pcl_frontier_tests_evaluation test_surface_ground_truth test_roc test_shape_study
     test_voxel_frontier_detector test_organized_ground_truth test_frontier_score_trainer
     test_organized_study test_explore_sim test_autonomous_exploration test_cli_autonomous)
-set(pcl_frontier_test_modules ${pcl_frontier_core_test_modules} sim evaluation)
+set(pcl_frontier_test_modules ${pcl_frontier_core_test_modules} tools sim evaluation)
 # The programs that run whole simulated explorations through pcl_frontier_explore_sim: labelled
 # long and left out of tests_short, the programs that the sanitizer run builds.
 set(pcl_frontier_long_tests test_explore_sim test_cli_autonomous)
