@@ -21,7 +21,10 @@ if(OpenMP_CXX_FOUND)
 endif()
 if(PCL_FRONTIER_BUILD_SIM)
   target_link_libraries(pcl_frontier_python PRIVATE pcl_frontier_sim)
-  target_compile_definitions(pcl_frontier_python PRIVATE PCL_FRONTIER_PYTHON_SIM=1)
+  # On the one source that reads it, so that the others compile as in a build without the sim
+  # library (scripts/test_core_only.sh reuses their objects).
+  set_source_files_properties(src/simulation.cpp PROPERTIES COMPILE_DEFINITIONS
+    PCL_FRONTIER_PYTHON_SIM=1)
 endif()
 
 # Installed as Debian lays out its Python packages (/usr/lib/python3/dist-packages for the
@@ -66,8 +69,10 @@ if(PCL_FRONTIER_BUILD_TESTS)
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${PROJECT_SOURCE_DIR}/test/python/test_${name}.py
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_environment}" TIMEOUT 600)
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_environment}" TIMEOUT 600
+      LABELS python)
   endforeach()
   # Both install this build tree (and its install_manifest.txt): never at the same time.
-  set_tests_properties(python_install PROPERTIES RESOURCE_LOCK build_tree_install)
+  set_tests_properties(python_install PROPERTIES RESOURCE_LOCK build_tree_install
+    LABELS "python;install")
 endif()
