@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The frontiers of a PCD map: read by Open3D, detected by pcl_frontier, shown with matplotlib.
 
-    python3 examples/python/pcd_frontiers.py map.pcd [--filters count] [--output top.png]
+    python3 examples/python/pcd_frontiers.py map.pcd [--filters CHAIN] [--output top.png]
 
 Prints the number of frontier points and the ranked goals; draws a top view of the map with the
 frontier points in red and each goal as an arrow along its outward direction. Without --output
@@ -20,10 +20,10 @@ import pcl_frontier
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("map", help="a PCD file (any file Open3D reads)")
-    parser.add_argument("--filters", default="count", help="none, count, plane_distance, "
-                        "plane_projection, or a comma-separated chain (default: count)")
-    parser.add_argument("--mpd", type=float, default=0.1, help="minimal point distance, m")
-    parser.add_argument("--radius", type=float, default=0.35, help="neighbourhood radius, m")
+    parser.add_argument("--filters", help="none, count, plane_distance, plane_projection, or a "
+                        "comma-separated chain (default: pcl_frontier.detect's, none)")
+    parser.add_argument("--mpd", type=float, help="minimal point distance, m (default: detect's)")
+    parser.add_argument("--radius", type=float, help="neighbourhood radius, m (default: detect's)")
     parser.add_argument("--output", help="write the figure to this file instead of showing it")
     args = parser.parse_args()
     if args.output:
@@ -33,8 +33,10 @@ def main():
     # Open3D keeps NaN rows only when asked; pcl_frontier takes them and never marks them.
     cloud = o3d.io.read_point_cloud(args.map, remove_nan_points=False)
     points = np.asarray(cloud.points)  # (N, 3) float64, a view of Open3D's memory
-    indices, scores = pcl_frontier.detect(points, mpd=args.mpd, radius=args.radius,
-                                          filters=args.filters)
+    options = {name: value for name, value in
+               (("mpd", args.mpd), ("radius", args.radius), ("filters", args.filters))
+               if value is not None}
+    indices, scores = pcl_frontier.detect(points, **options)
     goals = pcl_frontier.goals(points, indices, scores)
     print("%d frontier points of %d" % (len(indices), len(points)))
     for goal in goals:
