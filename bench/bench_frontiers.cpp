@@ -356,13 +356,14 @@ namespace
       double first = 0.0;
       if (mean_vector)
       {
+        if (backed)
+          writeAndFreeHugePages (std::size_t (512) << 20);
+        // The first call as a user makes it: construction and setters included.
+        auto start = std::chrono::steady_clock::now ();
         pcl_frontier::MeanVectorEstimation<Point> mve (threads);
         mve.setInputCloud (cloud);
         mve.setRadiusSearch (kLnr);
         pcl::PointCloud<pcl_frontier::FrontierScore> scores;
-        if (backed)
-          writeAndFreeHugePages (std::size_t (512) << 20);
-        auto start = std::chrono::steady_clock::now ();
         mve.compute (scores);
         first = ms (start);
         start = std::chrono::steady_clock::now ();
@@ -372,6 +373,10 @@ namespace
       }
       else
       {
+        if (backed)
+          writeAndFreeHugePages (std::size_t (512) << 20);
+        // setInputCloud prefaults the whole-cloud indices: it is part of the first call.
+        auto start = std::chrono::steady_clock::now ();
         pcl_frontier::FrontierDetection<Point> fd;
         fd.setInputCloud (cloud);
         fd.setMinPointDistance (kMpd);
@@ -380,9 +385,6 @@ namespace
         fd.setNumberOfThreads (threads);
         fd.addFalsePositiveFilter (makeFilter (Filter::NeighbourCount));
         pcl::Indices frontiers;
-        if (backed)
-          writeAndFreeHugePages (std::size_t (512) << 20);
-        auto start = std::chrono::steady_clock::now ();
         fd.filter (frontiers);
         first = ms (start);
         start = std::chrono::steady_clock::now ();
