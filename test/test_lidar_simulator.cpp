@@ -398,7 +398,12 @@ TEST (Trajectory, CsvRoundTripAndErrors)
   ASSERT_TRUE (write ("x,y,z,qw,qx,qy,qz\n# start\n1,2,3,2,0,0,0\n"));
   ASSERT_EQ (loaded.size (), 1u);
   EXPECT_TRUE (loaded[0].linear ().isIdentity (1e-6f));
+  // CR line ends and spaces around the fields are fine.
+  ASSERT_TRUE (write ("x,y,z,qw,qx,qy,qz\r\n 4, 5 ,6,1,0,0,0\r\n"));
+  ASSERT_EQ (loaded.size (), 1u);
+  EXPECT_TRUE (loaded[0].translation ().isApprox (Eigen::Vector3f (4.0f, 5.0f, 6.0f)));
   EXPECT_FALSE (write ("1,2,3,1,0,0\n"));                  // six fields
+  EXPECT_FALSE (write ("1,2,3,1,0,0,0,\n"));               // a trailing comma
   EXPECT_FALSE (write ("1,2,3,1,0,0,0\n1,2,x,1,0,0,0\n")); // not a number
   EXPECT_FALSE (write ("1,2,3,0,0,0,0\n"));                // zero quaternion
   EXPECT_FALSE (write ("# nothing\n"));

@@ -87,9 +87,12 @@ TEST (Parse, NumberLists)
   std::vector<double> values;
   ASSERT_TRUE (parseNumberList ("1,2,3", values));
   EXPECT_EQ (values, (std::vector<double>{1.0, 2.0, 3.0}));
+  ASSERT_TRUE (parseNumberList (" 1 ,\t2.5\t, 3\r", values));
+  EXPECT_EQ (values, (std::vector<double>{1.0, 2.5, 3.0}));
   ASSERT_TRUE (parseNumberList ("-0.5", values));
   EXPECT_EQ (values, std::vector<double>{-0.5});
-  for (const char* text : {"", ",", "1,", ",1", "1,,2", "1,2x", "1,nan", "1,1e400", "1;2"})
+  for (const char* text :
+       {"", ",", "1,", ",1", "1,,2", "1, ,2", " ", "1,2x", "1 2", "1,nan", "1,1e400", "1;2"})
   {
     EXPECT_FALSE (parseNumberList (text, values)) << "'" << text << "'";
     EXPECT_EQ (values, std::vector<double>{-0.5}) << "'" << text << "' changed the list";

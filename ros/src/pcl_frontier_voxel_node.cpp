@@ -10,6 +10,7 @@
 #include "ros_helpers.h"
 
 #include <pcl_frontier/evaluation/voxel_frontier_detector.h>
+#include <pcl_frontier/filters/frontier_defaults.h>
 
 #include <pcl_conversions/pcl_conversions.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -27,10 +28,11 @@ namespace
   /** \brief The node's parameters. */
   struct VoxelNodeParameters
   {
-      /** \brief ~resolution: the OctoMap voxel edge, m (default 0.1). */
-      double resolution = 0.1;
-      /** \brief ~voxel_leaf: the scans' VoxelGrid leaf, m (default 0.1). */
-      double voxel_leaf = 0.1;
+      /** \brief ~resolution: the OctoMap voxel edge, m (default MPD,
+        * FrontierDefaults::min_point_distance = 0.1, like for like with the point-cloud map). */
+      double resolution = pcl_frontier::FrontierDefaults::min_point_distance;
+      /** \brief ~voxel_leaf: the scans' VoxelGrid leaf, m (default MPD, 0.1). */
+      double voxel_leaf = pcl_frontier::FrontierDefaults::min_point_distance;
       /** \brief ~max_range: longest ray inserted, m (default -1: no limit). */
       double max_range = -1.0;
       /** \brief ~map_frame: the map's frame (default map). */

@@ -59,10 +59,13 @@ namespace pcl_frontier
       while (true)
       {
         const std::size_t comma = text.find (',', begin);
-        const std::string field =
+        std::string field =
           text.substr (begin, comma == std::string::npos ? std::string::npos : comma - begin);
+        // strtod skips leading white space; trailing white space (aligned columns, a CR line
+        // end) is cut here.
+        field.erase (field.find_last_not_of (" \t\r") + 1);
         double value = 0.0;
-        if (field.empty () || !parseNumber (field, value))
+        if (field.find_first_not_of (" \t\r") == std::string::npos || !parseNumber (field, value))
           return (false);
         parsed.push_back (value);
         if (comma == std::string::npos)

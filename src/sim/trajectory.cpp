@@ -8,35 +8,15 @@
 #include <pcl/console/print.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
-#include <sstream>
 
 namespace pcl_frontier
 {
   namespace
   {
-    bool
-    parseFields (const std::string& line, std::vector<double>& values)
-    {
-      values.clear ();
-      std::stringstream stream (line);
-      std::string field;
-      while (std::getline (stream, field, ','))
-      {
-        // White space may follow a number (a CR line end, aligned columns).
-        field.erase (field.find_last_not_of (" \t\r") + 1);
-        double value = 0.0;
-        if (!parse::parseNumber (field, value))
-          return (false);
-        values.push_back (value);
-      }
-      return (true);
-    }
-
     /** The polyline of an edge, oriented from node \a from. */
     std::vector<Eigen::Vector3f>
     oriented (const CentreLine::Edge& edge, int from)
@@ -206,7 +186,7 @@ namespace pcl_frontier
       const auto start = line.find_first_not_of (" \t\r");
       if (start == std::string::npos || line[start] == '#')
         continue;
-      const bool numeric = parseFields (line, v);
+      const bool numeric = parse::parseNumberList (line, v);
       if (!numeric && first)
       {
         first = false;

@@ -50,7 +50,8 @@ namespace pcl_frontier
     parseInteger (const std::string& text, long& value);
 
     /** \brief Read a comma-separated list of finite numbers, "1,2.5,-3" (parseNumber() for each
-      * field). \return false, with \a values unchanged, on an empty text, an empty field (also
+      * field; spaces, tabs and a CR around a field are allowed, as in "1, 2.5,\t-3\r").
+      * \return false, with \a values unchanged, on an empty text, an empty or blank field (also
       * a trailing comma) or a field that is not a finite number */
     bool
     parseNumberList (const std::string& text, std::vector<double>& values);

@@ -53,10 +53,12 @@ namespace pcl_frontier
       double radius = FrontierDefaults::radius;
       /** \brief Score threshold T (default FrontierDefaults::threshold). */
       double threshold = FrontierDefaults::threshold;
-      /** \brief Leaf size of the pcl::VoxelGrid applied to each scan, in metres (default 0.1). */
-      double voxel_leaf = 0.1;
-      /** \brief OctoMap resolution of the voxel baseline, in metres (default 0.1). */
-      double octomap_resolution = 0.1;
+      /** \brief Leaf size of the pcl::VoxelGrid applied to each scan, in metres (default MPD,
+        * FrontierDefaults::min_point_distance, so both methods see the same scan density). */
+      double voxel_leaf = FrontierDefaults::min_point_distance;
+      /** \brief OctoMap resolution of the voxel baseline, in metres (default MPD,
+        * FrontierDefaults::min_point_distance, like for like with the point-cloud map). */
+      double octomap_resolution = FrontierDefaults::min_point_distance;
       /** \brief Also run the chain with the PlaneProjectionFilter instead of the
         * NeighbourCountFilter (default false). */
       bool plane_projection = false;
