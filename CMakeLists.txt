@@ -103,6 +103,7 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/evaluation/roc.cpp
     src/evaluation/shape_study.cpp
     src/evaluation/organized_ground_truth.cpp
+    src/evaluation/confidence_variants.cpp
     src/evaluation/organized_study.cpp
     src/evaluation/organized_report.cpp
     src/evaluation/frontier_score_trainer.cpp

@@ -11,8 +11,7 @@ set(pcl_frontier_core_test_modules common search features filters mapping explor
 set(pcl_frontier_tests_common test_growing_array test_cell_table test_point_spacing test_parse)
 set(pcl_frontier_tests_search test_cell_hash test_default_search test_simd
     test_neighbourhood_loop)
-set(pcl_frontier_tests_features test_mean_vector_estimation test_frontier_confidence
-    test_learned_frontier_score)
+set(pcl_frontier_tests_features test_mean_vector_estimation test_frontier_confidence)
 set(pcl_frontier_tests_filters test_frontier_detection test_false_positive_filters
     test_filter_chain test_hole_filter)
 set(pcl_frontier_tests_mapping test_point_cloud_map test_incremental_frontiers)
@@ -26,7 +25,8 @@ set(pcl_frontier_tests_tools test_cli_detect test_cli_goals test_fuzz_regression
 set(pcl_frontier_tests_sim test_shape_generator test_lidar_simulator test_world_generator
     test_organized_scan_simulator test_scene_generator)
 set(pcl_frontier_tests_evaluation test_surface_ground_truth test_roc test_shape_study
-    test_voxel_frontier_detector test_organized_ground_truth test_frontier_score_trainer
+    test_voxel_frontier_detector test_organized_ground_truth test_confidence_variants
+    test_learned_frontier_score test_frontier_score_trainer
     test_organized_study test_explore_sim test_autonomous_exploration test_cli_autonomous)
 set(pcl_frontier_test_modules ${pcl_frontier_core_test_modules} tools sim evaluation)
 # The programs that run whole simulated explorations through pcl_frontier_explore_sim: labelled
@@ -160,9 +160,10 @@ if(TARGET pcl_frontier_sim)
   pcl_frontier_add_test(test_organized_scan_simulator pcl_frontier_sim)
   pcl_frontier_add_test(test_scene_generator pcl_frontier_sim)
   pcl_frontier_add_test(test_frontier_confidence pcl_frontier_sim)
+  pcl_frontier_add_test(test_confidence_variants pcl_frontier_sim)
   pcl_frontier_add_test(test_learned_frontier_score pcl_frontier_sim)
   pcl_frontier_add_test(test_frontier_score_trainer pcl_frontier_sim)
-  set(weights_header "${PROJECT_SOURCE_DIR}/include/pcl_frontier/features/learned_frontier_score_weights.h")
+  set(weights_header "${PROJECT_SOURCE_DIR}/include/pcl_frontier/evaluation/learned_frontier_score_weights.h")
   target_compile_definitions(test_frontier_score_trainer PRIVATE
     PCL_FRONTIER_WEIGHTS_HEADER="${weights_header}")
   pcl_frontier_add_test(test_organized_study pcl_frontier_sim)

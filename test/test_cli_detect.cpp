@@ -20,6 +20,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string>
 
 using pcl_frontier_test::run;
 using pcl_frontier_test::ScratchFolder;
@@ -69,8 +70,7 @@ TEST (CliDetect, ScoreOptionSelectsTheDecision)
     {"", pcl_frontier::FrontierDecision::PlainScore, 0.5},
     {"-score plain", pcl_frontier::FrontierDecision::PlainScore, 0.5},
     {"-score confidence", pcl_frontier::FrontierDecision::Confidence, 0.5},
-    {"-score learned", pcl_frontier::FrontierDecision::Learned, 0.5},
-    {"-score learned -score_thresh 0.8", pcl_frontier::FrontierDecision::Learned, 0.8}};
+    {"-score confidence -score_thresh 0.8", pcl_frontier::FrontierDecision::Confidence, 0.8}};
   for (const Case& c : cases)
   {
     const std::string out = dir / "frontiers.pcd";
@@ -131,13 +131,19 @@ TEST (CliDetect, RoundTripAgreesWithTheLibrary)
     for (std::size_t k = 0; k < expected.size (); ++k)
       EXPECT_EQ (frontiers[k].intensity, static_cast<float> (expected[k])) << format;
 
-    // -scores: every input point in input order, with the detector's fields.
+    // -scores: every input point in input order, with the detector's fields and no others (the
+    // confidence's research variants are the evaluation library's).
     pcl::PCLPointCloud2 blob;
     ASSERT_EQ (pcl::io::loadPCDFile (scores, blob), 0);
-    for (const char* field :
-         {"x", "y", "z", "score", "neighbours", "direction_x", "direction_y", "direction_z",
-          "projected_score", "confidence", "confidence_rim", "confidence_gap", "frontier"})
-      EXPECT_GE (pcl::getFieldIndex (blob, field), 0) << field;
+    const std::set<std::string> fields = {"x",           "y",           "z",
+                                          "score",       "neighbours",  "direction_x",
+                                          "direction_y", "direction_z", "projected_score",
+                                          "confidence",  "frontier"};
+    std::set<std::string> written;
+    for (const auto& field : blob.fields)
+      if (field.name != "_") // padding
+        written.insert (field.name);
+    EXPECT_EQ (written, fields) << format;
     pcl::PointCloud<pcl_frontier::FrontierScore> score_cloud;
     pcl::fromPCLPointCloud2 (blob, score_cloud);
     ASSERT_EQ (score_cloud.size (), shape.cloud->size ());
@@ -255,7 +261,8 @@ TEST (CliDetect, BadInputExitsNonZeroWithOneLineAndNoFile)
     kExe + " " + good + " " + out + " -mpd -1",
     kExe + " " + good + " " + out + " -filter magic",
     kExe + " " + good + " " + out + " -score magic",
-    kExe + " " + good + " " + out + " -score learned -score_thresh abc",
+    kExe + " " + good + " " + out + " -score learned",
+    kExe + " " + good + " " + out + " -score confidence -score_thresh abc",
     kExe + " " + good + " " + out + " -filter count -count_thresh -2",
     kExe + " " + good + " " + out + " -threads 1.5",
     kExe + " " + good + " " + out + " -voxel 0",

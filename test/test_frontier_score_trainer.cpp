@@ -6,7 +6,7 @@
 // deterministic, and the weights header it writes is the one in the repository, read back to
 // the bit.
 #include <pcl_frontier/evaluation/frontier_score_trainer.h>
-#include <pcl_frontier/features/frontier_confidence.h>
+#include <pcl_frontier/evaluation/confidence_variants.h>
 
 #include <gtest/gtest.h>
 
@@ -31,8 +31,8 @@ namespace
   {
     const double h = 0.1, lnr = 3.5 * h;
     const auto grid = pcl_frontier_test::cellCentredGrid (-1.0, 1.0, -1.5, 0.0, h);
-    std::vector<pcl_frontier::NeighbourhoodScores> scores;
-    pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (grid, lnr, h, 1, scores);
+    std::vector<pcl_frontier::ConfidenceVariantScores> scores;
+    pcl_frontier::computeConfidenceVariantScores<pcl::PointXYZ> (grid, lnr, h, 1, scores);
     for (std::size_t i = 0; i < grid->size (); ++i)
     {
       const auto& p = (*grid)[i];

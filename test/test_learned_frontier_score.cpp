@@ -2,14 +2,12 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-// LearnedFrontierScore: its features from one neighbourhood are those of
-// computeNeighbourhoodScores(), FrontierDetection's learned decision keeps exactly the points
-// whose probability exceeds the threshold, and the compiled-in model ranks frontiers at least
-// as well as the plain score on a simulated scan it was not trained on.
+// LearnedFrontierScore (evaluation/learned_frontier_score.h): the compiled-in model separates
+// the open row of a half plane from its interior, and ranks frontiers at least as well as the
+// plain score on a simulated scan it was not trained on.
+#include <pcl_frontier/evaluation/learned_frontier_score.h>
 #include <pcl_frontier/evaluation/organized_ground_truth.h>
 #include <pcl_frontier/evaluation/roc.h>
-#include <pcl_frontier/features/learned_frontier_score.h>
-#include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/sim/organized_scan_simulator.h>
 
 #include <gtest/gtest.h>
@@ -17,8 +15,7 @@
 #include "test_helpers.h"
 
 #include <cmath>
-#include <cstring>
-#include <limits>
+#include <cstdint>
 #include <vector>
 
 namespace
@@ -46,59 +43,14 @@ namespace
   }
 } // namespace
 
-// FrontierDetection with the learned decision keeps exactly the points whose probability from
-// computeNeighbourhoodScores()'s features exceeds the threshold (no filter), for 1 and 2
-// threads; a non-finite threshold is refused.
-TEST (LearnedFrontierScore, DecisionOfFrontierDetection)
-{
-  Cloud::Ptr voxels (new Cloud);
-  std::vector<std::uint8_t> labels;
-  double mpd = 0.0;
-  ASSERT_TRUE (tableVoxels (4, 160, *voxels, labels, mpd));
-  const double lnr = 3.5 * mpd;
-  std::vector<pcl_frontier::NeighbourhoodScores> scores;
-  pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, mpd, 1, scores);
-  const pcl_frontier::LearnedFrontierScore model;
-  for (const double threshold : {pcl_frontier::kDefaultLearnedThreshold, 0.9})
-  {
-    pcl::Indices expected;
-    for (std::size_t i = 0; i < scores.size (); ++i)
-      if (model.probability (pcl_frontier::learnedScoreFeatures (scores[i])) > threshold)
-        expected.push_back (static_cast<pcl::index_t> (i));
-    ASSERT_FALSE (expected.empty ());
-    ASSERT_LT (expected.size (), voxels->size ());
-    for (const unsigned int threads : {1u, 2u})
-    {
-      pcl_frontier::FrontierDetection<pcl::PointXYZ> detection;
-      detection.setInputCloud (voxels);
-      detection.setMinPointDistance (mpd);
-      detection.setRadiusSearch (lnr);
-      detection.setNumberOfThreads (threads);
-      detection.setDecision (pcl_frontier::FrontierDecision::Learned, threshold);
-      pcl::Indices frontiers;
-      detection.filter (frontiers);
-      EXPECT_EQ (frontiers, expected) << "threshold " << threshold << ", threads " << threads;
-    }
-  }
-  pcl_frontier::FrontierDetection<pcl::PointXYZ> bad;
-  bad.setInputCloud (voxels);
-  bad.setMinPointDistance (mpd);
-  bad.setRadiusSearch (lnr);
-  bad.setDecision (pcl_frontier::FrontierDecision::Learned,
-                   std::numeric_limits<double>::quiet_NaN ());
-  pcl::Indices frontiers{1};
-  bad.filter (frontiers);
-  EXPECT_TRUE (frontiers.empty ());
-}
-
 // On a half plane sampled at MPD the compiled-in model calls the open row a frontier and the
 // interior not (its default threshold lies between them).
 TEST (LearnedFrontierScore, HalfPlaneEdgeAndInterior)
 {
   const double h = 0.1, lnr = 3.5 * h;
   const Cloud::Ptr grid = pcl_frontier_test::cellCentredGrid (-1.0, 1.0, -1.5, 0.0, h);
-  std::vector<pcl_frontier::NeighbourhoodScores> scores;
-  pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (grid, lnr, h, 1, scores);
+  std::vector<pcl_frontier::ConfidenceVariantScores> scores;
+  pcl_frontier::computeConfidenceVariantScores<pcl::PointXYZ> (grid, lnr, h, 1, scores);
   const pcl_frontier::LearnedFrontierScore model;
   for (std::size_t i = 0; i < grid->size (); ++i)
   {
@@ -121,8 +73,8 @@ TEST (LearnedFrontierScore, AtLeastPlainOnAnUnseenSimulatedScan)
   std::vector<std::uint8_t> labels;
   double mpd = 0.0;
   ASSERT_TRUE (tableVoxels (12, 320, *voxels, labels, mpd));
-  std::vector<pcl_frontier::NeighbourhoodScores> scores;
-  pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (voxels, 3.5 * mpd, mpd, 0, scores);
+  std::vector<pcl_frontier::ConfidenceVariantScores> scores;
+  pcl_frontier::computeConfidenceVariantScores<pcl::PointXYZ> (voxels, 3.5 * mpd, mpd, 0, scores);
   const pcl_frontier::LearnedFrontierScore model;
   std::vector<float> plain, learned;
   for (const auto& s : scores)

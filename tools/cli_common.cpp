@@ -185,13 +185,12 @@ namespace pcl_frontier_cli
     print_info (")\n");
     print_info (
       "     -score NAME         = the deciding score: plain (||P_t - P_m|| / LNR > T, the "
-      "method's original), confidence or learned (a probability > -score_thresh; "
+      "method's original) or confidence (frontierConfidence() > -score_thresh; "
       "doc/real_scans.md) (default: ");
     print_value ("%s", pcl_frontier::parse::enumName (pcl_frontier::kFrontierDecisionNames,
                                                       DetectionOptions ().score));
     print_info (")\n");
-    print_info ("     -score_thresh X     = threshold of the confidence or learned score "
-                "(default: ");
+    print_info ("     -score_thresh X     = threshold of the confidence score (default: ");
     print_value ("%g", DetectionOptions ().score_threshold);
     print_info (")\n");
     print_info ("     -filter NAME        = false-positive filter: none, count, plane_distance, "

@@ -81,9 +81,9 @@ namespace pcl_frontier_cli
         * metres; 0 (the default) detects on the input's own points. */
       double voxel_leaf = 0.0;
       /** -score: the deciding score, plain (the method's ||P_t - P_m|| / LNR against T),
-        * confidence or learned (pcl_frontier::kFrontierDecisionNames). */
+        * or confidence (pcl_frontier::kFrontierDecisionNames). */
       pcl_frontier::FrontierDecision score = pcl_frontier::FrontierDefaults::decision;
-      /** -score_thresh: the threshold of the confidence or learned decision. */
+      /** -score_thresh: the threshold of the confidence decision. */
       double score_threshold = pcl_frontier::FrontierDefaults::confidence_threshold;
   };
 

@@ -35,8 +35,6 @@ namespace
       float direction_z;
       float projected_score;
       float confidence;
-      float confidence_rim;
-      float confidence_gap;
       std::uint8_t frontier;
   };
 } // namespace
@@ -51,8 +49,6 @@ POINT_CLOUD_REGISTER_POINT_STRUCT (ScoreFields,
                                    (float, direction_z, direction_z)
                                    (float, projected_score, projected_score)
                                    (float, confidence, confidence)
-                                   (float, confidence_rim, confidence_rim)
-                                   (float, confidence_gap, confidence_gap)
                                    (std::uint8_t, frontier, frontier))
 // clang-format on
 
@@ -68,8 +64,8 @@ namespace
     print_info ("  where options are:\n");
     pcl_frontier_cli::printDetectionOptionsHelp (pcl_frontier::FrontierDefaults::filter_chain);
     print_info ("     -scores FILE        = also write every input point, in input order, with x y "
-                "z, score, neighbours, direction_x/y/z, projected_score, confidence, "
-                "confidence_rim, confidence_gap (frontier_confidence.h) and frontier (0/1)\n");
+                "z, score, neighbours, direction_x/y/z, projected_score, confidence "
+                "(frontier_confidence.h) and frontier (0/1)\n");
     print_info ("  output.pcd holds the frontier points with all the input's fields (binary "
                 "PCD); with -voxel, the frontier voxel centroids' x y z.\n");
   }
@@ -139,7 +135,6 @@ main (int argc, char** argv)
     projected.compute (projected_scores);
     std::vector<pcl_frontier::NeighbourhoodScores> confidences;
     pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (input.xyz, options.parameters.radius,
-                                                             options.parameters.min_point_distance,
                                                              options.threads, confidences);
 
     const auto& scores = detector.getScores ();
@@ -160,8 +155,6 @@ main (int argc, char** argv)
       p.direction_z = scores[i].direction_z;
       p.projected_score = projected_scores[i].score;
       p.confidence = confidences[i].confidence;
-      p.confidence_rim = confidences[i].confidence_rim;
-      p.confidence_gap = confidences[i].confidence_gap;
       p.frontier = is_frontier[i];
     }
     // x y z as the input has them (its frame and type), then the scores.

@@ -79,7 +79,7 @@ namespace pcl_frontier
     }
 
     std::vector<std::uint8_t>
-    threshold (const std::vector<NeighbourhoodScores>& scores, const std::string& name,
+    threshold (const std::vector<ConfidenceVariantScores>& scores, const std::string& name,
                double value)
     {
       std::vector<std::uint8_t> out (scores.size (), 0);
@@ -362,9 +362,9 @@ namespace pcl_frontier
         generator.setNoiseStdDev (noise);
         generator.setSeed (seed);
         const LabelledCloud labelled = generator.generate (shape);
-        std::vector<NeighbourhoodScores> scores;
-        computeNeighbourhoodScores<pcl::PointXYZ> (labelled.cloud, ratio * mpd, mpd, threads,
-                                                   scores);
+        std::vector<ConfidenceVariantScores> scores;
+        computeConfidenceVariantScores<pcl::PointXYZ> (labelled.cloud, ratio * mpd, mpd, threads,
+                                                       scores);
         for (std::size_t i = 0; i < scores.size (); ++i)
         {
           plain.push_back (scores[i].score);

@@ -265,13 +265,13 @@ namespace pcl_frontier
 
     // The project's scores.
     pcl::StopWatch watch;
-    computeNeighbourhoodScores<pcl::PointXYZ> (voxels, lnr, mpd, threads_, result.scores);
+    computeConfidenceVariantScores<pcl::PointXYZ> (voxels, lnr, mpd, threads_, result.scores);
     const std::size_t size = voxels->size ();
     std::vector<float> plain (size), projected (size), confidence (size), confidence_rim (size),
       confidence_gap (size), missing (size), anisotropy (size), angular_gap (size);
     for (std::size_t i = 0; i < size; ++i)
     {
-      const NeighbourhoodScores& s = result.scores[i];
+      const ConfidenceVariantScores& s = result.scores[i];
       plain[i] = s.score;
       projected[i] = s.projected_score;
       confidence[i] = s.confidence;

@@ -7,7 +7,7 @@
 // between the neighbours projected onto the tangent plane, does not depend on how the
 // neighbours are spaced (oblique surfaces, line-shaped neighbourhoods), where the confidence
 // loses. This program adds it as a fourth part, g = pcl_frontier::angularGap() in units of pi
-// (NeighbourhoodScores::angular_gap: 1 on an ideal straight open edge, 1.5 at a 90 deg corner,
+// (ConfidenceVariantScores::angular_gap: 1 on an ideal straight open edge, 1.5 at a 90 deg corner,
 // small inside a densely sampled surface), and compares four ways to combine it, with p, m, a
 // the confidence's parts, c = (p + m + a) / 3 the confidence and the rim bonus kRimBonus = 1
 // where openAhead() (the confidence_rim test):
@@ -25,7 +25,7 @@
 #include "analysis_common.h"
 
 #include <pcl_frontier/evaluation/organized_study.h>
-#include <pcl_frontier/features/frontier_confidence.h>
+#include <pcl_frontier/evaluation/confidence_variants.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,9 +48,9 @@ namespace
       std::vector<float> confidence, rim, variant[kVariants], gap;
       std::vector<std::uint8_t> truth;
 
-      /** Append the scores of one cloud; g is the library's NeighbourhoodScores::angular_gap. */
+      /** Append the scores of one cloud; g is the library's ConfidenceVariantScores::angular_gap. */
       void
-      append (const std::vector<pcl_frontier::NeighbourhoodScores>& s,
+      append (const std::vector<pcl_frontier::ConfidenceVariantScores>& s,
               const std::vector<std::uint8_t>& labels)
       {
         for (std::size_t i = 0; i < s.size (); ++i)
@@ -137,8 +137,8 @@ main (int argc, char** argv)
       for (unsigned int seed = 1; seed <= analysis::kShapeSeeds; ++seed)
       {
         const pcl_frontier::LabelledCloud labelled = analysis::shapeCloud (shape, noise, seed);
-        std::vector<pcl_frontier::NeighbourhoodScores> scores;
-        pcl_frontier::computeNeighbourhoodScores<pcl::PointXYZ> (
+        std::vector<pcl_frontier::ConfidenceVariantScores> scores;
+        pcl_frontier::computeConfidenceVariantScores<pcl::PointXYZ> (
           labelled.cloud, analysis::kShapeLnr, analysis::kShapeMpd, 0, scores);
         pooled.append (scores, labelled.frontier);
       }

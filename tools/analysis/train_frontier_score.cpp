@@ -15,7 +15,7 @@
 #include "analysis_common.h"
 
 #include <pcl_frontier/evaluation/frontier_score_trainer.h>
-#include <pcl_frontier/features/learned_frontier_score.h>
+#include <pcl_frontier/evaluation/learned_frontier_score.h>
 
 #include <cmath>
 #include <cstdio>
@@ -122,7 +122,7 @@ namespace
       return (false);
     scene.truth = result.truth;
     scene.fields = result.rocs;
-    for (const pcl_frontier::NeighbourhoodScores& s : result.scores)
+    for (const pcl_frontier::ConfidenceVariantScores& s : result.scores)
       scene.rows.push_back (pcl_frontier::learnedScoreFeatures (s));
     std::fprintf (stderr, "%s: %zu voxels\n", scene.name.c_str (), scene.rows.size ());
     return (true);

@@ -9,7 +9,7 @@
  */
 #pragma once
 
-#include <pcl_frontier/features/learned_frontier_score.h>
+#include <pcl_frontier/evaluation/learned_frontier_score.h>
 
 #include <cstdint>
 #include <string>

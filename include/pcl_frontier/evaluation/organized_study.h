@@ -9,7 +9,7 @@
  */
 #pragma once
 
-#include <pcl_frontier/features/frontier_confidence.h>
+#include <pcl_frontier/evaluation/confidence_variants.h>
 #include <pcl_frontier/evaluation/roc.h>
 
 #include <pcl/point_cloud.h>
@@ -60,8 +60,9 @@ namespace pcl_frontier
       std::uint32_t image_width = 0;
       /** \brief Voxel of every pixel, -1 for no return. */
       pcl::Indices voxel_of_pixel;
-      /** \brief The project's scores, per voxel. */
-      std::vector<NeighbourhoodScores> scores;
+      /** \brief The project's scores and the confidence's research variants, per voxel
+        * (computeConfidenceVariantScores()). */
+      std::vector<ConfidenceVariantScores> scores;
       /** \brief ROC of every continuous score; the last is PCL's BoundaryEstimation, whose curve
         * has one point per angle threshold of the sweep (the threshold in radians) and whose
         * average precision is the step sum over those points (averagePrecision). */

@@ -73,9 +73,7 @@ namespace pcl_frontier
   /** \brief The names of the deciding scores (FrontierDecision), as the CLIs' -score takes
     * them. */
   constexpr parse::EnumName<FrontierDecision> kFrontierDecisionNames[] = {
-    {FrontierDecision::PlainScore, "plain"},
-    {FrontierDecision::Confidence, "confidence"},
-    {FrontierDecision::Learned, "learned"}};
+    {FrontierDecision::PlainScore, "plain"}, {FrontierDecision::Confidence, "confidence"}};
 
   /** \brief The names of a comma-separated chain, in order ("count,plane_distance" gives two;
     * an empty chain none). Names are not checked here; "none" is kept. */

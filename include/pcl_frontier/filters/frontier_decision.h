@@ -16,11 +16,7 @@ namespace pcl_frontier
     PlainScore,
     /** frontierConfidence() (features/frontier_confidence.h) against the confidence threshold
       * (default kDefaultConfidenceThreshold). */
-    Confidence,
-    /** LearnedFrontierScore's probability (features/learned_frontier_score.h) against the
-      * decision threshold (default kDefaultLearnedThreshold = 0.5). It needs the neighbours
-      * themselves (angular gap, openAhead()), so FrontierFilter searches point by point. */
-    Learned
+    Confidence
   };
 
   /** \brief The default threshold of the confidence: 0.5, halfway between the confidence of an

@@ -123,10 +123,8 @@ namespace pcl_frontier
       /** \brief Set the score that decides whether a point is a frontier candidate:
         * FrontierDecision::PlainScore (the default) compares ||P_t - P_m|| / LNR with T;
         * FrontierDecision::Confidence compares frontierConfidence() (which needs the covariance)
-        * with \a confidence_threshold (dimensionless, default kDefaultConfidenceThreshold = 0.5);
-        * FrontierDecision::Learned compares LearnedFrontierScore's probability with it (default
-        * kDefaultLearnedThreshold, also 0.5). The tests decide after it, as for the plain
-        * score. */
+        * with \a confidence_threshold (dimensionless, default kDefaultConfidenceThreshold = 0.5).
+        * The tests decide after it, as for the plain score. */
       inline void
       setDecision (FrontierDecision decision,
                    double confidence_threshold = kDefaultConfidenceThreshold)
@@ -142,7 +140,7 @@ namespace pcl_frontier
         return (decision_);
       }
 
-      /** \brief Get the threshold of the Confidence or Learned decision. */
+      /** \brief Get the threshold of the Confidence decision. */
       inline double
       getConfidenceThreshold () const
       {

@@ -9,7 +9,6 @@
 #include <pcl_frontier/common/thread_count.h>
 #include <pcl_frontier/search/neighbourhood_loop.h>
 #include <pcl_frontier/features/frontier_confidence.h>
-#include <pcl_frontier/features/learned_frontier_score.h>
 
 #include <pcl/common/point_tests.h>
 
@@ -256,7 +255,6 @@ pcl_frontier::FrontierFilter<PointT>::decideFrontiers (std::vector<std::uint8_t>
   const FrontierDecision decision = decision_;
   const double confidence_threshold = confidence_threshold_;
   const bool with_covariance = needsCovariance () || decision != FrontierDecision::PlainScore;
-  const LearnedFrontierScore model;
   const Search& search = *search_;
   const PointCloud& cloud = *input_;
   // The tests that read the map beyond the neighbourhood; they run last, on the survivors.
@@ -266,9 +264,8 @@ pcl_frontier::FrontierFilter<PointT>::decideFrontiers (std::vector<std::uint8_t>
       map_tests.push_back (map_test);
 
   // The decision rule for slot i from its neighbourhood's statistics (null: not finite or no
-  // neighbour) and, for the learned score only, the neighbours themselves.
-  const auto decide =
-    [&] (std::ptrdiff_t i, NeighbourhoodStatistics* stats, const pcl::Indices* neighbours)
+  // neighbour).
+  const auto decide = [&] (std::ptrdiff_t i, NeighbourhoodStatistics* stats)
   {
     if (!stats)
     {
@@ -280,31 +277,13 @@ pcl_frontier::FrontierFilter<PointT>::decideFrontiers (std::vector<std::uint8_t>
     bool candidate = static_cast<double> (scores_[i].score) > params.threshold;
     if (decision == FrontierDecision::Confidence)
       candidate = frontierConfidence (*stats, params.radius) > confidence_threshold;
-    else if (decision == FrontierDecision::Learned)
-      candidate =
-        model.probability (learnedScoreFeatures (cloud, *neighbours, cloud[(*indices_)[i]], *stats,
-                                                 params.radius, params.min_point_distance)) >
-        confidence_threshold;
     bool frontier = candidate && isFrontier (*stats, params);
     for (auto it = map_tests.begin (); frontier && it != map_tests.end (); ++it)
       frontier = (*it)->acceptOnMap (cloud, search, (*indices_)[i], *stats, params);
     labels[i] = frontier ? kFrontier : kInterior;
   };
-
-  if (decision == FrontierDecision::Learned)
-    search::forEachNeighbourhood (
-      search, cloud, *indices_, params.radius, with_covariance, threads_,
-      [&decide] (std::ptrdiff_t i, NeighbourhoodStatistics* stats, const pcl::Indices& neighbours)
-      {
-        decide (i, stats, &neighbours);
-      });
-  else
-    search::forEachNeighbourhood (search, cloud, *indices_, params.radius, with_covariance,
-                                  threads_,
-                                  [&decide] (std::ptrdiff_t i, NeighbourhoodStatistics* stats)
-                                  {
-                                    decide (i, stats, nullptr);
-                                  });
+  search::forEachNeighbourhood (search, cloud, *indices_, params.radius, with_covariance, threads_,
+                                decide);
 }
 
 template <typename PointT>

@@ -5,12 +5,14 @@
 /** \file learned_frontier_score.h
  *  \brief LearnedFrontierScore: a logistic model of the features one LNR neighbourhood gives
  *  (the plain score, the confidence's parts, the angular gap, openAhead(), the neighbour count),
- *  its weights trained on simulated organized scans and compiled in.
+ *  its weights trained on simulated organized scans and compiled in. A research score that did
+ *  not win its selection rule (doc/real_scans.md, "A learned score"): the organized study and
+ *  tools/analysis use it; no detector decides with it.
  */
 #pragma once
 
-#include <pcl_frontier/features/frontier_confidence.h>
-#include <pcl_frontier/features/learned_frontier_score_weights.h>
+#include <pcl_frontier/evaluation/confidence_variants.h>
+#include <pcl_frontier/evaluation/learned_frontier_score_weights.h>
 
 #include <array>
 #include <cmath>
@@ -25,15 +27,15 @@ namespace pcl_frontier
   /** \brief The features of one point, in the order of the weights. */
   using LearnedScoreFeatures = std::array<double, kLearnedScoreFeatures>;
 
-  /** \brief The default threshold of the learned score's probability: 0.5, the decision of a
-    * model trained with both classes weighted equally (logit 0). */
+  /** \brief The threshold of the learned score's probability that calls a point a frontier:
+    * 0.5, the decision of a model trained with both classes weighted equally (logit 0). */
   constexpr double kDefaultLearnedThreshold = 0.5;
 
-  /** \brief The features of one point from its NeighbourhoodScores (computed with MPD): the
-    * plain score, the parts projected, missing_area and anisotropy, angular_gap, open_ahead
-    * (0 or 1) and ln N. */
+  /** \brief The features of one point from its ConfidenceVariantScores
+    * (computeConfidenceVariantScores()): the plain score, the parts projected, missing_area and
+    * anisotropy, angular_gap, open_ahead (0 or 1) and ln N. */
   inline LearnedScoreFeatures
-  learnedScoreFeatures (const NeighbourhoodScores& s)
+  learnedScoreFeatures (const ConfidenceVariantScores& s)
   {
     return {static_cast<double> (s.score),
             s.parts.projected,
@@ -44,35 +46,11 @@ namespace pcl_frontier
             std::log (static_cast<double> (s.neighbours))};
   }
 
-  /** \brief The same features computed from one neighbourhood, as computeNeighbourhoodScores()
-    * (with MPD) computes them: the plain score rounded to float as NeighbourhoodScores stores it.
-    * Fits the plane in place.
-    * \param[in] surface the cloud the neighbours index
-    * \param[in] nn_indices the LNR neighbours of \a query
-    * \param[in] query the test point P_t
-    * \param[in,out] stats its NeighbourhoodStatistics, computed with the covariance
-    * \param[in] radius LNR, in metres
-    * \param[in] min_point_distance MPD, in metres */
-  template <typename PointT>
-  inline LearnedScoreFeatures
-  learnedScoreFeatures (const pcl::PointCloud<PointT>& surface, const pcl::Indices& nn_indices,
-                        const PointT& query, NeighbourhoodStatistics& stats, double radius,
-                        double min_point_distance)
-  {
-    NeighbourhoodScores s;
-    s.neighbours = stats.neighbours;
-    s.score = static_cast<float> (stats.score (radius));
-    s.parts = frontierConfidenceParts (stats, radius);
-    s.open_ahead = openAhead (surface, nn_indices, query, stats, min_point_distance);
-    s.angular_gap = angularGap (surface, nn_indices, query, stats);
-    return (learnedScoreFeatures (s));
-  }
-
   /** \brief LearnedFrontierScore is a logistic model of learnedScoreFeatures(): probability
     * 1 / (1 + exp (-(bias + w . x))) that a point is a frontier. The default-constructed model
     * holds the weights of learned_frontier_score_weights.h, trained on simulated organized scans
     * with tools/analysis/train_frontier_score (doc/real_scans.md, "A learned score").
-    * \ingroup features
+    * \ingroup evaluation
     * \beyondmethod{the project's own research score (a logistic model)} */
   class LearnedFrontierScore
   {
