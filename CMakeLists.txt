@@ -16,6 +16,8 @@ option(PCL_FRONTIER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCL_FRONTIER_BUILD_EXAMPLES "Build the examples" ON)
 option(PCL_FRONTIER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PCL_FRONTIER_USE_OPENMP "Parallelise with OpenMP when it is found" ON)
+option(PCL_FRONTIER_PRECOMPILE_HEADERS
+  "Precompile the PCL, Eigen and GoogleTest headers that every test program includes" ON)
 # Sanitizers (scripts/test_sanitizers.sh, scripts/test_tsan.sh): a comma-separated list for
 # -fsanitize=, e.g. "address,undefined" or "thread"; empty (default) builds without them. Every
 # report is fatal (-fno-sanitize-recover=all). Applies to every target of this project.

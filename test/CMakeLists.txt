@@ -33,10 +33,22 @@ set(pcl_frontier_test_modules ${pcl_frontier_core_test_modules} tools sim evalua
 # long and left out of tests_short, the programs that the sanitizer run builds.
 set(pcl_frontier_long_tests test_explore_sim test_cli_autonomous)
 
+# Parsing PCL, Eigen and GoogleTest is most of a test program's compile time: the test programs
+# share one precompiled header of them, built once with their flags.
+if(PCL_FRONTIER_PRECOMPILE_HEADERS)
+  add_library(pcl_frontier_test_headers OBJECT test_headers.cpp)
+  target_link_libraries(pcl_frontier_test_headers PRIVATE pcl_frontier GTest::gtest GTest::gtest_main)
+  target_precompile_headers(pcl_frontier_test_headers PRIVATE <gtest/gtest.h> <pcl/point_types.h>
+    <pcl/point_cloud.h> <pcl/search/kdtree.h> <pcl/io/pcd_io.h> <Eigen/Core> <string> <vector>)
+endif()
+
 # One test program per class, plus the tools' and the installed package's checks.
 function(pcl_frontier_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE pcl_frontier GTest::gtest GTest::gtest_main ${ARGN})
+  if(TARGET pcl_frontier_test_headers)
+    target_precompile_headers(${name} REUSE_FROM pcl_frontier_test_headers)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${name}." TEST_LIST ${name}_TESTS)
   set(module "")
   foreach(candidate ${pcl_frontier_test_modules})
