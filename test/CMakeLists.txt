@@ -36,6 +36,9 @@ set(pcl_frontier_long_tests test_explore_sim test_cli_autonomous)
 # Parsing PCL, Eigen and GoogleTest is most of a test program's compile time: the test programs
 # share one precompiled header of them, built once with their flags.
 if(PCL_FRONTIER_PRECOMPILE_HEADERS)
+  # Without a time stamp in it, clang's precompiled header is the same file from every build,
+  # so ccache can cache it and the sources that use it.
+  add_compile_options("$<$<CXX_COMPILER_ID:Clang>:SHELL:-Xclang -fno-pch-timestamp>")
   add_library(pcl_frontier_test_headers OBJECT test_headers.cpp)
   target_link_libraries(pcl_frontier_test_headers PRIVATE pcl_frontier GTest::gtest GTest::gtest_main)
   target_precompile_headers(pcl_frontier_test_headers PRIVATE <gtest/gtest.h> <pcl/point_types.h>
