@@ -105,6 +105,9 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/evaluation/organized_ground_truth.cpp
     src/evaluation/organized_study.cpp
     src/evaluation/organized_report.cpp
+    src/evaluation/two_view_ground_truth.cpp
+    src/evaluation/two_view_study.cpp
+    src/evaluation/two_view_report.cpp
     src/evaluation/frontier_score_trainer.cpp
     src/evaluation/surface_ground_truth.cpp
     src/evaluation/voxel_frontier_detector.cpp

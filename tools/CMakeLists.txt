@@ -25,7 +25,8 @@ if(PCL_FRONTIER_BUILD_SIM)
   # The chapter 3 study (ROC, AUC, Youden's J on the synthetic shapes); plots via plot_eval.py.
   # Its --organized mode (eval_organized.cpp) writes the evaluation library's organized report.
   pcl_frontier_add_tool(pcl_frontier_eval pcl_frontier_sim)
-  target_sources(pcl_frontier_eval PRIVATE eval_organized.cpp)
+  # Its --pair mode (eval_pair.cpp): the two-view evaluation of doc/real_scans.md.
+  target_sources(pcl_frontier_eval PRIVATE eval_organized.cpp eval_pair.cpp)
   target_compile_definitions(pcl_frontier_eval PRIVATE
     PCL_FRONTIER_PLOT_EVAL_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_eval.py")
   # Installed, it finds the script in share/pcl_frontier beside its bin folder.

@@ -14,6 +14,7 @@
  */
 #include "cli_common.h"
 #include "eval_organized.h"
+#include "eval_pair.h"
 
 #include <pcl_frontier/evaluation/shape_study.h>
 
@@ -546,6 +547,10 @@ main (int argc, char** argv)
   for (int i = 1; i < argc; ++i)
     if (std::string (argv[i]) == "--organized")
       return (pcl_frontier_cli::runOrganizedEvaluation (argc, argv));
+  // Two views of one scene (doc/real_scans.md): --pair A.pcd B.pcd [options].
+  for (int i = 1; i < argc; ++i)
+    if (std::string (argv[i]) == "--pair")
+      return (pcl_frontier_cli::runPairEvaluation (argc, argv));
   Options options;
   const int parsed = parseOptions (argc, argv, options);
   if (parsed != 0)
