@@ -27,7 +27,8 @@ set(pcl_frontier_tests_sim test_shape_generator test_lidar_simulator test_world_
     test_organized_scan_simulator test_scene_generator)
 set(pcl_frontier_tests_evaluation test_surface_ground_truth test_roc test_shape_study
     test_voxel_frontier_detector test_organized_ground_truth test_frontier_score_trainer
-    test_organized_study test_explore_sim test_autonomous_exploration test_cli_autonomous)
+    test_organized_study test_two_view_study test_cli_eval_pair test_explore_sim
+    test_autonomous_exploration test_cli_autonomous)
 set(pcl_frontier_test_modules ${pcl_frontier_core_test_modules} tools sim evaluation)
 # The programs that run whole simulated explorations through pcl_frontier_explore_sim: labelled
 # long and left out of tests_short, the programs that the sanitizer run builds.
@@ -166,6 +167,12 @@ if(TARGET pcl_frontier_sim)
   target_compile_definitions(test_frontier_score_trainer PRIVATE
     PCL_FRONTIER_WEIGHTS_HEADER="${weights_header}")
   pcl_frontier_add_test(test_organized_study pcl_frontier_sim)
+  pcl_frontier_add_test(test_two_view_study pcl_frontier_sim)
+  pcl_frontier_add_test(test_cli_eval_pair pcl_frontier_sim)
+  add_dependencies(test_cli_eval_pair pcl_frontier_eval pcl_frontier_detect)
+  target_compile_definitions(test_cli_eval_pair PRIVATE
+    PCL_FRONTIER_EVAL_EXE="$<TARGET_FILE:pcl_frontier_eval>"
+    PCL_FRONTIER_DETECT_EXE="$<TARGET_FILE:pcl_frontier_detect>")
   pcl_frontier_add_test(test_explore_sim pcl_frontier_sim)
   add_dependencies(test_explore_sim pcl_frontier_explore_sim)
   target_compile_definitions(test_explore_sim PRIVATE

@@ -85,12 +85,13 @@ namespace pcl_frontier_cli
                                     : "a range in metres (0 or more)");
         return (false);
       }
-      (name == "--mpd"         ? options.mpd
-       : name == "--ratio"     ? options.ratio
-       : name == "--range-min" ? options.range_min
-                               : options.range_max) = number;
       if (name == "--threads")
         options.threads = static_cast<unsigned int> (number);
+      else
+        (name == "--mpd"         ? options.mpd
+         : name == "--ratio"     ? options.ratio
+         : name == "--range-min" ? options.range_min
+                                 : options.range_max) = number;
       return (true);
     }
 
@@ -102,7 +103,9 @@ namespace pcl_frontier_cli
       {
         const std::string arg = argv[i];
         const int values = arg == "--pair" ? 2 : 1;
-        if (i + values >= argc)
+        const bool missing =
+          i + values >= argc || (values == 2 && std::string (argv[i + 2]).rfind ("--", 0) == 0);
+        if (missing)
         {
           fail ("option %s needs %s.", arg.c_str (), values == 2 ? "two PCD files" : "a value");
           return (false);

@@ -219,14 +219,19 @@ namespace pcl_frontier
        << ", T_p = " << format ("%g", FrontierDefaults::projected_threshold) << ", confidence "
        << format ("%g", FrontierDefaults::confidence_threshold)
        << ", BoundaryEstimation's angle pi / 2; a chain's AUC is that of its one operating "
-          "point):\n\n"
-       << "| name | kind | AUC | AP | best J | at threshold | default threshold | precision | "
+          "point).\n\n";
+    std::size_t said = 0;
+    for (const auto label : result.labels.front ().labels)
+      said += label;
+    md << "The default detector (filter none) labels " << said << " of the " << result.map->size ()
+       << " points of thinned A as frontiers.\n\n";
+    md << "| name | kind | AUC | AP | best J | at threshold | default threshold | precision | "
           "recall |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& row : tableRows (result))
     {
       md << "| " << row.name << " | " << row.kind;
       for (int k = 0; k < 7; ++k)
-        md << " | " << format (k == 1 || k == 5 || k == 6 ? "%.3f" : "%.3f", row.values[k]);
+        md << " | " << format ("%.3f", row.values[k]);
       md << " |\n";
     }
     return (md.str ());
