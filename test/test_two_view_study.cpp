@@ -176,6 +176,10 @@ TEST (TwoViewStudy, RangeLimitsCutEachViewInItsOwnFrame)
   ASSERT_TRUE (study.compute (pcl_frontier_test::viewA (), pcl_frontier_test::viewB (), result));
   for (const auto& p : *result.map)
     EXPECT_LE (p.getVector3fMap ().norm (), 2.5f + kMpd);
+  // B is cut around its own sensor, which lies at bToA()'s translation in A's frame.
+  const Eigen::Vector3f b_origin = pcl_frontier_test::bToA ().block<3, 1> (0, 3);
+  for (const auto& p : *result.second)
+    EXPECT_LE ((p.getVector3fMap () - b_origin).norm (), 2.5f + kMpd);
   const auto full = studyOfTheRoom (0);
   EXPECT_LT (result.map->size (), full.map->size ());
   EXPECT_FALSE (pcl_frontier::TwoViewStudy ().compute (nullptr, full.map, result));
