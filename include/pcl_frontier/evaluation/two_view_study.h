@@ -176,9 +176,9 @@ namespace pcl_frontier
       }
 
       /** \brief Register \a second (B, thinned) into the frame of \a map (A, thinned) from the
-        * initial guess into \a registration (its fitness and RMSE computed by
-        * measureRegistration on \a second transformed). False with a PCL_ERROR when a parameter
-        * is invalid or a cloud empty. */
+        * initial guess into \a registration, with the fitness and RMSE of \a second transformed
+        * against \a map (TwoViewRegistration). False with a PCL_ERROR when a parameter is
+        * invalid or a cloud is empty. */
       bool
       registerViews (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& map,
                      const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& second,
