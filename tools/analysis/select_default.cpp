@@ -160,6 +160,22 @@ namespace
     }
   }
 
+  /** Points where \a chain's mask, with plain > T, differs from a study's own detector labels
+    * with that chain (\a labels, one per point). */
+  std::size_t
+  maskMismatches (const std::vector<pcl_frontier::NeighbourhoodScores>& base,
+                  const std::vector<std::uint8_t>& kept, const std::vector<std::uint8_t>& labels)
+  {
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < base.size (); ++i)
+    {
+      const bool candidate =
+        static_cast<double> (base[i].score) > pcl_frontier::FrontierDefaults::threshold;
+      mismatches += (candidate && kept[i] != 0) != (labels[i] != 0);
+    }
+    return (mismatches);
+  }
+
   /** The two-view map A with truth from B (the study's command in doc/real_scans.md). */
   bool
   twoViewMap (const std::string& a_file, const std::string& b_file, const std::string& name,
@@ -190,13 +206,8 @@ namespace
     out.boundary_ap = result.rocs.back ().roc.average_precision;
     // The chain's mask against the study's own detector (plain > T, then the filter).
     for (std::size_t chain = 0; chain < kNrChains; ++chain)
-      for (std::size_t i = 0; i < result.map->size (); ++i)
-      {
-        const bool candidate =
-          static_cast<double> (result.scores[i].score) > pcl_frontier::FrontierDefaults::threshold;
-        out.mask_mismatches +=
-          (candidate && kept[chain][i] != 0) != (result.labels[chain].labels[i] != 0);
-      }
+      out.mask_mismatches +=
+        maskMismatches (result.scores, kept[chain], result.labels[chain].labels);
     if (std::abs (out.auc[0] - result.rocs.front ().roc.auc) > 1e-12)
       ++out.mask_mismatches;
     return (true);
@@ -226,6 +237,10 @@ namespace
                     out, kept);
     out.boundary_auc = result.rocs.back ().roc.auc;
     out.boundary_ap = result.rocs.back ().roc.average_precision;
+    // Its first five detectors are plain > T with no filter, count, density_relative,
+    // plane_distance and plane_projection.
+    for (std::size_t chain = 0; chain < 5; ++chain)
+      out.mask_mismatches += maskMismatches (base, kept[chain], result.labels[chain].labels);
     if (std::abs (out.auc[0] - result.rocs.front ().roc.auc) > 1e-12)
       ++out.mask_mismatches;
     return (true);
