@@ -103,6 +103,7 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/sim/depth_sensor_model.cpp
     src/sim/scene_generator.cpp
     src/evaluation/roc.cpp
+    src/evaluation/boundary_sweep.cpp
     src/evaluation/shape_study.cpp
     src/evaluation/organized_ground_truth.cpp
     src/evaluation/confidence_variants.cpp

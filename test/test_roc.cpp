@@ -236,3 +236,29 @@ TEST (AveragePrecision, SweepOfNestedLabellingsEqualsTheQuantisedScore)
   EXPECT_NEAR (averagePrecision (computeRoc (scores, labels).points, P, N),
                computeRoc (scores, labels).average_precision, 1e-12);
 }
+
+TEST (SweptRoc, TheOperatingPointsOfAScoreGiveItsCurve)
+{
+  // A score's own operating points, unsorted and without the end points, are a sweep whose
+  // swept ROC has the score's area, average precision and best point.
+  std::mt19937 engine (5);
+  std::normal_distribution<float> noise (0.0f, 1.0f);
+  std::vector<float> scores;
+  std::vector<std::uint8_t> labels;
+  for (int i = 0; i < 400; ++i)
+  {
+    const bool positive = i % 5 == 0;
+    labels.push_back (positive);
+    scores.push_back (noise (engine) + (positive ? 1.0f : 0.0f));
+  }
+  const RocCurve curve = computeRoc (scores, labels);
+  std::vector<RocPoint> sweep (curve.points.begin () + 1, curve.points.end () - 1);
+  std::shuffle (sweep.begin (), sweep.end (), engine);
+  const RocCurve swept = computeSweptRoc (sweep, curve.positives, curve.negatives);
+  EXPECT_NEAR (swept.auc, curve.auc, 1e-12);
+  EXPECT_NEAR (swept.average_precision, curve.average_precision, 1e-12);
+  EXPECT_DOUBLE_EQ (swept.best.tpr - swept.best.fpr, curve.best.tpr - curve.best.fpr);
+  EXPECT_EQ (swept.points.size (), curve.points.size ());
+  // One point on the diagonal: no information.
+  EXPECT_DOUBLE_EQ (computeSweptRoc ({RocPoint{0.5, 0.3, 0.3}}, 10, 10).auc, 0.5);
+}

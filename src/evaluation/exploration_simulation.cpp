@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/evaluation/exploration_simulation.h>
+#include <pcl_frontier/common/thread_count.h>
 #include <pcl_frontier/filters/neighbour_count_filter.h>
 #include <pcl_frontier/filters/hole_filter.h>
 #include <pcl_frontier/filters/plane_projection_filter.h>
@@ -21,10 +22,6 @@
 #include <mutex>
 #include <thread>
 #include <unordered_set>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace pcl_frontier
 {
@@ -438,9 +435,7 @@ namespace pcl_frontier
     const Cloud& map = *map_.getCloud ();
     std::vector<pcl::Indices> near (added.size ());
     const auto n_added = static_cast<std::ptrdiff_t> (added.size ());
-#ifdef _OPENMP
-    const int threads = p.threads == 0 ? omp_get_num_procs () : static_cast<int> (p.threads);
-#endif
+    [[maybe_unused]] const auto threads = static_cast<int> (threadCount (p.threads));
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n_added; ++i)
     {

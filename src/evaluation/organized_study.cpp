@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/evaluation/organized_study.h>
+#include <pcl_frontier/evaluation/boundary_sweep.h>
 
 #include <pcl_frontier/filters/density_relative_count_filter.h>
 #include <pcl_frontier/filters/frontier_detection.h>
@@ -13,26 +14,17 @@
 
 #include <pcl/common/time.h>
 #include <pcl/console/print.h>
-#include <pcl/features/boundary.h>
-#include <pcl/features/normal_3d_omp.h>
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace pcl_frontier
 {
   namespace
   {
     using Cloud = pcl::PointCloud<pcl::PointXYZ>;
-
-    /** PCL's boundary test (its public isBoundaryPoint and getCoordinateSystemOnPlane). */
-    using Boundary = pcl::BoundaryEstimation<pcl::PointXYZ, pcl::Normal, pcl::Boundary>;
 
     OrganizedStudyLabels
     scoreLabels (const std::string& name, const std::vector<std::uint8_t>& predicted,
@@ -61,45 +53,6 @@ namespace pcl_frontier
       out.precision = tp + fp > 0 ? static_cast<double> (tp) / static_cast<double> (tp + fp)
                                   : std::numeric_limits<double>::quiet_NaN ();
       return (out);
-    }
-
-    /** The ROC of a sweep of binary operating points (threshold, tpr, fpr), closed by (0, 0)
-      * and (1, 1), trapezoidal area, best by Youden's J; the average precision is the step sum
-      * over the same points in order of rising recall, each one threshold (averagePrecision),
-      * the closing point (everything positive) at the precision P / (P + N). */
-    RocCurve
-    sweepRoc (std::vector<RocPoint> points, std::size_t positives, std::size_t negatives)
-    {
-      RocCurve curve;
-      curve.positives = positives;
-      curve.negatives = negatives;
-      RocPoint origin, corner;
-      origin.threshold = std::numeric_limits<double>::infinity ();
-      corner.threshold = -std::numeric_limits<double>::infinity ();
-      corner.tpr = corner.fpr = 1.0;
-      points.push_back (origin);
-      points.push_back (corner);
-      std::sort (points.begin (), points.end (),
-                 [] (const RocPoint& a, const RocPoint& b)
-                 {
-                   return (a.fpr < b.fpr || (a.fpr == b.fpr && a.tpr < b.tpr));
-                 });
-      curve.points = points;
-      double best_j = -1.0;
-      for (std::size_t i = 0; i < points.size (); ++i)
-      {
-        if (i > 0)
-          curve.auc +=
-            0.5 * (points[i].fpr - points[i - 1].fpr) * (points[i].tpr + points[i - 1].tpr);
-        const double j = points[i].tpr - points[i].fpr;
-        if (j > best_j)
-        {
-          best_j = j;
-          curve.best = points[i];
-        }
-      }
-      curve.average_precision = averagePrecision (curve.points, positives, negatives);
-      return (curve);
     }
 
     using Tree = pcl::search::KdTree<pcl::PointXYZ>;
@@ -160,58 +113,23 @@ namespace pcl_frontier
                  const std::vector<std::uint8_t>& truth, std::size_t positives,
                  std::size_t negatives)
     {
-      const std::size_t size = voxels->size ();
-      pcl::PointCloud<pcl::Normal> normals;
-      pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> normal_estimation;
-      normal_estimation.setInputCloud (voxels);
-      normal_estimation.setSearchMethod (tree);
-      normal_estimation.setRadiusSearch (lnr);
-#ifdef _OPENMP
-      normal_estimation.setNumberOfThreads (threads == 0 ? omp_get_num_procs () : threads);
-#endif
-      normal_estimation.compute (normals);
-      std::vector<std::size_t> tp (angles.size (), 0), fp (angles.size (), 0);
-      const auto count = static_cast<std::ptrdiff_t> (size);
-#ifdef _OPENMP
-      const int nr_threads = threads == 0 ? omp_get_num_procs () : static_cast<int> (threads);
-#endif
-      std::vector<std::vector<std::uint8_t>> boundary (
-        size, std::vector<std::uint8_t> (angles.size (), 0));
-#pragma omp parallel num_threads(nr_threads)
-      {
-        Boundary estimation;
-        pcl::Indices nn;
-        std::vector<float> nn_sqr;
-#pragma omp for schedule(dynamic, 256)
-        for (std::ptrdiff_t i = 0; i < count; ++i)
-        {
-          const pcl::Normal& normal = normals[i];
-          if (!std::isfinite (normal.normal_x) || !std::isfinite (normal.normal_y) ||
-              !std::isfinite (normal.normal_z))
-            continue;
-          if (tree->radiusSearch ((*voxels)[i], lnr, nn, nn_sqr) <= 0)
-            continue;
-          Eigen::Vector4f u = Eigen::Vector4f::Zero (), v = Eigen::Vector4f::Zero ();
-          estimation.getCoordinateSystemOnPlane (normal, u, v);
-          for (std::size_t a = 0; a < angles.size (); ++a)
-            boundary[i][a] = estimation.isBoundaryPoint (*voxels, static_cast<int> (i), nn, u, v,
-                                                         static_cast<float> (angles[a]));
-        }
-      }
+      const auto boundary = boundaryLabels (voxels, tree, lnr, threads, angles);
       std::vector<RocPoint> sweep;
       for (std::size_t a = 0; a < angles.size (); ++a)
       {
-        for (std::size_t i = 0; i < size; ++i)
-          if (boundary[i][a])
-            (truth[i] ? tp[a] : fp[a])++;
+        std::size_t tp = 0, fp = 0;
+        for (std::size_t i = 0; i < truth.size (); ++i)
+          if (boundary[a][i])
+            (truth[i] ? tp : fp)++;
         RocPoint point;
         point.threshold = angles[a];
-        point.tpr = static_cast<double> (tp[a]) / static_cast<double> (positives);
-        point.fpr = static_cast<double> (fp[a]) / static_cast<double> (negatives);
+        point.tpr = static_cast<double> (tp) / static_cast<double> (positives);
+        point.fpr = static_cast<double> (fp) / static_cast<double> (negatives);
         sweep.push_back (point);
       }
-      return (sweepRoc (sweep, positives, negatives));
+      return (computeSweptRoc (sweep, positives, negatives));
     }
+
     /** The scan's voxels at MPD \a mpd (0: twice the median pixel spacing), the radius
       * \a ratio times that, and each voxel's truth, into \a result; false when the scan has no
       * pixel spacing, cannot be downsampled, or lacks frontier or interior voxels. */

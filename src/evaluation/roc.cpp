@@ -113,6 +113,41 @@ namespace pcl_frontier
     return (ap);
   }
 
+  RocCurve
+  computeSweptRoc (std::vector<RocPoint> points, std::size_t positives, std::size_t negatives)
+  {
+    RocCurve curve;
+    curve.positives = positives;
+    curve.negatives = negatives;
+    RocPoint origin, corner;
+    origin.threshold = std::numeric_limits<double>::infinity ();
+    corner.threshold = -std::numeric_limits<double>::infinity ();
+    corner.tpr = corner.fpr = 1.0;
+    points.push_back (origin);
+    points.push_back (corner);
+    std::sort (points.begin (), points.end (),
+               [] (const RocPoint& a, const RocPoint& b)
+               {
+                 return (a.fpr < b.fpr || (a.fpr == b.fpr && a.tpr < b.tpr));
+               });
+    curve.points = points;
+    double best_j = -1.0;
+    for (std::size_t i = 0; i < points.size (); ++i)
+    {
+      if (i > 0)
+        curve.auc +=
+          0.5 * (points[i].fpr - points[i - 1].fpr) * (points[i].tpr + points[i - 1].tpr);
+      const double j = points[i].tpr - points[i].fpr;
+      if (j > best_j)
+      {
+        best_j = j;
+        curve.best = points[i];
+      }
+    }
+    curve.average_precision = averagePrecision (curve.points, positives, negatives);
+    return (curve);
+  }
+
   std::vector<RocPoint>
   thinRoc (const RocCurve& curve, std::size_t count)
   {

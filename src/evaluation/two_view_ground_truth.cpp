@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/evaluation/two_view_ground_truth.h>
+#include <pcl_frontier/common/thread_count.h>
 
 #include <pcl/common/centroid.h>
 #include <pcl/common/eigen.h>
@@ -12,10 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace pcl_frontier
 {
@@ -138,11 +135,7 @@ namespace pcl_frontier
     }
     const double lnr = ratio_ * mpd_;
     const std::size_t evidence = evidenceCount ();
-#ifdef _OPENMP
-    const int threads = threads_ == 0 ? omp_get_num_procs () : static_cast<int> (threads_);
-#else
-    const int threads = 1;
-#endif
+    [[maybe_unused]] const auto threads = static_cast<int> (threadCount (threads_));
     Tree map_tree (false), second_tree (false);
     map_tree.setInputCloud (map);
     second_tree.setInputCloud (second);

@@ -3,6 +3,8 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/evaluation/two_view_study.h>
+#include <pcl_frontier/evaluation/boundary_sweep.h>
+#include <pcl_frontier/common/thread_count.h>
 
 #include <pcl_frontier/filters/density_relative_count_filter.h>
 #include <pcl_frontier/filters/frontier_detection.h>
@@ -15,7 +17,6 @@
 #include <pcl/common/point_tests.h>
 #include <pcl/common/transforms.h>
 #include <pcl/console/print.h>
-#include <pcl/features/boundary.h>
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/registration/gicp.h>
@@ -26,10 +27,6 @@
 #include <cstdint>
 #include <limits>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace pcl_frontier
 {
   namespace
@@ -37,18 +34,6 @@ namespace pcl_frontier
     using Cloud = pcl::PointCloud<pcl::PointXYZ>;
     using Normals = pcl::PointCloud<pcl::Normal>;
     using Tree = pcl::search::KdTree<pcl::PointXYZ>;
-    using Boundary = pcl::BoundaryEstimation<pcl::PointXYZ, pcl::Normal, pcl::Boundary>;
-
-    int
-    threadCount (unsigned int threads)
-    {
-#ifdef _OPENMP
-      return (threads == 0 ? omp_get_num_procs () : static_cast<int> (threads));
-#else
-      (void)threads;
-      return (1);
-#endif
-    }
 
     /** The finite points of \a cloud whose distance from its sensor origin lies in
       * [\a low, \a high]. */
@@ -96,14 +81,15 @@ namespace pcl_frontier
 
     /** The normals of \a cloud at radius \a radius (pcl::NormalEstimationOMP). */
     Normals::Ptr
-    normalsOf (const Cloud::ConstPtr& cloud, const Tree::Ptr& tree, double radius, int threads)
+    normalsOf (const Cloud::ConstPtr& cloud, const Tree::Ptr& tree, double radius,
+               unsigned int threads)
     {
       Normals::Ptr normals (new Normals);
       pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> estimation;
       estimation.setInputCloud (cloud);
       estimation.setSearchMethod (tree);
       estimation.setRadiusSearch (radius);
-      estimation.setNumberOfThreads (static_cast<unsigned int> (threads));
+      estimation.setNumberOfThreads (threads);
       estimation.compute (*normals);
       return (normals);
     }
@@ -230,79 +216,11 @@ namespace pcl_frontier
       }
     }
 
-    /** The ROC of a sweep of operating points, closed by (0, 0) and (1, 1), trapezoidal area,
-      * best by Youden's J, the average precision as averagePrecision() gives it. */
-    RocCurve
-    sweepRoc (std::vector<RocPoint> points, std::size_t positives, std::size_t negatives)
-    {
-      RocCurve curve;
-      curve.positives = positives;
-      curve.negatives = negatives;
-      RocPoint origin, corner;
-      origin.threshold = std::numeric_limits<double>::infinity ();
-      corner.threshold = -std::numeric_limits<double>::infinity ();
-      corner.tpr = corner.fpr = 1.0;
-      points.push_back (origin);
-      points.push_back (corner);
-      std::sort (points.begin (), points.end (),
-                 [] (const RocPoint& a, const RocPoint& b)
-                 {
-                   return (a.fpr < b.fpr || (a.fpr == b.fpr && a.tpr < b.tpr));
-                 });
-      curve.points = points;
-      double best_j = -1.0;
-      for (std::size_t i = 0; i < points.size (); ++i)
-      {
-        if (i > 0)
-          curve.auc +=
-            0.5 * (points[i].fpr - points[i - 1].fpr) * (points[i].tpr + points[i - 1].tpr);
-        if (points[i].tpr - points[i].fpr > best_j)
-        {
-          best_j = points[i].tpr - points[i].fpr;
-          curve.best = points[i];
-        }
-      }
-      curve.average_precision = averagePrecision (curve.points, positives, negatives);
-      return (curve);
-    }
-
-    /** PCL's BoundaryEstimation test on \a map (normals \a normals at LNR) at each angle of
-      * \a angles, in radians: one labelling per angle, per point. */
-    std::vector<std::vector<std::uint8_t>>
-    boundaryLabels (const Cloud::ConstPtr& map, const Normals& normals, const Tree& tree,
-                    double lnr, int threads, const std::vector<double>& angles)
-    {
-      const auto count = static_cast<std::ptrdiff_t> (map->size ());
-      std::vector<std::vector<std::uint8_t>> boundary (angles.size (),
-                                                       std::vector<std::uint8_t> (map->size (), 0));
-#pragma omp parallel num_threads(threads)
-      {
-        Boundary estimation;
-        pcl::Indices nn;
-        std::vector<float> nn_sqr;
-#pragma omp for schedule(dynamic, 256)
-        for (std::ptrdiff_t i = 0; i < count; ++i)
-        {
-          const pcl::Normal& normal = normals[i];
-          if (!std::isfinite (normal.normal_x) || !std::isfinite (normal.normal_y) ||
-              !std::isfinite (normal.normal_z) ||
-              tree.radiusSearch ((*map)[i], lnr, nn, nn_sqr) <= 0)
-            continue;
-          Eigen::Vector4f u = Eigen::Vector4f::Zero (), v = Eigen::Vector4f::Zero ();
-          estimation.getCoordinateSystemOnPlane (normal, u, v);
-          for (std::size_t a = 0; a < angles.size (); ++a)
-            boundary[a][i] = estimation.isBoundaryPoint (*map, static_cast<int> (i), nn, u, v,
-                                                         static_cast<float> (angles[a]));
-        }
-      }
-      return (boundary);
-    }
-
     /** BoundaryEstimation swept over \a angles as one ROC over the known points, with precision
       * and recall at PCL's default angle, pi / 2. */
     TwoViewScore
-    boundaryScore (const Cloud::ConstPtr& map, double lnr, int threads, std::vector<double> angles,
-                   const std::vector<TwoViewClass>& classes)
+    boundaryScore (const Cloud::ConstPtr& map, double lnr, unsigned int threads,
+                   std::vector<double> angles, const std::vector<TwoViewClass>& classes)
     {
       if (angles.empty ())
         for (int k = 1; k <= 62; ++k)
@@ -312,8 +230,7 @@ namespace pcl_frontier
         angles.push_back (default_angle);
       Tree::Ptr tree (new Tree (false));
       tree->setInputCloud (map);
-      const Normals::Ptr normals = normalsOf (map, tree, lnr, threads);
-      const auto boundary = boundaryLabels (map, *normals, *tree, lnr, threads, angles);
+      const auto boundary = boundaryLabels (map, tree, lnr, threads, angles);
       TwoViewScore out;
       out.name = "pcl_boundary";
       out.threshold = default_angle;
@@ -334,7 +251,7 @@ namespace pcl_frontier
       }
       const TwoViewClassCounts counts = TwoViewGroundTruth::countClasses (classes);
       const std::size_t positives = counts.count[static_cast<int> (TwoViewClass::Frontier)];
-      out.roc = sweepRoc (sweep, positives, counts.total - positives - counts.count[0]);
+      out.roc = computeSweptRoc (sweep, positives, counts.total - positives - counts.count[0]);
       return (out);
     }
   } // namespace

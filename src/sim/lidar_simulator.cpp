@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/sim/lidar_simulator.h>
+#include <pcl_frontier/common/thread_count.h>
 
 #include "sim/sim_random.h"
 
@@ -11,10 +12,6 @@
 #include <cmath>
 #include <limits>
 #include <vector>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace pcl_frontier
 {
@@ -116,9 +113,7 @@ namespace pcl_frontier
       p.rings > 1 ? (p.max_elevation_deg - p.min_elevation_deg) / (p.rings - 1) : 0.0;
     const double low =
       p.rings > 1 ? p.min_elevation_deg : 0.5 * (p.min_elevation_deg + p.max_elevation_deg);
-#ifdef _OPENMP
-    const int threads = threads_ == 0 ? omp_get_num_procs () : static_cast<int> (threads_);
-#endif
+    [[maybe_unused]] const auto threads = static_cast<int> (threadCount (threads_));
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
     for (int b = 0; b < beams; ++b)
     {

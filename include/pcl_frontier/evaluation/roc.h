@@ -84,6 +84,15 @@ namespace pcl_frontier
   averagePrecision (const std::vector<RocPoint>& points, std::size_t positives,
                     std::size_t negatives);
 
+  /** \brief The ROC of a sweep of binary labellings (e.g. a detector's parameter), one operating
+    * point each in \a points, of \a positives and \a negatives samples: the points closed by
+    * (0, 0) and (1, 1) and sorted by fpr, then tpr; the trapezoidal area; the best point by
+    * Youden's J (the first of equal ones in that order); the average precision as
+    * averagePrecision() gives it, the closing point (everything positive) at the precision
+    * P / (P + N). */
+  RocCurve
+  computeSweptRoc (std::vector<RocPoint> points, std::size_t positives, std::size_t negatives);
+
   /** \brief At most \a count points of \a curve, evenly spread along its index, always keeping
     * the end points and the best point (for writing and plotting). */
   std::vector<RocPoint>
