@@ -11,8 +11,10 @@
 #   build/tools/analysis/hole_study WORLD SEED PREFIX  (doc/underground.md's hole study;
 #     tools/analysis/hole_study_score.py PREFIX scores its files)
 #   build/tools/analysis/two_view_breakdown A.pcd B.pcd [MPD [RANGE_MIN RANGE_MAX]]
+#   build/tools/analysis/filter_causes A.pcd B.pcd MPD [RANGE_MIN RANGE_MAX]  (or --rgbd FAMILY SEED,
+#     --lidar WORLD SEED: simulated pairs)
 foreach(program organized_breakdown cap_variants rim_suppression angular_gap depth_statistics hole_study
-    train_frontier_score two_view_breakdown)
+    train_frontier_score two_view_breakdown filter_causes)
   add_executable(${program} ${program}.cpp)
   target_link_libraries(${program} PRIVATE pcl_frontier_sim)
   if(OpenMP_CXX_FOUND)

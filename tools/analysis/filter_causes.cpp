@@ -1,0 +1,436 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file filter_causes.cpp
+ *  \brief Why each false-positive filter fails on real sensors (doc/real_scans.md, "Why the
+ *  filters fail on real sensors"): on one two-view pair (two PCD files, or a simulated pair of
+ *  an RGB-D camera or a spinning lidar in one scene), for the true frontiers the default
+ *  detector finds (TP) and misses (FN), its false positives on physical edges and the covered
+ *  points, the quartiles of what each filter tests:
+ *  - n / n_disc: the neighbour count within LNR over pi (LNR / MPD)^2, the count of a flat disc
+ *    sampled at MPD spacing (the count filter keeps at most 1/2 of it);
+ *  - sigma_n: the square root of the covariance's smallest eigenvalue, the surface's thickness
+ *    (mm), and d = |(P_t - P_m) . n|, what the plane distance filter tests against T_f (mm);
+ *  - the density-relative ratio 4 sqrt(lambda_1 lambda_2) / LNR^2 (kept when <= f);
+ *  - the projected score (kept when > T_p);
+ *  - the hole filter's count: map points between LNR and R LNR in its outward wedge (rejected
+ *    at N_h or more);
+ *  then the share of each group every filter rejects (its own test at FrontierDefaults), and
+ *  for the covered points n / n_disc and sigma_n by range, by incidence angle and by |n|_1.
+ *
+ *  filter_causes A.pcd B.pcd MPD [RANGE_MIN RANGE_MAX]
+ *  filter_causes --rgbd FAMILY SEED [SHIFT]   (Kinect model, 640 x 480, MPD 0.0114; B SHIFT m,
+ *                                              default 0.1, to the right of A)
+ *  filter_causes --lidar WORLD SEED [SHIFT]   (32 rings -30.67 to 10.67 deg, 2048 columns,
+ *                                              0.02 m noise, MPD 0.1, ranges 2-40 m; B SHIFT m,
+ *                                              default 0.5, ahead of A)
+ */
+#include <pcl_frontier/common/neighbourhood_statistics.h>
+#include <pcl_frontier/evaluation/two_view_study.h>
+#include <pcl_frontier/filters/frontier_test.h>
+#include <pcl_frontier/filters/hole_test.h>
+#include <pcl_frontier/sim/depth_sensor_model.h>
+#include <pcl_frontier/sim/lidar_simulator.h>
+#include <pcl_frontier/sim/organized_scan_simulator.h>
+#include <pcl_frontier/sim/scene_generator.h>
+#include <pcl_frontier/sim/trajectory.h>
+#include <pcl_frontier/sim/world_generator.h>
+
+#include <pcl/common/eigen.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/search/kdtree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace
+{
+  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+  using pcl_frontier::TwoViewClass;
+
+  /** The groups of the tables, and the quantities measured per point. */
+  enum Group
+  {
+    kTp,
+    kFn,
+    kFpEdge,
+    kCovered,
+    kGroups
+  };
+  const char* const kGroupNames[kGroups] = {"TP", "FN", "FP on a physical edge", "covered"};
+  enum Quantity
+  {
+    kCountRatio,
+    kThickness,
+    kPlaneDistance,
+    kDensityRatio,
+    kProjected,
+    kHoleCount,
+    kQuantities
+  };
+  const char* const kQuantityNames[kQuantities] = {
+    "n / n_disc", "sigma_n (mm)", "d (mm)", "density ratio", "projected score", "hole count"};
+  enum Filter
+  {
+    kCount,
+    kDensityRelative,
+    kPlaneDistanceFilter,
+    kPlaneProjection,
+    kHole,
+    kFilters
+  };
+  const char* const kFilterNames[kFilters] = {"count", "density_relative", "plane_distance",
+                                              "plane_projection", "hole"};
+
+  /** What one point of A gives. */
+  struct PointMeasure
+  {
+      int group = -1;
+      double value[kQuantities] = {};
+      bool rejected[kFilters] = {};
+      double range = 0.0, incidence_deg = 0.0, grid_factor = 1.0;
+  };
+
+  /** The q-quantile (nearest rank) of \a values, sorted in place; NaN when empty. */
+  double
+  quantile (std::vector<double>& values, double q)
+  {
+    if (values.empty ())
+      return (std::nan (""));
+    std::sort (values.begin (), values.end ());
+    const auto k = static_cast<std::size_t> (q * static_cast<double> (values.size () - 1) + 0.5);
+    return (values[k]);
+  }
+
+  /** "q1 / median / q3" of \a values. */
+  std::string
+  quartiles (std::vector<double> values)
+  {
+    char text[96];
+    const double q1 = quantile (values, 0.25), q2 = quantile (values, 0.5),
+                 q3 = quantile (values, 0.75);
+    const bool big = q3 >= 10.0;
+    std::snprintf (text, sizeof (text), big ? "%.1f / %.1f / %.1f" : "%.3f / %.3f / %.3f", q1, q2,
+                   q3);
+    return (text);
+  }
+
+  int
+  groupOf (TwoViewClass truth, bool said)
+  {
+    if (truth == TwoViewClass::Frontier)
+      return (said ? kTp : kFn);
+    if (truth == TwoViewClass::PhysicalEdge && said)
+      return (kFpEdge);
+    if (truth == TwoViewClass::Covered)
+      return (kCovered);
+    return (-1);
+  }
+
+  /** Map points between LNR and R LNR in the hole test's outward wedge (HoleTest's geometry at
+    * FrontierDefaults, counted to the end); 0 when P_t = P_m. */
+  int
+  holeCount (const Cloud& cloud, pcl::search::KdTree<pcl::PointXYZ>& tree, int index,
+             const pcl_frontier::NeighbourhoodStatistics& stats, double radius)
+  {
+    using D = pcl_frontier::FrontierDefaults;
+    const double offset = stats.mean_offset.norm ();
+    if (!(offset > 0.0))
+      return (0);
+    const Eigen::Vector3d normal = stats.normal;
+    Eigen::Vector3d outward = -stats.mean_offset / offset;
+    outward -= outward.dot (normal) * normal;
+    if (!(outward.norm () > 0.0))
+      return (0);
+    outward.normalize ();
+    const double sin_elevation = std::sin (D::hole_elevation * M_PI / 180.0);
+    const double cos_angle = std::cos (D::hole_cone_angle * M_PI / 180.0);
+    pcl::Indices nn;
+    std::vector<float> sqr;
+    tree.radiusSearch (cloud[index], D::hole_reach * radius, nn, sqr);
+    const Eigen::Vector3d origin = cloud[index].getVector3fMap ().cast<double> ();
+    int count = 0;
+    for (const auto j : nn)
+    {
+      Eigen::Vector3d v = cloud[j].getVector3fMap ().cast<double> () - origin;
+      const double s = v.squaredNorm ();
+      if (!(s >= radius * radius))
+        continue;
+      const double height = v.dot (normal);
+      if (std::abs (height) > sin_elevation * std::sqrt (s))
+        continue;
+      v -= height * normal;
+      count += v.dot (outward) >= cos_angle * v.norm ();
+    }
+    return (count);
+  }
+
+  /** The measures of every point of the study's map that falls in a group. */
+  std::vector<PointMeasure>
+  measure (const pcl_frontier::TwoViewStudyResult& result, const Eigen::Vector3f& origin)
+  {
+    const Cloud& map = *result.map;
+    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree (new pcl::search::KdTree<pcl::PointXYZ> (false));
+    tree->setInputCloud (result.map);
+    pcl_frontier::FrontierParameters params;
+    params.min_point_distance = result.min_point_distance;
+    params.radius = result.radius;
+    const pcl_frontier::NeighbourCountTest count;
+    const pcl_frontier::DensityRelativeCountTest density;
+    const pcl_frontier::PlaneDistanceTest plane;
+    const pcl_frontier::PlaneProjectionTest projection;
+    const pcl_frontier::HoleTest<pcl::PointXYZ> hole;
+    const double r = result.radius / result.min_point_distance, disc = M_PI * r * r;
+    std::vector<PointMeasure> out;
+    pcl::Indices nn;
+    std::vector<float> sqr;
+    for (std::size_t i = 0; i < map.size (); ++i)
+    {
+      PointMeasure m;
+      m.group = groupOf (result.classes[i], result.labels.front ().labels[i] != 0);
+      if (m.group < 0)
+        continue;
+      tree->radiusSearch (map[i], result.radius, nn, sqr);
+      pcl_frontier::NeighbourhoodStatistics stats;
+      pcl_frontier::computeNeighbourhoodStatistics (map, nn, map[i], true, stats);
+      stats.fitPlane ();
+      m.value[kCountRatio] = stats.neighbours / disc;
+      m.value[kThickness] = 1000.0 * std::sqrt (std::max (stats.normal_variance, 0.0));
+      m.value[kPlaneDistance] = 1000.0 * stats.planeDistance ();
+      m.value[kDensityRatio] =
+        pcl_frontier::DensityRelativeCountTest::countRatio (stats, result.radius);
+      m.value[kProjected] = stats.projectedScore (result.radius);
+      m.value[kHoleCount] = holeCount (map, *tree, static_cast<int> (i), stats, result.radius);
+      m.rejected[kCount] = !count.accept (stats, params);
+      m.rejected[kDensityRelative] = !density.accept (stats, params);
+      m.rejected[kPlaneDistanceFilter] = !plane.accept (stats, params);
+      m.rejected[kPlaneProjection] = !projection.accept (stats, params);
+      m.rejected[kHole] =
+        !hole.acceptOnMap (map, *tree, static_cast<pcl::index_t> (i), stats, params);
+      const Eigen::Vector3d ray = (map[i].getVector3fMap () - origin).cast<double> ();
+      m.range = ray.norm ();
+      m.incidence_deg =
+        std::acos (std::min (1.0, std::abs (ray.normalized ().dot (stats.normal)))) * 180.0 / M_PI;
+      m.grid_factor = stats.normal.cwiseAbs ().sum ();
+      out.push_back (m);
+    }
+    return (out);
+  }
+
+  /** The quartile table, the rejection table and the covered points by range and incidence. */
+  void
+  printTables (const std::vector<PointMeasure>& measures)
+  {
+    std::printf ("| group | points |");
+    for (const char* name : kQuantityNames)
+      std::printf (" %s |", name);
+    std::printf ("\n|---|---:|---|---|---|---|---|---|\n");
+    for (int g = 0; g < kGroups; ++g)
+    {
+      std::vector<double> values[kQuantities];
+      for (const auto& m : measures)
+        if (m.group == g)
+          for (int q = 0; q < kQuantities; ++q)
+            values[q].push_back (m.value[q]);
+      std::printf ("| %s | %zu |", kGroupNames[g], values[0].size ());
+      for (int q = 0; q < kQuantities; ++q)
+        std::printf (" %s |", quartiles (values[q]).c_str ());
+      std::printf ("\n");
+    }
+    std::printf ("\nShare rejected by each filter's test at its defaults:\n\n| group |");
+    for (const char* name : kFilterNames)
+      std::printf (" %s |", name);
+    std::printf ("\n|---|---:|---:|---:|---:|---:|\n");
+    for (int g = 0; g < kGroups; ++g)
+    {
+      std::size_t points = 0, rejected[kFilters] = {};
+      for (const auto& m : measures)
+        if (m.group == g)
+        {
+          ++points;
+          for (int f = 0; f < kFilters; ++f)
+            rejected[f] += m.rejected[f];
+        }
+      std::printf ("| %s |", kGroupNames[g]);
+      for (int f = 0; f < kFilters; ++f)
+        std::printf (" %.1f %% |", 100.0 * rejected[f] / std::max<std::size_t> (1, points));
+      std::printf ("\n");
+    }
+  }
+
+  /** Median n / n_disc and sigma_n of the covered points in bins of range (\a by 0), incidence
+    * angle (1) or |n|_1 (2), the factor by which a plane of normal n holds more voxels of a grid
+    * than one along the grid's axes. */
+  void
+  printBins (const std::vector<PointMeasure>& measures, const char* title, int by)
+  {
+    const auto keyOf = [by] (const PointMeasure& m)
+    {
+      return (by == 0 ? m.range : (by == 1 ? m.incidence_deg : m.grid_factor));
+    };
+    std::vector<double> keys;
+    for (const auto& m : measures)
+      if (m.group == kCovered)
+        keys.push_back (keyOf (m));
+    std::vector<double> edges = {0.0};
+    if (by == 0)
+      for (double q : {0.25, 0.5, 0.75})
+        edges.push_back (quantile (keys, q));
+    else if (by == 1)
+      edges = {0.0, 30.0, 60.0};
+    else
+      edges = {1.0, 1.2, 1.4, 1.6};
+    edges.push_back (1e9);
+    std::printf ("\nCovered points by %s: bin, points, median n / n_disc, median sigma_n (mm)\n\n"
+                 "| %s | points | n / n_disc | sigma_n (mm) |\n|---|---:|---:|---:|\n",
+                 title, title);
+    for (std::size_t b = 0; b + 1 < edges.size (); ++b)
+    {
+      std::vector<double> ratio, thickness;
+      for (const auto& m : measures)
+      {
+        const double key = keyOf (m);
+        if (m.group == kCovered && key >= edges[b] && key < edges[b + 1])
+        {
+          ratio.push_back (m.value[kCountRatio]);
+          thickness.push_back (m.value[kThickness]);
+        }
+      }
+      const double last[] = {keys.empty () ? 0.0 : keys.back (), 90.0, std::sqrt (3.0)};
+      const double hi = edges[b + 1] > 1e8 ? last[by] : edges[b + 1];
+      std::printf ("| %.1f-%.1f | %zu | %.3f | %.2f |\n", edges[b], hi, ratio.size (),
+                   quantile (ratio, 0.5), quantile (thickness, 0.5));
+    }
+  }
+
+  /** A simulated RGB-D pair: one SceneGenerator scene seen by the Kinect model from the origin
+    * and from \a shift metres to the right (the scene moved left); \a guess maps B into A. */
+  bool
+  rgbdPair (const std::string& family_name, std::uint32_t seed, double shift, Cloud& a, Cloud& b,
+            Eigen::Matrix4f& guess)
+  {
+    pcl_frontier::SceneFamily family;
+    if (!pcl_frontier::parseSceneFamily (family_name, family))
+      return (false);
+    pcl_frontier::SceneGenerator generator;
+    generator.setSeed (seed);
+    pcl_frontier::OrganizedScene scene = generator.generate (family);
+    pcl_frontier::OrganizedScanSimulator simulator;
+    simulator.setImageSize (640, 480);
+    simulator.setFocalLength (525.0);
+    simulator.setSensorModel (pcl_frontier::DepthSensorModel::kinect ());
+    simulator.setSeed (seed);
+    simulator.setScene (scene);
+    simulator.scan (a);
+    // The pitch turns about x, so a shift along x in the level scene is one in the camera frame.
+    for (auto& box : scene.boxes)
+    {
+      box.min_pt.x () -= static_cast<float> (shift);
+      box.max_pt.x () -= static_cast<float> (shift);
+    }
+    for (auto& cylinder : scene.cylinders)
+      cylinder.x -= static_cast<float> (shift);
+    simulator.setScene (scene);
+    simulator.setSeed (seed + 1000u);
+    simulator.scan (b);
+    guess = Eigen::Matrix4f::Identity ();
+    guess (0, 3) = static_cast<float> (shift);
+    return (!a.empty () && !b.empty ());
+  }
+
+  /** A simulated lidar pair: a WorldGenerator world scanned from a pose a third along its
+    * centre line and from \a shift metres ahead of it; \a guess maps B into A. */
+  bool
+  lidarPair (const std::string& world_name, std::uint32_t seed, double shift, Cloud& a, Cloud& b,
+             Eigen::Matrix4f& guess)
+  {
+    pcl_frontier::WorldType type;
+    if (!pcl_frontier::parseWorldType (world_name, type))
+      return (false);
+    pcl_frontier::WorldGenerator generator;
+    generator.setSeed (seed);
+    const pcl_frontier::World world = generator.generate (type);
+    const auto poses = pcl_frontier::centreLineTrajectory (world.centre_line, 1.0);
+    if (poses.empty ())
+      return (false);
+    pcl_frontier::BeamPattern pattern;
+    pattern.rings = 32;
+    pattern.columns = 2048;
+    pattern.min_elevation_deg = -30.67;
+    pattern.max_elevation_deg = 10.67;
+    pattern.min_range = 1.0;
+    pattern.max_range = 80.0;
+    pcl_frontier::LidarSimulator lidar;
+    lidar.setWorld (world);
+    lidar.setBeamPattern (pattern);
+    lidar.setRangeNoiseStdDev (0.02);
+    lidar.setSeed (seed);
+    lidar.setNumberOfThreads (2);
+    const Eigen::Affine3f pose_a = poses[poses.size () / 3];
+    const Eigen::Affine3f pose_b = pose_a * Eigen::Translation3f (static_cast<float> (shift), 0, 0);
+    if (!lidar.scan (pose_a, a) || !lidar.scan (pose_b, b))
+      return (false);
+    guess = (pose_a.inverse () * pose_b).matrix ();
+    return (true);
+  }
+} // namespace
+
+int
+main (int argc, char** argv)
+{
+  if (argc < 4)
+  {
+    std::fprintf (stderr,
+                  "usage: %s A.pcd B.pcd MPD [RANGE_MIN RANGE_MAX]\n"
+                  "       %s --rgbd FAMILY SEED [SHIFT]\n       %s --lidar WORLD SEED [SHIFT]\n",
+                  argv[0], argv[0], argv[0]);
+    return (1);
+  }
+  Cloud::Ptr a (new Cloud), b (new Cloud);
+  pcl_frontier::TwoViewStudy study;
+  study.setNumberOfThreads (2);
+  study.setBoundaryAngles ({M_PI / 2.0});
+  const bool rgbd = std::strcmp (argv[1], "--rgbd") == 0,
+             lidar = std::strcmp (argv[1], "--lidar") == 0;
+  if (rgbd || lidar)
+  {
+    const auto seed = static_cast<std::uint32_t> (std::strtoul (argv[3], nullptr, 10));
+    const double shift = argc > 4 ? std::atof (argv[4]) : (rgbd ? 0.1 : 0.5);
+    Eigen::Matrix4f guess;
+    if (!(rgbd ? rgbdPair (argv[2], seed, shift, *a, *b, guess)
+               : lidarPair (argv[2], seed, shift, *a, *b, guess)))
+      return (1);
+    study.setInitialGuess (guess);
+    study.setMinPointDistance (rgbd ? 0.0114 : 0.1);
+    if (lidar)
+      study.setRangeLimits (2.0, 40.0);
+  }
+  else
+  {
+    if (pcl::io::loadPCDFile (argv[1], *a) < 0 || pcl::io::loadPCDFile (argv[2], *b) < 0)
+      return (1);
+    study.setMinPointDistance (std::atof (argv[3]));
+    if (argc > 5)
+      study.setRangeLimits (std::atof (argv[4]), std::atof (argv[5]));
+  }
+  pcl_frontier::TwoViewStudyResult result;
+  if (!study.compute (a, b, result))
+    return (1);
+  const auto& r = result.registration;
+  std::printf ("MPD %.4f m, LNR %.4f m, n_disc %.1f; fitness %.3f, RMSE %.4f m; %zu points\n\n",
+               result.min_point_distance, result.radius,
+               M_PI * std::pow (result.radius / result.min_point_distance, 2.0), r.fitness, r.rmse,
+               result.map->size ());
+  const std::vector<PointMeasure> measures = measure (result, a->sensor_origin_.head<3> ());
+  printTables (measures);
+  printBins (measures, "range (m)", 0);
+  printBins (measures, "incidence (deg)", 1);
+  printBins (measures, "|n|_1", 2);
+  return (0);
+}
