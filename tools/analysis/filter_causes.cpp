@@ -25,6 +25,8 @@
  *  filter_causes --lidar WORLD SEED [SHIFT]   (32 rings -30.67 to 10.67 deg, 2048 columns,
  *                                              0.02 m noise, MPD 0.1, ranges 2-40 m; B SHIFT m,
  *                                              default 0.5, ahead of A)
+ *  Last, the local-density count rule of doc/real_scans.md for phi = 0.50, 0.55, ..., 0.95, or
+ *  for one phi with a trailing "--phi PHI".
  */
 #include <pcl_frontier/common/neighbourhood_statistics.h>
 #include <pcl_frontier/evaluation/two_view_study.h>
@@ -379,11 +381,92 @@ namespace
     guess = (pose_a.inverse () * pose_b).matrix ();
     return (true);
   }
+
+  /** The local-density count rule of doc/real_scans.md on the default detector's candidates: a
+    * candidate is removed when its LNR count exceeds phi n_ref, n_ref the largest LNR count
+    * among its LNR neighbours. Per phi of \a phis: the TP kept, the FP on physical edges and on
+    * covered points removed, and the operating point's AUC (1 + recall - FPR) / 2, against the
+    * detector without a filter. */
+  void
+  printLocalDensity (const pcl_frontier::TwoViewStudyResult& result,
+                     const std::vector<double>& phis)
+  {
+    const Cloud& map = *result.map;
+    pcl::search::KdTree<pcl::PointXYZ> tree (false);
+    tree.setInputCloud (result.map);
+    pcl::Indices nn;
+    std::vector<float> sqr;
+    std::vector<std::size_t> counts (map.size ());
+    for (std::size_t i = 0; i < map.size (); ++i)
+      counts[i] = static_cast<std::size_t> (tree.radiusSearch (map[i], result.radius, nn, sqr));
+    const auto& said = result.labels.front ().labels;
+    std::vector<double> ratio (map.size (), 0.0); // n / n_ref of each candidate
+    std::size_t positives = 0, negatives = 0;
+    for (std::size_t i = 0; i < map.size (); ++i)
+    {
+      positives += result.classes[i] == TwoViewClass::Frontier;
+      negatives += result.classes[i] == TwoViewClass::Covered ||
+                   result.classes[i] == TwoViewClass::PhysicalEdge;
+      if (!said[i])
+        continue;
+      tree.radiusSearch (map[i], result.radius, nn, sqr);
+      std::size_t reference = counts[i];
+      for (const auto j : nn)
+        reference = std::max (reference, counts[j]);
+      ratio[i] = static_cast<double> (counts[i]) / static_cast<double> (reference);
+    }
+    std::printf ("\nLocal-density count (n > phi n_ref removed), on the detector's candidates:\n\n"
+                 "| phi | TP kept | FP on physical edges removed | FP on covered points removed | "
+                 "AUC none | AUC with the filter |\n|---:|---:|---:|---:|---:|---:|\n");
+    for (const double phi : phis)
+    {
+      std::size_t tp[2] = {}, fp_edge[2] = {}, fp_covered[2] = {}; // [0] none, [1] kept
+      for (std::size_t i = 0; i < map.size (); ++i)
+      {
+        if (!said[i])
+          continue;
+        const int kept = ratio[i] <= phi;
+        std::size_t* group = result.classes[i] == TwoViewClass::Frontier       ? tp
+                             : result.classes[i] == TwoViewClass::PhysicalEdge ? fp_edge
+                             : result.classes[i] == TwoViewClass::Covered      ? fp_covered
+                                                                               : nullptr;
+        if (group != nullptr)
+        {
+          ++group[0];
+          group[1] += kept;
+        }
+      }
+      const auto auc = [&] (int k)
+      {
+        const double recall = static_cast<double> (tp[k]) / std::max<std::size_t> (1, positives);
+        const double fpr =
+          static_cast<double> (fp_edge[k] + fp_covered[k]) / std::max<std::size_t> (1, negatives);
+        return (0.5 * (1.0 + recall - fpr));
+      };
+      const auto share = [] (std::size_t part, std::size_t whole)
+      {
+        return (100.0 * static_cast<double> (part) /
+                static_cast<double> (std::max<std::size_t> (1, whole)));
+      };
+      std::printf ("| %.2f | %.1f %% | %.1f %% | %.1f %% | %.4f | %.4f |\n", phi,
+                   share (tp[1], tp[0]), share (fp_edge[0] - fp_edge[1], fp_edge[0]),
+                   share (fp_covered[0] - fp_covered[1], fp_covered[0]), auc (0), auc (1));
+    }
+  }
 } // namespace
 
 int
 main (int argc, char** argv)
 {
+  std::vector<double> phis;
+  if (argc > 2 && std::strcmp (argv[argc - 2], "--phi") == 0)
+  {
+    phis.push_back (std::atof (argv[argc - 1]));
+    argc -= 2;
+  }
+  else
+    for (int k = 10; k <= 19; ++k)
+      phis.push_back (0.05 * k);
   if (argc < 4)
   {
     std::fprintf (stderr,
@@ -432,5 +515,6 @@ main (int argc, char** argv)
   printBins (measures, "range (m)", 0);
   printBins (measures, "incidence (deg)", 1);
   printBins (measures, "|n|_1", 2);
+  printLocalDensity (result, phis);
   return (0);
 }
