@@ -17,7 +17,9 @@
  *  - the hole filter's count: map points between LNR and R LNR in its outward wedge (rejected
  *    at N_h or more);
  *  then the share of each group every filter rejects (its own test at FrontierDefaults), and
- *  for the covered points n / n_disc and sigma_n by range, by incidence angle and by |n|_1.
+ *  the share of each group on the far side of a depth jump (a point nearer the sensor just beyond
+ *  its edge), and for the covered points n / n_disc and sigma_n by range, by incidence angle
+ *  and by |n|_1.
  *
  *  filter_causes A.pcd B.pcd MPD [RANGE_MIN RANGE_MAX]
  *  filter_causes --rgbd FAMILY SEED [SHIFT]   (Kinect model, 640 x 480, MPD 0.0114; B SHIFT m,
@@ -96,6 +98,7 @@ namespace
       int group = -1;
       double value[kQuantities] = {};
       bool rejected[kFilters] = {};
+      bool occluded = false;
       double range = 0.0, incidence_deg = 0.0, grid_factor = 1.0;
   };
 
@@ -173,6 +176,33 @@ namespace
     return (count);
   }
 
+  /** Whether, seen from \a origin, a map point at least 2 LNR nearer than the candidate lies
+    * within an angle 0.3 LNR / |Q| of the direction of Q = P_t + LNR u, u the outward direction
+    * in the fitted plane: the candidate is the far side of a depth jump, its surface hidden
+    * beyond it by something in front. \a directions holds the map's unit directions from
+    * \a origin. */
+  bool
+  occludedBeyond (const Cloud& cloud, pcl::search::KdTree<pcl::PointXYZ>& directions, int index,
+                  const pcl_frontier::NeighbourhoodStatistics& stats, double radius,
+                  const Eigen::Vector3f& origin)
+  {
+    Eigen::Vector3d outward = -stats.mean_offset;
+    outward -= outward.dot (stats.normal) * stats.normal;
+    if (!(outward.norm () > 0.0))
+      return (false);
+    const Eigen::Vector3d p = (cloud[index].getVector3fMap () - origin).cast<double> ();
+    const Eigen::Vector3d q = p + radius * outward.normalized ();
+    pcl::PointXYZ query;
+    query.getVector3fMap () = q.normalized ().cast<float> ();
+    pcl::Indices nn;
+    std::vector<float> sqr;
+    directions.radiusSearch (query, 0.3 * radius / q.norm (), nn, sqr);
+    for (const auto j : nn)
+      if ((cloud[j].getVector3fMap () - origin).norm () < p.norm () - 2.0 * radius)
+        return (true);
+    return (false);
+  }
+
   /** The measures of every point of the study's map that falls in a group. */
   std::vector<PointMeasure>
   measure (const pcl_frontier::TwoViewStudyResult& result, const Eigen::Vector3f& origin)
@@ -189,6 +219,15 @@ namespace
     const pcl_frontier::PlaneProjectionTest projection;
     const pcl_frontier::HoleTest<pcl::PointXYZ> hole;
     const double r = result.radius / result.min_point_distance, disc = M_PI * r * r;
+    Cloud::Ptr unit (new Cloud);
+    for (const auto& point : map)
+    {
+      pcl::PointXYZ u;
+      u.getVector3fMap () = (point.getVector3fMap () - origin).normalized ();
+      unit->push_back (u);
+    }
+    pcl::search::KdTree<pcl::PointXYZ> directions (false);
+    directions.setInputCloud (unit);
     std::vector<PointMeasure> out;
     pcl::Indices nn;
     std::vector<float> sqr;
@@ -220,6 +259,8 @@ namespace
       m.incidence_deg =
         std::acos (std::min (1.0, std::abs (ray.normalized ().dot (stats.normal)))) * 180.0 / M_PI;
       m.grid_factor = stats.normal.cwiseAbs ().sum ();
+      m.occluded =
+        occludedBeyond (map, directions, static_cast<int> (i), stats, result.radius, origin);
       out.push_back (m);
     }
     return (out);
@@ -263,6 +304,26 @@ namespace
       for (int f = 0; f < kFilters; ++f)
         std::printf (" %.1f %% |", 100.0 * rejected[f] / std::max<std::size_t> (1, points));
       std::printf ("\n");
+    }
+  }
+
+  /** The share of each group that is occluded beyond its edge (occludedBeyond). */
+  void
+  printOccluded (const std::vector<PointMeasure>& measures)
+  {
+    std::printf ("\nOccluded beyond the edge (a point 2 LNR nearer the sensor just beyond it):");
+    for (int g = 0; g < kGroups; ++g)
+    {
+      std::size_t points = 0, occluded = 0;
+      for (const auto& m : measures)
+        if (m.group == g)
+        {
+          ++points;
+          occluded += m.occluded;
+        }
+      std::printf (" %s %.1f %%%s", kGroupNames[g],
+                   100.0 * occluded / std::max<std::size_t> (1, points),
+                   g + 1 < kGroups ? "," : ".\n");
     }
   }
 
@@ -512,6 +573,7 @@ main (int argc, char** argv)
                result.map->size ());
   const std::vector<PointMeasure> measures = measure (result, a->sensor_origin_.head<3> ());
   printTables (measures);
+  printOccluded (measures);
   printBins (measures, "range (m)", 0);
   printBins (measures, "incidence (deg)", 1);
   printBins (measures, "|n|_1", 2);
