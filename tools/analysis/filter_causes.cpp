@@ -27,8 +27,9 @@
  *  filter_causes --lidar WORLD SEED [SHIFT]   (32 rings -30.67 to 10.67 deg, 2048 columns,
  *                                              0.02 m noise, MPD 0.1, ranges 2-40 m; B SHIFT m,
  *                                              default 0.5, ahead of A)
- *  Last, the local-density count rule of doc/real_scans.md for phi = 0.50, 0.55, ..., 0.95, or
- *  for one phi with a trailing "--phi PHI".
+ *  Last, the variants of doc/real_scans.md: the local-density count for phi = 0.50, 0.55, ...,
+ *  0.95 and the noise-scaled plane distance for kappa = 1, 1.5, 2, 3, 4, 6, 8, or for one phi or
+ *  kappa with a trailing "--phi PHI" or "--kappa KAPPA" (both may be given).
  */
 #include <pcl_frontier/common/neighbourhood_statistics.h>
 #include <pcl_frontier/evaluation/two_view_study.h>
@@ -443,58 +444,39 @@ namespace
     return (true);
   }
 
-  /** The local-density count rule of doc/real_scans.md on the default detector's candidates: a
-    * candidate is removed when its LNR count exceeds phi n_ref, n_ref the largest LNR count
-    * among its LNR neighbours. Per phi of \a phis: the TP kept, the FP on physical edges and on
+  /** One rule on the default detector's candidates, a candidate kept when \a value <= each
+    * threshold of \a thresholds: per threshold, the TP kept, the FP on physical edges and on
     * covered points removed, and the operating point's AUC (1 + recall - FPR) / 2, against the
     * detector without a filter. */
   void
-  printLocalDensity (const pcl_frontier::TwoViewStudyResult& result,
-                     const std::vector<double>& phis)
+  printRule (const pcl_frontier::TwoViewStudyResult& result, const char* title, const char* name,
+             const std::vector<double>& value, const std::vector<double>& thresholds)
   {
-    const Cloud& map = *result.map;
-    pcl::search::KdTree<pcl::PointXYZ> tree (false);
-    tree.setInputCloud (result.map);
-    pcl::Indices nn;
-    std::vector<float> sqr;
-    std::vector<std::size_t> counts (map.size ());
-    for (std::size_t i = 0; i < map.size (); ++i)
-      counts[i] = static_cast<std::size_t> (tree.radiusSearch (map[i], result.radius, nn, sqr));
     const auto& said = result.labels.front ().labels;
-    std::vector<double> ratio (map.size (), 0.0); // n / n_ref of each candidate
     std::size_t positives = 0, negatives = 0;
-    for (std::size_t i = 0; i < map.size (); ++i)
+    for (const auto truth : result.classes)
     {
-      positives += result.classes[i] == TwoViewClass::Frontier;
-      negatives += result.classes[i] == TwoViewClass::Covered ||
-                   result.classes[i] == TwoViewClass::PhysicalEdge;
-      if (!said[i])
-        continue;
-      tree.radiusSearch (map[i], result.radius, nn, sqr);
-      std::size_t reference = counts[i];
-      for (const auto j : nn)
-        reference = std::max (reference, counts[j]);
-      ratio[i] = static_cast<double> (counts[i]) / static_cast<double> (reference);
+      positives += truth == TwoViewClass::Frontier;
+      negatives += truth == TwoViewClass::Covered || truth == TwoViewClass::PhysicalEdge;
     }
-    std::printf ("\nLocal-density count (n > phi n_ref removed), on the detector's candidates:\n\n"
-                 "| phi | TP kept | FP on physical edges removed | FP on covered points removed | "
-                 "AUC none | AUC with the filter |\n|---:|---:|---:|---:|---:|---:|\n");
-    for (const double phi : phis)
+    std::printf ("\n%s, on the detector's candidates:\n\n| %s | TP kept | FP on physical edges "
+                 "removed | FP on covered points removed | AUC none | AUC with the filter |\n"
+                 "|---:|---:|---:|---:|---:|---:|\n",
+                 title, name);
+    for (const double threshold : thresholds)
     {
       std::size_t tp[2] = {}, fp_edge[2] = {}, fp_covered[2] = {}; // [0] none, [1] kept
-      for (std::size_t i = 0; i < map.size (); ++i)
+      for (std::size_t i = 0; i < said.size (); ++i)
       {
-        if (!said[i])
-          continue;
-        const int kept = ratio[i] <= phi;
-        std::size_t* group = result.classes[i] == TwoViewClass::Frontier       ? tp
-                             : result.classes[i] == TwoViewClass::PhysicalEdge ? fp_edge
-                             : result.classes[i] == TwoViewClass::Covered      ? fp_covered
-                                                                               : nullptr;
-        if (group != nullptr)
+        const TwoViewClass truth = result.classes[i];
+        std::size_t* group = truth == TwoViewClass::Frontier       ? tp
+                             : truth == TwoViewClass::PhysicalEdge ? fp_edge
+                             : truth == TwoViewClass::Covered      ? fp_covered
+                                                                   : nullptr;
+        if (said[i] && group != nullptr)
         {
           ++group[0];
-          group[1] += kept;
+          group[1] += value[i] <= threshold;
         }
       }
       const auto auc = [&] (int k)
@@ -509,25 +491,73 @@ namespace
         return (100.0 * static_cast<double> (part) /
                 static_cast<double> (std::max<std::size_t> (1, whole)));
       };
-      std::printf ("| %.2f | %.1f %% | %.1f %% | %.1f %% | %.4f | %.4f |\n", phi,
+      std::printf ("| %.2f | %.1f %% | %.1f %% | %.1f %% | %.4f | %.4f |\n", threshold,
                    share (tp[1], tp[0]), share (fp_edge[0] - fp_edge[1], fp_edge[0]),
                    share (fp_covered[0] - fp_covered[1], fp_covered[0]), auc (0), auc (1));
     }
+  }
+
+  /** The two variants of doc/real_scans.md: the local-density count (a candidate removed when
+    * its LNR count exceeds phi n_ref, n_ref the largest LNR count among its LNR neighbours) for
+    * each phi of \a phis, and the noise-scaled plane distance (removed when d exceeds
+    * kappa sigma_cloud, sigma_cloud the root mean square sigma_n over the map) for each kappa
+    * of \a kappas. */
+  void
+  printVariants (const pcl_frontier::TwoViewStudyResult& result, const std::vector<double>& phis,
+                 const std::vector<double>& kappas)
+  {
+    const Cloud& map = *result.map;
+    pcl::search::KdTree<pcl::PointXYZ> tree (false);
+    tree.setInputCloud (result.map);
+    pcl::Indices nn;
+    std::vector<float> sqr;
+    std::vector<std::size_t> counts (map.size ());
+    std::vector<double> distance (map.size ()); // d of every point, m
+    double variance = 0.0;
+    for (std::size_t i = 0; i < map.size (); ++i)
+    {
+      counts[i] = static_cast<std::size_t> (tree.radiusSearch (map[i], result.radius, nn, sqr));
+      pcl_frontier::NeighbourhoodStatistics stats;
+      pcl_frontier::computeNeighbourhoodStatistics (map, nn, map[i], true, stats);
+      stats.fitPlane ();
+      distance[i] = stats.planeDistance ();
+      variance += std::max (stats.normal_variance, 0.0);
+    }
+    const double sigma_cloud = std::sqrt (variance / std::max<std::size_t> (1, map.size ()));
+    std::vector<double> ratio (map.size (), 0.0), relative (map.size (), 0.0);
+    for (std::size_t i = 0; i < map.size (); ++i)
+    {
+      if (!result.labels.front ().labels[i])
+        continue;
+      tree.radiusSearch (map[i], result.radius, nn, sqr);
+      std::size_t reference = counts[i];
+      for (const auto j : nn)
+        reference = std::max (reference, counts[j]);
+      ratio[i] = static_cast<double> (counts[i]) / static_cast<double> (reference);
+      relative[i] = distance[i] / std::max (sigma_cloud, 1e-12);
+    }
+    printRule (result, "Local-density count (n > phi n_ref removed)", "phi", ratio, phis);
+    std::printf ("\nsigma_cloud = %.2f mm\n", 1000.0 * sigma_cloud);
+    printRule (result, "Noise-scaled plane distance (d > kappa sigma_cloud removed)", "kappa",
+               relative, kappas);
   }
 } // namespace
 
 int
 main (int argc, char** argv)
 {
-  std::vector<double> phis;
-  if (argc > 2 && std::strcmp (argv[argc - 2], "--phi") == 0)
+  std::vector<double> phis, kappas;
+  while (argc > 2 && (std::strcmp (argv[argc - 2], "--phi") == 0 ||
+                      std::strcmp (argv[argc - 2], "--kappa") == 0))
   {
-    phis.push_back (std::atof (argv[argc - 1]));
+    (argv[argc - 2][2] == 'p' ? phis : kappas).push_back (std::atof (argv[argc - 1]));
     argc -= 2;
   }
-  else
+  if (phis.empty ())
     for (int k = 10; k <= 19; ++k)
       phis.push_back (0.05 * k);
+  if (kappas.empty ())
+    kappas = {1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0};
   if (argc < 4)
   {
     std::fprintf (stderr,
@@ -577,6 +607,6 @@ main (int argc, char** argv)
   printBins (measures, "range (m)", 0);
   printBins (measures, "incidence (deg)", 1);
   printBins (measures, "|n|_1", 2);
-  printLocalDensity (result, phis);
+  printVariants (result, phis, kappas);
   return (0);
 }
