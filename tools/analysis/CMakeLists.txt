@@ -12,7 +12,7 @@
 #     tools/analysis/hole_study_score.py PREFIX scores its files)
 #   build/tools/analysis/two_view_breakdown A.pcd B.pcd [MPD [RANGE_MIN RANGE_MAX]]
 #   build/tools/analysis/filter_causes A.pcd B.pcd MPD [RANGE_MIN RANGE_MAX]  (or --rgbd FAMILY SEED,
-#     --lidar WORLD SEED: simulated pairs)
+#     --lidar WORLD SEED: simulated pairs; a trailing --phi PHI or --kappa KAPPA picks one variant row)
 foreach(program organized_breakdown cap_variants rim_suppression angular_gap depth_statistics hole_study
     train_frontier_score two_view_breakdown filter_causes)
   add_executable(${program} ${program}.cpp)
