@@ -62,6 +62,7 @@ add_library(pcl_frontier
   src/filters/plane_projection_filter.cpp
   src/filters/density_relative_count_filter.cpp
   src/filters/hole_filter.cpp
+  src/filters/free_space_filter.cpp
   src/mapping/point_cloud_map.cpp
   src/mapping/incremental_frontiers.cpp
   src/exploration/frontier_clustering.cpp

@@ -13,7 +13,7 @@ set(pcl_frontier_tests_search test_cell_hash test_default_search test_simd
     test_neighbourhood_loop)
 set(pcl_frontier_tests_features test_mean_vector_estimation test_frontier_confidence)
 set(pcl_frontier_tests_filters test_frontier_detection test_false_positive_filters
-    test_filter_chain test_hole_filter)
+    test_filter_chain test_hole_filter test_free_space_filter)
 set(pcl_frontier_tests_mapping test_point_cloud_map test_incremental_frontiers)
 set(pcl_frontier_tests_exploration test_frontier_clustering test_goal_blacklist
     test_frontier_explorer test_traversability_grid test_grid_planner test_goal_pose_finder)
@@ -114,6 +114,7 @@ pcl_frontier_add_test(test_frontier_detection ${shapes})
 pcl_frontier_add_test(test_false_positive_filters ${shapes})
 pcl_frontier_add_test(test_filter_chain ${shapes})
 pcl_frontier_add_test(test_hole_filter)
+pcl_frontier_add_test(test_free_space_filter)
 pcl_frontier_add_test(test_point_cloud_map)
 pcl_frontier_add_test(test_incremental_frontiers)
 pcl_frontier_add_test(test_frontier_clustering ${shapes})

@@ -123,7 +123,7 @@ TEST (TwoViewStudy, ScoresAndLabelsForEveryScoreAndFilterIndependentOfThreads)
   for (const auto& score : one.rocs)
     names.push_back (score.name);
   EXPECT_EQ (names, (std::vector<std::string>{"plain", "projected", "confidence", "pcl_boundary"}));
-  ASSERT_EQ (one.labels.size (), 6u);
+  ASSERT_EQ (one.labels.size (), 7u);
   ASSERT_EQ (one.rocs.size (), two.rocs.size ());
   for (std::size_t k = 0; k < one.rocs.size (); ++k)
   {

@@ -7,6 +7,7 @@
 #include <pcl_frontier/common/thread_count.h>
 
 #include <pcl_frontier/filters/density_relative_count_filter.h>
+#include <pcl_frontier/filters/free_space_filter.h>
 #include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/filters/hole_filter.h>
 #include <pcl_frontier/filters/neighbour_count_filter.h>
@@ -41,6 +42,7 @@ namespace pcl_frontier
     withinRange (const Cloud& cloud, double low, double high)
     {
       Cloud::Ptr out (new Cloud);
+      out->sensor_origin_ = cloud.sensor_origin_; // the free-space filter's viewpoint
       const Eigen::Vector3f origin = cloud.sensor_origin_.head<3> ();
       for (const auto& p : cloud)
       {
@@ -195,7 +197,8 @@ namespace pcl_frontier
         {"density_relative", pcl::make_shared<DensityRelativeCountFilter<Point>> ()},
         {"plane_distance", pcl::make_shared<PlaneDistanceFilter<Point>> ()},
         {"plane_projection", pcl::make_shared<PlaneProjectionFilter<Point>> ()},
-        {"hole", pcl::make_shared<HoleFilter<Point>> ()}};
+        {"hole", pcl::make_shared<HoleFilter<Point>> ()},
+        {"free_space", pcl::make_shared<FreeSpaceFilter<Point>> ()}};
       for (const auto& setup : setups)
       {
         FrontierDetection<Point> detection;

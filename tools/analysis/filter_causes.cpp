@@ -29,10 +29,15 @@
  *                                              default 0.5, ahead of A)
  *  Last, the variants of doc/real_scans.md: the local-density count for phi = 0.50, 0.55, ...,
  *  0.95 and the noise-scaled plane distance for kappa = 1, 1.5, 2, 3, 4, 6, 8, or for one phi or
- *  kappa with a trailing "--phi PHI" or "--kappa KAPPA" (both may be given).
+ *  kappa with a trailing "--phi PHI" or "--kappa KAPPA" (both may be given); and the free-space
+ *  filter (FreeSpaceTest at its defaults, viewpoint A's sensor origin, rays thinned A's points):
+ *  on the detector's candidates, and as a mask on the plain score of every known point (a removed
+ *  point scores 0), the AUC and AP with and without it.
  */
 #include <pcl_frontier/common/neighbourhood_statistics.h>
 #include <pcl_frontier/evaluation/two_view_study.h>
+#include <pcl_frontier/evaluation/roc.h>
+#include <pcl_frontier/filters/free_space_filter.h>
 #include <pcl_frontier/filters/frontier_test.h>
 #include <pcl_frontier/filters/hole_test.h>
 #include <pcl_frontier/sim/depth_sensor_model.h>
@@ -541,6 +546,51 @@ namespace
     printRule (result, "Noise-scaled plane distance (d > kappa sigma_cloud removed)", "kappa",
                relative, kappas);
   }
+
+  /** The free-space filter at its defaults (viewpoint \a origin, rays the map's points): on the
+    * detector's candidates as printRule prints a rule, and as a mask on the plain score of every
+    * known point (a point the test removes scores 0): AUC and AP of the plain and the masked
+    * score. */
+  void
+  printFreeSpace (const pcl_frontier::TwoViewStudyResult& result, const Eigen::Vector3f& origin)
+  {
+    const Cloud& map = *result.map;
+    pcl::search::KdTree<pcl::PointXYZ> tree (false);
+    tree.setInputCloud (result.map);
+    pcl_frontier::FrontierParameters params;
+    params.min_point_distance = result.min_point_distance;
+    params.radius = result.radius;
+    pcl_frontier::FreeSpaceTest<pcl::PointXYZ> test;
+    test.setViewpoint (origin);
+    pcl::Indices nn;
+    std::vector<float> sqr;
+    std::vector<double> removed (map.size (), 0.0);
+    std::vector<float> plain, masked;
+    std::vector<std::uint8_t> truth;
+    for (std::size_t i = 0; i < map.size (); ++i)
+    {
+      if (result.classes[i] == TwoViewClass::Unknown)
+        continue;
+      tree.radiusSearch (map[i], result.radius, nn, sqr);
+      pcl_frontier::NeighbourhoodStatistics stats;
+      pcl_frontier::computeNeighbourhoodStatistics (map, nn, map[i], true, stats);
+      removed[i] =
+        test.acceptOnMap (map, tree, static_cast<pcl::index_t> (i), stats, params) ? 0.0 : 1.0;
+      const float score = result.scores[i].score;
+      plain.push_back (score);
+      masked.push_back (removed[i] > 0.5 ? 0.0f : score);
+      truth.push_back (result.classes[i] == TwoViewClass::Frontier);
+    }
+    printRule (result, "Free-space filter (removed = 1)", "removed >", removed, {0.5});
+    const pcl_frontier::RocCurve before = pcl_frontier::computeRoc (plain, truth),
+                                 after = pcl_frontier::computeRoc (masked, truth);
+    std::printf ("\nPlain score masked by the free-space test (%zu known points, %.1f %% "
+                 "removed): AUC %.4f -> %.4f, AP %.4f -> %.4f\n",
+                 truth.size (),
+                 100.0 * std::count (masked.begin (), masked.end (), 0.0f) /
+                   std::max<std::size_t> (1, masked.size ()),
+                 before.auc, after.auc, before.average_precision, after.average_precision);
+  }
 } // namespace
 
 int
@@ -608,5 +658,6 @@ main (int argc, char** argv)
   printBins (measures, "incidence (deg)", 1);
   printBins (measures, "|n|_1", 2);
   printVariants (result, phis, kappas);
+  printFreeSpace (result, a->sensor_origin_.head<3> ());
   return (0);
 }

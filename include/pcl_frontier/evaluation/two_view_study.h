@@ -65,7 +65,7 @@ namespace pcl_frontier
   struct TwoViewLabels
   {
       /** \brief Name of the chain: none, count, density_relative, plane_distance,
-        * plane_projection, hole. */
+        * plane_projection, hole, free_space. */
       std::string name;
       /** \brief Precision TP / (TP + FP) (NaN when it labels nothing) and recall TP / P over the
         * points that are not unknown. */
@@ -119,7 +119,8 @@ namespace pcl_frontier
     *   of the plain score, the projected score and the frontier confidence
     *   (computeNeighbourhoodScores), with precision and recall at their defaults; the final labels
     *   of FrontierDetection at FrontierDefaults with no filter and with NeighbourCountFilter,
-    *   DensityRelativeCountFilter, PlaneDistanceFilter, PlaneProjectionFilter and HoleFilter;
+    *   DensityRelativeCountFilter, PlaneDistanceFilter, PlaneProjectionFilter, HoleFilter and
+    *   FreeSpaceFilter (its viewpoint A's sensor_origin_, its rays thinned A's points);
     *   PCL's pcl::NormalEstimationOMP (radius LNR) and pcl::BoundaryEstimation (radius LNR)
     *   swept over its angle threshold, on the same thinned A.
     * \ingroup evaluation
