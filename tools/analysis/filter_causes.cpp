@@ -32,7 +32,8 @@
  *  kappa with a trailing "--phi PHI" or "--kappa KAPPA" (both may be given); and the free-space
  *  filter (FreeSpaceTest at its defaults, viewpoint A's sensor origin, rays thinned A's points):
  *  on the detector's candidates, and as a mask on the plain score of every known point (a removed
- *  point scores 0), the AUC and AP with and without it.
+ *  point scores 0), the AUC and AP with and without it; and what the far probe finds for the TP
+ *  and the edge false positives (no return, blocked, the same depth, seen empty).
  */
 #include <pcl_frontier/common/neighbourhood_statistics.h>
 #include <pcl_frontier/evaluation/two_view_study.h>
@@ -57,6 +58,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace
@@ -591,6 +593,80 @@ namespace
                    std::max<std::size_t> (1, masked.size ()),
                  before.auc, after.auc, before.average_precision, after.average_precision);
   }
+
+  /** Why the free-space test keeps what it keeps: for each group, the share of candidates whose
+    * far probe (s = LNR) finds no return in its bin, a return nearer than |q - o| - MPD
+    * (blocked), one within |q - o| +- (s + MPD) (the same depth) or farther (seen empty), in a
+    * range image of \a scan built as FreeSpaceTest builds its own (bins of MPD / median range
+    * about \a origin, largest range per bin); \a rays names the scan. */
+  void
+  printProbeOutcomes (const pcl_frontier::TwoViewStudyResult& result, const Cloud& scan,
+                      const Eigen::Vector3f& origin, const char* rays)
+  {
+    const Cloud& map = *result.map;
+    const Eigen::Vector3d o = origin.cast<double> ();
+    std::vector<double> ranges;
+    Cloud finite;
+    for (const auto& p : scan)
+      if (pcl::isXYZFinite (p) && (p.getVector3fMap ().cast<double> () - o).norm () > 0.0)
+      {
+        finite.push_back (p);
+        ranges.push_back ((p.getVector3fMap ().cast<double> () - o).norm ());
+      }
+    std::vector<double> sorted = ranges;
+    const double rho = result.min_point_distance / quantile (sorted, 0.5);
+    const auto columns = static_cast<std::uint64_t> (std::ceil (2.0 * M_PI / rho));
+    const auto bin = [&] (const Eigen::Vector3d& v)
+    {
+      const double az = std::atan2 (v.y (), v.x ()) + M_PI;
+      const double el = std::asin (std::clamp (v.z () / v.norm (), -1.0, 1.0)) + M_PI_2;
+      return (static_cast<std::uint64_t> (el / rho) * columns +
+              static_cast<std::uint64_t> (az / rho) % columns);
+    };
+    std::unordered_map<std::uint64_t, double> image;
+    for (std::size_t i = 0; i < finite.size (); ++i)
+    {
+      double& r = image[bin (finite[i].getVector3fMap ().cast<double> () - o)];
+      r = std::max (r, ranges[i]);
+    }
+    pcl::search::KdTree<pcl::PointXYZ> tree (false);
+    tree.setInputCloud (result.map);
+    pcl::Indices nn;
+    std::vector<float> sqr;
+    const double s = result.radius, mpd = result.min_point_distance;
+    std::size_t count[kGroups][4] = {};
+    for (std::size_t i = 0; i < map.size (); ++i)
+    {
+      const int g = groupOf (result.classes[i], result.labels.front ().labels[i] != 0);
+      if (g != kTp && g != kFpEdge)
+        continue;
+      tree.radiusSearch (map[i], result.radius, nn, sqr);
+      pcl_frontier::NeighbourhoodStatistics stats;
+      pcl_frontier::computeNeighbourhoodStatistics (map, nn, map[i], true, stats);
+      stats.fitPlane ();
+      const Eigen::Vector3d u = -stats.tangentialOffset ().normalized ();
+      const Eigen::Vector3d v = map[i].getVector3fMap ().cast<double> () + s * u - o;
+      const auto found = image.find (bin (v));
+      const double d = v.norm ();
+      const int k = found == image.end ()          ? 0
+                    : found->second < d - mpd      ? 1
+                    : found->second <= d + s + mpd ? 2
+                                                   : 3;
+      ++count[g][k];
+    }
+    std::printf (
+      "\nThe far probe (s = LNR), rays of %s, rho = %.5f rad:\n\n| group | no return | blocked | "
+      "same depth | seen empty |\n|---|---:|---:|---:|---:|\n",
+      rays, rho);
+    for (const int g : {static_cast<int> (kTp), static_cast<int> (kFpEdge)})
+    {
+      const double n = static_cast<double> (
+        std::max<std::size_t> (1, count[g][0] + count[g][1] + count[g][2] + count[g][3]));
+      std::printf ("| %s | %.1f %% | %.1f %% | %.1f %% | %.1f %% |\n", kGroupNames[g],
+                   100.0 * count[g][0] / n, 100.0 * count[g][1] / n, 100.0 * count[g][2] / n,
+                   100.0 * count[g][3] / n);
+    }
+  }
 } // namespace
 
 int
@@ -659,5 +735,7 @@ main (int argc, char** argv)
   printBins (measures, "|n|_1", 2);
   printVariants (result, phis, kappas);
   printFreeSpace (result, a->sensor_origin_.head<3> ());
+  printProbeOutcomes (result, *result.map, a->sensor_origin_.head<3> (), "thinned A");
+  printProbeOutcomes (result, *a, a->sensor_origin_.head<3> (), "un-thinned A");
   return (0);
 }
