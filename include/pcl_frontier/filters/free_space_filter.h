@@ -40,7 +40,8 @@ namespace pcl_frontier
     * angular resolution rho) that keeps the largest range per bin: a bin counts as seen through
     * to the farthest return any of its rays gave. rho defaults to MPD / the median range of the
     * scan's finite points from o (0: derived), the angle one MPD subtends at the median range.
-    * It is built once per scan, viewpoint, rho and MPD, on the first candidate, and kept.
+    * It is built once per scan, viewpoint, rho and MPD, on the first candidate, and kept (a
+    * scan changed in place, at the same address and size, is not noticed).
     *
     * The rule needs a single viewpoint: a single scan, or a map taken from one pose, in the
     * sensor's frame. The viewpoint is set by setViewpoint() or, by default, the scan cloud's
