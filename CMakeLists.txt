@@ -62,7 +62,6 @@ add_library(pcl_frontier
   src/filters/plane_projection_filter.cpp
   src/filters/density_relative_count_filter.cpp
   src/filters/hole_filter.cpp
-  src/filters/free_space_filter.cpp
   src/mapping/point_cloud_map.cpp
   src/mapping/incremental_frontiers.cpp
   src/exploration/frontier_clustering.cpp
@@ -105,6 +104,7 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/sim/scene_generator.cpp
     src/evaluation/roc.cpp
     src/evaluation/boundary_sweep.cpp
+    src/evaluation/free_space_filter.cpp
     src/evaluation/shape_study.cpp
     src/evaluation/organized_ground_truth.cpp
     src/evaluation/confidence_variants.cpp

@@ -13,7 +13,7 @@ set(pcl_frontier_tests_search test_cell_hash test_default_search test_simd
     test_neighbourhood_loop)
 set(pcl_frontier_tests_features test_mean_vector_estimation test_frontier_confidence)
 set(pcl_frontier_tests_filters test_frontier_detection test_false_positive_filters
-    test_filter_chain test_hole_filter test_free_space_filter)
+    test_filter_chain test_hole_filter)
 set(pcl_frontier_tests_mapping test_point_cloud_map test_incremental_frontiers)
 set(pcl_frontier_tests_exploration test_frontier_clustering test_goal_blacklist
     test_frontier_explorer test_traversability_grid test_grid_planner test_goal_pose_finder)
@@ -27,7 +27,7 @@ set(pcl_frontier_tests_sim test_shape_generator test_lidar_simulator test_world_
 set(pcl_frontier_tests_evaluation test_surface_ground_truth test_roc test_shape_study
     test_voxel_frontier_detector test_organized_ground_truth test_confidence_variants
     test_learned_frontier_score test_frontier_score_trainer test_organized_study
-    test_two_view_study test_cli_eval_pair test_explore_sim test_autonomous_exploration
+    test_two_view_study test_cli_eval_pair test_free_space_filter test_explore_sim test_autonomous_exploration
     test_cli_autonomous)
 set(pcl_frontier_test_modules ${pcl_frontier_core_test_modules} tools sim evaluation)
 # The programs that run whole simulated explorations through pcl_frontier_explore_sim: labelled
@@ -114,7 +114,6 @@ pcl_frontier_add_test(test_frontier_detection ${shapes})
 pcl_frontier_add_test(test_false_positive_filters ${shapes})
 pcl_frontier_add_test(test_filter_chain ${shapes})
 pcl_frontier_add_test(test_hole_filter)
-pcl_frontier_add_test(test_free_space_filter)
 pcl_frontier_add_test(test_point_cloud_map)
 pcl_frontier_add_test(test_incremental_frontiers)
 pcl_frontier_add_test(test_frontier_clustering ${shapes})
@@ -171,6 +170,7 @@ if(TARGET pcl_frontier_sim)
   pcl_frontier_add_test(test_world_generator pcl_frontier_sim)
   pcl_frontier_add_test(test_surface_ground_truth pcl_frontier_sim)
   pcl_frontier_add_test(test_roc pcl_frontier_sim)
+  pcl_frontier_add_test(test_free_space_filter pcl_frontier_sim)
   pcl_frontier_add_test(test_shape_study pcl_frontier_sim)
   pcl_frontier_add_test(test_voxel_frontier_detector pcl_frontier_sim)
   pcl_frontier_add_test(test_organized_ground_truth pcl_frontier_sim)

@@ -101,12 +101,11 @@ TEST (FilterChain, EveryDefaultIsFrontierDefaults)
 TEST (FilterChain, AnUnknownNameIsNamedAndBuildsNothing)
 {
   std::vector<FilterPtr> filters;
-  EXPECT_EQ (
-    makeFalsePositiveFilters<Point> ({"count", "edge"}, filters),
-    "unknown filter 'edge' (none, count, plane_distance, plane_projection, hole, free_space)");
+  EXPECT_EQ (makeFalsePositiveFilters<Point> ({"count", "edge"}, filters),
+             "unknown filter 'edge' (none, count, plane_distance, plane_projection, hole)");
   EXPECT_TRUE (filters.empty ());
   EXPECT_EQ (makeFalsePositiveFilters<Point> ({""}, filters),
-             "unknown filter '' (none, count, plane_distance, plane_projection, hole, free_space)");
+             "unknown filter '' (none, count, plane_distance, plane_projection, hole)");
 }
 
 TEST (FilterChain, DetectsAsTheSameFiltersBuiltByHand)

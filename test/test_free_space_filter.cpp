@@ -2,8 +2,7 @@
  * pcl_frontier: exploration frontiers on sparse point-cloud maps.
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl_frontier/filters/filter_chain.h>
-#include <pcl_frontier/filters/free_space_filter.h>
+#include <pcl_frontier/evaluation/free_space_filter.h>
 #include <pcl_frontier/filters/frontier_detection.h>
 
 #include <gtest/gtest.h>
@@ -299,14 +298,4 @@ TEST (FreeSpaceFilter, BadInput)
     EXPECT_NE (err.find ("angular resolution"), std::string::npos) << err;
     EXPECT_TRUE (out.empty ());
   }
-}
-
-// The chain's name table reads "free_space".
-TEST (FreeSpaceFilter, NamedInTheChain)
-{
-  std::vector<pcl_frontier::FrontierFilter<pcl::PointXYZ>::Ptr> filters;
-  EXPECT_EQ (pcl_frontier::makeFalsePositiveFilters<pcl::PointXYZ> ({"free_space"}, filters), "");
-  ASSERT_EQ (filters.size (), 1u);
-  EXPECT_NE (dynamic_cast<pcl_frontier::FreeSpaceFilter<pcl::PointXYZ>*> (filters[0].get ()),
-             nullptr);
 }

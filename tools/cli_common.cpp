@@ -193,10 +193,8 @@ namespace pcl_frontier_cli
     print_info ("     -score_thresh X     = threshold of the confidence score (default: ");
     print_value ("%g", DetectionOptions ().score_threshold);
     print_info (")\n");
-    print_info (
-      "     -filter NAME        = false-positive filter: none, count, plane_distance, "
-      "plane_projection, hole or free_space (a single scan: its VIEWPOINT and its points as the "
-      "sensor's rays); a comma-separated list chains them (default: ");
+    print_info ("     -filter NAME        = false-positive filter: none, count, plane_distance, "
+                "plane_projection or hole; a comma-separated list chains them (default: ");
     print_value ("%s", default_filter);
     print_info (")\n");
     print_info ("     -count_thresh N     = count filter: largest neighbour count of a frontier "

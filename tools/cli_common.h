@@ -63,8 +63,8 @@ namespace pcl_frontier_cli
   {
       /** -mpd, -radius, -thresh: MPD and LNR in metres, T. */
       pcl_frontier::FrontierParameters parameters;
-      /** -filter: none, count, plane_distance, plane_projection, hole, free_space, or a
-        * comma-separated chain. */
+      /** -filter: none, count, plane_distance, plane_projection, hole, or a comma-separated
+        * chain. */
       std::string filter_names = pcl_frontier::FrontierDefaults::filter_chain;
       /** -count_thresh: T_points, in points (0: derived from LNR and MPD). */
       double count_threshold = pcl_frontier::FrontierDefaults::count_threshold;

@@ -7,7 +7,7 @@
 #include <pcl_frontier/common/thread_count.h>
 
 #include <pcl_frontier/filters/density_relative_count_filter.h>
-#include <pcl_frontier/filters/free_space_filter.h>
+#include <pcl_frontier/evaluation/free_space_filter.h>
 #include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/filters/hole_filter.h>
 #include <pcl_frontier/filters/neighbour_count_filter.h>

@@ -38,7 +38,7 @@
 #include <pcl_frontier/common/neighbourhood_statistics.h>
 #include <pcl_frontier/evaluation/two_view_study.h>
 #include <pcl_frontier/evaluation/roc.h>
-#include <pcl_frontier/filters/free_space_filter.h>
+#include <pcl_frontier/evaluation/free_space_filter.h>
 #include <pcl_frontier/filters/frontier_test.h>
 #include <pcl_frontier/filters/hole_test.h>
 #include <pcl_frontier/sim/depth_sensor_model.h>

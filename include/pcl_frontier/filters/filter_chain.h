@@ -11,7 +11,6 @@
 
 #include <pcl_frontier/common/parse.h>
 #include <pcl_frontier/filters/frontier_defaults.h>
-#include <pcl_frontier/filters/free_space_filter.h>
 #include <pcl_frontier/filters/frontier_filter.h>
 #include <pcl_frontier/filters/hole_filter.h>
 #include <pcl_frontier/filters/neighbour_count_filter.h>
@@ -45,9 +44,6 @@ namespace pcl_frontier
       unsigned int hole_min_points = FrontierDefaults::hole_min_points;
       /** \brief HoleFilter's neighbour fraction phi (0: no limit). */
       double hole_neighbour_fraction = FrontierDefaults::hole_neighbour_fraction;
-      /** \brief FreeSpaceFilter's range-image bin size rho, in radians (0: derived from the
-        * data). */
-      double free_space_resolution = FrontierDefaults::free_space_resolution;
   };
 
   /** \brief The false-positive filters a chain may name. */
@@ -62,9 +58,7 @@ namespace pcl_frontier
     /** PlaneProjectionFilter ("plane_projection"). */
     PlaneProjection,
     /** HoleFilter ("hole"). */
-    Hole,
-    /** FreeSpaceFilter ("free_space"), with the map's own viewpoint and points as the scan. */
-    FreeSpace
+    Hole
   };
 
   /** \brief The names of the filters in a chain, as the CLIs' -filter, the ROS node's ~filter and
@@ -74,8 +68,7 @@ namespace pcl_frontier
     {FalsePositiveFilterKind::Count, "count"},
     {FalsePositiveFilterKind::PlaneDistance, "plane_distance"},
     {FalsePositiveFilterKind::PlaneProjection, "plane_projection"},
-    {FalsePositiveFilterKind::Hole, "hole"},
-    {FalsePositiveFilterKind::FreeSpace, "free_space"}};
+    {FalsePositiveFilterKind::Hole, "hole"}};
 
   /** \brief The names of the deciding scores (FrontierDecision), as the CLIs' -score takes
     * them. */
@@ -97,7 +90,7 @@ namespace pcl_frontier
 
   /** \brief The false-positive filters named by \a names, in order, each with its threshold
     * from \a thresholds; "none" adds nothing.
-    * \param[in] names count, plane_distance, plane_projection, hole, free_space or none
+    * \param[in] names count, plane_distance, plane_projection, hole or none
     * \param[out] filters the filters; empty when a name is unknown
     * \param[in] thresholds the filters' thresholds (default: each filter's default)
     * \return "" or, for an unknown name, "unknown filter 'NAME' (none, count, ...)" */
@@ -150,13 +143,6 @@ namespace pcl_frontier
           filter->setElevationLimit (thresholds.hole_elevation);
           filter->setMinHolePoints (thresholds.hole_min_points);
           filter->setNeighbourFraction (thresholds.hole_neighbour_fraction);
-          filters.push_back (filter);
-          break;
-        }
-        case FalsePositiveFilterKind::FreeSpace:
-        {
-          auto filter = pcl::make_shared<FreeSpaceFilter<PointT> > ();
-          filter->setAngularResolution (thresholds.free_space_resolution);
           filters.push_back (filter);
           break;
         }

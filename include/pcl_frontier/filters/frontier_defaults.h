@@ -38,7 +38,7 @@ namespace pcl_frontier
       static constexpr double confidence_threshold = kDefaultConfidenceThreshold;
 
       /** \brief The false-positive filter chain, as the CLIs' -filter names it: none, count,
-        * plane_distance, plane_projection, hole, free_space or a comma-separated chain (default "none"). */
+        * plane_distance, plane_projection, hole or a comma-separated chain (default "none"). */
       static constexpr const char* filter_chain = "none";
 
       /** \brief T_points of the neighbour count rule, in points; 0 derives it from LNR and MPD
@@ -66,9 +66,5 @@ namespace pcl_frontier
       /** \brief phi of the hole rule: the neighbour limit as a fraction of the half disc,
         * dimensionless (default 0: no limit). */
       static constexpr double hole_neighbour_fraction = 0.0;
-
-      /** \brief rho of the free-space rule: the bin size of the scan's range image, in radians
-        * (default 0: MPD / the median range of the scan from its viewpoint). */
-      static constexpr double free_space_resolution = 0.0;
   };
 } // namespace pcl_frontier

@@ -4,7 +4,7 @@
  */
 #pragma once
 
-#include <pcl_frontier/filters/free_space_filter.h>
+#include <pcl_frontier/evaluation/free_space_filter.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>

@@ -3,7 +3,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/common/point_types.h>
-#include <pcl_frontier/filters/impl/free_space_filter.hpp>
+#include <pcl_frontier/evaluation/impl/free_space_filter.hpp>
 
 #include <pcl/impl/instantiate.hpp>
 

@@ -8,7 +8,6 @@
  */
 #pragma once
 
-#include <pcl_frontier/filters/frontier_defaults.h>
 #include <pcl_frontier/filters/frontier_filter.h>
 #include <pcl_frontier/filters/map_frontier_test.h>
 
@@ -55,7 +54,7 @@ namespace pcl_frontier
     * candidates; the rule reads the scan along whole rays, beyond any radius, so in
     * IncrementalFrontiers it is exact only when the scan is fixed (setScanCloud()). Safe to call
     * concurrently.
-    * \ingroup filters
+    * \ingroup evaluation
     * \beyondmethod{the project's own: a free-space test along the sensor's rays}
     */
   template <typename PointT>
@@ -172,7 +171,7 @@ namespace pcl_frontier
       /** \brief The scan (null: the map). */
       typename PointCloud::ConstPtr scan_;
       /** \brief rho, in radians (0: derived). */
-      double resolution_ = FrontierDefaults::free_space_resolution;
+      double resolution_ = 0.0;
       /** \brief Guards the cached image. */
       mutable std::mutex image_mutex_;
       /** \brief The cached image and what it was built for. */
@@ -187,7 +186,7 @@ namespace pcl_frontier
     * scan, or a map from one pose): by default the input cloud's sensor_origin_ and its own
     * points as the scan's rays; without a finite viewpoint it prints a PCL_ERROR and keeps every
     * candidate. Opt-in: the default chain has no filter.
-    * \ingroup filters
+    * \ingroup evaluation
     * \beyondmethod{the project's own: a free-space test along the sensor's rays}
     */
   template <typename PointT>
@@ -243,5 +242,5 @@ namespace pcl_frontier
 } // namespace pcl_frontier
 
 #ifdef PCL_NO_PRECOMPILE
-#include <pcl_frontier/filters/impl/free_space_filter.hpp>
+#include <pcl_frontier/evaluation/impl/free_space_filter.hpp>
 #endif
