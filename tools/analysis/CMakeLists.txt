@@ -13,7 +13,8 @@
 #   build/tools/analysis/two_view_breakdown A.pcd B.pcd [MPD [RANGE_MIN RANGE_MAX]]
 #   build/tools/analysis/select_default [--threads N] DATA_DIR SIM_SCAN ...  (the default's rule)
 #   build/tools/analysis/filter_causes A.pcd B.pcd MPD [RANGE_MIN RANGE_MAX]  (or --rgbd FAMILY SEED,
-#     --lidar WORLD SEED: simulated pairs; a trailing --phi PHI or --kappa KAPPA picks one variant row)
+#     --lidar WORLD SEED: simulated pairs; a trailing --phi PHI or --kappa KAPPA picks one variant row,
+#     --preprocess sor|mls applies a PCL step to A first)
 foreach(program organized_breakdown cap_variants rim_suppression angular_gap depth_statistics hole_study
     train_frontier_score two_view_breakdown select_default filter_causes)
   add_executable(${program} ${program}.cpp)
@@ -22,3 +23,8 @@ foreach(program organized_breakdown cap_variants rim_suppression angular_gap dep
     target_link_libraries(${program} PRIVATE OpenMP::OpenMP_CXX)
   endif()
 endforeach()
+
+# filter_causes --preprocess mls runs pcl::MovingLeastSquares, the one program that needs PCL's
+# surface module.
+find_package(PCL 1.13 REQUIRED COMPONENTS surface)
+target_link_libraries(filter_causes PRIVATE ${PCL_SURFACE_LIBRARIES})

@@ -34,6 +34,11 @@
  *  on the detector's candidates, and as a mask on the plain score of every known point (a removed
  *  point scores 0), the AUC and AP with and without it; and what the far probe finds for the TP
  *  and the edge false positives (no return, blocked, the same depth, seen empty).
+ *  A trailing "--preprocess sor" or "--preprocess mls" applies a PCL step to A first (the raw
+ *  scan, before the range cut and the thinning; B stays raw): pcl::StatisticalOutlierRemoval
+ *  (16 neighbours, 2 standard deviations) or pcl::MovingLeastSquares (radius LNR, order 2). The
+ *  "Targets" table, after the first, gives the scores' AUC and AP and, per filter, the TP kept,
+ *  the edge false positives removed and the operating point's AUC.
  */
 #include <pcl_frontier/common/neighbourhood_statistics.h>
 #include <pcl_frontier/evaluation/two_view_study.h>
@@ -49,7 +54,10 @@
 #include <pcl_frontier/sim/world_generator.h>
 
 #include <pcl/common/eigen.h>
+#include <pcl/filters/filter.h>
+#include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/io/pcd_io.h>
+#include <pcl/surface/mls.h>
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
@@ -667,16 +675,93 @@ namespace
                    100.0 * count[g][3] / n);
     }
   }
+
+  /** Applies the PCL step \a step (sor or mls) to \a cloud in place, keeping its sensor pose;
+    * false for an unknown step. */
+  bool
+  preprocess (const std::string& step, double lnr, Cloud& cloud)
+  {
+    const Cloud::Ptr input (new Cloud);
+    std::vector<int> finite;
+    pcl::removeNaNFromPointCloud (cloud, *input, finite);
+    Cloud output;
+    if (step == "sor")
+    {
+      pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;
+      sor.setInputCloud (input);
+      sor.setMeanK (16);
+      sor.setStddevMulThresh (2.0);
+      sor.filter (output);
+    }
+    else if (step == "mls")
+    {
+      pcl::MovingLeastSquares<pcl::PointXYZ, pcl::PointXYZ> mls;
+      mls.setInputCloud (input);
+      mls.setSearchRadius (lnr);
+      mls.setPolynomialOrder (2);
+      mls.setNumberOfThreads (2);
+      mls.process (output);
+    }
+    else
+    {
+      std::fprintf (stderr, "filter_causes: unknown --preprocess step '%s' (sor or mls)\n",
+                    step.c_str ());
+      return (false);
+    }
+    std::printf ("--preprocess %s: %zu of %zu finite points of A kept\n", step.c_str (),
+                 output.size (), input->size ());
+    output.sensor_origin_ = cloud.sensor_origin_;
+    output.sensor_orientation_ = cloud.sensor_orientation_;
+    cloud = std::move (output);
+    return (true);
+  }
+
+  /** The target table: the scores' AUC and AP, then per filter the detector's TP kept, edge FP
+    * removed and covered FP removed against the detector without a filter, and the operating
+    * point's AUC of each. */
+  void
+  printTargets (const pcl_frontier::TwoViewStudyResult& result)
+  {
+    std::printf ("\nTargets: scores, AUC / AP over the known points:");
+    for (const auto& score : result.rocs)
+      std::printf (" %s %.4f / %.4f;", score.name.c_str (), score.roc.auc,
+                   score.roc.average_precision);
+    std::printf ("\n\n| filter | TP kept | FP on physical edges removed | FP on covered points "
+                 "removed | operating-point AUC |\n|---|---:|---:|---:|---:|\n");
+    const auto count = [&] (const std::vector<std::uint8_t>& labels, TwoViewClass truth)
+    {
+      std::size_t n = 0;
+      for (std::size_t i = 0; i < labels.size (); ++i)
+        n += labels[i] != 0 && result.classes[i] == truth;
+      return (static_cast<double> (n));
+    };
+    const auto& none = result.labels.front ().labels;
+    const double tp = count (none, TwoViewClass::Frontier),
+                 edge = count (none, TwoViewClass::PhysicalEdge),
+                 covered = count (none, TwoViewClass::Covered);
+    for (const auto& chain : result.labels)
+      std::printf (
+        "| %s | %.1f %% | %.1f %% | %.1f %% | %.4f |\n", chain.name.c_str (),
+        100.0 * count (chain.labels, TwoViewClass::Frontier) / std::max (1.0, tp),
+        100.0 * (1.0 - count (chain.labels, TwoViewClass::PhysicalEdge) / std::max (1.0, edge)),
+        100.0 * (1.0 - count (chain.labels, TwoViewClass::Covered) / std::max (1.0, covered)),
+        chain.auc);
+  }
 } // namespace
 
 int
 main (int argc, char** argv)
 {
   std::vector<double> phis, kappas;
+  std::string step;
   while (argc > 2 && (std::strcmp (argv[argc - 2], "--phi") == 0 ||
-                      std::strcmp (argv[argc - 2], "--kappa") == 0))
+                      std::strcmp (argv[argc - 2], "--kappa") == 0 ||
+                      std::strcmp (argv[argc - 2], "--preprocess") == 0))
   {
-    (argv[argc - 2][2] == 'p' ? phis : kappas).push_back (std::atof (argv[argc - 1]));
+    if (argv[argc - 2][2] == 'p' && argv[argc - 2][3] == 'r')
+      step = argv[argc - 1];
+    else
+      (argv[argc - 2][2] == 'p' ? phis : kappas).push_back (std::atof (argv[argc - 1]));
     argc -= 2;
   }
   if (phis.empty ())
@@ -693,6 +778,7 @@ main (int argc, char** argv)
     return (1);
   }
   Cloud::Ptr a (new Cloud), b (new Cloud);
+  double mpd = 0.0;
   pcl_frontier::TwoViewStudy study;
   study.setNumberOfThreads (2);
   study.setBoundaryAngles ({M_PI / 2.0});
@@ -707,7 +793,7 @@ main (int argc, char** argv)
                : lidarPair (argv[2], seed, shift, *a, *b, guess)))
       return (1);
     study.setInitialGuess (guess);
-    study.setMinPointDistance (rgbd ? 0.0114 : 0.1);
+    mpd = rgbd ? 0.0114 : 0.1;
     if (lidar)
       study.setRangeLimits (2.0, 40.0);
   }
@@ -715,10 +801,15 @@ main (int argc, char** argv)
   {
     if (pcl::io::loadPCDFile (argv[1], *a) < 0 || pcl::io::loadPCDFile (argv[2], *b) < 0)
       return (1);
-    study.setMinPointDistance (std::atof (argv[3]));
+    mpd = std::atof (argv[3]);
     if (argc > 5)
       study.setRangeLimits (std::atof (argv[4]), std::atof (argv[5]));
   }
+  study.setMinPointDistance (mpd);
+  const double lnr = mpd * pcl_frontier::FrontierDefaults::radius /
+                     pcl_frontier::FrontierDefaults::min_point_distance;
+  if (!step.empty () && !preprocess (step, lnr, *a))
+    return (1);
   pcl_frontier::TwoViewStudyResult result;
   if (!study.compute (a, b, result))
     return (1);
@@ -729,6 +820,7 @@ main (int argc, char** argv)
                result.map->size ());
   const std::vector<PointMeasure> measures = measure (result, a->sensor_origin_.head<3> ());
   printTables (measures);
+  printTargets (result);
   printOccluded (measures);
   printBins (measures, "range (m)", 0);
   printBins (measures, "incidence (deg)", 1);
