@@ -118,6 +118,7 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/evaluation/voxel_frontier_detector.cpp
     src/evaluation/exploration_simulation.cpp
     src/evaluation/autonomous_exploration.cpp
+    src/evaluation/odometry_drift.cpp
   )
   add_library(pcl_frontier::sim ALIAS pcl_frontier_sim)
   set_target_properties(pcl_frontier_sim PROPERTIES EXPORT_NAME sim

@@ -3,12 +3,11 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl_frontier/evaluation/autonomous_exploration.h>
+#include <pcl_frontier/evaluation/odometry_drift.h>
 #include <pcl_frontier/exploration/frontier_clustering.h>
 #include <pcl_frontier/exploration/goal_pose_finder.h>
 #include <pcl_frontier/exploration/grid_planner.h>
 #include <pcl_frontier/common/parse.h>
-
-#include "../sim/sim_random.h"
 
 #include <pcl/console/print.h>
 
@@ -41,46 +40,6 @@ namespace pcl_frontier
       pose.rotate (Eigen::AngleAxisf (yaw, Eigen::Vector3f::UnitZ ()));
       return (pose);
     }
-
-    /** The odometry error: true pose = error * believed pose, a random walk in the distance
-      * driven (a translation of sigma_t per sqrt metre on each axis, a yaw of sigma_r about the
-      * robot's true position). */
-    class Drift
-    {
-      public:
-        Drift (std::uint32_t seed, double sigma_t, double sigma_r_deg)
-          : random_ (seed), sigma_t_ (sigma_t), sigma_r_ (sigma_r_deg * M_PI / 180.0)
-        {
-        }
-
-        void
-        advance (double metres, const Eigen::Vector3f& true_position)
-        {
-          if ((sigma_t_ <= 0.0 && sigma_r_ <= 0.0) || !(metres > 0.0))
-            return;
-          const double s = std::sqrt (metres);
-          Eigen::Vector3f t;
-          for (int k = 0; k < 3; ++k)
-            t[k] = static_cast<float> (sigma_t_ * s * random_.normal ());
-          const auto yaw = static_cast<float> (sigma_r_ * s * random_.normal ());
-          Eigen::Affine3f step = Eigen::Affine3f::Identity ();
-          step.translate (true_position + t);
-          step.rotate (Eigen::AngleAxisf (yaw, Eigen::Vector3f::UnitZ ()));
-          step.translate (-true_position);
-          error_ = step * error_;
-        }
-
-        const Eigen::Affine3f&
-        error () const
-        {
-          return (error_);
-        }
-
-      private:
-        sim_detail::Random random_;
-        double sigma_t_, sigma_r_;
-        Eigen::Affine3f error_ = Eigen::Affine3f::Identity ();
-    };
 
     /** Per frontier voxel: the unit mean of the offsets from it to the unknown voxels beside its
       * free neighbours (the way into unknown space, as a mean vector points), or zero. */
@@ -581,7 +540,7 @@ namespace pcl_frontier
       AutonomousExploration& self;
       const AutonomousParameters& p;
       ExplorationSimulation& sim;
-      Drift drift;
+      OdometryDrift drift;
       TraversabilityGrid<pcl::PointXYZ> grid;
       GridPlanner<pcl::PointXYZ> planner;
       GoalPoseFinder<pcl::PointXYZ> finder;
