@@ -37,6 +37,21 @@ target_compile_options(pcl_frontier_nodelet PRIVATE -Wall -Wextra)
 set_target_properties(pcl_frontier_nodelet PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib)
 
+# pcl_frontier_sim_robot: the simulator as a ROS robot that serves move_base (needs the sim
+# library, actionlib and move_base_msgs).
+if(TARGET pcl_frontier_sim AND PCL_FRONTIER_ROS_ACTIONLIB_FOUND)
+  add_executable(pcl_frontier_sim_robot src/sim_robot_node.cpp src/sim_robot.cpp)
+  target_link_libraries(pcl_frontier_sim_robot PRIVATE pcl_frontier_sim pcl_frontier_ros::actionlib)
+  target_compile_options(pcl_frontier_sim_robot PRIVATE -Wall -Wextra)
+  set_target_properties(pcl_frontier_sim_robot PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier
+    INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
+  install(TARGETS pcl_frontier_sim_robot RUNTIME DESTINATION lib/pcl_frontier)
+elseif(TARGET pcl_frontier_sim)
+  message(WARNING "pcl_frontier_sim_robot needs actionlib and move_base_msgs (libactionlib-dev, "
+    "libmove-base-msgs-dev; scripts/install_deps.sh): not built.")
+endif()
+
 # The ROS package folder: package.xml, the plugin description, launch and RViz files, laid out
 # in the build tree as in an install (share/pcl_frontier), so the tests run the build.
 set(PCL_FRONTIER_ROS_SHARE ${CMAKE_CURRENT_BINARY_DIR}/share/pcl_frontier)
@@ -84,5 +99,23 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
     message(WARNING "The ROS tests need roscore (python3-roslaunch), /usr/lib/nodelet/nodelet "
       "(libnodeletlib-tools) and /usr/bin/python3 with rospy, rosbag, numpy and the message "
       "modules (scripts/install_deps.sh): not added.")
+  endif()
+endif()
+
+# pcl_frontier_sim_robot against a real roscore (test/test_sim_robot.py): clock, tf, scans and
+# the move_base action (python3-actionlib, python3-move-base-msgs).
+if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_sim_robot)
+  find_program(PCL_FRONTIER_ROSCORE roscore)
+  execute_process(COMMAND /usr/bin/python3 -c
+    "import rospy, rosgraph, actionlib, move_base_msgs.msg, std_srvs.srv, sensor_msgs.msg, tf2_msgs.msg, rosgraph_msgs.msg"
+    RESULT_VARIABLE sim_robot_python_missing OUTPUT_QUIET ERROR_QUIET)
+  if(PCL_FRONTIER_ROSCORE AND sim_robot_python_missing EQUAL 0)
+    add_test(NAME ros_sim_robot
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_sim_robot.py
+        --robot $<TARGET_FILE:pcl_frontier_sim_robot>)
+    set_tests_properties(ros_sim_robot PROPERTIES TIMEOUT 240 LABELS ros)
+  else()
+    message(WARNING "The sim robot's test needs roscore and /usr/bin/python3 with rospy, "
+      "actionlib and move_base_msgs (scripts/install_deps.sh): not added.")
   endif()
 endif()

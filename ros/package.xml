@@ -16,6 +16,10 @@
   <depend>visualization_msgs</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
+  <!-- pcl_frontier_sim_robot: the simulator as a robot that serves move_base. -->
+  <depend>actionlib</depend>
+  <depend>move_base_msgs</depend>
+  <depend>rosgraph_msgs</depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

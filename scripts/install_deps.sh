@@ -17,6 +17,8 @@ packages=(
   libstd-msgs-dev libstd-srvs-dev libtf2-msgs-dev
   python3-roslaunch python3-rospy python3-rosbag python3-numpy python3-sensor-msgs
   python3-geometry-msgs python3-visualization-msgs python3-std-srvs python3-tf2-msgs
+  # The move_base action of pcl_frontier_sim_robot (ros/, doc/ros.md) and its test.
+  libactionlib-dev libmove-base-msgs-dev python3-actionlib python3-move-base-msgs
   # The style check (scripts/check_style.sh).
   clang-format-14 git
   # The API reference (scripts/build_docs.sh).

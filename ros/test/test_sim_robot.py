@@ -1,0 +1,487 @@
+#!/usr/bin/python3
+# pcl_frontier: exploration frontiers on sparse point-cloud maps.
+# SPDX-License-Identifier: BSD-3-Clause
+"""pcl_frontier_sim_robot against a real roscore, in a small room with a rock in it.
+
+Starts roscore on a free loopback port (ROS_MASTER_URI, ROS_HOME and ROS_LOG_DIR set for this
+test only, in a temporary folder), writes the room as a PLY mesh, starts the robot in it and
+checks:
+- /clock advances in whole control periods, the scans come every scan period (stamps), in the
+  sensor frame, and tf holds map -> odom -> base_link (/tf) and base_link -> os_sensor
+  (/tf_static);
+- a move_base goal to a free point of the room succeeds, with feedback on the way, and ends with
+  map -> base_link within a cell's diagonal (0.43 m) of the goal; a goal in odom succeeds the same way;
+- a goal into the rock and a goal outside the room abort, and the robot does not move;
+- a second goal preempts the first one, and the robot reaches the second;
+- ~stall keeps the robot still with its goal active, and it arrives once un-stalled;
+- with ~pose_drift the odometry (odom -> base_link) leaves the truth (map -> base_link) while
+  the scans, placed by map -> os_sensor, still lie on the room's walls, floor and ceiling;
+- a bad parameter ends the node with exit code 1 and an error naming it and its value.
+With --measure SCENARIO it measures instead: the robot explores the scenario with
+pcl_frontier_node's best goal (sent to move_base whenever the robot is idle) for --seconds of
+wall time, and prints the simulated seconds per wall second.
+Every process it started is stopped at the end, also on failure.
+"""
+import argparse
+import math
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+import numpy as np
+
+PROCESSES = []
+ROOM = (-2.0, 10.0, -4.0, 4.0, 3.0)  # x min, x max, y min, y max, height (m)
+ROCK = (5.0, 6.5, -0.75, 0.75, 1.5)  # the same for the rock, a box standing on the floor
+# The robot stops on the stand position of the goal's 0.3 m grid cell: within its diagonal.
+TOLERANCE = 0.3 * math.sqrt(2) + 0.01
+
+
+def start(command, env, log_path):
+    log = open(log_path, "w")
+    process = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT,
+                               start_new_session=True)
+    PROCESSES.append((process, log))
+    return process
+
+
+def stop_all():
+    for process, log in reversed(PROCESSES):
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGINT)
+            try:
+                process.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)
+                process.wait()
+        log.close()
+
+
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Check:
+    failures = 0
+
+    @staticmethod
+    def that(condition, message):
+        print(("ok    " if condition else "FAIL  ") + message, flush=True)
+        if not condition:
+            Check.failures += 1
+        return condition
+
+
+def box_faces(x0, x1, y0, y1, z0, z1, vertices, faces):
+    """The six faces of an axis-aligned box, two triangles each."""
+    base = len(vertices)
+    vertices += [(x, y, z) for z in (z0, z1) for y in (y0, y1) for x in (x0, x1)]
+    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    for a, b, c, d in quads:
+        faces += [(base + a, base + b, base + c), (base + a, base + c, base + d)]
+
+
+def write_room(path):
+    vertices, faces = [], []
+    box_faces(ROOM[0], ROOM[1], ROOM[2], ROOM[3], 0.0, ROOM[4], vertices, faces)
+    box_faces(ROCK[0], ROCK[1], ROCK[2], ROCK[3], 0.0, ROCK[4], vertices, faces)
+    with open(path, "w") as f:
+        f.write("ply\nformat ascii 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+                "property float z\nelement face %d\nproperty list uchar int vertex_indices\n"
+                "end_header\n" % (len(vertices), len(faces)))
+        f.writelines("%g %g %g\n" % v for v in vertices)
+        f.writelines("3 %d %d %d\n" % t for t in faces)
+
+
+class Robot:
+    """The latest /clock, tf, scan and feedback of the robot, with counts."""
+
+    def __init__(self):
+        import rospy
+        from rosgraph_msgs.msg import Clock
+        from sensor_msgs.msg import PointCloud2
+        from tf2_msgs.msg import TFMessage
+        self.lock = threading.Condition()
+        self.clocks = []
+        self.scan_stamps = []
+        self.scan = None
+        self.tf = {}
+        self.history = {}
+        self.static = {}
+        self.subscribers = [rospy.Subscriber("/clock", Clock, self.on_clock, queue_size=1000),
+                            rospy.Subscriber("/scan", PointCloud2, self.on_scan, queue_size=20),
+                            rospy.Subscriber("/tf", TFMessage, self.on_tf, queue_size=1000),
+                            rospy.Subscriber("/tf_static", TFMessage, self.on_static)]
+
+    def on_clock(self, msg):
+        with self.lock:
+            self.clocks.append(msg.clock.to_nsec())
+            del self.clocks[:-2000]
+            self.lock.notify_all()
+
+    def on_scan(self, msg):
+        with self.lock:
+            self.scan = msg
+            self.scan_stamps.append(msg.header.stamp.to_nsec())
+            self.lock.notify_all()
+
+    def on_tf(self, msg):
+        with self.lock:
+            for t in msg.transforms:
+                self.tf[(t.header.frame_id, t.child_frame_id)] = t
+                self.history[(t.header.frame_id, t.child_frame_id, t.header.stamp.to_nsec())] = t
+            if len(self.history) > 4000:
+                for key in sorted(self.history, key=lambda k: k[2])[:2000]:
+                    del self.history[key]
+            self.lock.notify_all()
+
+    def on_static(self, msg):
+        with self.lock:
+            for t in msg.transforms:
+                self.static[(t.header.frame_id, t.child_frame_id)] = t
+            self.lock.notify_all()
+
+    def wait(self, predicate, timeout=60.0):
+        deadline = time.time() + timeout
+        with self.lock:
+            while not predicate():
+                left = deadline - time.time()
+                if left <= 0:
+                    return False
+                self.lock.wait(left)
+            return True
+
+    def now(self):
+        with self.lock:
+            return self.clocks[-1] * 1e-9 if self.clocks else 0.0
+
+    def wait_sim(self, seconds, timeout=60.0):
+        """Wait until /clock advanced by \a seconds."""
+        end = self.now() + seconds
+        return self.wait(lambda: bool(self.clocks) and self.clocks[-1] * 1e-9 >= end, timeout)
+
+    def pose(self, parent, child):
+        """(x, y, z, yaw) of parent -> child from /tf."""
+        with self.lock:
+            t = self.tf[(parent, child)].transform
+        q = t.rotation
+        yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+        return np.array([t.translation.x, t.translation.y, t.translation.z, yaw])
+
+    def base_in_map(self):
+        """map -> base_link, composed from map -> odom and odom -> base_link."""
+        a, b = self.pose("map", "odom"), self.pose("odom", "base_link")
+        c, s = math.cos(a[3]), math.sin(a[3])
+        return np.array([a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2],
+                         a[3] + b[3]])
+
+
+def start_master(env, work):
+    import rosgraph
+    start(["roscore", "-p", str(env["ROS_MASTER_URI"].rsplit(":", 1)[1])], env,
+          os.path.join(work, "roscore.log"))
+    master = rosgraph.Master("/pcl_frontier_test", master_uri=env["ROS_MASTER_URI"])
+    deadline = time.time() + 30
+    while time.time() < deadline:
+        try:
+            master.getPid()
+            return True
+        except Exception:
+            time.sleep(0.2)
+    return False
+
+
+def goal_at(x, y, frame="map", yaw=0.0):
+    from move_base_msgs.msg import MoveBaseGoal
+    goal = MoveBaseGoal()
+    goal.target_pose.header.frame_id = frame
+    goal.target_pose.pose.position.x = x
+    goal.target_pose.pose.position.y = y
+    goal.target_pose.pose.orientation.z = math.sin(yaw / 2)
+    goal.target_pose.pose.orientation.w = math.cos(yaw / 2)
+    return goal
+
+
+def send(client, goal, robot, sim_timeout=60.0):
+    """Send \a goal and wait for its end, at most \a sim_timeout simulated seconds; the final
+    state and the feedback count."""
+    feedback = []
+    client.send_goal(goal, feedback_cb=feedback.append)
+    end = robot.now() + sim_timeout
+    while robot.now() < end and not client.wait_for_result(timeout=__import__("rospy").Duration(0.1)):
+        pass
+    robot.wait_sim(0.5)  # the result and tf come on different topics: let tf catch up
+    return client.get_state(), len(feedback)
+
+
+def check_clock_tf_scans(robot, control, scan_period):
+    Check.that(robot.wait(lambda: len(robot.scan_stamps) >= 4, 60),
+               "the robot publishes scans (%d)" % len(robot.scan_stamps))
+    with robot.lock:
+        clocks = list(robot.clocks)
+        stamps = list(robot.scan_stamps)
+        msg = robot.scan
+    steps = np.diff(clocks)
+    Check.that(len(clocks) > 10 and bool(np.all(steps > 0)) and
+               bool(np.all(steps % int(round(control * 1e9)) == 0)),
+               "/clock advances in whole control periods of %g s (%d messages)" %
+               (control, len(clocks)))
+    gaps = np.diff(stamps)
+    Check.that(bool(np.all(gaps == int(round(scan_period * 1e9)))),
+               "the scans are %g s of simulated time apart (%s)" %
+               (scan_period, sorted(set((gaps * 1e-9).round(3).tolist()))))
+    Check.that(msg.header.frame_id == "os_sensor" and msg.width * msg.height > 1000,
+               "a scan is a PointCloud2 in os_sensor with %d points" % (msg.width * msg.height))
+    Check.that(robot.wait(lambda: ("map", "odom") in robot.tf and ("odom", "base_link") in robot.tf
+                          and ("base_link", "os_sensor") in robot.static, 10),
+               "tf: map -> odom and odom -> base_link on /tf, base_link -> os_sensor on /tf_static")
+    mount = robot.static[("base_link", "os_sensor")].transform.translation
+    Check.that(abs(mount.z - 0.6) < 1e-6 and mount.x == 0 and mount.y == 0,
+               "the sensor sits 0.6 m above base_link (%.3f)" % mount.z)
+
+
+def check_goals(robot, client):
+    import actionlib
+    from actionlib_msgs.msg import GoalStatus
+    state, feedback = send(client, goal_at(3.0, 2.5, yaw=1.0), robot)
+    pose = robot.base_in_map()
+    gap = math.hypot(pose[0] - 3.0, pose[1] - 2.5)
+    Check.that(state == GoalStatus.SUCCEEDED and feedback > 5 and gap < TOLERANCE and
+               abs(pose[3] - 1.0) < 1e-3,
+               "a goal at (3, 2.5) in map succeeds (state %d, %d feedbacks), base_link %.2f m "
+               "from it, heading the goal's yaw" % (state, feedback, gap))
+    state, _ = send(client, goal_at(-1.0, -2.5, "odom"), robot)
+    pose = robot.base_in_map()
+    gap = math.hypot(pose[0] + 1.0, pose[1] + 2.5)
+    Check.that(state == GoalStatus.SUCCEEDED and gap < TOLERANCE,
+               "a goal at (-1, -2.5) in odom succeeds, base_link %.2f m from it" % gap)
+    before = robot.base_in_map()
+    for name, x, y in (("into the rock", 5.75, 0.0), ("outside the room", 20.0, 0.0)):
+        state, _ = send(client, goal_at(x, y), robot)
+        Check.that(state == GoalStatus.ABORTED and "no path" in client.get_goal_status_text(),
+                   "a goal %s aborts (state %d: %s)" % (name, state,
+                                                         client.get_goal_status_text()))
+    Check.that(np.allclose(before, robot.base_in_map()), "the aborted goals left the robot still")
+    state, _ = send(client, goal_at(3.0, 0.0, "base_frame"), robot)
+    Check.that(state == GoalStatus.ABORTED and "frame" in client.get_goal_status_text(),
+               "a goal in an unknown frame aborts (%s)" % client.get_goal_status_text())
+    # Preemption: a second client's goal replaces the first one's.
+    other = actionlib.SimpleActionClient("move_base", type(client.action_client.ActionSpec()))
+    other.wait_for_server(__import__("rospy").Duration(10))
+    client.send_goal(goal_at(8.5, -2.5))
+    robot.wait_sim(1.0)
+    state, _ = send(other, goal_at(1.0, 2.5), robot)
+    pose = robot.base_in_map()
+    Check.that(client.get_state() == GoalStatus.PREEMPTED and state == GoalStatus.SUCCEEDED and
+               math.hypot(pose[0] - 1.0, pose[1] - 2.5) < TOLERANCE,
+               "a new goal preempts the active one (state %d) and is reached (state %d)" %
+               (client.get_state(), state))
+    client.send_goal(goal_at(8.5, -2.5))
+    robot.wait_sim(1.0)
+    client.cancel_goal()
+    robot.wait_sim(1.0)
+    moved = robot.base_in_map()
+    robot.wait_sim(2.0)
+    Check.that(client.get_state() == GoalStatus.PREEMPTED and
+               np.allclose(moved, robot.base_in_map()),
+               "a cancelled goal is preempted and the robot stops (state %d)" % client.get_state())
+
+
+def check_stall(robot, client):
+    import rospy
+    from actionlib_msgs.msg import GoalStatus
+    from std_srvs.srv import SetBool
+    rospy.wait_for_service("/pcl_frontier_sim_robot/stall", timeout=10)
+    stall = rospy.ServiceProxy("/pcl_frontier_sim_robot/stall", SetBool)
+    client.send_goal(goal_at(8.5, -2.5))
+    robot.wait_sim(1.0)
+    Check.that(stall(True).success, "~stall true answers success")
+    robot.wait_sim(0.5)
+    still = robot.base_in_map()
+    robot.wait_sim(5.0)
+    Check.that(client.get_state() == GoalStatus.ACTIVE and np.allclose(still, robot.base_in_map()),
+               "stalled: 5 simulated seconds later the robot has not moved and its goal is active")
+    stall(False)
+    end = robot.now() + 60
+    while robot.now() < end and not client.wait_for_result(rospy.Duration(0.1)):
+        pass
+    robot.wait_sim(0.5)
+    pose = robot.base_in_map()
+    Check.that(client.get_state() == GoalStatus.SUCCEEDED and
+               math.hypot(pose[0] - 8.5, pose[1] + 2.5) < TOLERANCE,
+               "un-stalled, the robot drives round the rock to (8.5, -2.5) (state %d, at %.2f, "
+               "%.2f)" % (client.get_state(), pose[0], pose[1]))
+
+
+def cloud_xyz(msg):
+    rows = np.frombuffer(bytes(msg.data), dtype=np.uint8).reshape(-1, msg.point_step)
+    offsets = {f.name: f.offset for f in msg.fields}
+    return np.stack([rows[:, offsets[k]:offsets[k] + 4].copy().view(np.float32)[:, 0]
+                     for k in "xyz"], axis=1).astype(np.float64)
+
+
+def place(points, pose, lift):
+    """Points of the sensor frame into the parent frame of \a pose (x, y, z, yaw) + lift."""
+    c, s = math.cos(pose[3]), math.sin(pose[3])
+    return np.stack([pose[0] + c * points[:, 0] - s * points[:, 1],
+                     pose[1] + s * points[:, 0] + c * points[:, 1],
+                     pose[2] + lift + points[:, 2]], axis=1)
+
+
+def surface_gap(points):
+    """Each point's distance to the nearest face of the room or the rock."""
+    x, y, z = points[:, 0], points[:, 1], points[:, 2]
+    room = np.min(np.abs(np.stack([x - ROOM[0], x - ROOM[1], y - ROOM[2], y - ROOM[3], z,
+                                   z - ROOM[4]])), axis=0)
+    inside = lambda v, lo, hi: np.maximum(np.maximum(lo - v, v - hi), 0)
+    rock = np.sqrt(np.square(inside(x, ROCK[0], ROCK[1])) + np.square(inside(y, ROCK[2], ROCK[3]))
+                   + np.square(inside(z, 0.0, ROCK[4])))
+    return np.minimum(room, rock)
+
+
+def check_drift(robot, client):
+    from actionlib_msgs.msg import GoalStatus
+    states = [send(client, goal_at(x, y), robot)[0] for x, y in ((3, 3), (-1, -3), (3, -3))]
+    truth, odom = robot.base_in_map(), robot.pose("odom", "base_link")
+    apart = math.hypot(truth[0] - odom[0], truth[1] - odom[1])
+    Check.that(all(s == GoalStatus.SUCCEEDED for s in states) and apart > 0.02,
+               "with ~pose_drift the goals succeed and odom -> base_link is %.3f m off the truth"
+               % apart)
+    count = len(robot.scan_stamps)
+    robot.wait(lambda: len(robot.scan_stamps) > count + 1, 30)
+    with robot.lock:
+        msg = robot.scan
+    stamp = msg.header.stamp.to_nsec()
+    keys = [("map", "odom"), ("odom", "base_link")]
+    by_stamp = robot.wait(lambda: all(k + (stamp,) in robot.history for k in keys), 10)
+    with robot.lock:
+        latest = dict(robot.tf)
+        robot.tf.update({k: robot.history[k + (stamp,)] for k in keys if k + (stamp,) in robot.history})
+        truth, odom = robot.base_in_map(), robot.pose("odom", "base_link")
+        robot.tf.update(latest)
+    points = cloud_xyz(msg)
+    gap_truth = np.percentile(surface_gap(place(points, truth, 0.6)), 95)
+    gap_odom = np.percentile(surface_gap(place(points, odom, 0.6)), 95)
+    Check.that(by_stamp and gap_truth < 0.08 and gap_odom > gap_truth,
+               "a scan placed by map -> os_sensor lies on the room (95th percentile %.3f m off "
+               "it; by odom alone %.3f m)" % (gap_truth, gap_odom))
+
+
+def check_bad_parameter(args, env, work):
+    log = os.path.join(work, "bad.log")
+    bad = start([args.robot, "__name:=bad_robot", "_speed:=-1"], env, log)
+    Check.that(bad.wait(timeout=30) == 1, "bad parameter: the node exits with 1")
+    with open(log) as f:
+        Check.that("/bad_robot/speed = -1" in f.read(),
+                   "bad parameter: the error names /bad_robot/speed and its value -1")
+
+
+def run_robot(args, env, work, room, extra):
+    return start([args.robot, "_world:=" + room, "_start:=[0.0, 0.0, 1.0]", "_rate_factor:=20",
+                  "_scan_period:=0.5", "_threads:=1"] + extra, env,
+                 os.path.join(work, "robot%d.log" % len(PROCESSES)))
+
+
+def run(args, work, env):
+    import actionlib
+    import rospy
+    from move_base_msgs.msg import MoveBaseAction
+    if not Check.that(start_master(env, work), "roscore answers"):
+        return
+    check_bad_parameter(args, env, work)
+    room = os.path.join(work, "room.ply")
+    write_room(room)
+    rospy.init_node("pcl_frontier_sim_robot_test", disable_signals=True)
+    node = run_robot(args, env, work, room, [])
+    robot = Robot()
+    client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+    if not Check.that(client.wait_for_server(rospy.Duration(30)), "the move_base server is up"):
+        return
+    check_clock_tf_scans(robot, 0.05, 0.5)
+    check_goals(robot, client)
+    check_stall(robot, client)
+    Check.that(node.poll() is None, "the robot still runs")
+    os.killpg(node.pid, signal.SIGINT)
+    node.wait(timeout=20)
+    robot.tf.clear()
+    drifting = run_robot(args, env, work, room, ["_pose_drift:=0.05", "_seed:=3"])
+    client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+    client.wait_for_server(rospy.Duration(30))
+    robot.wait(lambda: ("map", "odom") in robot.tf, 30)
+    check_drift(robot, client)
+    Check.that(drifting.poll() is None, "the drifting robot still runs")
+    rospy.signal_shutdown("done")
+
+
+def measure(args, work, env):
+    """Explore the scenario with pcl_frontier_node's goals; simulated seconds per wall second."""
+    import actionlib
+    import rospy
+    from actionlib_msgs.msg import GoalStatus
+    from geometry_msgs.msg import PoseStamped
+    from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+    if not start_master(env, work):
+        return
+    subprocess.run(["rosparam", "set", "/use_sim_time", "true"], env=env, check=True)
+    start([args.node, "__name:=pcl_frontier"], env, os.path.join(work, "frontier.log"))
+    start([args.robot, "_scenario:=" + args.measure, "_rate_factor:=0"], env,
+          os.path.join(work, "robot.log"))
+    rospy.init_node("pcl_frontier_sim_robot_measure", disable_signals=True)
+    robot = Robot()
+    latest = {}
+    rospy.Subscriber("/goal", PoseStamped, lambda m: latest.update(goal=m))
+    client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+    client.wait_for_server(rospy.Duration(60))
+    robot.wait(lambda: len(robot.scan_stamps) > 0, 120)
+    wall0, sim0, goals = time.time(), robot.now(), 0
+    while time.time() - wall0 < args.seconds:
+        if client.get_state() not in (GoalStatus.ACTIVE, GoalStatus.PENDING) and "goal" in latest:
+            goal = MoveBaseGoal()
+            goal.target_pose = latest.pop("goal")
+            client.send_goal(goal)
+            goals += 1
+        time.sleep(0.05)
+    wall, sim = time.time() - wall0, robot.now() - sim0
+    print("%s: %.1f simulated s in %.1f wall s: %.1fx real time, %d scans, %d goals" %
+          (args.measure, sim, wall, sim / wall, len(robot.scan_stamps), goals))
+    rospy.signal_shutdown("done")
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--robot", required=True, help="pcl_frontier_sim_robot")
+    parser.add_argument("--measure", help="a scenario: measure the speed there instead")
+    parser.add_argument("--node", help="pcl_frontier_node (with --measure)")
+    parser.add_argument("--seconds", type=float, default=120.0, help="wall time (--measure)")
+    args = parser.parse_args()
+
+    work = tempfile.mkdtemp(prefix="pcl_frontier_sim_robot_test_")
+    env = dict(os.environ)
+    env.update({"ROS_MASTER_URI": "http://127.0.0.1:%d" % free_port(),
+                "ROS_HOSTNAME": "127.0.0.1", "ROS_HOME": os.path.join(work, "ros_home"),
+                "ROS_LOG_DIR": os.path.join(work, "ros_log")})
+    env.pop("ROS_IP", None)
+    os.environ.update({k: env[k] for k in ("ROS_MASTER_URI", "ROS_HOSTNAME", "ROS_HOME",
+                                           "ROS_LOG_DIR")})
+    try:
+        (measure if args.measure else run)(args, work, env)
+    finally:
+        stop_all()
+        if os.environ.get("KEEP"):
+            print("kept", work)
+        else:
+            shutil.rmtree(work, ignore_errors=True)
+    print("%d failed checks" % Check.failures)
+    return 1 if Check.failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
