@@ -132,9 +132,9 @@ namespace pcl_frontier_ros
       readNumber (n, "speed", p.speed) && readNumber (n, "scan_period", p.scan_period) &&
       readNumber (n, "control_period", p.control_period) &&
       readNumber (n, "rate_factor", p.rate_factor) && readNumber (n, "pose_drift", p.pose_drift) &&
-      readNumber (n, "threads", p.threads) && readString (n, "map_frame", p.map_frame) &&
-      readString (n, "odom_frame", p.odom_frame) && readString (n, "base_frame", p.base_frame) &&
-      readString (n, "sensor_frame", p.sensor_frame));
+      readNumber (n, "goal_tolerance", p.goal_tolerance) && readNumber (n, "threads", p.threads) &&
+      readString (n, "map_frame", p.map_frame) && readString (n, "odom_frame", p.odom_frame) &&
+      readString (n, "base_frame", p.base_frame) && readString (n, "sensor_frame", p.sensor_frame));
   }
 
   bool
@@ -155,6 +155,8 @@ namespace pcl_frontier_ros
       return (bad ("scan_period", p.scan_period, "at least ~control_period (s)"));
     if (!(p.rate_factor >= 0.0) || !std::isfinite (p.rate_factor))
       return (bad ("rate_factor", p.rate_factor, ">= 0 (0: as fast as it can)"));
+    if (!(p.goal_tolerance >= 0.0) || !std::isfinite (p.goal_tolerance))
+      return (bad ("goal_tolerance", p.goal_tolerance, ">= 0 (m)"));
     if (!(p.pose_drift >= 0.0) || !std::isfinite (p.pose_drift))
       return (bad ("pose_drift", p.pose_drift, ">= 0"));
     if (!(p.noise >= 0.0) || !std::isfinite (p.noise))
@@ -508,6 +510,36 @@ namespace pcl_frontier_ros
   }
 
   bool
+  SimRobot::planTo (const Eigen::Vector3f& target, std::vector<Eigen::Vector3f>& path) const
+  {
+    if (planner_.getPath (target, path) && !path.empty ())
+      return (true);
+    const auto tolerance = static_cast<float> (parameters_.goal_tolerance);
+    if (!(tolerance > 0.f))
+      return (false);
+    // The reachable cell nearest to the target (ties: the cheaper path, then the lower cell).
+    bool found = false;
+    float best_distance = 0.f, best_cost = 0.f;
+    Eigen::Vector3f best = Eigen::Vector3f::Zero ();
+    for (const auto& cell : grid_.getTraversableCells ())
+    {
+      const float cost = planner_.costTo (cell);
+      const Eigen::Vector3f stand = grid_.standPosition (cell);
+      const float distance = (stand - target).head<2> ().norm ();
+      if (!std::isfinite (cost) || distance > tolerance)
+        continue;
+      if (!found || distance < best_distance || (distance == best_distance && cost < best_cost))
+      {
+        found = true;
+        best_distance = distance;
+        best_cost = cost;
+        best = stand;
+      }
+    }
+    return (found && planner_.getPath (best, path) && !path.empty ());
+  }
+
+  bool
   SimRobot::startGoal (const move_base_msgs::MoveBaseGoal& goal)
   {
     Eigen::Vector3f target;
@@ -526,7 +558,7 @@ namespace pcl_frontier_ros
     std::vector<Eigen::Vector3f> path;
     if (!(planner_.computeCosts (floor) ||
           planner_.computeCostsWithin (floor, static_cast<float> (blind_radius_))) ||
-        !planner_.getPath (target, path) || path.empty ())
+        !planTo (target, path))
     {
       char text[160];
       std::snprintf (text, sizeof (text), "no path from (%.2f, %.2f) to (%.2f, %.2f) in %s",

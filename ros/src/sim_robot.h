@@ -63,6 +63,10 @@ namespace pcl_frontier_ros
       /** \brief ~rate_factor: simulated seconds per wall second; 0 runs as fast as it can
         * (default 10). */
       double rate_factor = 10.0;
+      /** \brief ~goal_tolerance: when the goal's cell cannot be reached, drive to the reachable
+        * cell nearest to it within this horizontal distance, metres, as navfn's
+        * default_tolerance (default 0: only the planner's snap, GroundRobot::radius + a cell). */
+      double goal_tolerance = 0.0;
       /** \brief ~pose_drift: odometry drift, metres and degrees per square root of a metre driven,
         * as --pose-drift (default 0). */
       double pose_drift = 0.0;
@@ -144,6 +148,10 @@ namespace pcl_frontier_ros
       /** \brief Plan to \a goal; false after aborting it. */
       bool
       startGoal (const move_base_msgs::MoveBaseGoal& goal);
+      /** \brief The path to \a target, or to the reachable cell nearest to it within
+        * ~goal_tolerance; false when there is none. */
+      bool
+      planTo (const Eigen::Vector3f& target, std::vector<Eigen::Vector3f>& path) const;
       /** \brief The goal's position and yaw in odom; false when its frame is unknown. */
       bool
       goalInOdom (const geometry_msgs::PoseStamped& pose, Eigen::Vector3f& position,

@@ -14,6 +14,7 @@ checks:
 - a goal into the rock and a goal outside the room abort, and the robot does not move;
 - a second goal preempts the first one, and the robot reaches the second;
 - ~stall keeps the robot still with its goal active, and it arrives once un-stalled;
+- with ~goal_tolerance a goal beyond a wall ends on the nearest reachable floor;
 - with ~pose_drift the odometry (odom -> base_link) leaves the truth (map -> base_link) while
   the scans, placed by map -> os_sensor, still lie on the room's walls, floor and ceiling;
 - a bad parameter ends the node with exit code 1 and an error naming it and its value.
@@ -355,6 +356,14 @@ def check_drift(robot, client):
     Check.that(all(s == GoalStatus.SUCCEEDED for s in states) and apart > 0.02,
                "with ~pose_drift the goals succeed and odom -> base_link is %.3f m off the truth"
                % apart)
+    state, _ = send(client, goal_at(11.5, 3.0), robot)
+    pose = robot.base_in_map()
+    gap = math.hypot(pose[0] - 11.5, pose[1] - 3.0)
+    Check.that(state == GoalStatus.SUCCEEDED and pose[0] < ROOM[1] and gap < 3.0 + TOLERANCE,
+               "with ~goal_tolerance 3 a goal 1.5 m beyond the wall succeeds on the nearest "
+               "reachable floor, %.2f m from it" % gap)
+    state, _ = send(client, goal_at(20.0, 0.0), robot)
+    Check.that(state == GoalStatus.ABORTED, "a goal 10 m beyond the wall still aborts")
     count = len(robot.scan_stamps)
     robot.wait(lambda: len(robot.scan_stamps) > count + 1, 30)
     with robot.lock:
@@ -412,7 +421,8 @@ def run(args, work, env):
     os.killpg(node.pid, signal.SIGINT)
     node.wait(timeout=20)
     robot.tf.clear()
-    drifting = run_robot(args, env, work, room, ["_pose_drift:=0.05", "_seed:=3"])
+    drifting = run_robot(args, env, work, room, ["_pose_drift:=0.05", "_seed:=3",
+                                                  "_goal_tolerance:=3.0"])
     client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
     client.wait_for_server(rospy.Duration(30))
     robot.wait(lambda: ("map", "odom") in robot.tf, 30)
@@ -432,7 +442,7 @@ def measure(args, work, env):
         return
     subprocess.run(["rosparam", "set", "/use_sim_time", "true"], env=env, check=True)
     start([args.node, "__name:=pcl_frontier"], env, os.path.join(work, "frontier.log"))
-    start([args.robot, "_scenario:=" + args.measure, "_rate_factor:=0"], env,
+    start([args.robot, "_scenario:=" + args.measure, "_rate_factor:=0", "_goal_tolerance:=2"], env,
           os.path.join(work, "robot.log"))
     rospy.init_node("pcl_frontier_sim_robot_measure", disable_signals=True)
     robot = Robot()
