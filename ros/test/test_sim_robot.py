@@ -6,7 +6,7 @@
 Starts roscore on a free loopback port (ROS_MASTER_URI, ROS_HOME and ROS_LOG_DIR set for this
 test only, in a temporary folder), writes the room as a PLY mesh, starts the robot in it and
 checks:
-- /clock advances in whole control periods, the scans come every scan period (stamps), in the
+- /clock advances in whole control periods, at most ~rate_factor times the wall clock, the scans come every scan period (stamps), in the
   sensor frame, and tf holds map -> odom -> base_link (/tf) and base_link -> os_sensor
   (/tf_static);
 - a move_base goal to a free point of the room succeeds, with feedback on the way, and ends with
@@ -223,6 +223,14 @@ def send(client, goal, robot, sim_timeout=60.0):
     return client.get_state(), len(feedback)
 
 
+def check_rate(robot, factor):
+    wall0, sim0 = time.time(), robot.now()
+    time.sleep(3.0)
+    rate = (robot.now() - sim0) / (time.time() - wall0)
+    Check.that(0 < rate <= factor * 1.05,
+               "~rate_factor %g: simulated time runs %.1f times the wall clock" % (factor, rate))
+
+
 def check_clock_tf_scans(robot, control, scan_period):
     Check.that(robot.wait(lambda: len(robot.scan_stamps) >= 4, 60),
                "the robot publishes scans (%d)" % len(robot.scan_stamps))
@@ -415,6 +423,7 @@ def run(args, work, env):
     if not Check.that(client.wait_for_server(rospy.Duration(30)), "the move_base server is up"):
         return
     check_clock_tf_scans(robot, 0.05, 0.5)
+    check_rate(robot, 20.0)
     check_goals(robot, client)
     check_stall(robot, client)
     Check.that(node.poll() is None, "the robot still runs")
@@ -442,8 +451,13 @@ def measure(args, work, env):
         return
     subprocess.run(["rosparam", "set", "/use_sim_time", "true"], env=env, check=True)
     start([args.node, "__name:=pcl_frontier"], env, os.path.join(work, "frontier.log"))
-    start([args.robot, "_scenario:=" + args.measure, "_rate_factor:=0", "_goal_tolerance:=2"], env,
-          os.path.join(work, "robot.log"))
+    node = start([args.robot, "_scenario:=" + args.measure, "_rate_factor:=0",
+                  "_goal_tolerance:=2"], env, os.path.join(work, "robot.log"))
+
+    def cpu():
+        with open("/proc/%d/stat" % node.pid) as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
     rospy.init_node("pcl_frontier_sim_robot_measure", disable_signals=True)
     robot = Robot()
     latest = {}
@@ -451,7 +465,7 @@ def measure(args, work, env):
     client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
     client.wait_for_server(rospy.Duration(60))
     robot.wait(lambda: len(robot.scan_stamps) > 0, 120)
-    wall0, sim0, goals = time.time(), robot.now(), 0
+    wall0, sim0, cpu0, scans0, goals = time.time(), robot.now(), cpu(), len(robot.scan_stamps), 0
     while time.time() - wall0 < args.seconds:
         if client.get_state() not in (GoalStatus.ACTIVE, GoalStatus.PENDING) and "goal" in latest:
             goal = MoveBaseGoal()
@@ -459,9 +473,12 @@ def measure(args, work, env):
             client.send_goal(goal)
             goals += 1
         time.sleep(0.05)
-    wall, sim = time.time() - wall0, robot.now() - sim0
-    print("%s: %.1f simulated s in %.1f wall s: %.1fx real time, %d scans, %d goals" %
-          (args.measure, sim, wall, sim / wall, len(robot.scan_stamps), goals))
+    wall, sim, used = time.time() - wall0, robot.now() - sim0, cpu() - cpu0
+    scans = len(robot.scan_stamps) - scans0
+    print("%s: %.1f simulated s in %.1f wall s: %.1fx real time; the robot used %.1f s of CPU "
+          "(%.0f ms per scan, %.1f simulated s per CPU s); %d scans, %d goals sent" %
+          (args.measure, sim, wall, sim / wall, used, 1000 * used / max(scans, 1),
+           sim / max(used, 1e-9), scans, goals))
     rospy.signal_shutdown("done")
 
 
