@@ -15,8 +15,6 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Float64.h>
 
-#include <pcl/console/print.h>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -494,7 +492,8 @@ namespace pcl_frontier_ros
     const Eigen::Quaterniond rotation (q.w, q.x, q.y, q.z);
     Eigen::Affine3f goal = Eigen::Affine3f::Identity ();
     goal.translate (Eigen::Vector3d (p.x, p.y, p.z).cast<float> ());
-    if (rotation.norm () > 1e-9)
+    const bool oriented = rotation.norm () > 1e-9; // a zero quaternion keeps the heading
+    if (oriented)
       goal.rotate (rotation.normalized ().cast<float> ());
     const std::string& frame = pose.header.frame_id;
     if (frame.empty () || frame == parameters_.map_frame)
@@ -505,7 +504,8 @@ namespace pcl_frontier_ros
       return (false);
     position = goal.translation ();
     const Eigen::Vector3f forward = goal.rotation () * Eigen::Vector3f::UnitX ();
-    yaw = forward.head<2> ().norm () > 1e-6f ? std::atan2 (forward.y (), forward.x ()) : yaw_;
+    yaw = oriented && forward.head<2> ().norm () > 1e-6f ? std::atan2 (forward.y (), forward.x ())
+                                                         : yaw_;
     return (true);
   }
 

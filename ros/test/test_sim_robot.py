@@ -10,7 +10,8 @@ checks:
   sensor frame, and tf holds map -> odom -> base_link (/tf) and base_link -> os_sensor
   (/tf_static);
 - a move_base goal to a free point of the room succeeds, with feedback on the way, and ends with
-  map -> base_link within a cell's diagonal (0.43 m) of the goal; a goal in odom succeeds the same way;
+  map -> base_link within a cell's diagonal (0.43 m) of the goal; goals in odom and in base_link
+  succeed the same way;
 - a goal into the rock and a goal outside the room abort, and the robot does not move;
 - a second goal preempts the first one, and the robot reaches the second;
 - ~stall keeps the robot still with its goal active, and it arrives once un-stalled;
@@ -293,6 +294,15 @@ def check_goals(robot, client):
                math.hypot(pose[0] - 1.0, pose[1] - 2.5) < TOLERANCE,
                "a new goal preempts the active one (state %d) and is reached (state %d)" %
                (client.get_state(), state))
+    start_pose = robot.base_in_map()
+    c, s = math.cos(start_pose[3]), math.sin(start_pose[3])
+    want = (start_pose[0] - 2.0 * c, start_pose[1] - 2.0 * s)
+    state, _ = send(client, goal_at(-2.0, 0.0, "base_link"), robot)
+    pose = robot.base_in_map()
+    Check.that(state == GoalStatus.SUCCEEDED and
+               math.hypot(pose[0] - want[0], pose[1] - want[1]) < TOLERANCE,
+               "a goal 2 m behind the robot in base_link is reached at (%.2f, %.2f) (state %d)" %
+               (pose[0], pose[1], state))
     client.send_goal(goal_at(8.5, -2.5))
     robot.wait_sim(1.0)
     client.cancel_goal()
