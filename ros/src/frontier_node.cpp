@@ -122,10 +122,11 @@ namespace pcl_frontier_ros
     tf_buffer_ = std::make_unique<tf2_ros::Buffer> ();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener> (*tf_buffer_, node_);
     map_publisher_ = node_.advertise<sensor_msgs::PointCloud2> ("map_cloud", 1, true);
-    frontiers_publisher_ = node_.advertise<sensor_msgs::PointCloud2> ("frontiers", 1);
-    goals_publisher_ = node_.advertise<geometry_msgs::PoseArray> ("goals", 1);
-    goal_publisher_ = node_.advertise<geometry_msgs::PoseStamped> ("goal", 1);
-    markers_publisher_ = node_.advertise<visualization_msgs::MarkerArray> ("goal_markers", 1);
+    // Latched, so that a planner or RViz started after the last input still gets the latest.
+    frontiers_publisher_ = node_.advertise<sensor_msgs::PointCloud2> ("frontiers", 1, true);
+    goals_publisher_ = node_.advertise<geometry_msgs::PoseArray> ("goals", 1, true);
+    goal_publisher_ = node_.advertise<geometry_msgs::PoseStamped> ("goal", 1, true);
+    markers_publisher_ = node_.advertise<visualization_msgs::MarkerArray> ("goal_markers", 1, true);
     done_publisher_ = node_.advertise<std_msgs::Bool> ("exploration_done", 1, true);
     start_service_ = private_node_.advertiseService ("start", &FrontierNode::start, this);
     stop_service_ = private_node_.advertiseService ("stop", &FrontierNode::stop, this);
