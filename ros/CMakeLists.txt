@@ -29,6 +29,22 @@ if(TARGET pcl_frontier_sim)
   install(TARGETS pcl_frontier_voxel_node RUNTIME DESTINATION lib/pcl_frontier)
 endif()
 
+# pcl_frontier_explore: the move_base client that drives a robot to the node's goals, in place
+# of explore_lite (needs actionlib and move_base_msgs).
+if(PCL_FRONTIER_ROS_ACTIONLIB_FOUND)
+  add_executable(pcl_frontier_explore src/explore_node.cpp src/explore_client.cpp
+    src/explore_goals.cpp)
+  target_link_libraries(pcl_frontier_explore PRIVATE pcl_frontier pcl_frontier_ros::actionlib)
+  target_compile_options(pcl_frontier_explore PRIVATE -Wall -Wextra)
+  set_target_properties(pcl_frontier_explore PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier
+    INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
+  install(TARGETS pcl_frontier_explore RUNTIME DESTINATION lib/pcl_frontier)
+else()
+  message(WARNING "pcl_frontier_explore needs actionlib and move_base_msgs (libactionlib-dev, "
+    "libmove-base-msgs-dev; scripts/install_deps.sh): not built.")
+endif()
+
 add_library(pcl_frontier_nodelet MODULE src/pcl_frontier_nodelet.cpp)
 target_link_libraries(pcl_frontier_nodelet PRIVATE pcl_frontier_ros_node pcl_frontier_ros::nodelet)
 target_compile_options(pcl_frontier_nodelet PRIVATE -Wall -Wextra)
@@ -80,6 +96,18 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
       COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_launch_file.py
         $<TARGET_FILE:pcl_frontier_node> ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(ros_launch_file PROPERTIES LABELS ros)
+    # pcl_frontier_explore against a scripted move_base server, and the node's latched outputs.
+    execute_process(COMMAND ${PCL_FRONTIER_ROS_PYTHON} -c "import actionlib, move_base_msgs.msg"
+      RESULT_VARIABLE actionlib_missing OUTPUT_QUIET ERROR_QUIET)
+    if(TARGET pcl_frontier_explore AND actionlib_missing EQUAL 0)
+      add_test(NAME ros_explore_against_roscore
+        COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_explore.py
+          --node $<TARGET_FILE:pcl_frontier_node> --explore $<TARGET_FILE:pcl_frontier_explore>)
+      set_tests_properties(ros_explore_against_roscore PROPERTIES TIMEOUT 120 LABELS ros)
+    else()
+      message(WARNING "The test of pcl_frontier_explore needs python3-actionlib and "
+        "python3-move-base-msgs (scripts/install_deps.sh): not added.")
+    endif()
   else()
     message(WARNING "The ROS tests need roscore (python3-roslaunch), /usr/lib/nodelet/nodelet "
       "(libnodeletlib-tools) and /usr/bin/python3 with rospy, rosbag, numpy and the message "

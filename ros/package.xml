@@ -16,6 +16,9 @@
   <depend>visualization_msgs</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
+  <!-- pcl_frontier_explore: goals to move_base -->
+  <depend>actionlib</depend>
+  <depend>move_base_msgs</depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

@@ -17,6 +17,8 @@ packages=(
   libstd-msgs-dev libstd-srvs-dev libtf2-msgs-dev
   python3-roslaunch python3-rospy python3-rosbag python3-numpy python3-sensor-msgs
   python3-geometry-msgs python3-visualization-msgs python3-std-srvs python3-tf2-msgs
+  # pcl_frontier_explore (the move_base client) and its test's scripted move_base server.
+  libactionlib-dev libmove-base-msgs-dev python3-actionlib python3-move-base-msgs
   # The style check (scripts/check_style.sh).
   clang-format-14 git
   # The API reference (scripts/build_docs.sh).

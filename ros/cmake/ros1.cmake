@@ -55,3 +55,21 @@ if(PCL_FRONTIER_ROSCPP_FOUND AND PCL_FRONTIER_ROS_MSGS_DIR AND PCL_FRONTIER_PLUG
       pcl_frontier_ros::pluginlib ${PCL_FRONTIER_NODELETLIB_LIBRARY} ${PCL_FRONTIER_BONDCPP_LIBRARY})
   endif()
 endif()
+
+# The move_base client pcl_frontier_explore: actionlib (pkg-config) and move_base_msgs'
+# headers. Defines PCL_FRONTIER_ROS_ACTIONLIB_FOUND and, when found, pcl_frontier_ros::actionlib.
+set(PCL_FRONTIER_ROS_ACTIONLIB_FOUND FALSE)
+if(PCL_FRONTIER_ROS_FOUND)
+  pkg_check_modules(PCL_FRONTIER_ACTIONLIB QUIET IMPORTED_TARGET actionlib)
+  find_path(PCL_FRONTIER_MOVE_BASE_MSGS_DIR move_base_msgs/MoveBaseAction.h)
+  if(PCL_FRONTIER_ACTIONLIB_FOUND AND PCL_FRONTIER_MOVE_BASE_MSGS_DIR)
+    set(PCL_FRONTIER_ROS_ACTIONLIB_FOUND TRUE)
+    if(NOT TARGET pcl_frontier_ros::actionlib)
+      add_library(pcl_frontier_ros::actionlib INTERFACE IMPORTED)
+      target_link_libraries(pcl_frontier_ros::actionlib INTERFACE pcl_frontier_ros::roscpp
+        PkgConfig::PCL_FRONTIER_ACTIONLIB)
+      target_include_directories(pcl_frontier_ros::actionlib SYSTEM INTERFACE
+        ${PCL_FRONTIER_MOVE_BASE_MSGS_DIR})
+    endif()
+  endif()
+endif()

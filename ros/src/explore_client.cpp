@@ -1,0 +1,422 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "explore_client.h"
+#include "ros_helpers.h"
+
+#include <boost/make_shared.hpp>
+#include <geometry_msgs/PointStamped.h>
+#include <ros/callback_queue.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace pcl_frontier_ros
+{
+  namespace
+  {
+    /** Read the boolean \a name of \a node into \a value (left alone when unset); false after a
+      * ROS_ERROR naming the parameter and its value when it is set to something else. */
+    bool
+    readBool (const ros::NodeHandle& node, const std::string& name, bool& value)
+    {
+      XmlRpc::XmlRpcValue v;
+      if (!node.getParam (name, v))
+        return (true);
+      if (v.getType () != XmlRpc::XmlRpcValue::TypeBoolean)
+      {
+        ROS_ERROR ("pcl_frontier_explore: parameter %s = %s: expected true or false.",
+                   node.resolveName (name).c_str (), valueText (v).c_str ());
+        return (false);
+      }
+      value = static_cast<bool> (v);
+      return (true);
+    }
+
+    geometry_msgs::Point
+    toPoint (const Eigen::Vector3f& v)
+    {
+      geometry_msgs::Point p;
+      p.x = v.x ();
+      p.y = v.y ();
+      p.z = v.z ();
+      return (p);
+    }
+  } // namespace
+
+  /** \brief A call of plan() on the node's callback queue. */
+  class ExploreClient::PlanCallback : public ros::CallbackInterface
+  {
+    public:
+      explicit PlanCallback (ExploreClient* client) : client_ (client)
+      {
+      }
+
+      CallResult
+      call () override
+      {
+        client_->plan ();
+        return (Success);
+      }
+
+    private:
+      ExploreClient* client_;
+  };
+
+  ExploreClient::ExploreClient (const ros::NodeHandle& node, const ros::NodeHandle& private_node)
+    : node_ (node), private_node_ (private_node)
+  {
+  }
+
+  bool
+  ExploreClient::readParameters ()
+  {
+    ExploreParameters& p = parameters_;
+    const ros::NodeHandle& n = private_node_;
+    if (!readNumber (n, "planner_frequency", p.planner_frequency) ||
+        !readNumber (n, "progress_timeout", p.progress_timeout) ||
+        !readNumber (n, "min_progress", p.min_progress) ||
+        !readNumber (n, "goal_switch_margin", p.goal_switch_margin) ||
+        !readNumber (n, "same_goal_distance", p.same_goal_distance) ||
+        !readNumber (n, "blacklist_radius", p.blacklist_radius) ||
+        !readString (n, "robot_base_frame", p.robot_base_frame) ||
+        !readString (n, "move_base_action", p.move_base_action) ||
+        !readBool (n, "visualize", p.visualize))
+      return (false);
+    const auto check = [&n] (const char* name, double value, bool valid, const char* rule)
+    {
+      if (valid && std::isfinite (value))
+        return (true);
+      ROS_ERROR ("pcl_frontier_explore: parameter %s/%s = %g: must be %s.",
+                 n.getNamespace ().c_str (), name, value, rule);
+      return (false);
+    };
+    if (!check ("planner_frequency", p.planner_frequency, p.planner_frequency > 0.0,
+                "a finite frequency > 0 Hz") ||
+        !check ("progress_timeout", p.progress_timeout, p.progress_timeout > 0.0,
+                "a finite time > 0 s") ||
+        !check ("min_progress", p.min_progress, p.min_progress >= 0.0,
+                "a finite distance >= 0 m") ||
+        !check ("goal_switch_margin", p.goal_switch_margin, p.goal_switch_margin >= 0.0,
+                "a finite margin >= 0 frontier points") ||
+        !check ("same_goal_distance", p.same_goal_distance, p.same_goal_distance >= 0.0,
+                "a finite distance >= 0 m") ||
+        !check ("blacklist_radius", p.blacklist_radius, p.blacklist_radius >= 0.0,
+                "a finite distance >= 0 m"))
+      return (false);
+    if (p.robot_base_frame.empty () || p.move_base_action.empty ())
+    {
+      ROS_ERROR ("pcl_frontier_explore: parameter %s/%s = '': must not be empty.",
+                 n.getNamespace ().c_str (),
+                 p.robot_base_frame.empty () ? "robot_base_frame" : "move_base_action");
+      return (false);
+    }
+    return (true);
+  }
+
+  bool
+  ExploreClient::init ()
+  {
+    if (!readParameters ())
+      return (false);
+    progress_ =
+      std::make_unique<ProgressWatch> (parameters_.progress_timeout, parameters_.min_progress);
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer> ();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener> (*tf_buffer_, node_);
+    // The action's callbacks go to the node's queue, so that ros::spin serialises them with
+    // the subscriptions, the services and the timer.
+    move_base_ = std::make_unique<MoveBaseClient> (node_, parameters_.move_base_action, false);
+    blacklist_publisher_ = node_.advertise<geometry_msgs::PointStamped> ("blacklist_point", 10);
+    if (parameters_.visualize)
+      markers_publisher_ =
+        private_node_.advertise<visualization_msgs::MarkerArray> ("markers", 1, true);
+    goals_subscriber_ = node_.subscribe ("goals", 1, &ExploreClient::goalsCallback, this);
+    markers_subscriber_ =
+      node_.subscribe ("goal_markers", 1, &ExploreClient::markersCallback, this);
+    done_subscriber_ = node_.subscribe ("exploration_done", 1, &ExploreClient::doneCallback, this);
+    start_service_ = private_node_.advertiseService ("start", &ExploreClient::start, this);
+    stop_service_ = private_node_.advertiseService ("stop", &ExploreClient::stop, this);
+    timer_ = node_.createTimer (ros::Duration (1.0 / parameters_.planner_frequency),
+                                [this] (const ros::TimerEvent&)
+                                {
+                                  plan ();
+                                });
+    ROS_INFO ("pcl_frontier_explore: goals from %s to the action %s, re-planned at %g Hz "
+              "(progress_timeout %g s, goal_switch_margin %g).",
+              goals_subscriber_.getTopic ().c_str (),
+              node_.resolveName (parameters_.move_base_action).c_str (),
+              parameters_.planner_frequency, parameters_.progress_timeout,
+              parameters_.goal_switch_margin);
+    return (true);
+  }
+
+  void
+  ExploreClient::goalsCallback (const geometry_msgs::PoseArrayConstPtr& msg)
+  {
+    goals_ = msg;
+  }
+
+  void
+  ExploreClient::markersCallback (const visualization_msgs::MarkerArrayConstPtr& msg)
+  {
+    markers_ = msg;
+  }
+
+  void
+  ExploreClient::doneCallback (const std_msgs::BoolConstPtr& msg)
+  {
+    exploration_done_ = msg->data;
+    if (exploration_done_)
+      plan ();
+  }
+
+  std::vector<ExploreGoal>
+  ExploreClient::candidates () const
+  {
+    std::vector<ExploreGoal> goals;
+    if (!goals_)
+      return (goals);
+    // The node publishes per goal of rank k an arrow (ns goals, id k) at the goal's pose and
+    // its cluster's points (ns clusters, id k): the cluster size is the goal's reward.
+    std::map<int, const visualization_msgs::Marker*> arrows, clusters;
+    for (std::size_t i = 0; markers_ && i < markers_->markers.size (); ++i)
+    {
+      const visualization_msgs::Marker& m = markers_->markers[i];
+      if (m.action == visualization_msgs::Marker::ADD && m.ns == "goals")
+        arrows[m.id] = &m;
+      else if (m.action == visualization_msgs::Marker::ADD && m.ns == "clusters")
+        clusters[m.id] = &m;
+    }
+    for (std::size_t k = 0; k < goals_->poses.size (); ++k)
+    {
+      const geometry_msgs::Pose& pose = goals_->poses[k];
+      ExploreGoal g;
+      g.position =
+        Eigen::Vector3d (pose.position.x, pose.position.y, pose.position.z).cast<float> ();
+      const auto& q = pose.orientation;
+      g.orientation = Eigen::Vector4d (q.x, q.y, q.z, q.w).cast<float> ();
+      const auto arrow = arrows.find (static_cast<int> (k));
+      const auto cluster = clusters.find (static_cast<int> (k));
+      if (arrow != arrows.end () && cluster != clusters.end () &&
+          arrow->second->pose.position == pose.position)
+        g.size = static_cast<int> (cluster->second->points.size ());
+      if (!blacklist_.contains (g.position))
+        goals.push_back (g);
+    }
+    return (goals);
+  }
+
+  bool
+  ExploreClient::robotPosition (const std::string& frame, Eigen::Vector3f& robot) const
+  {
+    Eigen::Affine3f pose;
+    if (!lookUpPose (*tf_buffer_, frame, parameters_.robot_base_frame, ros::Time (0), 0.0, pose,
+                     "robot position (progress)"))
+      return (false);
+    robot = pose.translation ();
+    return (true);
+  }
+
+  void
+  ExploreClient::plan ()
+  {
+    if (!running_)
+      return;
+    if (exploration_done_)
+    {
+      cancel ();
+      running_ = false;
+      ROS_INFO ("pcl_frontier_explore: exploration done (pcl_frontier_node has no goal left); "
+                "stopped until ~start.");
+      publishMarkers ();
+      return;
+    }
+    if (!goals_)
+      return;
+    if (!move_base_->isServerConnected ())
+    {
+      ROS_WARN_THROTTLE (5.0, "pcl_frontier_explore: waiting for the move_base action server %s.",
+                         node_.resolveName (parameters_.move_base_action).c_str ());
+      return;
+    }
+    const std::string& frame = goals_->header.frame_id;
+    Eigen::Vector3f robot;
+    const bool have_robot = robotPosition (frame, robot);
+    const double now = ros::Time::now ().toSec ();
+    if (target_)
+    {
+      if (!have_robot)
+        progress_->pause (now);
+      else if (progress_->update ((target_->goal.position - robot).norm (), now))
+        giveUp (target_->active ? "no progress" : "reached, and its frontier is still there");
+    }
+    const std::vector<ExploreGoal> goals = candidates ();
+    const GoalDecision decision = chooseGoal (goals, target_ ? &target_->goal : nullptr,
+                                              have_robot ? robot : Eigen::Vector3f::Zero (),
+                                              static_cast<float> (parameters_.goal_switch_margin),
+                                              static_cast<float> (parameters_.same_goal_distance));
+    if (decision.keep || decision.index < 0)
+      return;
+    send (goals[static_cast<std::size_t> (decision.index)], frame, have_robot ? &robot : nullptr);
+  }
+
+  void
+  ExploreClient::send (const ExploreGoal& goal, const std::string& frame,
+                       const Eigen::Vector3f* robot)
+  {
+    move_base_msgs::MoveBaseGoal action;
+    action.target_pose.header.frame_id = frame;
+    action.target_pose.header.stamp = ros::Time::now ();
+    action.target_pose.pose.position = toPoint (goal.position);
+    action.target_pose.pose.orientation.x = goal.orientation[0];
+    action.target_pose.pose.orientation.y = goal.orientation[1];
+    action.target_pose.pose.orientation.z = goal.orientation[2];
+    action.target_pose.pose.orientation.w = goal.orientation[3];
+    const unsigned int sequence = ++sequence_;
+    // A new goal preempts the one move_base is on, as for any goal sent to move_base.
+    move_base_->sendGoal (action,
+                          [this, sequence] (const actionlib::SimpleClientGoalState& state,
+                                            const move_base_msgs::MoveBaseResultConstPtr&)
+                          {
+                            actionDone (sequence, state);
+                          });
+    target_ = Target{goal, frame, true};
+    progress_->start (robot ? (goal.position - *robot).norm ()
+                            : std::numeric_limits<double>::infinity (),
+                      ros::Time::now ().toSec ());
+    ROS_INFO ("pcl_frontier_explore: goal (%.2f, %.2f, %.2f) in %s sent (%d frontier points).",
+              goal.position.x (), goal.position.y (), goal.position.z (), frame.c_str (),
+              goal.size);
+    publishMarkers ();
+  }
+
+  void
+  ExploreClient::actionDone (unsigned int sequence, const actionlib::SimpleClientGoalState& state)
+  {
+    if (sequence != sequence_ || !target_)
+      return;
+    using State = actionlib::SimpleClientGoalState;
+    if (state == State::SUCCEEDED)
+    {
+      target_->active = false;
+      ROS_INFO ("pcl_frontier_explore: goal (%.2f, %.2f, %.2f) reached.",
+                target_->goal.position.x (), target_->goal.position.y (),
+                target_->goal.position.z ());
+      return;
+    }
+    if (state == State::ABORTED || state == State::REJECTED)
+    {
+      target_->active = false;
+      giveUp (state == State::ABORTED ? "move_base aborted it" : "move_base rejected it");
+      // The next goal goes out as soon as this callback returns: actionlib's SimpleActionClient
+      // marks its goal done only after the callback, so a goal sent from it would be lost.
+      node_.getCallbackQueue ()->addCallback (boost::make_shared<PlanCallback> (this));
+      return;
+    }
+    // Preempted or recalled by someone else, or lost: send the best goal at the next plan.
+    ROS_WARN ("pcl_frontier_explore: move_base ended the goal %s.", state.toString ().c_str ());
+    target_.reset ();
+    publishMarkers ();
+  }
+
+  void
+  ExploreClient::giveUp (const char* reason)
+  {
+    const Target target = *target_;
+    cancel ();
+    blacklist_.add (target.goal.position, static_cast<float> (parameters_.blacklist_radius));
+    geometry_msgs::PointStamped point;
+    point.header.frame_id = target.frame;
+    point.header.stamp = ros::Time::now ();
+    point.point = toPoint (target.goal.position);
+    blacklist_publisher_.publish (point);
+    ROS_WARN ("pcl_frontier_explore: goal (%.2f, %.2f, %.2f) blacklisted: %s.",
+              target.goal.position.x (), target.goal.position.y (), target.goal.position.z (),
+              reason);
+    publishMarkers ();
+  }
+
+  void
+  ExploreClient::cancel ()
+  {
+    if (target_ && target_->active)
+      move_base_->cancelGoal ();
+    target_.reset ();
+    ++sequence_;
+  }
+
+  bool
+  ExploreClient::start (std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response)
+  {
+    running_ = true;
+    ROS_INFO ("pcl_frontier_explore: started.");
+    plan ();
+    response.success = true;
+    response.message = running_ ? "exploring" : "exploration done: no goal left";
+    return (true);
+  }
+
+  bool
+  ExploreClient::stop (std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response)
+  {
+    const bool had_goal = target_ && target_->active;
+    cancel ();
+    running_ = false;
+    ROS_INFO ("pcl_frontier_explore: stopped%s.", had_goal ? " (goal cancelled)" : "");
+    publishMarkers ();
+    response.success = true;
+    response.message = had_goal ? "stopped: the goal is cancelled" : "stopped";
+    return (true);
+  }
+
+  void
+  ExploreClient::publishMarkers ()
+  {
+    if (!parameters_.visualize)
+      return;
+    visualization_msgs::MarkerArray markers;
+    visualization_msgs::Marker clear;
+    clear.action = visualization_msgs::Marker::DELETEALL;
+    markers.markers.push_back (clear);
+    const std::string frame = target_ ? target_->frame : (goals_ ? goals_->header.frame_id : "");
+    const ros::Time now = ros::Time::now ();
+    const auto& entries = blacklist_.getEntries ();
+    for (std::size_t i = 0; i < entries.size (); ++i)
+    {
+      visualization_msgs::Marker m;
+      m.header.frame_id = frame;
+      m.header.stamp = now;
+      m.ns = "blacklist";
+      m.id = static_cast<int> (i);
+      m.type = visualization_msgs::Marker::SPHERE;
+      m.pose.position = toPoint (entries[i].centre);
+      m.pose.orientation.w = 1.0;
+      m.scale.x = m.scale.y = m.scale.z = 2.0 * entries[i].radius;
+      m.color.r = 1.0f;
+      m.color.a = 0.4f;
+      markers.markers.push_back (m);
+    }
+    if (target_)
+    {
+      visualization_msgs::Marker m;
+      m.header.frame_id = frame;
+      m.header.stamp = now;
+      m.ns = "current_goal";
+      m.type = visualization_msgs::Marker::ARROW;
+      m.pose.position = toPoint (target_->goal.position);
+      const Eigen::Vector4f& q = target_->goal.orientation;
+      m.pose.orientation.x = q[0];
+      m.pose.orientation.y = q[1];
+      m.pose.orientation.z = q[2];
+      m.pose.orientation.w = q[3];
+      m.scale.x = 1.0;
+      m.scale.y = m.scale.z = 0.2;
+      m.color.g = 1.0f;
+      m.color.a = 1.0f;
+      markers.markers.push_back (m);
+    }
+    markers_publisher_.publish (markers);
+  }
+} // namespace pcl_frontier_ros

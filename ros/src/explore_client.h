@@ -1,0 +1,166 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+/** \file explore_client.h
+ *  \brief ExploreClient: the ROS 1 layer of pcl_frontier_explore, which drives a robot through
+ *  the move_base action to the goals that pcl_frontier_node ranks, as explore_lite does.
+ */
+#pragma once
+
+#include "explore_goals.h"
+
+#include <pcl_frontier/exploration/explorer_parameters.h>
+#include <pcl_frontier/exploration/goal_blacklist.h>
+
+#include <actionlib/client/simple_action_client.h>
+#include <geometry_msgs/PoseArray.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pcl_frontier_ros
+{
+  /** \brief The settings of pcl_frontier_explore (private parameters; doc/ros.md). Where one
+    * means what explore_lite's does, it has explore_lite's name and default. */
+  struct ExploreParameters
+  {
+      /** \brief ~planner_frequency: how often the goal is reconsidered, in Hz (> 0; default 1). */
+      double planner_frequency = 1.0;
+      /** \brief ~progress_timeout: a goal towards which the robot made no progress for this long
+        * is blacklisted, in seconds (> 0; default 30). */
+      double progress_timeout = 30.0;
+      /** \brief ~min_progress: the least decrease of the distance to the goal, below the smallest
+        * distance so far, that counts as progress, in metres (>= 0; default 0.1). */
+      double min_progress = 0.1;
+      /** \brief ~goal_switch_margin: a new best goal replaces the current one only when its
+        * utility (frontier points minus metres of travel) is higher by more than this, in
+        * frontier points (>= 0; default 10, the node's smallest cluster). */
+      double goal_switch_margin = 10.0;
+      /** \brief ~same_goal_distance: a goal of a new list within this of the current goal is the
+        * current goal's frontier, in metres (>= 0; default 1). */
+      double same_goal_distance = 1.0;
+      /** \brief ~blacklist_radius: the radius of a place the client gives up, in metres (>= 0;
+        * default ExplorerParameters::blacklist_radius, 1 m); set it to the node's. */
+      double blacklist_radius = pcl_frontier::ExplorerParameters ().blacklist_radius;
+      /** \brief ~robot_base_frame: the robot's frame, whose tf pose in the goals' frame measures
+        * progress (default base_link). */
+      std::string robot_base_frame = "base_link";
+      /** \brief ~move_base_action: the move_base action's namespace (default move_base). */
+      std::string move_base_action = "move_base";
+      /** \brief ~visualize: publish ~markers, the current goal and the blacklisted places
+        * (default false). */
+      bool visualize = false;
+  };
+
+  /** \brief ExploreClient subscribes `goals` (geometry_msgs/PoseArray, best first),
+    * `goal_markers` (the clusters' sizes) and `exploration_done` of pcl_frontier_node, sends the
+    * best goal to move_base, reconsiders it at ~planner_frequency, blacklists a goal that
+    * move_base aborts or rejects or towards which the robot makes no progress (publishing it on
+    * `blacklist_point`, so that the node drops it too), stops when exploration is done and
+    * offers ~start and ~stop. Callbacks run on one thread (ros::spin). */
+  class ExploreClient
+  {
+    public:
+      /** \brief A client on \a node (topics) and \a private_node (parameters, services); nothing
+        * is advertised or subscribed before init(). */
+      ExploreClient (const ros::NodeHandle& node, const ros::NodeHandle& private_node);
+
+      /** \brief Read and check the parameters, then advertise, subscribe and start the timer.
+        * \return false after a ROS_ERROR naming the first bad parameter and its value */
+      bool
+      init ();
+
+    private:
+      using MoveBaseClient = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
+      class PlanCallback;
+
+      /** \brief The goal being driven to. */
+      struct Target
+      {
+          ExploreGoal goal;
+          /** \brief The goals' frame, in which the goal was sent. */
+          std::string frame;
+          /** \brief Whether move_base is still on it (false once it succeeded). */
+          bool active = true;
+      };
+
+      bool
+      readParameters ();
+
+      void
+      goalsCallback (const geometry_msgs::PoseArrayConstPtr& msg);
+
+      void
+      markersCallback (const visualization_msgs::MarkerArrayConstPtr& msg);
+
+      void
+      doneCallback (const std_msgs::BoolConstPtr& msg);
+
+      void
+      actionDone (unsigned int sequence, const actionlib::SimpleClientGoalState& state);
+
+      bool
+      start (std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
+
+      bool
+      stop (std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
+
+      /** \brief Reconsider the goal: check progress, then keep the current goal or send a better
+        * one (nothing while stopped). */
+      void
+      plan ();
+
+      /** \brief The latest goals, blacklist applied, each with its cluster's size when the
+        * latest goal_markers belong to them. */
+      std::vector<ExploreGoal>
+      candidates () const;
+
+      /** \brief The robot's position in \a frame from tf (the latest pose); false when tf has
+        * none. */
+      bool
+      robotPosition (const std::string& frame, Eigen::Vector3f& robot) const;
+
+      /** \brief Blacklist the current target, cancel it when active and forget it. */
+      void
+      giveUp (const char* reason);
+
+      void
+      send (const ExploreGoal& goal, const std::string& frame, const Eigen::Vector3f* robot);
+
+      /** \brief Cancel the active goal (if any) and forget the target. */
+      void
+      cancel ();
+
+      void
+      publishMarkers ();
+
+      ros::NodeHandle node_, private_node_;
+      ExploreParameters parameters_;
+      std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+      std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+      std::unique_ptr<MoveBaseClient> move_base_;
+      ros::Subscriber goals_subscriber_, markers_subscriber_, done_subscriber_;
+      ros::Publisher blacklist_publisher_, markers_publisher_;
+      ros::ServiceServer start_service_, stop_service_;
+      ros::Timer timer_;
+      geometry_msgs::PoseArrayConstPtr goals_;
+      visualization_msgs::MarkerArrayConstPtr markers_;
+      pcl_frontier::GoalBlacklist blacklist_;
+      std::optional<Target> target_;
+      std::unique_ptr<ProgressWatch> progress_;
+      /** \brief Counts the goals sent, so that a result of a replaced goal is ignored. */
+      unsigned int sequence_ = 0;
+      bool running_ = true;
+      bool exploration_done_ = false;
+  };
+} // namespace pcl_frontier_ros

@@ -1,0 +1,93 @@
+/*
+ * pcl_frontier: exploration frontiers on sparse point-cloud maps.
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include "explore_goals.h"
+
+#include <limits>
+
+namespace pcl_frontier_ros
+{
+  float
+  goalUtility (const ExploreGoal& goal, const Eigen::Vector3f& robot)
+  {
+    return (static_cast<float> (goal.size) - (goal.position - robot).norm ());
+  }
+
+  int
+  matchGoal (const std::vector<ExploreGoal>& goals, const Eigen::Vector3f& position, float distance)
+  {
+    int best = -1;
+    float best_distance = std::numeric_limits<float>::infinity ();
+    for (std::size_t i = 0; i < goals.size (); ++i)
+    {
+      const float d = (goals[i].position - position).norm ();
+      if (d <= distance && d < best_distance)
+      {
+        best = static_cast<int> (i);
+        best_distance = d;
+      }
+    }
+    return (best);
+  }
+
+  GoalDecision
+  chooseGoal (const std::vector<ExploreGoal>& goals, const ExploreGoal* current,
+              const Eigen::Vector3f& robot, float margin, float same_goal_distance)
+  {
+    GoalDecision decision;
+    if (goals.empty ())
+    {
+      decision.keep = current != nullptr;
+      return (decision);
+    }
+    const int same = current ? matchGoal (goals, current->position, same_goal_distance) : -1;
+    if (same < 0)
+    {
+      decision.index = 0;
+      return (decision);
+    }
+    const ExploreGoal& now = goals[static_cast<std::size_t> (same)];
+    const bool sizes_known = now.size >= 0 && goals.front ().size >= 0;
+    // The current goal keeps its position; its reward is that of its cluster in the new list.
+    ExploreGoal kept = *current;
+    kept.size = now.size;
+    if (same == 0 || !sizes_known ||
+        goalUtility (goals.front (), robot) - goalUtility (kept, robot) <= margin)
+    {
+      decision.keep = true;
+      return (decision);
+    }
+    decision.index = 0;
+    return (decision);
+  }
+
+  ProgressWatch::ProgressWatch (double timeout, double min_progress)
+    : timeout_ (timeout), min_progress_ (min_progress)
+  {
+  }
+
+  void
+  ProgressWatch::start (double distance, double now)
+  {
+    best_distance_ = distance;
+    last_progress_ = now;
+  }
+
+  bool
+  ProgressWatch::update (double distance, double now)
+  {
+    if (distance <= best_distance_ - min_progress_)
+    {
+      best_distance_ = distance;
+      last_progress_ = now;
+    }
+    return (now - last_progress_ > timeout_);
+  }
+
+  void
+  ProgressWatch::pause (double now)
+  {
+    last_progress_ = now;
+  }
+} // namespace pcl_frontier_ros

@@ -1,0 +1,445 @@
+#!/usr/bin/python3
+# pcl_frontier: exploration frontiers on sparse point-cloud maps.
+# SPDX-License-Identifier: BSD-3-Clause
+"""pcl_frontier_explore and the latched outputs of pcl_frontier_node against a real roscore.
+
+Starts roscore on a free loopback port (ROS_MASTER_URI, ROS_HOME and ROS_LOG_DIR set for this
+test only, in a temporary folder), pcl_frontier_node in namespace e with ~input:=map, fed a map of
+two open tubes (each open end is one goal, so the goals are known: four, one per tube end), and
+pcl_frontier_explore in e. This process plays the robot: a scripted move_base action server
+(actionlib's SimpleActionServer, /e/move_base) that aborts, stalls (accepts and never moves) or
+drives the robot, as each step says, and the robot's tf map -> base_link. It checks:
+(e) a subscriber that connects after the last map still receives the latest frontiers, goals,
+    goal and goal_markers (latched), and they belong to the last map;
+(b) a goal whose action aborts is blacklisted (it leaves the node's goals) and the next goal is
+    sent within one planning period;
+(c) a robot that does not move has its goal blacklisted after progress_timeout (not before, and
+    within one planning period after), and the next goal is sent;
+    a robot that moves towards its goal keeps it past progress_timeout;
+(d) ~stop cancels the active goal and no goal is sent while stopped; ~start sends one within a
+    planning period;
+and at the end, once every goal is reached or blacklisted, the node says exploration_done and the
+client logs that exploration is done and sends nothing more. Every process it started is stopped
+at the end, also on failure.
+"""
+import math
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+import numpy as np
+
+PROCESSES = []
+PLANNER_FREQUENCY = 2.0  # Hz: one planning period is 0.5 s
+PROGRESS_TIMEOUT = 2.0  # s
+BLACKLIST_RADIUS = 1.0  # m, the node's and the client's default
+
+
+def start(command, env, log_path):
+    log = open(log_path, "w")
+    process = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT,
+                               start_new_session=True)
+    PROCESSES.append((process, log))
+    return process
+
+
+def stop_all():
+    for process, log in reversed(PROCESSES):
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGINT)
+            try:
+                process.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)
+                process.wait()
+        log.close()
+
+
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Check:
+    failures = 0
+
+    @staticmethod
+    def that(condition, message):
+        print(("ok    " if condition else "FAIL  ") + message, flush=True)
+        if not condition:
+            Check.failures += 1
+        return condition
+
+
+def wait_until(predicate, timeout):
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if predicate():
+            return True
+        time.sleep(0.02)
+    return predicate()
+
+
+def tube(y, x0=2.0, x1=8.0, radius=1.5, spacing=0.05):
+    """An open tube along x at height 0 and lateral offset y, its wall sampled at spacing."""
+    angles = np.arange(0.0, 2.0 * math.pi, spacing / radius)
+    xs = np.arange(x0, x1 + 1e-9, spacing)
+    a, x = np.meshgrid(angles, xs)
+    return np.stack([x.ravel(), y + radius * np.cos(a.ravel()), radius * np.sin(a.ravel())],
+                    axis=1).astype(np.float32)
+
+
+def cloud_message(points, stamp):
+    from sensor_msgs.msg import PointCloud2, PointField
+    msg = PointCloud2()
+    msg.header.frame_id = "map"
+    msg.header.stamp = stamp
+    msg.height, msg.width = 1, len(points)
+    msg.fields = [PointField(name, 4 * i, PointField.FLOAT32, 1) for i, name in enumerate("xyz")]
+    msg.point_step, msg.row_step, msg.is_dense = 12, 12 * len(points), True
+    msg.data = points.tobytes()
+    return msg
+
+
+class Robot:
+    """The robot's pose (map -> base_link on /tf at 20 Hz) and a scripted move_base server.
+
+    Each new goal takes the next behaviour of `script` ("stall" once it is empty):
+    abort: aborted at once; stall: accepted, the robot never moves; move SPEED: the robot drives
+    straight to the goal at SPEED m/s and the goal succeeds there."""
+
+    def __init__(self, action_name):
+        import actionlib
+        import rospy
+        from move_base_msgs.msg import MoveBaseAction
+        from tf2_msgs.msg import TFMessage
+        self.lock = threading.Condition()
+        self.position = np.zeros(3)
+        self.script = []
+        self.goals = []  # (receipt time, position, behaviour)
+        self.ends = []  # (time, goal number, how it ended: aborted, succeeded, cancelled, replaced)
+        self.tf = rospy.Publisher("/tf", TFMessage, queue_size=10)
+        self.running = True
+        self.tf_thread = threading.Thread(target=self.publish_tf, daemon=True)
+        self.tf_thread.start()
+        self.server = actionlib.SimpleActionServer(action_name, MoveBaseAction,
+                                                   execute_cb=self.execute, auto_start=False)
+        self.server.start()
+
+    def publish_tf(self):
+        import rospy
+        from geometry_msgs.msg import TransformStamped
+        from tf2_msgs.msg import TFMessage
+        while self.running and not rospy.is_shutdown():
+            t = TransformStamped()
+            t.header.stamp = rospy.Time.now()
+            t.header.frame_id, t.child_frame_id = "map", "base_link"
+            with self.lock:
+                t.transform.translation.x, t.transform.translation.y, \
+                    t.transform.translation.z = self.position.tolist()
+            t.transform.rotation.w = 1.0
+            self.tf.publish(TFMessage([t]))
+            time.sleep(0.05)
+
+    def end(self, number, how):
+        with self.lock:
+            self.ends.append((time.time(), number, how))
+            self.lock.notify_all()
+
+    def execute(self, goal):
+        p = goal.target_pose.pose.position
+        target = np.array([p.x, p.y, p.z])
+        with self.lock:
+            behaviour = self.script.pop(0) if self.script else "stall"
+            self.goals.append((time.time(), target, behaviour))
+            number = len(self.goals)
+            self.lock.notify_all()
+        if behaviour == "abort":
+            self.server.set_aborted()
+            self.end(number, "aborted")
+            return
+        speed = float(behaviour.split()[1]) if behaviour.startswith("move") else 0.0
+        while self.running:
+            if self.server.is_preempt_requested():
+                how = "replaced" if self.server.is_new_goal_available() else "cancelled"
+                self.server.set_preempted()
+                self.end(number, how)
+                return
+            with self.lock:
+                gap = target - self.position
+                step = min(np.linalg.norm(gap), speed * 0.05)
+                if speed > 0 and np.linalg.norm(gap) > 1e-6:
+                    self.position = self.position + gap / np.linalg.norm(gap) * step
+                arrived = speed > 0 and np.linalg.norm(target - self.position) < 1e-3
+            if arrived:
+                self.server.set_succeeded()
+                self.end(number, "succeeded")
+                return
+            time.sleep(0.05)
+
+    def wait_goals(self, n, timeout):
+        deadline = time.time() + timeout
+        with self.lock:
+            while len(self.goals) < n:
+                left = deadline - time.time()
+                if left <= 0:
+                    return False
+                self.lock.wait(left)
+            return True
+
+    def ended(self, number):
+        with self.lock:
+            return next((e for e in self.ends if e[1] == number), None)
+
+
+class Latest:
+    """The latest message of each of the node's outputs, subscribed when created."""
+
+    def __init__(self, names):
+        import rospy
+        from geometry_msgs.msg import PoseArray, PoseStamped
+        from sensor_msgs.msg import PointCloud2
+        from std_msgs.msg import Bool
+        from visualization_msgs.msg import MarkerArray
+        kinds = {"frontiers": PointCloud2, "goals": PoseArray, "goal": PoseStamped,
+                 "goal_markers": MarkerArray, "exploration_done": Bool}
+        self.lock = threading.Lock()
+        self.latest, self.count = {}, {}
+        self.subscribers = [rospy.Subscriber("/e/" + name, kinds[name], self.callback, name)
+                            for name in names]
+
+    def callback(self, msg, name):
+        with self.lock:
+            self.latest[name] = msg
+            self.count[name] = self.count.get(name, 0) + 1
+
+    def get(self, name):
+        with self.lock:
+            return self.latest.get(name)
+
+    def n(self, name):
+        with self.lock:
+            return self.count.get(name, 0)
+
+
+def positions(goals_msg):
+    return [np.array([p.position.x, p.position.y, p.position.z]) for p in goals_msg.poses]
+
+
+def start_master(env, work):
+    import rosgraph
+    start(["roscore", "-p", str(env["ROS_MASTER_URI"].rsplit(":", 1)[1])], env,
+          os.path.join(work, "roscore.log"))
+    master = rosgraph.Master("/pcl_frontier_explore_test", master_uri=env["ROS_MASTER_URI"])
+    return wait_until(lambda: _alive(master), 30.0)
+
+
+def _alive(master):
+    try:
+        master.getPid()
+        return True
+    except Exception:
+        return False
+
+
+def check_latched(map_publisher):
+    """(e): two maps, then subscribers that connect after the last one."""
+    import rospy
+    done = Latest(["exploration_done"])
+    Check.that(wait_until(lambda: map_publisher.get_num_connections() >= 1, 20.0),
+               "pcl_frontier_node subscribed /e/map_cloud_in")
+    one = tube(0.0)
+    two = np.vstack([one, tube(10.0)])
+    stamps = []
+    for k, points in enumerate((one, two)):
+        stamps.append(rospy.Time.now())
+        map_publisher.publish(cloud_message(points, stamps[-1]))
+        Check.that(wait_until(lambda: done.n("exploration_done") >= k + 1, 30.0),
+                   "map %d (%d points) answered on exploration_done" % (k + 1, len(points)))
+    time.sleep(0.5)
+    late = Latest(["frontiers", "goals", "goal", "goal_markers"])
+    got = wait_until(lambda: all(late.get(n) is not None for n in
+                                 ("frontiers", "goals", "goal", "goal_markers")), 5.0)
+    Check.that(got, "a late subscriber gets frontiers, goals, goal and goal_markers "
+               "without a new input (latched)")
+    if not got:
+        return None
+    Check.that(all(late.get(n).header.stamp == stamps[1] for n in ("frontiers", "goals", "goal")),
+               "the late messages are those of the last map (its stamp)")
+    goals = positions(late.get("goals"))
+    ends = [np.array(e) for e in ((1.0, 0.0, 0.0), (9.0, 0.0, 0.0), (1.0, 10.0, 0.0),
+                                  (9.0, 10.0, 0.0))]
+    near = [min(np.linalg.norm(g - e) for g in goals) for e in ends]
+    Check.that(len(goals) == 4 and max(near) < 0.5,
+               "the last map's four goals, one 1 m beyond each tube end (%d goals, farthest "
+               "%.2f m from its end)" % (len(goals), max(near) if near else -1))
+    Check.that(late.get("goal").pose == late.get("goals").poses[0],
+               "the latched goal is the first of the latched goals")
+    clusters = [m for m in late.get("goal_markers").markers if m.ns == "clusters"]
+    Check.that(len(clusters) == len(goals) and late.get("frontiers").width > 0,
+               "the latched markers hold one cluster per goal, the frontiers %d points"
+               % late.get("frontiers").width)
+    return late
+
+
+def in_goals(late, point):
+    return any(np.linalg.norm(g - point) < 1e-3 for g in positions(late.get("goals")))
+
+
+def check_abort(robot, late, best):
+    """(b): the first goal aborts; the next one comes within a planning period."""
+    if not Check.that(robot.wait_goals(2, 20.0), "the client sent a goal, then a second one"):
+        return
+    first_time, first, behaviour = robot.goals[0]
+    aborted = robot.ended(1)
+    second_time, second, _ = robot.goals[1]
+    Check.that(behaviour == "abort" and aborted is not None and aborted[2] == "aborted",
+               "move_base aborted the first goal (%.2f, %.2f, %.2f)" % tuple(first))
+    Check.that(np.linalg.norm(first - best) < 1e-3,
+               "the first goal sent is the node's best")
+    Check.that(second_time - aborted[0] <= 1.0 / PLANNER_FREQUENCY,
+               "the next goal was sent %.3f s after the abort (one planning period: %.1f s)"
+               % (second_time - aborted[0], 1.0 / PLANNER_FREQUENCY))
+    Check.that(np.linalg.norm(second - first) > BLACKLIST_RADIUS,
+               "the next goal is outside the aborted one's blacklisted place")
+    Check.that(wait_until(lambda: not in_goals(late, first), 3.0),
+               "the aborted goal is gone from the node's goals (blacklist_point)")
+
+
+def check_stall(robot, late):
+    """(c): the second goal stalls (the robot does not move)."""
+    sent, stalled, _ = robot.goals[1]
+    if not Check.that(robot.wait_goals(3, PROGRESS_TIMEOUT + 10.0),
+                      "a third goal after the stalled one"):
+        return
+    third_time, third, _ = robot.goals[2]
+    waited = third_time - sent
+    Check.that(PROGRESS_TIMEOUT <= waited <= PROGRESS_TIMEOUT + 1.0 / PLANNER_FREQUENCY + 0.3,
+               "the stalled goal was given up %.2f s after it was sent (progress_timeout %.1f s, "
+               "planning period %.1f s)" % (waited, PROGRESS_TIMEOUT, 1.0 / PLANNER_FREQUENCY))
+    end = robot.ended(2)
+    Check.that(end is not None and end[2] in ("cancelled", "replaced"),
+               "move_base's stalled goal was %s" % (end[2] if end else "never ended"))
+    Check.that(wait_until(lambda: not in_goals(late, stalled), 3.0),
+               "the stalled goal is gone from the node's goals")
+    Check.that(np.linalg.norm(third - stalled) > BLACKLIST_RADIUS,
+               "the third goal is outside the stalled one's blacklisted place")
+
+
+def call(service):
+    import rospy
+    from std_srvs.srv import Trigger
+    rospy.wait_for_service(service, timeout=10)
+    return rospy.ServiceProxy(service, Trigger)()
+
+
+def check_progress_and_stop(robot):
+    """A moving robot keeps its goal past progress_timeout; (d) ~stop and ~start."""
+    time.sleep(PROGRESS_TIMEOUT + 1.5)
+    Check.that(len(robot.goals) == 3 and robot.ended(3) is None,
+               "a robot that moves towards its goal (0.2 m/s) keeps it for %.1f s > "
+               "progress_timeout" % (PROGRESS_TIMEOUT + 1.5))
+    response = call("/e/pcl_frontier_explore/stop")
+    stopped = time.time()
+    Check.that(response.success, "~stop: %s" % response.message)
+    Check.that(wait_until(lambda: robot.ended(3) is not None, 2.0) and
+               robot.ended(3)[2] == "cancelled",
+               "~stop cancelled the active goal (%.2f s later)"
+               % ((robot.ended(3)[0] - stopped) if robot.ended(3) else -1))
+    time.sleep(4.0 / PLANNER_FREQUENCY)
+    Check.that(len(robot.goals) == 3, "no goal sent while stopped (%.1f s, %d planning periods)"
+               % (4.0 / PLANNER_FREQUENCY, 4))
+    response = call("/e/pcl_frontier_explore/start")
+    started = time.time()
+    Check.that(response.success, "~start: %s" % response.message)
+    Check.that(robot.wait_goals(4, 1.0 / PLANNER_FREQUENCY),
+               "~start sent a goal within a planning period (%.2f s)"
+               % ((robot.goals[3][0] - started) if len(robot.goals) > 3 else -1))
+
+
+def check_done(robot, late, client_log, goals_before):
+    """Reached goals whose frontier stays (a static map) are given up after progress_timeout;
+    when none is left the node says exploration_done and the client stops."""
+    done = Latest(["exploration_done"])
+    ok = wait_until(lambda: done.get("exploration_done") is not None and
+                    done.get("exploration_done").data, 4 * (PROGRESS_TIMEOUT + 2.0))
+    Check.that(ok, "exploration_done true once every goal is reached or blacklisted")
+    Check.that(wait_until(lambda: "exploration done" in open(client_log).read(), 3.0),
+               "the client logs that exploration is done")
+    n = len(robot.goals)
+    reached = sum(1 for e in robot.ends if e[2] == "succeeded")
+    time.sleep(3.0 / PLANNER_FREQUENCY)
+    Check.that(len(robot.goals) == n and reached >= 2,
+               "no goal after exploration is done (%d sent, %d reached; the node had %d goals)"
+               % (n, reached, goals_before))
+    Check.that(len(late.get("goals").poses) == 0, "the node's goals are empty")
+
+
+def run(env, work):
+    if not Check.that(start_master(env, work), "roscore is up"):
+        return
+    import rospy
+    from sensor_msgs.msg import PointCloud2
+    node = start([ARGS.node, "__ns:=e", "_input:=map"], env, os.path.join(work, "node.log"))
+    rospy.init_node("pcl_frontier_explore_test", disable_signals=True)
+    robot = Robot("/e/move_base")
+    map_publisher = rospy.Publisher("/e/map_cloud_in", PointCloud2, queue_size=2)
+    late = check_latched(map_publisher)
+    if late is None:
+        return
+    goals_before = len(late.get("goals").poses)
+    best = positions(late.get("goals"))[0]
+    robot.script = ["abort", "stall", "move 0.2", "move 20", "move 20", "move 20", "move 20"]
+    client_log = os.path.join(work, "explore.log")
+    client = start([ARGS.explore, "__ns:=e", "_planner_frequency:=%g" % PLANNER_FREQUENCY,
+                    "_progress_timeout:=%g" % PROGRESS_TIMEOUT, "_visualize:=true"], env,
+                   client_log)
+    check_abort(robot, late, best)
+    check_stall(robot, late)
+    check_progress_and_stop(robot)
+    check_done(robot, late, client_log, goals_before)
+    Check.that(node.poll() is None and client.poll() is None,
+               "pcl_frontier_node and pcl_frontier_explore still running")
+    robot.running = False
+    rospy.signal_shutdown("done")
+
+
+def main():
+    work = tempfile.mkdtemp(prefix="pcl_frontier_explore_test_")
+    port = free_port()
+    env = dict(os.environ)
+    env.update({"ROS_MASTER_URI": "http://127.0.0.1:%d" % port, "ROS_HOSTNAME": "127.0.0.1",
+                "ROS_HOME": os.path.join(work, "ros_home"),
+                "ROS_LOG_DIR": os.path.join(work, "ros_log"),
+                "ROSCONSOLE_STDOUT_LINE_BUFFERED": "1"})
+    env.pop("ROS_IP", None)
+    os.environ.update({k: env[k] for k in ("ROS_MASTER_URI", "ROS_HOSTNAME", "ROS_HOME",
+                                           "ROS_LOG_DIR")})
+    try:
+        run(env, work)
+    finally:
+        stop_all()
+        if Check.failures or os.environ.get("PCL_FRONTIER_TEST_LOGS"):
+            for name in ("node.log", "explore.log"):
+                path = os.path.join(work, name)
+                if os.path.exists(path):
+                    print("---- %s\n%s" % (name, open(path).read()))
+        shutil.rmtree(work, ignore_errors=True)
+    print("%d failed checks" % Check.failures)
+    return 1 if Check.failures else 0
+
+
+if __name__ == "__main__":
+    import argparse
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--node", required=True, help="pcl_frontier_node")
+    parser.add_argument("--explore", required=True, help="pcl_frontier_explore")
+    ARGS = parser.parse_args()
+    sys.exit(main())
