@@ -115,23 +115,42 @@ class Robot:
     abort: aborted at once; stall: accepted, the robot never moves; move SPEED: the robot drives
     straight to the goal at SPEED m/s and the goal succeeds there."""
 
-    def __init__(self, action_name):
+    def __init__(self, action_name, frame="base_link"):
         import actionlib
         import rospy
         from move_base_msgs.msg import MoveBaseAction
         from tf2_msgs.msg import TFMessage
         self.lock = threading.Condition()
         self.position = np.zeros(3)
+        self.frame = frame
         self.script = []
-        self.goals = []  # (receipt time, position, behaviour)
+        self.goals = []  # (receipt time, position, behaviour, the goal's stamp)
         self.ends = []  # (time, goal number, how it ended: aborted, succeeded, cancelled, replaced)
         self.tf = rospy.Publisher("/tf", TFMessage, queue_size=10)
+        # When each goal reached the action's goal topic: the server's execute thread takes a
+        # new goal up to 0.1 s later.
+        from move_base_msgs.msg import MoveBaseActionGoal
+        self.arrivals = []
+        self.arrivals_subscriber = rospy.Subscriber(action_name + "/goal", MoveBaseActionGoal,
+                                                    self.arrived)
         self.running = True
         self.tf_thread = threading.Thread(target=self.publish_tf, daemon=True)
         self.tf_thread.start()
         self.server = actionlib.SimpleActionServer(action_name, MoveBaseAction,
                                                    execute_cb=self.execute, auto_start=False)
         self.server.start()
+
+    def arrived(self, msg):
+        p = msg.goal.target_pose.pose.position
+        with self.lock:
+            self.arrivals.append((time.time(), np.array([p.x, p.y, p.z])))
+
+    def sent_time(self, n):
+        """When goal n (1-based) reached the goal topic (its execution start if not seen)."""
+        with self.lock:
+            start, target = self.goals[n - 1][:2]
+            times = [t for t, p in self.arrivals if t <= start and np.allclose(p, target)]
+            return times[-1] if times else start
 
     def publish_tf(self):
         import rospy
@@ -140,7 +159,7 @@ class Robot:
         while self.running and not rospy.is_shutdown():
             t = TransformStamped()
             t.header.stamp = rospy.Time.now()
-            t.header.frame_id, t.child_frame_id = "map", "base_link"
+            t.header.frame_id, t.child_frame_id = "map", self.frame
             with self.lock:
                 t.transform.translation.x, t.transform.translation.y, \
                     t.transform.translation.z = self.position.tolist()
@@ -158,7 +177,7 @@ class Robot:
         target = np.array([p.x, p.y, p.z])
         with self.lock:
             behaviour = self.script.pop(0) if self.script else "stall"
-            self.goals.append((time.time(), target, behaviour))
+            self.goals.append((time.time(), target, behaviour, goal.target_pose.header.stamp))
             number = len(self.goals)
             self.lock.notify_all()
         if behaviour == "abort":
@@ -297,9 +316,9 @@ def check_abort(robot, late, best):
     """(b): the first goal aborts; the next one comes within a planning period."""
     if not Check.that(robot.wait_goals(2, 20.0), "the client sent a goal, then a second one"):
         return
-    first_time, first, behaviour = robot.goals[0]
+    _, first, behaviour, _ = robot.goals[0]
     aborted = robot.ended(1)
-    second_time, second, _ = robot.goals[1]
+    second_time, second = robot.sent_time(2), robot.goals[1][1]
     Check.that(behaviour == "abort" and aborted is not None and aborted[2] == "aborted",
                "move_base aborted the first goal (%.2f, %.2f, %.2f)" % tuple(first))
     Check.that(np.linalg.norm(first - best) < 1e-3,
@@ -315,11 +334,11 @@ def check_abort(robot, late, best):
 
 def check_stall(robot, late):
     """(c): the second goal stalls (the robot does not move)."""
-    sent, stalled, _ = robot.goals[1]
+    sent, stalled = robot.sent_time(2), robot.goals[1][1]
     if not Check.that(robot.wait_goals(3, PROGRESS_TIMEOUT + 10.0),
                       "a third goal after the stalled one"):
         return
-    third_time, third, _ = robot.goals[2]
+    third_time, third = robot.sent_time(3), robot.goals[2][1]
     waited = third_time - sent
     Check.that(PROGRESS_TIMEOUT <= waited <= PROGRESS_TIMEOUT + 1.0 / PLANNER_FREQUENCY + 0.3,
                "the stalled goal was given up %.2f s after it was sent (progress_timeout %.1f s, "
@@ -346,8 +365,8 @@ def check_progress_and_stop(robot):
     Check.that(len(robot.goals) == 3 and robot.ended(3) is None,
                "a robot that moves towards its goal (0.2 m/s) keeps it for %.1f s > "
                "progress_timeout" % (PROGRESS_TIMEOUT + 1.5))
-    response = call("/e/pcl_frontier_explore/stop")
     stopped = time.time()
+    response = call("/e/pcl_frontier_explore/stop")
     Check.that(response.success, "~stop: %s" % response.message)
     Check.that(wait_until(lambda: robot.ended(3) is not None, 2.0) and
                robot.ended(3)[2] == "cancelled",
@@ -356,12 +375,13 @@ def check_progress_and_stop(robot):
     time.sleep(4.0 / PLANNER_FREQUENCY)
     Check.that(len(robot.goals) == 3, "no goal sent while stopped (%.1f s, %d planning periods)"
                % (4.0 / PLANNER_FREQUENCY, 4))
-    response = call("/e/pcl_frontier_explore/start")
     started = time.time()
+    response = call("/e/pcl_frontier_explore/start")
     Check.that(response.success, "~start: %s" % response.message)
-    Check.that(robot.wait_goals(4, 1.0 / PLANNER_FREQUENCY),
-               "~start sent a goal within a planning period (%.2f s)"
-               % ((robot.goals[3][0] - started) if len(robot.goals) > 3 else -1))
+    Check.that(robot.wait_goals(4, 1.0 / PLANNER_FREQUENCY) and
+               robot.sent_time(4) - started <= 1.0 / PLANNER_FREQUENCY,
+               "~start sent a goal within a planning period (%.3f s after the call)"
+               % ((robot.sent_time(4) - started) if len(robot.goals) > 3 else -1))
 
 
 def check_done(robot, late, client_log, goals_before):
@@ -380,6 +400,121 @@ def check_done(robot, late, client_log, goals_before):
                "no goal after exploration is done (%d sent, %d reached; the node had %d goals)"
                % (n, reached, goals_before))
     Check.that(len(late.get("goals").poses) == 0, "the node's goals are empty")
+
+
+class Clock:
+    """Simulated time on /clock, advancing `rate` simulated seconds per wall second."""
+
+    def __init__(self, start):
+        import rospy
+        from rosgraph_msgs.msg import Clock as ClockMsg
+        self.publisher = rospy.Publisher("/clock", ClockMsg, queue_size=10)
+        self.now, self.rate, self.running = start, 1.0, True
+        self.lock = threading.Lock()
+        threading.Thread(target=self.loop, daemon=True).start()
+
+    def loop(self):
+        import rospy
+        from rosgraph_msgs.msg import Clock as ClockMsg
+        while self.running:
+            with self.lock:
+                self.now += 0.01 * self.rate
+                msg = ClockMsg(clock=rospy.Time.from_sec(self.now))
+            self.publisher.publish(msg)
+            time.sleep(0.01)
+
+    def set_rate(self, rate):
+        with self.lock:
+            self.rate = rate
+
+
+class ScriptedGoals:
+    """A scripted pcl_frontier_node in namespace s: goals, goal_markers (the clusters' sizes, as
+    the node publishes them) and exploration_done, latched."""
+
+    def __init__(self):
+        import rospy
+        from geometry_msgs.msg import PoseArray
+        from std_msgs.msg import Bool
+        from visualization_msgs.msg import MarkerArray
+        self.goals = rospy.Publisher("/s/goals", PoseArray, queue_size=1, latch=True)
+        self.markers = rospy.Publisher("/s/goal_markers", MarkerArray, queue_size=1, latch=True)
+        self.done = rospy.Publisher("/s/exploration_done", Bool, queue_size=1, latch=True)
+
+    def publish(self, goals):
+        """goals: (x, y, z, size) best first."""
+        import rospy
+        from geometry_msgs.msg import Point, Pose, PoseArray
+        from visualization_msgs.msg import Marker, MarkerArray
+        poses = PoseArray()
+        poses.header.frame_id, poses.header.stamp = "map", rospy.Time.now()
+        markers = MarkerArray(markers=[Marker(action=Marker.DELETEALL)])
+        for k, (x, y, z, size) in enumerate(goals):
+            pose = Pose()
+            pose.position.x, pose.position.y, pose.position.z = x, y, z
+            pose.orientation.w = 1.0
+            poses.poses.append(pose)
+            markers.markers.append(Marker(ns="goals", id=k, type=Marker.ARROW, pose=pose))
+            markers.markers.append(Marker(ns="clusters", id=k, type=Marker.POINTS,
+                                          points=[Point(x, y, z)] * size))
+        self.markers.publish(markers)
+        self.goals.publish(poses)
+
+
+def check_margin_and_sim_time(env, work):
+    """A scripted goals list: a better goal replaces the current one only beyond
+    goal_switch_margin; progress_timeout counts simulated time; exploration_done stops."""
+    import rospy
+    from geometry_msgs.msg import PointStamped
+    rospy.set_param("/use_sim_time", True)
+    clock = Clock(100.0)
+    robot = Robot("/s/move_base", "s_base_link")
+    scripted = ScriptedGoals()
+    blacklisted = []
+    rospy.Subscriber("/s/blacklist_point", PointStamped, lambda m: blacklisted.append(m))
+    timeout = 20.0  # simulated seconds
+    client_log = os.path.join(work, "explore_s.log")
+    start([ARGS.explore, "__ns:=s", "_planner_frequency:=%g" % PLANNER_FREQUENCY,
+           "_progress_timeout:=%g" % timeout, "_robot_base_frame:=s_base_link"], env, client_log)
+    period = 1.0 / PLANNER_FREQUENCY
+    a, b = (5.0, 0.0, 0.0), (0.0, 7.0, 0.0)
+    scripted.publish([a + (50,)])
+    if not Check.that(robot.wait_goals(1, 20.0), "scripted goals: the client sent the goal A"):
+        return
+    # From the robot at the origin: A's utility 50 - 5 = 45, B's 58 - 7 = 51 (+6) or 70 - 7 = 63
+    # (+18); the default margin is 10 points.
+    scripted.publish([b + (58,), a + (50,)])
+    time.sleep(3 * period)
+    Check.that(len(robot.goals) == 1, "a best goal better by 6 points (margin 10) does not "
+               "replace the current one (%d goals sent in %d periods)" % (len(robot.goals), 3))
+    published = time.time()
+    scripted.publish([b + (70,), a + (50,)])
+    Check.that(robot.wait_goals(2, period + 0.5) and
+               robot.sent_time(2) - published <= period + 0.1 and
+               np.linalg.norm(robot.goals[1][1] - np.array(b)) < 1e-6,
+               "a best goal better by 18 points replaces it within a planning period (%.2f s)"
+               % ((robot.sent_time(2) - published) if len(robot.goals) > 1 else -1))
+    if len(robot.goals) < 2:
+        return
+    clock.set_rate(10.0)
+    got = robot.wait_goals(3, 2.0 * timeout / 10.0 + 2.0)
+    if Check.that(got, "the stalled goal B was given up with the clock at 10x"):
+        sim_gap = (robot.goals[2][3] - robot.goals[1][3]).to_sec()
+        wall_gap = robot.goals[2][0] - robot.goals[1][0]
+        Check.that(timeout <= sim_gap <= timeout + period + 1.0 and wall_gap < timeout / 2.0,
+                   "progress_timeout counts simulated time: B given up after %.2f simulated s "
+                   "(%.2f wall s; progress_timeout %.0f s)" % (sim_gap, wall_gap, timeout))
+        Check.that(len(blacklisted) == 1 and blacklisted[0].header.frame_id == "map" and
+                   (blacklisted[0].point.x, blacklisted[0].point.y) == b[:2],
+                   "B was published on blacklist_point, in frame map")
+    from std_msgs.msg import Bool
+    scripted.done.publish(Bool(data=True))
+    Check.that(wait_until(lambda: robot.ended(3) is not None, 3.0) and
+               robot.ended(3)[2] == "cancelled" and
+               wait_until(lambda: "exploration done" in open(client_log).read(), 3.0),
+               "exploration_done cancels the active goal, and the client logs it")
+    clock.running = False
+    robot.running = False
 
 
 def run(env, work):
@@ -408,6 +543,7 @@ def run(env, work):
     Check.that(node.poll() is None and client.poll() is None,
                "pcl_frontier_node and pcl_frontier_explore still running")
     robot.running = False
+    check_margin_and_sim_time(env, work)
     rospy.signal_shutdown("done")
 
 
@@ -427,7 +563,7 @@ def main():
     finally:
         stop_all()
         if Check.failures or os.environ.get("PCL_FRONTIER_TEST_LOGS"):
-            for name in ("node.log", "explore.log"):
+            for name in ("node.log", "explore.log", "explore_s.log"):
                 path = os.path.join(work, name)
                 if os.path.exists(path):
                     print("---- %s\n%s" % (name, open(path).read()))
