@@ -138,6 +138,8 @@ namespace pcl_frontier_ros
     done_subscriber_ = node_.subscribe ("exploration_done", 1, &ExploreClient::doneCallback, this);
     start_service_ = private_node_.advertiseService ("start", &ExploreClient::start, this);
     stop_service_ = private_node_.advertiseService ("stop", &ExploreClient::stop, this);
+    clear_service_ =
+      private_node_.advertiseService ("clear_blacklist", &ExploreClient::clearBlacklist, this);
     timer_ = node_.createTimer (ros::Duration (1.0 / parameters_.planner_frequency),
                                 [this] (const ros::TimerEvent&)
                                 {
@@ -368,6 +370,19 @@ namespace pcl_frontier_ros
     publishMarkers ();
     response.success = true;
     response.message = had_goal ? "stopped: the goal is cancelled" : "stopped";
+    return (true);
+  }
+
+  bool
+  ExploreClient::clearBlacklist (std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response)
+  {
+    const std::size_t cleared = blacklist_.size ();
+    blacklist_.clear ();
+    publishMarkers ();
+    response.success = true;
+    response.message =
+      "cleared " + std::to_string (cleared) +
+      " places given up here (pcl_frontier_node's ~clear_blacklist clears its own)";
     return (true);
   }
 

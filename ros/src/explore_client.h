@@ -67,7 +67,7 @@ namespace pcl_frontier_ros
     * best goal to move_base, reconsiders it at ~planner_frequency, blacklists a goal that
     * move_base aborts or rejects or towards which the robot makes no progress (publishing it on
     * `blacklist_point`, so that the node drops it too), stops when exploration is done and
-    * offers ~start and ~stop. Callbacks run on one thread (ros::spin). */
+    * offers ~start, ~stop and ~clear_blacklist. Callbacks run on one thread (ros::spin). */
   class ExploreClient
   {
     public:
@@ -115,6 +115,9 @@ namespace pcl_frontier_ros
       bool
       stop (std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
 
+      bool
+      clearBlacklist (std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
+
       /** \brief Reconsider the goal: check progress, then keep the current goal or send a better
         * one (nothing while stopped). */
       void
@@ -151,7 +154,7 @@ namespace pcl_frontier_ros
       std::unique_ptr<MoveBaseClient> move_base_;
       ros::Subscriber goals_subscriber_, markers_subscriber_, done_subscriber_;
       ros::Publisher blacklist_publisher_, markers_publisher_;
-      ros::ServiceServer start_service_, stop_service_;
+      ros::ServiceServer start_service_, stop_service_, clear_service_;
       ros::Timer timer_;
       geometry_msgs::PoseArrayConstPtr goals_;
       visualization_msgs::MarkerArrayConstPtr markers_;

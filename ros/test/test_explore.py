@@ -18,8 +18,13 @@ drives the robot, as each step says, and the robot's tf map -> base_link. It che
     a robot that moves towards its goal keeps it past progress_timeout;
 (d) ~stop cancels the active goal and no goal is sent while stopped; ~start sends one within a
     planning period;
-and at the end, once every goal is reached or blacklisted, the node says exploration_done and the
-client logs that exploration is done and sends nothing more. Every process it started is stopped
+once every goal is reached or blacklisted, the node says exploration_done and the client logs
+that exploration is done and sends nothing more; after both ~clear_blacklist, ~start resumes.
+Then, with a scripted goals list in namespace s (a second client, on simulated time from a
+/clock this process publishes): a best goal better than the current one by less than
+~goal_switch_margin does not replace it, one better by more does within a planning period;
+progress_timeout counts simulated seconds; the given-up goal goes out on blacklist_point;
+exploration_done cancels the active goal. Every process it started is stopped
 at the end, also on failure.
 """
 import math
@@ -400,6 +405,20 @@ def check_done(robot, late, client_log, goals_before):
                "no goal after exploration is done (%d sent, %d reached; the node had %d goals)"
                % (n, reached, goals_before))
     Check.that(len(late.get("goals").poses) == 0, "the node's goals are empty")
+    # Retry the given-up places: clear both blacklists; the client waits for ~start.
+    Check.that(call("/e/pcl_frontier/clear_blacklist").success and
+               call("/e/pcl_frontier_explore/clear_blacklist").success,
+               "the node's and the client's ~clear_blacklist")
+    Check.that(wait_until(lambda: len(late.get("goals").poses) == goals_before, 3.0),
+               "the node's goals are back")
+    time.sleep(2.0 / PLANNER_FREQUENCY)
+    Check.that(len(robot.goals) == n, "no goal before ~start")
+    started = time.time()
+    call("/e/pcl_frontier_explore/start")
+    Check.that(robot.wait_goals(n + 1, 1.0 / PLANNER_FREQUENCY) and
+               robot.sent_time(n + 1) - started <= 1.0 / PLANNER_FREQUENCY,
+               "~start after exploration was done sends a goal again")
+    call("/e/pcl_frontier_explore/stop")
 
 
 class Clock:
