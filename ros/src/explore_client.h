@@ -44,8 +44,9 @@ namespace pcl_frontier_ros
       double min_progress = 0.1;
       /** \brief ~goal_switch_margin: a new best goal replaces the current one only when its
         * utility (frontier points minus metres of travel) is higher by more than this, in
-        * frontier points (>= 0; default 10, the node's smallest cluster). */
-      double goal_switch_margin = 10.0;
+        * frontier points (>= 0; default ExplorerParameters::min_cluster_size, 10: the node's
+        * smallest cluster). */
+      double goal_switch_margin = pcl_frontier::ExplorerParameters ().min_cluster_size;
       /** \brief ~same_goal_distance: a goal of a new list within this of the current goal is the
         * current goal's frontier, in metres (>= 0; default 1). */
       double same_goal_distance = 1.0;

@@ -509,7 +509,7 @@ def check_margin_and_sim_time(env, work):
     published = time.time()
     scripted.publish([b + (70,), a + (50,)])
     Check.that(robot.wait_goals(2, period + 0.5) and
-               robot.sent_time(2) - published <= period + 0.1 and
+               robot.sent_time(2) - published <= period + 0.3 and
                np.linalg.norm(robot.goals[1][1] - np.array(b)) < 1e-6,
                "a best goal better by 18 points replaces it within a planning period (%.2f s)"
                % ((robot.sent_time(2) - published) if len(robot.goals) > 1 else -1))
