@@ -79,6 +79,7 @@ namespace pcl_frontier_ros
         !readNumber (n, "progress_timeout", p.progress_timeout) ||
         !readNumber (n, "min_progress", p.min_progress) ||
         !readNumber (n, "goal_switch_margin", p.goal_switch_margin) ||
+        !readNumber (n, "max_visits", p.max_visits) ||
         !readNumber (n, "same_goal_distance", p.same_goal_distance) ||
         !readNumber (n, "blacklist_radius", p.blacklist_radius) ||
         !readString (n, "robot_base_frame", p.robot_base_frame) ||
@@ -101,6 +102,7 @@ namespace pcl_frontier_ros
                 "a finite distance >= 0 m") ||
         !check ("goal_switch_margin", p.goal_switch_margin, p.goal_switch_margin >= 0.0,
                 "a finite margin >= 0 frontier points") ||
+        !check ("max_visits", p.max_visits, p.max_visits >= 1, "an integer >= 1") ||
         !check ("same_goal_distance", p.same_goal_distance, p.same_goal_distance >= 0.0,
                 "a finite distance >= 0 m") ||
         !check ("blacklist_radius", p.blacklist_radius, p.blacklist_radius >= 0.0,
@@ -252,16 +254,31 @@ namespace pcl_frontier_ros
       if (!have_robot)
         progress_->pause (now);
       else if (progress_->update ((target_->goal.position - robot).norm (), now))
-        giveUp (target_->active ? "no progress" : "reached, and its frontier is still there");
+        giveUp ("no progress");
     }
-    const std::vector<ExploreGoal> goals = candidates ();
+    std::vector<ExploreGoal> goals = candidates ();
     const GoalDecision decision = chooseGoal (goals, target_ ? &target_->goal : nullptr,
                                               have_robot ? robot : Eigen::Vector3f::Zero (),
                                               static_cast<float> (parameters_.goal_switch_margin),
                                               static_cast<float> (parameters_.same_goal_distance));
     if (decision.keep || decision.index < 0)
       return;
-    send (goals[static_cast<std::size_t> (decision.index)], frame, have_robot ? &robot : nullptr);
+    // A place reached max_visits times that is still the best is a frontier the robot cannot
+    // close from there: give it up and take the next.
+    auto next = goals.begin () + decision.index;
+    for (; next != goals.end (); ++next)
+    {
+      if (blacklist_.contains (next->position))
+        continue;
+      const int visits = visitCount (next->position);
+      if (visits < parameters_.max_visits)
+        break;
+      blacklistPlace (next->position, frame,
+                      "reached " + std::to_string (visits) +
+                        " times, and its frontier is still there");
+    }
+    if (next != goals.end ())
+      send (*next, frame, have_robot ? &robot : nullptr);
   }
 
   void
@@ -302,10 +319,13 @@ namespace pcl_frontier_ros
     using State = actionlib::SimpleClientGoalState;
     if (state == State::SUCCEEDED)
     {
-      target_->active = false;
-      ROS_INFO ("pcl_frontier_explore: goal (%.2f, %.2f, %.2f) reached.",
+      // The next plan chooses afresh from the goals the robot's new scans give.
+      const int visits = ++visitsAt (target_->goal.position);
+      ROS_INFO ("pcl_frontier_explore: goal (%.2f, %.2f, %.2f) reached (%d of %d visits).",
                 target_->goal.position.x (), target_->goal.position.y (),
-                target_->goal.position.z ());
+                target_->goal.position.z (), visits, parameters_.max_visits);
+      target_.reset ();
+      publishMarkers ();
       return;
     }
     if (state == State::ABORTED || state == State::REJECTED)
@@ -328,16 +348,41 @@ namespace pcl_frontier_ros
   {
     const Target target = *target_;
     cancel ();
-    blacklist_.add (target.goal.position, static_cast<float> (parameters_.blacklist_radius));
+    blacklistPlace (target.goal.position, target.frame, reason);
+  }
+
+  void
+  ExploreClient::blacklistPlace (const Eigen::Vector3f& position, const std::string& frame,
+                                 const std::string& reason)
+  {
+    blacklist_.add (position, static_cast<float> (parameters_.blacklist_radius));
     geometry_msgs::PointStamped point;
-    point.header.frame_id = target.frame;
+    point.header.frame_id = frame;
     point.header.stamp = ros::Time::now ();
-    point.point = toPoint (target.goal.position);
+    point.point = toPoint (position);
     blacklist_publisher_.publish (point);
-    ROS_WARN ("pcl_frontier_explore: goal (%.2f, %.2f, %.2f) blacklisted: %s.",
-              target.goal.position.x (), target.goal.position.y (), target.goal.position.z (),
-              reason);
+    ROS_WARN ("pcl_frontier_explore: goal (%.2f, %.2f, %.2f) blacklisted: %s.", position.x (),
+              position.y (), position.z (), reason.c_str ());
     publishMarkers ();
+  }
+
+  int
+  ExploreClient::visitCount (const Eigen::Vector3f& position) const
+  {
+    for (const auto& v : visits_)
+      if ((v.position - position).norm () <= static_cast<float> (parameters_.blacklist_radius))
+        return (v.count);
+    return (0);
+  }
+
+  int&
+  ExploreClient::visitsAt (const Eigen::Vector3f& position)
+  {
+    for (auto& v : visits_)
+      if ((v.position - position).norm () <= static_cast<float> (parameters_.blacklist_radius))
+        return (v.count);
+    visits_.push_back (Visit{position, 0});
+    return (visits_.back ().count);
   }
 
   void
@@ -378,6 +423,7 @@ namespace pcl_frontier_ros
   {
     const std::size_t cleared = blacklist_.size ();
     blacklist_.clear ();
+    visits_.clear ();
     publishMarkers ();
     response.success = true;
     response.message =

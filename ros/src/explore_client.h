@@ -47,6 +47,10 @@ namespace pcl_frontier_ros
         * frontier points (>= 0; default ExplorerParameters::min_cluster_size, 10: the node's
         * smallest cluster). */
       double goal_switch_margin = pcl_frontier::ExplorerParameters ().min_cluster_size;
+      /** \brief ~max_visits: a goal reached this many times that is still the best is given up:
+        * its frontier stayed, a shadow the sensor cannot close from there (>= 1; default 2, as
+        * the autonomous loop of pcl_frontier_explore_sim). */
+      int max_visits = 2;
       /** \brief ~same_goal_distance: a goal of a new list within this of the current goal is the
         * current goal's frontier, in metres (>= 0; default 1). */
       double same_goal_distance = 1.0;
@@ -91,8 +95,15 @@ namespace pcl_frontier_ros
           ExploreGoal goal;
           /** \brief The goals' frame, in which the goal was sent. */
           std::string frame;
-          /** \brief Whether move_base is still on it (false once it succeeded). */
+          /** \brief Whether move_base is still on it (false once it ended). */
           bool active = true;
+      };
+
+      /** \brief A place reached as a goal (within blacklist_radius), and how often. */
+      struct Visit
+      {
+          Eigen::Vector3f position;
+          int count = 0;
       };
 
       bool
@@ -138,6 +149,20 @@ namespace pcl_frontier_ros
       void
       giveUp (const char* reason);
 
+      /** \brief Blacklist the place \a position of \a frame here and in pcl_frontier_node
+        * (blacklist_point), with a warning that gives \a reason. */
+      void
+      blacklistPlace (const Eigen::Vector3f& position, const std::string& frame,
+                      const std::string& reason);
+
+      /** \brief The visit count of the place at \a position (a new place when none is near). */
+      int&
+      visitsAt (const Eigen::Vector3f& position);
+
+      /** \brief How often the place at \a position was reached (0 for a new place). */
+      int
+      visitCount (const Eigen::Vector3f& position) const;
+
       void
       send (const ExploreGoal& goal, const std::string& frame, const Eigen::Vector3f* robot);
 
@@ -162,6 +187,7 @@ namespace pcl_frontier_ros
       pcl_frontier::GoalBlacklist blacklist_;
       std::optional<Target> target_;
       std::unique_ptr<ProgressWatch> progress_;
+      std::vector<Visit> visits_;
       /** \brief Counts the goals sent, so that a result of a replaced goal is ignored. */
       unsigned int sequence_ = 0;
       bool running_ = true;

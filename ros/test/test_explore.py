@@ -18,8 +18,10 @@ drives the robot, as each step says, and the robot's tf map -> base_link. It che
     a robot that moves towards its goal keeps it past progress_timeout;
 (d) ~stop cancels the active goal and no goal is sent while stopped; ~start sends one within a
     planning period;
-once every goal is reached or blacklisted, the node says exploration_done and the client logs
-that exploration is done and sends nothing more; after both ~clear_blacklist, ~start resumes.
+a goal reached max_visits (2) times whose frontier stays (the map is static) is given up at the
+next plan; once every goal is reached or blacklisted, the node says exploration_done and the
+client logs that exploration is done and sends nothing more; after both ~clear_blacklist,
+~start resumes.
 Then, with a scripted goals list in namespace s (a second client, on simulated time from a
 /clock this process publishes): a best goal better than the current one by less than
 ~goal_switch_margin does not replace it, one better by more does within a planning period;
@@ -390,20 +392,31 @@ def check_progress_and_stop(robot):
 
 
 def check_done(robot, late, client_log, goals_before):
-    """Reached goals whose frontier stays (a static map) are given up after progress_timeout;
-    when none is left the node says exploration_done and the client stops."""
+    """On a static map a reached goal's frontier stays: the goal is sent again, and reached
+    max_visits (2) times it is given up at the next plan. When none is left the node says
+    exploration_done and the client stops."""
     done = Latest(["exploration_done"])
     ok = wait_until(lambda: done.get("exploration_done") is not None and
-                    done.get("exploration_done").data, 4 * (PROGRESS_TIMEOUT + 2.0))
+                    done.get("exploration_done").data, 10.0)
     Check.that(ok, "exploration_done true once every goal is reached or blacklisted")
     Check.that(wait_until(lambda: "exploration done" in open(client_log).read(), 3.0),
                "the client logs that exploration is done")
     n = len(robot.goals)
-    reached = sum(1 for e in robot.ends if e[2] == "succeeded")
     time.sleep(3.0 / PLANNER_FREQUENCY)
-    Check.that(len(robot.goals) == n and reached >= 2,
-               "no goal after exploration is done (%d sent, %d reached; the node had %d goals)"
-               % (n, reached, goals_before))
+    Check.that(len(robot.goals) == n, "no goal after exploration is done (%d sent; the node had "
+               "%d goals)" % (n, goals_before))
+    # Goals 4 to 7: the two goals left, each reached twice, then the next one.
+    last = [robot.goals[k][1] for k in range(3, n)]
+    twice = (n == 7 and np.allclose(last[0], last[1]) and np.allclose(last[2], last[3]) and
+             not np.allclose(last[1], last[2]) and
+             all(robot.ended(k) is not None and robot.ended(k)[2] == "succeeded"
+                 for k in range(4, 8)))
+    Check.that(twice, "each goal left was reached max_visits = 2 times, then given up")
+    if twice:
+        gap = robot.sent_time(6) - robot.ended(5)[0]
+        Check.that(gap <= 1.0 / PLANNER_FREQUENCY + 0.3,
+                   "the next goal went out %.2f s after the second visit (within a planning "
+                   "period, not after progress_timeout)" % gap)
     Check.that(len(late.get("goals").poses) == 0, "the node's goals are empty")
     # Retry the given-up places: clear both blacklists; the client waits for ~start.
     Check.that(call("/e/pcl_frontier/clear_blacklist").success and
