@@ -257,10 +257,13 @@ namespace pcl_frontier_ros
         giveUp ("no progress");
     }
     std::vector<ExploreGoal> goals = candidates ();
-    const GoalDecision decision = chooseGoal (goals, target_ ? &target_->goal : nullptr,
-                                              have_robot ? robot : Eigen::Vector3f::Zero (),
-                                              static_cast<float> (parameters_.goal_switch_margin),
-                                              static_cast<float> (parameters_.same_goal_distance));
+    // The utilities are measured from the last known robot position when tf has none now.
+    if (have_robot)
+      last_robot_ = robot;
+    const GoalDecision decision =
+      chooseGoal (goals, target_ ? &target_->goal : nullptr, last_robot_,
+                  static_cast<float> (parameters_.goal_switch_margin),
+                  static_cast<float> (parameters_.same_goal_distance));
     if (decision.keep || decision.index < 0)
       return;
     // A place reached max_visits times that is still the best is a frontier the robot cannot

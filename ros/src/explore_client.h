@@ -188,6 +188,8 @@ namespace pcl_frontier_ros
       std::optional<Target> target_;
       std::unique_ptr<ProgressWatch> progress_;
       std::vector<Visit> visits_;
+      /** \brief The robot's last known position in the goals' frame (the origin before any). */
+      Eigen::Vector3f last_robot_ = Eigen::Vector3f::Zero ();
       /** \brief Counts the goals sent, so that a result of a replaced goal is ignored. */
       unsigned int sequence_ = 0;
       bool running_ = true;
