@@ -106,8 +106,8 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
           --node $<TARGET_FILE:pcl_frontier_node> --explore $<TARGET_FILE:pcl_frontier_explore>)
       set_tests_properties(ros_explore_against_roscore PROPERTIES TIMEOUT 120 LABELS ros)
     else()
-      message(WARNING "The test of pcl_frontier_explore needs python3-actionlib and "
-        "python3-move-base-msgs (and rospy's python3-rosgraph-msgs; scripts/install_deps.sh): not added.")
+      message(WARNING "The test of pcl_frontier_explore needs python3-actionlib, "
+        "python3-move-base-msgs and python3-rosgraph-msgs (scripts/install_deps.sh): not added.")
     endif()
   else()
     message(WARNING "The ROS tests need roscore (python3-roslaunch), /usr/lib/nodelet/nodelet "
