@@ -16,7 +16,7 @@
   <depend>visualization_msgs</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
-  <!-- pcl_frontier_sim_robot: the simulator as a robot that serves move_base. -->
+  <!-- The move_base action: pcl_frontier_explore sends goals, pcl_frontier_sim_robot serves them. -->
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
   <depend>rosgraph_msgs</depend>
