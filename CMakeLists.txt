@@ -45,6 +45,11 @@ include(CMakePackageConfigHelpers)
 # Installed programs and libraries find the project's libraries relative to themselves, so an
 # install runs from any prefix without LD_LIBRARY_PATH or ldconfig.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# Under the prefix /usr (the Debian packages, doc/packaging.md) the libraries are in the system's
+# multiarch folder, where the loader looks anyway, and Debian's policy forbids an RPATH.
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr" AND NOT DEFINED CMAKE_SKIP_INSTALL_RPATH)
+  set(CMAKE_SKIP_INSTALL_RPATH ON)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # Core library, by module: needs PCL and OpenMP only.
@@ -84,8 +89,9 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_frontier PRIVATE OpenMP::OpenMP_CXX)
 endif()
 target_compile_options(pcl_frontier PRIVATE -Wall -Wextra)
+# The SONAME (libpcl_frontier.so.0) follows the project's major version.
 set_target_properties(pcl_frontier PROPERTIES
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # ---------------------------------------------------------------------------------------------
 # Simulation and evaluation library (modules sim and evaluation): needs OctoMap.
@@ -121,7 +127,7 @@ if(PCL_FRONTIER_BUILD_SIM)
   )
   add_library(pcl_frontier::sim ALIAS pcl_frontier_sim)
   set_target_properties(pcl_frontier_sim PROPERTIES EXPORT_NAME sim
-    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
   target_include_directories(pcl_frontier_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(pcl_frontier_sim PUBLIC pcl_frontier)
   target_include_directories(pcl_frontier_sim SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
@@ -135,26 +141,30 @@ endif()
 # ---------------------------------------------------------------------------------------------
 # Install and export, so that find_package(pcl_frontier [COMPONENTS sim]) works from another
 # project; the core's targets and the sim's are separate files, so the core needs no OctoMap.
+# Each rule names its install component, one per Debian package (cmake/pcl_frontier_packaging.cmake).
 install(TARGETS pcl_frontier EXPORT pcl_frontierTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT dev
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(PCL_FRONTIER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_frontier)
-install(EXPORT pcl_frontierTargets NAMESPACE pcl_frontier:: DESTINATION ${PCL_FRONTIER_CMAKE_DIR})
+install(EXPORT pcl_frontierTargets NAMESPACE pcl_frontier:: DESTINATION ${PCL_FRONTIER_CMAKE_DIR}
+  COMPONENT dev)
 set(core_modules common search features filters mapping exploration io)
 foreach(module ${core_modules})
-  install(DIRECTORY include/pcl_frontier/${module} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_frontier)
+  install(DIRECTORY include/pcl_frontier/${module} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_frontier
+    COMPONENT dev)
 endforeach()
 if(PCL_FRONTIER_BUILD_SIM)
   install(TARGETS pcl_frontier_sim EXPORT pcl_frontierSimTargets
-    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sim_runtime NAMELINK_COMPONENT sim_dev
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sim_dev
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT sim_runtime
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(EXPORT pcl_frontierSimTargets NAMESPACE pcl_frontier:: DESTINATION ${PCL_FRONTIER_CMAKE_DIR})
+  install(EXPORT pcl_frontierSimTargets NAMESPACE pcl_frontier:: DESTINATION ${PCL_FRONTIER_CMAKE_DIR}
+    COMPONENT sim_dev)
   install(DIRECTORY include/pcl_frontier/sim include/pcl_frontier/evaluation
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_frontier)
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_frontier COMPONENT sim_dev)
 endif()
 configure_package_config_file(cmake/pcl_frontierConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfig.cmake
@@ -163,8 +173,9 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfigV
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfigVersion.cmake
-  DESTINATION ${PCL_FRONTIER_CMAKE_DIR})
-install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/pcl_frontier)
+  DESTINATION ${PCL_FRONTIER_CMAKE_DIR} COMPONENT dev)
+# A package carries the license as its copyright file instead (packaging/copyright).
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/pcl_frontier COMPONENT prefix_only)
 
 # ROS 1 front end (ros/: node, nodelet, launch file) and pcl_frontier_explore_sim --bag: built
 # when Debian's ROS 1 packages are found (doc/ros.md).
@@ -206,3 +217,6 @@ endif()
 if(PCL_FRONTIER_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# The pkg-config file, the changelog and the Debian packages (cpack, scripts/package.sh).
+include(cmake/pcl_frontier_packaging.cmake)

@@ -33,7 +33,8 @@ set(PCL_FRONTIER_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "Where cmake --install puts the Python module, relative to the prefix")
 file(RELATIVE_PATH module_to_libdir /${PCL_FRONTIER_PYTHON_INSTALL_DIR} /${CMAKE_INSTALL_LIBDIR})
 set_target_properties(pcl_frontier_python PROPERTIES INSTALL_RPATH "$ORIGIN/${module_to_libdir}")
-install(TARGETS pcl_frontier_python LIBRARY DESTINATION ${PCL_FRONTIER_PYTHON_INSTALL_DIR})
+install(TARGETS pcl_frontier_python LIBRARY DESTINATION ${PCL_FRONTIER_PYTHON_INSTALL_DIR}
+  COMPONENT python)
 
 # The C++ side of the Python benchmark (python/bench/bench_python.py): the same library calls
 # as pcl_frontier.detect, timed on a PCD file.

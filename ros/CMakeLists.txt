@@ -26,7 +26,7 @@ if(TARGET pcl_frontier_sim)
   set_target_properties(pcl_frontier_voxel_node PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier
     INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
-  install(TARGETS pcl_frontier_voxel_node RUNTIME DESTINATION lib/pcl_frontier)
+  install(TARGETS pcl_frontier_voxel_node RUNTIME DESTINATION lib/pcl_frontier COMPONENT ros)
 endif()
 
 add_library(pcl_frontier_nodelet MODULE src/pcl_frontier_nodelet.cpp)
@@ -48,11 +48,14 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/.catkin "")
 configure_file(launch/exploration.launch ${PCL_FRONTIER_ROS_SHARE}/launch/exploration.launch COPYONLY)
 configure_file(rviz/exploration.rviz ${PCL_FRONTIER_ROS_SHARE}/rviz/exploration.rviz COPYONLY)
 
-install(TARGETS pcl_frontier_node RUNTIME DESTINATION lib/pcl_frontier)
-install(TARGETS pcl_frontier_nodelet LIBRARY DESTINATION lib)
-install(FILES package.xml nodelet_plugins.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
-install(DIRECTORY launch rviz DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/.catkin DESTINATION .)
+install(TARGETS pcl_frontier_node RUNTIME DESTINATION lib/pcl_frontier COMPONENT ros)
+# prefix_only: not in the Debian package, which puts the nodelet where Debian's pluginlib looks
+# and needs no marker under /usr (cmake/pcl_frontier_packaging.cmake).
+install(TARGETS pcl_frontier_nodelet LIBRARY DESTINATION lib COMPONENT prefix_only)
+install(FILES package.xml nodelet_plugins.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier
+  COMPONENT ros)
+install(DIRECTORY launch rviz DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier COMPONENT ros)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/.catkin DESTINATION . COMPONENT prefix_only)
 
 # The node and the nodelet against a real roscore on the simulator's bag (test/test_ros_node.py),
 # and an autonomous run's bag read back (test/test_autonomous_bag.py); Debian's /usr/bin/python3

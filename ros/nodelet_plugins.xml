@@ -1,4 +1,4 @@
-<library path="lib/libpcl_frontier_nodelet">
+<library path="libpcl_frontier_nodelet">
   <class name="pcl_frontier/FrontierNodelet" type="pcl_frontier_ros::FrontierNodelet"
          base_class_type="nodelet::Nodelet">
     <description>pcl_frontier_node as a nodelet: frontiers, ranked goals and exploration_done

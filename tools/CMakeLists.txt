@@ -14,7 +14,12 @@ function(pcl_frontier_add_tool name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE pcl_frontier_cli ${ARGN})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
-  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # The tools on the sim library go into its own package (doc/packaging.md).
+  set(component tools)
+  if(pcl_frontier_sim IN_LIST ARGN)
+    set(component sim_tools)
+  endif()
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ${component})
 endfunction()
 
 pcl_frontier_add_tool(pcl_frontier_detect)
@@ -30,7 +35,8 @@ if(PCL_FRONTIER_BUILD_SIM)
   target_compile_definitions(pcl_frontier_eval PRIVATE
     PCL_FRONTIER_PLOT_EVAL_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_eval.py")
   # Installed, it finds the script in share/pcl_frontier beside its bin folder.
-  install(PROGRAMS plot_eval.py DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier)
+  install(PROGRAMS plot_eval.py DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_frontier
+    COMPONENT sim_tools)
 
   # The chapter 4 chain in a simulated underground, beside OctoMap (doc/underground.md).
   pcl_frontier_add_tool(pcl_frontier_explore_sim pcl_frontier_sim)
