@@ -23,6 +23,9 @@ packages=(
   doxygen
   # The Python module (python/) and its tests; Open3D for examples/python (about 140 MB).
   pybind11-dev python3-dev python3-numpy python3-pytest python3-open3d
+  # The Debian packages (scripts/package.sh, scripts/test_packages.sh): cpack's DEB generator
+  # runs file and dpkg-shlibdeps; lintian checks the packages.
+  dpkg-dev file lintian
 )
 
 missing=()
