@@ -12,6 +12,43 @@
 # consumer's objects between runs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+# Run in a private mount namespace (below): /usr overlaid with the unpacked packages' /usr, so
+# Debian's ROS sees the packages as installed, with no CMAKE_PREFIX_PATH or ROS_PACKAGE_PATH.
+if [[ ${1:-} == --ros-in-usr ]]; then
+  root=$2 work=$3
+  mkdir -p "$work/overlay"
+  mount -t overlay overlay -o "lowerdir=$root/usr:/usr" /usr
+  unset CMAKE_PREFIX_PATH ROS_PACKAGE_PATH LD_LIBRARY_PATH PYTHONPATH
+  export PATH=/usr/bin:/bin ROS_HOME=$work/overlay ROS_LOG_DIR=$work/overlay/log
+  launched=$(roslaunch --args /pcl_frontier pcl_frontier exploration.launch)
+  [[ $launched == *" /usr/lib/pcl_frontier/pcl_frontier_node "* ]] || {
+    echo "test_packages: FAILED: roslaunch runs no /usr/lib/pcl_frontier/pcl_frontier_node: $launched" >&2
+    exit 1
+  }
+  export ROS_MASTER_URI=http://localhost:$((20000 + RANDOM % 20000))
+  roscore -p "${ROS_MASTER_URI##*:}" >"$work/overlay/roscore.log" 2>&1 &
+  core=$!
+  /usr/lib/nodelet/nodelet standalone pcl_frontier/FrontierNodelet >"$work/overlay/nodelet.log" 2>&1 &
+  nodelet=$!
+  # Until the nodelet's library is loaded, the manager fails, or 30 s pass.
+  library=
+  for _ in $(seq 60); do
+    library=$(grep -o '/[^ ]*libpcl_frontier_nodelet.so' "/proc/$nodelet/maps" 2>/dev/null || true)
+    [[ -z $library && -d /proc/$nodelet ]] || break
+    sleep 0.5
+  done
+  library=${library%%$'\n'*}
+  kill -INT "$nodelet" "$core" 2>/dev/null || true
+  wait "$nodelet" "$core" 2>/dev/null || true
+  [[ $library == /usr/lib/*/ros/libpcl_frontier_nodelet.so ]] || {
+    echo "test_packages: FAILED: nodelet standalone did not load the nodelet from" \
+      "/usr/lib/<multiarch>/ros (${library:-not loaded}):" >&2
+    cat "$work/overlay/nodelet.log" >&2
+    exit 1
+  }
+  exit 0
+fi
 if [[ ${1:-} != --no-build ]]; then
   bash scripts/package.sh
 fi
@@ -131,7 +168,7 @@ pcd=$work/data/grid.pcd
   awk 'BEGIN { for (i = 0; i < 20; ++i) for (j = 0; j < 20; ++j) printf "%.1f %.1f 0\n", i / 10, j / 10 }'
 } >"$pcd"
 detect=$root/usr/bin/pcl_frontier_detect
-ldd "$detect" | grep -q "libpcl_frontier.so.0 => $libdir/" ||
+[[ $(ldd "$detect") == *"libpcl_frontier.so.0 => $libdir/"* ]] ||
   fail "the unpacked pcl_frontier_detect does not load the unpacked libpcl_frontier"
 "$detect" "$pcd" "$work/data/root.pcd" -scores "$work/data/root_scores.pcd" >/dev/null
 build_detect=build-package/tools/pcl_frontier_detect
@@ -188,4 +225,16 @@ assert library.startswith(root), library
 assert len(indices) == frontiers, (len(indices), frontiers)
 EOF
 echo "test_packages: the unpacked Python module imports and finds the tool's $frontiers frontiers"
+# The ROS package under /usr, as apt installs it: roslaunch and pluginlib find it without a
+# .catkin marker (Debian's catkin always searches /usr, its rospkg /usr/share).
+if [[ -z ${ours[ros-pcl-frontier]:-} ]]; then
+  echo "test_packages: no ros-pcl-frontier package (ROS was not found): no ROS check"
+elif [[ $(id -u) -ne 0 ]] || ! unshare -m true 2>/dev/null; then
+  echo "test_packages: SKIPPED the ROS check under /usr: it needs root and a private mount" \
+    "namespace (unshare -m)"
+else
+  unshare -m bash "$0" --ros-in-usr "$root" "$work"
+  echo "test_packages: under /usr, roslaunch runs /usr/lib/pcl_frontier/pcl_frontier_node and" \
+    "the nodelet loads from /usr/lib/$multiarch/ros"
+fi
 echo "test_packages: all checks passed on ${#debs[@]} packages"
