@@ -229,9 +229,10 @@ echo "test_packages: the unpacked Python module imports and finds the tool's $fr
 # .catkin marker (Debian's catkin always searches /usr, its rospkg /usr/share).
 if [[ -z ${ours[ros-pcl-frontier]:-} ]]; then
   echo "test_packages: no ros-pcl-frontier package (ROS was not found): no ROS check"
-elif [[ $(id -u) -ne 0 ]] || ! unshare -m true 2>/dev/null; then
-  echo "test_packages: SKIPPED the ROS check under /usr: it needs root and a private mount" \
-    "namespace (unshare -m)"
+elif [[ $(id -u) -ne 0 ]] ||
+  ! unshare -m mount -t overlay overlay -o "lowerdir=$root/usr:/usr" /usr 2>/dev/null; then
+  echo "test_packages: SKIPPED the ROS check under /usr: it needs root, a private mount" \
+    "namespace (unshare -m) and overlayfs"
 else
   unshare -m bash "$0" --ros-in-usr "$root" "$work"
   echo "test_packages: under /usr, roslaunch runs /usr/lib/pcl_frontier/pcl_frontier_node and" \
