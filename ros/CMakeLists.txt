@@ -39,7 +39,7 @@ if(PCL_FRONTIER_ROS_ACTIONLIB_FOUND)
   set_target_properties(pcl_frontier_explore PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier
     INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
-  install(TARGETS pcl_frontier_explore RUNTIME DESTINATION lib/pcl_frontier)
+  install(TARGETS pcl_frontier_explore RUNTIME DESTINATION lib/pcl_frontier COMPONENT ros)
 else()
   message(WARNING "pcl_frontier_explore needs actionlib and move_base_msgs (libactionlib-dev, "
     "libmove-base-msgs-dev; scripts/install_deps.sh): not built.")
@@ -62,7 +62,7 @@ if(TARGET pcl_frontier_sim AND PCL_FRONTIER_ROS_ACTIONLIB_FOUND)
   set_target_properties(pcl_frontier_sim_robot PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/pcl_frontier
     INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
-  install(TARGETS pcl_frontier_sim_robot RUNTIME DESTINATION lib/pcl_frontier)
+  install(TARGETS pcl_frontier_sim_robot RUNTIME DESTINATION lib/pcl_frontier COMPONENT ros)
 elseif(TARGET pcl_frontier_sim)
   message(WARNING "pcl_frontier_sim_robot needs actionlib and move_base_msgs (libactionlib-dev, "
     "libmove-base-msgs-dev; scripts/install_deps.sh): not built.")
