@@ -28,7 +28,7 @@ set(pcl_frontier_tests_evaluation test_surface_ground_truth test_roc test_shape_
     test_voxel_frontier_detector test_organized_ground_truth test_confidence_variants
     test_learned_frontier_score test_frontier_score_trainer test_organized_study
     test_two_view_study test_cli_eval_pair test_free_space_filter test_explore_sim test_autonomous_exploration
-    test_cli_autonomous)
+    test_cli_autonomous test_hole_sweep)
 set(pcl_frontier_test_modules ${pcl_frontier_core_test_modules} tools sim evaluation)
 # The programs that run whole simulated explorations through pcl_frontier_explore_sim: labelled
 # long and left out of tests_short, the programs that the sanitizer run builds.
@@ -195,6 +195,12 @@ if(TARGET pcl_frontier_sim)
   target_compile_definitions(test_explore_sim PRIVATE
     PCL_FRONTIER_EXPLORE_SIM_EXE="$<TARGET_FILE:pcl_frontier_explore_sim>")
   pcl_frontier_add_test(test_autonomous_exploration pcl_frontier_sim)
+  # tools/analysis/hole_sweep against the CLI whose runs it sweeps.
+  pcl_frontier_add_test(test_hole_sweep pcl_frontier_sim)
+  add_dependencies(test_hole_sweep hole_sweep pcl_frontier_explore_sim)
+  target_compile_definitions(test_hole_sweep PRIVATE
+    PCL_FRONTIER_HOLE_SWEEP_EXE="$<TARGET_FILE:hole_sweep>"
+    PCL_FRONTIER_EXPLORE_SIM_EXE="$<TARGET_FILE:pcl_frontier_explore_sim>")
   pcl_frontier_add_test(test_cli_autonomous pcl_frontier_sim)
   add_dependencies(test_cli_autonomous pcl_frontier_explore_sim)
   target_compile_definitions(test_cli_autonomous PRIVATE

@@ -14,8 +14,10 @@
 #   build/tools/analysis/select_default [--threads N] DATA_DIR SIM_SCAN ...  (the default's rule)
 #   build/tools/analysis/filter_causes A.pcd B.pcd MPD [RANGE_MIN RANGE_MAX]  (or --rgbd FAMILY SEED,
 #     --lidar WORLD SEED: simulated pairs; a trailing --phi PHI or --kappa KAPPA picks one variant row)
+#   build/tools/analysis/hole_sweep --scenario WORLD --seed SEED --out FILE.csv  (doc/underground.md's
+#     hole-filter tables: the chains with and without the hole filter over T, R and N_h)
 foreach(program organized_breakdown cap_variants rim_suppression angular_gap depth_statistics hole_study
-    train_frontier_score two_view_breakdown select_default filter_causes)
+    train_frontier_score two_view_breakdown select_default filter_causes hole_sweep)
   add_executable(${program} ${program}.cpp)
   target_link_libraries(${program} PRIVATE pcl_frontier_sim)
   if(OpenMP_CXX_FOUND)
