@@ -110,14 +110,15 @@ namespace
     return (s);
   }
 
-  /** The sweep's row of \a chain with hole reach \a reach (0: none), N_h \a n and T \a t. */
+  /** The sweep's row of \a chain with hole reach \a reach (0: none), N_h \a n and T \a t,
+    * without the gap test. */
   const std::map<std::string, std::string>*
   findRow (const Sweep& s, const std::string& chain, const std::string& reach, const std::string& n,
            const std::string& t)
   {
     for (const auto& row : s.rows)
       if (row.at ("chain") == chain && row.at ("hole_reach") == reach &&
-          row.at ("hole_min_points") == n && row.at ("threshold") == t)
+          row.at ("hole_min_points") == n && row.at ("threshold") == t && row.at ("gap") == "0")
         return (&row);
     return (nullptr);
   }
@@ -189,40 +190,55 @@ TEST (HoleSweep, AnotherThresholdEqualsTheCliRunAtIt)
              std::stoul (findRow (s, "count", "0", "0", "0.22")->at ("frontier_points")));
 }
 
-TEST (HoleSweep, HigherThresholdsAndSmallerHoleCountsKeepNoMorePoints)
+TEST (HoleSweep, HigherThresholdsSmallerHoleCountsAndTheGapTestKeepNoMorePoints)
 {
   const Sweep& s = sweep ();
   ASSERT_FALSE (s.rows.empty ());
-  // Per chain, reach and N_h: the points at each T, in the file's order (T ascending).
+  // Per chain, reach, N_h and gap test: the points at each T, in the file's order (T ascending).
   std::map<std::string, std::vector<std::size_t> > by_variant;
   std::map<std::string, std::size_t> by_setting;
+  auto key = [] (const std::map<std::string, std::string>& row, const std::string& reach,
+                 const std::string& n, const std::string& gap)
+  {
+    return (row.at ("chain") + " " + reach + " " + n + " " + gap + " " + row.at ("threshold"));
+  };
   for (const auto& row : s.rows)
   {
     const std::size_t points = std::stoul (row.at ("frontier_points"));
-    by_variant[row.at ("chain") + " " + row.at ("hole_reach") + " " + row.at ("hole_min_points")]
+    by_variant[row.at ("chain") + " " + row.at ("hole_reach") + " " + row.at ("hole_min_points") +
+               " " + row.at ("gap")]
       .push_back (points);
-    by_setting[row.at ("chain") + " " + row.at ("hole_reach") + " " + row.at ("threshold") + " " +
-               row.at ("hole_min_points")] = points;
+    by_setting[key (row, row.at ("hole_reach"), row.at ("hole_min_points"), row.at ("gap"))] =
+      points;
     const bool floor = std::stod (row.at ("recall")) >= 0.9 &&
                        row.at ("openings_found") == row.at ("openings_total");
     EXPECT_EQ (row.at ("meets_floor"), floor ? "1" : "0");
   }
-  EXPECT_EQ (by_variant.size (), 2u * (2u + 4u * 6u - 1u));
+  EXPECT_EQ (by_variant.size (), 2u * 2u * (2u + 4u * 6u - 1u));
   for (const auto& variant : by_variant)
     for (std::size_t k = 1; k < variant.second.size (); ++k)
       EXPECT_LE (variant.second[k], variant.second[k - 1]) << variant.first;
-  // A larger N_h rejects fewer candidates; no hole filter keeps the most.
+  std::size_t gap_removed = 0;
   for (const auto& row : s.rows)
   {
-    if (row.at ("hole_reach") == "0")
-      continue;
-    const std::string key =
-      row.at ("chain") + " " + row.at ("hole_reach") + " " + row.at ("threshold") + " ";
     const std::size_t points = std::stoul (row.at ("frontier_points"));
-    const unsigned int n = std::stoul (row.at ("hole_min_points"));
+    const std::string reach = row.at ("hole_reach"), gap = row.at ("gap");
+    const std::string n = row.at ("hole_min_points");
+    // The gap test only removes points; no hole filter keeps the most.
+    if (gap == "1")
+    {
+      EXPECT_LE (points, by_setting[key (row, reach, n, "0")]);
+      gap_removed += by_setting[key (row, reach, n, "0")] - points;
+    }
+    EXPECT_LE (points, by_setting[key (row, "0", "0", gap)]);
+    if (reach == "0")
+      continue;
+    // A larger N_h rejects fewer candidates.
     for (const unsigned int larger : {1u, 2u, 3u, 5u, 8u, 12u})
-      if (larger > n && by_setting.count (key + std::to_string (larger)))
-        EXPECT_LE (points, by_setting[key + std::to_string (larger)]) << key << n;
-    EXPECT_LE (points, by_setting[row.at ("chain") + " 0 " + row.at ("threshold") + " 0"]);
+      if (larger > std::stoul (n) &&
+          by_setting.count (key (row, reach, std::to_string (larger), gap)))
+        EXPECT_LE (points, by_setting[key (row, reach, std::to_string (larger), gap)])
+          << key (row, reach, n, gap);
   }
+  EXPECT_GT (gap_removed, 0u) << "the gap test removes some candidate of this map";
 }
