@@ -5,8 +5,9 @@
 /** Tests of tools/analysis/hole_sweep, doc/underground.md's hole-filter sweep, on a small
  *  tunnel with one branch: its rows for the standard chains equal pcl_frontier_explore_sim's
  *  summary on the same world, poses and seed (with and without the hole filter, and at
- *  another threshold, which the sweep derives from one detection), and its grid behaves as the
- *  rules do (a higher T or a smaller N_h never keeps more points). */
+ *  another threshold, which the sweep derives from one detection), its grid behaves as the
+ *  rules do (a higher T, a smaller N_h or the gap test never keeps more points), and its small
+ *  grid of the fresh-seed rule gives the full grid's rows. */
 #include "cli_test_helpers.h"
 
 #include <pcl_frontier/sim/trajectory.h>
@@ -77,7 +78,7 @@ namespace
   {
       pcl_frontier_test::ScratchFolder folder;
       std::string world, poses, common;
-      std::vector<std::map<std::string, std::string> > rows;
+      std::vector<std::map<std::string, std::string> > rows, fixed_rows;
 
       Sweep ()
       {
@@ -100,6 +101,11 @@ namespace
                                                     common + " --out " + (folder / "sweep.csv"));
         if (result.exit_code == 0)
           rows = readCsv (folder / "sweep.csv");
+        const auto fixed =
+          pcl_frontier_test::run (std::string (PCL_FRONTIER_HOLE_SWEEP_EXE) + common +
+                                  " --grid fixed --out " + (folder / "fixed.csv"));
+        if (fixed.exit_code == 0)
+          fixed_rows = readCsv (folder / "fixed.csv");
       }
   };
 
@@ -241,4 +247,39 @@ TEST (HoleSweep, HigherThresholdsSmallerHoleCountsAndTheGapTestKeepNoMorePoints)
           << key (row, reach, n, gap);
   }
   EXPECT_GT (gap_removed, 0u) << "the gap test removes some candidate of this map";
+}
+
+TEST (HoleSweep, TheFixedGridGivesTheFullGridsRows)
+{
+  const Sweep& s = sweep ();
+  ASSERT_FALSE (s.rows.empty ());
+  // Both chains, with and without the gap test: alone, hole defaults, the rule's setting; T 0.1,
+  // 0.2 and 0.22. Then the plain score at each T and the whole map.
+  ASSERT_EQ (s.fixed_rows.size (), 2u * 2u * 3u * 3u + 3u + 1u);
+  std::size_t plain_points = 0, map_points = 0;
+  for (const auto& fixed : s.fixed_rows)
+  {
+    const std::size_t points = std::stoul (fixed.at ("frontier_points"));
+    if (fixed.at ("chain") == "map")
+    {
+      map_points = points;
+      EXPECT_EQ (fixed.at ("map_points"), fixed.at ("frontier_points"));
+    }
+    if (fixed.at ("chain") == "none" && fixed.at ("threshold") == "0.1")
+      plain_points = points;
+    if (fixed.at ("chain") == "map" || fixed.at ("chain") == "none")
+      continue;
+    bool found = false;
+    for (const auto& row : s.rows)
+      if (row == fixed)
+        found = true;
+    EXPECT_TRUE (found) << fixed.at ("chain") << " R " << fixed.at ("hole_reach") << " N_h "
+                        << fixed.at ("hole_min_points") << " gap " << fixed.at ("gap") << " T "
+                        << fixed.at ("threshold");
+  }
+  // The bounds: every chain's points are among the plain score's, which are among the map's.
+  EXPECT_LE (plain_points, map_points);
+  for (const auto& fixed : s.fixed_rows)
+    if (fixed.at ("chain") != "map")
+      EXPECT_LE (std::stoul (fixed.at ("frontier_points")), plain_points);
 }

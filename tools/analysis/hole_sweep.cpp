@@ -10,7 +10,7 @@
  *  recall at least 0.9 and every opening found.
  *
  *  hole_sweep (--scenario WORLD [--seed S] | --world MESH --trajectory CSV [--seed S])
- *             [--rings N] [--columns N] [--max-scans N] [--threads N] [--grid full|default]
+ *             [--rings N] [--columns N] [--max-scans N] [--threads N] [--grid full|default|fixed]
  *             [--gap-disc M] [--gap-observed M] [--gap-area M2] [--causes FILE.csv] --out FILE.csv
  *
  *  Each chain is scored without and with the gap test (gapIsOpening below, a local test that
@@ -309,21 +309,41 @@ namespace
     return (!world.empty () && !poses.empty ());
   }
 
+  /** The fresh-seed rule's second setting (doc/underground.md): the hole filter with R 2.5 LNR
+    * and N_h 8 at T 0.20, then the gap test. */
+  constexpr double kFixedReach = 2.5, kFixedThreshold = 0.20;
+  constexpr unsigned int kFixedMinPoints = 8;
+
+  /** The grids: every setting, the standard chains at T 0.22 only, or those and the rule's
+    * second setting at T 0.10, 0.20 and 0.22 with two bounds on recall: the plain score alone
+    * (chain "none") and every map point (chain "map", T 0). */
+  enum class Grid
+  {
+    Full,
+    Default,
+    Fixed
+  };
+
   /** The chains of the sweep: each chain alone, and with the hole filter over R x N_h (the
-    * "default" grid: its defaults only), each without and with the gap test. */
+    * default and fixed grids: its defaults, and the rule's setting), each without and with the
+    * gap test. */
   std::vector<Variant>
-  makeVariants (bool full)
+  makeVariants (Grid grid)
   {
     const double reaches[] = {2.0, 2.5, 3.0, 4.0};
     const unsigned int min_points[] = {1, 2, 3, 5, 8, 12};
     std::vector<Variant> variants;
+    if (grid == Grid::Fixed)
+      variants.push_back ({"none", 0.0, 0, false});
     for (const bool gap : {false, true})
       for (const char* chain : {"count", "plane_projection"})
       {
         variants.push_back ({chain, 0.0, 0, gap});
         variants.push_back ({chain, pcl_frontier::FrontierDefaults::hole_reach,
                              pcl_frontier::FrontierDefaults::hole_min_points, gap});
-        if (!full)
+        if (grid == Grid::Fixed)
+          variants.push_back ({chain, kFixedReach, kFixedMinPoints, gap});
+        if (grid != Grid::Full)
           continue;
         for (const double reach : reaches)
           for (const unsigned int n : min_points)
@@ -359,15 +379,20 @@ namespace
   /** Every variant's frontiers at every threshold of \a thresholds on \a map, as rows to
     * score and their clouds. */
   void
-  sweepRows (const Cloud::ConstPtr& map, const std::vector<double>& thresholds, bool full,
+  sweepRows (const Cloud::ConstPtr& map, const std::vector<double>& thresholds, Grid grid,
              unsigned int threads, std::vector<Row>& rows, std::vector<Cloud::ConstPtr>& clouds)
   {
     // The gap test's verdict per map point, computed for the candidates of the chains alone
     // (every variant's frontiers are among them).
     std::vector<std::int8_t> gap (map->size (), -1);
+    if (grid == Grid::Fixed)
+    {
+      clouds.push_back (map);
+      rows.push_back ({{"map", 0.0, 0, false}, 0.0, {}});
+    }
     pcl::KdTreeFLANN<pcl::PointXYZ> tree;
     tree.setInputCloud (map);
-    for (const auto& variant : makeVariants (full))
+    for (const auto& variant : makeVariants (grid))
     {
       pcl::Indices found;
       std::vector<float> scores;
@@ -413,6 +438,10 @@ namespace
     for (std::size_t k = 0; k < rows.size (); ++k)
       if (isDefault (rows[k]))
         picked.emplace_back ("default", k);
+      else if (rows[k].variant.gap && rows[k].variant.reach == kFixedReach &&
+               rows[k].variant.min_points == kFixedMinPoints &&
+               rows[k].threshold == kFixedThreshold)
+        picked.emplace_back ("fixed", k);
     for (const bool gap : {false, true})
       for (const char* chain : {"count", "plane_projection"})
       {
@@ -456,7 +485,7 @@ main (int argc, char** argv)
     std::fprintf (stderr,
                   "usage: %s (--scenario WORLD | --world MESH --trajectory CSV) [--seed S] "
                   "[--rings N] [--columns N] [--max-scans N] [--threads N] "
-                  "[--grid full|default] [--causes FILE.csv] --out FILE.csv\n",
+                  "[--grid full|default|fixed] [--causes FILE.csv] --out FILE.csv\n",
                   argv[0]);
     return (1);
   }
@@ -466,7 +495,10 @@ main (int argc, char** argv)
   };
   const auto seed = static_cast<std::uint32_t> (value ("--seed", 1.0));
   const auto threads = static_cast<unsigned int> (value ("--threads", 2.0));
-  const bool full = !options.count ("--grid") || options.at ("--grid") == "full";
+  const std::string grid_name = options.count ("--grid") ? options.at ("--grid") : "full";
+  const Grid grid = grid_name == "fixed"     ? Grid::Fixed
+                    : grid_name == "default" ? Grid::Default
+                                             : Grid::Full;
   gap_settings.disc = value ("--gap-disc", gap_settings.disc);
   gap_settings.observed = value ("--gap-observed", gap_settings.observed);
   gap_settings.area = value ("--gap-area", gap_settings.area);
@@ -504,12 +536,14 @@ main (int argc, char** argv)
     std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
 
   std::vector<double> thresholds{kDefaultThreshold};
-  if (full)
+  if (grid == Grid::Fixed)
+    thresholds = {0.10, kFixedThreshold, kDefaultThreshold};
+  if (grid == Grid::Full)
     thresholds = {0.10, 0.12, 0.14, 0.16, 0.18, 0.20, 0.22,
                   0.24, 0.26, 0.28, 0.30, 0.33, 0.36, 0.40};
   std::vector<Row> rows;
   std::vector<Cloud::ConstPtr> clouds;
-  sweepRows (map, thresholds, full, threads, rows, clouds);
+  sweepRows (map, thresholds, grid, threads, rows, clouds);
   const auto evaluations = simulation.getGroundTruth ().evaluate (clouds);
   for (std::size_t k = 0; k < rows.size (); ++k)
     rows[k].score = evaluations[k];
