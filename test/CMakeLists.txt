@@ -32,7 +32,7 @@ set(pcl_frontier_tests_evaluation test_surface_ground_truth test_roc test_shape_
 set(pcl_frontier_test_modules ${pcl_frontier_core_test_modules} tools sim evaluation)
 # The programs that run whole simulated explorations through pcl_frontier_explore_sim: labelled
 # long and left out of tests_short, the programs that the sanitizer run builds.
-set(pcl_frontier_long_tests test_explore_sim test_cli_autonomous)
+set(pcl_frontier_long_tests test_explore_sim test_cli_autonomous test_hole_sweep)
 
 # Parsing PCL, Eigen and GoogleTest is most of a test program's compile time: the test programs
 # share one precompiled header of them, built once with their flags.
