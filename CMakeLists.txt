@@ -35,7 +35,7 @@ if(PCL_FRONTIER_SANITIZE)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
-find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search features filters io segmentation)
+find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search features filters io segmentation registration)
 if(PCL_FRONTIER_USE_OPENMP)
   find_package(OpenMP COMPONENTS CXX)
 endif()
@@ -64,6 +64,7 @@ add_library(pcl_frontier
   src/filters/hole_filter.cpp
   src/mapping/point_cloud_map.cpp
   src/mapping/incremental_frontiers.cpp
+  src/mapping/scan_registration.cpp
   src/exploration/frontier_clustering.cpp
   src/exploration/goal_blacklist.cpp
   src/exploration/frontier_explorer.cpp

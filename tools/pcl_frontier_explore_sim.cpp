@@ -77,6 +77,11 @@ namespace
       "(default 0)\n"
       "  --hole B            1: append the hole filter (HoleFilter, its defaults) to each chain;"
       "\n                      the rows are then named *_hole (default 0)\n"
+      "  --register B        1: align each scan to the map before inserting it (PointCloudMap's\n"
+      "                      ScanRegistration); given at all (0 or 1), the mapping's quality is\n"
+      "                      also written: mapping.csv (exploration_summary.csv's last columns\n"
+      "                      with --autonomous) and timings.csv's last columns (default 0)\n"
+      "  --registration NAME gicp (default), ndt or icp: PCL's registration of --register 1\n"
       "  --threads N         OpenMP threads (default 0: all cores)\n"
       "  --search NAME       neighbour search of the frontier update: cell_hash "
       "(IncrementalFrontiers\n"
@@ -116,6 +121,8 @@ namespace
                                        "--plane-projection",
                                        "--hole",
                                        "--threads",
+                                       "--register",
+                                       "--registration",
                                        "--search",
                                        "--save-world",
                                        "--bag",
@@ -188,6 +195,37 @@ namespace
       double seed = 1.0, noise = 0.02, step = 1.5, max_scans = 0.0;
   };
 
+  /** The names of --registration. */
+  constexpr pcl_frontier::parse::EnumName<pcl_frontier::RegistrationMethod> kRegistrationNames[] = {
+    {pcl_frontier::RegistrationMethod::GeneralizedIcp, "gicp"},
+    {pcl_frontier::RegistrationMethod::Ndt, "ndt"},
+    {pcl_frontier::RegistrationMethod::Icp, "icp"}};
+
+  /** --register and --registration into \a parameters; false after one error line. */
+  bool
+  parseRegistration (const Options& options, pcl_frontier::ExplorationParameters& parameters)
+  {
+    double register_scans = 0.0;
+    if (!integer (options, "--register", 0, 1, register_scans))
+      return (false);
+    parameters.register_scans = register_scans > 0.0;
+    if (!options.count ("--registration"))
+      return (true);
+    if (!parameters.register_scans)
+    {
+      fail ("option --registration needs --register 1.");
+      return (false);
+    }
+    if (!pcl_frontier::parse::enumFromName (kRegistrationNames, options.at ("--registration"),
+                                            parameters.registration_method))
+    {
+      fail ("unknown --registration '%s': use %s.", options.at ("--registration").c_str (),
+            pcl_frontier::parse::enumNames (kRegistrationNames).c_str ());
+      return (false);
+    }
+    return (true);
+  }
+
   /** The names of --route. */
   constexpr pcl_frontier::parse::EnumName<pcl_frontier::Route> kRouteNames[] = {
     {pcl_frontier::Route::MainRoute, "main"}, {pcl_frontier::Route::AllEdges, "all"}};
@@ -214,7 +252,8 @@ namespace
         !integer (options, "--max-scans", 0, 1e9, settings.max_scans) ||
         !integer (options, "--plane-projection", 0, 1, plane_projection) ||
         !integer (options, "--hole", 0, 1, hole) ||
-        !integer (options, "--threads", 0, 1024, threads))
+        !integer (options, "--threads", 0, 1024, threads) ||
+        !parseRegistration (options, parameters))
       return (false);
     const std::pair<const char*, double> positive[] = {{"--mpd", parameters.min_point_distance},
                                                        {"--radius", parameters.radius},
@@ -357,6 +396,38 @@ namespace
     return (true);
   }
 
+  /** timings.csv's columns of --register. */
+  constexpr const char* kQualityColumns =
+    "mapper_cpu_ms,voxel_cpu_ms,aligned,accepted,alignment_translation,alignment_rotation_deg,"
+    "trajectory_error";
+
+  /** The mapping's quality over a run (--register given): the trajectory error against the
+    * true poses and the rejected alignments. */
+  struct MappingQuality
+  {
+      bool registering = false;
+      double error_sum = 0.0, error_max = 0.0;
+      std::size_t scans = 0, rejected = 0;
+
+      /** Count scan \a r, taken at \a truth; its timings.csv columns. */
+      std::string
+      add (const pcl_frontier::ScanRecord& r, const Eigen::Affine3f& truth)
+      {
+        const pcl_frontier::RegistrationResult& a = r.registration;
+        const Eigen::Affine3f& mapped = registering ? a.pose : truth;
+        const auto error =
+          static_cast<double> ((mapped.translation () - truth.translation ()).norm ());
+        error_sum += error;
+        error_max = std::max (error_max, error);
+        ++scans;
+        rejected += a.attempted && !a.accepted ? 1 : 0;
+        return (formatNumber (r.mapper_cpu_ms) + "," + formatNumber (r.voxel_cpu_ms) + "," +
+                std::to_string (int (a.attempted)) + "," + std::to_string (int (a.accepted)) + "," +
+                formatNumber (a.translation) + "," + formatNumber (a.rotation_deg) + "," +
+                formatNumber (error));
+      }
+  };
+
   /** Summed milliseconds of each method over the run. */
   struct MethodTimes
   {
@@ -367,13 +438,14 @@ namespace
   bool
   runScans (pcl_frontier::ExplorationSimulation& simulation, const pcl_frontier::PoseVector& poses,
             std::ostringstream& timings, MethodTimes& times,
-            const std::function<bool (std::size_t, const Eigen::Affine3f&)>& each_scan)
+            const std::function<bool (std::size_t, const Eigen::Affine3f&)>& each_scan,
+            MappingQuality* quality)
   {
-    timings
-      << "scan,beams,scan_points,filtered_points,added_points,rescored_points,map_points,"
-         "raycast_ms,ground_truth_ms,voxel_filter_ms,mapper_ms,frontier_ms,"
-         "plane_projection_ms,octomap_insert_ms,voxel_frontier_ms,point_cloud_frontiers,"
-         "plane_projection_frontiers,voxel_frontiers,frontier_cpu_ms,plane_projection_cpu_ms\n";
+    timings << "scan,beams,scan_points,filtered_points,added_points,rescored_points,map_points,"
+               "raycast_ms,ground_truth_ms,voxel_filter_ms,mapper_ms,frontier_ms,"
+               "plane_projection_ms,octomap_insert_ms,voxel_frontier_ms,point_cloud_frontiers,"
+               "plane_projection_frontiers,voxel_frontiers,frontier_cpu_ms,plane_projection_cpu_ms"
+            << (quality != nullptr ? "," + std::string (kQualityColumns) : "") << "\n";
     for (std::size_t i = 0; i < poses.size (); ++i)
     {
       pcl_frontier::ScanRecord r;
@@ -395,7 +467,10 @@ namespace
               << formatNumber (r.octomap_insert_ms) << "," << formatNumber (r.voxel_frontier_ms)
               << "," << r.point_cloud_frontiers << "," << r.plane_projection_frontiers << ","
               << r.voxel_frontiers << "," << formatNumber (r.frontier_cpu_ms) << ","
-              << formatNumber (r.plane_projection_cpu_ms) << "\n";
+              << formatNumber (r.plane_projection_cpu_ms);
+      if (quality != nullptr)
+        timings << "," << quality->add (r, poses[i]);
+      timings << "\n";
       std::printf (
         "scan %zu/%zu: %zu returns, %zu after the voxel filter, map %zu points; frontiers "
         "%zu (point cloud) %zu (voxel); ms: mapper %.1f + frontiers %.1f | OctoMap %.1f + "
@@ -409,6 +484,26 @@ namespace
   }
 
   using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+  /** mapping.csv (--register given): the map's share near the true surface, the trajectory
+    * error, the rejected alignments; printed too. */
+  bool
+  writeQuality (const pcl_frontier::ExplorationSimulation& simulation, const MappingQuality& q,
+                const std::string& dir)
+  {
+    const pcl_frontier::ExplorationParameters& p = simulation.getParameters ();
+    std::ostringstream out;
+    out << "register,registration,scans,rejected_alignments,map_points,"
+           "map_surface_share_2mpd,trajectory_error_mean,trajectory_error_max\n"
+        << int (p.register_scans) << ","
+        << pcl_frontier::parse::enumName (kRegistrationNames, p.registration_method, "gicp") << ","
+        << q.scans << "," << q.rejected << "," << simulation.getMap ().size () << ","
+        << formatNumber (simulation.mapSurfaceShare (2.0 * p.min_point_distance)) << ","
+        << formatNumber (q.scans > 0 ? q.error_sum / static_cast<double> (q.scans) : 0.0) << ","
+        << formatNumber (q.error_max) << "\n";
+    std::printf ("%s", out.str ().c_str ());
+    return (pcl_frontier_cli::saveText (dir + "/mapping.csv", out.str ()));
+  }
 
   /** Score the run against the ground truth and write summary.csv, timings.csv, openings.csv
     * and the clouds into \a dir; false after a write error. */
@@ -614,7 +709,12 @@ main (int argc, char** argv)
 #endif
   std::ostringstream timings;
   MethodTimes times;
-  if (!runScans (simulation, poses, timings, times, each_scan))
+  MappingQuality quality;
+  quality.registering = settings.parameters.register_scans;
+  if (!runScans (simulation, poses, timings, times, each_scan,
+                 has ("--register") ? &quality : nullptr))
+    return (1);
+  if (has ("--register") && !writeQuality (simulation, quality, dir))
     return (1);
 #ifdef PCL_FRONTIER_HAVE_ROSBAG
   if (has ("--bag") && !bag.close ())

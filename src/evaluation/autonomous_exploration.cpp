@@ -242,16 +242,44 @@ namespace pcl_frontier
                            static_cast<float> (p.distance_weight));
       }
 
-      /** Scan at the believed pose \a believed (the truth moved by the drift). */
+      /** The odometry pose of the believed map-frame pose \a believed: with registration the
+        * map's correction (map -> odom) taken off, otherwise \a believed itself. */
+      Eigen::Affine3f
+      odometry (const Eigen::Affine3f& believed) const
+      {
+        if (!sim.getParameters ().register_scans)
+          return (believed);
+        return (sim.getMap ().getRegistration ().getCorrection ().inverse () * believed);
+      }
+
+      /** The robot's true sensor position: the believed one as the odometry has it, moved by
+        * the drift. */
+      Eigen::Vector3f
+      truePosition () const
+      {
+        if (!sim.getParameters ().register_scans)
+          return (drift.error () * position);
+        return (drift.error () * (odometry (Eigen::Affine3f::Identity ()) * position));
+      }
+
+      /** Scan at the believed pose \a believed (map frame): the odometry pose moved by the
+        * drift is the truth. With registration the believed pose then follows the alignment. */
       bool
       scan (const Eigen::Affine3f& believed)
       {
-        const Eigen::Affine3f truth = drift.error () * believed;
+        const Eigen::Affine3f odometry_pose = odometry (believed);
+        const Eigen::Affine3f truth = drift.error () * odometry_pose;
         ScanRecord record;
-        if (!sim.step (truth, believed, record))
+        if (!sim.step (truth, odometry_pose, record))
           return (false);
         self.true_poses_.push_back (truth);
-        self.mapper_poses_.push_back (believed);
+        self.mapper_poses_.push_back (sim.getLastMapperPose ());
+        if (sim.getParameters ().register_scans)
+        {
+          const Eigen::Affine3f& aligned = sim.getLastMapperPose ();
+          position = aligned.translation ();
+          yaw = std::atan2 (aligned.linear () (1, 0), aligned.linear () (0, 0));
+        }
         const pcl::Indices& added = sim.getLastAdded ();
         pending.insert (pending.end (), added.begin (), added.end ());
         if (p.method == ExplorationMethod::PointCloud)
@@ -455,7 +483,7 @@ namespace pcl_frontier
             const double to_budget = p.max_path > 0.0 ? p.max_path - path_length : 1e30;
             const float step = static_cast<float> (
               std::min ({static_cast<double> (length - travelled), to_scan, to_budget}));
-            const Eigen::Vector3f before = drift.error () * position;
+            const Eigen::Vector3f before = truePosition ();
             position += step * direction;
             travelled += step;
             path_length += step;
@@ -576,6 +604,16 @@ namespace pcl_frontier
           self.simulation_.getGroundTruth ().evaluate (*frontier);
         summary.frontier_points = evaluation.frontier_points;
         summary.precision = evaluation.precision;
+        const PoseVector& truth = self.true_poses_;
+        const PoseVector& mapped = self.mapper_poses_;
+        for (std::size_t k = 0; k < truth.size (); ++k)
+        {
+          const double error =
+            static_cast<double> ((truth[k].translation () - mapped[k].translation ()).norm ());
+          summary.trajectory_error_mean += error / static_cast<double> (truth.size ());
+          summary.trajectory_error_max = std::max (summary.trajectory_error_max, error);
+        }
+        summary.rejected_alignments = sim.getMap ().getRegistration ().getRejectedCount ();
       }
 
       AutonomousExploration& self;

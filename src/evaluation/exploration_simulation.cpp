@@ -11,6 +11,7 @@
 #include <pcl/common/transforms.h>
 #include <pcl/console/print.h>
 #include <pcl/filters/voxel_grid.h>
+#include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include <ctime>
 #include <condition_variable>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <thread>
 #include <unordered_set>
@@ -231,6 +233,8 @@ namespace pcl_frontier
     map_.clear ();
     map_.setMinPointDistance (p.min_point_distance);
     map_.setNumberOfThreads (p.threads);
+    map_.setScanRegistration (p.register_scans);
+    map_.getRegistration ().setMethod (p.registration_method);
     voxels_.setResolution (p.octomap_resolution);
     cells_.clear ();
     if (p.search == ExplorationSearch::CellHash)
@@ -254,6 +258,7 @@ namespace pcl_frontier
     plane_projection_frontier_.clear ();
     last_scan_.reset ();
     last_added_.clear ();
+    last_mapper_pose_ = Eigen::Affine3f::Identity ();
     scans_ = 0;
     has_world_ = true;
     return (true);
@@ -305,6 +310,13 @@ namespace pcl_frontier
     std::clock_t cpu = std::clock ();
     std::vector<CellKey> touched;
     insertIntoMap (*filtered, mapper_pose, touched);
+    if (p.register_scans)
+    {
+      record.registration = map_.getLastRegistration ();
+      last_mapper_pose_ = record.registration.pose;
+    }
+    else
+      last_mapper_pose_ = mapper_pose;
     const pcl::Indices& added = last_added_;
     const Cloud& map = *map_.getCloud ();
     record.added_points = added.size ();
@@ -327,8 +339,32 @@ namespace pcl_frontier
 
     // The voxel baseline on the same filtered scan.
     if (p.voxel_baseline)
-      updateVoxelBaseline (*filtered, mapper_pose, record);
+      updateVoxelBaseline (*filtered, last_mapper_pose_, record);
     return (true);
+  }
+
+  double
+  ExplorationSimulation::mapSurfaceShare (double distance) const
+  {
+    const Cloud& map = *map_.getCloud ();
+    const Cloud& samples = ground_truth_.getSamples ();
+    if (map.empty () || samples.empty ())
+      return (std::numeric_limits<double>::quiet_NaN ());
+    pcl::KdTreeFLANN<pcl::PointXYZ> tree (false);
+    tree.setInputCloud (Cloud::ConstPtr (&samples, [] (const Cloud*) {}));
+    const auto n = static_cast<std::ptrdiff_t> (map.size ());
+    const auto sqr = static_cast<float> (distance * distance);
+    std::size_t near = 0;
+    [[maybe_unused]] const auto threads = static_cast<int> (threadCount (parameters_.threads));
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : near)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+    {
+      pcl::Indices index (1);
+      std::vector<float> sqr_distance (1);
+      if (tree.nearestKSearch (map[i], 1, index, sqr_distance) == 1 && sqr_distance[0] <= sqr)
+        ++near;
+    }
+    return (static_cast<double> (near) / static_cast<double> (map.size ()));
   }
 
   void

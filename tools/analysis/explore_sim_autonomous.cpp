@@ -155,6 +155,9 @@ namespace pcl_frontier_cli
         pcl_frontier::ExplorationSummary summary;
         pcl_frontier::PoseVector path;
         double wall_s = 0.0;
+        /** With --register given: the map's size and share within 2 MPD of the surface. */
+        std::size_t map_points = 0;
+        double surface_share = 0.0;
     };
 
     std::string
@@ -168,12 +171,17 @@ namespace pcl_frontier_cli
 
     /** exploration.csv, exploration_summary.csv and paths.csv into \a dir. */
     bool
-    writeTables (const std::string& dir, const std::vector<RunResult>& runs)
+    writeTables (const std::string& dir, const std::vector<RunResult>& runs, int registering)
     {
       std::ostringstream cycles, summary, paths;
       cycles << "method,cycle,path_length,observed_fraction,goals_left,cpu_ms,pose_drift\n";
       summary << "method,cycles,path_length,observed_fraction,finished,cpu_s,pose_drift,"
-                 "precision,frontier_points,scans\n";
+                 "precision,frontier_points,scans"
+              << (registering >= 0 ? ",register,rejected_alignments,map_points,"
+                                     "map_surface_share_2mpd,trajectory_error_mean,"
+                                     "trajectory_error_max"
+                                   : "")
+              << "\n";
       paths << "method,pose_drift,scan,x,y,z\n";
       for (const auto& r : runs)
       {
@@ -187,7 +195,13 @@ namespace pcl_frontier_cli
         summary << name << "," << s.cycles << "," << formatNumber (s.path_length) << ","
                 << formatNumber (s.observed_fraction) << "," << int (s.finished) << ","
                 << formatNumber (s.cpu_s) << "," << drift << "," << formatNumber (s.precision)
-                << "," << s.frontier_points << "," << s.scans << "\n";
+                << "," << s.frontier_points << "," << s.scans;
+        if (registering >= 0)
+          summary << "," << registering << "," << s.rejected_alignments << "," << r.map_points
+                  << "," << formatNumber (r.surface_share) << ","
+                  << formatNumber (s.trajectory_error_mean) << ","
+                  << formatNumber (s.trajectory_error_max);
+        summary << "\n";
         for (std::size_t k = 0; k < r.path.size (); ++k)
         {
           const Eigen::Vector3f t = r.path[k].translation ();
@@ -349,6 +363,11 @@ namespace pcl_frontier_cli
         r.wall_s =
           std::chrono::duration<double> (std::chrono::steady_clock::now () - begin).count ();
         r.path = exploration.getTruePoses ();
+        if (options.count ("--register"))
+        {
+          r.map_points = sim.getMap ().size ();
+          r.surface_share = sim.mapSurfaceShare (2.0 * inputs.parameters.min_point_distance);
+        }
         if (runs.empty ())
           first_map = *sim.getMap ().getCloud ();
         std::fprintf (stderr,
@@ -363,7 +382,10 @@ namespace pcl_frontier_cli
     if (options.count ("--bag") && !bag.close ())
       return (1);
 #endif
-    if (!writeTables (dir, runs))
+    // -1: no --register, no mapping columns.
+    const int registering =
+      options.count ("--register") ? int (inputs.parameters.register_scans) : -1;
+    if (!writeTables (dir, runs, registering))
       return (1);
     if (!plot (dir, inputs.world_name, runs, first_map))
       std::fprintf (stderr,

@@ -148,6 +148,9 @@ namespace pcl_frontier
       double cpu_s = 0.0;    ///< the cycles' cpu_ms summed, in seconds
       std::size_t frontier_points = 0; ///< the method's frontiers at the end
       double precision = 0.0; ///< their SurfaceGroundTruth precision (NaN when none are left)
+      double trajectory_error_mean = 0.0;  ///< mean distance, mapper pose to true pose, in m
+      double trajectory_error_max = 0.0;   ///< the largest of those distances, in m
+      std::size_t rejected_alignments = 0; ///< scans whose alignment to the map was rejected
   };
 
   /** \brief What a cycle planned, for observers (tests): valid during the callback only. */
@@ -188,7 +191,10 @@ namespace pcl_frontier
     * With drift, the robot believes it follows its path in the map frame; its true pose is the
     * believed one moved by a random walk of drift_translation metres and drift_rotation_deg
     * degrees (yaw) per metre driven. The lidar and the ground truth use the true pose, the
-    * maps the believed one. A run is deterministic for the seeds, whatever the thread count.
+    * maps the believed one. With ExplorationParameters::register_scans each scan is aligned to
+    * the map: the robot's believed pose follows the alignment, and the odometry pose the drift
+    * acts on is the believed one without the map's correction (map -> odom). A run is
+    * deterministic for the seeds, whatever the thread count.
     * \code
     * pcl_frontier::AutonomousExploration exploration;
     * exploration.getSimulation ().getLidar ().setBeamPattern (pattern);
@@ -286,7 +292,8 @@ namespace pcl_frontier
         return (true_poses_);
       }
 
-      /** \brief The poses the mapper used (the true ones without drift). */
+      /** \brief The poses the mapper used (the true ones without drift; with registration the
+        * aligned ones). */
       inline const PoseVector&
       getMapperPoses () const
       {

@@ -77,6 +77,13 @@ namespace pcl_frontier
       bool point_cloud_frontiers = true;
       /** \brief Run the OctoMap voxel baseline (default true). */
       bool voxel_baseline = true;
+      /** \brief Align each scan to the map before it is inserted (PointCloudMap's
+        * ScanRegistration, its defaults); both maps then take the scan at the aligned pose
+        * (default false). */
+      bool register_scans = false;
+      /** \brief The registration of register_scans (default
+        * RegistrationMethod::GeneralizedIcp). */
+      RegistrationMethod registration_method = RegistrationMethod::GeneralizedIcp;
   };
 
   /** \brief What one scan did and cost; times in milliseconds. */
@@ -105,6 +112,9 @@ namespace pcl_frontier
       double voxel_frontier_ms = 0.0;       ///< voxel frontier update
       double mapper_cpu_ms = 0.0;           ///< CPU time of mapper_ms, all threads (std::clock)
       double voxel_cpu_ms = 0.0;            ///< CPU time of OctoMap insert + voxel frontier update
+      /** \brief The scan's alignment to the map (attempted false without register_scans); its
+        * pose is the one both maps took the scan at. */
+      RegistrationResult registration;
   };
 
   /** \brief ExplorationSimulation runs the chain of the method's chapter 4 on a World, one
@@ -194,6 +204,19 @@ namespace pcl_frontier
       {
         return (last_scan_);
       }
+
+      /** \brief The pose both maps took the last step()'s scan at: the mapper pose, or with
+        * register_scans the aligned one. */
+      inline const Eigen::Affine3f&
+      getLastMapperPose () const
+      {
+        return (last_mapper_pose_);
+      }
+
+      /** \brief The share of the point-cloud map's points within \a distance metres of the
+        * true surface (of the nearest ground-truth sample; NaN for an empty map). */
+      double
+      mapSurfaceShare (double distance) const;
 
       /** \brief The map indices the last step() added, ascending. */
       inline const pcl::Indices&
@@ -306,6 +329,7 @@ namespace pcl_frontier
       std::size_t scans_ = 0;
       Cloud::ConstPtr last_scan_;
       pcl::Indices last_added_;
+      Eigen::Affine3f last_mapper_pose_ = Eigen::Affine3f::Identity ();
       /** IncrementalFrontiers of the neighbour-count chain and of the plane-projection chain
         * (ExplorationSearch::CellHash). */
       IncrementalFrontiers<pcl::PointXYZ> count_frontiers_;

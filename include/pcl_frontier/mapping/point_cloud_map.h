@@ -11,6 +11,7 @@
 #include <pcl_frontier/common/cell_table.h>
 #include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/filters/frontier_defaults.h>
+#include <pcl_frontier/mapping/scan_registration.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/types.h>
@@ -44,6 +45,10 @@ namespace pcl_frontier
     * pcl_frontier::FrontierDetection<pcl::PointXYZ> fd;
     * fd.setInputCloud (map.getCloud ());
     * \endcode
+    *
+    * With setScanRegistration (true), insert (scan, sensor_pose) first aligns the scan to the
+    * map near it (ScanRegistration) and inserts it at the aligned pose; clear() forgets the
+    * correction.
     *
     * Memory: the cell table (16 bytes per slot, 3/8 to 3/4 full; a 4 MPD cell of a surface
     * holds about 10 map points) and a 4-byte chain link per point, beyond the points themselves:
@@ -89,9 +94,49 @@ namespace pcl_frontier
         return (threads_);
       }
 
+      /** \brief Align each scan of insert (scan, sensor_pose) to the map before inserting it
+        * (ScanRegistration, configured through getRegistration()): \a sensor_pose is then the
+        * odometry pose, and the scan goes in at the aligned pose, or, when the alignment is
+        * rejected, at the odometry pose moved by the correction found so far (default false: an
+        * alignment costs more than the frontier update of a scan). */
+      inline void
+      setScanRegistration (bool enable)
+      {
+        register_scans_ = enable;
+      }
+
+      /** \brief Whether scans are aligned before they are inserted. */
+      inline bool
+      getScanRegistration () const
+      {
+        return (register_scans_);
+      }
+
+      /** \brief The registration: its parameters, the correction and the counts. */
+      inline ScanRegistration&
+      getRegistration ()
+      {
+        return (registration_);
+      }
+
+      /** \brief The registration (see getRegistration ()). */
+      inline const ScanRegistration&
+      getRegistration () const
+      {
+        return (registration_);
+      }
+
+      /** \brief What the alignment of the last insert (scan, sensor_pose) did (attempted false
+        * without setScanRegistration (true)). */
+      inline const RegistrationResult&
+      getLastRegistration () const
+      {
+        return (last_registration_);
+      }
+
       /** \brief Transform \a scan (sensor frame) by \a sensor_pose into the world frame (as
         * pcl::transformPointCloud, with normals rotated for point types that have them) and insert
-        * it.
+        * it; with setScanRegistration (true) the scan is aligned to the map first.
         * \return the indices into getCloud() of the points that were added, in scan order */
       pcl::Indices
       insert (const PointCloud& scan, const Eigen::Affine3f& sensor_pose);
@@ -152,6 +197,12 @@ namespace pcl_frontier
       /** \brief Point -> next point of the same cell (CellTable::kEmpty ends the chain); grown
         * in place (GrowingArray). */
       GrowingArray<std::uint32_t> next_;
+      /** \brief Whether insert (scan, sensor_pose) aligns first. */
+      bool register_scans_ = false;
+      /** \brief The scan-to-map alignment and its correction of the odometry. */
+      ScanRegistration registration_;
+      /** \brief The last alignment's outcome. */
+      RegistrationResult last_registration_;
   };
 } // namespace pcl_frontier
 

@@ -47,6 +47,8 @@ pcl_frontier::PointCloudMap<PointT>::clear ()
   cloud_->clear ();
   cells_.clear ();
   next_.clear ();
+  registration_.reset ();
+  last_registration_ = RegistrationResult ();
 }
 
 template <typename PointT>
@@ -187,11 +189,17 @@ pcl::Indices
 pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& scan,
                                              const Eigen::Affine3f& sensor_pose)
 {
+  Eigen::Affine3f pose = sensor_pose;
+  if (register_scans_)
+  {
+    last_registration_ = registration_.align (scan, sensor_pose, *cloud_);
+    pose = last_registration_.pose;
+  }
   PointCloud world;
   if constexpr (pcl::traits::has_field<PointT, pcl::fields::normal_x>::value)
-    pcl::transformPointCloudWithNormals (scan, world, sensor_pose, true);
+    pcl::transformPointCloudWithNormals (scan, world, pose, true);
   else
-    pcl::transformPointCloud (scan, world, sensor_pose, true);
+    pcl::transformPointCloud (scan, world, pose, true);
   return (insert (world));
 }
 
