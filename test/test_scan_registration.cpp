@@ -43,8 +43,8 @@ namespace
       (kPillarLow - q).cwiseMax (q - kPillarHigh).cwiseMax (Eigen::Vector3f::Zero ());
     const float inside = std::max ({kPillarLow.x () - q.x (), q.x () - kPillarHigh.x (),
                                     kPillarLow.y () - q.y (), q.y () - kPillarHigh.y ()});
-    return (std::min (d, static_cast<double> (inside > 0.f ? outside.head<2> ().norm ()
-                                                           : std::abs (inside))));
+    return (std::min (
+      d, static_cast<double> (inside > 0.f ? outside.head<2> ().norm () : std::abs (inside))));
   }
 
   /** Points on a face: origin + u * a + v * b, u, v in [0, 1], one per \a step metres, from a
@@ -93,8 +93,8 @@ namespace
   {
     Eigen::Affine3f t = Eigen::Affine3f::Identity ();
     t.translate (Eigen::Vector3f (x, y, z));
-    t.rotate (Eigen::AngleAxisf (yaw_deg * static_cast<float> (M_PI / 180.0),
-                                 Eigen::Vector3f::UnitZ ()));
+    t.rotate (
+      Eigen::AngleAxisf (yaw_deg * static_cast<float> (M_PI / 180.0), Eigen::Vector3f::UnitZ ()));
     return (t);
   }
 

@@ -55,6 +55,23 @@ namespace pcl_frontier_ros
       c.a = 1.0f;
       return (c);
     }
+    /** The boolean \a name of \a node into \a value (left alone when unset); false after a
+      * ROS_ERROR when it is set to something else. */
+    bool
+    readFlag (const ros::NodeHandle& node, const std::string& name, bool& value)
+    {
+      XmlRpc::XmlRpcValue v;
+      if (!node.getParam (name, v))
+        return (true);
+      if (v.getType () != XmlRpc::XmlRpcValue::TypeBoolean)
+      {
+        ROS_ERROR ("pcl_frontier: parameter %s = %s: expected true or false.",
+                   node.resolveName (name).c_str (), valueText (v).c_str ());
+        return (false);
+      }
+      value = static_cast<bool> (v);
+      return (true);
+    }
   } // namespace
 
   FrontierNode::FrontierNode (const ros::NodeHandle& node, const ros::NodeHandle& private_node)
@@ -73,7 +90,7 @@ namespace pcl_frontier_ros
         !readNumber (n, "cluster_tolerance", p.cluster_tolerance) ||
         !readNumber (n, "standoff", p.standoff) ||
         !readNumber (n, "blacklist_radius", p.blacklist_radius) ||
-        !readNumber (n, "threads", p.threads))
+        !readNumber (n, "threads", p.threads) || !readFlag (n, "register", p.register_scans))
       return (false);
     const std::string error = pcl_frontier::FrontierExplorer::checkParameters (p);
     if (!error.empty ())
@@ -171,6 +188,13 @@ namespace pcl_frontier_ros
     pcl::PointCloud<pcl::PointXYZ> scan;
     pcl::fromROSMsg (*msg, scan);
     explorer_.insertScan (scan, sensor_pose);
+    const pcl_frontier::RegistrationResult& alignment = explorer_.getLastRegistration ();
+    if (alignment.attempted && !alignment.accepted)
+      ROS_WARN ("pcl_frontier: the scan of %.3f s was not aligned to the map (%s, %.2f m, %.1f "
+                "deg): inserted at the odometry pose.",
+                msg->header.stamp.toSec (),
+                alignment.converged ? "beyond the bound" : "no convergence", alignment.translation,
+                alignment.rotation_deg);
     updateRobotPosition (msg->header.stamp);
     publishResults (msg->header.stamp);
   }

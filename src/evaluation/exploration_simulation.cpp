@@ -90,6 +90,17 @@ namespace pcl_frontier
       return (out);
     }
 
+    /** Empty \a map and set it up as \a p says. */
+    void
+    resetMap (PointCloudMap<pcl::PointXYZ>& map, const ExplorationParameters& p)
+    {
+      map.clear ();
+      map.setMinPointDistance (p.min_point_distance);
+      map.setNumberOfThreads (p.threads);
+      map.setScanRegistration (p.register_scans);
+      map.getRegistration ().setMethod (p.registration_method);
+    }
+
     template <typename Filter>
     void
     configure (FrontierDetection<pcl::PointXYZ>& detector, const ExplorationParameters& p,
@@ -230,11 +241,7 @@ namespace pcl_frontier
       return (false);
     lidar_.setWorld (world);
     lidar_.setNumberOfThreads (p.threads);
-    map_.clear ();
-    map_.setMinPointDistance (p.min_point_distance);
-    map_.setNumberOfThreads (p.threads);
-    map_.setScanRegistration (p.register_scans);
-    map_.getRegistration ().setMethod (p.registration_method);
+    resetMap (map_, p);
     voxels_.setResolution (p.octomap_resolution);
     cells_.clear ();
     if (p.search == ExplorationSearch::CellHash)

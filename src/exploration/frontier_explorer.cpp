@@ -73,6 +73,7 @@ namespace pcl_frontier
     parameters_ = parameters;
     map_->setMinPointDistance (parameters_.min_point_distance);
     map_->setNumberOfThreads (static_cast<unsigned int> (parameters_.threads));
+    map_->setScanRegistration (parameters_.register_scans);
     frontiers_->setDetector (makeDetector ());
     frontiers_->recompute ();
     return (true);
@@ -98,6 +99,7 @@ namespace pcl_frontier
     map_ = std::make_unique<PointCloudMap<Point> > ();
     map_->setMinPointDistance (parameters_.min_point_distance);
     map_->setNumberOfThreads (static_cast<unsigned int> (parameters_.threads));
+    map_->setScanRegistration (parameters_.register_scans);
     frontiers_ = std::make_unique<IncrementalFrontiers<Point> > ();
     frontiers_->setDetector (makeDetector ());
     frontiers_->setInputCloud (map_->getCloud ());

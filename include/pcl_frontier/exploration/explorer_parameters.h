@@ -43,5 +43,8 @@ namespace pcl_frontier
       double blacklist_radius = 1.0;
       /** \brief OpenMP threads (default 0: all cores; >= 0). Results do not depend on it. */
       int threads = 0;
+      /** \brief Align each scan of insertScan() to the map before inserting it (PointCloudMap's
+        * ScanRegistration, its defaults; default false). */
+      bool register_scans = false;
   };
 } // namespace pcl_frontier

@@ -33,7 +33,9 @@ namespace pcl_frontier
     *
     * Input, one of:
     * - insertScan (scan, sensor_pose): a scan in the sensor frame with the sensor's pose in the
-    *   map frame; pcl::VoxelGrid at MPD, then PointCloudMap::insert;
+    *   map frame; pcl::VoxelGrid at MPD, then PointCloudMap::insert (with
+    *   ExplorerParameters::register_scans aligned to the map first: \a sensor_pose is then the
+    *   odometry's);
     * - insertMap (map, MapUpdate::Whole): a SLAM map in the map frame, the whole map each time
     *   (the session's map is rebuilt from it, so a loop closure that moved points is followed);
     * - insertMap (points, MapUpdate::NewPoints): only the points a SLAM map added (appended to
@@ -155,6 +157,14 @@ namespace pcl_frontier
       getMap () const
       {
         return (map_->getCloud ());
+      }
+
+      /** \brief What the last insertScan()'s alignment to the map did (with
+        * ExplorerParameters::register_scans; attempted false otherwise). */
+      inline const RegistrationResult&
+      getLastRegistration () const
+      {
+        return (map_->getLastRegistration ());
       }
 
       /** \brief The frontier points, ascending indices into getMap(). */
