@@ -156,6 +156,7 @@ TEST (ScanRegistration, RecoversAKnownOffsetToTheSurface)
   const pcl_frontier::RegistrationResult& r = map.getLastRegistration ();
   ASSERT_TRUE (r.attempted);
   EXPECT_TRUE (r.converged);
+  EXPECT_LT (r.iterations, map.getRegistration ().getMaximumIterations ());
   EXPECT_TRUE (r.accepted);
   EXPECT_LT ((r.pose.translation () - truth.translation ()).norm (), 0.5 * kMpd);
   const Eigen::AngleAxisf turn (Eigen::Matrix3f (r.pose.linear () * truth.linear ().transpose ()));
@@ -282,4 +283,21 @@ TEST (ScanRegistration, InvalidParametersAreRefused)
   EXPECT_EQ (registration.getMaximumIterations (), 30);
   EXPECT_EQ (registration.getSourceLeaf (), 0.25);
   EXPECT_EQ (registration.getMinPoints (), 50u);
+}
+
+TEST (ScanRegistration, AnAlignmentStoppedByTheIterationCapIsRejected)
+{
+  const Eigen::Affine3f truth = pose (1.f, 2.f, 1.2f, 20.f);
+  const Eigen::Affine3f odometry = withError (truth, pose (0.2f, -0.2f, 0.1f, 3.f));
+  Map map;
+  seed (map, true);
+  map.getRegistration ().setMaximumIterations (1);
+  map.insert (roomScan (truth, 0.1f, 0.25f), odometry);
+  const pcl_frontier::RegistrationResult& r = map.getLastRegistration ();
+  ASSERT_TRUE (r.attempted);
+  EXPECT_EQ (r.iterations, 1);
+  EXPECT_FALSE (r.converged);
+  EXPECT_FALSE (r.accepted);
+  EXPECT_TRUE (r.pose.matrix () == odometry.matrix ());
+  EXPECT_EQ (map.getRegistration ().getRejectedCount (), 1u);
 }

@@ -30,6 +30,18 @@ namespace pcl_frontier
       return (out);
     }
 
+    /** A PCL registration that also says how many iterations its last align() ran: PCL 1.13
+      * reports convergence when the iteration cap stops it, too. */
+    template <typename Registration>
+    struct Counted : Registration
+    {
+        int
+        iterations () const
+        {
+          return (this->nr_iterations_);
+        }
+    };
+
     bool
     positiveFinite (double value, const char* name, const char* unit)
     {
@@ -114,40 +126,43 @@ namespace pcl_frontier
   bool
   ScanRegistration::runRegistration (const Cloud::Ptr& source, const Cloud::Ptr& target,
                                      const Eigen::Matrix4f& guess, Eigen::Matrix4f& aligned,
-                                     double& fitness) const
+                                     RegistrationResult& result) const
   {
     Cloud output;
-    auto configure = [&] (pcl::Registration<pcl::PointXYZ, pcl::PointXYZ>& registration)
+    // Converged: stopped by its own step criterion before the iteration cap.
+    auto run = [&] (auto& registration, double epsilon)
     {
       registration.setInputSource (source);
       registration.setInputTarget (target);
       registration.setMaximumIterations (max_iterations_);
       registration.setMaxCorrespondenceDistance (max_correspondence_distance_);
-      registration.setTransformationEpsilon (1e-8);
+      registration.setTransformationEpsilon (epsilon);
       registration.align (output, guess);
       aligned = registration.getFinalTransformation ();
-      fitness = registration.getFitnessScore (max_correspondence_distance_);
-      return (registration.hasConverged ());
+      result.fitness = registration.getFitnessScore (max_correspondence_distance_);
+      result.iterations = registration.iterations ();
+      return (registration.hasConverged () && result.iterations < max_iterations_);
     };
+    // A step below 0.1 mm ends the iterations (ICP's epsilon is a squared distance).
     switch (method_)
     {
       case RegistrationMethod::Ndt:
       {
-        pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ> ndt;
+        Counted<pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ> > ndt;
         ndt.setResolution (static_cast<float> (4.0 * target_leaf_));
         ndt.setStepSize (0.1);
-        return (configure (ndt));
+        return (run (ndt, 1e-4));
       }
       case RegistrationMethod::Icp:
       {
-        pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
-        return (configure (icp));
+        Counted<pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> > icp;
+        return (run (icp, 1e-8));
       }
       case RegistrationMethod::GeneralizedIcp:
       default:
       {
-        pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
-        return (configure (gicp));
+        Counted<pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> > gicp;
+        return (run (gicp, 1e-4));
       }
     }
   }
@@ -164,9 +179,9 @@ namespace pcl_frontier
       return;
     result.attempted = true;
     Eigen::Matrix4f aligned = result.initial_pose.matrix ();
-    result.converged = runRegistration (thinned_source, target, result.initial_pose.matrix (),
-                                        aligned, result.fitness) &&
-                       aligned.allFinite ();
+    result.converged =
+      runRegistration (thinned_source, target, result.initial_pose.matrix (), aligned, result) &&
+      aligned.allFinite ();
     if (result.converged)
     {
       // The move from the initial pose, in the map frame.

@@ -36,7 +36,8 @@ namespace pcl_frontier
   {
       /** \brief An alignment ran: the scan and the map near it had enough points. */
       bool attempted = false;
-      /** \brief The registration reported convergence. */
+      /** \brief The registration converged: its step fell below 0.1 mm (and for GICP its
+        * rotation below PCL's rotation epsilon) before the iteration cap. */
       bool converged = false;
       /** \brief The alignment was used: it converged within the translation and rotation
         * bounds. */
@@ -56,6 +57,8 @@ namespace pcl_frontier
       /** \brief The registration's fitness score (mean squared distance of the correspondences
         * within the correspondence distance, m^2; for NDT its own score). */
       double fitness = 0.0;
+      /** \brief Iterations the registration ran. */
+      int iterations = 0;
       /** \brief Scan points after the registration's voxel grid, and map points near the scan
         * (after theirs). */
       std::size_t source_points = 0, target_points = 0;
@@ -103,8 +106,8 @@ namespace pcl_frontier
         return (method_);
       }
 
-      /** \brief Set the largest number of registration iterations per scan (default 30; >= 1).
-        */
+      /** \brief Set the largest number of registration iterations per scan (default 30; >= 1);
+        * an alignment still moving after them has not converged and is rejected. */
       void
       setMaximumIterations (int iterations);
 
@@ -227,11 +230,12 @@ namespace pcl_frontier
       void
       alignPoints (const Cloud::Ptr& source, const Cloud::Ptr& near, RegistrationResult& result);
 
-      /** \brief Run the chosen registration from \a guess; false when it did not converge. */
+      /** \brief Run the chosen registration from \a guess (its fitness and iterations into
+        * \a result); false when it did not converge within the iteration cap. */
       bool
       runRegistration (const Cloud::Ptr& source, const Cloud::Ptr& target,
                        const Eigen::Matrix4f& guess, Eigen::Matrix4f& aligned,
-                       double& fitness) const;
+                       RegistrationResult& result) const;
 
       RegistrationMethod method_ = RegistrationMethod::GeneralizedIcp;
       int max_iterations_ = 30;
