@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace
@@ -318,6 +319,54 @@ TEST (ExploreSimCli, WritesTheResultsForAMeshWorldAndATrajectory)
   EXPECT_NE (result.output.find ("scan 3/3"), std::string::npos);
 }
 
+TEST (ExploreSimCli, RegisterWritesTheMappingQualityAndZeroChangesNothingElse)
+{
+  pcl_frontier_test::ScratchFolder folder;
+  pcl::PolygonMesh mesh;
+  branchWorld ().toPolygonMesh (mesh);
+  ASSERT_TRUE (pcl::io::savePolygonFile (folder / "world.ply", mesh, true));
+  pcl_frontier::PoseVector poses = trunkPoses ();
+  poses.resize (3);
+  ASSERT_TRUE (pcl_frontier::saveTrajectory (folder / "poses.csv", poses));
+  const std::string common = std::string (PCL_FRONTIER_EXPLORE_SIM_EXE) + " --world " +
+                             (folder / "world.ply") + " --trajectory " + (folder / "poses.csv") +
+                             " --rings 16 --columns 256 --out ";
+  auto read = [] (const std::string& file)
+  {
+    std::ifstream in (file, std::ios::binary);
+    return (std::string ((std::istreambuf_iterator<char> (in)), std::istreambuf_iterator<char> ()));
+  };
+  const std::string plain = folder / "plain", off = folder / "off", on = folder / "on";
+  ASSERT_EQ (pcl_frontier_test::run (common + plain).exit_code, 0);
+  ASSERT_EQ (pcl_frontier_test::run (common + off + " --register 0").exit_code, 0);
+  const auto result = pcl_frontier_test::run (common + on + " --register 1");
+  ASSERT_EQ (result.exit_code, 0) << result.output;
+  // --register 0 maps as before; it only adds the quality.
+  for (const char* file : {"map.pcd", "frontiers_point_cloud.pcd", "openings.csv"})
+    EXPECT_EQ (read (plain + "/" + file), read (off + "/" + file)) << file;
+  EXPECT_FALSE (std::filesystem::exists (plain + "/mapping.csv"));
+  std::ifstream mapping (on + "/mapping.csv");
+  std::string header, row;
+  std::getline (mapping, header);
+  std::getline (mapping, row);
+  EXPECT_EQ (header, "register,registration,scans,rejected_alignments,map_points,"
+                     "map_surface_share_2mpd,trajectory_error_mean,trajectory_error_max");
+  // No drift: every alignment stays on the true poses, the map on the surface.
+  EXPECT_EQ (row.rfind ("1,gicp,3,0,", 0), 0u) << row;
+  std::vector<double> values;
+  std::stringstream fields (row);
+  for (std::string field; std::getline (fields, field, ',');)
+    values.push_back (std::atof (field.c_str ()));
+  ASSERT_EQ (values.size (), 8u);
+  EXPECT_GE (values[5], 0.99);
+  EXPECT_LT (values[7], 0.05);
+  std::ifstream timings (on + "/timings.csv");
+  std::getline (timings, header);
+  EXPECT_NE (header.find (",aligned,accepted,alignment_translation,alignment_rotation_deg,"
+                          "trajectory_error"),
+             std::string::npos);
+}
+
 TEST (ExploreSimCli, BadInputGivesOneLineAndNoFiles)
 {
   pcl_frontier_test::ScratchFolder folder;
@@ -328,7 +377,10 @@ TEST (ExploreSimCli, BadInputGivesOneLineAndNoFiles)
         "--world " + (folder / "missing.ply") + " --trajectory x.csv --out " + out,
         "--scenario tunnel --world a.ply --out " + out, "--scenario cave --mpd 0.5 --out " + out,
         "--scenario cave --seed -1 --out " + out, "--scenario urban --frobnicate 1 --out " + out,
-        "--scenario tunnel --search octree --out " + out})
+        "--scenario tunnel --search octree --out " + out,
+        "--scenario tunnel --register 2 --out " + out,
+        "--scenario tunnel --registration ndt --out " + out,
+        "--scenario tunnel --register 1 --registration lsq --out " + out})
   {
     const auto result = pcl_frontier_test::run (exe + " " + arguments);
     EXPECT_NE (result.exit_code, 0) << arguments;
