@@ -320,6 +320,36 @@ TEST (AutonomousExploration, DriftMovesTheMapperPosesOnly)
   EXPECT_GT ((truth.back ().translation () - mapper.back ().translation ()).norm (), 0.f);
 }
 
+TEST (AutonomousExploration, RegistrationKeepsTheMapperPosesOnTheTruth)
+{
+  // The same drifted run, with scans aligned to the map and without, on 1 and 2 threads.
+  ExplorationSummary summaries[3];
+  pcl_frontier::PoseVector poses[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    AutonomousExploration exploration;
+    configure (exploration, ExplorationMethod::PointCloud, k == 2 ? 1 : 2, 3);
+    AutonomousParameters p = exploration.getParameters ();
+    p.drift_translation = 0.05;
+    p.drift_rotation_deg = 1.0;
+    exploration.setParameters (p);
+    pcl_frontier::ExplorationParameters chain = exploration.getSimulation ().getParameters ();
+    chain.register_scans = k > 0;
+    exploration.getSimulation ().setParameters (chain);
+    std::vector<CycleRecord> cycles;
+    ASSERT_TRUE (exploration.run (uWorld (), kStart, cycles, summaries[k]));
+    poses[k] = exploration.getMapperPoses ();
+  }
+  EXPECT_EQ (summaries[0].rejected_alignments, 0u);
+  EXPECT_GT (summaries[0].trajectory_error_max, 0.0);
+  EXPECT_LT (summaries[1].trajectory_error_max, summaries[0].trajectory_error_max);
+  EXPECT_LT (summaries[1].trajectory_error_mean, 0.05);
+  EXPECT_EQ (summaries[1].rejected_alignments, 0u);
+  ASSERT_EQ (poses[1].size (), poses[2].size ());
+  for (std::size_t i = 0; i < poses[1].size (); ++i)
+    EXPECT_TRUE (poses[1][i].matrix ().cwiseEqual (poses[2][i].matrix ()).all ());
+}
+
 TEST (AutonomousExploration, BadParametersFail)
 {
   std::vector<CycleRecord> cycles;
