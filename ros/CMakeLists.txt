@@ -78,6 +78,11 @@ configure_file(nodelet_plugins.xml ${PCL_FRONTIER_ROS_SHARE}/nodelet_plugins.xml
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/.catkin "")
 configure_file(launch/exploration.launch ${PCL_FRONTIER_ROS_SHARE}/launch/exploration.launch COPYONLY)
 configure_file(rviz/exploration.rviz ${PCL_FRONTIER_ROS_SHARE}/rviz/exploration.rviz COPYONLY)
+# The whole loop in ROS: the sim robot, the node and the move_base client on simulated time.
+configure_file(launch/sim_exploration.launch ${PCL_FRONTIER_ROS_SHARE}/launch/sim_exploration.launch
+  COPYONLY)
+configure_file(rviz/sim_exploration.rviz ${PCL_FRONTIER_ROS_SHARE}/rviz/sim_exploration.rviz
+  COPYONLY)
 
 install(TARGETS pcl_frontier_node RUNTIME DESTINATION lib/pcl_frontier)
 install(TARGETS pcl_frontier_nodelet LIBRARY DESTINATION lib)
@@ -120,6 +125,13 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
         COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_explore.py
           --node $<TARGET_FILE:pcl_frontier_node> --explore $<TARGET_FILE:pcl_frontier_explore>)
       set_tests_properties(ros_explore_against_roscore PROPERTIES TIMEOUT 120 LABELS ros)
+      # The whole loop (sim_exploration.launch) against the in-process loop on a small world.
+      if(TARGET pcl_frontier_sim_robot)
+        add_test(NAME ros_loop_against_in_process
+          COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_ros_loop.py
+            --sim $<TARGET_FILE:pcl_frontier_explore_sim> --prefix ${CMAKE_CURRENT_BINARY_DIR})
+        set_tests_properties(ros_loop_against_in_process PROPERTIES TIMEOUT 120 LABELS ros)
+      endif()
     else()
       message(WARNING "The test of pcl_frontier_explore needs python3-actionlib, "
         "python3-move-base-msgs and python3-rosgraph-msgs (scripts/install_deps.sh): not added.")

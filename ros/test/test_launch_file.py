@@ -4,7 +4,9 @@
 """exploration.launch in the build tree's ROS package layout, without a master: roslaunch finds
 the built node (the nodelet with manager:=, the voxel baseline with voxel_baseline:=), and sets every parameter the node reads
 under the node's private name, in the namespace given by ns:=, only when its argument is
-given (so that the node's own defaults, FrontierDefaults', hold otherwise)."""
+given (so that the node's own defaults, FrontierDefaults', hold otherwise). sim_exploration.launch
+runs the built sim robot, node and move_base client on simulated time, with the scenario, seed,
+world, pose_drift and rate_factor given to the robot and the node on the robot's scans."""
 import os
 import shutil
 import subprocess
@@ -33,7 +35,7 @@ def main():
     env = dict(os.environ, ROS_PACKAGE_PATH=os.path.join(prefix, "share"), CMAKE_PREFIX_PATH=prefix,
                ROS_HOME=home, ROS_LOG_DIR=os.path.join(home, "log"))
     try:
-        return check(env, node)
+        return 1 if check(env, node) else 0
     finally:
         shutil.rmtree(home, ignore_errors=True)
 
@@ -70,7 +72,47 @@ def check(env, node):
     print(("ok    " if ok else "FAIL  ") + "each argument sets its parameter under "
           "/robot1/pcl_frontier: " + ", ".join(sorted(values)))
     failures += not ok
-    return 1 if failures else 0
+    return failures + check_sim(env, node)
+
+
+def check_sim(env, node):
+    """sim_exploration.launch: the three programs from the build, and their parameters."""
+    failures = 0
+    programs = os.path.dirname(os.path.realpath(node))
+    for name, program in (("/pcl_frontier_sim_robot", "pcl_frontier_sim_robot"),
+                          ("/pcl_frontier", "pcl_frontier_node"),
+                          ("/explore", "pcl_frontier_explore")):
+        code, out = roslaunch(env, "--args", name, "pcl_frontier", "sim_exploration.launch",
+                              "rviz:=false")
+        words = out.split()
+        ok = code == 0 and any(os.path.realpath(w) == os.path.join(programs, program)
+                               for w in words) and "__name:=" + name[1:] in words
+        print(("ok    " if ok else "FAIL  ") + "sim_exploration.launch runs %s as %s" %
+              (program, name))
+        failures += not ok
+    code, out = roslaunch(env, "--nodes", "pcl_frontier", "sim_exploration.launch", "rviz:=false")
+    ok = code == 0 and sorted(out.split()) == ["/explore", "/pcl_frontier",
+                                               "/pcl_frontier_sim_robot"]
+    print(("ok    " if ok else "FAIL  ") + "rviz:=false runs no RViz: " + " ".join(out.split()))
+    failures += not ok
+    code, out = roslaunch(env, "--nodes", "pcl_frontier", "sim_exploration.launch")
+    ok = code == 0 and "/pcl_frontier_rviz" in out.split()
+    print(("ok    " if ok else "FAIL  ") + "by default sim_exploration.launch runs RViz")
+    failures += not ok
+    code, out = roslaunch(env, "--dump-params", "pcl_frontier", "sim_exploration.launch",
+                          "scenario:=mine", "seed:=7", "world:=/tmp/w.ply", "start:=1,2,1",
+                          "pose_drift:=0.05", "rate_factor:=20")
+    robot = dumped(out, "/pcl_frontier_sim_robot/")
+    node_values = dumped(out, "/pcl_frontier/")
+    expected = {"scenario": "mine", "seed": "7", "world": "/tmp/w.ply", "start": "1,2,1",
+                "pose_drift": "0.05", "rate_factor": "20"}
+    ok = code == 0 and all(robot.get(k) == v for k, v in expected.items()) and \
+        "/use_sim_time: true" in out and node_values.get("input") == "scan"
+    print(("ok    " if ok else "FAIL  ") + "the arguments set the robot's parameters, "
+          "use_sim_time and the node's scan input: " +
+          ", ".join("%s=%s" % item for item in sorted(robot.items())))
+    failures += not ok
+    return failures
 
 
 def dumped(out, prefix):
