@@ -18,7 +18,7 @@ scenario=tunnel
 seconds=900
 out=demo_ros
 seed=1
-rate_factor=0
+rate_factor=10
 build=build
 while [ $# -gt 0 ]; do
   case "$1" in

@@ -16,6 +16,8 @@
   <arg name="rate_factor" default="10" doc="simulated s per wall s (0: as fast as it can)"/>
   <arg name="goal_tolerance" default="2.0"
        doc="m: a goal on floor not yet mapped moves to the nearest reachable floor this close"/>
+  <arg name="scan_on_arrival" default="true"
+       doc="the robot also scans on reaching a goal, so the next goal comes from there"/>
   <arg name="map_frame" default="map" doc="the frontier node's frame: map (true pose) or odom (drifting)"/>
   <arg name="filter" default="count" doc="the node's filter: count, as the in-process loop's chain"/>
   <arg name="planner_frequency" default="1.0" doc="Hz"/>
@@ -36,6 +38,7 @@
     <param name="rate_factor" value="$(arg rate_factor)"/>
     <param name="goal_tolerance" value="$(arg goal_tolerance)"/>
     <param name="threads" value="$(arg threads)"/>
+    <param name="scan_on_arrival" value="$(arg scan_on_arrival)"/>
   </node>
 
   <node pkg="pcl_frontier" type="pcl_frontier_node" name="pcl_frontier" output="screen"

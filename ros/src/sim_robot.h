@@ -67,6 +67,10 @@ namespace pcl_frontier_ros
         * cell nearest to it within this horizontal distance, metres, as navfn's
         * default_tolerance (default 0: only the planner's snap, GroundRobot::radius + a cell). */
       double goal_tolerance = 0.0;
+      /** \brief ~scan_on_arrival: also scan when a goal is reached, before its result, as the
+        * in-process loop and a lidar that scans all the time do; false scans at ~scan_period
+        * only (default false). */
+      bool scan_on_arrival = false;
       /** \brief ~pose_drift: odometry drift, metres and degrees per square root of a metre driven,
         * as --pose-drift (default 0). */
       double pose_drift = 0.0;

@@ -9,7 +9,7 @@ runs on it, from the same start and with the same seed:
   which writes the observed share and the path length to exploration_summary.csv;
 - the ROS loop: roscore on a free loopback port (ROS_MASTER_URI, ROS_HOME and ROS_LOG_DIR set
   for this test only, in a temporary folder) and sim_exploration.launch with rviz:=false from
-  the build tree's package layout (pcl_frontier_sim_robot as fast as it can, pcl_frontier_node on
+  the build tree's package layout (pcl_frontier_sim_robot at 10x real time, pcl_frontier_node on
   its scans, pcl_frontier_explore).
 It checks that the ROS loop says exploration_done within a bounded simulated time, that its robot
 (~observed_fraction) observed at least 90 % of what the in-process loop observed, and that its
@@ -37,7 +37,7 @@ FLOORS = [(-2, 16, -1.5, 1.5), (8, 11, 1.5, 10)]
 START = "0,0,1"
 SEED = 1
 # Bounds: the ROS loop's share of the in-process loop's observed surface, and of its path. The
-# path bound the loop should meet is 1.2; the ROS loop drives 2.0 to 2.4 times the in-process
+# path bound the loop should meet is 1.2; the ROS loop drives 1.7 to 2.3 times the in-process
 # path here (doc/ros.md, "The whole loop in ROS": the node's goals include ceiling shadows that
 # the in-process loop's view test drops), so the test holds it at what it reaches and reports
 # the gap.
@@ -171,8 +171,9 @@ def ros_loop(args, world, work, env):
                          setter("observed")),
         rospy.Subscriber("/exploration_done", Bool, on_done)]
     launch = start(["roslaunch", "pcl_frontier", "sim_exploration.launch", "world:=" + world,
-                    "start:=" + START, "seed:=%d" % SEED, "rviz:=false", "rate_factor:=0",
-                    "threads:=1"], launch_env, os.path.join(work, "launch.log"))
+                    "start:=" + START, "seed:=%d" % SEED, "rviz:=false",
+                    "rate_factor:=%g" % args.rate_factor, "threads:=1"] + args.launch_args,
+                   launch_env, os.path.join(work, "launch.log"))
     wall0 = time.time()
     while time.time() - wall0 < WALL_LIMIT and launch.poll() is None:
         with lock:
@@ -195,6 +196,9 @@ def main():
     parser.add_argument("--sim", required=True, help="pcl_frontier_explore_sim")
     parser.add_argument("--prefix", required=True,
                         help="the build tree's ROS prefix (build/ros: lib/pcl_frontier, share)")
+    parser.add_argument("--rate-factor", type=float, default=10.0,
+                        help="the robot's ~rate_factor (default 10, the launch's)")
+    parser.add_argument("launch_args", nargs="*", help="more name:=value for the launch")
     args = parser.parse_args()
     work = tempfile.mkdtemp(prefix="pcl_frontier_ros_loop_test_")
     env = dict(os.environ)

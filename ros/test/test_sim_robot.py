@@ -18,6 +18,7 @@ checks:
 - with ~goal_tolerance a goal beyond a wall ends on the nearest reachable floor;
 - with ~pose_drift the odometry (odom -> base_link) leaves the truth (map -> base_link) while
   the scans, placed by map -> os_sensor, still lie on the room's walls, floor and ceiling;
+- with ~scan_on_arrival a reached goal brings one scan besides those of the scan period;
 - a bad parameter ends the node with exit code 1 and an error naming it and its value.
 With --measure SCENARIO it measures instead: the robot explores the scenario with
 pcl_frontier_node's best goal (sent to move_base whenever the robot is idle) for --seconds of
@@ -447,7 +448,36 @@ def run(args, work, env):
     robot.wait(lambda: ("map", "odom") in robot.tf, 30)
     check_drift(robot, client)
     Check.that(drifting.poll() is None, "the drifting robot still runs")
+    os.killpg(drifting.pid, signal.SIGINT)
+    drifting.wait(timeout=20)
+    check_scan_on_arrival(args, env, work, room, robot)
     rospy.signal_shutdown("done")
+
+
+def check_scan_on_arrival(args, env, work, room, robot):
+    """With ~scan_on_arrival a reached goal brings one scan, apart from the scan period."""
+    import actionlib
+    import rospy
+    from actionlib_msgs.msg import GoalStatus
+    from move_base_msgs.msg import MoveBaseAction
+    robot.tf.clear()
+    with robot.lock:
+        robot.scan_stamps.clear()
+    node = run_robot(args, env, work, room, ["_scan_on_arrival:=true", "_scan_period:=1000"])
+    client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+    client.wait_for_server(rospy.Duration(30))
+    # The first scan, at the start, maps the floor the goal needs (it may come before this
+    # subscriber is connected: scans are not latched).
+    robot.wait(lambda: ("map", "odom") in robot.tf, 30)
+    robot.wait_sim(1.0)
+    before = len(robot.scan_stamps)
+    state, _ = send(client, goal_at(3.0, 0.0), robot)
+    with robot.lock:
+        stamps = list(robot.scan_stamps)
+    Check.that(state == GoalStatus.SUCCEEDED and len(stamps) == before + 1,
+               "~scan_on_arrival: a reached goal brings one scan (state %d; %d scans before, %d "
+               "after, ~scan_period 1000 s)" % (state, before, len(stamps)))
+    Check.that(node.poll() is None, "the robot with ~scan_on_arrival still runs")
 
 
 def measure(args, work, env):
