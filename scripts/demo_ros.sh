@@ -8,8 +8,9 @@
 # distance to DIR/coverage.csv and DIR/coverage.png (doc/ros.md, "The whole loop in ROS").
 #
 #   scripts/demo_ros.sh [--scenario W] [--seconds S] [--out DIR] [--seed N] [--rate-factor F]
-#                       [--build DIR]
+#                       [--build DIR] [name:=value ...]
 #
+# A name:=value goes to the launch as it is (for example scan_on_arrival:=false).
 # Every process it starts is stopped at the end, also on failure or Ctrl-C. Exits non-zero with
 # one line saying why on failure.
 set -u
@@ -20,6 +21,7 @@ out=demo_ros
 seed=1
 rate_factor=10
 build=build
+launch_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --scenario) scenario=$2; shift 2 ;;
@@ -28,7 +30,8 @@ while [ $# -gt 0 ]; do
     --seed) seed=$2; shift 2 ;;
     --rate-factor) rate_factor=$2; shift 2 ;;
     --build) build=$2; shift 2 ;;
-    -h|--help) sed -n '4,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '4,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *:=*) launch_args+=("$1"); shift ;;
     *) echo "demo_ros.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -87,7 +90,7 @@ raise SystemExit(1)
 EOF
 
 setsid roslaunch pcl_frontier sim_exploration.launch scenario:="$scenario" seed:="$seed" \
-  rate_factor:="$rate_factor" rviz:=false > "$out/launch.log" 2>&1 &
+  rate_factor:="$rate_factor" rviz:=false "${launch_args[@]}" > "$out/launch.log" 2>&1 &
 pids+=($!)
 launch=$!
 
@@ -173,7 +176,7 @@ EOF
   echo "set yrange [0:100]"
   echo "set title '$scenario (seed $seed), ROS loop: coverage against distance driven' noenhanced"
   echo "plot '$out/coverage.csv' every ::1 using 2:(100*\$3) with linespoints pt 7 ps 0.5" \
-    "title 'ROS loop (sim_exploration.launch)'"
+    "title 'ROS loop (sim_exploration.launch)' noenhanced"
 } > "$work/coverage.gp"
 gnuplot "$work/coverage.gp" 2> "$out/gnuplot.log" ||
   die "gnuplot could not draw $out/coverage.png ($out/gnuplot.log); the numbers are in" \
