@@ -119,7 +119,7 @@ def on_value(key):
     return callback
 def on_done(m):
     with lock:
-        state["done"] = m.data
+        state["done"] = state["done"] or m.data  # the first true ends the run
 rospy.Subscriber("/clock", Clock, on_clock, queue_size=10)
 rospy.Subscriber("/pcl_frontier_sim_robot/path_length", Float64, on_value("path"), queue_size=100)
 rospy.Subscriber("/pcl_frontier_sim_robot/observed_fraction", Float64, on_value("observed"),

@@ -18,6 +18,8 @@
        doc="m: a goal on floor not yet mapped moves to the nearest reachable floor this close"/>
   <arg name="scan_on_arrival" default="true"
        doc="the robot also scans on reaching a goal, so the next goal comes from there"/>
+  <arg name="view_share" default="0.5"
+       doc="the client's view test, as the in-process loop's (0: off); the OS1-64 at 0.6 m"/>
   <arg name="map_frame" default="map" doc="the frontier node's frame: map (true pose) or odom (drifting)"/>
   <arg name="filter" default="count" doc="the node's filter: count, as the in-process loop's chain"/>
   <arg name="planner_frequency" default="1.0" doc="Hz"/>
@@ -55,6 +57,10 @@
     <param name="planner_frequency" value="$(arg planner_frequency)"/>
     <param name="progress_timeout" value="$(arg progress_timeout)"/>
     <param name="visualize" value="true"/>
+    <param name="view_share" value="$(arg view_share)"/>
+    <param name="sensor_height" value="0.6"/>
+    <param name="min_elevation_deg" value="-22.5"/>
+    <param name="max_elevation_deg" value="22.5"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="pcl_frontier_rviz"

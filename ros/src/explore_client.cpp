@@ -84,7 +84,12 @@ namespace pcl_frontier_ros
         !readNumber (n, "blacklist_radius", p.blacklist_radius) ||
         !readString (n, "robot_base_frame", p.robot_base_frame) ||
         !readString (n, "move_base_action", p.move_base_action) ||
-        !readBool (n, "visualize", p.visualize))
+        !readBool (n, "visualize", p.visualize) || !readNumber (n, "view_share", p.view_share) ||
+        !readNumber (n, "sensor_height", p.sensor_height) ||
+        !readNumber (n, "min_elevation_deg", p.min_elevation_deg) ||
+        !readNumber (n, "max_elevation_deg", p.max_elevation_deg) ||
+        !readNumber (n, "max_range", p.max_range) ||
+        !readNumber (n, "goal_search_radius", p.goal_search_radius))
       return (false);
     const auto check = [&n] (const char* name, double value, bool valid, const char* rule)
     {
@@ -106,6 +111,14 @@ namespace pcl_frontier_ros
         !check ("same_goal_distance", p.same_goal_distance, p.same_goal_distance >= 0.0,
                 "a finite distance >= 0 m") ||
         !check ("blacklist_radius", p.blacklist_radius, p.blacklist_radius >= 0.0,
+                "a finite distance >= 0 m") ||
+        !check ("view_share", p.view_share, p.view_share >= 0.0 && p.view_share <= 1.0,
+                "a share in [0, 1]") ||
+        !check ("max_elevation_deg", p.max_elevation_deg,
+                p.max_elevation_deg > p.min_elevation_deg && std::isfinite (p.min_elevation_deg),
+                "above ~min_elevation_deg") ||
+        !check ("max_range", p.max_range, p.max_range > 0.0, "a finite distance > 0 m") ||
+        !check ("goal_search_radius", p.goal_search_radius, p.goal_search_radius >= 0.0,
                 "a finite distance >= 0 m"))
       return (false);
     if (p.robot_base_frame.empty () || p.move_base_action.empty ())
@@ -205,7 +218,11 @@ namespace pcl_frontier_ros
       const auto cluster = clusters.find (static_cast<int> (k));
       if (arrow != arrows.end () && cluster != clusters.end () &&
           arrow->second->pose.position == pose.position)
+      {
         g.size = static_cast<int> (cluster->second->points.size ());
+        for (const auto& q : cluster->second->points)
+          g.cluster.emplace_back (Eigen::Vector3d (q.x, q.y, q.z).cast<float> ());
+      }
       if (!blacklist_.contains (g.position))
         goals.push_back (g);
     }
@@ -260,6 +277,7 @@ namespace pcl_frontier_ros
     // The utilities are measured from the last known robot position when tf has none now.
     if (have_robot)
       last_robot_ = robot;
+    dropUnseen (goals, frame);
     const GoalDecision decision =
       chooseGoal (goals, target_ ? &target_->goal : nullptr, last_robot_,
                   static_cast<float> (parameters_.goal_switch_margin),
@@ -282,6 +300,35 @@ namespace pcl_frontier_ros
     }
     if (next != goals.end ())
       send (*next, frame, have_robot ? &robot : nullptr);
+  }
+
+  void
+  ExploreClient::dropUnseen (std::vector<ExploreGoal>& goals, const std::string& frame)
+  {
+    if (parameters_.view_share <= 0.0 || goals.empty ())
+      return;
+    SensorView view;
+    view.sensor_height = static_cast<float> (parameters_.sensor_height);
+    view.min_elevation = static_cast<float> (parameters_.min_elevation_deg * M_PI / 180.0);
+    view.max_elevation = static_cast<float> (parameters_.max_elevation_deg * M_PI / 180.0);
+    view.max_range = static_cast<float> (parameters_.max_range);
+    view.share = static_cast<float> (parameters_.view_share);
+    view.search_radius = static_cast<float> (parameters_.goal_search_radius);
+    std::vector<ExploreGoal> seen, unseen;
+    for (ExploreGoal& g : goals)
+    {
+      // The floor under a stand position is unknown: the robot's, or the cluster's lowest point
+      // when that is lower (a passage down a slope).
+      float floor_z = last_robot_.z ();
+      for (const Eigen::Vector3f& p : g.cluster)
+        floor_z = std::min (floor_z, p.z ());
+      (clusterInView (g, floor_z, view) ? seen : unseen).push_back (std::move (g));
+    }
+    // Only when no goal can be seen are the others given up, so that the node can say done.
+    if (seen.empty ())
+      for (const ExploreGoal& g : unseen)
+        blacklistPlace (g.position, frame, "its cluster is out of the lidar's view");
+    goals = std::move (seen);
   }
 
   void

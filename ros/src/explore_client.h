@@ -65,6 +65,21 @@ namespace pcl_frontier_ros
       /** \brief ~visualize: publish ~markers, the current goal and the blacklisted places
         * (default false). */
       bool visualize = false;
+      /** \brief ~view_share: the view test, off at 0 (default). A goal is sent only when a stand
+        * position within ~goal_search_radius of it has this share of its cluster in the lidar's
+        * view (~sensor_height, ~min_elevation_deg, ~max_elevation_deg, ~max_range), as in the
+        * in-process loop; when no goal passes, the goals left are given up. */
+      double view_share = 0.0;
+      /** \brief ~sensor_height: the lidar above ~robot_base_frame, in metres (default 0.6). */
+      double sensor_height = 0.6;
+      /** \brief ~min_elevation_deg, ~max_elevation_deg: the beams' band, in degrees (default
+        * -22.5 and 22.5, an OS1-64). */
+      double min_elevation_deg = -22.5, max_elevation_deg = 22.5;
+      /** \brief ~max_range: the lidar's range, in metres (default 30). */
+      double max_range = 30.0;
+      /** \brief ~goal_search_radius: how far from a goal the robot may stand to see its cluster,
+        * in metres (default 2). */
+      double goal_search_radius = 2.0;
   };
 
   /** \brief ExploreClient subscribes `goals` (geometry_msgs/PoseArray, best first),
@@ -139,6 +154,11 @@ namespace pcl_frontier_ros
         * latest goal_markers belong to them. */
       std::vector<ExploreGoal>
       candidates () const;
+
+      /** \brief With ~view_share, drop from \a goals those whose cluster no stand position near
+        * them sees; when none is left, give the dropped ones up (in \a frame). */
+      void
+      dropUnseen (std::vector<ExploreGoal>& goals, const std::string& frame);
 
       /** \brief The robot's position in \a frame from tf (the latest pose); false when tf has
         * none. */

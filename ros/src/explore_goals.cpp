@@ -4,6 +4,7 @@
  */
 #include "explore_goals.h"
 
+#include <cmath>
 #include <limits>
 
 namespace pcl_frontier_ros
@@ -12,6 +13,33 @@ namespace pcl_frontier_ros
   goalUtility (const ExploreGoal& goal, const Eigen::Vector3f& robot)
   {
     return (static_cast<float> (goal.size) - (goal.position - robot).norm ());
+  }
+
+  bool
+  clusterInView (const ExploreGoal& goal, float floor_z, const SensorView& view)
+  {
+    if (goal.cluster.empty ())
+      return (true);
+    const float radii[] = {0.0f, 0.5f * view.search_radius, view.search_radius};
+    for (const float r : radii)
+      for (int k = 0; k < (r > 0.0f ? 8 : 1); ++k)
+      {
+        const float a = static_cast<float> (k) * static_cast<float> (M_PI) / 4.0f;
+        const Eigen::Vector3f sensor (goal.position.x () + r * std::cos (a),
+                                      goal.position.y () + r * std::sin (a),
+                                      floor_z + view.sensor_height);
+        std::size_t seen = 0;
+        for (const Eigen::Vector3f& p : goal.cluster)
+        {
+          const Eigen::Vector3f d = p - sensor;
+          const float elevation = std::atan2 (d.z (), d.head<2> ().norm ());
+          seen += elevation >= view.min_elevation && elevation <= view.max_elevation &&
+                  d.norm () <= view.max_range;
+        }
+        if (static_cast<float> (seen) >= view.share * static_cast<float> (goal.cluster.size ()))
+          return (true);
+      }
+    return (false);
   }
 
   int

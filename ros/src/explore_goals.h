@@ -24,7 +24,32 @@ namespace pcl_frontier_ros
       /** \brief The number of frontier points of the goal's cluster (its reward), or -1 when
         * unknown. */
       int size = -1;
+      /** \brief The points of the goal's cluster (empty when unknown). */
+      std::vector<Eigen::Vector3f> cluster;
   };
+
+  /** \brief The robot's lidar for the view test: which points it can see from a stand
+    * position. */
+  struct SensorView
+  {
+      /** \brief Height of the sensor above the robot's base frame, in metres. */
+      float sensor_height = 0.6f;
+      /** \brief The beams' lowest and highest elevation, in radians. */
+      float min_elevation = -0.3927f, max_elevation = 0.3927f;
+      /** \brief The beams' range, in metres. */
+      float max_range = 30.0f;
+      /** \brief Share of a cluster's points a stand position must have in view, in [0, 1]. */
+      float share = 0.5f;
+      /** \brief How far from the goal the robot may stand to see the cluster, in metres. */
+      float search_radius = 2.0f;
+  };
+
+  /** \brief Whether some stand position within \a view's search radius of \a goal (on the ring
+    * of its radius, half that or at the goal itself, 8 directions each, the base at \a floor_z)
+    * has at least \a view's share of the goal's cluster in the beams' elevation band and range.
+    * True when the cluster is unknown. */
+  bool
+  clusterInView (const ExploreGoal& goal, float floor_z, const SensorView& view);
 
   /** \brief The ranking's utility of \a goal from \a robot, as pcl_frontier_node ranks: frontier
     * points minus metres of straight-line travel (one metre costs one point). */

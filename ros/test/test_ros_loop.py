@@ -13,8 +13,8 @@ runs on it, from the same start and with the same seed:
   its scans, pcl_frontier_explore).
 It checks that the ROS loop says exploration_done within a bounded simulated time, that its robot
 (~observed_fraction) observed at least 90 % of what the in-process loop observed, and that its
-path (~path_length) is at most 3.5 times the in-process loop's: the bound it should meet is 1.2,
-which it does not yet (a line "gap" says by how much; doc/ros.md, "The whole loop in ROS").
+path (~path_length) is at most 1.6 times the in-process loop's. The bound it should meet is 1.2,
+which some runs exceed (a line "gap" says by how much; doc/ros.md, "The whole loop in ROS").
 Every process it started is stopped at the end, also on failure.
 """
 import argparse
@@ -41,7 +41,7 @@ SEED = 1
 # whole loop in ROS"): the test holds it at MAX_PATH_RATIO and prints the gap.
 MIN_OBSERVED_RATIO = 0.9
 TARGET_PATH_RATIO = 1.2
-MAX_PATH_RATIO = 3.5
+MAX_PATH_RATIO = 1.6
 SIM_LIMIT = 400.0  # simulated s within which exploration_done must come
 WALL_LIMIT = 50.0  # wall s the ROS loop may take
 
@@ -175,7 +175,7 @@ def ros_loop(args, world, work, env):
     wall0 = time.time()
     while time.time() - wall0 < WALL_LIMIT and launch.poll() is None:
         with lock:
-            if state["done"] or state["clock"] > SIM_LIMIT:
+            if state["done_at"] is not None or state["clock"] > SIM_LIMIT:
                 break
         time.sleep(0.1)
     wall = time.time() - wall0
@@ -186,7 +186,7 @@ def ros_loop(args, world, work, env):
         s.unregister()
     with lock:
         return (state["observed"], state["path"], state["done_at"] or state["clock"], wall,
-                state["done"])
+                state["done_at"] is not None)
 
 
 def main():
