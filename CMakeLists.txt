@@ -35,7 +35,9 @@ if(PCL_FRONTIER_SANITIZE)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
-find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search features filters io segmentation registration)
+# The PCL modules the core uses; the installed CMake package and pcl_frontier.pc name the same.
+set(PCL_FRONTIER_PCL_COMPONENTS common kdtree search features filters io segmentation registration)
+find_package(PCL 1.13 REQUIRED COMPONENTS ${PCL_FRONTIER_PCL_COMPONENTS})
 if(PCL_FRONTIER_USE_OPENMP)
   find_package(OpenMP COMPONENTS CXX)
 endif()
@@ -168,6 +170,7 @@ if(PCL_FRONTIER_BUILD_SIM)
   install(DIRECTORY include/pcl_frontier/sim include/pcl_frontier/evaluation
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_frontier COMPONENT sim_dev)
 endif()
+string(REPLACE ";" " " PCL_FRONTIER_PCL_COMPONENT_LIST "${PCL_FRONTIER_PCL_COMPONENTS}")
 configure_package_config_file(cmake/pcl_frontierConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/pcl_frontierConfig.cmake
   INSTALL_DESTINATION ${PCL_FRONTIER_CMAKE_DIR})

@@ -31,8 +31,8 @@ file(RELATIVE_PATH pkgconfig_to_prefix /${PCL_FRONTIER_PKGCONFIG_DIR} /)
 string(REGEX REPLACE "/$" "" pkgconfig_to_prefix "${pkgconfig_to_prefix}")
 set(PCL_FRONTIER_PC_PREFIX "\${pcfiledir}/${pkgconfig_to_prefix}")
 # The PCL modules of find_package(PCL) in CMakeLists.txt, by their pkg-config names.
-set(PCL_FRONTIER_PC_REQUIRES
-  "pcl_common pcl_kdtree pcl_search pcl_features pcl_filters pcl_io pcl_segmentation")
+list(TRANSFORM PCL_FRONTIER_PCL_COMPONENTS PREPEND "pcl_" OUTPUT_VARIABLE pc_modules)
+string(REPLACE ";" " " PCL_FRONTIER_PC_REQUIRES "${pc_modules}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/pcl_frontier.pc.in
   ${PROJECT_BINARY_DIR}/pcl_frontier.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/pcl_frontier.pc DESTINATION ${PCL_FRONTIER_PKGCONFIG_DIR}

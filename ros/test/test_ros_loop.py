@@ -42,8 +42,11 @@ SEED = 1
 MIN_OBSERVED_RATIO = 0.9
 TARGET_PATH_RATIO = 1.2
 MAX_PATH_RATIO = 1.6
-SIM_LIMIT = 400.0  # simulated s within which exploration_done must come
-WALL_LIMIT = 50.0  # wall s the ROS loop may take
+# The nodes compute in wall time while the clock runs at ~rate_factor, so on a loaded machine
+# they lag it and the loop takes more simulated time (300 to 405 s seen on 2 busy cores): the
+# limits catch a loop that does not finish, with room for that lag.
+SIM_LIMIT = 800.0  # simulated s within which exploration_done must come
+WALL_LIMIT = 120.0  # wall s the ROS loop may take
 
 
 def start(command, env, log_path):
