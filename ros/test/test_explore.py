@@ -32,9 +32,6 @@ at the end, also on failure.
 import math
 import os
 import shutil
-import signal
-import socket
-import subprocess
 import sys
 import tempfile
 import threading
@@ -42,56 +39,11 @@ import time
 
 import numpy as np
 
-PROCESSES = []
+from ros_harness import Check, free_port, start, start_master, stop_all, wait_until  # noqa: E402
+
 PLANNER_FREQUENCY = 2.0  # Hz: one planning period is 0.5 s
 PROGRESS_TIMEOUT = 2.0  # s
 BLACKLIST_RADIUS = 1.0  # m, the node's and the client's default
-
-
-def start(command, env, log_path):
-    log = open(log_path, "w")
-    process = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT,
-                               start_new_session=True)
-    PROCESSES.append((process, log))
-    return process
-
-
-def stop_all():
-    for process, log in reversed(PROCESSES):
-        if process.poll() is None:
-            os.killpg(process.pid, signal.SIGINT)
-            try:
-                process.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                os.killpg(process.pid, signal.SIGKILL)
-                process.wait()
-        log.close()
-
-
-def free_port():
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-class Check:
-    failures = 0
-
-    @staticmethod
-    def that(condition, message):
-        print(("ok    " if condition else "FAIL  ") + message, flush=True)
-        if not condition:
-            Check.failures += 1
-        return condition
-
-
-def wait_until(predicate, timeout):
-    deadline = time.time() + timeout
-    while time.time() < deadline:
-        if predicate():
-            return True
-        time.sleep(0.02)
-    return predicate()
 
 
 def tube(y, x0=2.0, x1=8.0, radius=1.5, spacing=0.05):
@@ -257,22 +209,6 @@ class Latest:
 
 def positions(goals_msg):
     return [np.array([p.position.x, p.position.y, p.position.z]) for p in goals_msg.poses]
-
-
-def start_master(env, work):
-    import rosgraph
-    start(["roscore", "-p", str(env["ROS_MASTER_URI"].rsplit(":", 1)[1])], env,
-          os.path.join(work, "roscore.log"))
-    master = rosgraph.Master("/pcl_frontier_explore_test", master_uri=env["ROS_MASTER_URI"])
-    return wait_until(lambda: _alive(master), 30.0)
-
-
-def _alive(master):
-    try:
-        master.getPid()
-        return True
-    except Exception:
-        return False
 
 
 def check_latched(map_publisher):

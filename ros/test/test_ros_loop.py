@@ -21,15 +21,14 @@ import argparse
 import csv
 import os
 import shutil
-import signal
-import socket
 import subprocess
 import sys
 import tempfile
 import threading
 import time
 
-PROCESSES = []
+from ros_harness import Check, free_port, start, start_master, stop_all  # noqa: E402
+
 HEIGHT = 3.0
 # The corridors' outline (m), counter-clockwise, and the floor as disjoint rectangles.
 OUTLINE = [(-2, -1.5), (16, -1.5), (16, 1.5), (11, 1.5), (11, 10), (8, 10), (8, 1.5), (-2, 1.5)]
@@ -47,43 +46,6 @@ MAX_PATH_RATIO = 1.6
 # limits catch a loop that does not finish, with room for that lag.
 SIM_LIMIT = 800.0  # simulated s within which exploration_done must come
 WALL_LIMIT = 120.0  # wall s the ROS loop may take
-
-
-def start(command, env, log_path):
-    log = open(log_path, "w")
-    process = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT,
-                               start_new_session=True)
-    PROCESSES.append((process, log))
-    return process
-
-
-def stop_all():
-    for process, log in reversed(PROCESSES):
-        if process.poll() is None:
-            os.killpg(process.pid, signal.SIGINT)
-            try:
-                process.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                os.killpg(process.pid, signal.SIGKILL)
-                process.wait()
-        log.close()
-
-
-def free_port():
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-class Check:
-    failures = 0
-
-    @staticmethod
-    def that(condition, message):
-        print(("ok    " if condition else "FAIL  ") + message, flush=True)
-        if not condition:
-            Check.failures += 1
-        return condition
 
 
 def write_world(path):
@@ -119,21 +81,6 @@ def in_process(args, world, work):
     with open(os.path.join(out, "exploration_summary.csv")) as f:
         row = next(csv.DictReader(f))
     return float(row["observed_fraction"]), float(row["path_length"]), row["finished"] == "1"
-
-
-def start_master(env, work):
-    import rosgraph
-    start(["roscore", "-p", str(env["ROS_MASTER_URI"].rsplit(":", 1)[1])], env,
-          os.path.join(work, "roscore.log"))
-    master = rosgraph.Master("/pcl_frontier_test", master_uri=env["ROS_MASTER_URI"])
-    deadline = time.time() + 30
-    while time.time() < deadline:
-        try:
-            master.getPid()
-            return True
-        except Exception:
-            time.sleep(0.2)
-    return False
 
 
 def ros_loop(args, world, work, env):
@@ -236,7 +183,7 @@ def main():
                     print("gap   the path is %.2f x the in-process loop's, above the %g x it "
                           "should reach" % (path / path0, TARGET_PATH_RATIO))
     finally:
-        stop_all()
+        stop_all(timeout=15)
         if os.environ.get("KEEP"):
             print("kept", work)
         else:

@@ -24,8 +24,6 @@ import argparse
 import math
 import os
 import shutil
-import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -34,33 +32,8 @@ import time
 
 import numpy as np
 
-PROCESSES = []
+from ros_harness import Check, free_port, start, start_master, stop_all  # noqa: E402
 
-
-def start(command, env, log_path):
-    log = open(log_path, "w")
-    process = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT,
-                               start_new_session=True)
-    PROCESSES.append((process, log))
-    return process
-
-
-def stop_all():
-    for process, log in reversed(PROCESSES):
-        if process.poll() is None:
-            os.killpg(process.pid, signal.SIGINT)
-            try:
-                process.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                os.killpg(process.pid, signal.SIGKILL)
-                process.wait()
-        log.close()
-
-
-def free_port():
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def read_pcd_xyz(path):
@@ -86,17 +59,6 @@ def read_pcd_xyz(path):
         return np.stack([rows["x"][:, 0], rows["y"][:, 0], rows["z"][:, 0]], axis=1)
     table = np.loadtxt(data.decode().splitlines(), ndmin=2)
     return table[:, [fields.index("x"), fields.index("y"), fields.index("z")]].astype(np.float32)
-
-
-class Check:
-    failures = 0
-
-    @staticmethod
-    def that(condition, message):
-        print(("ok    " if condition else "FAIL  ") + message, flush=True)
-        if not condition:
-            Check.failures += 1
-        return condition
 
 
 class Topics:
@@ -229,17 +191,7 @@ def simulate(args, work, env):
 
 
 def start_master_and_nodes(args, work, env):
-    import rosgraph
-    start(["roscore", "-p", str(env["ROS_MASTER_URI"].rsplit(":", 1)[1])], env,
-          os.path.join(work, "roscore.log"))
-    master = rosgraph.Master("/pcl_frontier_test", master_uri=env["ROS_MASTER_URI"])
-    deadline = time.time() + 30
-    while time.time() < deadline:
-        try:
-            master.getPid()
-            break
-        except Exception:
-            time.sleep(0.2)
+    start_master(env, work)
     common = ["_filter:=count", "_map_publish_period:=0"]
     logs = {ns: os.path.join(work, "%s.log" % ns) for ns in ("a", "b", "box", "bad", "v")}
     nodes = {

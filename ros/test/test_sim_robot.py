@@ -30,7 +30,6 @@ import math
 import os
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -39,48 +38,12 @@ import time
 
 import numpy as np
 
-PROCESSES = []
+from ros_harness import PROCESSES, Check, free_port, start, start_master, stop_all  # noqa: E402
+
 ROOM = (-2.0, 10.0, -4.0, 4.0, 3.0)  # x min, x max, y min, y max, height (m)
 ROCK = (5.0, 6.5, -0.75, 0.75, 1.5)  # the same for the rock, a box standing on the floor
 # The robot stops on the stand position of the goal's 0.3 m grid cell: within its diagonal.
 TOLERANCE = 0.3 * math.sqrt(2) + 0.01
-
-
-def start(command, env, log_path):
-    log = open(log_path, "w")
-    process = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT,
-                               start_new_session=True)
-    PROCESSES.append((process, log))
-    return process
-
-
-def stop_all():
-    for process, log in reversed(PROCESSES):
-        if process.poll() is None:
-            os.killpg(process.pid, signal.SIGINT)
-            try:
-                process.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                os.killpg(process.pid, signal.SIGKILL)
-                process.wait()
-        log.close()
-
-
-def free_port():
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-class Check:
-    failures = 0
-
-    @staticmethod
-    def that(condition, message):
-        print(("ok    " if condition else "FAIL  ") + message, flush=True)
-        if not condition:
-            Check.failures += 1
-        return condition
 
 
 def box_faces(x0, x1, y0, y1, z0, z1, vertices, faces):
@@ -185,21 +148,6 @@ class Robot:
         c, s = math.cos(a[3]), math.sin(a[3])
         return np.array([a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2],
                          a[3] + b[3]])
-
-
-def start_master(env, work):
-    import rosgraph
-    start(["roscore", "-p", str(env["ROS_MASTER_URI"].rsplit(":", 1)[1])], env,
-          os.path.join(work, "roscore.log"))
-    master = rosgraph.Master("/pcl_frontier_test", master_uri=env["ROS_MASTER_URI"])
-    deadline = time.time() + 30
-    while time.time() < deadline:
-        try:
-            master.getPid()
-            return True
-        except Exception:
-            time.sleep(0.2)
-    return False
 
 
 def goal_at(x, y, frame="map", yaw=0.0):
