@@ -17,24 +17,6 @@ namespace pcl_frontier_ros
 {
   namespace
   {
-    /** Read the boolean \a name of \a node into \a value (left alone when unset); false after a
-      * ROS_ERROR naming the parameter and its value when it is set to something else. */
-    bool
-    readBool (const ros::NodeHandle& node, const std::string& name, bool& value)
-    {
-      XmlRpc::XmlRpcValue v;
-      if (!node.getParam (name, v))
-        return (true);
-      if (v.getType () != XmlRpc::XmlRpcValue::TypeBoolean)
-      {
-        ROS_ERROR ("pcl_frontier_explore: parameter %s = %s: expected true or false.",
-                   node.resolveName (name).c_str (), valueText (v).c_str ());
-        return (false);
-      }
-      value = static_cast<bool> (v);
-      return (true);
-    }
-
     geometry_msgs::Point
     toPoint (const Eigen::Vector3f& v)
     {

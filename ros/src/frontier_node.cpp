@@ -55,23 +55,6 @@ namespace pcl_frontier_ros
       c.a = 1.0f;
       return (c);
     }
-    /** The boolean \a name of \a node into \a value (left alone when unset); false after a
-      * ROS_ERROR when it is set to something else. */
-    bool
-    readFlag (const ros::NodeHandle& node, const std::string& name, bool& value)
-    {
-      XmlRpc::XmlRpcValue v;
-      if (!node.getParam (name, v))
-        return (true);
-      if (v.getType () != XmlRpc::XmlRpcValue::TypeBoolean)
-      {
-        ROS_ERROR ("pcl_frontier: parameter %s = %s: expected true or false.",
-                   node.resolveName (name).c_str (), valueText (v).c_str ());
-        return (false);
-      }
-      value = static_cast<bool> (v);
-      return (true);
-    }
   } // namespace
 
   FrontierNode::FrontierNode (const ros::NodeHandle& node, const ros::NodeHandle& private_node)
@@ -90,7 +73,7 @@ namespace pcl_frontier_ros
         !readNumber (n, "cluster_tolerance", p.cluster_tolerance) ||
         !readNumber (n, "standoff", p.standoff) ||
         !readNumber (n, "blacklist_radius", p.blacklist_radius) ||
-        !readNumber (n, "threads", p.threads) || !readFlag (n, "register", p.register_scans))
+        !readNumber (n, "threads", p.threads) || !readBool (n, "register", p.register_scans))
       return (false);
     const std::string error = pcl_frontier::FrontierExplorer::checkParameters (p);
     if (!error.empty ())

@@ -52,6 +52,25 @@ namespace pcl_frontier_ros
     return (true);
   }
 
+  /** \brief Read the boolean \a name of \a node into \a value (left alone when unset).
+    * \return false after a ROS_ERROR naming the parameter and its value when it is not true or
+    * false */
+  inline bool
+  readBool (const ros::NodeHandle& node, const std::string& name, bool& value)
+  {
+    XmlRpc::XmlRpcValue v;
+    if (!node.getParam (name, v))
+      return (true);
+    if (v.getType () != XmlRpc::XmlRpcValue::TypeBoolean)
+    {
+      ROS_ERROR ("pcl_frontier: parameter %s = %s: expected true or false.",
+                 node.resolveName (name).c_str (), valueText (v).c_str ());
+      return (false);
+    }
+    value = static_cast<bool> (v);
+    return (true);
+  }
+
   /** \brief Read the string \a name of \a node into \a value (left alone when unset).
     * \return false after a ROS_ERROR naming the parameter and its value when it is not a
     * string */

@@ -58,23 +58,6 @@ namespace pcl_frontier_ros
       return (t);
     }
 
-    /** Read the boolean \a name into \a value (left alone when unset). */
-    bool
-    readFlag (const ros::NodeHandle& node, const std::string& name, bool& value)
-    {
-      XmlRpc::XmlRpcValue v;
-      if (!node.getParam (name, v))
-        return (true);
-      if (v.getType () != XmlRpc::XmlRpcValue::TypeBoolean)
-      {
-        ROS_ERROR ("pcl_frontier: parameter %s = %s: expected true or false.",
-                   node.resolveName (name).c_str (), valueText (v).c_str ());
-        return (false);
-      }
-      value = static_cast<bool> (v);
-      return (true);
-    }
-
     /** Read the list of numbers \a name into \a value (left alone when unset). */
     bool
     readList (const ros::NodeHandle& node, const std::string& name, std::vector<double>& value)
@@ -148,7 +131,7 @@ namespace pcl_frontier_ros
       readNumber (n, "control_period", p.control_period) &&
       readNumber (n, "rate_factor", p.rate_factor) && readNumber (n, "pose_drift", p.pose_drift) &&
       readNumber (n, "goal_tolerance", p.goal_tolerance) && readNumber (n, "threads", p.threads) &&
-      readFlag (n, "scan_on_arrival", p.scan_on_arrival) &&
+      readBool (n, "scan_on_arrival", p.scan_on_arrival) &&
       readString (n, "map_frame", p.map_frame) && readString (n, "odom_frame", p.odom_frame) &&
       readString (n, "base_frame", p.base_frame) && readString (n, "sensor_frame", p.sensor_frame));
   }
