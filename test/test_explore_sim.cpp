@@ -6,6 +6,7 @@
  *  minimal point distance, the local frontier update equals detection on the whole map, both
  *  methods find the branch opening, and the precision is measured and reported (not assumed).
  *  Then the CLI, run as a user runs it. */
+#include "branch_world.h"
 #include "cli_test_helpers.h"
 
 #include <pcl_frontier/evaluation/exploration_simulation.h>
@@ -27,21 +28,7 @@
 
 namespace
 {
-  /** A 3 m tunnel along x to 18 m with a 3 m branch from x = 10 towards +y, 9 m long. */
-  pcl_frontier::World
-  branchWorld ()
-  {
-    pcl_frontier::CentreLine line;
-    line.nodes = {Eigen::Vector3f (0, 0, 1), Eigen::Vector3f (10, 0, 1), Eigen::Vector3f (18, 0, 1),
-                  Eigen::Vector3f (10, 9, 1)};
-    line.edges = {{0, 1, {line.nodes[0], line.nodes[1]}},
-                  {1, 2, {line.nodes[1], line.nodes[2]}},
-                  {1, 3, {line.nodes[1], line.nodes[3]}}};
-    line.main_route = {0, 1, 2};
-    pcl_frontier::WorldGenerator generator;
-    generator.setSeed (2);
-    return (generator.generateTunnels (line, {3.0f, 3.0f, 3.0f}));
-  }
+  using pcl_frontier_test::branchWorld;
 
   /** The sensor drives the trunk from x = 0 to x = 7 and never reaches the junction. */
   pcl_frontier::PoseVector

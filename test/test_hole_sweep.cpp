@@ -8,6 +8,7 @@
  *  another threshold, which the sweep derives from one detection), its grid behaves as the
  *  rules do (a higher T, a smaller N_h or the gap test never keeps more points), and its small
  *  grid of the fresh-seed rule gives the full grid's rows. */
+#include "branch_world.h"
 #include "cli_test_helpers.h"
 
 #include <pcl_frontier/sim/trajectory.h>
@@ -24,21 +25,7 @@
 
 namespace
 {
-  /** A 3 m tunnel along x to 18 m with a 3 m branch from x = 10 towards +y, 9 m long. */
-  pcl_frontier::World
-  branchWorld ()
-  {
-    pcl_frontier::CentreLine line;
-    line.nodes = {Eigen::Vector3f (0, 0, 1), Eigen::Vector3f (10, 0, 1), Eigen::Vector3f (18, 0, 1),
-                  Eigen::Vector3f (10, 9, 1)};
-    line.edges = {{0, 1, {line.nodes[0], line.nodes[1]}},
-                  {1, 2, {line.nodes[1], line.nodes[2]}},
-                  {1, 3, {line.nodes[1], line.nodes[3]}}};
-    line.main_route = {0, 1, 2};
-    pcl_frontier::WorldGenerator generator;
-    generator.setSeed (2);
-    return (generator.generateTunnels (line, {3.0f, 3.0f, 3.0f}));
-  }
+  using pcl_frontier_test::branchWorld;
 
   /** One CSV line split at its commas. */
   std::vector<std::string>
