@@ -132,8 +132,12 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
       if(TARGET pcl_frontier_sim_robot)
         add_test(NAME ros_loop_against_in_process
           COMMAND ${PCL_FRONTIER_ROS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_ros_loop.py
-            --sim $<TARGET_FILE:pcl_frontier_explore_sim> --prefix ${CMAKE_CURRENT_BINARY_DIR})
-        set_tests_properties(ros_loop_against_in_process PROPERTIES TIMEOUT 120 LABELS ros)
+            --sim $<TARGET_FILE:pcl_frontier_explore_sim> --prefix ${CMAKE_CURRENT_BINARY_DIR}
+            --rate-factor 5)
+        # Alone and at 5x real time: the nodes compute in wall time while the robot's clock runs
+        # on, so other tests beside it would make the loop lag its clock.
+        set_tests_properties(ros_loop_against_in_process PROPERTIES TIMEOUT 180 LABELS ros
+          RUN_SERIAL TRUE)
       endif()
     else()
       message(WARNING "The test of pcl_frontier_explore needs python3-actionlib, "

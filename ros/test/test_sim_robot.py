@@ -420,6 +420,9 @@ def check_scan_on_arrival(args, env, work, room, robot):
     robot.wait_sim(1.0)
     before = len(robot.scan_stamps)
     state, _ = send(client, goal_at(3.0, 0.0), robot)
+    # The scan may reach this subscriber after the action's result does.
+    robot.wait(lambda: len(robot.scan_stamps) > before, 10)
+    robot.wait_sim(1.0)
     with robot.lock:
         stamps = list(robot.scan_stamps)
     Check.that(state == GoalStatus.SUCCEEDED and len(stamps) == before + 1,
