@@ -78,3 +78,17 @@ class Check:
         if not condition:
             Check.failures += 1
         return condition
+
+
+def private_ros_env(work, extra=None):
+    """The environment of a private master on a free loopback port, its ROS_HOME and logs in
+    work; also set in os.environ, for rospy in this process."""
+    env = dict(os.environ)
+    env.update({"ROS_MASTER_URI": "http://127.0.0.1:%d" % free_port(),
+                "ROS_HOSTNAME": "127.0.0.1", "ROS_HOME": os.path.join(work, "ros_home"),
+                "ROS_LOG_DIR": os.path.join(work, "ros_log")})
+    env.update(extra or {})
+    env.pop("ROS_IP", None)
+    os.environ.update({k: env[k] for k in ("ROS_MASTER_URI", "ROS_HOSTNAME", "ROS_HOME",
+                                           "ROS_LOG_DIR")})
+    return env

@@ -39,7 +39,8 @@ import time
 
 import numpy as np
 
-from ros_harness import Check, free_port, start, start_master, stop_all, wait_until  # noqa: E402
+from ros_harness import (Check, private_ros_env, start, start_master, stop_all,  # noqa: E402
+                         wait_until)
 
 PLANNER_FREQUENCY = 2.0  # Hz: one planning period is 0.5 s
 PROGRESS_TIMEOUT = 2.0  # s
@@ -517,15 +518,7 @@ def run(env, work):
 
 def main():
     work = tempfile.mkdtemp(prefix="pcl_frontier_explore_test_")
-    port = free_port()
-    env = dict(os.environ)
-    env.update({"ROS_MASTER_URI": "http://127.0.0.1:%d" % port, "ROS_HOSTNAME": "127.0.0.1",
-                "ROS_HOME": os.path.join(work, "ros_home"),
-                "ROS_LOG_DIR": os.path.join(work, "ros_log"),
-                "ROSCONSOLE_STDOUT_LINE_BUFFERED": "1"})
-    env.pop("ROS_IP", None)
-    os.environ.update({k: env[k] for k in ("ROS_MASTER_URI", "ROS_HOSTNAME", "ROS_HOME",
-                                           "ROS_LOG_DIR")})
+    env = private_ros_env(work, {"ROSCONSOLE_STDOUT_LINE_BUFFERED": "1"})
     try:
         run(env, work)
     finally:

@@ -27,7 +27,7 @@ import tempfile
 import threading
 import time
 
-from ros_harness import Check, free_port, start, start_master, stop_all  # noqa: E402
+from ros_harness import Check, private_ros_env, start, start_master, stop_all  # noqa: E402
 
 HEIGHT = 3.0
 # The corridors' outline (m), counter-clockwise, and the floor as disjoint rectangles.
@@ -149,13 +149,7 @@ def main():
     parser.add_argument("launch_args", nargs="*", help="more name:=value for the launch")
     args = parser.parse_args()
     work = tempfile.mkdtemp(prefix="pcl_frontier_ros_loop_test_")
-    env = dict(os.environ)
-    env.update({"ROS_MASTER_URI": "http://127.0.0.1:%d" % free_port(),
-                "ROS_HOSTNAME": "127.0.0.1", "ROS_HOME": os.path.join(work, "ros_home"),
-                "ROS_LOG_DIR": os.path.join(work, "ros_log")})
-    env.pop("ROS_IP", None)
-    os.environ.update({k: env[k] for k in ("ROS_MASTER_URI", "ROS_HOSTNAME", "ROS_HOME",
-                                           "ROS_LOG_DIR")})
+    env = private_ros_env(work)
     try:
         world = os.path.join(work, "corridors.ply")
         write_world(world)

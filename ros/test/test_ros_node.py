@@ -32,7 +32,8 @@ import time
 
 import numpy as np
 
-from ros_harness import Check, free_port, start, start_master, stop_all  # noqa: E402
+from ros_harness import (Check, free_port, private_ros_env, start,  # noqa: E402,F401
+                         start_master, stop_all)
 
 
 
@@ -150,15 +151,7 @@ def main():
     args = parser.parse_args()
 
     work = tempfile.mkdtemp(prefix="pcl_frontier_ros_test_")
-    port = free_port()
-    env = dict(os.environ)
-    env.update({"ROS_MASTER_URI": "http://127.0.0.1:%d" % port, "ROS_HOSTNAME": "127.0.0.1",
-                "ROS_HOME": os.path.join(work, "ros_home"),
-                "ROS_LOG_DIR": os.path.join(work, "ros_log"),
-                "ROS_PACKAGE_PATH": args.share, "CMAKE_PREFIX_PATH": args.prefix})
-    env.pop("ROS_IP", None)
-    os.environ.update({k: env[k] for k in ("ROS_MASTER_URI", "ROS_HOSTNAME", "ROS_HOME",
-                                           "ROS_LOG_DIR")})
+    env = private_ros_env(work, {"ROS_PACKAGE_PATH": args.share, "CMAKE_PREFIX_PATH": args.prefix})
     try:
         run(args, work, env)
     finally:

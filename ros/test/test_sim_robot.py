@@ -38,7 +38,8 @@ import time
 
 import numpy as np
 
-from ros_harness import PROCESSES, Check, free_port, start, start_master, stop_all  # noqa: E402
+from ros_harness import (PROCESSES, Check, private_ros_env, start,  # noqa: E402
+                         start_master, stop_all)
 
 ROOM = (-2.0, 10.0, -4.0, 4.0, 3.0)  # x min, x max, y min, y max, height (m)
 ROCK = (5.0, 6.5, -0.75, 0.75, 1.5)  # the same for the rock, a box standing on the floor
@@ -482,13 +483,7 @@ def main():
     args = parser.parse_args()
 
     work = tempfile.mkdtemp(prefix="pcl_frontier_sim_robot_test_")
-    env = dict(os.environ)
-    env.update({"ROS_MASTER_URI": "http://127.0.0.1:%d" % free_port(),
-                "ROS_HOSTNAME": "127.0.0.1", "ROS_HOME": os.path.join(work, "ros_home"),
-                "ROS_LOG_DIR": os.path.join(work, "ros_log")})
-    env.pop("ROS_IP", None)
-    os.environ.update({k: env[k] for k in ("ROS_MASTER_URI", "ROS_HOSTNAME", "ROS_HOME",
-                                           "ROS_LOG_DIR")})
+    env = private_ros_env(work)
     try:
         (measure if args.measure else run)(args, work, env)
     finally:
