@@ -262,15 +262,17 @@ namespace pcl_frontier
           prefetchBlock (const PointCloud& query_cloud, const pcl::Indices& queries,
                          const QueryBlocks& blocks, std::ptrdiff_t b, std::int32_t reach) const;
 
-          /** \brief The query slots of block \a b, into \a slots. */
+          /** \brief The queries of block \a b into \a block_queries, each as its coordinates
+            * and its slot (the index field): the entries of its cell when the queries are the
+            * indexed input (contiguous, no look-up into the cloud), else from the cloud. */
           void
-          blockQueries (const QueryBlocks& blocks, std::ptrdiff_t b,
-                        std::vector<std::uint32_t>& slots) const;
+          blockQueries (const PointCloud& query_cloud, const pcl::Indices& queries,
+                        const QueryBlocks& blocks, std::ptrdiff_t b,
+                        std::vector<CellEntry>& block_queries) const;
 
-          /** \brief The bounding box [lo, hi] of the (non-empty) queries \a slots. */
+          /** \brief The bounding box [lo, hi] of the (non-empty) \a block_queries. */
           static void
-          queryBox (const PointCloud& query_cloud, const pcl::Indices& queries,
-                    const std::vector<std::uint32_t>& slots, double lo[3], double hi[3]);
+          queryBox (const std::vector<CellEntry>& block_queries, double lo[3], double hi[3]);
 
           /** \brief The candidates of the block whose queries span [lo, hi]: the entries of the
             * cells their balls touch that lie within reach of the box, in \a workspace. */

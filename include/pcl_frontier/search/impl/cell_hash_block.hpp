@@ -64,8 +64,8 @@ namespace pcl_frontier
       /** \brief What one thread of the block traversal reuses from block to block. */
       struct BlockWorkspace
       {
-          /** \brief The block's query slots. */
-          std::vector<std::uint32_t> slots;
+          /** \brief The block's queries: their coordinates, and their slots as the index. */
+          std::vector<CellEntry> queries;
           /** \brief The cells that the block's query balls touch. */
           std::vector<const CellRecord*> cells;
           /** \brief Their records, then those within reach of the block. */
@@ -108,6 +108,20 @@ namespace pcl_frontier
                       count,
                       block->exponent_span};
             visitor_->visit (i, &list);
+          }
+
+          /** \brief Every query of a block (coordinates and slot) against its candidates. */
+          void
+          visitBlock (const std::vector<CellEntry>& block_queries, const CandidateBlock& block)
+          {
+            for (const CellEntry& q : block_queries)
+            {
+              const std::size_t count = selectWithinRadius (
+                block.x, block.y, block.z, block.count, q.x, q.y, q.z, sqr_radius_, block.selected);
+              List list{
+                block.x, block.y, block.z, block.index, block.selected, count, block.exponent_span};
+              visitor_->visit (static_cast<std::ptrdiff_t> (q.index), &list);
+            }
           }
 
         private:
@@ -155,7 +169,61 @@ namespace pcl_frontier
             visitStatistics (i, *block, count);
           }
 
+          /** \brief Every query of a block (coordinates and slot) against its candidates. Without
+            * the covariance, first every query's masked sums, then the decisions: the visitor's
+            * long chains of divisions and roots, one per query, then do not wait on the
+            * distance loops between them. */
+          void
+          visitBlock (const std::vector<CellEntry>& block_queries, const CandidateBlock& block)
+          {
+            if (with_covariance_)
+            {
+              for (const CellEntry& q : block_queries)
+                (*this) (static_cast<std::ptrdiff_t> (q.index), &block);
+              return;
+            }
+            const std::size_t n = block_queries.size ();
+            counts_.resize (n);
+            sums_.resize (3 * n);
+            for (std::size_t k = 0; k < n; ++k)
+            {
+              const CellEntry& q = block_queries[k];
+              counts_[k] =
+                sumWithinRadius (block, q.x, q.y, q.z, sqr_radius_, level_, &sums_[3 * k]);
+            }
+            for (std::size_t k = 0; k < n; ++k)
+            {
+              const CellEntry& q = block_queries[k];
+              const auto i = static_cast<std::ptrdiff_t> (q.index);
+              const std::size_t count = counts_[k];
+              if (count == 0)
+                visit_ (i, nullptr);
+              else if (ExactSumCheck::exactForSpan (block.exponent_span, count))
+              {
+                NeighbourhoodStatistics stats;
+                setNeighbourhoodMean (sums_[3 * k], sums_[3 * k + 1], sums_[3 * k + 2],
+                                      static_cast<std::uint32_t> (count), q, stats);
+                visit_ (i, &stats);
+              }
+              else
+                visitSelected (i, block, q);
+            }
+          }
+
         private:
+          /** \brief Query i (at q) by its selected neighbours: the path when the masked sums are
+            * not provably exact. */
+          void
+          visitSelected (std::ptrdiff_t i, const CandidateBlock& block, const CellEntry& q)
+          {
+            const std::size_t count = selectWithinRadius (
+              block.x, block.y, block.z, block.count, q.x, q.y, q.z, sqr_radius_, block.selected);
+            if (count == 0)
+              visit_ (i, nullptr);
+            else
+              visitStatistics (i, block, count);
+          }
+
           /** \brief The mean alone, fused into the distance loop: when the block's exponent span
             * proves the sums exact for this count, they are the bits of the canonical order
             * without selecting (or ordering) a single neighbour. Whether query i was visited. */
@@ -250,6 +318,9 @@ namespace pcl_frontier
           /** \brief The neighbours' coordinates and their ordinals, for the covariance. */
           pcl::PointCloud<PointT> neighbours_;
           pcl::Indices ordinal_;
+          /** \brief A block's neighbour counts and masked sums (x, y, z a query). */
+          std::vector<std::size_t> counts_;
+          std::vector<double> sums_;
       };
     } // namespace detail
   }   // namespace search
@@ -387,14 +458,13 @@ pcl_frontier::search::detail::CellIndex<PointT>::forEachQueryInBlocks (
       {
         if (b + 1 < block_count)
           prefetchBlock (query_cloud, queries, blocks, b + 1, reach);
-        blockQueries (blocks, b, workspace.slots);
-        if (workspace.slots.empty ())
+        blockQueries (query_cloud, queries, blocks, b, workspace.queries);
+        if (workspace.queries.empty ())
           continue;
         double lo[3], hi[3];
-        queryBox (query_cloud, queries, workspace.slots, lo, hi);
+        queryBox (workspace.queries, lo, hi);
         const CandidateBlock block = gatherCandidates (lo, hi, radius, with_doubles, workspace);
-        for (const auto slot : workspace.slots)
-          visitor (static_cast<std::ptrdiff_t> (slot), static_cast<const CandidateBlock*> (&block));
+        visitor.visitBlock (workspace.queries, block);
       }
       catch (const std::bad_alloc&)
       {
@@ -554,34 +624,37 @@ pcl_frontier::search::detail::CellIndex<PointT>::prefetchBlock (const PointCloud
 template <typename PointT>
 void
 pcl_frontier::search::detail::CellIndex<PointT>::blockQueries (
-  const QueryBlocks& blocks, std::ptrdiff_t b, std::vector<std::uint32_t>& slots) const
+  const PointCloud& query_cloud, const pcl::Indices& queries, const QueryBlocks& blocks,
+  std::ptrdiff_t b, std::vector<CellEntry>& block_queries) const
 {
-  slots.clear ();
   if (blocks.identity)
   {
+    // The cell's entries are the queries' own coordinates, and their indices the slots.
     const CellRecord& cell = cell_records_[b];
-    for (std::uint32_t k = cell.begin; k < cell.begin + cell.count; ++k)
-      slots.push_back (entries_[k].index);
+    block_queries.assign (entries_.data () + cell.begin,
+                          entries_.data () + cell.begin + cell.count);
+    return;
   }
-  else
-    slots.assign (blocks.slots.begin () + blocks.begin[b],
-                  blocks.slots.begin () + blocks.begin[b + 1]);
+  block_queries.clear ();
+  for (std::uint32_t k = blocks.begin[b]; k < blocks.begin[b + 1]; ++k)
+  {
+    const std::uint32_t slot = blocks.slots[k];
+    const PointT& p = query_cloud[queries[slot]];
+    block_queries.push_back (CellEntry{p.x, p.y, p.z, slot});
+  }
 }
 
 template <typename PointT>
 void
-pcl_frontier::search::detail::CellIndex<PointT>::queryBox (const PointCloud& query_cloud,
-                                                           const pcl::Indices& queries,
-                                                           const std::vector<std::uint32_t>& slots,
-                                                           double lo[3], double hi[3])
+pcl_frontier::search::detail::CellIndex<PointT>::queryBox (
+  const std::vector<CellEntry>& block_queries, double lo[3], double hi[3])
 {
-  const PointT& first = query_cloud[queries[slots[0]]];
+  const CellEntry& first = block_queries[0];
   lo[0] = hi[0] = first.x;
   lo[1] = hi[1] = first.y;
   lo[2] = hi[2] = first.z;
-  for (const auto slot : slots)
+  for (const CellEntry& p : block_queries)
   {
-    const PointT& p = query_cloud[queries[slot]];
     lo[0] = std::min<double> (lo[0], p.x);
     hi[0] = std::max<double> (hi[0], p.x);
     lo[1] = std::min<double> (lo[1], p.y);
