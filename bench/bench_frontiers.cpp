@@ -828,28 +828,30 @@ main (int argc, char** argv)
           },
           true);
   }
+  // The 2 M point rows at 1 thread too: the ratios to the loop should hold on one core.
   for (const bool backed : {false, true})
     for (const bool mean_vector : {false, true})
       for (const auto n : sizes)
-      {
-        if (static_cast<std::size_t> (n) > std::min (max_fast, max_slow * 2) ||
-            (backed && n != 2000000))
-          continue;
-        const std::string name =
-          std::string (mean_vector ? "Default/MeanVectorEstimation"
-                                   : "Default/FrontierDetection/neighbour_count") +
-          (backed ? "/free_memory_backed" : "");
-        benchmark::RegisterBenchmark (name.c_str (),
-                                      [mean_vector, backed] (benchmark::State& s)
-                                      {
-                                        BM_DefaultConstruction (s, mean_vector, backed);
-                                      })
-          ->Args ({n, 2})
-          ->ArgNames ({"points", "threads"})
-          ->UseManualTime ()
-          ->Unit (benchmark::kMillisecond)
-          ->Iterations (n >= 1000000 ? 3 : 10);
-      }
+        for (const int threads : {2, 1})
+        {
+          if (static_cast<std::size_t> (n) > std::min (max_fast, max_slow * 2) ||
+              (backed && n != 2000000) || (threads == 1 && (backed || n != 2000000)))
+            continue;
+          const std::string name =
+            std::string (mean_vector ? "Default/MeanVectorEstimation"
+                                     : "Default/FrontierDetection/neighbour_count") +
+            (backed ? "/free_memory_backed" : "");
+          benchmark::RegisterBenchmark (name.c_str (),
+                                        [mean_vector, backed] (benchmark::State& s)
+                                        {
+                                          BM_DefaultConstruction (s, mean_vector, backed);
+                                        })
+            ->Args ({n, threads})
+            ->ArgNames ({"points", "threads"})
+            ->UseManualTime ()
+            ->Unit (benchmark::kMillisecond)
+            ->Iterations (n >= 1000000 ? 3 : 10);
+        }
   add (
     "PclBoundary/normal_estimation_omp+boundary_estimation", max_slow,
     [] (benchmark::State& s)
