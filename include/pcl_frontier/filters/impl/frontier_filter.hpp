@@ -188,9 +188,11 @@ pcl_frontier::FrontierFilter<PointT>::applyFilter (pcl::Indices& indices)
 {
   indices.clear ();
   removed_indices_->clear ();
-  scores_.clear ();
   if (!canFilter ())
+  {
+    scores_.clear ();
     return;
+  }
   // Out of memory (a map larger than the machine) gives a PCL_ERROR and an empty result, never
   // an abort; no exception crosses the OpenMP region: its body records the failure in a flag.
   try
@@ -211,6 +213,8 @@ template <typename PointT>
 void
 pcl_frontier::FrontierFilter<PointT>::prepareScoresAndSearch ()
 {
+  // Every slot is written by decideFrontiers(): scores of the same size are kept as they are,
+  // not cleared and filled with zeros first.
   reserveFreshPages (scores_.points, indices_->size (), threads_);
   scores_.resize (indices_->size ());
   scores_.header = input_->header;

@@ -492,9 +492,10 @@ pcl_frontier::search::detail::CellIndex<PointT>::groupQueries (const PointCloud&
   blocks.identity = queriesAreTheIndexedInput (query_cloud, queries);
   if (blocks.identity)
   {
-    // The cells themselves are the blocks (entry.index is the query's slot).
+    // The cells themselves are the blocks (entry.index is the query's slot). When every point
+    // is indexed, none is non-finite.
     blocks.count = cell_records_.size ();
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; indexed_ != n && i < n; ++i)
       if (!pcl::isXYZFinite (query_cloud[i]))
         visitAlone (static_cast<std::ptrdiff_t> (i), static_cast<const CandidateBlock*> (nullptr));
     return;
