@@ -72,6 +72,7 @@ add_library(pcl_frontier
   src/mapping/point_cloud_map.cpp
   src/mapping/incremental_frontiers.cpp
   src/mapping/scan_registration.cpp
+  src/mapping/see_through_removal.cpp
   src/exploration/frontier_clustering.cpp
   src/exploration/goal_blacklist.cpp
   src/exploration/frontier_explorer.cpp

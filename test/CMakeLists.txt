@@ -15,7 +15,7 @@ set(pcl_frontier_tests_features test_mean_vector_estimation test_frontier_confid
 set(pcl_frontier_tests_filters test_frontier_detection test_false_positive_filters
     test_filter_chain test_hole_filter)
 set(pcl_frontier_tests_mapping test_point_cloud_map test_incremental_frontiers
-    test_scan_registration)
+    test_scan_registration test_see_through_removal)
 set(pcl_frontier_tests_exploration test_frontier_clustering test_goal_blacklist
     test_frontier_explorer test_traversability_grid test_grid_planner test_goal_pose_finder)
 set(pcl_frontier_tests_io test_pcd_reader)
@@ -118,6 +118,7 @@ pcl_frontier_add_test(test_hole_filter)
 pcl_frontier_add_test(test_point_cloud_map)
 pcl_frontier_add_test(test_scan_registration)
 pcl_frontier_add_test(test_incremental_frontiers)
+pcl_frontier_add_test(test_see_through_removal)
 pcl_frontier_add_test(test_frontier_clustering ${shapes})
 pcl_frontier_add_test(test_goal_blacklist)
 pcl_frontier_add_test(test_frontier_explorer ${shapes})

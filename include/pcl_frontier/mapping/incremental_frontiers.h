@@ -11,6 +11,7 @@
 #include <pcl_frontier/filters/frontier_detection.h>
 #include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/common/point_types.h>
+#include <pcl_frontier/mapping/see_through_removal.h>
 #include <pcl_frontier/search/cell_hash.h>
 
 #include <pcl/point_cloud.h>
@@ -35,6 +36,13 @@ namespace pcl_frontier
     * the map farther than LNR (HoleFilter), the frontiers within its reach of the new points are
     * rescored too (FrontierTest::reach). Scores and labels are
     * identical, bit for bit, to a full recompute with any search (see neighbour_order.h).
+    *
+    * A map that also loses points (PointCloudMap's see-through removal) is followed by
+    * update (removal) after the insert that removed them: the scores and labels are compacted
+    * as the map was, the neighbour search is rebuilt over the map that remains, and the points
+    * whose neighbourhood lost a point (within LNR of a removed one; within the detector's reach
+    * when a test reads farther) are rescored with the appended points' neighbourhoods, so the
+    * result is again that of a full recompute.
     *
     * \code
     * pcl_frontier::PointCloudMap<pcl::PointXYZ> map;
@@ -105,6 +113,17 @@ namespace pcl_frontier
       Changes
       update ();
 
+      /** \brief update() after an insert that removed points from the map (see MapRemoval):
+        * compact the scores and labels as \a removal says, rebuild the neighbour search over
+        * the map that remains, and rescore the points within the detector's reach (at least
+        * LNR) of a removed point together with the appended points and their neighbours. The
+        * lists of the changes use the indices after the removal; the removed points are in none
+        * of them. \a removal must be the one insert since the last update (its size_before is
+        * the number of points scored); otherwise a PCL_WARN, and every point is scored again.
+        * An empty removal is update(). */
+      Changes
+      update (const MapRemoval<PointT>& removal);
+
       /** \brief Score every point again (after a change of the detector's filters). */
       Changes
       recompute ();
@@ -146,6 +165,10 @@ namespace pcl_frontier
         * MapFrontierTest reads the map beyond LNR. */
       void
       markFrontiersWithinReach (const pcl::Indices& appended);
+
+      /** \brief Mark the points of the map within \a radius of the removed \a points. */
+      void
+      markNearRemoved (const PointCloud& points, double radius);
 
       /** \brief Score \a indices (ascending) and record the changes. */
       Changes

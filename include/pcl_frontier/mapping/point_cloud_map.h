@@ -12,6 +12,7 @@
 #include <pcl_frontier/common/growing_array.h>
 #include <pcl_frontier/filters/frontier_defaults.h>
 #include <pcl_frontier/mapping/scan_registration.h>
+#include <pcl_frontier/mapping/see_through_removal.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/types.h>
@@ -31,8 +32,9 @@ namespace pcl_frontier
     * the same scan, in scan order. The test is exact: the map keeps a hash of cube cells of
     * 4 MPD (CellTable), so that the MPD ball of a point reaches at most two cells along each axis
     * (the point's own, and the next one only when the point lies in the quarter of its cell
-    * beside it): 1 to 8 cells, 3.4 on average, are looked at, and no kd-tree is rebuilt per scan. Non-finite points are skipped. Points are only ever
-    * appended, so an index into getCloud() stays valid until clear(). On several threads
+    * beside it): 1 to 8 cells, 3.4 on average, are looked at, and no kd-tree is rebuilt per scan. Non-finite points are skipped. Without see-through
+    * removal (the default) points are only ever appended, so an index into getCloud() stays
+    * valid until clear(). On several threads
     * (setNumberOfThreads) the scan's points are first tested against the map as it was, in
     * parallel, then in scan order against the points the same insert added before them: the
     * same map as one pass.
@@ -49,6 +51,15 @@ namespace pcl_frontier
     * With setScanRegistration (true), insert (scan, sensor_pose) first aligns the scan to the
     * map near it (ScanRegistration) and inserts it at the aligned pose; clear() forgets the
     * correction.
+    *
+    * With setSeeThroughRemoval (true), insert (scan, sensor_pose) first removes the map points
+    * that the scan's rays pass through, clearly in front of their returns, once min_scans scans
+    * in a row have seen them through (SeeThroughParameters): the trail of a moving thing or a
+    * wrong point goes, a wall stays. The map is then compacted: the points after a removed one
+    * move down, in order, and getLastRemoval() says which went (MapRemoval: old -> new index);
+    * IncrementalFrontiers::update (getLastRemoval ()) follows it exactly. Only the map points in
+    * the box of the scan's rays are looked at (the cell table), each against a spherical range
+    * image of the scan.
     *
     * Memory: the cell table (16 bytes per slot, 3/8 to 3/4 full; a 4 MPD cell of a surface
     * holds about 10 map points) and a 4-byte chain link per point, beyond the points themselves:
@@ -134,9 +145,55 @@ namespace pcl_frontier
         return (last_registration_);
       }
 
+      /** \brief Remove the map points that later scans see through, in insert (scan,
+        * sensor_pose), before the scan's points go in (default false: it changes indices, which
+        * every per-point array of the caller then follows through getLastRemoval(), and costs a
+        * range image and a test of the map points within the scan's reach per scan, plus a
+        * compaction of the map when points go). */
+      inline void
+      setSeeThroughRemoval (bool enable)
+      {
+        see_through_ = enable;
+      }
+
+      /** \brief Whether see-through removal is on. */
+      inline bool
+      getSeeThroughRemoval () const
+      {
+        return (see_through_);
+      }
+
+      /** \brief Set the parameters of the see-through removal (see SeeThroughParameters for the
+        * units and defaults); invalid ones give a PCL_ERROR and keep the current ones. */
+      void
+      setSeeThroughParameters (const SeeThroughParameters& parameters);
+
+      /** \brief The parameters of the see-through removal. */
+      inline const SeeThroughParameters&
+      getSeeThroughParameters () const
+      {
+        return (see_through_parameters_);
+      }
+
+      /** \brief The points the last insert (scan, sensor_pose) removed (empty without
+        * see-through removal). */
+      inline const MapRemoval<PointT>&
+      getLastRemoval () const
+      {
+        return (last_removal_);
+      }
+
+      /** \brief The number of points removed since clear(). */
+      inline std::size_t
+      getRemovedCount () const
+      {
+        return (removed_count_);
+      }
+
       /** \brief Transform \a scan (sensor frame) by \a sensor_pose into the world frame (as
         * pcl::transformPointCloud, with normals rotated for point types that have them) and insert
-        * it; with setScanRegistration (true) the scan is aligned to the map first.
+        * it; with setScanRegistration (true) the scan is aligned to the map first, with
+        * setSeeThroughRemoval (true) the points it sees through are removed then.
         * \return the indices into getCloud() of the points that were added, in scan order */
       pcl::Indices
       insert (const PointCloud& scan, const Eigen::Affine3f& sensor_pose);
@@ -147,7 +204,7 @@ namespace pcl_frontier
       insert (const PointCloud& world_points);
 
       /** \brief The map, in the world frame (the same cloud object for the life of the map; it
-        * grows with every insert). */
+        * grows with every insert, and shrinks by the points see-through removal takes). */
       inline PointCloudConstPtr
       getCloud () const
       {
@@ -176,6 +233,25 @@ namespace pcl_frontier
       occupied (const CellCoordinates& cell, double x, double y, double z,
                 std::uint32_t lowest) const;
 
+      /** \brief The see-through removal of insert (scan, sensor_pose): count the map points
+        * \a scan (sensor frame, at \a sensor_pose) sees through, remove those at the count,
+        * into last_removal_. */
+      void
+      removeSeenThrough (const PointCloud& scan, const Eigen::Affine3f& sensor_pose);
+
+      /** \brief Test the map points of the cells in the box [lo, hi] against \a image (map
+        * points in the sensor frame by \a to_sensor) and count them; the points at min_scans
+        * are appended to \a removed (unsorted). */
+      void
+      countSeenThrough (const SphericalRangeImage& image, const Eigen::Affine3d& to_sensor,
+                        const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                        pcl::Indices& removed);
+
+      /** \brief Remove the points last_removal_.removed (ascending) from the cloud, the counts
+        * and the cell table. */
+      void
+      compactRemoved ();
+
       /** \brief Rebuild the cell table for the current MPD. */
       void
       rebuildCells ();
@@ -203,6 +279,16 @@ namespace pcl_frontier
       ScanRegistration registration_;
       /** \brief The last alignment's outcome. */
       RegistrationResult last_registration_;
+      /** \brief Whether insert (scan, sensor_pose) removes seen-through points. */
+      bool see_through_ = false;
+      /** \brief The see-through removal's parameters. */
+      SeeThroughParameters see_through_parameters_;
+      /** \brief Per point: the scans in a row that saw it through. */
+      std::vector<std::uint8_t> see_through_counts_;
+      /** \brief The last insert (scan, sensor_pose)'s removal. */
+      MapRemoval<PointT> last_removal_;
+      /** \brief Points removed since clear(). */
+      std::size_t removed_count_ = 0;
   };
 } // namespace pcl_frontier
 

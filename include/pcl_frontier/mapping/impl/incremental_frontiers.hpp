@@ -216,5 +216,89 @@ pcl_frontier::IncrementalFrontiers<PointT>::update ()
   return (changes);
 }
 
+template <typename PointT>
+void
+pcl_frontier::IncrementalFrontiers<PointT>::markNearRemoved (const PointCloud& points,
+                                                             double radius)
+{
+  // The distance test is symmetric, bit for bit: the points within radius of a removed point
+  // are those whose neighbourhood held it.
+  pcl::Indices found;
+  std::vector<float> sqr_distances;
+  for (const PointT& p : points)
+  {
+    search_->radiusSearch (p, radius, found, sqr_distances);
+    for (const auto j : found)
+      marks_[j].store (1, std::memory_order_relaxed);
+  }
+}
+
+template <typename PointT>
+typename pcl_frontier::IncrementalFrontiers<PointT>::Changes
+pcl_frontier::IncrementalFrontiers<PointT>::update (const MapRemoval<PointT>& removal)
+{
+  if (removal.empty ())
+    return (update ());
+  if (!cloud_)
+  {
+    PCL_ERROR ("[pcl_frontier::IncrementalFrontiers::update] No input cloud given.\n");
+    return (Changes ());
+  }
+  const FrontierParameters params = detector_->getParameters ();
+  const std::size_t remaining = removal.size_before - removal.removed.size ();
+  if (removal.size_before != scores_.size () || cloud_->size () < remaining || !search_ ||
+      params.radius != indexed_parameters_.radius ||
+      params.min_point_distance != indexed_parameters_.min_point_distance ||
+      params.threshold != indexed_parameters_.threshold)
+  {
+    if (removal.size_before != scores_.size ())
+      PCL_WARN ("[pcl_frontier::IncrementalFrontiers::update] The removal is of a map of %zu "
+                "points, %zu were scored; scoring every point again.\n",
+                removal.size_before, scores_.size ());
+    scores_.clear ();
+    labels_.clear ();
+    return (recompute ());
+  }
+  if (!detector_->checkParameters ())
+    return (Changes ());
+  removal.compact (scores_);
+  removal.compact (labels_);
+  // The map that remains, appended points included, indexed afresh.
+  const std::size_t n = cloud_->size ();
+  search_.reset (new search::CellHash<PointT> (search::kBlockCellSizeInRadii * params.radius));
+  search_->setNumberOfThreads (detector_->getNumberOfThreads ());
+  search_->setInputCloud (cloud_);
+  if (marks_capacity_ < n)
+  {
+    marks_capacity_ = std::max (n, marks_capacity_ + marks_capacity_ / 4);
+    marks_.reset (new std::atomic<std::uint8_t>[marks_capacity_]());
+  }
+  pcl::Indices appended (n - remaining);
+  std::iota (appended.begin (), appended.end (), static_cast<pcl::index_t> (remaining));
+  PointCloud appended_points;
+  for (const auto index : appended)
+  {
+    appended_points.push_back ((*cloud_)[index]);
+    marks_[index].store (1, std::memory_order_relaxed);
+  }
+  // Within LNR a neighbourhood changes; beyond it, within the reach of a MapFrontierTest, a
+  // label may flip either way where a point went, and only a frontier where one came.
+  markNearRemoved (appended_points, params.radius);
+  markNearRemoved (removal.points, std::max (params.radius, detector_->getReach ()));
+  scores_.resize (remaining);
+  labels_.resize (remaining);
+  markFrontiersWithinReach (appended);
+  pcl::IndicesPtr affected (new pcl::Indices);
+  for (std::size_t i = 0; i < n; ++i)
+    if (marks_[i].load (std::memory_order_relaxed))
+    {
+      affected->push_back (static_cast<pcl::index_t> (i));
+      marks_[i].store (0, std::memory_order_relaxed);
+    }
+  scores_.resize (n);
+  labels_.resize (n, 0);
+  return (rescore (affected));
+}
+
 #define PCL_INSTANTIATE_IncrementalFrontiers(T) \
   template class PCL_EXPORTS pcl_frontier::IncrementalFrontiers<T>;

@@ -49,6 +49,9 @@ pcl_frontier::PointCloudMap<PointT>::clear ()
   next_.clear ();
   registration_.reset ();
   last_registration_ = RegistrationResult ();
+  see_through_counts_.clear ();
+  last_removal_ = MapRemoval<PointT> ();
+  removed_count_ = 0;
 }
 
 template <typename PointT>
@@ -195,12 +198,153 @@ pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& scan,
     last_registration_ = registration_.align (scan, sensor_pose, *cloud_);
     pose = last_registration_.pose;
   }
+  removeSeenThrough (scan, pose);
   PointCloud world;
   if constexpr (pcl::traits::has_field<PointT, pcl::fields::normal_x>::value)
     pcl::transformPointCloudWithNormals (scan, world, pose, true);
   else
     pcl::transformPointCloud (scan, world, pose, true);
   return (insert (world));
+}
+
+template <typename PointT>
+void
+pcl_frontier::PointCloudMap<PointT>::setSeeThroughParameters (const SeeThroughParameters& p)
+{
+  if (!(p.angular_resolution > 0.0 && p.angular_resolution <= 0.5 * M_PI) ||
+      !(p.range_noise >= 0.0 && std::isfinite (p.range_noise)) ||
+      !(p.margin >= 0.0 && std::isfinite (p.margin)) || p.min_scans < 1 || p.min_scans > 255)
+  {
+    PCL_ERROR ("[pcl_frontier::PointCloudMap::setSeeThroughParameters] Invalid see-through "
+               "parameters: angular resolution %g rad (in (0, pi/2]), range noise %g m (>= 0), "
+               "margin %g m (>= 0), min scans %u (1 to 255); keeping the current ones.\n",
+               p.angular_resolution, p.range_noise, p.margin, p.min_scans);
+    return;
+  }
+  see_through_parameters_ = p;
+}
+
+template <typename PointT>
+void
+pcl_frontier::PointCloudMap<PointT>::removeSeenThrough (const PointCloud& scan,
+                                                        const Eigen::Affine3f& sensor_pose)
+{
+  last_removal_.size_before = cloud_->size ();
+  last_removal_.removed.clear ();
+  last_removal_.points.clear ();
+  if (!see_through_ || cloud_->empty () || scan.empty ())
+    return;
+  if (!sensor_pose.matrix ().allFinite ())
+  {
+    PCL_WARN ("[pcl_frontier::PointCloudMap::insert] Non-finite sensor pose (translation %g %g "
+              "%g): no see-through removal for this scan.\n",
+              sensor_pose.translation ().x (), sensor_pose.translation ().y (),
+              sensor_pose.translation ().z ());
+    return;
+  }
+  // The returns in the sensor frame, and the world-frame box of the rays (the sensor and the
+  // returns), which holds every map point a ray can pass through.
+  const Eigen::Affine3d pose = sensor_pose.cast<double> ();
+  Eigen::Vector3d lo = pose.translation (), hi = lo;
+  std::vector<float> xyz;
+  xyz.reserve (3 * scan.size ());
+  for (const PointT& p : scan)
+  {
+    if (!pcl::isXYZFinite (p))
+      continue;
+    xyz.insert (xyz.end (), {p.x, p.y, p.z});
+    const Eigen::Vector3d w = pose * Eigen::Vector3d (p.x, p.y, p.z);
+    lo = lo.cwiseMin (w);
+    hi = hi.cwiseMax (w);
+  }
+  if (xyz.empty ())
+    return;
+  SphericalRangeImage image;
+  image.build (xyz, see_through_parameters_.angular_resolution);
+  see_through_counts_.resize (cloud_->size (), 0);
+  pcl::Indices removed;
+  countSeenThrough (image, pose.inverse (), lo, hi, removed);
+  if (removed.empty ())
+    return;
+  std::sort (removed.begin (), removed.end ());
+  last_removal_.removed = removed;
+  for (const auto index : removed)
+    last_removal_.points.push_back ((*cloud_)[index]);
+  compactRemoved ();
+  removed_count_ += removed.size ();
+}
+
+template <typename PointT>
+void
+pcl_frontier::PointCloudMap<PointT>::countSeenThrough (const SphericalRangeImage& image,
+                                                       const Eigen::Affine3d& to_sensor,
+                                                       const Eigen::Vector3d& lo,
+                                                       const Eigen::Vector3d& hi,
+                                                       pcl::Indices& removed)
+{
+  const SeeThroughParameters& p = see_through_parameters_;
+  const double clearance = min_point_distance_ + 3.0 * p.range_noise + p.margin;
+  CellCoordinates c_lo, c_hi;
+  if (!CellTable::cellOf (lo.x (), lo.y (), lo.z (), inverse_cell_size_, c_lo) ||
+      !CellTable::cellOf (hi.x (), hi.y (), hi.z (), inverse_cell_size_, c_hi))
+    return;
+  const auto visit = [&] (std::uint32_t head)
+  {
+    for (std::uint32_t j = head; j != CellTable::kEmpty; j = next_[j])
+    {
+      const PointT& q = (*cloud_)[j];
+      const Eigen::Vector3d s = to_sensor * Eigen::Vector3d (q.x, q.y, q.z);
+      std::uint8_t& count = see_through_counts_[j];
+      switch (image.classify (s.x (), s.y (), s.z (), clearance))
+      {
+        case SphericalRangeImage::Evidence::SeenThrough:
+          count = static_cast<std::uint8_t> (std::min (255, count + 1));
+          if (count >= p.min_scans)
+            removed.push_back (static_cast<pcl::index_t> (j));
+          break;
+        case SphericalRangeImage::Evidence::Seen:
+          count = 0;
+          break;
+        case SphericalRangeImage::Evidence::Unknown:
+          break;
+      }
+    }
+  };
+  // The box's cells one by one, or the whole table when it holds fewer cells than the box.
+  const double box_cells = (static_cast<double> (c_hi.x) - c_lo.x + 1.0) *
+                           (static_cast<double> (c_hi.y) - c_lo.y + 1.0) *
+                           (static_cast<double> (c_hi.z) - c_lo.z + 1.0);
+  if (box_cells > static_cast<double> (cells_.size ()))
+  {
+    cells_.forEach (
+      [&] (const CellCoordinates& cell, std::uint32_t head)
+      {
+        if (cell.x >= c_lo.x && cell.x <= c_hi.x && cell.y >= c_lo.y && cell.y <= c_hi.y &&
+            cell.z >= c_lo.z && cell.z <= c_hi.z)
+          visit (head);
+      });
+    return;
+  }
+  CellCoordinates cell;
+  for (cell.z = c_lo.z; cell.z <= c_hi.z; ++cell.z)
+    for (cell.y = c_lo.y; cell.y <= c_hi.y; ++cell.y)
+      for (cell.x = c_lo.x; cell.x <= c_hi.x; ++cell.x)
+      {
+        const std::uint32_t head = cells_.find (cell);
+        if (head != CellTable::kEmpty)
+          visit (head);
+      }
+}
+
+template <typename PointT>
+void
+pcl_frontier::PointCloudMap<PointT>::compactRemoved ()
+{
+  last_removal_.compact (*cloud_);
+  last_removal_.compact (see_through_counts_);
+  cloud_->width = static_cast<std::uint32_t> (cloud_->size ());
+  cloud_->height = 1;
+  rebuildCells ();
 }
 
 #define PCL_INSTANTIATE_PointCloudMap(T) template class PCL_EXPORTS pcl_frontier::PointCloudMap<T>;
