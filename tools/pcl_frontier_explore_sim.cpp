@@ -82,6 +82,9 @@ namespace
       "                      also written: mapping.csv (exploration_summary.csv's last columns\n"
       "                      with --autonomous) and timings.csv's last columns (default 0)\n"
       "  --registration NAME gicp (default), ndt or icp: PCL's registration of --register 1\n"
+      "  --see-through B     1: remove the map points later scans see through (PointCloudMap's\n"
+      "                      see-through removal); given at all, see_through.csv says how many\n"
+      "                      went and how many of them lay on the true surface (default 0)\n"
       "  --threads N         OpenMP threads (default 0: all cores)\n"
       "  --search NAME       neighbour search of the frontier update: cell_hash "
       "(IncrementalFrontiers\n"
@@ -123,6 +126,7 @@ namespace
                                        "--threads",
                                        "--register",
                                        "--registration",
+                                       "--see-through",
                                        "--search",
                                        "--save-world",
                                        "--bag",
@@ -201,13 +205,16 @@ namespace
     {pcl_frontier::RegistrationMethod::Ndt, "ndt"},
     {pcl_frontier::RegistrationMethod::Icp, "icp"}};
 
-  /** --register and --registration into \a parameters; false after one error line. */
+  /** --register, --registration and --see-through into \a parameters; false after one error
+    * line. */
   bool
   parseRegistration (const Options& options, pcl_frontier::ExplorationParameters& parameters)
   {
-    double register_scans = 0.0;
-    if (!integer (options, "--register", 0, 1, register_scans))
+    double register_scans = 0.0, see_through = 0.0;
+    if (!integer (options, "--register", 0, 1, register_scans) ||
+        !integer (options, "--see-through", 0, 1, see_through))
       return (false);
+    parameters.see_through = see_through > 0.0;
     parameters.register_scans = register_scans > 0.0;
     if (!options.count ("--registration"))
       return (true);
@@ -505,6 +512,25 @@ namespace
     return (pcl_frontier_cli::saveText (dir + "/mapping.csv", out.str ()));
   }
 
+  /** see_through.csv (--see-through given): the points removed over the run, those of them
+    * within 2 MPD of the true surface, and the map's points within 2 MPD of it at the end;
+    * printed too. */
+  bool
+  writeSeeThrough (const pcl_frontier::ExplorationSimulation& simulation, const std::string& dir)
+  {
+    const pcl_frontier::ExplorationParameters& p = simulation.getParameters ();
+    const double share = simulation.mapSurfaceShare (2.0 * p.min_point_distance);
+    const std::size_t size = simulation.getMap ().size ();
+    const auto near = static_cast<std::size_t> (
+      std::llround (std::isfinite (share) ? share * static_cast<double> (size) : 0.0));
+    std::ostringstream out;
+    out << "see_through,removed_points,removed_near_surface,map_points,map_near_surface\n"
+        << int (p.see_through) << "," << simulation.getMap ().getRemovedCount () << ","
+        << simulation.getRemovedNearSurface () << "," << size << "," << near << "\n";
+    std::printf ("%s", out.str ().c_str ());
+    return (pcl_frontier_cli::saveText (dir + "/see_through.csv", out.str ()));
+  }
+
   /** Score the run against the ground truth and write summary.csv, timings.csv, openings.csv
     * and the clouds into \a dir; false after a write error. */
   bool
@@ -715,6 +741,8 @@ main (int argc, char** argv)
                  has ("--register") ? &quality : nullptr))
     return (1);
   if (has ("--register") && !writeQuality (simulation, quality, dir))
+    return (1);
+  if (has ("--see-through") && !writeSeeThrough (simulation, dir))
     return (1);
 #ifdef PCL_FRONTIER_HAVE_ROSBAG
   if (has ("--bag") && !bag.close ())

@@ -73,7 +73,8 @@ namespace pcl_frontier_ros
         !readNumber (n, "cluster_tolerance", p.cluster_tolerance) ||
         !readNumber (n, "standoff", p.standoff) ||
         !readNumber (n, "blacklist_radius", p.blacklist_radius) ||
-        !readNumber (n, "threads", p.threads) || !readBool (n, "register", p.register_scans))
+        !readNumber (n, "threads", p.threads) || !readBool (n, "register", p.register_scans) ||
+        !readBool (n, "see_through", p.see_through))
       return (false);
     const std::string error = pcl_frontier::FrontierExplorer::checkParameters (p);
     if (!error.empty ())
@@ -111,6 +112,10 @@ namespace pcl_frontier_ros
                    "must be a finite time >= 0 s"));
     if (!(q.tf_timeout >= 0.0) || !std::isfinite (q.tf_timeout))
       return (bad ("tf_timeout", std::to_string (q.tf_timeout), "must be a finite time >= 0 s"));
+    if (p.see_through && q.input != NodeInput::Scan)
+      ROS_WARN ("pcl_frontier: ~see_through works on scan input only; with ~input:=%s the map "
+                "is the SLAM map's and nothing is removed.",
+                input.c_str ());
     return (explorer_.setParameters (p));
   }
 

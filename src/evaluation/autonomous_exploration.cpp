@@ -241,6 +241,9 @@ namespace pcl_frontier
         }
         const pcl::Indices& added = sim.getLastAdded ();
         pending.insert (pending.end (), added.begin (), added.end ());
+        // Points went: the grid is built again from the map that remains.
+        if (!sim.getMap ().getLastRemoval ().empty ())
+          grid.setInputCloud (sim.getMap ().getCloud ());
         if (p.method == ExplorationMethod::PointCloud)
           cycle_cpu_ms += record.mapper_cpu_ms + (sim.getParameters ().plane_projection
                                                     ? record.plane_projection_cpu_ms
@@ -573,6 +576,8 @@ namespace pcl_frontier
           summary.trajectory_error_max = std::max (summary.trajectory_error_max, error);
         }
         summary.rejected_alignments = sim.getMap ().getRegistration ().getRejectedCount ();
+        summary.removed_points = sim.getMap ().getRemovedCount ();
+        summary.removed_near_surface = sim.getRemovedNearSurface ();
       }
 
       AutonomousExploration& self;

@@ -90,6 +90,20 @@ namespace pcl_frontier
       return (out);
     }
 
+    /** Whether the search of \a p serves the hole filter and see-through removal (the
+      * cell_hash one); a PCL_ERROR when not. */
+    bool
+    searchSuits (const ExplorationParameters& p)
+    {
+      if (!(p.hole_filter || p.see_through) || p.search == ExplorationSearch::CellHash)
+        return (true);
+      PCL_ERROR ("[pcl_frontier::ExplorationSimulation::setWorld] The %s needs the cell_hash "
+                 "search: the kd-tree update %s.\n",
+                 p.hole_filter ? "hole filter" : "see-through removal",
+                 p.hole_filter ? "rescores within LNR only" : "does not follow removed points");
+      return (false);
+    }
+
     /** Empty \a map and set it up as \a p says. */
     void
     resetMap (PointCloudMap<pcl::PointXYZ>& map, const ExplorationParameters& p)
@@ -99,6 +113,7 @@ namespace pcl_frontier
       map.setNumberOfThreads (p.threads);
       map.setScanRegistration (p.register_scans);
       map.getRegistration ().setMethod (p.registration_method);
+      map.setSeeThroughRemoval (p.see_through);
     }
 
     template <typename Filter>
@@ -226,12 +241,8 @@ namespace pcl_frontier
         p.threshold, p.projected_threshold);
       return (false);
     }
-    if (p.hole_filter && p.search != ExplorationSearch::CellHash)
-    {
-      PCL_ERROR ("[pcl_frontier::ExplorationSimulation::setWorld] The hole filter needs the "
-                 "cell_hash search: the kd-tree update rescores within LNR only.\n");
+    if (!searchSuits (p))
       return (false);
-    }
     if (world.empty ())
     {
       PCL_ERROR ("[pcl_frontier::ExplorationSimulation::setWorld] The world has no triangle.\n");
@@ -266,6 +277,8 @@ namespace pcl_frontier
     last_scan_.reset ();
     last_added_.clear ();
     last_mapper_pose_ = Eigen::Affine3f::Identity ();
+    surface_search_.reset ();
+    removed_near_surface_ = 0;
     scans_ = 0;
     has_world_ = true;
     return (true);
@@ -331,7 +344,8 @@ namespace pcl_frontier
     record.mapper_ms = millisecondsSince (clock);
     record.mapper_cpu_ms = cpuMillisecondsSince (cpu);
 
-    if (!added.empty () && p.point_cloud_frontiers)
+    countRemoved (record);
+    if ((!added.empty () || record.removed_points > 0) && p.point_cloud_frontiers)
     {
       if (p.search == ExplorationSearch::KdTree)
         updateWithKdTree (added, touched, record);
@@ -375,11 +389,37 @@ namespace pcl_frontier
   }
 
   void
+  ExplorationSimulation::countRemoved (ScanRecord& record)
+  {
+    const auto& removed = map_.getLastRemoval ().points;
+    record.removed_points = removed.size ();
+    if (removed.empty ())
+      return;
+    if (!surface_search_)
+    {
+      surface_search_.reset (new pcl::search::KdTree<pcl::PointXYZ> (false));
+      surface_search_->setInputCloud (
+        Cloud::ConstPtr (&ground_truth_.getSamples (), [] (const Cloud*) {}));
+    }
+    const double near = 2.0 * parameters_.min_point_distance;
+    pcl::Indices index;
+    std::vector<float> sqr_distance;
+    for (const auto& point : removed)
+      if (surface_search_->nearestKSearch (point, 1, index, sqr_distance) == 1 &&
+          sqr_distance[0] <= static_cast<float> (near * near))
+        ++record.removed_near_surface;
+    removed_near_surface_ += record.removed_near_surface;
+  }
+
+  void
   ExplorationSimulation::insertIntoMap (const Cloud& filtered, const Eigen::Affine3f& mapper_pose,
                                         std::vector<CellKey>& touched)
   {
     const ExplorationParameters& p = parameters_;
     last_added_ = map_.insert (filtered, mapper_pose);
+    // Removed points take their labels with them (the arrays had one per point before).
+    map_.getLastRemoval ().compact (frontier_);
+    map_.getLastRemoval ().compact (plane_projection_frontier_);
     const pcl::Indices& added = last_added_;
     const Cloud& map = *map_.getCloud ();
     if (p.search == ExplorationSearch::KdTree)
@@ -430,7 +470,7 @@ namespace pcl_frontier
     const ExplorationParameters& p = parameters_;
     Clock::time_point clock = Clock::now ();
     std::clock_t cpu = std::clock ();
-    const auto changes = count_frontiers_.update ();
+    const auto changes = count_frontiers_.update (map_.getLastRemoval ());
     const std::vector<std::uint8_t>& labels = count_frontiers_.getLabels ();
     for (const auto i : changes.rescored)
       frontier_[i] = labels[i];
@@ -439,7 +479,7 @@ namespace pcl_frontier
     record.frontier_cpu_ms = cpuMillisecondsSince (cpu);
     if (p.plane_projection)
     {
-      const auto projected = plane_projection_frontiers_.update ();
+      const auto projected = plane_projection_frontiers_.update (map_.getLastRemoval ());
       const std::vector<std::uint8_t>& projected_labels = plane_projection_frontiers_.getLabels ();
       for (const auto i : projected.rescored)
         plane_projection_frontier_[i] = projected_labels[i];

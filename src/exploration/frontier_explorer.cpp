@@ -74,6 +74,7 @@ namespace pcl_frontier
     map_->setMinPointDistance (parameters_.min_point_distance);
     map_->setNumberOfThreads (static_cast<unsigned int> (parameters_.threads));
     map_->setScanRegistration (parameters_.register_scans);
+    map_->setSeeThroughRemoval (parameters_.see_through);
     frontiers_->setDetector (makeDetector ());
     frontiers_->recompute ();
     return (true);
@@ -100,6 +101,7 @@ namespace pcl_frontier
     map_->setMinPointDistance (parameters_.min_point_distance);
     map_->setNumberOfThreads (static_cast<unsigned int> (parameters_.threads));
     map_->setScanRegistration (parameters_.register_scans);
+    map_->setSeeThroughRemoval (parameters_.see_through);
     frontiers_ = std::make_unique<IncrementalFrontiers<Point> > ();
     frontiers_->setDetector (makeDetector ());
     frontiers_->setInputCloud (map_->getCloud ());
@@ -119,7 +121,7 @@ namespace pcl_frontier
     voxel.setInputCloud (input);
     voxel.filter (filtered);
     const std::size_t added = map_->insert (filtered, sensor_pose).size ();
-    frontiers_->update ();
+    frontiers_->update (map_->getLastRemoval ());
     return (added);
   }
 

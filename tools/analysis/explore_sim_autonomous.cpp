@@ -158,6 +158,8 @@ namespace pcl_frontier_cli
         /** With --register given: the map's size and share within 2 MPD of the surface. */
         std::size_t map_points = 0;
         double surface_share = 0.0;
+        /** With --see-through given: the map's points within 2 MPD of the surface. */
+        std::size_t near_surface = 0;
     };
 
     std::string
@@ -171,7 +173,8 @@ namespace pcl_frontier_cli
 
     /** exploration.csv, exploration_summary.csv and paths.csv into \a dir. */
     bool
-    writeTables (const std::string& dir, const std::vector<RunResult>& runs, int registering)
+    writeTables (const std::string& dir, const std::vector<RunResult>& runs, int registering,
+                 int see_through)
     {
       std::ostringstream cycles, summary, paths;
       cycles << "method,cycle,path_length,observed_fraction,goals_left,cpu_ms,pose_drift\n";
@@ -180,6 +183,9 @@ namespace pcl_frontier_cli
               << (registering >= 0 ? ",register,rejected_alignments,map_points,"
                                      "map_surface_share_2mpd,trajectory_error_mean,"
                                      "trajectory_error_max"
+                                   : "")
+              << (see_through >= 0 ? ",see_through,removed_points,removed_near_surface,"
+                                     "map_near_surface"
                                    : "")
               << "\n";
       paths << "method,pose_drift,scan,x,y,z\n";
@@ -201,6 +207,9 @@ namespace pcl_frontier_cli
                   << "," << formatNumber (r.surface_share) << ","
                   << formatNumber (s.trajectory_error_mean) << ","
                   << formatNumber (s.trajectory_error_max);
+        if (see_through >= 0)
+          summary << "," << see_through << "," << s.removed_points << "," << s.removed_near_surface
+                  << "," << r.near_surface;
         summary << "\n";
         for (std::size_t k = 0; k < r.path.size (); ++k)
         {
@@ -368,6 +377,12 @@ namespace pcl_frontier_cli
           r.map_points = sim.getMap ().size ();
           r.surface_share = sim.mapSurfaceShare (2.0 * inputs.parameters.min_point_distance);
         }
+        if (options.count ("--see-through"))
+        {
+          const double share = sim.mapSurfaceShare (2.0 * inputs.parameters.min_point_distance);
+          r.near_surface = static_cast<std::size_t> (std::llround (
+            std::isfinite (share) ? share * static_cast<double> (sim.getMap ().size ()) : 0.0));
+        }
         if (runs.empty ())
           first_map = *sim.getMap ().getCloud ();
         std::fprintf (stderr,
@@ -385,7 +400,9 @@ namespace pcl_frontier_cli
     // -1: no --register, no mapping columns.
     const int registering =
       options.count ("--register") ? int (inputs.parameters.register_scans) : -1;
-    if (!writeTables (dir, runs, registering))
+    const int see_through =
+      options.count ("--see-through") ? int (inputs.parameters.see_through) : -1;
+    if (!writeTables (dir, runs, registering, see_through))
       return (1);
     if (!plot (dir, inputs.world_name, runs, first_map))
       std::fprintf (stderr,

@@ -151,6 +151,11 @@ namespace pcl_frontier
       double trajectory_error_mean = 0.0;  ///< mean distance, mapper pose to true pose, in m
       double trajectory_error_max = 0.0;   ///< the largest of those distances, in m
       std::size_t rejected_alignments = 0; ///< scans whose alignment to the map was rejected
+
+      /** \brief Map points see-through removal took out. */
+      std::size_t removed_points = 0;
+      /** \brief Of those, the ones within 2 MPD of the true surface. */
+      std::size_t removed_near_surface = 0;
   };
 
   /** \brief What a cycle planned, for observers (tests): valid during the callback only. */

@@ -84,6 +84,9 @@ namespace pcl_frontier
       /** \brief The registration of register_scans (default
         * RegistrationMethod::GeneralizedIcp). */
       RegistrationMethod registration_method = RegistrationMethod::GeneralizedIcp;
+      /** \brief Remove the map points later scans see through (PointCloudMap's see-through
+        * removal, its defaults); needs ExplorationSearch::CellHash (default false). */
+      bool see_through = false;
   };
 
   /** \brief What one scan did and cost; times in milliseconds. */
@@ -115,6 +118,10 @@ namespace pcl_frontier
       /** \brief The scan's alignment to the map (attempted false without register_scans); its
         * pose is the one both maps took the scan at. */
       RegistrationResult registration;
+      /** \brief Map points the scan's see-through removal took out (0 without see_through). */
+      std::size_t removed_points = 0;
+      /** \brief Of those, the ones within 2 MPD of the true surface (static surface taken). */
+      std::size_t removed_near_surface = 0;
   };
 
   /** \brief ExplorationSimulation runs the chain of the method's chapter 4 on a World, one
@@ -218,6 +225,14 @@ namespace pcl_frontier
       double
       mapSurfaceShare (double distance) const;
 
+      /** \brief The map points see-through removal took out within 2 MPD of the true surface,
+        * over the run. */
+      inline std::size_t
+      getRemovedNearSurface () const
+      {
+        return (removed_near_surface_);
+      }
+
       /** \brief The map indices the last step() added, ascending. */
       inline const pcl::Indices&
       getLastAdded () const
@@ -283,6 +298,11 @@ namespace pcl_frontier
       CellKey
       cellKey (const pcl::PointXYZ& p) const;
 
+      /** \brief The last insert's see-through removal into \a record: the points removed, and
+        * those within 2 MPD of the true surface. */
+      void
+      countRemoved (ScanRecord& record);
+
       /** \brief Insert the filtered scan into the map at \a mapper_pose; for
         * ExplorationSearch::KdTree file the added points in cells_ and give the sorted cells they
         * touched. Grows the frontier labels to the map. */
@@ -330,6 +350,9 @@ namespace pcl_frontier
       Cloud::ConstPtr last_scan_;
       pcl::Indices last_added_;
       Eigen::Affine3f last_mapper_pose_ = Eigen::Affine3f::Identity ();
+      /** The true surface's samples, indexed on the first removal of a run. */
+      pcl::search::Search<pcl::PointXYZ>::Ptr surface_search_;
+      std::size_t removed_near_surface_ = 0;
       /** IncrementalFrontiers of the neighbour-count chain and of the plane-projection chain
         * (ExplorationSearch::CellHash). */
       IncrementalFrontiers<pcl::PointXYZ> count_frontiers_;

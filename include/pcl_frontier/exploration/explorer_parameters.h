@@ -46,5 +46,8 @@ namespace pcl_frontier
       /** \brief Align each scan of insertScan() to the map before inserting it (PointCloudMap's
         * ScanRegistration, its defaults; default false). */
       bool register_scans = false;
+      /** \brief Remove the map points that later scans of insertScan() see through
+        * (PointCloudMap's see-through removal, its defaults; default false). */
+      bool see_through = false;
   };
 } // namespace pcl_frontier

@@ -239,13 +239,19 @@ namespace pcl_frontier
       void
       removeSeenThrough (const PointCloud& scan, const Eigen::Affine3f& sensor_pose);
 
-      /** \brief Test the map points of the cells in the box [lo, hi] against \a image (map
-        * points in the sensor frame by \a to_sensor) and count them; the points at min_scans
-        * are appended to \a removed (unsorted). */
+      /** \brief Test the map points of the cells in the box [lo, hi] within the image's reach
+        * against \a image (map points in the sensor frame by \a to_sensor) and count them; the
+        * points at min_scans are appended to \a removed (unsorted). */
       void
       countSeenThrough (const SphericalRangeImage& image, const Eigen::Affine3d& to_sensor,
                         const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                         pcl::Indices& removed);
+
+      /** \brief The first points (chain heads) of the cells in the box [c_lo, c_hi] whose
+        * centre lies within \a reach metres of \a sensor (world frame). */
+      std::vector<std::uint32_t>
+      cellsInReach (const Eigen::Vector3d& sensor, double reach, const CellCoordinates& c_lo,
+                    const CellCoordinates& c_hi) const;
 
       /** \brief Remove the points last_removal_.removed (ascending) from the cloud, the counts
         * and the cell table. */

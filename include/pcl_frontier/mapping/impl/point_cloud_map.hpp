@@ -275,6 +275,49 @@ pcl_frontier::PointCloudMap<PointT>::removeSeenThrough (const PointCloud& scan,
 }
 
 template <typename PointT>
+std::vector<std::uint32_t>
+pcl_frontier::PointCloudMap<PointT>::cellsInReach (const Eigen::Vector3d& sensor, double reach,
+                                                   const CellCoordinates& c_lo,
+                                                   const CellCoordinates& c_hi) const
+{
+  // The cells of the box (one by one, or the whole table when it holds fewer cells than the
+  // box) that reach into the sphere of the scan's farthest return plus the clearance.
+  const double cell_size = 1.0 / inverse_cell_size_;
+  std::vector<std::uint32_t> heads;
+  const auto take = [&] (const CellCoordinates& cell, std::uint32_t head)
+  {
+    const Eigen::Vector3d centre ((cell.x + 0.5) * cell_size, (cell.y + 0.5) * cell_size,
+                                  (cell.z + 0.5) * cell_size);
+    if ((centre - sensor).squaredNorm () <= reach * reach)
+      heads.push_back (head);
+  };
+  const double box_cells = (static_cast<double> (c_hi.x) - c_lo.x + 1.0) *
+                           (static_cast<double> (c_hi.y) - c_lo.y + 1.0) *
+                           (static_cast<double> (c_hi.z) - c_lo.z + 1.0);
+  if (box_cells > static_cast<double> (cells_.size ()))
+    cells_.forEach (
+      [&] (const CellCoordinates& cell, std::uint32_t head)
+      {
+        if (cell.x >= c_lo.x && cell.x <= c_hi.x && cell.y >= c_lo.y && cell.y <= c_hi.y &&
+            cell.z >= c_lo.z && cell.z <= c_hi.z)
+          take (cell, head);
+      });
+  else
+  {
+    CellCoordinates cell;
+    for (cell.z = c_lo.z; cell.z <= c_hi.z; ++cell.z)
+      for (cell.y = c_lo.y; cell.y <= c_hi.y; ++cell.y)
+        for (cell.x = c_lo.x; cell.x <= c_hi.x; ++cell.x)
+        {
+          const std::uint32_t head = cells_.find (cell);
+          if (head != CellTable::kEmpty)
+            take (cell, head);
+        }
+  }
+  return (heads);
+}
+
+template <typename PointT>
 void
 pcl_frontier::PointCloudMap<PointT>::countSeenThrough (const SphericalRangeImage& image,
                                                        const Eigen::Affine3d& to_sensor,
@@ -288,8 +331,10 @@ pcl_frontier::PointCloudMap<PointT>::countSeenThrough (const SphericalRangeImage
   if (!CellTable::cellOf (lo.x (), lo.y (), lo.z (), inverse_cell_size_, c_lo) ||
       !CellTable::cellOf (hi.x (), hi.y (), hi.z (), inverse_cell_size_, c_hi))
     return;
-  const auto visit = [&] (std::uint32_t head)
-  {
+  const std::vector<std::uint32_t> heads =
+    cellsInReach (to_sensor.inverse ().translation (),
+                  image.maxRange () + clearance + 0.87 / inverse_cell_size_, c_lo, c_hi);
+  for (const std::uint32_t head : heads)
     for (std::uint32_t j = head; j != CellTable::kEmpty; j = next_[j])
     {
       const PointT& q = (*cloud_)[j];
@@ -309,31 +354,6 @@ pcl_frontier::PointCloudMap<PointT>::countSeenThrough (const SphericalRangeImage
           break;
       }
     }
-  };
-  // The box's cells one by one, or the whole table when it holds fewer cells than the box.
-  const double box_cells = (static_cast<double> (c_hi.x) - c_lo.x + 1.0) *
-                           (static_cast<double> (c_hi.y) - c_lo.y + 1.0) *
-                           (static_cast<double> (c_hi.z) - c_lo.z + 1.0);
-  if (box_cells > static_cast<double> (cells_.size ()))
-  {
-    cells_.forEach (
-      [&] (const CellCoordinates& cell, std::uint32_t head)
-      {
-        if (cell.x >= c_lo.x && cell.x <= c_hi.x && cell.y >= c_lo.y && cell.y <= c_hi.y &&
-            cell.z >= c_lo.z && cell.z <= c_hi.z)
-          visit (head);
-      });
-    return;
-  }
-  CellCoordinates cell;
-  for (cell.z = c_lo.z; cell.z <= c_hi.z; ++cell.z)
-    for (cell.y = c_lo.y; cell.y <= c_hi.y; ++cell.y)
-      for (cell.x = c_lo.x; cell.x <= c_hi.x; ++cell.x)
-      {
-        const std::uint32_t head = cells_.find (cell);
-        if (head != CellTable::kEmpty)
-          visit (head);
-      }
 }
 
 template <typename PointT>
