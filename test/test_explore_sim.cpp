@@ -354,6 +354,49 @@ TEST (ExploreSimCli, RegisterWritesTheMappingQualityAndZeroChangesNothingElse)
              std::string::npos);
 }
 
+TEST (ExploreSimCli, SeeThroughWritesItsCountsAndOffMapsAsBefore)
+{
+  pcl_frontier_test::ScratchFolder folder;
+  pcl::PolygonMesh mesh;
+  branchWorld ().toPolygonMesh (mesh);
+  ASSERT_TRUE (pcl::io::savePolygonFile (folder / "world.ply", mesh, true));
+  pcl_frontier::PoseVector poses = trunkPoses ();
+  poses.resize (4);
+  ASSERT_TRUE (pcl_frontier::saveTrajectory (folder / "poses.csv", poses));
+  const std::string common = std::string (PCL_FRONTIER_EXPLORE_SIM_EXE) + " --world " +
+                             (folder / "world.ply") + " --trajectory " + (folder / "poses.csv") +
+                             " --rings 16 --columns 256 --out ";
+  auto read = [] (const std::string& file)
+  {
+    std::ifstream in (file, std::ios::binary);
+    return (std::string ((std::istreambuf_iterator<char> (in)), std::istreambuf_iterator<char> ()));
+  };
+  const std::string plain = folder / "plain", off = folder / "off", on = folder / "on";
+  ASSERT_EQ (pcl_frontier_test::run (common + plain).exit_code, 0);
+  ASSERT_EQ (pcl_frontier_test::run (common + off + " --see-through 0").exit_code, 0);
+  const auto result = pcl_frontier_test::run (common + on + " --see-through 1");
+  ASSERT_EQ (result.exit_code, 0) << result.output;
+  for (const char* file : {"map.pcd", "frontiers_point_cloud.pcd", "openings.csv"})
+    EXPECT_EQ (read (plain + "/" + file), read (off + "/" + file)) << file;
+  EXPECT_FALSE (std::filesystem::exists (plain + "/see_through.csv"));
+  std::ifstream counts (on + "/see_through.csv");
+  std::string header, row;
+  std::getline (counts, header);
+  std::getline (counts, row);
+  EXPECT_EQ (header, "see_through,removed_points,removed_near_surface,map_points,"
+                     "map_near_surface");
+  std::vector<double> values;
+  std::stringstream fields (row);
+  for (std::string field; std::getline (fields, field, ',');)
+    values.push_back (std::atof (field.c_str ()));
+  ASSERT_EQ (values.size (), 5u) << row;
+  EXPECT_EQ (values[0], 1.0);
+  // A static world: the map stays on the surface, and at most 0.1 % of its surface points go.
+  EXPECT_GT (values[3], 1000.0);
+  EXPECT_GE (values[4], 0.99 * values[3]);
+  EXPECT_LE (values[2], 0.001 * (values[4] + values[2])) << row;
+}
+
 TEST (ExploreSimCli, BadInputGivesOneLineAndNoFiles)
 {
   pcl_frontier_test::ScratchFolder folder;
@@ -367,7 +410,8 @@ TEST (ExploreSimCli, BadInputGivesOneLineAndNoFiles)
         "--scenario tunnel --search octree --out " + out,
         "--scenario tunnel --register 2 --out " + out,
         "--scenario tunnel --registration ndt --out " + out,
-        "--scenario tunnel --register 1 --registration lsq --out " + out})
+        "--scenario tunnel --register 1 --registration lsq --out " + out,
+        "--scenario tunnel --see-through 2 --out " + out})
   {
     const auto result = pcl_frontier_test::run (exe + " " + arguments);
     EXPECT_NE (result.exit_code, 0) << arguments;
