@@ -263,7 +263,7 @@ TEST (SeeThroughRemoval, OneScanOrOneNoisyRayDoesNotRemove)
 TEST (SeeThroughRemoval, AWallSeenAtAGrazingAngleIsNotEaten)
 {
   // The wall y = 1 along the x axis, seen from the origin: at x = 15 the rays meet it at less
-  // than 4 degrees. A dense map of it (every 0.1 m), then scans of it at a count of 1, from
+  // than 4 degrees, and a degree of azimuth spans metres of it. A dense map of it (every 0.1 m), then scans of it at a count of 1, from
   // sensors along it.
   Map map;
   map.setSeeThroughRemoval (true);
@@ -280,8 +280,11 @@ TEST (SeeThroughRemoval, AWallSeenAtAGrazingAngleIsNotEaten)
   {
     Eigen::Affine3f pose = Eigen::Affine3f::Identity ();
     pose.translation ().x () = sensor_x;
+    // One ray per bin, at the far end of its bin: the bin's own return lies behind most of
+    // the wall points of its bin, the next bin's in front of them.
+    const auto resolution = static_cast<float> (p.angular_resolution);
     map.insert (
-      planeScan (Eigen::Vector3f::UnitY (), 1.f, 2.f * kDegree, 80.f * kDegree, 0.5f * kDegree),
+      planeScan (Eigen::Vector3f::UnitY (), 1.f, 2.1f * resolution, 80.f * kDegree, resolution),
       pose);
   }
   EXPECT_EQ (map.getRemovedCount (), 0u);
