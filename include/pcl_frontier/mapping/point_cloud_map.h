@@ -54,7 +54,7 @@ namespace pcl_frontier
     *
     * With setSeeThroughRemoval (true), insert (scan, sensor_pose) first removes the map points
     * that the scan's rays pass through, clearly in front of their returns, once min_scans scans
-    * in a row have seen them through (SeeThroughParameters): the trail of a moving thing or a
+    * have seen them through (SeeThroughParameters): the trail of a moving thing or a
     * wrong point goes, a wall stays. The map is then compacted: the points after a removed one
     * move down, in order, and getLastRemoval() says which went (MapRemoval: old -> new index);
     * IncrementalFrontiers::update (getLastRemoval ()) follows it exactly. Only the map points in
@@ -289,7 +289,7 @@ namespace pcl_frontier
       bool see_through_ = false;
       /** \brief The see-through removal's parameters. */
       SeeThroughParameters see_through_parameters_;
-      /** \brief Per point: the scans in a row that saw it through. */
+      /** \brief Per point: the scans that saw it through since one last saw it. */
       std::vector<std::uint8_t> see_through_counts_;
       /** \brief The last insert (scan, sensor_pose)'s removal. */
       MapRemoval<PointT> last_removal_;

@@ -22,9 +22,9 @@ namespace pcl_frontier
     *
     * A map point is seen through by a scan when, in the sensor frame, its range is shorter than
     * every return of its bin of the scan's spherical range image and of the 8 bins around it by
-    * more than the clearance MPD + 3 range_noise + margin. After min_scans such scans in a row
-    * it is removed; a scan with a return within the clearance of it in range (the point seen
-    * again) sets its count back to zero. A point whose own bin has no return (outside the
+    * more than the clearance MPD + 3 range_noise + margin. After min_scans such scans it is
+    * removed; a scan with a return within the clearance of it in range (the point seen again)
+    * sets its count back to zero. A point whose own bin has no return (outside the
     * sensor's field of view, a ray with no return, a bin between beams) learns nothing.
     * \ingroup mapping
     */
@@ -39,8 +39,8 @@ namespace pcl_frontier
       double range_noise = 0.02;
       /** \brief The margin beyond MPD + 3 range_noise, in metres (default 0.1; >= 0). */
       double margin = 0.1;
-      /** \brief The number of scans, in a row, that must see a point through before it is
-        * removed (default 3; 1 to 255). */
+      /** \brief The number of scans that must see a point through, with no scan seeing it in
+        * between, before it is removed (default 3; 1 to 255). */
       unsigned int min_scans = 3;
   };
 
