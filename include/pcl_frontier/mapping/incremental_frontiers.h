@@ -101,8 +101,9 @@ namespace pcl_frontier
         return (detector_);
       }
 
-      /** \brief Set the map; it must only grow by appending points (PointCloudMap::getCloud()).
-        * Its current points are scored by the next update(). */
+      /** \brief Set the map; it must only grow by appending points (PointCloudMap::getCloud()),
+        * or lose points that update (removal) is told of. Its current points are scored by the
+        * next update(). */
       void
       setInputCloud (const PointCloudConstPtr& cloud);
 
