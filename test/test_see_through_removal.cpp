@@ -409,3 +409,35 @@ TEST (SeeThroughRemoval, AMismatchedRemovalScoresTheMapAgain)
   EXPECT_NE (warning.find ("IncrementalFrontiers::update] The removal"), std::string::npos);
   EXPECT_EQ (incremental.getScores ().size (), map.size ());
 }
+
+TEST (SeeThroughRemoval, APersonsTrailGoesWithinFiveScansButNearTheFloor)
+{
+  // A person walks along y = 0, 1 m per scan, past a sensor that moves along y = -2. With bins
+  // as large as the scan's ring spacing (2 degrees), no point of the trail higher than 0.5 m is
+  // left 5 scans after the person moved on (lower down, the floor's returns in the bins around
+  // a point lie within the clearance of it); without removal the trail stays.
+  for (bool on : {false, true})
+  {
+    Map map;
+    map.setSeeThroughRemoval (on);
+    pcl_frontier::SeeThroughParameters p;
+    p.angular_resolution = 2.0 * M_PI / 180.0;
+    map.setSeeThroughParameters (p);
+    const int scans = 11;
+    for (int step = 0; step < scans; ++step)
+    {
+      const Eigen::Vector3f sensor (-2.f + 0.4f * step, -2.f, 1.2f);
+      Eigen::Affine3f pose = Eigen::Affine3f::Identity ();
+      pose.translation () = sensor;
+      map.insert (roomScan (sensor, -5.f + 1.f * step), pose);
+    }
+    const float passed = -5.f + 1.f * (scans - 1) - 5.f - 0.3f;
+    std::size_t trail = 0;
+    for (const auto& q : *map.getCloud ())
+      trail += std::abs (q.y) < 0.4f && q.z > 0.5f && q.z < 1.75f && q.x > -5.4f && q.x < passed;
+    if (on)
+      EXPECT_EQ (trail, 0u);
+    else
+      EXPECT_GT (trail, 50u);
+  }
+}
