@@ -531,3 +531,39 @@ TEST (AutonomousExploration, CloseScansRuleKeepsRealPassages)
   EXPECT_GE (with.observed_fraction, without.observed_fraction - 0.005);
   EXPECT_GT (with.observed_fraction, 0.9);
 }
+
+TEST (AutonomousExploration, SeeThroughRemovalKeepsFrontiersAndGridExact)
+{
+  // A drifted run places points where later scans see through them: the loop removes them,
+  // and after every cycle its frontiers equal FrontierDetection on the map that remains and
+  // its grid a grid built from that map.
+  AutonomousExploration exploration;
+  configure (exploration, ExplorationMethod::PointCloud, 2, 6);
+  AutonomousParameters p = exploration.getParameters ();
+  p.drift_translation = 0.05;
+  p.drift_rotation_deg = 1.0;
+  exploration.setParameters (p);
+  pcl_frontier::ExplorationParameters chain = exploration.getSimulation ().getParameters ();
+  chain.see_through = true;
+  exploration.getSimulation ().setParameters (chain);
+  std::size_t cycles_checked = 0;
+  exploration.setCycleCallback (
+    [&] (const CycleState& state)
+    {
+      EXPECT_EQ (state.simulation->getFrontierIndices (), state.simulation->detectOnWholeMap ())
+        << "cycle " << state.cycle;
+      // The loop's grid, with its settings, built again from the whole map.
+      pcl_frontier::TraversabilityGrid<pcl::PointXYZ> fresh = *state.grid;
+      fresh.setInputCloud (state.simulation->getMap ().getCloud ());
+      ASSERT_TRUE (fresh.compute ());
+      EXPECT_EQ (fresh.getTraversableCells (), state.grid->getTraversableCells ())
+        << "cycle " << state.cycle;
+      ++cycles_checked;
+    });
+  std::vector<CycleRecord> cycles;
+  ExplorationSummary summary;
+  ASSERT_TRUE (exploration.run (uWorld (), kStart, cycles, summary));
+  EXPECT_GT (cycles_checked, 2u);
+  EXPECT_GT (summary.removed_points, 0u);
+  EXPECT_LE (summary.removed_near_surface, summary.removed_points);
+}
