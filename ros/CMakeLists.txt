@@ -30,7 +30,7 @@ if(TARGET pcl_frontier_sim)
 endif()
 
 # pcl_frontier_explore: the move_base client that drives a robot to the node's goals, in place
-# of explore_lite (needs actionlib and move_base_msgs).
+# of explore_lite (needs actionlib, move_base_msgs and nav_msgs).
 if(PCL_FRONTIER_ROS_ACTIONLIB_FOUND)
   add_executable(pcl_frontier_explore src/explore_node.cpp src/explore_client.cpp
     src/explore_goals.cpp)
@@ -41,8 +41,8 @@ if(PCL_FRONTIER_ROS_ACTIONLIB_FOUND)
     INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS pcl_frontier_explore RUNTIME DESTINATION lib/pcl_frontier COMPONENT ros)
 else()
-  message(WARNING "pcl_frontier_explore needs actionlib and move_base_msgs (libactionlib-dev, "
-    "libmove-base-msgs-dev; scripts/install_deps.sh): not built.")
+  message(WARNING "pcl_frontier_explore needs actionlib, move_base_msgs and nav_msgs "
+    "(libactionlib-dev, libmove-base-msgs-dev, libnav-msgs-dev; scripts/install_deps.sh): not built.")
 endif()
 
 add_library(pcl_frontier_nodelet MODULE src/pcl_frontier_nodelet.cpp)
@@ -54,7 +54,7 @@ set_target_properties(pcl_frontier_nodelet PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib)
 
 # pcl_frontier_sim_robot: the simulator as a ROS robot that serves move_base (needs the sim
-# library, actionlib and move_base_msgs).
+# library, actionlib, move_base_msgs and nav_msgs).
 if(TARGET pcl_frontier_sim AND PCL_FRONTIER_ROS_ACTIONLIB_FOUND)
   add_executable(pcl_frontier_sim_robot src/sim_robot_node.cpp src/sim_robot.cpp)
   target_link_libraries(pcl_frontier_sim_robot PRIVATE pcl_frontier_sim pcl_frontier_ros::actionlib)
@@ -64,8 +64,8 @@ if(TARGET pcl_frontier_sim AND PCL_FRONTIER_ROS_ACTIONLIB_FOUND)
     INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS pcl_frontier_sim_robot RUNTIME DESTINATION lib/pcl_frontier COMPONENT ros)
 elseif(TARGET pcl_frontier_sim)
-  message(WARNING "pcl_frontier_sim_robot needs actionlib and move_base_msgs (libactionlib-dev, "
-    "libmove-base-msgs-dev; scripts/install_deps.sh): not built.")
+  message(WARNING "pcl_frontier_sim_robot needs actionlib, move_base_msgs and nav_msgs "
+    "(libactionlib-dev, libmove-base-msgs-dev, libnav-msgs-dev; scripts/install_deps.sh): not built.")
 endif()
 
 # The ROS package folder: package.xml, the plugin description, launch and RViz files, laid out
@@ -155,7 +155,7 @@ endif()
 if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_sim_robot)
   find_program(PCL_FRONTIER_ROSCORE roscore)
   execute_process(COMMAND /usr/bin/python3 -c
-    "import rospy, rosgraph, actionlib, move_base_msgs.msg, std_srvs.srv, sensor_msgs.msg, tf2_msgs.msg, rosgraph_msgs.msg"
+    "import rospy, rosgraph, actionlib, move_base_msgs.msg, nav_msgs.srv, std_srvs.srv, sensor_msgs.msg, tf2_msgs.msg, rosgraph_msgs.msg"
     RESULT_VARIABLE sim_robot_python_missing OUTPUT_QUIET ERROR_QUIET)
   if(PCL_FRONTIER_ROSCORE AND sim_robot_python_missing EQUAL 0)
     add_test(NAME ros_sim_robot
@@ -164,6 +164,6 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_sim_robot)
     set_tests_properties(ros_sim_robot PROPERTIES TIMEOUT 240 LABELS ros)
   else()
     message(WARNING "The sim robot's test needs roscore and /usr/bin/python3 with rospy, "
-      "actionlib and move_base_msgs (scripts/install_deps.sh): not added.")
+      "actionlib, move_base_msgs and nav_msgs (scripts/install_deps.sh): not added.")
   endif()
 endif()

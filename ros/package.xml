@@ -19,6 +19,7 @@
   <!-- The move_base action: pcl_frontier_explore sends goals, pcl_frontier_sim_robot serves them. -->
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
+  <depend>nav_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

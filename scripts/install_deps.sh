@@ -17,9 +17,10 @@ packages=(
   libstd-msgs-dev libstd-srvs-dev libtf2-msgs-dev
   python3-roslaunch python3-rospy python3-rosbag python3-numpy python3-sensor-msgs
   python3-geometry-msgs python3-visualization-msgs python3-std-srvs python3-tf2-msgs
-  # The move_base action: pcl_frontier_explore (the client), pcl_frontier_sim_robot (the server),
-  # and their tests.
-  libactionlib-dev libmove-base-msgs-dev python3-actionlib python3-move-base-msgs
+  # The move_base action and its make_plan service: pcl_frontier_explore (the client),
+  # pcl_frontier_sim_robot (the server), and their tests.
+  libactionlib-dev libmove-base-msgs-dev libnav-msgs-dev python3-actionlib
+  python3-move-base-msgs python3-nav-msgs
   # The style check (scripts/check_style.sh).
   clang-format-14 git
   # The API reference (scripts/build_docs.sh).

@@ -56,20 +56,21 @@ if(PCL_FRONTIER_ROSCPP_FOUND AND PCL_FRONTIER_ROS_MSGS_DIR AND PCL_FRONTIER_PLUG
   endif()
 endif()
 
-# The move_base client pcl_frontier_explore: actionlib (pkg-config) and move_base_msgs'
-# headers. Defines PCL_FRONTIER_ROS_ACTIONLIB_FOUND and, when found, pcl_frontier_ros::actionlib.
+# The move_base client pcl_frontier_explore: actionlib (pkg-config), move_base_msgs' headers and
+# nav_msgs' (move_base's make_plan service, nav_msgs/GetPlan). Defines PCL_FRONTIER_ROS_ACTIONLIB_FOUND and, when found, pcl_frontier_ros::actionlib.
 set(PCL_FRONTIER_ROS_ACTIONLIB_FOUND FALSE)
 if(PCL_FRONTIER_ROS_FOUND)
   pkg_check_modules(PCL_FRONTIER_ACTIONLIB QUIET IMPORTED_TARGET actionlib)
   find_path(PCL_FRONTIER_MOVE_BASE_MSGS_DIR move_base_msgs/MoveBaseAction.h)
-  if(PCL_FRONTIER_ACTIONLIB_FOUND AND PCL_FRONTIER_MOVE_BASE_MSGS_DIR)
+  find_path(PCL_FRONTIER_NAV_MSGS_DIR nav_msgs/GetPlan.h)
+  if(PCL_FRONTIER_ACTIONLIB_FOUND AND PCL_FRONTIER_MOVE_BASE_MSGS_DIR AND PCL_FRONTIER_NAV_MSGS_DIR)
     set(PCL_FRONTIER_ROS_ACTIONLIB_FOUND TRUE)
     if(NOT TARGET pcl_frontier_ros::actionlib)
       add_library(pcl_frontier_ros::actionlib INTERFACE IMPORTED)
       target_link_libraries(pcl_frontier_ros::actionlib INTERFACE pcl_frontier_ros::roscpp
         PkgConfig::PCL_FRONTIER_ACTIONLIB)
       target_include_directories(pcl_frontier_ros::actionlib SYSTEM INTERFACE
-        ${PCL_FRONTIER_MOVE_BASE_MSGS_DIR})
+        ${PCL_FRONTIER_MOVE_BASE_MSGS_DIR} ${PCL_FRONTIER_NAV_MSGS_DIR})
     endif()
   endif()
 endif()

@@ -20,6 +20,8 @@
        doc="the robot also scans on reaching a goal, so the next goal comes from there"/>
   <arg name="view_share" default="0.5"
        doc="the client's view test, as the in-process loop's (0: off); the OS1-64 at 0.6 m"/>
+  <arg name="ranking" default="nearest"
+       doc="the client's order: nearest (make_plan's path, as the in-process loop) or utility"/>
   <arg name="map_frame" default="map" doc="the frontier node's frame: map (true pose) or odom (drifting)"/>
   <arg name="filter" default="count" doc="the node's filter: count, as the in-process loop's chain"/>
   <arg name="planner_frequency" default="1.0" doc="Hz"/>
@@ -58,6 +60,7 @@
     <param name="progress_timeout" value="$(arg progress_timeout)"/>
     <param name="visualize" value="true"/>
     <param name="view_share" value="$(arg view_share)"/>
+    <param name="ranking" value="$(arg ranking)"/>
     <param name="sensor_height" value="0.6"/>
     <param name="min_elevation_deg" value="-22.5"/>
     <param name="max_elevation_deg" value="22.5"/>

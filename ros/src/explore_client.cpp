@@ -5,6 +5,8 @@
 #include "explore_client.h"
 #include "ros_helpers.h"
 
+#include <pcl_frontier/common/parse.h>
+
 #include <boost/make_shared.hpp>
 #include <geometry_msgs/PointStamped.h>
 #include <ros/callback_queue.h>
@@ -26,6 +28,9 @@ namespace pcl_frontier_ros
       p.z = v.z ();
       return (p);
     }
+
+    constexpr pcl_frontier::parse::EnumName<GoalRanking> kRankingNames[] = {
+      {GoalRanking::Utility, "utility"}, {GoalRanking::Nearest, "nearest"}};
   } // namespace
 
   /** \brief A call of plan() on the node's callback queue. */
@@ -73,6 +78,17 @@ namespace pcl_frontier_ros
         !readNumber (n, "max_range", p.max_range) ||
         !readNumber (n, "goal_search_radius", p.goal_search_radius))
       return (false);
+    using pcl_frontier::parse::enumFromName;
+    std::string ranking = pcl_frontier::parse::enumName (kRankingNames, p.ranking);
+    if (!readString (n, "ranking", ranking))
+      return (false);
+    if (!enumFromName (kRankingNames, ranking, p.ranking))
+    {
+      ROS_ERROR ("pcl_frontier_explore: parameter %s/ranking = %s: must be %s.",
+                 n.getNamespace ().c_str (), ranking.c_str (),
+                 pcl_frontier::parse::enumNames (kRankingNames).c_str ());
+      return (false);
+    }
     const auto check = [&n] (const char* name, double value, bool valid, const char* rule)
     {
       if (valid && std::isfinite (value))
@@ -125,6 +141,9 @@ namespace pcl_frontier_ros
     // The action's callbacks go to the node's queue, so that ros::spin serialises them with
     // the subscriptions, the services and the timer.
     move_base_ = std::make_unique<MoveBaseClient> (node_, parameters_.move_base_action, false);
+    if (parameters_.ranking == GoalRanking::Nearest)
+      plan_client_ =
+        node_.serviceClient<nav_msgs::GetPlan> (parameters_.move_base_action + "/make_plan", true);
     blacklist_publisher_ = node_.advertise<geometry_msgs::PointStamped> ("blacklist_point", 10);
     if (parameters_.visualize)
       markers_publisher_ =
@@ -143,10 +162,11 @@ namespace pcl_frontier_ros
                                   plan ();
                                 });
     ROS_INFO ("pcl_frontier_explore: goals from %s to the action %s, re-planned at %g Hz "
-              "(progress_timeout %g s, goal_switch_margin %g).",
+              "(progress_timeout %g s, ranking %s, goal_switch_margin %g).",
               goals_subscriber_.getTopic ().c_str (),
               node_.resolveName (parameters_.move_base_action).c_str (),
               parameters_.planner_frequency, parameters_.progress_timeout,
+              pcl_frontier::parse::enumName (kRankingNames, parameters_.ranking),
               parameters_.goal_switch_margin);
     return (true);
   }
@@ -260,6 +280,18 @@ namespace pcl_frontier_ros
     if (have_robot)
       last_robot_ = robot;
     dropUnseen (goals, frame);
+    if (parameters_.ranking == GoalRanking::Nearest)
+    {
+      // As the in-process loop: the goal is kept until reached or given up, while its frontier
+      // is there.
+      if (target_ && matchGoal (goals, target_->goal.position,
+                                static_cast<float> (parameters_.same_goal_distance)) >= 0)
+        return;
+      const int index = nearestGoal (goals, frame);
+      if (index >= 0)
+        send (goals[static_cast<std::size_t> (index)], frame, have_robot ? &robot : nullptr);
+      return;
+    }
     const GoalDecision decision =
       chooseGoal (goals, target_ ? &target_->goal : nullptr, last_robot_,
                   static_cast<float> (parameters_.goal_switch_margin),
@@ -282,6 +314,93 @@ namespace pcl_frontier_ros
     }
     if (next != goals.end ())
       send (*next, frame, have_robot ? &robot : nullptr);
+  }
+
+  int
+  ExploreClient::nearestGoal (const std::vector<ExploreGoal>& goals, const std::string& frame)
+  {
+    // A path is at least as long as the horizontal distance less make_plan's tolerance and the
+    // snap to the start cell: taken by that bound, the goals left once it exceeds the shortest
+    // path found need no plan.
+    const double slack = parameters_.goal_search_radius + 0.5;
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i = 0; i < goals.size (); ++i)
+      order.emplace_back ((goals[i].position - last_robot_).head<2> ().norm (), i);
+    std::stable_sort (order.begin (), order.end (),
+                      [] (const auto& a, const auto& b)
+                      {
+                        return (a.first < b.first);
+                      });
+    int best = -1;
+    double best_length = std::numeric_limits<double>::infinity ();
+    for (const auto& [distance, i] : order)
+    {
+      if (distance - slack >= best_length)
+        break;
+      const ExploreGoal& goal = goals[i];
+      if (blacklist_.contains (goal.position))
+        continue;
+      const int visits = visitCount (goal.position);
+      if (visits >= parameters_.max_visits)
+      {
+        blacklistPlace (goal.position, frame,
+                        "reached " + std::to_string (visits) +
+                          " times, and its frontier is still there");
+        continue;
+      }
+      double length = planLength (goal, frame);
+      if (std::isnan (length))
+        length = distance; // no make_plan: the straight line ranks
+      else if (length < 0.0)
+      {
+        blacklistPlace (goal.position, frame, "move_base's make_plan has no path to it");
+        continue;
+      }
+      if (length < best_length)
+      {
+        best = static_cast<int> (i);
+        best_length = length;
+      }
+    }
+    return (best);
+  }
+
+  double
+  ExploreClient::planLength (const ExploreGoal& goal, const std::string& frame)
+  {
+    nav_msgs::GetPlan plan;
+    plan.request.start.header.frame_id = frame;
+    plan.request.start.header.stamp = ros::Time::now ();
+    plan.request.start.pose.position = toPoint (last_robot_);
+    plan.request.start.pose.orientation.w = 1.0;
+    plan.request.goal.header = plan.request.start.header;
+    plan.request.goal.pose.position = toPoint (goal.position);
+    plan.request.goal.pose.orientation.w = 1.0;
+    plan.request.tolerance = static_cast<float> (parameters_.goal_search_radius);
+    if (!plan_client_.isValid ())
+      plan_client_ =
+        node_.serviceClient<nav_msgs::GetPlan> (parameters_.move_base_action + "/make_plan", true);
+    if (!plan_client_.call (plan))
+    {
+      ROS_WARN_THROTTLE (10.0,
+                         "pcl_frontier_explore: %s did not answer: the goals are ranked by "
+                         "straight-line distance.",
+                         node_.resolveName (parameters_.move_base_action + "/make_plan").c_str ());
+      plan_client_.shutdown (); // reconnect at the next call
+      return (std::numeric_limits<double>::quiet_NaN ());
+    }
+    const auto& poses = plan.response.plan.poses;
+    if (poses.empty ())
+      return (-1.0);
+    double length = 0.0;
+    for (std::size_t k = 1; k < poses.size (); ++k)
+    {
+      const auto& a = poses[k - 1].pose.position;
+      const auto& b = poses[k].pose.position;
+      length += std::sqrt ((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) +
+                           (b.z - a.z) * (b.z - a.z));
+    }
+    return (length);
   }
 
   void

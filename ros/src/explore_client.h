@@ -16,6 +16,7 @@
 #include <actionlib/client/simple_action_client.h>
 #include <geometry_msgs/PoseArray.h>
 #include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/GetPlan.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
 #include <std_srvs/Trigger.h>
@@ -30,6 +31,17 @@
 
 namespace pcl_frontier_ros
 {
+  /** \brief How pcl_frontier_explore orders the node's goals (~ranking). */
+  enum class GoalRanking
+  {
+    /** The node's order, by utility: frontier points minus metres of straight-line travel; a
+      * better goal replaces the current one by ~goal_switch_margin ("utility"). */
+    Utility,
+    /** The shortest path first, by the lengths of move_base's make_plan; the current goal is
+      * kept while its frontier is there ("nearest", as the in-process loop's default). */
+    Nearest
+  };
+
   /** \brief The settings of pcl_frontier_explore (private parameters; doc/ros.md). Where one
     * means what explore_lite's does, it has explore_lite's name and default. */
   struct ExploreParameters
@@ -57,6 +69,8 @@ namespace pcl_frontier_ros
       /** \brief ~blacklist_radius: the radius of a place the client gives up, in metres (>= 0;
         * default ExplorerParameters::blacklist_radius, 1 m); set it to the node's. */
       double blacklist_radius = pcl_frontier::ExplorerParameters ().blacklist_radius;
+      /** \brief ~ranking: utility (default, as explore_lite) or nearest (GoalRanking). */
+      GoalRanking ranking = GoalRanking::Utility;
       /** \brief ~robot_base_frame: the robot's frame, whose tf pose in the goals' frame measures
         * progress (default base_link). */
       std::string robot_base_frame = "base_link";
@@ -78,7 +92,7 @@ namespace pcl_frontier_ros
       /** \brief ~max_range: the lidar's range, in metres (default 30). */
       double max_range = 30.0;
       /** \brief ~goal_search_radius: how far from a goal the robot may stand to see its cluster,
-        * in metres (default 2). */
+        * in metres (default 2); also make_plan's tolerance with ~ranking nearest. */
       double goal_search_radius = 2.0;
   };
 
@@ -160,6 +174,18 @@ namespace pcl_frontier_ros
       void
       dropUnseen (std::vector<ExploreGoal>& goals, const std::string& frame);
 
+      /** \brief With ~ranking nearest: the index of the goal of \a goals (in \a frame) with the
+        * shortest make_plan path from the last known robot position, -1 when none has one.
+        * Goals without a path, and places reached ~max_visits times on the way, are given up.
+        * Without make_plan the straight-line distance ranks. */
+      int
+      nearestGoal (const std::vector<ExploreGoal>& goals, const std::string& frame);
+
+      /** \brief The length of move_base's make_plan path to \a goal in \a frame, in metres: -1
+        * when there is no path, NaN when the service did not answer. */
+      double
+      planLength (const ExploreGoal& goal, const std::string& frame);
+
       /** \brief The robot's position in \a frame from tf (the latest pose); false when tf has
         * none. */
       bool
@@ -198,6 +224,8 @@ namespace pcl_frontier_ros
       std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
       std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
       std::unique_ptr<MoveBaseClient> move_base_;
+      /** \brief move_base's make_plan (~ranking nearest; a persistent connection). */
+      ros::ServiceClient plan_client_;
       ros::Subscriber goals_subscriber_, markers_subscriber_, done_subscriber_;
       ros::Publisher blacklist_publisher_, markers_publisher_;
       ros::ServiceServer start_service_, stop_service_, clear_service_;

@@ -266,6 +266,7 @@ namespace pcl_frontier_ros
     observed_publisher_ = private_node_.advertise<std_msgs::Float64> ("observed_fraction", 1, true);
     path_publisher_ = private_node_.advertise<std_msgs::Float64> ("path_length", 1, true);
     stall_service_ = private_node_.advertiseService ("stall", &SimRobot::stall, this);
+    plan_service_ = node_.advertiseService ("move_base/make_plan", &SimRobot::makePlan, this);
     server_.reset (new Server (node_, "move_base", false));
     server_->registerGoalCallback (
       [this] ()
@@ -512,11 +513,11 @@ namespace pcl_frontier_ros
   }
 
   bool
-  SimRobot::planTo (const Eigen::Vector3f& target, std::vector<Eigen::Vector3f>& path) const
+  SimRobot::planTo (const Eigen::Vector3f& target, float tolerance,
+                    std::vector<Eigen::Vector3f>& path) const
   {
     if (planner_.getPath (target, path) && !path.empty ())
       return (true);
-    const auto tolerance = static_cast<float> (parameters_.goal_tolerance);
     if (!(tolerance > 0.f))
       return (false);
     // The reachable cell nearest to the target (ties: the cheaper path, then the lower cell).
@@ -542,6 +543,75 @@ namespace pcl_frontier_ros
   }
 
   bool
+  SimRobot::computeCosts (const Eigen::Vector3f& floor)
+  {
+    const auto cell = grid_.cellOf (floor);
+    if (costs_valid_ && costs_scans_ == scans_ && costs_cell_ == cell)
+      return (true);
+    costs_valid_ = planner_.computeCosts (floor) ||
+                   planner_.computeCostsWithin (floor, static_cast<float> (blind_radius_));
+    costs_scans_ = scans_;
+    costs_cell_ = cell;
+    return (costs_valid_);
+  }
+
+  bool
+  SimRobot::makePlan (nav_msgs::GetPlan::Request& request, nav_msgs::GetPlan::Response& response)
+  {
+    Eigen::Vector3f target, start;
+    float yaw = 0.f;
+    if (!goalInOdom (request.goal, target, yaw) || !target.allFinite ())
+    {
+      ROS_WARN_THROTTLE (5.0,
+                         "pcl_frontier_sim_robot: make_plan: the goal is not finite or its "
+                         "frame '%s' is unknown.",
+                         request.goal.header.frame_id.c_str ());
+      return (false);
+    }
+    // An empty start frame plans from the robot, as move_base does for an unset start.
+    if (request.start.header.frame_id.empty ())
+      start = position_ - Eigen::Vector3f (0.f, 0.f, robot_.sensor_height);
+    else if (!goalInOdom (request.start, start, yaw) || !start.allFinite ())
+    {
+      ROS_WARN_THROTTLE (5.0,
+                         "pcl_frontier_sim_robot: make_plan: the start's frame '%s' is "
+                         "unknown.",
+                         request.start.header.frame_id.c_str ());
+      return (false);
+    }
+    const std::string& frame = request.goal.header.frame_id;
+    response.plan.header.stamp = simTime ();
+    response.plan.header.frame_id = frame.empty () ? parameters_.map_frame : frame;
+    const float tolerance =
+      static_cast<float> (request.tolerance > 0.f ? static_cast<double> (request.tolerance)
+                                                  : parameters_.goal_tolerance);
+    std::vector<Eigen::Vector3f> path;
+    if (!computeCosts (start) || !planTo (target, tolerance, path))
+      return (true);
+    // From the start, as the robot drives: in the blind zone the path begins at a cell in reach.
+    if ((path.front () - start).norm () > 1e-3f)
+      path.insert (path.begin (), start);
+    // The path's floor points from odom into the goal's frame.
+    Eigen::Affine3f to_frame = Eigen::Affine3f::Identity ();
+    if (frame.empty () || frame == parameters_.map_frame)
+      to_frame = drift_->error ();
+    else if (frame == parameters_.base_frame)
+      to_frame = believedBase ().inverse ();
+    for (const Eigen::Vector3f& p : path)
+    {
+      geometry_msgs::PoseStamped pose;
+      pose.header = response.plan.header;
+      const Eigen::Vector3f q = to_frame * p;
+      pose.pose.position.x = q.x ();
+      pose.pose.position.y = q.y ();
+      pose.pose.position.z = q.z ();
+      pose.pose.orientation.w = 1.0;
+      response.plan.poses.push_back (pose);
+    }
+    return (true);
+  }
+
+  bool
   SimRobot::startGoal (const move_base_msgs::MoveBaseGoal& goal)
   {
     Eigen::Vector3f target;
@@ -558,9 +628,8 @@ namespace pcl_frontier_ros
     // From the floor under the sensor or, in the lidar's blind zone, from the floor in reach.
     const Eigen::Vector3f floor = position_ - Eigen::Vector3f (0.f, 0.f, robot_.sensor_height);
     std::vector<Eigen::Vector3f> path;
-    if (!(planner_.computeCosts (floor) ||
-          planner_.computeCostsWithin (floor, static_cast<float> (blind_radius_))) ||
-        !planTo (target, path))
+    if (!computeCosts (floor) ||
+        !planTo (target, static_cast<float> (parameters_.goal_tolerance), path))
     {
       char text[160];
       std::snprintf (text, sizeof (text), "no path from (%.2f, %.2f) to (%.2f, %.2f) in %s",

@@ -17,6 +17,7 @@
 
 #include <actionlib/server/simple_action_server.h>
 #include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/GetPlan.h>
 #include <ros/ros.h>
 #include <std_srvs/SetBool.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -149,13 +150,24 @@ namespace pcl_frontier_ros
       goalCallback ();
       void
       preemptCallback ();
+      /** \brief move_base's make_plan: the path from the request's start (the robot when its
+        * frame is empty) to its goal, as the robot would drive it; an empty plan when there is
+        * none. */
+      bool
+      makePlan (nav_msgs::GetPlan::Request& request, nav_msgs::GetPlan::Response& response);
+      /** \brief Path costs from the floor point \a floor (odom) in the planner, or, when it lies
+        * in the lidar's blind zone, from the floor in reach; reused while the map and the start
+        * cell stay the same. False when there is no floor to plan from. */
+      bool
+      computeCosts (const Eigen::Vector3f& floor);
       /** \brief Plan to \a goal; false after aborting it. */
       bool
       startGoal (const move_base_msgs::MoveBaseGoal& goal);
       /** \brief The path to \a target, or to the reachable cell nearest to it within
         * ~goal_tolerance; false when there is none. */
       bool
-      planTo (const Eigen::Vector3f& target, std::vector<Eigen::Vector3f>& path) const;
+      planTo (const Eigen::Vector3f& target, float tolerance,
+              std::vector<Eigen::Vector3f>& path) const;
       /** \brief The goal's position and yaw in odom; false when its frame is unknown. */
       bool
       goalInOdom (const geometry_msgs::PoseStamped& pose, Eigen::Vector3f& position,
@@ -178,6 +190,11 @@ namespace pcl_frontier_ros
       pcl_frontier::TraversabilityGrid<pcl::PointXYZ> grid_;
       pcl_frontier::GridPlanner<pcl::PointXYZ> planner_;
       std::unique_ptr<pcl_frontier::OdometryDrift> drift_;
+      /** \brief What the planner's costs were computed from: the scan count and the start cell
+        * (valid while costs_valid_). */
+      bool costs_valid_ = false;
+      std::size_t costs_scans_ = 0;
+      pcl_frontier::TraversabilityGrid<pcl::PointXYZ>::CellIndex costs_cell_;
 
       /** \brief The believed sensor position (odom) and heading. */
       Eigen::Vector3f position_ = Eigen::Vector3f::Zero ();
@@ -203,7 +220,7 @@ namespace pcl_frontier_ros
 
       std::unique_ptr<Server> server_;
       ros::Publisher clock_publisher_, scan_publisher_, observed_publisher_, path_publisher_;
-      ros::ServiceServer stall_service_;
+      ros::ServiceServer stall_service_, plan_service_;
       tf2_ros::TransformBroadcaster tf_broadcaster_;
       tf2_ros::StaticTransformBroadcaster static_broadcaster_;
   };

@@ -13,6 +13,9 @@ checks:
   map -> base_link within a cell's diagonal (0.43 m) of the goal; goals in odom and in base_link
   succeed the same way;
 - a goal into the rock and a goal outside the room abort, and the robot does not move;
+- move_base/make_plan (nav_msgs/GetPlan) gives a path from the robot to a free point that ends
+  at the point, no shorter than the straight line, an empty plan into the rock or outside the
+  room (a path into the rock with a tolerance), and no answer for an unknown frame;
 - a second goal preempts the first one, and the robot reaches the second;
 - ~stall keeps the robot still with its goal active, and it arrives once un-stalled;
 - with ~goal_tolerance a goal beyond a wall ends on the nearest reachable floor;
@@ -208,6 +211,38 @@ def check_clock_tf_scans(robot, control, scan_period):
                "the sensor sits 0.6 m above base_link (%.3f)" % mount.z)
 
 
+def check_make_plan(robot):
+    import rospy
+    from nav_msgs.srv import GetPlan, GetPlanRequest
+    rospy.wait_for_service("move_base/make_plan", 10)
+    make_plan = rospy.ServiceProxy("move_base/make_plan", GetPlan)
+
+    def plan(x, y, frame="map", tolerance=0.0):
+        request = GetPlanRequest()
+        request.goal = goal_at(x, y, frame).target_pose
+        request.tolerance = tolerance
+        return [(p.pose.position.x, p.pose.position.y) for p in make_plan(request).plan.poses]
+    base = robot.base_in_map()
+    path = plan(3.0, 2.5)
+    length = sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(path, path[1:]))
+    straight = math.hypot(3.0 - base[0], 2.5 - base[1])
+    Check.that(len(path) > 1 and math.hypot(path[0][0] - base[0], path[0][1] - base[1]) < TOLERANCE
+               and math.hypot(path[-1][0] - 3.0, path[-1][1] - 2.5) < TOLERANCE and
+               length >= straight - 2 * TOLERANCE,
+               "make_plan to (3, 2.5): %d poses from the robot to the goal, %.2f m (straight "
+               "%.2f m)" % (len(path), length, straight))
+    Check.that(not plan(5.75, 0.0) and not plan(20.0, 0.0),
+               "make_plan into the rock and outside the room: an empty plan")
+    Check.that(len(plan(5.75, 0.0, tolerance=1.5)) > 1,
+               "make_plan into the rock with a tolerance of 1.5 m: a path")
+    try:
+        plan(3.0, 0.0, "base_frame")
+        answered = True
+    except rospy.ServiceException:
+        answered = False
+    Check.that(not answered, "make_plan in an unknown frame: no answer (a service error)")
+
+
 def check_goals(robot, client):
     import actionlib
     from actionlib_msgs.msg import GoalStatus
@@ -386,6 +421,7 @@ def run(args, work, env):
     check_rate(robot, 20.0)
     check_goals(robot, client)
     check_stall(robot, client)
+    check_make_plan(robot)
     Check.that(node.poll() is None, "the robot still runs")
     os.killpg(node.pid, signal.SIGINT)
     node.wait(timeout=20)
