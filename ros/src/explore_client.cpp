@@ -144,7 +144,7 @@ namespace pcl_frontier_ros
     if (parameters_.ranking == GoalRanking::Nearest)
       plan_client_ =
         node_.serviceClient<nav_msgs::GetPlan> (parameters_.move_base_action + "/make_plan", true);
-    blacklist_publisher_ = node_.advertise<geometry_msgs::PointStamped> ("blacklist_point", 10);
+    blacklist_publisher_ = node_.advertise<geometry_msgs::PointStamped> ("blacklist_point", 100);
     if (parameters_.visualize)
       markers_publisher_ =
         private_node_.advertise<visualization_msgs::MarkerArray> ("markers", 1, true);
@@ -276,6 +276,8 @@ namespace pcl_frontier_ros
         giveUp ("no progress");
     }
     std::vector<ExploreGoal> goals = candidates ();
+    if (goals.empty ())
+      announceAgain ();
     // The utilities are measured from the last known robot position when tf has none now.
     if (have_robot)
       last_robot_ = robot;
@@ -507,14 +509,41 @@ namespace pcl_frontier_ros
                                  const std::string& reason)
   {
     blacklist_.add (position, static_cast<float> (parameters_.blacklist_radius));
+    publishBlacklistPoint (position, frame);
+    ROS_WARN ("pcl_frontier_explore: goal (%.2f, %.2f, %.2f) blacklisted: %s.", position.x (),
+              position.y (), position.z (), reason.c_str ());
+    publishMarkers ();
+  }
+
+  void
+  ExploreClient::announceAgain ()
+  {
+    if (!goals_ || goals_ == announced_)
+      return;
+    announced_ = goals_;
+    const auto& entries = blacklist_.getEntries ();
+    std::vector<bool> listed (entries.size (), false);
+    for (const geometry_msgs::Pose& pose : goals_->poses)
+    {
+      const Eigen::Vector3f p =
+        Eigen::Vector3d (pose.position.x, pose.position.y, pose.position.z).cast<float> ();
+      for (std::size_t i = 0; i < entries.size (); ++i)
+        listed[i] = listed[i] ||
+                    (p - entries[i].centre).squaredNorm () <= entries[i].radius * entries[i].radius;
+    }
+    for (std::size_t i = 0; i < entries.size (); ++i)
+      if (listed[i])
+        publishBlacklistPoint (entries[i].centre, goals_->header.frame_id);
+  }
+
+  void
+  ExploreClient::publishBlacklistPoint (const Eigen::Vector3f& position, const std::string& frame)
+  {
     geometry_msgs::PointStamped point;
     point.header.frame_id = frame;
     point.header.stamp = ros::Time::now ();
     point.point = toPoint (position);
     blacklist_publisher_.publish (point);
-    ROS_WARN ("pcl_frontier_explore: goal (%.2f, %.2f, %.2f) blacklisted: %s.", position.x (),
-              position.y (), position.z (), reason.c_str ());
-    publishMarkers ();
   }
 
   int

@@ -100,7 +100,8 @@ namespace pcl_frontier_ros
     * `goal_markers` (the clusters' sizes) and `exploration_done` of pcl_frontier_node, sends the
     * best goal to move_base, reconsiders it at ~planner_frequency, blacklists a goal that
     * move_base aborts or rejects or towards which the robot makes no progress (publishing it on
-    * `blacklist_point`, so that the node drops it too), stops when exploration is done and
+    * `blacklist_point`, so that the node drops it too, and again when the node lists nothing
+    * else), stops when exploration is done and
     * offers ~start, ~stop and ~clear_blacklist. Callbacks run on one thread (ros::spin). */
   class ExploreClient
   {
@@ -201,6 +202,17 @@ namespace pcl_frontier_ros
       blacklistPlace (const Eigen::Vector3f& position, const std::string& frame,
                       const std::string& reason);
 
+      /** \brief Every goal of the node's list is given up here, yet the node lists them: its
+        * blacklist_point messages were lost (or are not processed yet), and without them it
+        * would never say done. Publish the places it still lists again, once per goals message. */
+      void
+      announceAgain ();
+
+      /** \brief Tell pcl_frontier_node to drop the goals near \a position of \a frame
+        * (blacklist_point). */
+      void
+      publishBlacklistPoint (const Eigen::Vector3f& position, const std::string& frame);
+
       /** \brief The visit count of the place at \a position (a new place when none is near). */
       int&
       visitsAt (const Eigen::Vector3f& position);
@@ -231,6 +243,8 @@ namespace pcl_frontier_ros
       ros::ServiceServer start_service_, stop_service_, clear_service_;
       ros::Timer timer_;
       geometry_msgs::PoseArrayConstPtr goals_;
+      /** \brief The goals message whose given-up places announceAgain() published last. */
+      geometry_msgs::PoseArrayConstPtr announced_;
       visualization_msgs::MarkerArrayConstPtr markers_;
       pcl_frontier::GoalBlacklist blacklist_;
       std::optional<Target> target_;

@@ -132,8 +132,9 @@ namespace pcl_frontier_ros
     stop_service_ = private_node_.advertiseService ("stop", &FrontierNode::stop, this);
     clear_service_ =
       private_node_.advertiseService ("clear_blacklist", &FrontierNode::clearBlacklist, this);
+    // A client may give up many places at once (goals out of the lidar's view): keep them all.
     blacklist_subscriber_ =
-      node_.subscribe ("blacklist_point", 10, &FrontierNode::blacklistCallback, this);
+      node_.subscribe ("blacklist_point", 100, &FrontierNode::blacklistCallback, this);
     if (parameters_.input == NodeInput::Scan)
       input_subscriber_ = node_.subscribe ("scan", 10, &FrontierNode::scanCallback, this);
     else

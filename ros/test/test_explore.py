@@ -25,7 +25,8 @@ client logs that exploration is done and sends nothing more; after both ~clear_b
 Then, with a scripted goals list in namespace s (a second client, on simulated time from a
 /clock this process publishes): a best goal better than the current one by less than
 ~goal_switch_margin does not replace it, one better by more does within a planning period;
-progress_timeout counts simulated seconds; the given-up goal goes out on blacklist_point;
+progress_timeout counts simulated seconds; the given-up goal goes out on blacklist_point, and
+again when the node lists it alone after that (a blacklist_point the node did not get);
 exploration_done cancels the active goal. Every process it started is stopped
 at the end, also on failure.
 """
@@ -476,6 +477,14 @@ def check_margin_and_sim_time(env, work):
         Check.that(len(blacklisted) == 1 and blacklisted[0].header.frame_id == "map" and
                    (blacklisted[0].point.x, blacklisted[0].point.y) == b[:2],
                    "B was published on blacklist_point, in frame map")
+        # The node did not get it (a lost blacklist_point) and lists B alone: without a second
+        # blacklist_point it would never say done, and the client would wait for ever.
+        scripted.publish([b + (70,)])
+        Check.that(wait_until(lambda: len(blacklisted) == 2, 2 * period) and
+                   (blacklisted[1].point.x, blacklisted[1].point.y) == b[:2] and
+                   len(robot.goals) == 3,
+                   "B, given up and then the node's only goal, goes out on blacklist_point "
+                   "again (%d messages) and is not sent" % len(blacklisted))
     from std_msgs.msg import Bool
     scripted.done.publish(Bool(data=True))
     Check.that(wait_until(lambda: robot.ended(3) is not None, 3.0) and
