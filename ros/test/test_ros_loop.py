@@ -10,11 +10,13 @@ runs on it, from the same start and with the same seed:
 - the ROS loop: roscore on a free loopback port (ROS_MASTER_URI, ROS_HOME and ROS_LOG_DIR set
   for this test only, in a temporary folder) and sim_exploration.launch with rviz:=false from
   the build tree's package layout (pcl_frontier_sim_robot at 10x real time, pcl_frontier_node on
-  its scans, pcl_frontier_explore).
+  its scans, pcl_frontier_explore ranking nearest first by the robot's make_plan, as the
+  in-process loop ranks by path cost).
 It checks that the ROS loop says exploration_done within a bounded simulated time, that its robot
 (~observed_fraction) observed at least 90 % of what the in-process loop observed, and that its
-path (~path_length) is at most 1.6 times the in-process loop's. The bound it should meet is 1.2,
-which some runs exceed (a line "gap" says by how much; doc/ros.md, "The whole loop in ROS").
+path (~path_length) is at most 1.45 times the in-process loop's. The bound it should meet is 1.2,
+which some runs on this small world exceed (up to 1.3 on a loaded machine; a line "gap" says by
+how much; doc/ros.md, "The whole loop in ROS").
 Every process it started is stopped at the end, also on failure.
 """
 import argparse
@@ -35,12 +37,13 @@ OUTLINE = [(-2, -1.5), (16, -1.5), (16, 1.5), (11, 1.5), (11, 10), (8, 10), (8, 
 FLOORS = [(-2, 16, -1.5, 1.5), (8, 11, 1.5, 10)]
 START = "0,0,1"
 SEED = 1
-# Bounds: the ROS loop's share of the in-process loop's observed surface, and of its path. The
-# ROS loop does not reach the path bound it should meet, TARGET_PATH_RATIO (doc/ros.md, "The
-# whole loop in ROS"): the test holds it at MAX_PATH_RATIO and prints the gap.
+# Bounds: the ROS loop's share of the in-process loop's observed surface, and of its path. Some
+# runs miss the path bound it should meet, TARGET_PATH_RATIO, when the nodes lag the robot's
+# clock (doc/ros.md, "The whole loop in ROS"): the test holds it at MAX_PATH_RATIO, which every
+# run met with a margin, and prints the gap.
 MIN_OBSERVED_RATIO = 0.9
 TARGET_PATH_RATIO = 1.2
-MAX_PATH_RATIO = 1.6
+MAX_PATH_RATIO = 1.45
 # The nodes compute in wall time while the clock runs at ~rate_factor, so on a loaded machine
 # they lag it and the loop takes more simulated time (300 to 405 s seen on 2 busy cores): the
 # limits catch a loop that does not finish, with room for that lag.
