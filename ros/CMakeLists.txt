@@ -121,7 +121,7 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
     set_tests_properties(ros_launch_file PROPERTIES LABELS ros)
     # pcl_frontier_explore against a scripted move_base server, and the node's latched outputs.
     execute_process(COMMAND ${PCL_FRONTIER_ROS_PYTHON} -c
-      "import actionlib, move_base_msgs.msg, rosgraph_msgs.msg"
+      "import actionlib, move_base_msgs.msg, nav_msgs.srv, rosgraph_msgs.msg"
       RESULT_VARIABLE actionlib_missing OUTPUT_QUIET ERROR_QUIET)
     if(TARGET pcl_frontier_explore AND actionlib_missing EQUAL 0)
       add_test(NAME ros_explore_against_roscore
@@ -141,7 +141,8 @@ if(PCL_FRONTIER_BUILD_TESTS AND TARGET pcl_frontier_explore_sim)
       endif()
     else()
       message(WARNING "The test of pcl_frontier_explore needs python3-actionlib, "
-        "python3-move-base-msgs and python3-rosgraph-msgs (scripts/install_deps.sh): not added.")
+        "python3-move-base-msgs, python3-nav-msgs and python3-rosgraph-msgs "
+        "(scripts/install_deps.sh): not added.")
     endif()
   else()
     message(WARNING "The ROS tests need roscore (python3-roslaunch), /usr/lib/nodelet/nodelet "

@@ -27,7 +27,11 @@ Then, with a scripted goals list in namespace s (a second client, on simulated t
 ~goal_switch_margin does not replace it, one better by more does within a planning period;
 progress_timeout counts simulated seconds; the given-up goal goes out on blacklist_point, and
 again when the node lists it alone after that (a blacklist_point the node did not get);
-exploration_done cancels the active goal. Every process it started is stopped
+exploration_done cancels the active goal.
+With ~ranking nearest (namespace n, a scripted node and a scripted make_plan): the goal with the
+shortest planned path is sent, not the node's best nor the nearest in a straight line; a goal
+whose plan is empty is given up; the current goal is kept while it is listed, and the shortest
+path's goal is sent once it leaves. Every process it started is stopped
 at the end, also on failure.
 """
 import math
@@ -399,17 +403,18 @@ class Clock:
 
 
 class ScriptedGoals:
-    """A scripted pcl_frontier_node in namespace s: goals, goal_markers (the clusters' sizes, as
+    """A scripted pcl_frontier_node in namespace ns: goals, goal_markers (the clusters' sizes, as
     the node publishes them) and exploration_done, latched."""
 
-    def __init__(self):
+    def __init__(self, ns="s"):
         import rospy
         from geometry_msgs.msg import PoseArray
         from std_msgs.msg import Bool
         from visualization_msgs.msg import MarkerArray
-        self.goals = rospy.Publisher("/s/goals", PoseArray, queue_size=1, latch=True)
-        self.markers = rospy.Publisher("/s/goal_markers", MarkerArray, queue_size=1, latch=True)
-        self.done = rospy.Publisher("/s/exploration_done", Bool, queue_size=1, latch=True)
+        self.goals = rospy.Publisher("/%s/goals" % ns, PoseArray, queue_size=1, latch=True)
+        self.markers = rospy.Publisher("/%s/goal_markers" % ns, MarkerArray, queue_size=1,
+                                       latch=True)
+        self.done = rospy.Publisher("/%s/exploration_done" % ns, Bool, queue_size=1, latch=True)
 
     def publish(self, goals):
         """goals: (x, y, z, size) best first."""
@@ -495,6 +500,63 @@ def check_margin_and_sim_time(env, work):
     robot.running = False
 
 
+def check_nearest(env, work):
+    """~ranking nearest with a scripted node and a scripted make_plan in namespace n: the goal
+    with the shortest planned path is sent, not the node's best nor the nearest in a straight
+    line; a goal without a plan is given up; the current goal is kept when a nearer one comes."""
+    import rospy
+    from geometry_msgs.msg import PointStamped, PoseStamped
+    from nav_msgs.msg import Path
+    from nav_msgs.srv import GetPlan, GetPlanResponse
+    clock = Clock(300.0)
+    robot = Robot("/n/move_base", "n_base_link")
+    scripted = ScriptedGoals("n")
+    blacklisted, requests = [], []
+    rospy.Subscriber("/n/blacklist_point", PointStamped, lambda m: blacklisted.append(m))
+    # From the robot at the origin: A lies 2 m away behind a wall (16 m by its path), B 5 m away
+    # (5 m), C 1.4 m away (no path), D 0.5 m away (0.5 m).
+    a, b, c, d = (2.0, 0.0, 0.0), (0.0, 5.0, 0.0), (1.0, 1.0, 0.0), (-0.5, 0.0, 0.0)
+    paths = {a[:2]: [(0, 0), (0, -3), (6, -3), (6, 0), (2, 0)], b[:2]: [(0, 0), (0, 5)],
+             c[:2]: [], d[:2]: [(0, 0), (-0.5, 0)]}
+
+    def make_plan(request):
+        g = request.goal.pose.position
+        requests.append(request)
+        plan = Path(header=request.goal.header)
+        for x, y in paths.get((round(g.x, 3), round(g.y, 3)), []):
+            pose = PoseStamped(header=request.goal.header)
+            pose.pose.position.x, pose.pose.position.y, pose.pose.orientation.w = x, y, 1.0
+            plan.poses.append(pose)
+        return GetPlanResponse(plan=plan)
+    service = rospy.Service("/n/move_base/make_plan", GetPlan, make_plan)
+    start([ARGS.explore, "__ns:=n", "_planner_frequency:=%g" % PLANNER_FREQUENCY,
+           "_ranking:=nearest", "_robot_base_frame:=n_base_link"], env,
+          os.path.join(work, "explore_n.log"))
+    scripted.publish([a + (50,), c + (40,), b + (10,)])  # the node's order: A first
+    sent = robot.wait_goals(1, 20.0)
+    Check.that(sent and np.allclose(robot.goals[0][1], b),
+               "~ranking nearest sends B, the shortest planned path (5 m), not A (the node's "
+               "best, 2 m away, 16 m by its path) nor C (the nearest, without a path)")
+    Check.that(len(blacklisted) == 1 and (blacklisted[0].point.x, blacklisted[0].point.y) ==
+               c[:2], "C, whose plan is empty, is given up on blacklist_point")
+    Check.that(requests and all(abs(r.tolerance - 2.0) < 1e-6 and r.start.header.frame_id ==
+                                "map" and r.start.pose.position.x == 0.0 for r in requests),
+               "make_plan is asked from the robot in map with the tolerance ~goal_search_radius "
+               "(2 m; %d requests)" % len(requests))
+    scripted.publish([d + (20,), a + (50,), b + (10,)])
+    time.sleep(3.0 / PLANNER_FREQUENCY)
+    Check.that(len(robot.goals) == 1, "B is kept while it is listed, also when D's path (0.5 m) "
+               "is shorter (%d goals sent in 3 periods)" % len(robot.goals))
+    scripted.publish([d + (20,), a + (50,)])
+    Check.that(robot.wait_goals(2, 2.0 / PLANNER_FREQUENCY) and
+               np.allclose(robot.goals[1][1], d),
+               "once B has left the list, D, the shortest path, is sent within a planning period")
+    call("/n/pcl_frontier_explore/stop")
+    service.shutdown()
+    clock.running = False
+    robot.running = False
+
+
 def run(env, work):
     if not Check.that(start_master(env, work), "roscore is up"):
         return
@@ -522,6 +584,7 @@ def run(env, work):
                "pcl_frontier_node and pcl_frontier_explore still running")
     robot.running = False
     check_margin_and_sim_time(env, work)
+    check_nearest(env, work)
     rospy.signal_shutdown("done")
 
 
