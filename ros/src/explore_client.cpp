@@ -335,6 +335,7 @@ namespace pcl_frontier_ros
                       });
     int best = -1;
     double best_length = std::numeric_limits<double>::infinity ();
+    std::vector<std::size_t> no_path;
     for (const auto& [distance, i] : order)
     {
       if (distance - slack >= best_length)
@@ -355,7 +356,7 @@ namespace pcl_frontier_ros
         length = distance; // no make_plan: the straight line ranks
       else if (length < 0.0)
       {
-        blacklistPlace (goal.position, frame, "move_base's make_plan has no path to it");
+        no_path.push_back (i);
         continue;
       }
       if (length < best_length)
@@ -364,6 +365,11 @@ namespace pcl_frontier_ros
         best_length = length;
       }
     }
+    // A goal without a path waits, as the in-process loop leaves out the clusters it cannot
+    // reach yet; when none has one, they are given up, so that the node can say done.
+    if (best < 0)
+      for (const std::size_t i : no_path)
+        blacklistPlace (goals[i].position, frame, "move_base's make_plan has no path to it");
     return (best);
   }
 

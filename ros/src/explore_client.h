@@ -177,8 +177,8 @@ namespace pcl_frontier_ros
 
       /** \brief With ~ranking nearest: the index of the goal of \a goals (in \a frame) with the
         * shortest make_plan path from the last known robot position, -1 when none has one.
-        * Goals without a path, and places reached ~max_visits times on the way, are given up.
-        * Without make_plan the straight-line distance ranks. */
+        * Places reached ~max_visits times on the way are given up, and the goals without a
+        * path when no goal has one. Without make_plan the straight-line distance ranks. */
       int
       nearestGoal (const std::vector<ExploreGoal>& goals, const std::string& frame);
 

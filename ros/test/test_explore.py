@@ -30,8 +30,8 @@ again when the node lists it alone after that (a blacklist_point the node did no
 exploration_done cancels the active goal.
 With ~ranking nearest (namespace n, a scripted node and a scripted make_plan): the goal with the
 shortest planned path is sent, not the node's best nor the nearest in a straight line; a goal
-whose plan is empty is given up; the current goal is kept while it is listed, and the shortest
-path's goal is sent once it leaves. Every process it started is stopped
+whose plan is empty waits while another has a path and is given up when it is the only one; the
+current goal is kept while it is listed, and the shortest path's goal is sent once it leaves. Every process it started is stopped
 at the end, also on failure.
 """
 import math
@@ -537,8 +537,7 @@ def check_nearest(env, work):
     Check.that(sent and np.allclose(robot.goals[0][1], b),
                "~ranking nearest sends B, the shortest planned path (5 m), not A (the node's "
                "best, 2 m away, 16 m by its path) nor C (the nearest, without a path)")
-    Check.that(len(blacklisted) == 1 and (blacklisted[0].point.x, blacklisted[0].point.y) ==
-               c[:2], "C, whose plan is empty, is given up on blacklist_point")
+    Check.that(not blacklisted, "C, whose plan is empty, waits while B has a path (not given up)")
     Check.that(requests and all(abs(r.tolerance - 2.0) < 1e-6 and r.start.header.frame_id ==
                                 "map" and r.start.pose.position.x == 0.0 for r in requests),
                "make_plan is asked from the robot in map with the tolerance ~goal_search_radius "
@@ -551,6 +550,12 @@ def check_nearest(env, work):
     Check.that(robot.wait_goals(2, 2.0 / PLANNER_FREQUENCY) and
                np.allclose(robot.goals[1][1], d),
                "once B has left the list, D, the shortest path, is sent within a planning period")
+    scripted.publish([c + (40,)])
+    Check.that(wait_until(lambda: len(blacklisted) == 1, 3.0 / PLANNER_FREQUENCY) and
+               (blacklisted[0].point.x, blacklisted[0].point.y) == c[:2] and
+               len(robot.goals) == 2,
+               "when C, without a path, is the only goal left, it is given up on blacklist_point "
+               "and not sent")
     call("/n/pcl_frontier_explore/stop")
     service.shutdown()
     clock.running = False
