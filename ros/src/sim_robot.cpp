@@ -543,16 +543,29 @@ namespace pcl_frontier_ros
   }
 
   bool
-  SimRobot::computeCosts (const Eigen::Vector3f& floor)
+  SimRobot::computeCosts (const Eigen::Vector3f& floor, bool blind)
   {
     const auto cell = grid_.cellOf (floor);
-    if (costs_valid_ && costs_scans_ == scans_ && costs_cell_ == cell)
+    if (costs_valid_ && costs_scans_ == scans_ && costs_cell_ == cell && costs_blind_ == blind)
       return (true);
-    costs_valid_ = planner_.computeCosts (floor) ||
-                   planner_.computeCostsWithin (floor, static_cast<float> (blind_radius_));
+    const auto radius = static_cast<float> (blind_radius_);
+    costs_valid_ = blind
+                     ? planner_.computeCostsWithin (floor, radius)
+                     : planner_.computeCosts (floor) || planner_.computeCostsWithin (floor, radius);
     costs_scans_ = scans_;
     costs_cell_ = cell;
+    costs_blind_ = blind;
     return (costs_valid_);
+  }
+
+  bool
+  SimRobot::planFrom (const Eigen::Vector3f& floor, const Eigen::Vector3f& target, float tolerance,
+                      std::vector<Eigen::Vector3f>& path)
+  {
+    for (const bool blind : {false, true})
+      if (computeCosts (floor, blind) && planTo (target, tolerance, path))
+        return (true);
+    return (false);
   }
 
   bool
@@ -586,7 +599,7 @@ namespace pcl_frontier_ros
       static_cast<float> (request.tolerance > 0.f ? static_cast<double> (request.tolerance)
                                                   : parameters_.goal_tolerance);
     std::vector<Eigen::Vector3f> path;
-    if (!computeCosts (start) || !planTo (target, tolerance, path))
+    if (!planFrom (start, target, tolerance, path))
       return (true);
     // From the start, as the robot drives: in the blind zone the path begins at a cell in reach.
     if ((path.front () - start).norm () > 1e-3f)
@@ -625,11 +638,9 @@ namespace pcl_frontier_ros
                              parameters_.base_frame);
       return (false);
     }
-    // From the floor under the sensor or, in the lidar's blind zone, from the floor in reach.
     const Eigen::Vector3f floor = position_ - Eigen::Vector3f (0.f, 0.f, robot_.sensor_height);
     std::vector<Eigen::Vector3f> path;
-    if (!computeCosts (floor) ||
-        !planTo (target, static_cast<float> (parameters_.goal_tolerance), path))
+    if (!planFrom (floor, target, static_cast<float> (parameters_.goal_tolerance), path))
     {
       char text[160];
       std::snprintf (text, sizeof (text), "no path from (%.2f, %.2f) to (%.2f, %.2f) in %s",

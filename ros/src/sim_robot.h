@@ -155,11 +155,19 @@ namespace pcl_frontier_ros
         * none. */
       bool
       makePlan (nav_msgs::GetPlan::Request& request, nav_msgs::GetPlan::Response& response);
-      /** \brief Path costs from the floor point \a floor (odom) in the planner, or, when it lies
-        * in the lidar's blind zone, from the floor in reach; reused while the map and the start
-        * cell stay the same. False when there is no floor to plan from. */
+      /** \brief Path costs in the planner from the floor point \a floor (odom) or, when it lies
+        * in the lidar's blind zone or with \a blind, from all the traversable floor within the
+        * blind radius; reused while the map, the start cell and \a blind stay the same. False
+        * when there is no floor to plan from. */
       bool
-      computeCosts (const Eigen::Vector3f& floor);
+      computeCosts (const Eigen::Vector3f& floor, bool blind);
+      /** \brief The path from \a floor to \a target (planTo): planned from the floor under the
+        * robot and, when that finds none, from the floor in reach, as the in-process loop plans
+        * once more before it gives up (the floor round the robot lies in the lidar's blind
+        * zone, so the robot's own cell can be an island). */
+      bool
+      planFrom (const Eigen::Vector3f& floor, const Eigen::Vector3f& target, float tolerance,
+                std::vector<Eigen::Vector3f>& path);
       /** \brief Plan to \a goal; false after aborting it. */
       bool
       startGoal (const move_base_msgs::MoveBaseGoal& goal);
@@ -192,7 +200,7 @@ namespace pcl_frontier_ros
       std::unique_ptr<pcl_frontier::OdometryDrift> drift_;
       /** \brief What the planner's costs were computed from: the scan count and the start cell
         * (valid while costs_valid_). */
-      bool costs_valid_ = false;
+      bool costs_valid_ = false, costs_blind_ = false;
       std::size_t costs_scans_ = 0;
       pcl_frontier::TraversabilityGrid<pcl::PointXYZ>::CellIndex costs_cell_;
 
