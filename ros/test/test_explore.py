@@ -25,8 +25,13 @@ client logs that exploration is done and sends nothing more; after both ~clear_b
 Then, with a scripted goals list in namespace s (a second client, on simulated time from a
 /clock this process publishes): a best goal better than the current one by less than
 ~goal_switch_margin does not replace it, one better by more does within a planning period;
-progress_timeout counts simulated seconds; the given-up goal goes out on blacklist_point;
-exploration_done cancels the active goal. Every process it started is stopped
+progress_timeout counts simulated seconds; the given-up goal goes out on blacklist_point, and
+again when the node lists it alone after that (a blacklist_point the node did not get);
+exploration_done cancels the active goal.
+With ~ranking nearest (namespace n, a scripted node and a scripted make_plan): the goal with the
+shortest planned path is sent, not the node's best nor the nearest in a straight line; a goal
+whose plan is empty waits while another has a path and is given up when it is the only one; the
+current goal is kept while it is listed, and the shortest path's goal is sent once it leaves. Every process it started is stopped
 at the end, also on failure.
 """
 import math
@@ -398,17 +403,18 @@ class Clock:
 
 
 class ScriptedGoals:
-    """A scripted pcl_frontier_node in namespace s: goals, goal_markers (the clusters' sizes, as
+    """A scripted pcl_frontier_node in namespace ns: goals, goal_markers (the clusters' sizes, as
     the node publishes them) and exploration_done, latched."""
 
-    def __init__(self):
+    def __init__(self, ns="s"):
         import rospy
         from geometry_msgs.msg import PoseArray
         from std_msgs.msg import Bool
         from visualization_msgs.msg import MarkerArray
-        self.goals = rospy.Publisher("/s/goals", PoseArray, queue_size=1, latch=True)
-        self.markers = rospy.Publisher("/s/goal_markers", MarkerArray, queue_size=1, latch=True)
-        self.done = rospy.Publisher("/s/exploration_done", Bool, queue_size=1, latch=True)
+        self.goals = rospy.Publisher("/%s/goals" % ns, PoseArray, queue_size=1, latch=True)
+        self.markers = rospy.Publisher("/%s/goal_markers" % ns, MarkerArray, queue_size=1,
+                                       latch=True)
+        self.done = rospy.Publisher("/%s/exploration_done" % ns, Bool, queue_size=1, latch=True)
 
     def publish(self, goals):
         """goals: (x, y, z, size) best first."""
@@ -476,12 +482,82 @@ def check_margin_and_sim_time(env, work):
         Check.that(len(blacklisted) == 1 and blacklisted[0].header.frame_id == "map" and
                    (blacklisted[0].point.x, blacklisted[0].point.y) == b[:2],
                    "B was published on blacklist_point, in frame map")
+        # The node did not get it (a lost blacklist_point) and lists B alone: without a second
+        # blacklist_point it would never say done, and the client would wait for ever.
+        scripted.publish([b + (70,)])
+        Check.that(wait_until(lambda: len(blacklisted) == 2, 2 * period) and
+                   (blacklisted[1].point.x, blacklisted[1].point.y) == b[:2] and
+                   len(robot.goals) == 3,
+                   "B, given up and then the node's only goal, goes out on blacklist_point "
+                   "again (%d messages) and is not sent" % len(blacklisted))
     from std_msgs.msg import Bool
     scripted.done.publish(Bool(data=True))
     Check.that(wait_until(lambda: robot.ended(3) is not None, 3.0) and
                robot.ended(3)[2] == "cancelled" and
                wait_until(lambda: "exploration done" in open(client_log).read(), 3.0),
                "exploration_done cancels the active goal, and the client logs it")
+    clock.running = False
+    robot.running = False
+
+
+def check_nearest(env, work):
+    """~ranking nearest with a scripted node and a scripted make_plan in namespace n: the goal
+    with the shortest planned path is sent, not the node's best nor the nearest in a straight
+    line; a goal without a plan is given up; the current goal is kept when a nearer one comes."""
+    import rospy
+    from geometry_msgs.msg import PointStamped, PoseStamped
+    from nav_msgs.msg import Path
+    from nav_msgs.srv import GetPlan, GetPlanResponse
+    clock = Clock(300.0)
+    robot = Robot("/n/move_base", "n_base_link")
+    scripted = ScriptedGoals("n")
+    blacklisted, requests = [], []
+    rospy.Subscriber("/n/blacklist_point", PointStamped, lambda m: blacklisted.append(m))
+    # From the robot at the origin: A lies 2 m away behind a wall (16 m by its path), B 5 m away
+    # (5 m), C 1.4 m away (no path), D 0.5 m away (0.5 m).
+    a, b, c, d = (2.0, 0.0, 0.0), (0.0, 5.0, 0.0), (1.0, 1.0, 0.0), (-0.5, 0.0, 0.0)
+    paths = {a[:2]: [(0, 0), (0, -3), (6, -3), (6, 0), (2, 0)], b[:2]: [(0, 0), (0, 5)],
+             c[:2]: [], d[:2]: [(0, 0), (-0.5, 0)]}
+
+    def make_plan(request):
+        g = request.goal.pose.position
+        requests.append(request)
+        plan = Path(header=request.goal.header)
+        for x, y in paths.get((round(g.x, 3), round(g.y, 3)), []):
+            pose = PoseStamped(header=request.goal.header)
+            pose.pose.position.x, pose.pose.position.y, pose.pose.orientation.w = x, y, 1.0
+            plan.poses.append(pose)
+        return GetPlanResponse(plan=plan)
+    service = rospy.Service("/n/move_base/make_plan", GetPlan, make_plan)
+    start([ARGS.explore, "__ns:=n", "_planner_frequency:=%g" % PLANNER_FREQUENCY,
+           "_ranking:=nearest", "_robot_base_frame:=n_base_link"], env,
+          os.path.join(work, "explore_n.log"))
+    scripted.publish([a + (50,), c + (40,), b + (10,)])  # the node's order: A first
+    sent = robot.wait_goals(1, 20.0)
+    Check.that(sent and np.allclose(robot.goals[0][1], b),
+               "~ranking nearest sends B, the shortest planned path (5 m), not A (the node's "
+               "best, 2 m away, 16 m by its path) nor C (the nearest, without a path)")
+    Check.that(not blacklisted, "C, whose plan is empty, waits while B has a path (not given up)")
+    Check.that(requests and all(abs(r.tolerance - 2.0) < 1e-6 and r.start.header.frame_id ==
+                                "map" and r.start.pose.position.x == 0.0 for r in requests),
+               "make_plan is asked from the robot in map with the tolerance ~goal_search_radius "
+               "(2 m; %d requests)" % len(requests))
+    scripted.publish([d + (20,), a + (50,), b + (10,)])
+    time.sleep(3.0 / PLANNER_FREQUENCY)
+    Check.that(len(robot.goals) == 1, "B is kept while it is listed, also when D's path (0.5 m) "
+               "is shorter (%d goals sent in 3 periods)" % len(robot.goals))
+    scripted.publish([d + (20,), a + (50,)])
+    Check.that(robot.wait_goals(2, 2.0 / PLANNER_FREQUENCY) and
+               np.allclose(robot.goals[1][1], d),
+               "once B has left the list, D, the shortest path, is sent within a planning period")
+    scripted.publish([c + (40,)])
+    Check.that(wait_until(lambda: len(blacklisted) == 1, 3.0 / PLANNER_FREQUENCY) and
+               (blacklisted[0].point.x, blacklisted[0].point.y) == c[:2] and
+               len(robot.goals) == 2,
+               "when C, without a path, is the only goal left, it is given up on blacklist_point "
+               "and not sent")
+    call("/n/pcl_frontier_explore/stop")
+    service.shutdown()
     clock.running = False
     robot.running = False
 
@@ -513,6 +589,7 @@ def run(env, work):
                "pcl_frontier_node and pcl_frontier_explore still running")
     robot.running = False
     check_margin_and_sim_time(env, work)
+    check_nearest(env, work)
     rospy.signal_shutdown("done")
 
 
