@@ -106,6 +106,8 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/sim/world_generator.cpp
     src/sim/triangle_bvh.cpp
     src/sim/lidar_simulator.cpp
+    src/sim/moving_objects.cpp
+    src/sim/moving_placement.cpp
     src/sim/trajectory.cpp
     src/sim/shape_generator.cpp
     src/sim/organized_scan_simulator.cpp
@@ -126,6 +128,7 @@ if(PCL_FRONTIER_BUILD_SIM)
     src/evaluation/surface_ground_truth.cpp
     src/evaluation/voxel_frontier_detector.cpp
     src/evaluation/exploration_simulation.cpp
+    src/evaluation/trail_audit.cpp
     src/evaluation/autonomous_exploration.cpp
     src/evaluation/odometry_drift.cpp
   )

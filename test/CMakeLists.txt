@@ -24,12 +24,12 @@ set(pcl_frontier_tests_reliability test_bad_input test_large_coordinates test_ou
 # front end, are under evaluation.
 set(pcl_frontier_tests_tools test_cli_detect test_cli_goals test_fuzz_regressions)
 set(pcl_frontier_tests_sim test_shape_generator test_lidar_simulator test_world_generator
-    test_organized_scan_simulator test_scene_generator)
+    test_organized_scan_simulator test_scene_generator test_moving_objects)
 set(pcl_frontier_tests_evaluation test_surface_ground_truth test_roc test_shape_study
     test_voxel_frontier_detector test_organized_ground_truth test_confidence_variants
     test_learned_frontier_score test_frontier_score_trainer test_organized_study
     test_two_view_study test_cli_eval_pair test_free_space_filter test_explore_sim test_autonomous_exploration
-    test_cli_autonomous test_odometry_drift test_hole_sweep)
+    test_cli_autonomous test_odometry_drift test_hole_sweep test_trail_audit)
 set(pcl_frontier_test_modules ${pcl_frontier_core_test_modules} tools sim evaluation)
 # The programs that run whole simulated explorations through pcl_frontier_explore_sim: labelled
 # long and left out of tests_short, the programs that the sanitizer run builds.
@@ -198,6 +198,8 @@ if(TARGET pcl_frontier_sim)
     PCL_FRONTIER_EXPLORE_SIM_EXE="$<TARGET_FILE:pcl_frontier_explore_sim>")
   pcl_frontier_add_test(test_autonomous_exploration pcl_frontier_sim)
   pcl_frontier_add_test(test_odometry_drift pcl_frontier_sim)
+  pcl_frontier_add_test(test_moving_objects pcl_frontier_sim)
+  pcl_frontier_add_test(test_trail_audit pcl_frontier_sim)
   # tools/analysis/hole_sweep against the CLI whose runs it sweeps.
   pcl_frontier_add_test(test_hole_sweep pcl_frontier_sim)
   add_dependencies(test_hole_sweep hole_sweep pcl_frontier_explore_sim)

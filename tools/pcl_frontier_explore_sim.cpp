@@ -13,6 +13,7 @@
 #endif
 
 #include <pcl_frontier/evaluation/exploration_simulation.h>
+#include <pcl_frontier/sim/moving_placement.h>
 #include <pcl_frontier/sim/trajectory.h>
 #include <pcl_frontier/sim/world.h>
 #include <pcl_frontier/sim/world_generator.h>
@@ -88,6 +89,12 @@ namespace
       "                      over a CellHash of the map; default) or kdtree (a KdTreeFLANN built "
       "each\n"
       "                      scan over the map near the added points); the same frontiers\n"
+      "  --people N          N people (cylinders 0.25 m x 1.75 m) walking back and forth at\n"
+      "                      1.4 m/s, person k along 4 + 6k to 12 + 6k m of the main route\n"
+      "                      (default 0); the scans' clock: metres travelled / 1 m/s\n"
+      "  --door T            a door across the main route 20 m from the start, closed until\n"
+      "                      T s, then open; with --people or --door and --autonomous, also\n"
+      "                      moving_things.csv (doc/exploration.md)\n"
       "  --save-world FILE   also write the world mesh (PLY, OBJ or STL by extension)\n"
       "  --bag FILE          also write each scan into a ROS 1 bag: /scan (PointCloud2, frame\n"
       "                      os_sensor) and /tf (map -> base_link -> os_sensor), 10 Hz%s\n"
@@ -124,6 +131,8 @@ namespace
                                        "--register",
                                        "--registration",
                                        "--search",
+                                       "--people",
+                                       "--door",
                                        "--save-world",
                                        "--bag",
                                        "--out"};
@@ -367,6 +376,32 @@ namespace
       return (false);
     }
     world_name = scenario;
+    return (true);
+  }
+
+  /** The people of --people and the door of --door on the world's main route; false after one
+    * error line. */
+  bool
+  addMovingObjects (const Options& options, pcl_frontier::World& world)
+  {
+    double people = 0.0, door = 0.0;
+    if (!integer (options, "--people", 0, 100, people) || !number (options, "--door", door))
+      return (false);
+    if (options.count ("--door") && !(door >= 0.0))
+    {
+      fail ("option --door needs the opening time, s >= 0, got %g.", door);
+      return (false);
+    }
+    pcl_frontier::MovingPlacement placement;
+    placement.people = static_cast<unsigned int> (people);
+    placement.door = options.count ("--door") > 0;
+    placement.door_open_time = door;
+    if (!pcl_frontier::placeMovingObjects (world, placement))
+    {
+      fail ("cannot place the people or the door on the world's main route (a --world mesh has "
+            "none; the route may be too short).");
+      return (false);
+    }
     return (true);
   }
 
@@ -630,7 +665,7 @@ main (int argc, char** argv)
   pcl_frontier::World world;
   std::string world_name;
   pcl_frontier::PoseVector poses;
-  if (!makeWorld (options, settings, world, world_name))
+  if (!makeWorld (options, settings, world, world_name) || !addMovingObjects (options, world))
     return (1);
   if (autonomous)
   {

@@ -249,6 +249,9 @@ namespace pcl_frontier
           cycle_cpu_ms += record.voxel_cpu_ms;
         ++cycle_scans;
         const std::size_t index = self.true_poses_.size () - 1;
+        if (self.auditing_)
+          self.trail_audit_.addScan (index, sim.getLastScanTime (), *sim.getMap ().getCloud (),
+                                     added);
         return (!self.scan_callback_ || self.scan_callback_ (index, *sim.getLastScan (), truth));
       }
 
@@ -323,6 +326,8 @@ namespace pcl_frontier
         clustering.setDistanceWeight (p.distance_weight);
         std::vector<FrontierCluster> clusters;
         clustering.extract (clusters);
+        if (self.auditing_)
+          self.trail_audit_.addClusters (scans_now, sim.getLastScanTime (), *cloud, clusters);
         if (p.view_share > 0.0)
         {
           const auto& beams = sim.getLidar ().getBeamPattern ();
@@ -573,6 +578,9 @@ namespace pcl_frontier
           summary.trajectory_error_max = std::max (summary.trajectory_error_max, error);
         }
         summary.rejected_alignments = sim.getMap ().getRegistration ().getRejectedCount ();
+        summary.audited = self.auditing_;
+        if (self.auditing_)
+          summary.moving = self.trail_audit_.getResult (*sim.getMap ().getCloud ());
       }
 
       AutonomousExploration& self;
@@ -604,6 +612,14 @@ namespace pcl_frontier
     blacklist_.clear ();
     if (!Run::prepare (*this, world, start))
       return (false);
+    auditing_ = !world.moving.empty ();
+    if (auditing_)
+    {
+      trail_audit_.setMinPointDistance (simulation_.getParameters ().min_point_distance);
+      trail_audit_.setStaticSurface (
+        pcl::make_shared<Cloud> (simulation_.getGroundTruth ().getSamples ()));
+      trail_audit_.setMovingObjects (world.moving);
+    }
 
     Run run (*this);
     run.position = start;

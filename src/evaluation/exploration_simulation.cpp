@@ -201,7 +201,8 @@ namespace pcl_frontier
       {"minimal point distance MPD", p.min_point_distance},
       {"LNR radius", p.radius},
       {"voxel filter leaf", p.voxel_leaf},
-      {"OctoMap resolution", p.octomap_resolution}};
+      {"OctoMap resolution", p.octomap_resolution},
+      {"sensor speed (m/s)", p.sensor_speed}};
     for (const auto& value : positive)
       if (!(value.second > 0.0) || !std::isfinite (value.second))
       {
@@ -266,6 +267,7 @@ namespace pcl_frontier
     last_scan_.reset ();
     last_added_.clear ();
     last_mapper_pose_ = Eigen::Affine3f::Identity ();
+    travelled_ = last_scan_time_ = 0.0;
     scans_ = 0;
     has_world_ = true;
     return (true);
@@ -290,6 +292,12 @@ namespace pcl_frontier
     const ExplorationParameters& p = parameters_;
     record.scan = scans_++;
     record.beams = static_cast<std::size_t> (lidar_.getBeamPattern ().beams ());
+    if (record.scan > 0)
+      travelled_ +=
+        static_cast<double> ((sensor_pose.translation () - last_sensor_position_).norm ());
+    last_sensor_position_ = sensor_pose.translation ();
+    last_scan_time_ = travelled_ / p.sensor_speed;
+    lidar_.setTime (last_scan_time_);
     Clock::time_point clock = Clock::now ();
 
     Cloud::Ptr raw (new Cloud);

@@ -49,6 +49,7 @@ namespace pcl_frontier
   LidarSimulator::setWorld (const World& world)
   {
     bvh_.build (world);
+    moving_ = world.moving;
     has_world_ = true;
     scan_count_ = 0;
   }
@@ -113,6 +114,7 @@ namespace pcl_frontier
       p.rings > 1 ? (p.max_elevation_deg - p.min_elevation_deg) / (p.rings - 1) : 0.0;
     const double low =
       p.rings > 1 ? p.min_elevation_deg : 0.5 * (p.min_elevation_deg + p.max_elevation_deg);
+    const bool moving = !moving_.empty ();
     [[maybe_unused]] const auto threads = static_cast<int> (threadCount (threads_));
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 256)
     for (int b = 0; b < beams; ++b)
@@ -125,7 +127,15 @@ namespace pcl_frontier
                                  static_cast<float> (std::sin (elevation)));
       directions[b] = dir;
       float distance = 0.0f;
-      if (!bvh_.intersect (origin, rotation * dir, max_range, distance) || distance < min_range)
+      const Eigen::Vector3f ray = rotation * dir;
+      bool hit = bvh_.intersect (origin, ray, max_range, distance);
+      float nearer = 0.0f;
+      if (moving && moving_.intersect (origin, ray, hit ? distance : max_range, time_, nearer))
+      {
+        distance = nearer;
+        hit = true;
+      }
+      if (!hit || distance < min_range)
         continue;
       if (sigma > 0.0f)
         distance += sigma * static_cast<float> (

@@ -214,6 +214,29 @@ namespace pcl_frontier_cli
               saveText (dir + "/paths.csv", paths.str ()));
     }
 
+    /** moving_things.csv (a world with people or a door): TrailAudit's figures per run. */
+    bool
+    writeMovingThings (const std::string& dir, const std::vector<RunResult>& runs)
+    {
+      std::ostringstream out;
+      out << "method,pose_drift,scans,trail_inserted,trail_checked,trail_left,trail_left_share,"
+             "trail_present,static_inserted,static_removed,static_removed_share,clusters,"
+             "trail_clusters,trail_cluster_cycles,door_open_scan,door_frontier_scan\n";
+      for (const auto& r : runs)
+      {
+        const pcl_frontier::TrailAuditResult& m = r.summary.moving;
+        out << pcl_frontier::methodName (r.method) << "," << formatNumber (r.drift) << ","
+            << r.summary.scans << "," << m.trail_inserted << "," << m.trail_checked << ","
+            << m.trail_left << "," << formatNumber (m.trailLeftShare ()) << "," << m.trail_present
+            << "," << m.static_inserted << "," << m.static_removed << ","
+            << formatNumber (m.staticRemovedShare ()) << "," << m.clusters << ","
+            << m.trail_clusters << "," << m.trail_cluster_cycles << "," << m.door_open_scan << ","
+            << m.door_frontier_scan << "\n";
+      }
+      std::fprintf (stderr, "%s", out.str ().c_str ());
+      return (saveText (dir + "/moving_things.csv", out.str ()));
+    }
+
     /** coverage.png and paths_top_view.png; false when gnuplot fails. */
     bool
     plot (const std::string& dir, const std::string& world_name, const std::vector<RunResult>& runs,
@@ -285,7 +308,8 @@ namespace pcl_frontier_cli
       "  --ranking R         nearest (path cost alone; voxel_nearest always) or utility\n"
       "                      (size against path cost), for every method (default nearest)\n"
       "  --out DIR           (with --autonomous) exploration.csv, exploration_summary.csv,\n"
-      "                      paths.csv, coverage.png, paths_top_view.png\n");
+      "                      paths.csv, coverage.png, paths_top_view.png (and\n"
+      "                      moving_things.csv with --people or --door)\n");
   }
 
   int
@@ -385,7 +409,8 @@ namespace pcl_frontier_cli
     // -1: no --register, no mapping columns.
     const int registering =
       options.count ("--register") ? int (inputs.parameters.register_scans) : -1;
-    if (!writeTables (dir, runs, registering))
+    if (!writeTables (dir, runs, registering) ||
+        (!world.moving.empty () && !writeMovingThings (dir, runs)))
       return (1);
     if (!plot (dir, inputs.world_name, runs, first_map))
       std::fprintf (stderr,

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <pcl_frontier/evaluation/exploration_simulation.h>
+#include <pcl_frontier/evaluation/trail_audit.h>
 #include <pcl_frontier/exploration/goal_blacklist.h>
 #include <pcl_frontier/exploration/goal_pose.h>
 #include <pcl_frontier/exploration/ground_robot.h>
@@ -151,6 +152,11 @@ namespace pcl_frontier
       double trajectory_error_mean = 0.0;  ///< mean distance, mapper pose to true pose, in m
       double trajectory_error_max = 0.0;   ///< the largest of those distances, in m
       std::size_t rejected_alignments = 0; ///< scans whose alignment to the map was rejected
+      /** \brief True when the world had moving objects and \a moving holds their audit. */
+      bool audited = false;
+      /** \brief What the world's people and doors left in the map (TrailAudit; the clusters are
+        * those of each goal choice). */
+      TrailAuditResult moving;
   };
 
   /** \brief What a cycle planned, for observers (tests): valid during the callback only. */
@@ -195,6 +201,10 @@ namespace pcl_frontier
     * the map: the robot's believed pose follows the alignment, and the odometry pose the drift
     * acts on is the believed one without the map's correction (map -> odom). A run is
     * deterministic for the seeds, whatever the thread count.
+    *
+    * In a world with moving objects (World::moving) the scans' clock is the simulation's
+    * (ExplorationParameters::sensor_speed), and a TrailAudit follows the run: each scan's
+    * inserted points and each goal choice's clusters; its figures are the summary's \a moving.
     * \code
     * pcl_frontier::AutonomousExploration exploration;
     * exploration.getSimulation ().getLidar ().setBeamPattern (pattern);
@@ -322,5 +332,7 @@ namespace pcl_frontier
       PoseVector true_poses_;
       PoseVector mapper_poses_;
       GoalBlacklist blacklist_;
+      TrailAudit trail_audit_;
+      bool auditing_ = false;
   };
 } // namespace pcl_frontier

@@ -84,6 +84,11 @@ namespace pcl_frontier
       /** \brief The registration of register_scans (default
         * RegistrationMethod::GeneralizedIcp). */
       RegistrationMethod registration_method = RegistrationMethod::GeneralizedIcp;
+      /** \brief Speed of the sensor along its true poses, in metres per second, for the scans'
+        * clock: a scan's time is the distance travelled straight from pose to pose since the
+        * first scan, divided by it; the world's moving objects stand where that time puts them
+        * (default 1; > 0). */
+      double sensor_speed = 1.0;
   };
 
   /** \brief What one scan did and cost; times in milliseconds. */
@@ -197,6 +202,14 @@ namespace pcl_frontier
       bool
       step (const Eigen::Affine3f& sensor_pose, const Eigen::Affine3f& mapper_pose,
             ScanRecord& record);
+
+      /** \brief The time of the last step()'s scan, in seconds (ExplorationParameters::
+        * sensor_speed). */
+      inline double
+      getLastScanTime () const
+      {
+        return (last_scan_time_);
+      }
 
       /** \brief The raw scan of the last step(), in the sensor frame (null before one). */
       inline Cloud::ConstPtr
@@ -330,6 +343,10 @@ namespace pcl_frontier
       Cloud::ConstPtr last_scan_;
       pcl::Indices last_added_;
       Eigen::Affine3f last_mapper_pose_ = Eigen::Affine3f::Identity ();
+      /** The scans' clock: true sensor distance travelled, last true position, last time. */
+      double travelled_ = 0.0;
+      Eigen::Vector3f last_sensor_position_ = Eigen::Vector3f::Zero ();
+      double last_scan_time_ = 0.0;
       /** IncrementalFrontiers of the neighbour-count chain and of the plane-projection chain
         * (ExplorationSearch::CellHash). */
       IncrementalFrontiers<pcl::PointXYZ> count_frontiers_;

@@ -60,7 +60,9 @@ namespace pcl_frontier
 
   /** \brief LidarSimulator casts the beams of a BeamPattern from a sensor pose into a World and
     * returns the hits as a pcl::PointCloud in the sensor frame (x forward, z up), with Gaussian
-    * noise along each beam. Beams that hit nothing within range give no point (the cloud is
+    * noise along each beam. The world's moving objects (World::moving) are seen too, where they
+    * stand at the time set by setTime(): a beam returns the nearer of the static mesh's hit and
+    * theirs. Beams that hit nothing within range give no point (the cloud is
     * dense, not organized).
     *
     * The noise of beam b in the n-th scan depends only on (seed, n, b), so a scan is the same for
@@ -76,8 +78,8 @@ namespace pcl_frontier
   class LidarSimulator
   {
     public:
-      /** \brief Set the world to scan, build its BVH and restart the noise streams (the next
-        * scan uses stream 0). */
+      /** \brief Set the world to scan, build its BVH, take its moving objects and restart the
+        * noise streams (the next scan uses stream 0). */
       void
       setWorld (const World& world);
 
@@ -124,6 +126,36 @@ namespace pcl_frontier
         threads_ = threads;
       }
 
+      /** \brief Set the moving objects (people, doors) seen beside the static mesh (default: the
+        * world's, World::moving); each beam returns the nearest of both hits. */
+      inline void
+      setMovingObjects (const MovingObjects& moving)
+      {
+        moving_ = moving;
+      }
+
+      /** \brief The moving objects. */
+      inline const MovingObjects&
+      getMovingObjects () const
+      {
+        return (moving_);
+      }
+
+      /** \brief Set the time of the next scans, in seconds: where the people stand and which
+        * doors are closed (default 0). */
+      inline void
+      setTime (double seconds)
+      {
+        time_ = seconds;
+      }
+
+      /** \brief The time of the next scans, in seconds. */
+      inline double
+      getTime () const
+      {
+        return (time_);
+      }
+
       /** \brief The BVH of the world. */
       inline const TriangleBvh&
       getBvh () const
@@ -153,6 +185,8 @@ namespace pcl_frontier
     private:
       BeamPattern pattern_;
       TriangleBvh bvh_;
+      MovingObjects moving_;
+      double time_ = 0.0;
       bool has_world_ = false;
       double range_noise_ = 0.02;
       std::uint32_t seed_ = 1;

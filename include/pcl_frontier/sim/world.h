@@ -3,10 +3,12 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 /** \file world.h
- *  \brief World: a triangle mesh to scan, with the centre line of its passages (part of the
- *  pcl_frontier::sim library).
+ *  \brief World: a triangle mesh to scan, with the centre line of its passages and its moving
+ *  objects (part of the pcl_frontier::sim library).
  */
 #pragma once
+
+#include <pcl_frontier/sim/moving_objects.h>
 
 #include <pcl/PolygonMesh.h>
 #include <pcl/memory.h>
@@ -76,6 +78,9 @@ namespace pcl_frontier
       std::vector<Triangle> triangles;
       /** \brief The passages' centre line (empty for a loaded mesh). */
       CentreLine centre_line;
+      /** \brief People and doors that the lidar sees beside the triangles (default none); they
+        * are not part of the static mesh (the ground truth samples the triangles only). */
+      MovingObjects moving;
 
       /** \brief True when there is no triangle. */
       inline bool
