@@ -139,7 +139,11 @@ TEST (TrailAudit, ClustersOnATrailAndTheDoorsFrontier)
   audit.setMovingObjects (moving);
   Cloud map;
   map.push_back (pcl::PointXYZ (5.25f, 5.f, 1.f)); // the person's side
-  audit.addScan (0, 0.0, map, range (0, 1));
+  map.push_back (pcl::PointXYZ (8.05f, 4.f, 1.f)); // on the closed door
+  audit.addScan (0, 0.0, map, range (0, 2));
+  EXPECT_EQ (audit.getResult (map).door_inserted, 1u);
+  EXPECT_EQ (audit.getResult (map).door_present, 1u);
+  EXPECT_EQ (audit.getResult (map).trail_inserted, 2u);
   // The frontier cloud: one cluster 0.2 m beside the trail point, one 2 m away, one at the door.
   Cloud frontier;
   frontier.push_back (pcl::PointXYZ (5.45f, 5.f, 1.f));

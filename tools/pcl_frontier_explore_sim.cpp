@@ -402,6 +402,14 @@ namespace
             "none; the route may be too short).");
       return (false);
     }
+    for (const auto& person : world.moving.people)
+      std::fprintf (stderr, "person: %.1f m walk from (%.1f, %.1f, %.1f) to (%.1f, %.1f, %.1f)\n",
+                    person.pathLength (), person.path.front ().x (), person.path.front ().y (),
+                    person.path.front ().z (), person.path.back ().x (), person.path.back ().y (),
+                    person.path.back ().z ());
+    for (const auto& d : world.moving.doors)
+      std::fprintf (stderr, "door: %.1f x %.1f m at (%.1f, %.1f, %.1f), open from %g s\n", d.width,
+                    d.height, d.centre.x (), d.centre.y (), d.centre.z (), d.open_time);
     return (true);
   }
 

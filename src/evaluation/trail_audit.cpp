@@ -80,6 +80,9 @@ namespace pcl_frontier
   void
   TrailAudit::addScan (std::size_t scan, double time, const Cloud& map, const pcl::Indices& added)
   {
+    const auto margin = static_cast<float> (2.0 * mpd_);
+    MovingObjects doors;
+    doors.doors = moving_.doors;
     for (const pcl::index_t i : added)
     {
       const pcl::PointXYZ& p = map[i];
@@ -92,6 +95,8 @@ namespace pcl_frontier
       TrailPoint t;
       t.point = p;
       t.inserted = scan;
+      t.door = doors.covers (p.getVector3fMap (), time, margin);
+      result_.door_inserted += t.door ? 1 : 0;
       trail_index_[keyOf (p)] = trail_.size ();
       trail_.push_back (t);
       ++result_.trail_inserted;
@@ -110,7 +115,6 @@ namespace pcl_frontier
       if (found != trail_index_.end ())
         trail_[found->second].present = true;
     }
-    const auto margin = static_cast<float> (2.0 * mpd_);
     for (TrailPoint& t : trail_)
     {
       if (t.done || t.inserted >= scan)
@@ -194,12 +198,16 @@ namespace pcl_frontier
   {
     TrailAuditResult r = result_;
     std::size_t static_present = 0;
-    r.trail_present = 0;
+    r.trail_present = r.door_present = 0;
     for (const pcl::PointXYZ& p : map)
     {
       const Key key = keyOf (p);
       static_present += static_points_.count (key);
-      r.trail_present += trail_index_.count (key);
+      const auto found = trail_index_.find (key);
+      if (found == trail_index_.end ())
+        continue;
+      ++r.trail_present;
+      r.door_present += trail_[found->second].door ? 1 : 0;
     }
     r.static_removed = r.static_inserted - std::min (static_present, r.static_inserted);
     return (r);

@@ -220,7 +220,8 @@ namespace pcl_frontier_cli
     {
       std::ostringstream out;
       out << "method,pose_drift,scans,trail_inserted,trail_checked,trail_left,trail_left_share,"
-             "trail_present,static_inserted,static_removed,static_removed_share,clusters,"
+             "trail_present,door_inserted,door_present,static_inserted,static_removed,static_"
+             "removed_share,clusters,"
              "trail_clusters,trail_cluster_cycles,door_open_scan,door_frontier_scan\n";
       for (const auto& r : runs)
       {
@@ -228,10 +229,10 @@ namespace pcl_frontier_cli
         out << pcl_frontier::methodName (r.method) << "," << formatNumber (r.drift) << ","
             << r.summary.scans << "," << m.trail_inserted << "," << m.trail_checked << ","
             << m.trail_left << "," << formatNumber (m.trailLeftShare ()) << "," << m.trail_present
-            << "," << m.static_inserted << "," << m.static_removed << ","
-            << formatNumber (m.staticRemovedShare ()) << "," << m.clusters << ","
-            << m.trail_clusters << "," << m.trail_cluster_cycles << "," << m.door_open_scan << ","
-            << m.door_frontier_scan << "\n";
+            << "," << m.door_inserted << "," << m.door_present << "," << m.static_inserted << ","
+            << m.static_removed << "," << formatNumber (m.staticRemovedShare ()) << ","
+            << m.clusters << "," << m.trail_clusters << "," << m.trail_cluster_cycles << ","
+            << m.door_open_scan << "," << m.door_frontier_scan << "\n";
       }
       std::fprintf (stderr, "%s", out.str ().c_str ());
       return (saveText (dir + "/moving_things.csv", out.str ()));

@@ -32,6 +32,8 @@ namespace pcl_frontier
       std::size_t static_removed = 0;       ///< of them, not in the final map
       std::size_t trail_inserted = 0;       ///< trail points ever inserted
       std::size_t trail_present = 0;        ///< trail points in the final map
+      std::size_t door_inserted = 0;        ///< of trail_inserted, those a closed door covered
+      std::size_t door_present = 0;         ///< of them, in the final map
       std::size_t trail_checked = 0;        ///< trail points whose check scan came within the run
       std::size_t trail_left = 0;           ///< of them, still in the map at their check scan
       std::size_t clusters = 0;             ///< goal clusters over all cycles
@@ -164,6 +166,7 @@ namespace pcl_frontier
           long moved_on = -1;
           bool present = true;
           bool done = false;
+          bool door = false;
       };
 
       /** Whether a cluster member or centroid lies within the cluster distance of a trail point
