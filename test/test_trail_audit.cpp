@@ -162,11 +162,14 @@ TEST (TrailAudit, ClustersOnATrailAndTheDoorsFrontier)
   EXPECT_EQ (r.trail_cluster_cycles, 1u);
   EXPECT_EQ (r.door_frontier_scan, -1); // closed at t = 1
   audit.addScan (1, 2.5, map, pcl::Indices ());
+  // In front of the door (the side it was closed from) is no doorway.
+  audit.addClusters (2, 2.5, frontier, {clusters[0], clusters[1]});
+  EXPECT_EQ (audit.getResult (map).door_frontier_scan, -1);
   audit.addClusters (2, 2.5, frontier, clusters);
   r = audit.getResult (map);
   EXPECT_EQ (r.door_open_scan, 1);
   EXPECT_EQ (r.door_frontier_scan, 2);
-  EXPECT_EQ (r.trail_clusters, 2u);
+  EXPECT_EQ (r.trail_clusters, 3u);
 }
 
 TEST (ExplorationSimulation, ScansClockIsTheDistanceTravelledOverTheSpeed)

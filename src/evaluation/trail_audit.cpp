@@ -182,7 +182,8 @@ namespace pcl_frontier
         for (const pcl::index_t i : c.indices)
         {
           const Eigen::Vector3f offset = cloud[i].getVector3fMap () - door.centre;
-          if (std::abs (door.normal.dot (offset)) <= doorway_depth_ &&
+          const float behind = door.normal.dot (offset);
+          if (behind >= -static_cast<float> (2.0 * mpd_) && behind <= doorway_depth_ &&
               std::abs (across.dot (offset)) <= 0.5f * door.width &&
               std::abs (offset.z ()) <= 0.5f * door.height)
           {

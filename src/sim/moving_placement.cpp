@@ -99,7 +99,7 @@ namespace pcl_frontier
     Eigen::Vector3f along = route[at].linear () * Eigen::Vector3f::UnitX ();
     along.z () = 0.0f;
     Door door;
-    door.normal = along.normalized ();
+    door.normal = along.normalized (); // into the passage it closes, away from the start
     const Eigen::Vector3f side = door.across ();
     const float left = reach (bvh, centre, side), right = reach (bvh, centre, -side);
     const float up = reach (bvh, centre, Eigen::Vector3f::UnitZ ()),

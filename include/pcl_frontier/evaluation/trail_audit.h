@@ -67,9 +67,10 @@ namespace pcl_frontier
     * - A static point is removed when it is not in the final map.
     * - A goal cluster sits on a trail when its centroid or a member lies within the cluster
     *   distance of a trail point in the map.
-    * - The doorway of a door is its panel's rectangle swept doorway_depth metres along the normal
-    *   to both sides; the door's frontier appears at the first cycle after the opening with a
-    *   goal cluster member in it. \code
+    * - The doorway of a door is the space it closed: its panel's rectangle swept from 2 MPD
+    *   before it to doorway_depth metres behind it (along its normal, which points into the
+    *   passage it closes); the door's frontier appears at the first cycle after the opening
+    *   with a goal cluster member in it. \code
     * pcl_frontier::TrailAudit audit;
     * audit.setStaticSurface (samples);          // the static mesh's surface samples
     * audit.setMovingObjects (world.moving);
@@ -117,8 +118,8 @@ namespace pcl_frontier
         cluster_distance_ = distance;
       }
 
-      /** \brief Set how far the doorway reaches to each side of the panel, in metres (default
-        * 1.5). */
+      /** \brief Set how far the doorway reaches behind the panel, along its normal, in metres
+        * (default 5). */
       inline void
       setDoorwayDepth (float depth)
       {
@@ -181,7 +182,7 @@ namespace pcl_frontier
       double mpd_ = 0.1;
       unsigned int delay_ = 5;
       float cluster_distance_ = 0.3f;
-      float doorway_depth_ = 1.5f;
+      float doorway_depth_ = 5.0f;
       std::unordered_set<Key, KeyHash> static_points_;
       std::vector<TrailPoint> trail_;
       std::unordered_map<Key, std::size_t, KeyHash> trail_index_;

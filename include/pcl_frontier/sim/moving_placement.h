@@ -39,7 +39,8 @@ namespace pcl_frontier
     * (CentreLine::main_route; the longest path from node 0 when empty). Each person walks the
     * floor beneath its stretch of the route (the floor found by a ray cast down from the
     * centre line); person k's stretch starts people_start + k people_spacing metres along the
-    * route, cut at the route's end. The door is a panel normal to the route at door_distance,
+    * route, cut at the route's end. The door is a panel normal to the route at door_distance
+    * (its normal along the route, away from the start),
     * spanning the passage's cross-section there (rays cast sideways, up and down from the
     * centre line) plus 0.3 m on each side, so that it closes the passage.
     * \return false (PCL_ERROR) when the world has no main route, a stretch or the door lies
