@@ -119,3 +119,50 @@ TEST (ExploreSimAutonomous, BadOptionsGiveOneLineAndNoFiles)
   EXPECT_NE (result.exit_code, 0);
   EXPECT_NE (result.output.find ("--autonomous"), std::string::npos);
 }
+
+TEST (ExploreSimAutonomous, MovingThingsWriteTheirTable)
+{
+  pcl_frontier_test::ScratchFolder folder;
+  const std::string out = folder / "out";
+  const auto result =
+    run (kExe + " --scenario tunnel --autonomous --start 0,0,1" +
+         " --max-cycles 2 --methods point_cloud --people 1 --door 5" + kLight + " --out " + out);
+  ASSERT_EQ (result.exit_code, 0) << result.output;
+  EXPECT_NE (result.output.find ("person: 8.0 m walk"), std::string::npos) << result.output;
+  EXPECT_NE (result.output.find ("door: "), std::string::npos) << result.output;
+  EXPECT_EQ (firstLine (out + "/moving_things.csv"),
+             "method,pose_drift,scans,trail_inserted,trail_checked,trail_left,trail_left_share,"
+             "trail_present,door_inserted,door_present,static_inserted,static_removed,"
+             "static_removed_share,clusters,trail_clusters,trail_cluster_cycles,door_open_scan,"
+             "door_frontier_scan");
+  std::ifstream table (out + "/moving_things.csv");
+  std::stringstream text;
+  text << table.rdbuf ();
+  EXPECT_EQ (pcl_frontier_test::lineCount (text.str ()), 2u);
+  // The person stands in the first scan's view: its trail is in the map.
+  std::string row = text.str ().substr (text.str ().find ('\n') + 1);
+  std::vector<std::string> fields;
+  std::stringstream cells (row);
+  for (std::string cell; std::getline (cells, cell, ',');)
+    fields.push_back (cell);
+  ASSERT_EQ (fields.size (), 18u);
+  EXPECT_GT (std::stoul (fields[3]), 0u) << row;
+
+  // Without them no table; a mesh without a centre line has no route to place them on.
+  const std::string plain = folder / "plain";
+  ASSERT_EQ (run (kExe + " --scenario tunnel --autonomous --start 0,0,1 --max-cycles 1" +
+                  " --methods point_cloud" + kLight + " --out " + plain)
+               .exit_code,
+             0);
+  EXPECT_FALSE (std::filesystem::exists (plain + "/moving_things.csv"));
+  const std::string world = writeWorld (folder);
+  const auto bad = run (kExe + " --world " + world + " --autonomous --start 0.5,0,1" +
+                        " --max-path 10 --people 1" + kLight + " --out " + (folder / "bad"));
+  EXPECT_NE (bad.exit_code, 0);
+  EXPECT_NE (bad.output.find ("main route"), std::string::npos) << bad.output;
+  EXPECT_FALSE (std::filesystem::exists (folder / "bad/exploration.csv"));
+  const auto negative = run (kExe + " --scenario tunnel --autonomous --start 0,0,1 --door -1" +
+                             kLight + " --out " + (folder / "bad"));
+  EXPECT_NE (negative.exit_code, 0);
+  EXPECT_NE (negative.output.find ("--door"), std::string::npos) << negative.output;
+}
