@@ -743,9 +743,10 @@ main (int argc, char** argv)
   {
     if (!bag.open (options["--bag"]))
       return (1);
-    each_scan = [&bag_lidar, &bag] (std::size_t i, const Eigen::Affine3f& pose)
+    each_scan = [&bag_lidar, &bag, &simulation] (std::size_t i, const Eigen::Affine3f& pose)
     {
       pcl::PointCloud<pcl::PointXYZ> scan;
+      bag_lidar.setTime (simulation.getLastScanTime ()); // where the people stood in the scan
       return (bag_lidar.scan (pose, scan) && bag.write (i, scan, pose));
     };
   }
