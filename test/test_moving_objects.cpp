@@ -3,7 +3,8 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 /** Tests of the moving objects: the lidar sees a walking person at its position at the scan's
- *  time and a door while it is closed, at the analytic ranges; people and a door placed on a
+ *  time and a door while it is closed, at the analytic ranges, the same for every thread count;
+ *  people and a door placed on a
  *  procedural world's main route stand on its floor and close its passage. */
 #include <pcl_frontier/sim/lidar_simulator.h>
 #include <pcl_frontier/sim/moving_objects.h>
@@ -223,4 +224,34 @@ TEST (PlaceMovingObjects, FailsWithoutARoute)
   placement.people = 0;
   EXPECT_TRUE (pcl_frontier::placeMovingObjects (world, placement));
   EXPECT_TRUE (world.moving.empty ());
+}
+
+TEST (LidarSimulator, ScansWithPeopleAreTheSameForEveryThreadCount)
+{
+  const World world = roomWithPerson ();
+  pcl::PointCloud<pcl::PointXYZ> scans[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    pcl_frontier::LidarSimulator lidar;
+    pcl_frontier::BeamPattern pattern;
+    pattern.rings = 16;
+    pattern.columns = 256;
+    lidar.setBeamPattern (pattern);
+    lidar.setNumberOfThreads (k + 1);
+    lidar.setWorld (world);
+    lidar.setTime (1.5);
+    Eigen::Affine3f pose = Eigen::Affine3f::Identity ();
+    pose.translate (Eigen::Vector3f (0.f, 1.f, 1.f));
+    ASSERT_TRUE (lidar.scan (pose, scans[k]));
+  }
+  ASSERT_EQ (scans[0].size (), scans[1].size ());
+  std::size_t on_person = 0;
+  for (std::size_t i = 0; i < scans[0].size (); ++i)
+  {
+    EXPECT_EQ (scans[0][i].getVector3fMap (), scans[1][i].getVector3fMap ());
+    // The person stands at (5, 1.5) at t = 1.5: (5, 0.5) in the sensor frame.
+    const Eigen::Vector3f p = scans[0][i].getVector3fMap ();
+    on_person += (p.head<2> () - Eigen::Vector2f (5.f, 0.5f)).norm () < 0.35f ? 1 : 0;
+  }
+  EXPECT_GT (on_person, 10u);
 }
