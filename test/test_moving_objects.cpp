@@ -4,8 +4,8 @@
  */
 /** Tests of the moving objects: the lidar sees a walking person at its position at the scan's
  *  time and a door while it is closed, at the analytic ranges, the same for every thread count;
- *  people and a door placed on a
- *  procedural world's main route stand on its floor and close its passage. */
+ *  people and a door placed on a procedural world's main route stand on its floor and close its
+ *  passage. */
 #include <pcl_frontier/sim/lidar_simulator.h>
 #include <pcl_frontier/sim/moving_objects.h>
 #include <pcl_frontier/sim/moving_placement.h>
