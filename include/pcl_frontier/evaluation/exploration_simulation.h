@@ -87,6 +87,11 @@ namespace pcl_frontier
       /** \brief Remove the map points later scans see through (PointCloudMap's see-through
         * removal, its defaults); needs ExplorationSearch::CellHash (default false). */
       bool see_through = false;
+      /** \brief Speed of the sensor along its true poses, in metres per second, for the scans'
+        * clock: a scan's time is the distance travelled straight from pose to pose since the
+        * first scan, divided by it; the world's moving objects stand where that time puts them
+        * (default 1; > 0). */
+      double sensor_speed = 1.0;
   };
 
   /** \brief What one scan did and cost; times in milliseconds. */
@@ -204,6 +209,14 @@ namespace pcl_frontier
       bool
       step (const Eigen::Affine3f& sensor_pose, const Eigen::Affine3f& mapper_pose,
             ScanRecord& record);
+
+      /** \brief The time of the last step()'s scan, in seconds (ExplorationParameters::
+        * sensor_speed). */
+      inline double
+      getLastScanTime () const
+      {
+        return (last_scan_time_);
+      }
 
       /** \brief The raw scan of the last step(), in the sensor frame (null before one). */
       inline Cloud::ConstPtr
@@ -353,6 +366,10 @@ namespace pcl_frontier
       /** The true surface's samples, indexed on the first removal of a run. */
       pcl::search::Search<pcl::PointXYZ>::Ptr surface_search_;
       std::size_t removed_near_surface_ = 0;
+      /** The scans' clock: true sensor distance travelled, last true position, last time. */
+      double travelled_ = 0.0;
+      Eigen::Vector3f last_sensor_position_ = Eigen::Vector3f::Zero ();
+      double last_scan_time_ = 0.0;
       /** IncrementalFrontiers of the neighbour-count chain and of the plane-projection chain
         * (ExplorationSearch::CellHash). */
       IncrementalFrontiers<pcl::PointXYZ> count_frontiers_;
