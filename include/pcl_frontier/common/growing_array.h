@@ -78,6 +78,26 @@ namespace pcl_frontier
     v.swap (fresh);
   }
 
+  /** \brief Grow the capacity of \a v to at least \a n elements, keeping its content, in fresh
+    * memory advised for huge pages (adviseHugePages) whose first \a prefault elements are faulted
+    * in (prefaultPages) before the content is copied there: a vector's growth copies it into
+    * fresh memory, which otherwise traps once per 4 KiB page it writes. Nothing when the capacity
+    * is already \a n or more. */
+  template <typename Vector>
+  inline void
+  growInFreshPages (Vector& v, std::size_t n, std::size_t prefault, unsigned int threads)
+  {
+    if (v.capacity () >= n)
+      return;
+    Vector fresh;
+    fresh.reserve (n);
+    const std::size_t element = sizeof (typename Vector::value_type);
+    adviseHugePages (fresh.data (), n * element);
+    prefaultPages (fresh.data (), std::min (n, std::max (prefault, v.size ())) * element, threads);
+    fresh.insert (fresh.end (), v.begin (), v.end ());
+    v.swap (fresh);
+  }
+
   /** \brief Before PCL's initCompute, which makes the indices 0 .. n - 1 when none are set
     * (\a fake true, or \a indices null): room for them in fresh, prefaulted pages
     * (reserveFreshPages), so that PCL's fill does not trap on every 4 KiB page. Indices the user

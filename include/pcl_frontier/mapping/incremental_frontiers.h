@@ -143,9 +143,15 @@ namespace pcl_frontier
 
     private:
       /** \brief Mark the frontiers within the detector's reach of \a appended, when a
-        * MapFrontierTest reads the map beyond LNR. */
-      void
+        * MapFrontierTest reads the map beyond LNR; whether it looked (it then marks anywhere). */
+      bool
       markFrontiersWithinReach (const pcl::Indices& appended);
+
+      /** \brief The points to rescore after \a appended (the points appended to the map, already
+        * indexed): those within LNR of them, they themselves, and the frontiers
+        * markFrontiersWithinReach marks; ascending. */
+      pcl::IndicesPtr
+      affectedBy (const pcl::Indices& appended);
 
       /** \brief Score \a indices (ascending) and record the changes. */
       Changes
@@ -157,9 +163,8 @@ namespace pcl_frontier
       FrontierParameters indexed_parameters_;
       GrowingArray<FrontierScore> scores_;
       std::vector<std::uint8_t> labels_;
-      /** \brief Work marks (all zero between calls), one per point. */
-      std::unique_ptr<std::atomic<std::uint8_t>[]> marks_;
-      std::size_t marks_capacity_ = 0;
+      /** \brief Work marks (all zero between calls), one per point; grown in place. */
+      GrowingArray<std::uint8_t> marks_;
   };
 } // namespace pcl_frontier
 

@@ -56,7 +56,7 @@ std::size_t
 pcl_frontier::IncrementalFrontiers<PointT>::memoryBytes () const
 {
   return ((search_ ? search_->memoryBytes () : 0) + scores_.memoryBytes () + labels_.capacity () +
-          marks_capacity_);
+          marks_.memoryBytes ());
 }
 
 template <typename PointT>
@@ -96,12 +96,12 @@ pcl_frontier::IncrementalFrontiers<PointT>::rescore (const pcl::IndicesPtr& indi
 }
 
 template <typename PointT>
-void
+bool
 pcl_frontier::IncrementalFrontiers<PointT>::markFrontiersWithinReach (const pcl::Indices& appended)
 {
   const double reach = detector_->getReach ();
   if (!(reach > detector_->getParameters ().radius) || appended.empty ())
-    return;
+    return (false);
   // Beyond LNR an added point changes no statistics and can only make a frontier fail a
   // MapFrontierTest (FrontierTest::reach), so the frontiers within reach are all to retest.
   search::CellHash<PointT> added (reach);
@@ -111,7 +111,8 @@ pcl_frontier::IncrementalFrontiers<PointT>::markFrontiersWithinReach (const pcl:
   std::vector<float> sqr_distances;
   for (std::size_t i = 0; i < labels_.size (); ++i)
     if (labels_[i] && added.radiusSearch ((*cloud_)[i], reach, found, sqr_distances, 1) > 0)
-      marks_[i].store (1, std::memory_order_relaxed);
+      marks_[i] = 1;
+  return (true);
 }
 
 template <typename PointT>
@@ -135,6 +136,70 @@ pcl_frontier::IncrementalFrontiers<PointT>::recompute ()
   pcl::IndicesPtr all (new pcl::Indices (n));
   std::iota (all->begin (), all->end (), 0);
   return (rescore (all));
+}
+
+template <typename PointT>
+pcl::IndicesPtr
+pcl_frontier::IncrementalFrontiers<PointT>::affectedBy (const pcl::Indices& appended)
+{
+  const FrontierParameters params = detector_->getParameters ();
+  const std::size_t n = cloud_->size ();
+  // The marks grow in place (GrowingArray: fresh pages are zero, none is copied).
+  if (marks_.size () < n)
+    marks_.resize (n);
+
+  // The points whose LNR neighbourhood gained a point: the LNR neighbours of the new points
+  // (the distance test is symmetric, bit for bit), the new points included. The marks are set
+  // by atomic stores (several threads may mark one point); [lowest, highest] bounds them, so
+  // that only that range is read back, not the whole map.
+  struct NoScratch
+  {
+  };
+  std::uint8_t* const marks = marks_.data ();
+  std::atomic<std::uint32_t> lowest (static_cast<std::uint32_t> (scores_.size ()));
+  std::atomic<std::uint32_t> highest (static_cast<std::uint32_t> (n - 1));
+  using List = typename search::CellHash<PointT>::NeighbourList;
+  search_->template forEachNeighbourList<NoScratch> (
+    *cloud_, appended, params.radius,
+    threadCountForWork (detector_->getNumberOfThreads (), appended.size ()),
+    [marks, &lowest, &highest] (std::ptrdiff_t, List* list, NoScratch&)
+    {
+      if (!list || list->count == 0)
+        return;
+      std::uint32_t lo = list->index[list->selected[0]], hi = lo;
+      for (std::size_t k = 0; k < list->count; ++k)
+      {
+        const std::uint32_t index = list->index[list->selected[k]];
+        __atomic_store_n (marks + index, std::uint8_t{1}, __ATOMIC_RELAXED);
+        lo = std::min (lo, index);
+        hi = std::max (hi, index);
+      }
+      for (std::uint32_t seen = lowest.load (std::memory_order_relaxed);
+           lo < seen && !lowest.compare_exchange_weak (seen, lo, std::memory_order_relaxed);)
+      {
+      }
+      for (std::uint32_t seen = highest.load (std::memory_order_relaxed);
+           hi > seen && !highest.compare_exchange_weak (seen, hi, std::memory_order_relaxed);)
+      {
+      }
+    });
+  for (const auto index : appended)
+    marks[index] = 1;
+  std::size_t first = lowest.load (), last = highest.load ();
+  if (markFrontiersWithinReach (appended))
+  {
+    first = 0;
+    last = n - 1;
+  }
+
+  pcl::IndicesPtr affected (new pcl::Indices);
+  for (std::size_t i = first; i <= last; ++i)
+    if (marks[i])
+    {
+      affected->push_back (static_cast<pcl::index_t> (i));
+      marks[i] = 0;
+    }
+  return (affected);
 }
 
 template <typename PointT>
@@ -167,44 +232,12 @@ pcl_frontier::IncrementalFrontiers<PointT>::update ()
   if (n == scores_.size ())
     return (Changes ());
   const pcl::Indices appended = search_->addAppendedPoints ();
-  if (marks_capacity_ < n)
-  {
-    marks_capacity_ = std::max (n, marks_capacity_ + marks_capacity_ / 4);
-    marks_.reset (new std::atomic<std::uint8_t>[marks_capacity_]());
-  }
-
-  // The points whose LNR neighbourhood gained a point: the LNR neighbours of the new points
-  // (the distance test is symmetric, bit for bit), the new points included.
-  struct NoScratch
-  {
-  };
-  std::atomic<std::uint8_t>* const marks = marks_.get ();
-  using List = typename search::CellHash<PointT>::NeighbourList;
-  search_->template forEachNeighbourList<NoScratch> (
-    *cloud_, appended, params.radius,
-    threadCountForWork (detector_->getNumberOfThreads (), appended.size ()),
-    [marks] (std::ptrdiff_t, List* list, NoScratch&)
-    {
-      if (!list)
-        return;
-      for (std::size_t k = 0; k < list->count; ++k)
-        marks[list->index[list->selected[k]]].store (1, std::memory_order_relaxed);
-    });
-  for (const auto index : appended)
-    marks[index].store (1, std::memory_order_relaxed);
-  markFrontiersWithinReach (appended);
-
-  pcl::IndicesPtr affected (new pcl::Indices);
-  for (std::size_t i = 0; i < n; ++i)
-    if (marks[i].load (std::memory_order_relaxed))
-    {
-      affected->push_back (static_cast<pcl::index_t> (i));
-      marks[i].store (0, std::memory_order_relaxed);
-    }
+  const pcl::IndicesPtr affected = affectedBy (appended);
   // The scores grow in place (GrowingArray); the labels' room grows by a quarter at a time,
-  // not the vector's doubling.
+  // not the vector's doubling, into fresh pages faulted in at once.
   if (n > labels_.capacity ())
-    labels_.reserve (std::max (n, labels_.capacity () + labels_.capacity () / 4));
+    growInFreshPages (labels_, std::max (n, labels_.capacity () + labels_.capacity () / 4), n,
+                      detector_->getNumberOfThreads ());
   scores_.resize (n);
   labels_.resize (n, 0);
   // A scan's few thousand points run on one thread per kMinPointsPerThread of them (the same

@@ -149,12 +149,23 @@ pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
   const auto n = static_cast<std::ptrdiff_t> (world_points.size ());
   const unsigned int threads = threadCountForWork (threads_, world_points.size ());
   std::vector<std::uint8_t> free_of_map (world_points.size (), 1);
+  // The cell look-ups miss the caches on a large map: the slot of the point kAhead places on is
+  // fetched while the current one is tested (a hint; it changes no result).
+  constexpr std::ptrdiff_t kAhead = 16;
+  const auto prefetch = [this, &world_points, n] (std::ptrdiff_t k)
+  {
+    CellCoordinates cell;
+    if (k < n && CellTable::cellOf (world_points[k].x, world_points[k].y, world_points[k].z,
+                                    inverse_cell_size_, cell))
+      cells_.prefetch (cell);
+  };
   if (threads > 1)
   {
 #pragma omp parallel for num_threads(threads) schedule(static, 1024) default(none) \
-  shared(world_points, free_of_map, n)
+  shared(world_points, free_of_map, n, prefetch)
     for (std::ptrdiff_t k = 0; k < n; ++k)
     {
+      prefetch (k + kAhead);
       const PointT& p = world_points[k];
       CellCoordinates cell;
       free_of_map[k] = pcl::isXYZFinite (p) &&
@@ -162,9 +173,17 @@ pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
                        !occupied (cell, p.x, p.y, p.z, 0);
     }
   }
+  // Room for every scan point before the first is appended: when the map's vector must grow,
+  // its copy goes to fresh pages faulted in at once (a copy by push_back traps per 4 KiB page).
+  const std::size_t needed = cloud_->size () + world_points.size ();
+  if (needed > cloud_->points.capacity ())
+    growInFreshPages (cloud_->points, std::max (needed, 2 * cloud_->points.capacity ()), needed,
+                      threads_);
   const auto lowest = static_cast<std::uint32_t> (threads > 1 ? cloud_->size () : 0);
   for (std::ptrdiff_t k = 0; k < n; ++k)
   {
+    if (threads == 1)
+      prefetch (k + kAhead);
     const PointT& p = world_points[k];
     CellCoordinates cell;
     if (!free_of_map[k] || !pcl::isXYZFinite (p) ||
