@@ -46,6 +46,8 @@
 #include <string>
 #include <thread>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include <sys/resource.h>
 #ifdef __linux__
@@ -506,6 +508,69 @@ namespace
       write_ms / static_cast<double> (state.iterations ()) / static_cast<double> (mib);
   }
 
+  /** The cell sizes a user may give a CellHash, from MPD to 4 LNR, against the default (no size:
+    * the cells sized from the radius), in one process: per iteration each size in turn (the
+    * order rotated), a fresh CellHash and FrontierDetection with the neighbour-count filter, the
+    * first call (setInputCloud, which builds a sized index, included) and a repeated call, wall
+    * clock. Counters: per size the median first and repeated call in ms and their ratio to the
+    * default's. */
+  void
+  BM_CellSizeSweep (benchmark::State& state)
+  {
+    const auto cloud = cloudOfSize (static_cast<std::size_t> (state.range (0)));
+    const auto threads = static_cast<unsigned> (state.range (1));
+    const std::vector<std::pair<std::string, double> > sizes = {
+      {"default", 0.0},   {"mpd", kMpd},      {"1lnr", kLnr},
+      {"2lnr", 2 * kLnr}, {"3lnr", 3 * kLnr}, {"4lnr", 4 * kLnr}};
+    std::vector<std::vector<double> > first (sizes.size ()), repeated (sizes.size ());
+    const auto ms = [] (std::chrono::steady_clock::time_point since)
+    {
+      return (std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - since)
+                .count ());
+    };
+    std::size_t turn = 0;
+    for (auto _ : state)
+    {
+      double total = 0.0;
+      for (std::size_t k = 0; k < sizes.size (); ++k)
+      {
+        const std::size_t s = (k + turn) % sizes.size ();
+        auto start = std::chrono::steady_clock::now ();
+        auto search = pcl::make_shared<pcl_frontier::search::CellHash<Point> > (sizes[s].second);
+        search->setInputCloud (cloud);
+        pcl_frontier::FrontierDetection<Point> fd;
+        fd.setInputCloud (cloud);
+        fd.setMinPointDistance (kMpd);
+        fd.setRadiusSearch (kLnr);
+        fd.setNumberOfThreads (threads);
+        fd.setSearchMethod (search);
+        fd.addFalsePositiveFilter (makeFilter (Filter::NeighbourCount));
+        pcl::Indices frontiers;
+        fd.filter (frontiers);
+        first[s].push_back (ms (start));
+        start = std::chrono::steady_clock::now ();
+        fd.filter (frontiers);
+        repeated[s].push_back (ms (start));
+        total += first[s].back () + repeated[s].back ();
+      }
+      ++turn;
+      state.SetIterationTime (total / 1000.0);
+    }
+    const auto median = [] (std::vector<double> v)
+    {
+      std::sort (v.begin (), v.end ());
+      return (v[v.size () / 2]);
+    };
+    const double first_default = median (first[0]), repeated_default = median (repeated[0]);
+    for (std::size_t s = 0; s < sizes.size (); ++s)
+    {
+      state.counters["first_ms_" + sizes[s].first] = median (first[s]);
+      state.counters["repeated_ms_" + sizes[s].first] = median (repeated[s]);
+      state.counters["first_ratio_" + sizes[s].first] = median (first[s]) / first_default;
+      state.counters["repeated_ratio_" + sizes[s].first] = median (repeated[s]) / repeated_default;
+    }
+  }
+
   /** A 30 k point scan merged into a map of n points and its frontiers refreshed (map insert +
     * IncrementalFrontiers::update with the neighbour-count filter). The robot drives on: each
     * iteration's scan covers 28 m of tunnel, half of it already mapped. */
@@ -865,6 +930,12 @@ main (int argc, char** argv)
     },
     true);
 
+  benchmark::RegisterBenchmark ("CellSize/FrontierDetection/neighbour_count", BM_CellSizeSweep)
+    ->Args ({static_cast<std::int64_t> (std::min<std::size_t> (max_fast, 2000000)), 2})
+    ->ArgNames ({"points", "threads"})
+    ->UseManualTime ()
+    ->Unit (benchmark::kMillisecond)
+    ->Iterations (5);
   for (const auto t : threads)
     benchmark::RegisterBenchmark ("IncrementalFrontiers/update_30k_scan", BM_IncrementalUpdate)
       ->Args ({static_cast<std::int64_t> (std::min<std::size_t> (max_fast, 1000000)), t})

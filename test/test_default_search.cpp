@@ -169,8 +169,9 @@ TEST (DefaultSearch, FalsePositiveFiltersWithoutASearchAreKdTreeBitForBit)
 
 TEST (DefaultSearch, AnyCellSizeGivesTheKdTreeResult)
 {
-  // From below MPD to above 4 LNR: radiusSearch scans cells of that size, the block path its
-  // own grid where the size does not suit it; the result is the kd-tree's either way.
+  // From below MPD to above 4 LNR: radiusSearch scans cells of that size (below half the LNR
+  // of 0.35 m, cells of one LNR, with a warning), the block path its own grid where the size
+  // does not suit it; the result is the kd-tree's either way.
   const auto all = clouds ();
   for (std::size_t c = 0; c < all.size (); ++c)
   {
@@ -180,7 +181,8 @@ TEST (DefaultSearch, AnyCellSizeGivesTheKdTreeResult)
       const auto hash = pcl::make_shared<pcl_frontier::search::CellHash<Point> > (cell);
       expectSame (detect (all[c], hash, 2, 1), reference,
                   "cloud " + std::to_string (c) + " cell " + std::to_string (cell));
-      EXPECT_DOUBLE_EQ (hash->getCellSize (), cell);
+      EXPECT_DOUBLE_EQ (hash->getCellSize (),
+                        cell < pcl_frontier::search::kMinCellSizeInRadii * 0.35 ? 0.35 : cell);
     }
   }
 }

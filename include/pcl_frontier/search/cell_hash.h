@@ -43,6 +43,13 @@ namespace pcl_frontier
     constexpr double kBlockCellSizeMinInRadii = 1.5;
     constexpr double kBlockCellSizeMaxInRadii = 3.0;
 
+    /** \brief The smallest cell size, in search radii, that a radius search builds its index
+      * with: 0.5. A query scans (2 r / cell + 1)^3 cells, 125 at half a radius, 729 at the MPD
+      * of 0.1 m and the LNR of 0.35 m, and such small cells cost a cell record per few points;
+      * a smaller size given by the user is corrected to one radius, with a PCL_WARN that says
+      * why (see CellHash). */
+    constexpr double kMinCellSizeInRadii = 0.5;
+
     /** \brief The cell size a CellHash built without one takes when its first query has no
       * radius (nearestKSearch, addPoints): 0.35 m, the default LNR. */
     constexpr double kDefaultCellSize = 0.35;
@@ -58,7 +65,9 @@ namespace pcl_frontier
       * kBlockCellSizeMaxInRadii radii wide; otherwise it builds, on its first call for that
       * radius, a second index of cells of kBlockCellSizeInRadii radii (16 more bytes per point,
       * dropped by setInputCloud, setCellSize and addPoints), so that its speed does not depend on
-      * the cell size. The index is built on setNumberOfThreads() OpenMP threads; it is the same
+      * the cell size. Either way the index waits for the first query that needs it (or size(),
+      * cellCount()): a block-wise detection on cells outside that range builds only its own
+      * grid, not cells it would not use. The index is built on setNumberOfThreads() OpenMP threads; it is the same
       * for every thread count. It is a pcl::search::Search, so setSearchMethod() of our
       * classes and of PCL's features (pcl::NormalEstimation, ...) take it.
       *
@@ -118,7 +127,9 @@ namespace pcl_frontier
         /** \brief Set the edge of the cube cells, in metres (default: sized from the first
           * query's radius); positive and finite, otherwise a PCL_ERROR and the size is unchanged.
           * A radius search scans the cells within the radius, so a cell of about the search
-          * radius (the LNR) scans 27 cells. Rebuilds the index when a cloud is set. */
+          * radius (the LNR) scans 27 cells; when the first radius search that builds the index
+          * has a radius above 1 / kMinCellSizeInRadii cells, the cells are made one radius wide
+          * instead (a one-line PCL_WARN says so). Rebuilds the index when a cloud is set. */
         void
         setCellSize (double cell_size);
 
@@ -169,17 +180,21 @@ namespace pcl_frontier
         radiusSearch (const PointT& point, double radius, pcl::Indices& k_indices,
                       std::vector<float>& k_sqr_distances, unsigned int max_nn = 0) const override;
 
-        /** \brief Number of indexed points (0 while the index waits for its first query). */
+        /** \brief Number of indexed points (without a cell size, 0 while the index waits for its
+          * first query; with one, the index is built now if it was not yet). */
         inline std::size_t
         size () const
         {
+          ensureSizedIndex ();
           return (index_.size ());
         }
 
-        /** \brief Number of occupied cells (0 while the index waits for its first query). */
+        /** \brief Number of occupied cells (without a cell size, 0 while the index waits for its
+          * first query; with one, the index is built now if it was not yet). */
         inline std::size_t
         cellCount () const
         {
+          ensureSizedIndex ();
           return (index_.cellCount ());
         }
 
@@ -263,9 +278,14 @@ namespace pcl_frontier
                               const MakeVisitor& make) const;
 
         /** \brief Build the index if it waits for its first query, with cells of \a cell_size
-          * when none was given; safe to call from concurrent queries. */
+          * when none was given, or when the given ones are below kMinCellSizeInRadii times
+          * \a radius (a radius search's); safe to call from concurrent queries. */
         void
-        ensureIndex (double cell_size) const;
+        ensureIndex (double cell_size, double radius = 0.0) const;
+
+        /** \brief Build the index when it has a cell size of its own and waits for a query. */
+        void
+        ensureSizedIndex () const;
 
         /** \brief The index that the block-wise path uses for \a radius: this one, or the grid of
           * kBlockCellSizeInRadii radii built for it (kept until the index changes). */

@@ -85,15 +85,14 @@ pcl_frontier::search::CellHash<PointT>::setInputCloud (const PointCloudConstPtr&
     return;
   }
   index_.setInputCount (cloud->size ());
-  if (index_.cellSize () > 0.0)
-    index_.build (threads_);
-  else
-    built_.store (false);
+  // Built by the first query, for the search that asks: the block path of a size outside its
+  // range builds only its own grid (blockingIndex), not cells it would not use.
+  built_.store (false);
 }
 
 template <typename PointT>
 void
-pcl_frontier::search::CellHash<PointT>::ensureIndex (double cell_size) const
+pcl_frontier::search::CellHash<PointT>::ensureIndex (double cell_size, double radius) const
 {
   if (built_.load (std::memory_order_acquire))
     return;
@@ -105,19 +104,50 @@ pcl_frontier::search::CellHash<PointT>::ensureIndex (double cell_size) const
   if (!(index_.cellSize () > 0.0))
     index_.setCellSize (cell_size > 0.0 && std::isfinite (cell_size) ? cell_size
                                                                      : kDefaultCellSize);
+  else if (std::isfinite (radius) && index_.cellSize () < kMinCellSizeInRadii * radius)
+  {
+    PCL_WARN ("[pcl_frontier::search::CellHash] Cells of %g m for radius searches of %g m would "
+              "scan %.0f cells a query; using cells of %g m (one radius) instead.\n",
+              index_.cellSize (), radius,
+              std::pow (2.0 * std::ceil (radius / index_.cellSize ()) + 1.0, 3.0), radius);
+    index_.setCellSize (radius);
+  }
   index_.build (threads_);
   built_.store (true, std::memory_order_release);
+}
+
+template <typename PointT>
+void
+pcl_frontier::search::CellHash<PointT>::ensureSizedIndex () const
+{
+  if (built_.load (std::memory_order_acquire))
+    return;
+  double given = 0.0;
+  {
+    std::lock_guard<std::mutex> lock (build_mutex_);
+    given = index_.cellSize ();
+  }
+  if (given > 0.0)
+    ensureIndex (given);
 }
 
 template <typename PointT>
 const pcl_frontier::search::detail::CellIndex<PointT>&
 pcl_frontier::search::CellHash<PointT>::blockingIndex (double radius) const
 {
-  ensureIndex (kBlockCellSizeInRadii * radius);
-  const double cell_size = index_.cellSize ();
-  if (cell_size >= kBlockCellSizeMinInRadii * radius &&
-      cell_size <= kBlockCellSizeMaxInRadii * radius)
+  double given = 0.0;
+  {
+    std::lock_guard<std::mutex> lock (build_mutex_); // a first query may be sizing the cells
+    given = index_.cellSize ();
+  }
+  if (!(given > 0.0) ||
+      (given >= kBlockCellSizeMinInRadii * radius && given <= kBlockCellSizeMaxInRadii * radius))
+  {
+    ensureIndex (kBlockCellSizeInRadii * radius);
     return (index_);
+  }
+  // The grid of the block path is built from the points the index holds, whether or not the
+  // index itself is built yet (it then is for point-by-point queries only).
   std::lock_guard<std::mutex> lock (build_mutex_);
   const double cell = kBlockCellSizeInRadii * radius;
   if (blocking_ && blocking_->cellSize () == cell)
@@ -165,7 +195,7 @@ pcl_frontier::search::CellHash<PointT>::radiusSearch (const PointT& point, doubl
 {
   k_indices.clear ();
   k_sqr_distances.clear ();
-  ensureIndex (radius);
+  ensureIndex (radius, radius);
   return (index_.radiusSearch (point, radius, k_indices, k_sqr_distances, max_nn, sorted_results_));
 }
 
