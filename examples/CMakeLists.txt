@@ -10,3 +10,6 @@ if(PCL_FRONTIER_BUILD_SIM)
   add_executable(planner_loop planner_loop.cpp)
   target_link_libraries(planner_loop PRIVATE pcl_frontier_sim)
 endif()
+# The frontiers of a 10 M point map, at once and kept scan by scan: time and memory per point.
+add_executable(large_maps large_maps.cpp)
+target_link_libraries(large_maps PRIVATE pcl_frontier)
