@@ -149,23 +149,12 @@ pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
   const auto n = static_cast<std::ptrdiff_t> (world_points.size ());
   const unsigned int threads = threadCountForWork (threads_, world_points.size ());
   std::vector<std::uint8_t> free_of_map (world_points.size (), 1);
-  // The cell look-ups miss the caches on a large map: the slot of the point kAhead places on is
-  // fetched while the current one is tested (a hint; it changes no result).
-  constexpr std::ptrdiff_t kAhead = 16;
-  const auto prefetch = [this, &world_points, n] (std::ptrdiff_t k)
-  {
-    CellCoordinates cell;
-    if (k < n && CellTable::cellOf (world_points[k].x, world_points[k].y, world_points[k].z,
-                                    inverse_cell_size_, cell))
-      cells_.prefetch (cell);
-  };
   if (threads > 1)
   {
 #pragma omp parallel for num_threads(threads) schedule(static, 1024) default(none) \
-  shared(world_points, free_of_map, n, prefetch)
+  shared(world_points, free_of_map, n)
     for (std::ptrdiff_t k = 0; k < n; ++k)
     {
-      prefetch (k + kAhead);
       const PointT& p = world_points[k];
       CellCoordinates cell;
       free_of_map[k] = pcl::isXYZFinite (p) &&
@@ -182,8 +171,6 @@ pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
   const auto lowest = static_cast<std::uint32_t> (threads > 1 ? cloud_->size () : 0);
   for (std::ptrdiff_t k = 0; k < n; ++k)
   {
-    if (threads == 1)
-      prefetch (k + kAhead);
     const PointT& p = world_points[k];
     CellCoordinates cell;
     if (!free_of_map[k] || !pcl::isXYZFinite (p) ||
