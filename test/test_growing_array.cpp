@@ -203,3 +203,23 @@ TEST (ReserveFreshPages, GivesAnEmptyVectorOfTheCapacityOrKeepsOneLargeEnough)
   for (std::size_t i = 0; i < n; ++i)
     ASSERT_EQ (v[i], 0u) << "at " << i;
 }
+
+TEST (GrowInFreshPages, KeepsTheContentAndGivesTheCapacityOrKeepsOneLargeEnough)
+{
+  std::vector<std::uint32_t> v (1000);
+  for (std::size_t i = 0; i < v.size (); ++i)
+    v[i] = static_cast<std::uint32_t> (3 * i + 1);
+  const std::vector<std::uint32_t> content = v;
+  const std::uint32_t* const before = v.data ();
+  pcl_frontier::growInFreshPages (v, 500, 500, 2);
+  EXPECT_EQ (v.data (), before);                   // capacity enough: untouched
+  constexpr std::size_t n = std::size_t (3) << 20; // 12 MiB: huge pages and 4 KiB ends
+  pcl_frontier::growInFreshPages (v, n, n / 2, 2);
+  ASSERT_GE (v.capacity (), n);
+  EXPECT_EQ (v, content);
+  v.resize (n, 5u);
+  for (std::size_t i = 0; i < content.size (); ++i)
+    ASSERT_EQ (v[i], content[i]) << i;
+  for (std::size_t i = content.size (); i < n; ++i)
+    ASSERT_EQ (v[i], 5u) << i;
+}
