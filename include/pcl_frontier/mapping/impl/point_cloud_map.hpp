@@ -165,6 +165,12 @@ pcl_frontier::PointCloudMap<PointT>::insert (const PointCloud& world_points)
                        !occupied (cell, p.x, p.y, p.z, 0);
     }
   }
+  // Room for every scan point before the first is appended: when the map's vector must grow,
+  // its copy goes to fresh pages faulted in at once (a copy by push_back traps per 4 KiB page).
+  const std::size_t needed = cloud_->size () + world_points.size ();
+  if (needed > cloud_->points.capacity ())
+    growInFreshPages (cloud_->points, std::max (needed, 2 * cloud_->points.capacity ()), needed,
+                      threads_);
   const auto lowest = static_cast<std::uint32_t> (threads > 1 ? cloud_->size () : 0);
   for (std::ptrdiff_t k = 0; k < n; ++k)
   {
