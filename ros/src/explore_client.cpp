@@ -281,7 +281,7 @@ namespace pcl_frontier_ros
     // The utilities are measured from the last known robot position when tf has none now.
     if (have_robot)
       last_robot_ = robot;
-    dropUnseen (goals, frame);
+    std::vector<HeldGoal> held = dropUnseen (goals);
     if (parameters_.ranking == GoalRanking::Nearest)
     {
       // As the in-process loop: the goal is kept until reached or given up, while its frontier
@@ -289,11 +289,15 @@ namespace pcl_frontier_ros
       if (target_ && matchGoal (goals, target_->goal.position,
                                 static_cast<float> (parameters_.same_goal_distance)) >= 0)
         return;
-      const int index = nearestGoal (goals, frame);
+      const int index = nearestGoal (goals, frame, held);
       if (index >= 0)
         send (goals[static_cast<std::size_t> (index)], frame, have_robot ? &robot : nullptr);
+      else
+        holdBack (held, frame);
       return;
     }
+    if (goals.empty ())
+      holdBack (held, frame);
     const GoalDecision decision =
       chooseGoal (goals, target_ ? &target_->goal : nullptr, last_robot_,
                   static_cast<float> (parameters_.goal_switch_margin),
@@ -319,7 +323,8 @@ namespace pcl_frontier_ros
   }
 
   int
-  ExploreClient::nearestGoal (const std::vector<ExploreGoal>& goals, const std::string& frame)
+  ExploreClient::nearestGoal (const std::vector<ExploreGoal>& goals, const std::string& frame,
+                              std::vector<HeldGoal>& held)
   {
     // A path is at least as long as the horizontal distance less make_plan's tolerance and the
     // snap to the start cell: taken by that bound, the goals left once it exceeds the shortest
@@ -335,7 +340,6 @@ namespace pcl_frontier_ros
                       });
     int best = -1;
     double best_length = std::numeric_limits<double>::infinity ();
-    std::vector<std::size_t> no_path;
     for (const auto& [distance, i] : order)
     {
       if (distance - slack >= best_length)
@@ -356,7 +360,7 @@ namespace pcl_frontier_ros
         length = distance; // no make_plan: the straight line ranks
       else if (length < 0.0)
       {
-        no_path.push_back (i);
+        held.push_back ({goal.position, "move_base's make_plan has no path to it"});
         continue;
       }
       if (length < best_length)
@@ -365,11 +369,6 @@ namespace pcl_frontier_ros
         best_length = length;
       }
     }
-    // A goal without a path waits, as the in-process loop leaves out the clusters it cannot
-    // reach yet; when none has one, they are given up, so that the node can say done.
-    if (best < 0)
-      for (const std::size_t i : no_path)
-        blacklistPlace (goals[i].position, frame, "move_base's make_plan has no path to it");
     return (best);
   }
 
@@ -411,11 +410,12 @@ namespace pcl_frontier_ros
     return (length);
   }
 
-  void
-  ExploreClient::dropUnseen (std::vector<ExploreGoal>& goals, const std::string& frame)
+  std::vector<ExploreClient::HeldGoal>
+  ExploreClient::dropUnseen (std::vector<ExploreGoal>& goals) const
   {
+    std::vector<HeldGoal> unseen;
     if (parameters_.view_share <= 0.0 || goals.empty ())
-      return;
+      return (unseen);
     SensorView view;
     view.sensor_height = static_cast<float> (parameters_.sensor_height);
     view.min_elevation = static_cast<float> (parameters_.min_elevation_deg * M_PI / 180.0);
@@ -423,7 +423,7 @@ namespace pcl_frontier_ros
     view.max_range = static_cast<float> (parameters_.max_range);
     view.share = static_cast<float> (parameters_.view_share);
     view.search_radius = static_cast<float> (parameters_.goal_search_radius);
-    std::vector<ExploreGoal> seen, unseen;
+    std::vector<ExploreGoal> seen;
     for (ExploreGoal& g : goals)
     {
       // The floor under a stand position is unknown: the robot's, or the cluster's lowest point
@@ -431,13 +431,40 @@ namespace pcl_frontier_ros
       float floor_z = last_robot_.z ();
       for (const Eigen::Vector3f& p : g.cluster)
         floor_z = std::min (floor_z, p.z ());
-      (clusterInView (g, floor_z, view) ? seen : unseen).push_back (std::move (g));
+      if (clusterInView (g, floor_z, view))
+        seen.push_back (std::move (g));
+      else
+        unseen.push_back ({g.position, "its cluster is out of the lidar's view"});
     }
-    // Only when no goal can be seen are the others given up, so that the node can say done.
-    if (seen.empty ())
-      for (const ExploreGoal& g : unseen)
-        blacklistPlace (g.position, frame, "its cluster is out of the lidar's view");
     goals = std::move (seen);
+    return (unseen);
+  }
+
+  void
+  ExploreClient::holdBack (const std::vector<HeldGoal>& held, const std::string& frame)
+  {
+    // While the robot drives, its scans change the map: the held goals are tried afresh.
+    if (held.empty () || target_)
+    {
+      held_since_ = std::numeric_limits<double>::quiet_NaN ();
+      return;
+    }
+    const double now = ros::Time::now ().toSec ();
+    if (!std::isfinite (held_since_))
+    {
+      held_since_ = now;
+      ROS_INFO ("pcl_frontier_explore: no goal to send: %zu held back (first: %s), tried again "
+                "at every plan, given up after ~progress_timeout (%g s) without a goal.",
+                held.size (), held.front ().reason.c_str (), parameters_.progress_timeout);
+      return;
+    }
+    if (now - held_since_ < parameters_.progress_timeout)
+      return;
+    // No goal for progress_timeout, the map unchanged by a standing robot: nothing left can
+    // become reachable, so the node may say done.
+    held_since_ = std::numeric_limits<double>::quiet_NaN ();
+    for (const HeldGoal& h : held)
+      blacklistPlace (h.position, frame, h.reason + ", for ~progress_timeout without a goal");
   }
 
   void
@@ -452,6 +479,7 @@ namespace pcl_frontier_ros
     action.target_pose.pose.orientation.y = goal.orientation[1];
     action.target_pose.pose.orientation.z = goal.orientation[2];
     action.target_pose.pose.orientation.w = goal.orientation[3];
+    held_since_ = std::numeric_limits<double>::quiet_NaN ();
     const unsigned int sequence = ++sequence_;
     // A new goal preempts the one move_base is on, as for any goal sent to move_base.
     move_base_->sendGoal (action,

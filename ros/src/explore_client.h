@@ -24,6 +24,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -82,7 +83,7 @@ namespace pcl_frontier_ros
       /** \brief ~view_share: the view test, off at 0 (default). A goal is sent only when a stand
         * position within ~goal_search_radius of it has this share of its cluster in the lidar's
         * view (~sensor_height, ~min_elevation_deg, ~max_elevation_deg, ~max_range), as in the
-        * in-process loop; when no goal passes, the goals left are given up. */
+        * in-process loop; a goal that fails it is held back (holdBack()), not given up. */
       double view_share = 0.0;
       /** \brief ~sensor_height: the lidar above ~robot_base_frame, in metres (default 0.6). */
       double sensor_height = 0.6;
@@ -170,17 +171,32 @@ namespace pcl_frontier_ros
       std::vector<ExploreGoal>
       candidates () const;
 
+      /** \brief A goal that cannot be sent now, and why. */
+      struct HeldGoal
+      {
+          Eigen::Vector3f position;
+          std::string reason;
+      };
+
       /** \brief With ~view_share, drop from \a goals those whose cluster no stand position near
-        * them sees; when none is left, give the dropped ones up (in \a frame). */
-      void
-      dropUnseen (std::vector<ExploreGoal>& goals, const std::string& frame);
+        * them sees, and return them. */
+      std::vector<HeldGoal>
+      dropUnseen (std::vector<ExploreGoal>& goals) const;
 
       /** \brief With ~ranking nearest: the index of the goal of \a goals (in \a frame) with the
-        * shortest make_plan path from the last known robot position, -1 when none has one.
-        * Places reached ~max_visits times on the way are given up, and the goals without a
-        * path when no goal has one. Without make_plan the straight-line distance ranks. */
+        * shortest make_plan path from the last known robot position, -1 when none has one; the
+        * goals without a path are appended to \a held. Places reached ~max_visits times on the
+        * way are given up. Without make_plan the straight-line distance ranks. */
       int
-      nearestGoal (const std::vector<ExploreGoal>& goals, const std::string& frame);
+      nearestGoal (const std::vector<ExploreGoal>& goals, const std::string& frame,
+                   std::vector<HeldGoal>& held);
+
+      /** \brief No goal could be sent: the goals \a held (in \a frame) wait, as the in-process
+        * loop leaves out a cluster it cannot reach or see for the cycle, and are tried again at
+        * every plan on the latest map. Only when the robot has had no goal for ~progress_timeout
+        * while they waited are they given up, so that the node can say done. */
+      void
+      holdBack (const std::vector<HeldGoal>& held, const std::string& frame);
 
       /** \brief The length of move_base's make_plan path to \a goal in \a frame, in metres: -1
         * when there is no path, NaN when the service did not answer. */
@@ -254,6 +270,9 @@ namespace pcl_frontier_ros
       Eigen::Vector3f last_robot_ = Eigen::Vector3f::Zero ();
       /** \brief Counts the goals sent, so that a result of a replaced goal is ignored. */
       unsigned int sequence_ = 0;
+      /** \brief Since when (ROS time, s) no goal could be sent while the robot had none; NaN
+        * while a goal is on or none is held back. */
+      double held_since_ = std::numeric_limits<double>::quiet_NaN ();
       bool running_ = true;
       bool exploration_done_ = false;
   };
