@@ -30,9 +30,11 @@ again when the node lists it alone after that (a blacklist_point the node did no
 exploration_done cancels the active goal.
 With ~ranking nearest (namespace n, a scripted node and a scripted make_plan): the goal with the
 shortest planned path is sent, not the node's best nor the nearest in a straight line; a goal
-whose plan is empty waits while another has a path and is given up when it is the only one; the
-current goal is kept while it is listed, and the shortest path's goal is sent once it leaves. Every process it started is stopped
-at the end, also on failure.
+whose plan is empty waits while another has a path; the current goal is kept while it is listed,
+and the shortest path's goal is sent once it leaves; a goal without a path that is the only one
+left is held back (neither given up nor sent), is sent once make_plan finds a path to it (the map
+changed), and is given up only after the robot has had no goal for progress_timeout. Every
+process it started is stopped at the end, also on failure.
 """
 import math
 import os
@@ -503,7 +505,8 @@ def check_margin_and_sim_time(env, work):
 def check_nearest(env, work):
     """~ranking nearest with a scripted node and a scripted make_plan in namespace n: the goal
     with the shortest planned path is sent, not the node's best nor the nearest in a straight
-    line; a goal without a plan is given up; the current goal is kept when a nearer one comes."""
+    line; a goal without a plan waits, is sent once it has one and is given up only after
+    progress_timeout without a goal; the current goal is kept when a nearer one comes."""
     import rospy
     from geometry_msgs.msg import PointStamped, PoseStamped
     from nav_msgs.msg import Path
@@ -550,12 +553,44 @@ def check_nearest(env, work):
     Check.that(robot.wait_goals(2, 2.0 / PLANNER_FREQUENCY) and
                np.allclose(robot.goals[1][1], d),
                "once B has left the list, D, the shortest path, is sent within a planning period")
+    # D stalls and is given up after progress_timeout (30 s); C, without a path, is left alone.
     scripted.publish([c + (40,)])
-    Check.that(wait_until(lambda: len(blacklisted) == 1, 3.0 / PLANNER_FREQUENCY) and
-               (blacklisted[0].point.x, blacklisted[0].point.y) == c[:2] and
-               len(robot.goals) == 2,
-               "when C, without a path, is the only goal left, it is given up on blacklist_point "
-               "and not sent")
+    clock.set_rate(20.0)
+    Check.that(wait_until(lambda: len(blacklisted) == 1, 40.0 / 20.0) and
+               (blacklisted[0].point.x, blacklisted[0].point.y) == d[:2],
+               "D, stalled, is given up after progress_timeout")
+    clock.set_rate(1.0)
+    time.sleep(4.0 / PLANNER_FREQUENCY)
+    Check.that(len(blacklisted) == 1 and len(robot.goals) == 2,
+               "C, the only goal and without a path, is held back: neither given up nor sent "
+               "in 4 planning periods (%d given up, %d sent)" % (len(blacklisted),
+                                                                 len(robot.goals)))
+    # A new scan opens the way to C: the goal held back is sent, as the in-process loop does.
+    paths[c[:2]] = [(0, 0), (1, 1)]
+    robot.script = ["abort"]
+    scripted.publish([c + (41,)])
+    Check.that(robot.wait_goals(3, 3.0 / PLANNER_FREQUENCY) and
+               np.allclose(robot.goals[2][1], c),
+               "once make_plan has a path to C (the map changed), C is sent within a planning "
+               "period")
+    def given_up(place):
+        return any((m.point.x, m.point.y) == place[:2] for m in blacklisted)
+    Check.that(wait_until(lambda: given_up(c), 2.0 / PLANNER_FREQUENCY),
+               "C, aborted by move_base, is given up (as explore_lite)")
+    # E never gets a path and the robot stands: E is given up after progress_timeout, not before.
+    e = (0.0, -2.0, 0.0)
+    with clock.lock:
+        held_from = clock.now
+    scripted.publish([e + (30,)])
+    clock.set_rate(20.0)
+    Check.that(wait_until(lambda: given_up(e), 60.0 / 20.0),
+               "E, without a path while the robot has no goal, is given up on blacklist_point")
+    with clock.lock:
+        gap = clock.now - held_from
+    Check.that(30.0 <= gap <= 36.0 and len(robot.goals) == 3,
+               "E was given up %.1f simulated s after it was held back (progress_timeout 30 s, "
+               "within a few planning periods after), and never sent" % gap)
+    clock.set_rate(1.0)
     call("/n/pcl_frontier_explore/stop")
     service.shutdown()
     clock.running = False
