@@ -124,6 +124,29 @@ namespace
       }
     return (best_distance < 1.0f ? best : -1);
   }
+
+  /** Writes the branch world (PLY) and the first \a scans trunk poses into \a folder; returns
+    * the command that runs the tool on them, ending in "--out " for the output folder. */
+  std::string
+  branchCommand (const pcl_frontier_test::ScratchFolder& folder, std::size_t scans)
+  {
+    pcl::PolygonMesh mesh;
+    branchWorld ().toPolygonMesh (mesh);
+    EXPECT_TRUE (pcl::io::savePolygonFile (folder / "world.ply", mesh, true));
+    pcl_frontier::PoseVector poses = trunkPoses ();
+    poses.resize (scans);
+    EXPECT_TRUE (pcl_frontier::saveTrajectory (folder / "poses.csv", poses));
+    return (std::string (PCL_FRONTIER_EXPLORE_SIM_EXE) + " --world " + (folder / "world.ply") +
+            " --trajectory " + (folder / "poses.csv") + " --rings 16 --columns 256 --out ");
+  }
+
+  /** The bytes of \a file (empty when it cannot be read). */
+  std::string
+  fileBytes (const std::string& file)
+  {
+    std::ifstream in (file, std::ios::binary);
+    return (std::string ((std::istreambuf_iterator<char> (in)), std::istreambuf_iterator<char> ()));
+  }
 } // namespace
 
 TEST (ExplorationSimulation, MapperKeepsTheMinimalPointDistance)
@@ -272,16 +295,8 @@ TEST (ExplorationSimulation, PrecisionAndRecallAreMeasured)
 TEST (ExploreSimCli, WritesTheResultsForAMeshWorldAndATrajectory)
 {
   pcl_frontier_test::ScratchFolder folder;
-  pcl::PolygonMesh mesh;
-  branchWorld ().toPolygonMesh (mesh);
-  ASSERT_TRUE (pcl::io::savePolygonFile (folder / "world.ply", mesh, true));
-  pcl_frontier::PoseVector poses = trunkPoses ();
-  poses.resize (3);
-  ASSERT_TRUE (pcl_frontier::saveTrajectory (folder / "poses.csv", poses));
   const std::string out = folder / "out";
-  const auto result = pcl_frontier_test::run (
-    std::string (PCL_FRONTIER_EXPLORE_SIM_EXE) + " --world " + (folder / "world.ply") +
-    " --trajectory " + (folder / "poses.csv") + " --rings 16 --columns 256 --out " + out);
+  const auto result = pcl_frontier_test::run (branchCommand (folder, 3) + out);
   ASSERT_EQ (result.exit_code, 0) << result.output;
   std::ifstream summary (out + "/summary.csv");
   std::string header, point_cloud, voxel, extra;
@@ -309,20 +324,7 @@ TEST (ExploreSimCli, WritesTheResultsForAMeshWorldAndATrajectory)
 TEST (ExploreSimCli, RegisterWritesTheMappingQualityAndZeroChangesNothingElse)
 {
   pcl_frontier_test::ScratchFolder folder;
-  pcl::PolygonMesh mesh;
-  branchWorld ().toPolygonMesh (mesh);
-  ASSERT_TRUE (pcl::io::savePolygonFile (folder / "world.ply", mesh, true));
-  pcl_frontier::PoseVector poses = trunkPoses ();
-  poses.resize (3);
-  ASSERT_TRUE (pcl_frontier::saveTrajectory (folder / "poses.csv", poses));
-  const std::string common = std::string (PCL_FRONTIER_EXPLORE_SIM_EXE) + " --world " +
-                             (folder / "world.ply") + " --trajectory " + (folder / "poses.csv") +
-                             " --rings 16 --columns 256 --out ";
-  auto read = [] (const std::string& file)
-  {
-    std::ifstream in (file, std::ios::binary);
-    return (std::string ((std::istreambuf_iterator<char> (in)), std::istreambuf_iterator<char> ()));
-  };
+  const std::string common = branchCommand (folder, 3);
   const std::string plain = folder / "plain", off = folder / "off", on = folder / "on";
   ASSERT_EQ (pcl_frontier_test::run (common + plain).exit_code, 0);
   ASSERT_EQ (pcl_frontier_test::run (common + off + " --register 0").exit_code, 0);
@@ -330,7 +332,7 @@ TEST (ExploreSimCli, RegisterWritesTheMappingQualityAndZeroChangesNothingElse)
   ASSERT_EQ (result.exit_code, 0) << result.output;
   // --register 0 maps as before; it only adds the quality.
   for (const char* file : {"map.pcd", "frontiers_point_cloud.pcd", "openings.csv"})
-    EXPECT_EQ (read (plain + "/" + file), read (off + "/" + file)) << file;
+    EXPECT_EQ (fileBytes (plain + "/" + file), fileBytes (off + "/" + file)) << file;
   EXPECT_FALSE (std::filesystem::exists (plain + "/mapping.csv"));
   std::ifstream mapping (on + "/mapping.csv");
   std::string header, row;
@@ -357,27 +359,14 @@ TEST (ExploreSimCli, RegisterWritesTheMappingQualityAndZeroChangesNothingElse)
 TEST (ExploreSimCli, SeeThroughWritesItsCountsAndOffMapsAsBefore)
 {
   pcl_frontier_test::ScratchFolder folder;
-  pcl::PolygonMesh mesh;
-  branchWorld ().toPolygonMesh (mesh);
-  ASSERT_TRUE (pcl::io::savePolygonFile (folder / "world.ply", mesh, true));
-  pcl_frontier::PoseVector poses = trunkPoses ();
-  poses.resize (4);
-  ASSERT_TRUE (pcl_frontier::saveTrajectory (folder / "poses.csv", poses));
-  const std::string common = std::string (PCL_FRONTIER_EXPLORE_SIM_EXE) + " --world " +
-                             (folder / "world.ply") + " --trajectory " + (folder / "poses.csv") +
-                             " --rings 16 --columns 256 --out ";
-  auto read = [] (const std::string& file)
-  {
-    std::ifstream in (file, std::ios::binary);
-    return (std::string ((std::istreambuf_iterator<char> (in)), std::istreambuf_iterator<char> ()));
-  };
+  const std::string common = branchCommand (folder, 4);
   const std::string plain = folder / "plain", off = folder / "off", on = folder / "on";
   ASSERT_EQ (pcl_frontier_test::run (common + plain).exit_code, 0);
   ASSERT_EQ (pcl_frontier_test::run (common + off + " --see-through 0").exit_code, 0);
   const auto result = pcl_frontier_test::run (common + on + " --see-through 1");
   ASSERT_EQ (result.exit_code, 0) << result.output;
   for (const char* file : {"map.pcd", "frontiers_point_cloud.pcd", "openings.csv"})
-    EXPECT_EQ (read (plain + "/" + file), read (off + "/" + file)) << file;
+    EXPECT_EQ (fileBytes (plain + "/" + file), fileBytes (off + "/" + file)) << file;
   EXPECT_FALSE (std::filesystem::exists (plain + "/see_through.csv"));
   std::ifstream counts (on + "/see_through.csv");
   std::string header, row;

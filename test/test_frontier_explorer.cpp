@@ -12,6 +12,8 @@
 #include <pcl/console/print.h>
 #include <pcl/filters/voxel_grid.h>
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,17 +72,6 @@ namespace
                                       static_cast<float> (1.5 * z)));
     }
     return (cloud);
-  }
-
-  bool
-  samePoints (const Cloud& a, const Cloud& b)
-  {
-    if (a.size () != b.size ())
-      return (false);
-    for (std::size_t i = 0; i < a.size (); ++i)
-      if (std::memcmp (a[i].data, b[i].data, 3 * sizeof (float)) != 0)
-        return (false);
-    return (true);
   }
 
   ExplorerParameters
@@ -201,7 +192,7 @@ TEST (FrontierExplorer, ScansGiveTheChainsMapAndTheDetectorsFrontiers)
     reference.insert (filtered, s.pose[k]);
   }
   ASSERT_GT (reference.size (), 1000u);
-  EXPECT_TRUE (samePoints (*explorer.getMap (), *reference.getCloud ()));
+  EXPECT_TRUE (pcl_frontier_test::sameXyz (*explorer.getMap (), *reference.getCloud ()));
 
   // Frontiers: a FrontierDetection over the whole final map.
   pcl_frontier::FrontierDetection<pcl::PointXYZ> detector;
@@ -251,8 +242,8 @@ TEST (FrontierExplorer, WholeMapAndNewPointsGiveTheScansResult)
       added.push_back ((*scans.getMap ())[i]);
     appended.insertMap (added, MapUpdate::NewPoints);
   }
-  EXPECT_TRUE (samePoints (*whole.getMap (), *scans.getMap ()));
-  EXPECT_TRUE (samePoints (*appended.getMap (), *scans.getMap ()));
+  EXPECT_TRUE (pcl_frontier_test::sameXyz (*whole.getMap (), *scans.getMap ()));
+  EXPECT_TRUE (pcl_frontier_test::sameXyz (*appended.getMap (), *scans.getMap ()));
   EXPECT_EQ (whole.getFrontiers (), scans.getFrontiers ());
   EXPECT_EQ (appended.getFrontiers (), scans.getFrontiers ());
   // The whole map again: rebuilt, not doubled; a smaller map replaces the larger one.
@@ -261,7 +252,7 @@ TEST (FrontierExplorer, WholeMapAndNewPointsGiveTheScansResult)
   whole.insertMap (*s.world[0], MapUpdate::Whole);
   FrontierExplorer first;
   first.insertMap (*s.world[0], MapUpdate::NewPoints);
-  EXPECT_TRUE (samePoints (*whole.getMap (), *first.getMap ()));
+  EXPECT_TRUE (pcl_frontier_test::sameXyz (*whole.getMap (), *first.getMap ()));
 }
 
 TEST (FrontierExplorer, BlacklistedGoalDisappearsAndComesBackAfterClear)
@@ -355,6 +346,6 @@ TEST (FrontierExplorer, NonFiniteReturnsAreSkipped)
   FrontierExplorer clean, noisy;
   clean.insertScan (s.scan[0], s.pose[0]);
   noisy.insertScan (with_nan, s.pose[0]);
-  EXPECT_TRUE (samePoints (*noisy.getMap (), *clean.getMap ()));
+  EXPECT_TRUE (pcl_frontier_test::sameXyz (*noisy.getMap (), *clean.getMap ()));
   EXPECT_EQ (noisy.getFrontiers (), clean.getFrontiers ());
 }

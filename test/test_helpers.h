@@ -45,4 +45,18 @@ namespace pcl_frontier_test
         return (false);
     return (true);
   }
+
+  /** True when two clouds hold the same x, y and z, bit for bit, in the same order (the fourth
+    * float of a PointXYZ is padding and not compared). */
+  template <typename PointT>
+  inline bool
+  sameXyz (const pcl::PointCloud<PointT>& a, const pcl::PointCloud<PointT>& b)
+  {
+    if (a.size () != b.size ())
+      return (false);
+    for (std::size_t i = 0; i < a.size (); ++i)
+      if (std::memcmp (a[i].data, b[i].data, 3 * sizeof (float)) != 0)
+        return (false);
+    return (true);
+  }
 } // namespace pcl_frontier_test

@@ -12,6 +12,8 @@
 #include <pcl_frontier/sim/trajectory.h>
 #include <pcl_frontier/sim/world_generator.h>
 
+#include "box_world.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,26 +21,7 @@
 namespace
 {
   using pcl_frontier::World;
-
-  /** The inside of the box [lo, hi] as 12 triangles. */
-  World
-  boxWorld (const Eigen::Vector3f& lo, const Eigen::Vector3f& hi)
-  {
-    World world;
-    for (int i = 0; i < 8; ++i)
-      world.vertices.emplace_back ((i & 1) ? hi.x () : lo.x (), (i & 2) ? hi.y () : lo.y (),
-                                   (i & 4) ? hi.z () : lo.z ());
-    const int faces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                             {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
-    for (const auto& f : faces)
-    {
-      world.triangles.push_back (
-        {std::uint32_t (f[0]), std::uint32_t (f[1]), std::uint32_t (f[2])});
-      world.triangles.push_back (
-        {std::uint32_t (f[0]), std::uint32_t (f[2]), std::uint32_t (f[3])});
-    }
-    return (world);
-  }
+  using pcl_frontier_test::boxWorld;
 
   /** A level lidar of four beams (+x, +y, -x, -y) without noise in a 40 m box, sensor at
     * (0, 0, 1). */

@@ -8,6 +8,8 @@
 #include <pcl/common/transforms.h>
 #include <pcl/point_types.h>
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -123,17 +125,6 @@ namespace
       largest = std::max (largest, surfaceDistance (map[i]));
     return (largest);
   }
-
-  bool
-  sameClouds (const Cloud& a, const Cloud& b)
-  {
-    if (a.size () != b.size ())
-      return (false);
-    for (std::size_t i = 0; i < a.size (); ++i)
-      if (std::memcmp (a[i].data, b[i].data, 3 * sizeof (float)) != 0)
-        return (false);
-    return (true);
-  }
 } // namespace
 
 TEST (ScanRegistration, RecoversAKnownOffsetToTheSurface)
@@ -208,7 +199,7 @@ TEST (ScanRegistration, AnErrorBeyondTheBoundIsRejectedAndInsertedAtTheOdometryP
   Map plain;
   seed (plain, false);
   EXPECT_EQ (plain.insert (scan, odometry), added);
-  EXPECT_TRUE (sameClouds (*plain.getCloud (), *map.getCloud ()));
+  EXPECT_TRUE (pcl_frontier_test::sameXyz (*plain.getCloud (), *map.getCloud ()));
 }
 
 TEST (ScanRegistration, OffGivesThePlainInsert)
@@ -228,7 +219,7 @@ TEST (ScanRegistration, OffGivesThePlainInsert)
   reference.insert (world);
   pcl::transformPointCloud (scan, world, odometry, true);
   reference.insert (world);
-  EXPECT_TRUE (sameClouds (*off.getCloud (), *reference.getCloud ()));
+  EXPECT_TRUE (pcl_frontier_test::sameXyz (*off.getCloud (), *reference.getCloud ()));
   EXPECT_FALSE (off.getLastRegistration ().attempted);
 }
 
@@ -247,7 +238,7 @@ TEST (ScanRegistration, TheSameForEveryThreadCount)
       reference = map;
       continue;
     }
-    EXPECT_TRUE (sameClouds (*map.getCloud (), *reference.getCloud ())) << threads;
+    EXPECT_TRUE (pcl_frontier_test::sameXyz (*map.getCloud (), *reference.getCloud ())) << threads;
     EXPECT_TRUE (map.getRegistration ().getCorrection ().matrix () ==
                  reference.getRegistration ().getCorrection ().matrix ())
       << threads;

@@ -10,6 +10,8 @@
 
 #include <pcl/common/transforms.h>
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,17 +74,6 @@ namespace
     for (const auto& p : *map.getCloud ())
       n += std::abs (p.x - 5.f) < 0.01f;
     return (n);
-  }
-
-  bool
-  samePoints (const Cloud& a, const Cloud& b)
-  {
-    if (a.size () != b.size ())
-      return (false);
-    for (std::size_t i = 0; i < a.size (); ++i)
-      if (std::memcmp (a[i].data, b[i].data, 3 * sizeof (float)) != 0)
-        return (false);
-    return (true);
   }
 
   /** A scan (sensor frame) of the room [-6, 6] x [-4, 4] x [0, 3] from \a sensor, with a
@@ -308,7 +299,7 @@ TEST (SeeThroughRemoval, BadInputIsSkippedAndLeavesTheMap)
     if (!registering)
       EXPECT_NE (warning.find ("PointCloudMap::insert] Non-finite sensor pose"), std::string::npos)
         << warning;
-    EXPECT_TRUE (samePoints (*map.getCloud (), before)) << registering;
+    EXPECT_TRUE (pcl_frontier_test::sameXyz (*map.getCloud (), before)) << registering;
     EXPECT_TRUE (map.getLastRemoval ().empty ());
     // An empty scan and a scan of nothing but NaN points: nothing happens.
     EXPECT_TRUE (map.insert (Cloud (), Eigen::Affine3f::Identity ()).empty ());
@@ -316,7 +307,7 @@ TEST (SeeThroughRemoval, BadInputIsSkippedAndLeavesTheMap)
     nan_scan.push_back (pcl::PointXYZ (std::numeric_limits<float>::quiet_NaN (), 0.f, 0.f));
     nan_scan.is_dense = false;
     EXPECT_TRUE (map.insert (nan_scan, Eigen::Affine3f::Identity ()).empty ());
-    EXPECT_TRUE (samePoints (*map.getCloud (), before)) << registering;
+    EXPECT_TRUE (pcl_frontier_test::sameXyz (*map.getCloud (), before)) << registering;
     // A scan from far outside the map removes nothing of it.
     Eigen::Affine3f far = Eigen::Affine3f::Identity ();
     far.translation () = Eigen::Vector3f (1000.f, 1000.f, 0.f);
@@ -326,7 +317,7 @@ TEST (SeeThroughRemoval, BadInputIsSkippedAndLeavesTheMap)
     Cloud head;
     head.assign (map.getCloud ()->begin (), map.getCloud ()->begin () + before.size (),
                  static_cast<pcl::index_t> (before.size ()));
-    EXPECT_TRUE (samePoints (head, before)) << registering;
+    EXPECT_TRUE (pcl_frontier_test::sameXyz (head, before)) << registering;
     // NaN points among the returns are skipped; the finite returns still see the ghosts
     // through.
     map.setScanRegistration (false);
