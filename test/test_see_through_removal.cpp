@@ -441,3 +441,35 @@ TEST (SeeThroughRemoval, APersonsTrailGoesWithinFiveScansButNearTheFloor)
       EXPECT_GT (trail, 50u);
   }
 }
+
+TEST (SeeThroughRemoval, AScanThatRemovesMoreThanItAddsKeepsTheScoresExact)
+{
+  // The wall, then the ghosts in front of it (the newest points), then the wall's scan again:
+  // it adds nothing and, at the third, removes the ghosts, so the map shrinks below the indices
+  // the last update scored. The scores and labels still follow the map, one per point, equal
+  // to a full recomputation.
+  for (unsigned int threads : {1u, 2u})
+  {
+    Map map;
+    wallWithGhosts (map, 3);
+    pcl_frontier::IncrementalFrontiers<pcl::PointXYZ> incremental;
+    incremental.setDetector (makeDetector (threads));
+    incremental.setInputCloud (map.getCloud ());
+    incremental.update ();
+    const std::size_t before = map.size ();
+    for (int scan = 0; scan < 4; ++scan)
+    {
+      const pcl::Indices added = map.insert (wallScan (), Eigen::Affine3f::Identity ());
+      EXPECT_TRUE (added.empty ());
+      incremental.update (map.getLastRemoval ());
+      auto reference = makeDetector (1);
+      reference->setInputCloud (map.getCloud ());
+      pcl::Indices expected;
+      reference->filter (expected);
+      ASSERT_EQ (incremental.getScores ().size (), map.size ()) << threads << " " << scan;
+      ASSERT_EQ (incremental.getLabels ().size (), map.size ()) << threads << " " << scan;
+      EXPECT_EQ (incremental.getFrontiers (), expected) << threads << " " << scan;
+    }
+    EXPECT_EQ (map.size (), before - ghosts ().size ()) << threads;
+  }
+}

@@ -91,6 +91,9 @@ pcl_frontier::IncrementalFrontiers<PointT>::rescore (const pcl::IndicesPtr& indi
   // The detector's copy of the scores is no longer needed (after recompute() it holds one per
   // map point).
   detector_->releaseScores ();
+  // Nor its indices: a removal may shrink the map below them, and its parameter check would
+  // then refuse the next update.
+  detector_->setIndices (pcl::make_shared<pcl::Indices> ());
   changes.rescored = *indices;
   return (changes);
 }
