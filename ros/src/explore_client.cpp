@@ -19,15 +19,6 @@ namespace pcl_frontier_ros
 {
   namespace
   {
-    geometry_msgs::Point
-    toPoint (const Eigen::Vector3f& v)
-    {
-      geometry_msgs::Point p;
-      p.x = v.x ();
-      p.y = v.y ();
-      p.z = v.z ();
-      return (p);
-    }
 
     constexpr pcl_frontier::parse::EnumName<GoalRanking> kRankingNames[] = {
       {GoalRanking::Utility, "utility"}, {GoalRanking::Nearest, "nearest"}};

@@ -30,16 +30,6 @@ namespace pcl_frontier_ros
       return (q);
     }
 
-    geometry_msgs::Point
-    toPoint (const Eigen::Vector3f& v)
-    {
-      geometry_msgs::Point p;
-      p.x = v.x ();
-      p.y = v.y ();
-      p.z = v.z ();
-      return (p);
-    }
-
     /** A colour for rank \a rank: hues spaced by the golden angle, full saturation. */
     std_msgs::ColorRGBA
     rankColour (std::size_t rank)

@@ -8,6 +8,7 @@
  */
 #pragma once
 
+#include <geometry_msgs/Point.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 
@@ -122,5 +123,16 @@ namespace pcl_frontier_ros
                          target_frame.c_str (), frame.c_str (), what, stamp.toSec (), e.what ());
       return (false);
     }
+  }
+
+  /** \brief \a v (metres) as a geometry_msgs::Point. */
+  inline geometry_msgs::Point
+  toPoint (const Eigen::Vector3f& v)
+  {
+    geometry_msgs::Point p;
+    p.x = v.x ();
+    p.y = v.y ();
+    p.z = v.z ();
+    return (p);
   }
 } // namespace pcl_frontier_ros

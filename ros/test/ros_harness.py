@@ -4,6 +4,7 @@
 master, and the ok/FAIL lines they report with."""
 
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -92,3 +93,15 @@ def private_ros_env(work, extra=None):
     os.environ.update({k: env[k] for k in ("ROS_MASTER_URI", "ROS_HOSTNAME", "ROS_HOME",
                                            "ROS_LOG_DIR")})
     return env
+
+
+def finish(work, stop_timeout=10):
+    """Stops every process, removes the work folder (kept and named when the environment sets
+    KEEP), prints the failure count and returns the exit code."""
+    stop_all(timeout=stop_timeout)
+    if os.environ.get("KEEP"):
+        print("kept", work)
+    else:
+        shutil.rmtree(work, ignore_errors=True)
+    print("%d failed checks" % Check.failures)
+    return 1 if Check.failures else 0

@@ -22,14 +22,13 @@ Every process it started is stopped at the end, also on failure.
 import argparse
 import csv
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
 import threading
 import time
 
-from ros_harness import Check, private_ros_env, start, start_master, stop_all  # noqa: E402
+from ros_harness import Check, finish, private_ros_env, start, start_master  # noqa: E402
 
 HEIGHT = 3.0
 # The corridors' outline (m), counter-clockwise, and the floor as disjoint rectangles.
@@ -180,13 +179,8 @@ def main():
                     print("gap   the path is %.2f x the in-process loop's, above the %g x it "
                           "should reach" % (path / path0, TARGET_PATH_RATIO))
     finally:
-        stop_all(timeout=15)
-        if os.environ.get("KEEP"):
-            print("kept", work)
-        else:
-            shutil.rmtree(work, ignore_errors=True)
-    print("%d failed checks" % Check.failures)
-    return 1 if Check.failures else 0
+        rc = finish(work, stop_timeout=15)
+    return rc
 
 
 if __name__ == "__main__":

@@ -31,7 +31,6 @@ Every process it started is stopped at the end, also on failure.
 import argparse
 import math
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -41,8 +40,8 @@ import time
 
 import numpy as np
 
-from ros_harness import (PROCESSES, Check, private_ros_env, start,  # noqa: E402
-                         start_master, stop_all)
+from ros_harness import (PROCESSES, Check, finish, private_ros_env, start,  # noqa: E402
+                         start_master)
 
 ROOM = (-2.0, 10.0, -4.0, 4.0, 3.0)  # x min, x max, y min, y max, height (m)
 ROCK = (5.0, 6.5, -0.75, 0.75, 1.5)  # the same for the rock, a box standing on the floor
@@ -523,13 +522,8 @@ def main():
     try:
         (measure if args.measure else run)(args, work, env)
     finally:
-        stop_all()
-        if os.environ.get("KEEP"):
-            print("kept", work)
-        else:
-            shutil.rmtree(work, ignore_errors=True)
-    print("%d failed checks" % Check.failures)
-    return 1 if Check.failures else 0
+        rc = finish(work)
+    return rc
 
 
 if __name__ == "__main__":
